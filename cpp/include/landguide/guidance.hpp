@@ -1,0 +1,129 @@
+// landguide — the stateful guidance: one-phase or two-phase switching, fixed or multi-stage gains.
+//
+// Memory: Guidance holds everything by value; nothing here allocates, ever. The constructor validates the
+// config (writing a message into a fixed buffer); step() is noexcept, allocates nothing and never returns a
+// non-finite command.
+//
+// Switching is one-way within an engagement (reset() starts a new one):
+//  * Phase: two-phase guidance leaves phase 1 on the first step with r_xy <= r_switch_m and never returns, even
+//    if r_xy grows again: going back would swap S3's definition to and fro around R_switch.
+//  * Stage (multi-stage tuning): a new stage begins on the first step, at the phase switch, when r_xy has grown
+//    by stage_regrow_m since the stage began, and — unless the stage is final — when r_xy has shrunk to
+//    stage_shrink_ratio of its start value or below r_xy_floor_m. A stage that begins below r_xy_floor_m is
+//    final: its k_a is c / r_xy_floor_m (not c / r_xy0, which would keep the closing speed up to touchdown) and
+//    it uses the final ratios k_b/k_a and k_c/k_a. Stage numbers only grow.
+#pragma once
+
+#include <cstdint>
+
+#include "landguide/gain_selection.hpp"
+#include "landguide/law.hpp"
+
+namespace landguide {
+
+//! One-phase (Section III) or two-phase (Section V) sliding surfaces.
+enum class Scheme : int {
+  OnePhase = 0,  //!< Eq. (Sdefn) throughout
+  TwoPhase = 1,  //!< Eq. (Sdefn2i) while r_xy > r_switch_m, then Eq. (Sdefn2ii)
+};
+
+//! How gains are chosen.
+enum class Tuning : int {
+  Fixed = 0,       //!< the given gains (phase 2 uses gains_phase2): reproduces the paper's Tables 1 and 2
+  MultiStage = 1,  //!< re-tuned at each stage by Section III-D (paper Section VI), with a re-tuning floor
+};
+
+//! The multi-stage rule of Section VI plus our finish (re-tuning floor and final stage).
+struct MultiStageRule {
+  GainFactors factors;             //!< selection factors of every stage but the final one
+  double stage_shrink_ratio = 0.5; //!< new stage when r_xy <= ratio x r_xy at the stage's start (paper: halved)
+  double stage_regrow_m = 5.0;     //!< new stage when r_xy >= r_xy at the stage's start + this, m (paper: 5)
+  double r_xy_floor_m = 3.0;       //!< no ordinary re-tuning below this range; 0 gives the rule as printed, m
+  double final_kb_over_ka = 3.0;   //!< k_b / k_a of the final stage
+  double final_kc_over_ka = 2.0;   //!< k_c / k_a of the final stage
+};
+
+//! Everything a Guidance is built from. Defaults are the paper's where it gives one (Sections IV-VI).
+struct GuidanceConfig {
+  Scheme scheme = Scheme::TwoPhase;     //!< one- or two-phase surfaces
+  Tuning tuning = Tuning::MultiStage;   //!< fixed or automatic gains
+  double theta_des = kPi / 4;           //!< desired LOS elevation at touchdown, rad, in (0, pi/2)
+  double zeta_des = 0.0;                //!< desired psi - alpha_t at touchdown, rad (0: from behind the vehicle)
+  double xi = 0.0;                      //!< phase-1 LOS azimuth, rad (paper: 0)
+  double r_switch_m = 7.5;              //!< phase switch range R_switch, m (paper: 7.5)
+  int n = 3;                            //!< reaching-law exponent numerator (paper: 3)
+  int m = 5;                            //!< reaching-law exponent denominator (paper: 5)
+  Gains gains;                          //!< Tuning::Fixed: one-phase or phase-1 gains
+  Gains gains_phase2;                   //!< Tuning::Fixed with Scheme::TwoPhase: phase-2 gains
+  MultiStageRule multistage;            //!< Tuning::MultiStage
+  Limits limits;                        //!< Algorithm 1
+  SingularityGuards guards;             //!< refusal thresholds
+};
+
+//! What validation found: Result::Ok, or Result::ErrorInvalidConfig with the field and a message.
+struct ConfigCheck {
+  Result code = Result::Ok;  //!< Ok or ErrorInvalidConfig
+  const char* field = "";    //!< dotted name of the offending field, e.g. "multistage.factors.c"
+  char message[192] = {};    //!< e.g. "m and n must be odd and co-prime with 0 < n < m, got n=3, m=4"
+};
+
+//! Validates a config; names the first offending field.
+ConfigCheck validate_config(const GuidanceConfig& config) noexcept;
+
+//! The command of one guidance step.
+struct Command {
+  double v_p_dot = 0.0;                               //!< commanded speed rate, m/s^2
+  double alpha_p_dot = 0.0;                           //!< commanded heading rate, rad/s
+  double gamma_dot = 0.0;                             //!< commanded flight-path-angle rate, rad/s
+  Eigen::Vector3d u_raw = Eigen::Vector3d::Zero();    //!< A^-1 B before Algorithm 1
+  Eigen::Vector3d sliding = Eigen::Vector3d::Zero();  //!< (S1, S2, S3) of the surface in force
+  Kinematics kin;                                     //!< kinematics at the state
+  int phase = 0;                                      //!< 0 one-phase, 1 or 2 two-phase
+  int stage = 0;                                      //!< multi-stage stage number from 1; 1 with fixed gains
+  Gains gains;                                        //!< gains in force
+  Result status = Result::Ok;                         //!< Ok, or why the safe (zero) command was given
+  std::uint32_t flags = 0;                            //!< CommandFlag bits
+};
+
+//! The stateful guidance law. Build once from a config; step once per control period.
+class Guidance {
+ public:
+  //! Validates and stores the config. Does not allocate. Check config_check() (or ok()) before stepping.
+  explicit Guidance(const GuidanceConfig& config) noexcept;
+
+  //! One guidance step. noexcept, allocates nothing; out.status == the return value. On error the command is
+  //! zero (hold the current velocity) and the phase and stage do not advance.
+  Result step(const EngagementState& state, Command& out) noexcept;
+
+  //! Starts a new engagement: phase and stage return to their initial values.
+  void reset() noexcept;
+
+  //! The config as given.
+  const GuidanceConfig& config() const noexcept { return config_; }
+  //! The validation result of the config.
+  const ConfigCheck& config_check() const noexcept { return check_; }
+  //! True when the config is valid.
+  bool ok() const noexcept { return check_.code == Result::Ok; }
+  //! Current phase: 0 one-phase, 1 or 2 two-phase (before the first step: the initial phase).
+  int phase() const noexcept { return phase_; }
+  //! Current stage (0 before the first successful step).
+  int stage() const noexcept { return stage_; }
+  //! Gains in force (zero before the first successful step with multi-stage tuning).
+  const Gains& gains() const noexcept { return gains_; }
+  //! r_xy at which the current stage began, m.
+  double stage_start_r_xy_m() const noexcept { return stage_r0_; }
+
+ private:
+  LawParams params_for_phase(int phase) const noexcept;
+
+  GuidanceConfig config_;
+  ConfigCheck check_;
+  int phase_ = 0;
+  int stage_ = 0;
+  bool started_ = false;
+  bool final_stage_ = false;
+  double stage_r0_ = 0.0;
+  Gains gains_;
+};
+
+}  // namespace landguide

@@ -1,0 +1,242 @@
+#include "landguide/guidance.hpp"
+
+#include <cmath>
+#include <cstdio>
+
+namespace landguide {
+
+namespace {
+
+// Writes the first failure into a ConfigCheck; later failures are ignored (validation names the first field).
+class Checker {
+ public:
+  explicit Checker(ConfigCheck& check) : check_(check) {}
+
+  bool failed() const { return check_.code != Result::Ok; }
+
+  template <typename... Args>
+  void fail(const char* field, const char* format, Args... args) {
+    if (failed()) return;
+    check_.code = Result::ErrorInvalidConfig;
+    check_.field = field;
+    std::snprintf(check_.message, sizeof(check_.message), format, args...);
+  }
+
+  void positive(const char* field, double value) {
+    if (!(std::isfinite(value) && value > 0.0)) fail(field, "%s must be positive and finite, got %g", field, value);
+  }
+
+  void finite(const char* field, double value) {
+    if (!std::isfinite(value)) fail(field, "%s must be finite, got %g", field, value);
+  }
+
+  void open_interval(const char* field, double value, double lo, double hi, const char* range) {
+    if (!(std::isfinite(value) && value > lo && value < hi)) fail(field, "%s must be in %s, got %g", field, range, value);
+  }
+
+  void above_one(const char* field, double value) {
+    if (!(std::isfinite(value) && value > 1.0)) {
+      fail(field, "%s must be finite and greater than 1 (Section III-D: k_b > k_a, k_c > k_a), got %g", field, value);
+    }
+  }
+
+  // The six gains of a fixed-gain set, with the paper's criteria k_b > k_a and k_c > k_a (Section III-D).
+  void gains(const Gains& g, const char* const (&names)[6]) {
+    positive(names[0], g.k_a);
+    positive(names[1], g.k_b);
+    positive(names[2], g.k_c);
+    positive(names[3], g.k_1);
+    positive(names[4], g.k_2);
+    positive(names[5], g.k_3);
+    if (!failed() && !(g.k_b > g.k_a)) {
+      fail(names[1], "%s must exceed %s (Section III-D: theta converges only if k_b > k_a), got k_b=%g, k_a=%g",
+           names[1], names[0], g.k_b, g.k_a);
+    }
+    if (!failed() && !(g.k_c > g.k_a)) {
+      fail(names[2], "%s must exceed %s (Section III-D: k_c > k_a), got k_c=%g, k_a=%g", names[2], names[0], g.k_c,
+           g.k_a);
+    }
+  }
+
+ private:
+  ConfigCheck& check_;
+};
+
+int gcd(int a, int b) {
+  while (b != 0) {
+    const int r = a % b;
+    a = b;
+    b = r;
+  }
+  return a;
+}
+
+constexpr const char* kGainNames[6] = {"gains.k_a", "gains.k_b", "gains.k_c",
+                                       "gains.k_1", "gains.k_2", "gains.k_3"};
+constexpr const char* kGainPhase2Names[6] = {"gains_phase2.k_a", "gains_phase2.k_b", "gains_phase2.k_c",
+                                             "gains_phase2.k_1", "gains_phase2.k_2", "gains_phase2.k_3"};
+
+}  // namespace
+
+ConfigCheck validate_config(const GuidanceConfig& c) noexcept {
+  ConfigCheck check;
+  Checker v(check);
+
+  if (c.scheme != Scheme::OnePhase && c.scheme != Scheme::TwoPhase) {
+    v.fail("scheme", "scheme must be OnePhase (0) or TwoPhase (1), got %d", static_cast<int>(c.scheme));
+  }
+  if (c.tuning != Tuning::Fixed && c.tuning != Tuning::MultiStage) {
+    v.fail("tuning", "tuning must be Fixed (0) or MultiStage (1), got %d", static_cast<int>(c.tuning));
+  }
+  const bool n_ok = c.n > 0 && c.n % 2 == 1;
+  const bool m_ok = c.m > c.n && c.m % 2 == 1;
+  if (!n_ok || !m_ok || gcd(c.m, c.n) != 1) {
+    v.fail(n_ok ? "m" : "n", "m and n must be odd and co-prime with 0 < n < m, got n=%d, m=%d", c.n, c.m);
+  }
+  v.open_interval("theta_des", c.theta_des, 0.0, kPi / 2, "(0, pi/2) rad");
+  v.finite("zeta_des", c.zeta_des);
+  v.finite("xi", c.xi);
+  if (c.scheme == Scheme::TwoPhase) v.positive("r_switch_m", c.r_switch_m);
+
+  if (c.tuning == Tuning::Fixed) {
+    v.gains(c.gains, kGainNames);
+    if (c.scheme == Scheme::TwoPhase) v.gains(c.gains_phase2, kGainPhase2Names);
+  } else {
+    const MultiStageRule& r = c.multistage;
+    v.positive("multistage.factors.c", r.factors.c);
+    v.above_one("multistage.factors.kb_over_ka", r.factors.kb_over_ka);
+    v.above_one("multistage.factors.kc_over_ka", r.factors.kc_over_ka);
+    v.positive("multistage.factors.k1_margin", r.factors.k1_margin);
+    v.positive("multistage.factors.k_min", r.factors.k_min);
+    v.open_interval("multistage.stage_shrink_ratio", r.stage_shrink_ratio, 0.0, 1.0, "(0, 1)");
+    v.positive("multistage.stage_regrow_m", r.stage_regrow_m);
+    if (!(std::isfinite(r.r_xy_floor_m) && r.r_xy_floor_m >= 0.0)) {
+      v.fail("multistage.r_xy_floor_m", "multistage.r_xy_floor_m must be finite and >= 0, got %g", r.r_xy_floor_m);
+    }
+    v.above_one("multistage.final_kb_over_ka", r.final_kb_over_ka);
+    v.above_one("multistage.final_kc_over_ka", r.final_kc_over_ka);
+  }
+
+  v.positive("limits.v_p_dot_max", c.limits.v_p_dot_max);
+  v.positive("limits.alpha_p_dot_max", c.limits.alpha_p_dot_max);
+  v.positive("limits.gamma_dot_max", c.limits.gamma_dot_max);
+  v.positive("limits.v_p_min", c.limits.v_p_min);
+  v.open_interval("limits.cos_gamma_min", c.limits.cos_gamma_min, 0.0, 1.0, "(0, 1)");
+
+  v.positive("guards.r_xy_min_m", c.guards.r_xy_min_m);
+  v.positive("guards.v_p_min_mps", c.guards.v_p_min_mps);
+  v.open_interval("guards.cos_gamma_min", c.guards.cos_gamma_min, 0.0, 1.0, "(0, 1)");
+  v.open_interval("guards.rcond_min", c.guards.rcond_min, 0.0, 1.0, "(0, 1)");
+  if (!v.failed() && !(c.guards.v_p_min_mps < c.limits.v_p_min)) {
+    v.fail("guards.v_p_min_mps",
+           "guards.v_p_min_mps must be below limits.v_p_min (M1) so Algorithm 1's guard acts first, got %g >= %g",
+           c.guards.v_p_min_mps, c.limits.v_p_min);
+  }
+  if (!v.failed() && !(c.guards.cos_gamma_min < c.limits.cos_gamma_min)) {
+    v.fail("guards.cos_gamma_min",
+           "guards.cos_gamma_min must be below limits.cos_gamma_min (M2) so Algorithm 1's guard acts first, "
+           "got %g >= %g",
+           c.guards.cos_gamma_min, c.limits.cos_gamma_min);
+  }
+  return check;
+}
+
+Guidance::Guidance(const GuidanceConfig& config) noexcept : config_(config), check_(validate_config(config)) {
+  reset();
+}
+
+void Guidance::reset() noexcept {
+  phase_ = config_.scheme == Scheme::TwoPhase ? 1 : 0;
+  stage_ = 0;
+  started_ = false;
+  final_stage_ = false;
+  stage_r0_ = 0.0;
+  gains_ = Gains{};
+}
+
+LawParams Guidance::params_for_phase(int phase) const noexcept {
+  LawParams p;
+  p.surface = phase == 0 ? Surface::OnePhase : (phase == 1 ? Surface::Phase1 : Surface::Phase2);
+  p.theta_des = config_.theta_des;
+  p.zeta_des = config_.zeta_des;
+  p.xi = config_.xi;
+  p.n = config_.n;
+  p.m = config_.m;
+  p.limits = config_.limits;
+  p.guards = config_.guards;
+  return p;
+}
+
+Result Guidance::step(const EngagementState& state, Command& out) noexcept {
+  out = Command{};
+  out.phase = phase_;
+  out.stage = stage_;
+  out.gains = gains_;
+  if (!ok()) return out.status = Result::ErrorInvalidConfig;
+  const Result checked = check_state(state, config_.guards);
+  if (checked != Result::Ok) return out.status = checked;
+
+  // Phase (one-way): two-phase leaves phase 1 at the first r_xy <= R_switch.
+  int phase = phase_;
+  bool phase_switched = false;
+  if (config_.scheme == Scheme::TwoPhase && phase == 1 && state.r_xy <= config_.r_switch_m) {
+    phase = 2;
+    phase_switched = started_;
+  }
+  LawParams params = params_for_phase(phase);
+
+  // Stage and gains.
+  int stage = stage_;
+  bool final_stage = final_stage_;
+  double stage_r0 = stage_r0_;
+  bool stage_switched = false;
+  if (config_.tuning == Tuning::Fixed) {
+    stage = 1;
+    params.gains = phase == 2 ? config_.gains_phase2 : config_.gains;
+  } else {
+    const MultiStageRule& rule = config_.multistage;
+    const double r = state.r_xy;
+    const bool new_stage = !started_ || phase_switched || r >= stage_r0 + rule.stage_regrow_m ||
+                           (!final_stage && (r <= rule.stage_shrink_ratio * stage_r0 || r < rule.r_xy_floor_m));
+    if (new_stage) {
+      final_stage = r < rule.r_xy_floor_m;
+      GainFactors factors = rule.factors;
+      if (final_stage) {
+        factors.kb_over_ka = rule.final_kb_over_ka;
+        factors.kc_over_ka = rule.final_kc_over_ka;
+      }
+      params.gains = select_gains(state, params, factors, rule.r_xy_floor_m);
+      stage_r0 = r;
+      stage_switched = started_;
+      ++stage;
+    } else {
+      params.gains = gains_;
+    }
+  }
+
+  LawOutput law;
+  const Result result = evaluate_law(state, params, law);
+  out.u_raw = law.u_raw;
+  out.sliding = law.sliding;
+  out.kin = law.kin;
+  out.status = result;
+  if (result != Result::Ok) return result;  // the safe command; phase and stage do not advance
+
+  phase_ = phase;
+  stage_ = stage;
+  final_stage_ = final_stage;
+  stage_r0_ = stage_r0;
+  gains_ = params.gains;
+  started_ = true;
+
+  out.v_p_dot = law.u(0);
+  out.alpha_p_dot = law.u(1);
+  out.gamma_dot = law.u(2);
+  out.phase = phase_;
+  out.stage = stage_;
+  out.gains = gains_;
+  out.flags = law.flags | (phase_switched ? kFlagPhaseSwitched : 0u) | (stage_switched ? kFlagStageSwitched : 0u);
+  return result;
+}
+
+}  // namespace landguide

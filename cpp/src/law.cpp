@@ -1,0 +1,186 @@
+#include "landguide/law.hpp"
+
+#include <Eigen/LU>
+#include <cmath>
+
+namespace landguide {
+
+namespace {
+
+constexpr double kTwoPi = 2.0 * kPi;
+
+bool all_finite(const EngagementState& s) noexcept {
+  return std::isfinite(s.r_xy) && std::isfinite(s.r_z) && std::isfinite(s.psi) && std::isfinite(s.v_p) &&
+         std::isfinite(s.alpha_p) && std::isfinite(s.gamma) && std::isfinite(s.v_t) && std::isfinite(s.alpha_t) &&
+         std::isfinite(s.v_t_dot) && std::isfinite(s.alpha_t_dot) && std::isfinite(s.alpha_t_ddot);
+}
+
+// 1-norm: largest absolute column sum.
+double norm1(const Eigen::Matrix3d& a) noexcept { return a.cwiseAbs().colwise().sum().maxCoeff(); }
+
+// Sines and cosines the law uses, computed once per evaluation.
+struct Trig {
+  double ca, sa;  // cos, sin of (alpha_p - psi)
+  double ct, st;  // cos, sin of (alpha_t - psi)
+  double cg, sg;  // cos, sin of gamma
+};
+
+Trig trig_of(const EngagementState& s) noexcept {
+  return {std::cos(s.alpha_p - s.psi), std::sin(s.alpha_p - s.psi), std::cos(s.alpha_t - s.psi),
+          std::sin(s.alpha_t - s.psi), std::cos(s.gamma),           std::sin(s.gamma)};
+}
+
+Result evaluate_law_into(const EngagementState& s, const LawParams& p, LawOutput& out) noexcept;
+
+}  // namespace
+
+double wrap_angle(double angle_rad) noexcept {
+  // (-pi, pi]: +pi stays +pi, -pi becomes +pi.
+  return angle_rad - kTwoPi * std::ceil((angle_rad - kPi) / kTwoPi);
+}
+
+double odd_power(double s, int n, int m) noexcept {
+  const double magnitude = std::pow(std::abs(s), static_cast<double>(n) / static_cast<double>(m));
+  return s < 0.0 ? -magnitude : magnitude;
+}
+
+Kinematics kinematics(const EngagementState& s) noexcept {
+  const Trig t = trig_of(s);
+  Kinematics k;
+  k.r_xy_dot = s.v_t * t.ct - s.v_p * t.cg * t.ca;           // Eq. (Rxydot)
+  k.r_z_dot = -s.v_p * t.sg;                                  // Eq. (Rzdot)
+  k.psi_dot = (s.v_t * t.st - s.v_p * t.cg * t.sa) / s.r_xy;  // Eq. (psidot)
+  k.theta = std::atan2(-s.r_z, s.r_xy);                       // theta = atan(-R_z / R_xy)
+  k.r = std::hypot(s.r_xy, s.r_z);                            // R
+  return k;
+}
+
+Eigen::Vector3d sliding_variables(const EngagementState& s, const Kinematics& k, const LawParams& p) noexcept {
+  const double tan_td = std::tan(p.theta_des);
+  const Gains& g = p.gains;
+  Eigen::Vector3d sv;
+  sv(0) = k.r_xy_dot + g.k_a * s.r_xy;                                         // S1
+  sv(1) = k.r_z_dot + tan_td * k.r_xy_dot + g.k_b * (s.r_z + tan_td * s.r_xy);  // S2
+  if (p.surface == Surface::Phase1) {
+    sv(2) = k.psi_dot + g.k_c * wrap_angle(s.psi - p.xi);  // S3 of Eq. (Sdefn2i)
+  } else {
+    sv(2) = (k.psi_dot - s.alpha_t_dot) + g.k_c * wrap_angle(s.psi - (s.alpha_t + p.zeta_des));  // Eqs. (Sdefn), (Sdefn2ii)
+  }
+  return sv;
+}
+
+void matrices(const EngagementState& s, const Kinematics& k, const LawParams& p, const Eigen::Vector3d& sv,
+              Eigen::Matrix3d& a, Eigen::Vector3d& b) noexcept {
+  const Trig t = trig_of(s);
+  const double tan_td = std::tan(p.theta_des);
+  const Gains& g = p.gains;
+  const double vp = s.v_p;
+
+  // Eq. (matrixformAp); A = L A_p with L unit lower-triangular (Eq. matrixformA).
+  const double ap10 = -t.cg * t.ca, ap11 = vp * t.sa * t.cg, ap12 = vp * t.ca * t.sg;
+  const double ap20 = -t.sg, ap22 = -vp * t.cg;
+  a << ap10, ap11, ap12,                                      //
+      tan_td * ap10 + ap20, tan_td * ap11, tan_td * ap12 + ap22,  //
+      -t.sa * t.cg, -vp * t.ca * t.cg, vp * t.sa * t.sg;
+
+  // Eq. (matrixformB). `drift` is the part of R_xy_ddot free of U, moved to the right side.
+  const double los_rate_diff = s.alpha_t_dot - k.psi_dot;
+  const double drift = vp * t.sa * t.cg * k.psi_dot - s.v_t_dot * t.ct + s.v_t * t.st * los_rate_diff;
+  b(0) = -g.k_1 * odd_power(sv(0), p.n, p.m) + drift - g.k_a * k.r_xy_dot;
+  b(1) = tan_td * (drift - g.k_b * k.r_xy_dot) - g.k_2 * odd_power(sv(1), p.n, p.m) + g.k_b * vp * t.sg;
+  // Phase 1 (NOTES): S3 does not track alpha_t, so its alpha_t_dot and alpha_t_ddot leave k_c R_xy (...) and
+  // the alpha_t_ddot R_xy term; the alpha_t_dot from differentiating R_xy psi_dot (the target's motion) stays.
+  const bool phase1 = p.surface == Surface::Phase1;
+  const double tracked_rate = phase1 ? 0.0 : s.alpha_t_dot;
+  const double tracked_accel = phase1 ? 0.0 : s.alpha_t_ddot;
+  b(2) = -s.r_xy * g.k_3 * odd_power(sv(2), p.n, p.m) - g.k_c * s.r_xy * (k.psi_dot - tracked_rate) +
+         tracked_accel * s.r_xy + k.r_xy_dot * k.psi_dot - vp * t.ca * t.cg * k.psi_dot -
+         s.v_t * t.ct * los_rate_diff - s.v_t_dot * t.st;
+}
+
+Result check_state(const EngagementState& s, const SingularityGuards& guards) noexcept {
+  if (!all_finite(s)) return Result::ErrorNonFiniteInput;
+  if (s.r_xy < 0.0 || s.v_p < 0.0 || s.v_t < 0.0 || std::abs(s.gamma) > kPi / 2) return Result::ErrorInvalidState;
+  if (s.r_xy < guards.r_xy_min_m) return Result::ErrorRangeTooSmall;
+  if (s.v_p < guards.v_p_min_mps) return Result::ErrorSpeedTooSmall;
+  if (std::cos(s.gamma) < guards.cos_gamma_min) return Result::ErrorFlightPathVertical;
+  return Result::Ok;
+}
+
+Result solve_command(const Eigen::Matrix3d& a, const Eigen::Vector3d& b, double rcond_min,
+                     Eigen::Vector3d& u) noexcept {
+  u.setZero();
+  const Eigen::Matrix3d a_inv = a.inverse();  // fixed-size 3x3: cofactors, no allocation
+  if (!a_inv.allFinite()) return Result::ErrorIllConditioned;
+  const double rcond = 1.0 / (norm1(a) * norm1(a_inv));
+  if (!(rcond >= rcond_min)) return Result::ErrorIllConditioned;
+  const Eigen::Vector3d x = a_inv * b;  // Eq. (input): U = A^-1 B
+  if (!x.allFinite()) return Result::ErrorNonFiniteCommand;
+  u = x;
+  return Result::Ok;
+}
+
+void apply_algorithm1(double v_p, double gamma, const Limits& limits, Eigen::Vector3d& u,
+                      std::uint32_t& flags) noexcept {
+  if (v_p < limits.v_p_min && u(0) < 0.0) {  // M1 guard
+    u(0) = 0.0;
+    flags |= kFlagGuardSpeed;
+  }
+  if (std::cos(gamma) < limits.cos_gamma_min && u(2) * gamma > 0.0) {  // M2 guard
+    u(2) = 0.0;
+    flags |= kFlagGuardFlightPath;
+  }
+  // Symmetric clamps to [-N_i, N_i] (NOTES: the printed max() is a misprint).
+  const double bound[3] = {limits.v_p_dot_max, limits.alpha_p_dot_max, limits.gamma_dot_max};
+  const std::uint32_t bit[3] = {kFlagClampVpDot, kFlagClampAlphaPDot, kFlagClampGammaDot};
+  for (int i = 0; i < 3; ++i) {
+    if (u(i) > bound[i]) {
+      u(i) = bound[i];
+      flags |= bit[i];
+    } else if (u(i) < -bound[i]) {
+      u(i) = -bound[i];
+      flags |= bit[i];
+    }
+  }
+}
+
+Result evaluate_law(const EngagementState& s, const LawParams& p, LawOutput& out) noexcept {
+  out.status = evaluate_law_into(s, p, out);
+  return out.status;
+}
+
+namespace {
+
+Result evaluate_law_into(const EngagementState& s, const LawParams& p, LawOutput& out) noexcept {
+  out.u.setZero();
+  out.u_raw.setZero();
+  out.sliding.setZero();
+  out.kin = Kinematics{};
+  out.flags = 0;
+  const Result checked = check_state(s, p.guards);
+  if (checked != Result::Ok) return checked;
+
+  out.kin = kinematics(s);
+  out.sliding = sliding_variables(s, out.kin, p);
+  Eigen::Matrix3d a;
+  Eigen::Vector3d b;
+  matrices(s, out.kin, p, out.sliding, a, b);
+  Eigen::Vector3d u;
+  const Result solved = solve_command(a, b, p.guards.rcond_min, u);
+  if (solved != Result::Ok) {
+    // Overflowing inputs can make S or the kinematics non-finite too: report none of it.
+    if (!out.sliding.allFinite()) out.sliding.setZero();
+    if (!std::isfinite(out.kin.r_xy_dot + out.kin.r_z_dot + out.kin.psi_dot + out.kin.theta + out.kin.r)) {
+      out.kin = Kinematics{};
+    }
+    return solved;
+  }
+  out.u_raw = u;
+  apply_algorithm1(s.v_p, s.gamma, p.limits, u, out.flags);
+  out.u = u;
+  return Result::Ok;
+}
+
+}  // namespace
+
+}  // namespace landguide

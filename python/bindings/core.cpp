@@ -1,0 +1,461 @@
+// landguide._core — the one binding file: structs field by field, the law's functions, the Guidance class and
+// a batch evaluation over numpy arrays that releases the GIL. The public API is re-exported by landguide/__init__.py.
+#include <pybind11/eigen.h>
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+
+#include <array>
+#include <cstdint>
+#include <sstream>
+#include <string>
+
+#include "landguide/landguide.hpp"
+
+namespace py = pybind11;
+using namespace landguide;
+
+namespace {
+
+// The state's fields in array order: the columns of the batch input.
+constexpr std::array<const char*, 11> kStateFields = {"r_xy",    "r_z",    "psi",         "v_p",
+                                                      "alpha_p", "gamma",  "v_t",         "alpha_t",
+                                                      "v_t_dot", "alpha_t_dot", "alpha_t_ddot"};
+
+std::array<double*, 11> state_members(EngagementState& s) {
+  return {&s.r_xy, &s.r_z, &s.psi, &s.v_p, &s.alpha_p, &s.gamma, &s.v_t, &s.alpha_t, &s.v_t_dot, &s.alpha_t_dot,
+          &s.alpha_t_ddot};
+}
+
+std::string fmt(double v) {
+  std::ostringstream o;
+  o.precision(17);
+  o << v;
+  return o.str();
+}
+
+std::string repr_gains(const Gains& g) {
+  return "Gains(k_a=" + fmt(g.k_a) + ", k_b=" + fmt(g.k_b) + ", k_c=" + fmt(g.k_c) + ", k_1=" + fmt(g.k_1) +
+         ", k_2=" + fmt(g.k_2) + ", k_3=" + fmt(g.k_3) + ")";
+}
+
+[[noreturn]] void raise_config_error(const ConfigCheck& check) {
+  py::object cls = py::module_::import("landguide._errors").attr("ConfigError");
+  py::object err = cls(std::string(check.message), static_cast<int>(check.code), std::string(check.field));
+  PyErr_SetObject(cls.ptr(), err.ptr());
+  throw py::error_already_set();
+}
+
+void require_valid(const GuidanceConfig& c) {
+  const ConfigCheck check = validate_config(c);
+  if (check.code != Result::Ok) raise_config_error(check);
+}
+
+// Batch evaluation of the law: states is (N, 11) in kStateFields order.
+py::dict evaluate_law_batch(py::array_t<double, py::array::c_style | py::array::forcecast> states,
+                            const LawParams& params) {
+  if (states.ndim() != 2 || states.shape(1) != 11) {
+    throw py::value_error("states must have shape (N, 11) with columns " + std::string("r_xy, r_z, psi, v_p, "
+                          "alpha_p, gamma, v_t, alpha_t, v_t_dot, alpha_t_dot, alpha_t_ddot"));
+  }
+  const py::ssize_t n = states.shape(0);
+  py::array_t<double> u({n, py::ssize_t{3}});
+  py::array_t<double> u_raw({n, py::ssize_t{3}});
+  py::array_t<double> sliding({n, py::ssize_t{3}});
+  py::array_t<double> kin({n, py::ssize_t{5}});
+  py::array_t<std::int32_t> status(n);
+  py::array_t<std::uint32_t> flags(n);
+  const double* in = states.data();
+  double* pu = u.mutable_data();
+  double* pr = u_raw.mutable_data();
+  double* ps = sliding.mutable_data();
+  double* pk = kin.mutable_data();
+  std::int32_t* pst = status.mutable_data();
+  std::uint32_t* pf = flags.mutable_data();
+  {
+    py::gil_scoped_release release;
+    EngagementState s;
+    const std::array<double*, 11> members = state_members(s);
+    LawOutput out;
+    for (py::ssize_t i = 0; i < n; ++i) {
+      for (std::size_t j = 0; j < 11; ++j) *members[j] = in[i * 11 + static_cast<py::ssize_t>(j)];
+      evaluate_law(s, params, out);
+      for (int j = 0; j < 3; ++j) {
+        pu[i * 3 + j] = out.u(j);
+        pr[i * 3 + j] = out.u_raw(j);
+        ps[i * 3 + j] = out.sliding(j);
+      }
+      pk[i * 5 + 0] = out.kin.r_xy_dot;
+      pk[i * 5 + 1] = out.kin.r_z_dot;
+      pk[i * 5 + 2] = out.kin.psi_dot;
+      pk[i * 5 + 3] = out.kin.theta;
+      pk[i * 5 + 4] = out.kin.r;
+      pst[i] = static_cast<std::int32_t>(out.status);
+      pf[i] = out.flags;
+    }
+  }
+  py::dict d;
+  d["u"] = u;
+  d["u_raw"] = u_raw;
+  d["sliding"] = sliding;
+  d["kinematics"] = kin;
+  d["status"] = status;
+  d["flags"] = flags;
+  return d;
+}
+
+}  // namespace
+
+PYBIND11_MODULE(_core, m) {
+  m.doc() = "landguide's compiled guidance core (private: use the `landguide` package).";
+  m.attr("__version__") = kVersion;
+  m.attr("STATE_FIELDS") = py::make_tuple(kStateFields[0], kStateFields[1], kStateFields[2], kStateFields[3],
+                                          kStateFields[4], kStateFields[5], kStateFields[6], kStateFields[7],
+                                          kStateFields[8], kStateFields[9], kStateFields[10]);
+
+  py::enum_<Result>(m, "Result", "Result codes: 0 is success, negative values are errors.")
+      .value("Ok", Result::Ok)
+      .value("ErrorNonFiniteInput", Result::ErrorNonFiniteInput)
+      .value("ErrorInvalidState", Result::ErrorInvalidState)
+      .value("ErrorRangeTooSmall", Result::ErrorRangeTooSmall)
+      .value("ErrorSpeedTooSmall", Result::ErrorSpeedTooSmall)
+      .value("ErrorFlightPathVertical", Result::ErrorFlightPathVertical)
+      .value("ErrorIllConditioned", Result::ErrorIllConditioned)
+      .value("ErrorNonFiniteCommand", Result::ErrorNonFiniteCommand)
+      .value("ErrorInvalidConfig", Result::ErrorInvalidConfig);
+  m.def("result_message", &result_message, py::arg("result"), "One-sentence description of a result code.");
+
+  py::enum_<Surface>(m, "Surface", "Which sliding surface is in force.")
+      .value("OnePhase", Surface::OnePhase, "Eq. (Sdefn)")
+      .value("Phase1", Surface::Phase1, "Eq. (Sdefn2i): fixed LOS azimuth xi")
+      .value("Phase2", Surface::Phase2, "Eq. (Sdefn2ii)");
+  py::enum_<Scheme>(m, "Scheme", "One-phase (Section III) or two-phase (Section V) guidance.")
+      .value("OnePhase", Scheme::OnePhase)
+      .value("TwoPhase", Scheme::TwoPhase);
+  py::enum_<Tuning>(m, "Tuning", "Fixed gains (the paper's tables) or multi-stage re-tuning (Section VI).")
+      .value("Fixed", Tuning::Fixed)
+      .value("MultiStage", Tuning::MultiStage);
+  py::enum_<CommandFlag>(m, "CommandFlag", py::arithmetic(), "Bits of Command.flags.")
+      .value("GuardSpeed", kFlagGuardSpeed, "Algorithm 1: v_p < M1 and v_p_dot < 0, v_p_dot set to 0")
+      .value("GuardFlightPath", kFlagGuardFlightPath, "Algorithm 1: cos(gamma) < M2 and gamma_dot gamma > 0")
+      .value("ClampVpDot", kFlagClampVpDot, "|v_p_dot| clamped to N1")
+      .value("ClampAlphaPDot", kFlagClampAlphaPDot, "|alpha_p_dot| clamped to N2")
+      .value("ClampGammaDot", kFlagClampGammaDot, "|gamma_dot| clamped to N3")
+      .value("PhaseSwitched", kFlagPhaseSwitched, "phase 1 -> 2 on this step")
+      .value("StageSwitched", kFlagStageSwitched, "a new stage began on this step");
+
+  py::class_<EngagementState>(m, "EngagementState",
+                              "Engagement state (paper Section II-B). Units m, m/s, rad, rad/s, rad/s^2; bearings "
+                              "from North toward East; r_z is target height minus UAV height.")
+      .def(py::init([](double r_xy, double r_z, double psi, double v_p, double alpha_p, double gamma, double v_t,
+                       double alpha_t, double v_t_dot, double alpha_t_dot, double alpha_t_ddot) {
+             return EngagementState{r_xy, r_z, psi, v_p, alpha_p, gamma, v_t, alpha_t, v_t_dot, alpha_t_dot,
+                                    alpha_t_ddot};
+           }),
+           py::kw_only(), py::arg("r_xy") = 0.0, py::arg("r_z") = 0.0, py::arg("psi") = 0.0, py::arg("v_p") = 0.0,
+           py::arg("alpha_p") = 0.0, py::arg("gamma") = 0.0, py::arg("v_t") = 0.0, py::arg("alpha_t") = 0.0,
+           py::arg("v_t_dot") = 0.0, py::arg("alpha_t_dot") = 0.0, py::arg("alpha_t_ddot") = 0.0)
+      .def_readwrite("r_xy", &EngagementState::r_xy, "horizontal range UAV -> target, m (>= 0)")
+      .def_readwrite("r_z", &EngagementState::r_z, "target height minus UAV height, m (negative: UAV above)")
+      .def_readwrite("psi", &EngagementState::psi, "LOS azimuth UAV -> target, bearing from North, rad")
+      .def_readwrite("v_p", &EngagementState::v_p, "UAV speed, m/s")
+      .def_readwrite("alpha_p", &EngagementState::alpha_p, "UAV heading, bearing from North, rad")
+      .def_readwrite("gamma", &EngagementState::gamma, "UAV flight-path angle, rad, positive climbing")
+      .def_readwrite("v_t", &EngagementState::v_t, "target speed, m/s")
+      .def_readwrite("alpha_t", &EngagementState::alpha_t, "target heading, bearing from North, rad")
+      .def_readwrite("v_t_dot", &EngagementState::v_t_dot, "target speed rate, m/s^2")
+      .def_readwrite("alpha_t_dot", &EngagementState::alpha_t_dot, "target heading rate, rad/s")
+      .def_readwrite("alpha_t_ddot", &EngagementState::alpha_t_ddot, "target heading acceleration, rad/s^2")
+      .def("to_array",
+           [](EngagementState s) {
+             py::array_t<double> a(11);
+             const std::array<double*, 11> members = state_members(s);
+             for (std::size_t j = 0; j < 11; ++j) a.mutable_at(static_cast<py::ssize_t>(j)) = *members[j];
+             return a;
+           },
+           "The 11 fields in STATE_FIELDS order.")
+      .def_static("from_array",
+                  [](py::array_t<double, py::array::c_style | py::array::forcecast> a) {
+                    if (a.ndim() != 1 || a.shape(0) != 11) throw py::value_error("from_array needs 11 values");
+                    EngagementState s;
+                    const std::array<double*, 11> members = state_members(s);
+                    for (std::size_t j = 0; j < 11; ++j) *members[j] = a.at(static_cast<py::ssize_t>(j));
+                    return s;
+                  },
+                  py::arg("values"), "A state from 11 values in STATE_FIELDS order.")
+      .def("__repr__", [](EngagementState s) {
+        std::string r = "EngagementState(";
+        const std::array<double*, 11> members = state_members(s);
+        for (std::size_t j = 0; j < 11; ++j) r += std::string(j ? ", " : "") + kStateFields[j] + "=" + fmt(*members[j]);
+        return r + ")";
+      });
+
+  py::class_<Kinematics>(m, "Kinematics", "Kinematics derived from a state (Eqs. Rxydot, Rzdot, psidot).")
+      .def(py::init<>())
+      .def_readonly("r_xy_dot", &Kinematics::r_xy_dot, "m/s, Eq. (Rxydot)")
+      .def_readonly("r_z_dot", &Kinematics::r_z_dot, "m/s, Eq. (Rzdot)")
+      .def_readonly("psi_dot", &Kinematics::psi_dot, "rad/s, Eq. (psidot)")
+      .def_readonly("theta", &Kinematics::theta, "LOS elevation atan2(-r_z, r_xy), rad")
+      .def_readonly("r", &Kinematics::r, "range, m")
+      .def("__repr__", [](const Kinematics& k) {
+        return "Kinematics(r_xy_dot=" + fmt(k.r_xy_dot) + ", r_z_dot=" + fmt(k.r_z_dot) + ", psi_dot=" +
+               fmt(k.psi_dot) + ", theta=" + fmt(k.theta) + ", r=" + fmt(k.r) + ")";
+      });
+
+  py::class_<Gains>(m, "Gains", "The six gains: k_a, k_b, k_c (surface, Eq. Sdefn) and k_1..k_3 (Eq. Sdotdefn).")
+      .def(py::init([](double k_a, double k_b, double k_c, double k_1, double k_2, double k_3) {
+             return Gains{k_a, k_b, k_c, k_1, k_2, k_3};
+           }),
+           py::kw_only(), py::arg("k_a") = 0.0, py::arg("k_b") = 0.0, py::arg("k_c") = 0.0, py::arg("k_1") = 0.0,
+           py::arg("k_2") = 0.0, py::arg("k_3") = 0.0)
+      .def_readwrite("k_a", &Gains::k_a, "decay rate of r_xy on the surface, 1/s")
+      .def_readwrite("k_b", &Gains::k_b, "decay rate of r_z + tan(theta_des) r_xy, 1/s")
+      .def_readwrite("k_c", &Gains::k_c, "decay rate of the azimuth error, 1/s")
+      .def_readwrite("k_1", &Gains::k_1, "reaching gain of S1")
+      .def_readwrite("k_2", &Gains::k_2, "reaching gain of S2")
+      .def_readwrite("k_3", &Gains::k_3, "reaching gain of S3")
+      .def("__repr__", &repr_gains);
+
+  py::class_<Limits>(m, "Limits", "Algorithm 1: guards M1, M2 and symmetric clamps N1..N3 (paper Section IV).")
+      .def(py::init([](double n1, double n2, double n3, double m1, double m2) { return Limits{n1, n2, n3, m1, m2}; }),
+           py::kw_only(), py::arg("v_p_dot_max") = Limits{}.v_p_dot_max,
+           py::arg("alpha_p_dot_max") = Limits{}.alpha_p_dot_max, py::arg("gamma_dot_max") = Limits{}.gamma_dot_max,
+           py::arg("v_p_min") = Limits{}.v_p_min, py::arg("cos_gamma_min") = Limits{}.cos_gamma_min)
+      .def_readwrite("v_p_dot_max", &Limits::v_p_dot_max, "N1, m/s^2")
+      .def_readwrite("alpha_p_dot_max", &Limits::alpha_p_dot_max, "N2, rad/s")
+      .def_readwrite("gamma_dot_max", &Limits::gamma_dot_max, "N3, rad/s")
+      .def_readwrite("v_p_min", &Limits::v_p_min, "M1, m/s")
+      .def_readwrite("cos_gamma_min", &Limits::cos_gamma_min, "M2")
+      .def("__repr__", [](const Limits& l) {
+        return "Limits(v_p_dot_max=" + fmt(l.v_p_dot_max) + ", alpha_p_dot_max=" + fmt(l.alpha_p_dot_max) +
+               ", gamma_dot_max=" + fmt(l.gamma_dot_max) + ", v_p_min=" + fmt(l.v_p_min) +
+               ", cos_gamma_min=" + fmt(l.cos_gamma_min) + ")";
+      });
+
+  py::class_<SingularityGuards>(m, "SingularityGuards", "Where the solve is refused rather than attempted.")
+      .def(py::init([](double r, double v, double c, double rc) { return SingularityGuards{r, v, c, rc}; }),
+           py::kw_only(), py::arg("r_xy_min_m") = SingularityGuards{}.r_xy_min_m,
+           py::arg("v_p_min_mps") = SingularityGuards{}.v_p_min_mps,
+           py::arg("cos_gamma_min") = SingularityGuards{}.cos_gamma_min,
+           py::arg("rcond_min") = SingularityGuards{}.rcond_min)
+      .def_readwrite("r_xy_min_m", &SingularityGuards::r_xy_min_m, "refuse below this r_xy, m")
+      .def_readwrite("v_p_min_mps", &SingularityGuards::v_p_min_mps, "refuse below this v_p, m/s")
+      .def_readwrite("cos_gamma_min", &SingularityGuards::cos_gamma_min, "refuse below this cos(gamma)")
+      .def_readwrite("rcond_min", &SingularityGuards::rcond_min, "refuse below this reciprocal condition of A")
+      .def("__repr__", [](const SingularityGuards& g) {
+        return "SingularityGuards(r_xy_min_m=" + fmt(g.r_xy_min_m) + ", v_p_min_mps=" + fmt(g.v_p_min_mps) +
+               ", cos_gamma_min=" + fmt(g.cos_gamma_min) + ", rcond_min=" + fmt(g.rcond_min) + ")";
+      });
+
+  py::class_<LawParams>(m, "LawParams", "Everything the law needs besides the state (for the pure functions).")
+      .def(py::init([](Surface surface, const Gains& gains, double theta_des, double zeta_des, double xi, int n,
+                       int mm, const Limits& limits, const SingularityGuards& guards) {
+             return LawParams{surface, gains, theta_des, zeta_des, xi, n, mm, limits, guards};
+           }),
+           py::kw_only(), py::arg("surface") = Surface::OnePhase, py::arg("gains") = Gains{},
+           py::arg("theta_des") = LawParams{}.theta_des, py::arg("zeta_des") = 0.0, py::arg("xi") = 0.0,
+           py::arg("n") = 3, py::arg("m") = 5, py::arg("limits") = Limits{},
+           py::arg("guards") = SingularityGuards{})
+      .def_readwrite("surface", &LawParams::surface, "sliding-variable form")
+      .def_readwrite("gains", &LawParams::gains, "gains in force")
+      .def_readwrite("theta_des", &LawParams::theta_des, "desired LOS elevation, rad")
+      .def_readwrite("zeta_des", &LawParams::zeta_des, "desired psi - alpha_t, rad")
+      .def_readwrite("xi", &LawParams::xi, "phase-1 LOS azimuth, rad")
+      .def_readwrite("n", &LawParams::n, "exponent numerator")
+      .def_readwrite("m", &LawParams::m, "exponent denominator")
+      .def_readwrite("limits", &LawParams::limits, "Algorithm 1")
+      .def_readwrite("guards", &LawParams::guards, "refusal thresholds");
+
+  py::class_<LawOutput>(m, "LawOutput", "One evaluation of the law.")
+      .def_property_readonly("u", [](const LawOutput& o) { return Eigen::Vector3d(o.u); },
+                             "(v_p_dot, alpha_p_dot, gamma_dot) after Algorithm 1")
+      .def_property_readonly("u_raw", [](const LawOutput& o) { return Eigen::Vector3d(o.u_raw); }, "A^-1 B")
+      .def_property_readonly("sliding", [](const LawOutput& o) { return Eigen::Vector3d(o.sliding); },
+                             "(S1, S2, S3)")
+      .def_readonly("kinematics", &LawOutput::kin, "kinematics at the state")
+      .def_readonly("flags", &LawOutput::flags, "CommandFlag bits")
+      .def_readonly("status", &LawOutput::status, "Result");
+
+  m.def("wrap_angle", &wrap_angle, py::arg("angle_rad"), "Wraps an angle to (-pi, pi].");
+  m.def("odd_power", &odd_power, py::arg("s"), py::arg("n"), py::arg("m"), "The real odd root sign(s)|s|^(n/m).");
+  m.def("kinematics", &kinematics, py::arg("state"), "Eqs. (Rxydot), (Rzdot), (psidot), theta and R.");
+  m.def("sliding_variables",
+        [](const EngagementState& s, const LawParams& p) { return Eigen::Vector3d(sliding_variables(s, kinematics(s), p)); },
+        py::arg("state"), py::arg("params"), "S of Eq. (Sdefn), (Sdefn2i) or (Sdefn2ii) by params.surface.");
+  m.def("matrices",
+        [](const EngagementState& s, const LawParams& p) {
+          const Kinematics k = kinematics(s);
+          Eigen::Matrix3d a;
+          Eigen::Vector3d b;
+          matrices(s, k, p, sliding_variables(s, k, p), a, b);
+          return py::make_tuple(a, b);
+        },
+        py::arg("state"), py::arg("params"), "(A, B) of A U = B, Eqs. (matrixformA), (matrixformAp), (matrixformB).");
+  m.def("check_state", &check_state, py::arg("state"), py::arg("guards") = SingularityGuards{},
+        "Result of checking a state against its domain and the singularity guards.");
+  m.def("evaluate_law",
+        [](const EngagementState& s, const LawParams& p) {
+          LawOutput out;
+          evaluate_law(s, p, out);
+          return out;
+        },
+        py::arg("state"), py::arg("params"), "One evaluation of the law (check, S, A, B, solve, Algorithm 1).");
+  m.def("evaluate_law_batch", &evaluate_law_batch, py::arg("states"), py::arg("params"),
+        "Evaluates the law at N states, an (N, 11) array in STATE_FIELDS order, without the GIL. Returns a dict of "
+        "arrays: u, u_raw, sliding (N, 3), kinematics (N, 5: r_xy_dot, r_z_dot, psi_dot, theta, r), "
+        "status (N,) int32 Result codes, flags (N,) uint32.");
+
+  m.def("reaching_time", &reaching_time, py::arg("s0"), py::arg("k"), py::arg("n"), py::arg("m"),
+        "Eq. (tsliding): time for S to reach 0 from s0 under S_dot = -k S^(n/m), s.");
+  m.def("reaching_gain", &reaching_gain, py::arg("s0"), py::arg("time_s"), py::arg("n"), py::arg("m"),
+        "The gain that brings s0 to 0 in time_s (inverse of reaching_time).");
+  m.def("range_time_lower_bound", &range_time_lower_bound, py::arg("r_xy0_m"), py::arg("r_xy_dot0_mps"),
+        py::arg("k_a"), "Eq. (tR1): r_xy0 / (|r_xy_dot0| + k_a r_xy0), s.");
+  m.def("k1_sufficient", &k1_sufficient, py::arg("s1_0"), py::arg("r_xy0_m"), py::arg("r_xy_dot0_mps"),
+        py::arg("k_a"), py::arg("n"), py::arg("m"), "Section III-D's sufficient condition on k_1.");
+  m.def("k_equal_time", &k_equal_time, py::arg("k1"), py::arg("s1_0"), py::arg("si_0"), py::arg("n"), py::arg("m"),
+        "Section III-D: k_i = k_1 (|S_i0| / |S_10|)^((m-n)/m), for equal convergence times.");
+
+  py::class_<GainFactors>(m, "GainFactors", "Factors of the automatic gain selection (Section III-D).")
+      .def(py::init([](double c, double kb, double kc, double margin, double k_min) {
+             return GainFactors{c, kb, kc, margin, k_min};
+           }),
+           py::kw_only(), py::arg("c") = GainFactors{}.c, py::arg("kb_over_ka") = GainFactors{}.kb_over_ka,
+           py::arg("kc_over_ka") = GainFactors{}.kc_over_ka, py::arg("k1_margin") = GainFactors{}.k1_margin,
+           py::arg("k_min") = GainFactors{}.k_min)
+      .def_readwrite("c", &GainFactors::c, "k_a = c / max(r_xy0, floor)")
+      .def_readwrite("kb_over_ka", &GainFactors::kb_over_ka, "k_b / k_a")
+      .def_readwrite("kc_over_ka", &GainFactors::kc_over_ka, "k_c / k_a")
+      .def_readwrite("k1_margin", &GainFactors::k1_margin, "k_1 = margin x the sufficient value")
+      .def_readwrite("k_min", &GainFactors::k_min, "floor of k_1, k_2, k_3")
+      .def("__repr__", [](const GainFactors& f) {
+        return "GainFactors(c=" + fmt(f.c) + ", kb_over_ka=" + fmt(f.kb_over_ka) + ", kc_over_ka=" +
+               fmt(f.kc_over_ka) + ", k1_margin=" + fmt(f.k1_margin) + ", k_min=" + fmt(f.k_min) + ")";
+      });
+  m.def("select_gains", &select_gains, py::arg("state0"), py::arg("params"), py::arg("factors") = GainFactors{},
+        py::arg("r_xy_floor_m") = 0.0, "Gains selected at a stage's start state by Section III-D.");
+
+  py::class_<MultiStageRule>(m, "MultiStageRule", "Section VI's multi-stage re-tuning plus our finish.")
+      .def(py::init([](const GainFactors& f, double shrink, double regrow, double floor, double fkb, double fkc) {
+             return MultiStageRule{f, shrink, regrow, floor, fkb, fkc};
+           }),
+           py::kw_only(), py::arg("factors") = GainFactors{},
+           py::arg("stage_shrink_ratio") = MultiStageRule{}.stage_shrink_ratio,
+           py::arg("stage_regrow_m") = MultiStageRule{}.stage_regrow_m,
+           py::arg("r_xy_floor_m") = MultiStageRule{}.r_xy_floor_m,
+           py::arg("final_kb_over_ka") = MultiStageRule{}.final_kb_over_ka,
+           py::arg("final_kc_over_ka") = MultiStageRule{}.final_kc_over_ka)
+      .def_readwrite("factors", &MultiStageRule::factors, "selection factors of the ordinary stages")
+      .def_readwrite("stage_shrink_ratio", &MultiStageRule::stage_shrink_ratio, "new stage at r_xy <= ratio x r0")
+      .def_readwrite("stage_regrow_m", &MultiStageRule::stage_regrow_m, "new stage at r_xy >= r0 + this, m")
+      .def_readwrite("r_xy_floor_m", &MultiStageRule::r_xy_floor_m, "no ordinary re-tuning below this, m")
+      .def_readwrite("final_kb_over_ka", &MultiStageRule::final_kb_over_ka, "k_b / k_a of the final stage")
+      .def_readwrite("final_kc_over_ka", &MultiStageRule::final_kc_over_ka, "k_c / k_a of the final stage")
+      .def("__repr__", [](const MultiStageRule& r) {
+        return "MultiStageRule(stage_shrink_ratio=" + fmt(r.stage_shrink_ratio) + ", stage_regrow_m=" +
+               fmt(r.stage_regrow_m) + ", r_xy_floor_m=" + fmt(r.r_xy_floor_m) + ", final_kb_over_ka=" +
+               fmt(r.final_kb_over_ka) + ", final_kc_over_ka=" + fmt(r.final_kc_over_ka) + ")";
+      });
+
+  py::class_<GuidanceConfig>(m, "GuidanceConfig", "Everything a Guidance is built from (paper defaults).")
+      .def(py::init([](Scheme scheme, Tuning tuning, double theta_des, double zeta_des, double xi, double r_switch_m,
+                       int n, int mm, const Gains& gains, const Gains& gains_phase2, const MultiStageRule& multistage,
+                       const Limits& limits, const SingularityGuards& guards) {
+             GuidanceConfig c;
+             c.scheme = scheme;
+             c.tuning = tuning;
+             c.theta_des = theta_des;
+             c.zeta_des = zeta_des;
+             c.xi = xi;
+             c.r_switch_m = r_switch_m;
+             c.n = n;
+             c.m = mm;
+             c.gains = gains;
+             c.gains_phase2 = gains_phase2;
+             c.multistage = multistage;
+             c.limits = limits;
+             c.guards = guards;
+             return c;
+           }),
+           py::kw_only(), py::arg("scheme") = Scheme::TwoPhase, py::arg("tuning") = Tuning::MultiStage,
+           py::arg("theta_des") = GuidanceConfig{}.theta_des, py::arg("zeta_des") = 0.0, py::arg("xi") = 0.0,
+           py::arg("r_switch_m") = GuidanceConfig{}.r_switch_m, py::arg("n") = 3, py::arg("m") = 5,
+           py::arg("gains") = Gains{}, py::arg("gains_phase2") = Gains{}, py::arg("multistage") = MultiStageRule{},
+           py::arg("limits") = Limits{}, py::arg("guards") = SingularityGuards{})
+      .def_readwrite("scheme", &GuidanceConfig::scheme, "one- or two-phase")
+      .def_readwrite("tuning", &GuidanceConfig::tuning, "fixed or multi-stage gains")
+      .def_readwrite("theta_des", &GuidanceConfig::theta_des, "desired LOS elevation at touchdown, rad")
+      .def_readwrite("zeta_des", &GuidanceConfig::zeta_des, "desired psi - alpha_t at touchdown, rad")
+      .def_readwrite("xi", &GuidanceConfig::xi, "phase-1 LOS azimuth, rad")
+      .def_readwrite("r_switch_m", &GuidanceConfig::r_switch_m, "phase switch range, m")
+      .def_readwrite("n", &GuidanceConfig::n, "exponent numerator")
+      .def_readwrite("m", &GuidanceConfig::m, "exponent denominator")
+      .def_readwrite("gains", &GuidanceConfig::gains, "Fixed: one-phase or phase-1 gains")
+      .def_readwrite("gains_phase2", &GuidanceConfig::gains_phase2, "Fixed, two-phase: phase-2 gains")
+      .def_readwrite("multistage", &GuidanceConfig::multistage, "MultiStage: the rule")
+      .def_readwrite("limits", &GuidanceConfig::limits, "Algorithm 1")
+      .def_readwrite("guards", &GuidanceConfig::guards, "refusal thresholds")
+      .def("__repr__", [](const GuidanceConfig& c) {
+        return std::string("GuidanceConfig(scheme=") + (c.scheme == Scheme::TwoPhase ? "TwoPhase" : "OnePhase") +
+               ", tuning=" + (c.tuning == Tuning::MultiStage ? "MultiStage" : "Fixed") + ", theta_des=" +
+               fmt(c.theta_des) + ", zeta_des=" + fmt(c.zeta_des) + ", xi=" + fmt(c.xi) + ", r_switch_m=" +
+               fmt(c.r_switch_m) + ", n=" + std::to_string(c.n) + ", m=" + std::to_string(c.m) + ")";
+      });
+
+  py::class_<ConfigCheck>(m, "ConfigCheck", "What validation found.")
+      .def_readonly("code", &ConfigCheck::code, "Result.Ok or Result.ErrorInvalidConfig")
+      .def_property_readonly("field", [](const ConfigCheck& c) { return std::string(c.field); }, "offending field")
+      .def_property_readonly("message", [](const ConfigCheck& c) { return std::string(c.message); }, "why")
+      .def("__repr__", [](const ConfigCheck& c) {
+        return "ConfigCheck(code=" + std::string(result_name(c.code)) + ", field='" + c.field + "', message='" +
+               c.message + "')";
+      });
+  m.def("validate_config", &validate_config, py::arg("config"), "Validates a config; names the first bad field.");
+
+  py::class_<Command>(m, "Command", "The command of one guidance step.")
+      .def_readonly("v_p_dot", &Command::v_p_dot, "commanded speed rate, m/s^2")
+      .def_readonly("alpha_p_dot", &Command::alpha_p_dot, "commanded heading rate, rad/s")
+      .def_readonly("gamma_dot", &Command::gamma_dot, "commanded flight-path-angle rate, rad/s")
+      .def_property_readonly("u", [](const Command& c) { return Eigen::Vector3d(c.v_p_dot, c.alpha_p_dot, c.gamma_dot); },
+                             "(v_p_dot, alpha_p_dot, gamma_dot)")
+      .def_property_readonly("u_raw", [](const Command& c) { return Eigen::Vector3d(c.u_raw); },
+                             "A^-1 B before Algorithm 1")
+      .def_property_readonly("sliding", [](const Command& c) { return Eigen::Vector3d(c.sliding); }, "(S1, S2, S3)")
+      .def_readonly("kinematics", &Command::kin, "kinematics at the state")
+      .def_readonly("phase", &Command::phase, "0 one-phase, 1 or 2 two-phase")
+      .def_readonly("stage", &Command::stage, "stage number from 1")
+      .def_readonly("gains", &Command::gains, "gains in force")
+      .def_readonly("status", &Command::status, "Result")
+      .def_readonly("flags", &Command::flags, "CommandFlag bits")
+      .def_property_readonly("ok", [](const Command& c) { return c.status == Result::Ok; }, "status is Ok")
+      .def("__repr__", [](const Command& c) {
+        return "Command(v_p_dot=" + fmt(c.v_p_dot) + ", alpha_p_dot=" + fmt(c.alpha_p_dot) + ", gamma_dot=" +
+               fmt(c.gamma_dot) + ", phase=" + std::to_string(c.phase) + ", stage=" + std::to_string(c.stage) +
+               ", status=" + result_name(c.status) + ", flags=" + std::to_string(c.flags) + ")";
+      });
+
+  py::class_<Guidance>(m, "Guidance", "The stateful guidance law: build once from a config, step once per period.")
+      .def(py::init([](const GuidanceConfig& c) {
+             require_valid(c);
+             return Guidance(c);
+           }),
+           py::arg("config") = GuidanceConfig{}, "Raises ConfigError (with .code and .field) on an invalid config.")
+      .def(
+          "step",
+          [](Guidance& g, const EngagementState& s) {
+            Command out;
+            g.step(s, out);
+            return out;
+          },
+          py::arg("state"), "One step; errors are values: see Command.status (the command is then zero).")
+      .def("reset", &Guidance::reset, "Start a new engagement.")
+      .def_property_readonly("config", &Guidance::config, "the config")
+      .def_property_readonly("phase", &Guidance::phase, "current phase")
+      .def_property_readonly("stage", &Guidance::stage, "current stage (0 before the first step)")
+      .def_property_readonly("gains", &Guidance::gains, "gains in force")
+      .def_property_readonly("stage_start_r_xy_m", &Guidance::stage_start_r_xy_m, "r_xy when the stage began, m")
+      .def("__repr__", [](const Guidance& g) {
+        return "Guidance(phase=" + std::to_string(g.phase()) + ", stage=" + std::to_string(g.stage()) + ", " +
+               repr_gains(g.gains()) + ")";
+      });
+}
