@@ -620,3 +620,28 @@ def test_guidance_multistage_first_step_below_floor():
     assert [o["phase"] for o in outs] == [2, 2, 2]
     assert not any(o["stage_switched"] or o["phase_switched"] for o in outs)
     assert outs[0]["gains"] == pytest.approx(_gains_at(2.0, "phase2", kbr=6.0, kcr=8.0), rel=1e-14)
+
+
+# ---------------------------------------------------------------------------------------------
+# The compiled core against the same derivation
+# ---------------------------------------------------------------------------------------------
+
+
+@pytest.mark.parametrize("surface", SURFACES)
+def test_core_matrices_match_symbolic_derivation(surface):
+    import landguide as lg
+
+    enum = {"one_phase": lg.Surface.OnePhase, "phase1": lg.Surface.Phase1, "phase2": lg.Surface.Phase2}[surface]
+    rng = np.random.default_rng(4242)
+    states = random_states(rng, N_SAMPLES)
+    gains = random_gains(rng, 1)
+    gains = {k: float(v[0]) for k, v in gains.items()}
+    core_gains = lg.Gains(**gains)
+    f = symbolic_matrices(surface)
+    A_sym, B_sym = f(states, gains, 0.7, 1.1, -0.5, 3, 5)
+    for i in range(N_SAMPLES):
+        st = lg.EngagementState(**{k: float(states[k][i]) for k in STATE_NAMES})
+        params = lg.LawParams(surface=enum, gains=core_gains, theta_des=0.7, zeta_des=1.1, xi=-0.5, n=3, m=5)
+        A, B = lg.matrices(st, params)
+        _assert_close(A, A_sym[i], 1e-10)
+        _assert_close(B, B_sym[i], 1e-10)
