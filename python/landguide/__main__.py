@@ -1,0 +1,3 @@
+from landguide.cli import main
+import sys
+sys.exit(main())
