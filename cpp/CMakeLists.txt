@@ -5,7 +5,8 @@ add_library(landguide_core STATIC
   src/result.cpp
   src/law.cpp
   src/gain_selection.cpp
-  src/guidance.cpp)
+  src/guidance.cpp
+  src/setpoint.cpp)
 add_library(landguide::core ALIAS landguide_core)
 set_target_properties(landguide_core PROPERTIES EXPORT_NAME core OUTPUT_NAME landguide)
 target_include_directories(landguide_core PUBLIC

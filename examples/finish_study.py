@@ -24,31 +24,50 @@ ACCEL_MAX_MPS2 = 5.0
 
 
 def ned_velocity(v: float, alpha: float, gamma: float) -> np.ndarray:
-    """NOTES: (V cos(gamma) cos(alpha), V cos(gamma) sin(alpha), -V sin(gamma)) in North, East, Down."""
-    return np.array([v * math.cos(gamma) * math.cos(alpha), v * math.cos(gamma) * math.sin(alpha), -v * math.sin(gamma)])
+    return lg.velocity_ned(lg.VelocitySetpoint(v_p=v, alpha_p=alpha, gamma=gamma))
 
 
-def fly(rule: lg.MultiStageRule, t_max_s: float = 90.0) -> dict[str, float]:
-    zeta_des = math.pi / 2
+# The paper's Table 3 cases plus the SITL ship: (name, v_t m/s, alpha_t0 rad, alpha_t_dot(t), alpha_t_ddot(t), zeta_des)
+CASES = (
+    ("stationary", 0.0, 0.0, lambda t: 0.0, lambda t: 0.0, math.pi),
+    ("straight", 3.0, math.pi / 4, lambda t: 0.0, lambda t: 0.0, math.pi / 2),
+    ("circle pi/12", 3.0, 0.0, lambda t: math.pi / 12, lambda t: 0.0, math.pi / 2),
+    ("sinusoid", 3.0, 0.0, lambda t: math.pi / 6 * math.sin(math.pi * t / 4),
+     lambda t: math.pi / 6 * math.pi / 4 * math.cos(math.pi * t / 4), -3 * math.pi / 4),
+    ("SITL ship", 3.0, 0.0, lambda t: 0.03, lambda t: 0.0, math.pi / 2),
+)
+
+
+def measured_setpoint(vel_ned: np.ndarray, fallback: lg.VelocitySetpoint) -> lg.VelocitySetpoint:
+    """(v_p, alpha_p, gamma) of a measured NED velocity; the heading of the fallback when hovering."""
+    v = float(np.linalg.norm(vel_ned))
+    v_h = math.hypot(vel_ned[0], vel_ned[1])
+    alpha = math.atan2(vel_ned[1], vel_ned[0]) if v_h > 1e-6 else fallback.alpha_p
+    return lg.VelocitySetpoint(v_p=v, alpha_p=alpha, gamma=math.atan2(-vel_ned[2], v_h))
+
+
+def fly(rule: lg.MultiStageRule, case=CASES[-1], t_max_s: float = 120.0, law_sees_measured: bool = True,
+        feed_forward: bool = True) -> dict[str, float]:
+    _, v_t, alpha_t, turn_rate_of, turn_accel_of, zeta_des = case
     config = lg.GuidanceConfig(scheme=lg.Scheme.TwoPhase, tuning=lg.Tuning.MultiStage, zeta_des=zeta_des,
                                multistage=rule)
     guidance = lg.Guidance(config)
-    # Target: 3 m/s on a 100 m radius circle, starting north-bound at the origin.
-    v_t, turn_rate = 3.0, 3.0 / 100.0
     target_ned = np.zeros(3)
-    alpha_t = 0.0
-    # UAV 20 m south... psi_0 = 0 means the target is due north of the UAV; 20 m up.
+    # psi_0 = 0: the target is due north of the UAV, 20 m away; the UAV is 20 m up.
     uav_ned = np.array([-20.0, 0.0, -20.0])
-    v_cmd, alpha_cmd, gamma_cmd = 5.0, math.pi, 0.0
-    uav_vel = ned_velocity(v_cmd, alpha_cmd, gamma_cmd)
+    setpoint = lg.VelocitySetpoint(v_p=5.0, alpha_p=math.pi, gamma=0.0)
+    uav_vel = lg.velocity_ned(setpoint)
     v_max = 0.0
     t = 0.0
     while t < t_max_s:
+        turn_rate = turn_rate_of(t)
         rel = target_ned - uav_ned
         r_xy = math.hypot(rel[0], rel[1])
         r_z = -(rel[2])  # target height minus UAV height (Up positive)
-        state = lg.EngagementState(r_xy=r_xy, r_z=r_z, psi=math.atan2(rel[1], rel[0]), v_p=v_cmd, alpha_p=alpha_cmd,
-                                   gamma=gamma_cmd, v_t=v_t, alpha_t=alpha_t, alpha_t_dot=turn_rate)
+        seen = measured_setpoint(uav_vel, setpoint) if law_sees_measured else setpoint
+        state = lg.EngagementState(r_xy=r_xy, r_z=r_z, psi=math.atan2(rel[1], rel[0]), v_p=seen.v_p,
+                                   alpha_p=seen.alpha_p, gamma=seen.gamma, v_t=v_t, alpha_t=alpha_t, alpha_t_dot=turn_rate,
+                                   alpha_t_ddot=turn_accel_of(t))
         if r_xy < 0.3 and abs(r_z) < 0.3:
             target_vel = ned_velocity(v_t, alpha_t, 0.0)
             rel_vel = uav_vel - target_vel
@@ -61,13 +80,12 @@ def fly(rule: lg.MultiStageRule, t_max_s: float = 90.0) -> dict[str, float]:
             }
         cmd = guidance.step(state)
         if not cmd.ok:
-            return {"landed": 0.0, "time_s": t, "status": float(int(cmd.status))}
+            return {"landed": 0.0, "time_s": t, "status": float(int(cmd.status)), "r_xy": r_xy, "r_z": r_z}
         # The paper's Section VI: integrate the commanded rates into the velocity setpoint.
-        v_cmd = max(v_cmd + cmd.v_p_dot * DT_S, 0.0)
-        alpha_cmd = lg.wrap_angle(alpha_cmd + cmd.alpha_p_dot * DT_S)
-        gamma_cmd = min(max(gamma_cmd + cmd.gamma_dot * DT_S, -1.5), 1.5)
-        # Autopilot: first-order velocity lag with an acceleration limit.
-        accel = (ned_velocity(v_cmd, alpha_cmd, gamma_cmd) - uav_vel) / TAU_S
+        accel_ff = lg.acceleration_ned(setpoint, cmd.u) if feed_forward else np.zeros(3)
+        setpoint = lg.integrate_rates(setpoint, cmd.u, DT_S, config.limits)
+        # Autopilot: first-order velocity lag with an acceleration limit, and the feed-forward if given.
+        accel = accel_ff + (lg.velocity_ned(setpoint) - uav_vel) / TAU_S
         norm = float(np.linalg.norm(accel))
         if norm > ACCEL_MAX_MPS2:
             accel *= ACCEL_MAX_MPS2 / norm
@@ -77,28 +95,33 @@ def fly(rule: lg.MultiStageRule, t_max_s: float = 90.0) -> dict[str, float]:
         alpha_t += turn_rate * DT_S
         v_max = max(v_max, float(np.linalg.norm(uav_vel)))
         t += DT_S
-    return {"landed": 0.0, "time_s": t}
+    return {"landed": 0.0, "time_s": t, "r_xy": r_xy, "r_z": r_z}
 
 
 def main() -> None:
-    variants = [
-        ("as printed (no floor)", lg.MultiStageRule(r_xy_floor_m=0.0)),
-        ("floor 3 m, final 3/2", lg.MultiStageRule(r_xy_floor_m=3.0, final_kb_over_ka=3.0, final_kc_over_ka=2.0)),
-    ]
+    for law_sees_measured in (False, True):
+        for feed_forward in (False, True):
+            print(f"--- law sees {'measured velocity' if law_sees_measured else 'its setpoint'}, "
+                  f"{'with' if feed_forward else 'no'} acceleration feed-forward")
+            table(law_sees_measured, feed_forward)
+
+
+def table(law_sees_measured: bool, feed_forward: bool) -> None:
+    variants = [("as printed (no floor)", lg.MultiStageRule(r_xy_floor_m=0.0))]
     for floor in (2.0, 3.0, 5.0):
-        for kb, kc in ((3.0, 4.0), (4.0, 6.0), (6.0, 8.0)):
+        for kb, kc in ((3.0, 2.0), (3.0, 4.0), (6.0, 8.0)):
             variants.append((f"floor {floor:g} m, final {kb:g}/{kc:g}",
                              lg.MultiStageRule(r_xy_floor_m=floor, final_kb_over_ka=kb, final_kc_over_ka=kc)))
-    print(f"{'rule':28s} {'t_s':>6s} {'|dv|':>6s} {'vz':>6s} {'vxy':>6s} {'zeta_err':>9s} {'theta_err':>9s} "
-          f"{'v_max':>6s} {'stages':>6s}")
+    print(f"{'rule':28s} {'t_max':>6s} {'|dv|':>6s} {'vz':>6s} {'|zeta_err|':>10s} {'|theta_err|':>11s} {'v_max':>6s}")
     for name, rule in variants:
-        r = fly(rule)
-        if not r["landed"]:
-            print(f"{name:28s} did not land within {r['time_s']:.0f} s")
+        runs = [fly(rule, case, law_sees_measured=law_sees_measured, feed_forward=feed_forward) for case in CASES]
+        failed = [c[0] for c, r in zip(CASES, runs) if not r["landed"]]
+        if failed:
+            print(f"{name:28s} did not land: {', '.join(failed)}")
             continue
-        print(f"{name:28s} {r['time_s']:6.1f} {r['rel_speed_mps']:6.2f} {r['vert_speed_mps']:6.2f} "
-              f"{r['horiz_speed_mps']:6.2f} {r['zeta_err_deg']:8.1f}° {r['theta_err_deg']:8.1f}° "
-              f"{r['v_max_mps']:6.2f} {int(r['stages']):6d}")
+        worst = {key: max(abs(r[key]) for r in runs) for key in runs[0]}
+        print(f"{name:28s} {worst['time_s']:6.1f} {worst['rel_speed_mps']:6.2f} {worst['vert_speed_mps']:6.2f} "
+              f"{worst['zeta_err_deg']:9.1f}° {worst['theta_err_deg']:10.1f}° {worst['v_max_mps']:6.2f}")
 
 
 if __name__ == "__main__":

@@ -120,13 +120,18 @@ Result solve_command(const Eigen::Matrix3d& a, const Eigen::Vector3d& b, double 
   return Result::Ok;
 }
 
-void apply_algorithm1(double v_p, double gamma, const Limits& limits, Eigen::Vector3d& u,
+void apply_algorithm1(const EngagementState& s, const Limits& limits, Eigen::Vector3d& u,
                       std::uint32_t& flags) noexcept {
-  if (v_p < limits.v_p_min && u(0) < 0.0) {  // M1 guard
+  // Ours, not the paper's: at or below M1, still asked to slow, and heading away from the LOS -> turn toward it.
+  if (limits.turn_around && s.v_p <= limits.v_p_min && u(0) < 0.0 && std::cos(s.alpha_p - s.psi) < 0.0) {
+    u(1) = wrap_angle(s.psi - s.alpha_p) >= 0.0 ? limits.alpha_p_dot_max : -limits.alpha_p_dot_max;
+    flags |= kFlagTurnAround;
+  }
+  if (s.v_p < limits.v_p_min && u(0) < 0.0) {  // M1 guard
     u(0) = 0.0;
     flags |= kFlagGuardSpeed;
   }
-  if (std::cos(gamma) < limits.cos_gamma_min && u(2) * gamma > 0.0) {  // M2 guard
+  if (std::cos(s.gamma) < limits.cos_gamma_min && u(2) * s.gamma > 0.0) {  // M2 guard
     u(2) = 0.0;
     flags |= kFlagGuardFlightPath;
   }
@@ -176,7 +181,7 @@ Result evaluate_law_into(const EngagementState& s, const LawParams& p, LawOutput
     return solved;
   }
   out.u_raw = u;
-  apply_algorithm1(s.v_p, s.gamma, p.limits, u, out.flags);
+  apply_algorithm1(s, p.limits, u, out.flags);
   out.u = u;
   return Result::Ok;
 }

@@ -142,7 +142,8 @@ PYBIND11_MODULE(_core, m) {
       .value("ClampAlphaPDot", kFlagClampAlphaPDot, "|alpha_p_dot| clamped to N2")
       .value("ClampGammaDot", kFlagClampGammaDot, "|gamma_dot| clamped to N3")
       .value("PhaseSwitched", kFlagPhaseSwitched, "phase 1 -> 2 on this step")
-      .value("StageSwitched", kFlagStageSwitched, "a new stage began on this step");
+      .value("StageSwitched", kFlagStageSwitched, "a new stage began on this step")
+      .value("TurnAround", kFlagTurnAround, "M1 guard while heading away from the LOS: turning toward it at N2");
 
   py::class_<EngagementState>(m, "EngagementState",
                               "Engagement state (paper Section II-B). Units m, m/s, rad, rad/s, rad/s^2; bearings "
@@ -217,19 +218,25 @@ PYBIND11_MODULE(_core, m) {
       .def("__repr__", &repr_gains);
 
   py::class_<Limits>(m, "Limits", "Algorithm 1: guards M1, M2 and symmetric clamps N1..N3 (paper Section IV).")
-      .def(py::init([](double n1, double n2, double n3, double m1, double m2) { return Limits{n1, n2, n3, m1, m2}; }),
+      .def(py::init([](double n1, double n2, double n3, double m1, double m2, bool turn) {
+             return Limits{n1, n2, n3, m1, m2, turn};
+           }),
            py::kw_only(), py::arg("v_p_dot_max") = Limits{}.v_p_dot_max,
            py::arg("alpha_p_dot_max") = Limits{}.alpha_p_dot_max, py::arg("gamma_dot_max") = Limits{}.gamma_dot_max,
-           py::arg("v_p_min") = Limits{}.v_p_min, py::arg("cos_gamma_min") = Limits{}.cos_gamma_min)
+           py::arg("v_p_min") = Limits{}.v_p_min, py::arg("cos_gamma_min") = Limits{}.cos_gamma_min,
+           py::arg("turn_around") = Limits{}.turn_around)
       .def_readwrite("v_p_dot_max", &Limits::v_p_dot_max, "N1, m/s^2")
       .def_readwrite("alpha_p_dot_max", &Limits::alpha_p_dot_max, "N2, rad/s")
       .def_readwrite("gamma_dot_max", &Limits::gamma_dot_max, "N3, rad/s")
       .def_readwrite("v_p_min", &Limits::v_p_min, "M1, m/s")
       .def_readwrite("cos_gamma_min", &Limits::cos_gamma_min, "M2")
+      .def_readwrite("turn_around", &Limits::turn_around,
+                     "M1 guard while heading away from the LOS: turn toward it at N2 (ours, not the paper's)")
       .def("__repr__", [](const Limits& l) {
         return "Limits(v_p_dot_max=" + fmt(l.v_p_dot_max) + ", alpha_p_dot_max=" + fmt(l.alpha_p_dot_max) +
                ", gamma_dot_max=" + fmt(l.gamma_dot_max) + ", v_p_min=" + fmt(l.v_p_min) +
-               ", cos_gamma_min=" + fmt(l.cos_gamma_min) + ")";
+               ", cos_gamma_min=" + fmt(l.cos_gamma_min) + ", turn_around=" + (l.turn_around ? "True" : "False") +
+               ")";
       });
 
   py::class_<SingularityGuards>(m, "SingularityGuards", "Where the solve is refused rather than attempted.")
@@ -433,6 +440,22 @@ PYBIND11_MODULE(_core, m) {
                fmt(c.gamma_dot) + ", phase=" + std::to_string(c.phase) + ", stage=" + std::to_string(c.stage) +
                ", status=" + result_name(c.status) + ", flags=" + std::to_string(c.flags) + ")";
       });
+
+  py::class_<VelocitySetpoint>(m, "VelocitySetpoint", "The velocity setpoint the rates integrate into.")
+      .def(py::init([](double v_p, double alpha_p, double gamma) { return VelocitySetpoint{v_p, alpha_p, gamma}; }),
+           py::kw_only(), py::arg("v_p") = 0.0, py::arg("alpha_p") = 0.0, py::arg("gamma") = 0.0)
+      .def_readwrite("v_p", &VelocitySetpoint::v_p, "speed, m/s")
+      .def_readwrite("alpha_p", &VelocitySetpoint::alpha_p, "heading, bearing from North, rad")
+      .def_readwrite("gamma", &VelocitySetpoint::gamma, "flight-path angle, rad, positive climbing")
+      .def("__repr__", [](const VelocitySetpoint& v) {
+        return "VelocitySetpoint(v_p=" + fmt(v.v_p) + ", alpha_p=" + fmt(v.alpha_p) + ", gamma=" + fmt(v.gamma) + ")";
+      });
+  m.def("integrate_rates", &integrate_rates, py::arg("setpoint"), py::arg("u"), py::arg("dt_s"),
+        py::arg("limits") = Limits{},
+        "Integrates commanded rates over dt_s (Euler, Section VI), holding Algorithm 1's guards within the period.");
+  m.def("velocity_ned", &velocity_ned, py::arg("setpoint"), "NED velocity of a setpoint, m/s.");
+  m.def("acceleration_ned", &acceleration_ned, py::arg("setpoint"), py::arg("u"),
+        "NED acceleration the rates u produce at the setpoint, m/s^2 (velocity feed-forward).");
 
   py::class_<Guidance>(m, "Guidance", "The stateful guidance law: build once from a config, step once per period.")
       .def(py::init([](const GuidanceConfig& c) {

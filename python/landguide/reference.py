@@ -34,6 +34,7 @@ __all__ = [
     "CLAMP_V_P_DOT",
     "CLAMP_ALPHA_P_DOT",
     "CLAMP_GAMMA_DOT",
+    "TURN_AROUND",
     "LIMIT_FIELDS",
     "wrap_angle",
     "odd_power",
@@ -69,7 +70,7 @@ GAIN_FIELDS = ("k_a", "k_b", "k_c", "k_1", "k_2", "k_3")
 SURFACES = ("one_phase", "phase1", "phase2")
 
 #: Keys of the ``limits`` mapping of Algorithm 1: N1, N2, N3, M1, M2.
-LIMIT_FIELDS = ("v_p_dot_max", "alpha_p_dot_max", "gamma_dot_max", "v_p_min", "cos_gamma_min")
+LIMIT_FIELDS = ("v_p_dot_max", "alpha_p_dot_max", "gamma_dot_max", "v_p_min", "cos_gamma_min", "turn_around")
 
 # Algorithm 1 flag bits.
 GUARD_SPEED = 1  #: V_p < M1 and V_p_dot' < 0 -> V_p_dot' = 0
@@ -77,6 +78,7 @@ GUARD_FLIGHT_PATH = 2  #: cos(gamma) < M2 and gamma_dot' * gamma > 0 -> gamma_do
 CLAMP_V_P_DOT = 4  #: |V_p_dot'| > N1, clamped
 CLAMP_ALPHA_P_DOT = 8  #: |alpha_p_dot'| > N2, clamped
 CLAMP_GAMMA_DOT = 16  #: |gamma_dot'| > N3, clamped
+TURN_AROUND = 128  #: V_p <= M1, slowing, heading away from the LOS -> alpha_p_dot = +-N2 toward it (landguide)
 
 _TWO_PI = 2.0 * np.pi
 
@@ -317,12 +319,18 @@ def solve(A, B):
 # ---------------------------------------------------------------------------------------------
 
 
-def algorithm1(u_raw, v_p, gamma, limits: Mapping):
-    """Algorithm 1 (Landing Guidance Command Summary), vectorized.
+def algorithm1(u_raw, v_p, gamma, limits: Mapping, alpha_p_minus_psi):
+    """Algorithm 1 (Landing Guidance Command Summary), vectorized, with landguide's turn-around.
 
     ``limits`` has keys v_p_dot_max (N1), alpha_p_dot_max (N2), gamma_dot_max (N3),
-    v_p_min (M1), cos_gamma_min (M2). Returns ``(u, flags)``; ``flags`` is an integer array, the
-    bitwise OR of GUARD_SPEED, GUARD_FLIGHT_PATH, CLAMP_V_P_DOT, CLAMP_ALPHA_P_DOT, CLAMP_GAMMA_DOT.
+    v_p_min (M1), cos_gamma_min (M2) and turn_around (bool). Returns ``(u, flags)``; ``flags`` is an
+    integer array, the bitwise OR of GUARD_SPEED, GUARD_FLIGHT_PATH, CLAMP_V_P_DOT, CLAMP_ALPHA_P_DOT,
+    CLAMP_GAMMA_DOT and TURN_AROUND.
+
+    Turn-around (landguide's, not the paper's): when V_p <= M1 and V_p_dot' < 0 while the UAV heads away
+    from the LOS (cos(alpha_p - psi) < 0), the law is asking to reverse the velocity through zero speed, which the
+    polar command (V_p >= 0) cannot; alpha_p_dot is then set to +-N2 toward the LOS (+N2 when exactly
+    opposite), instead of leaving the UAV stalled at M1 flying away.
 
     The printed ``max([N_i, x])`` is read as the symmetric clamp to [-N_i, N_i], and the printed
     ``alpha_p`` in the second clamp as alpha_p_dot' (NOTES, "What does not hold as printed").
@@ -331,6 +339,7 @@ def algorithm1(u_raw, v_p, gamma, limits: Mapping):
     if missing:
         raise KeyError(f"limits are missing key(s) {missing}")
     u_raw = _f64(u_raw)
+    heading_err = _f64(alpha_p_minus_psi)
     if u_raw.shape[-1:] != (3,):
         raise ValueError("u_raw must have a trailing axis of length 3")
     v_p = _f64(v_p)
@@ -338,12 +347,19 @@ def algorithm1(u_raw, v_p, gamma, limits: Mapping):
     n1, n2, n3 = (_f64(limits[k]) for k in ("v_p_dot_max", "alpha_p_dot_max", "gamma_dot_max"))
     m1, m2 = _f64(limits["v_p_min"]), _f64(limits["cos_gamma_min"])
 
-    shape = np.broadcast_shapes(u_raw.shape[:-1], v_p.shape, gamma.shape,
+    shape = np.broadcast_shapes(u_raw.shape[:-1], v_p.shape, gamma.shape, heading_err.shape,
                                 n1.shape, n2.shape, n3.shape, m1.shape, m2.shape)
     u = np.broadcast_to(u_raw, shape + (3,)).copy()
     v_p = np.broadcast_to(v_p, shape)
     gamma = np.broadcast_to(gamma, shape)
+    heading_err = np.broadcast_to(heading_err, shape)
     flags = np.zeros(shape, dtype=np.int64)
+
+    # turn-around: V_p <= M1, V_p_dot' < 0, heading away from the LOS -> alpha_p_dot = +-N2 toward the LOS
+    turn = bool(limits["turn_around"]) & (v_p <= m1) & (u[..., 0] < 0.0) & (np.cos(heading_err) < 0.0)
+    toward = np.where(wrap_angle(-heading_err) >= 0.0, n2, -n2)
+    u[..., 1] = np.where(turn, toward, u[..., 1])
+    flags |= np.where(turn, TURN_AROUND, 0)
 
     # if V_p < M1 and V_p_dot' < 0: V_p_dot' = 0
     guard_speed = (v_p < m1) & (u[..., 0] < 0.0)
@@ -373,7 +389,7 @@ def law(state: Mapping, gains: Mapping, surface: str, theta_des, zeta_des, xi, n
     s, a, b, kin = _assemble(state, gains, surface, theta_des, zeta_des, xi, n, m)
     u_raw = solve(a, b)
     st = _state_arrays(state, FIELDS)
-    u, flags = algorithm1(u_raw, st["v_p"], st["gamma"], limits)
+    u, flags = algorithm1(u_raw, st["v_p"], st["gamma"], limits, st["alpha_p"] - st["psi"])
     out = {"u_raw": u_raw, "u": u, "flags": flags, "sliding": s, "A": a, "B": b}
     out.update(kin)
     return out

@@ -28,7 +28,7 @@ GAIN_NAMES = ("k_a", "k_b", "k_c", "k_1", "k_2", "k_3")
 
 # Test inputs for Algorithm 1 (the paper's values, Section IV): N = (10, pi/2, pi/2), M1 = 0.1, M2 = 0.15.
 LIMITS = {"v_p_dot_max": 10.0, "alpha_p_dot_max": np.pi / 2, "gamma_dot_max": np.pi / 2,
-          "v_p_min": 0.1, "cos_gamma_min": 0.15}
+          "v_p_min": 0.1, "cos_gamma_min": 0.15, "turn_around": False}
 
 
 # ---------------------------------------------------------------------------------------------
@@ -390,7 +390,7 @@ def test_odd_power():
 
 
 def _alg(u, v_p=5.0, gamma=0.0):
-    u, flags = reference.algorithm1(np.array(u, dtype=float), v_p, gamma, LIMITS)
+    u, flags = reference.algorithm1(np.array(u, dtype=float), v_p, gamma, LIMITS, 0.0)
     return u, int(flags)
 
 
@@ -447,7 +447,7 @@ def test_algorithm1_combined_and_batched():
     v_p = np.array([0.05, 0.05, 5.0])
     gamma = np.array([0.0, 1.5, 0.0])
     keep = u_raw.copy()
-    u, flags = reference.algorithm1(u_raw, v_p, gamma, LIMITS)
+    u, flags = reference.algorithm1(u_raw, v_p, gamma, LIMITS, 0.0)
     np.testing.assert_array_equal(u_raw, keep)  # input untouched
     assert np.issubdtype(flags.dtype, np.integer) and flags.shape == (3,)
     np.testing.assert_array_equal(flags, [1 | 8 | 16, 1 | 2, 0])

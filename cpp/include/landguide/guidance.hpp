@@ -39,8 +39,8 @@ struct MultiStageRule {
   double stage_shrink_ratio = 0.5; //!< new stage when r_xy <= ratio x r_xy at the stage's start (paper: halved)
   double stage_regrow_m = 5.0;     //!< new stage when r_xy >= r_xy at the stage's start + this, m (paper: 5)
   double r_xy_floor_m = 3.0;       //!< no ordinary re-tuning below this range; 0 gives the rule as printed, m
-  double final_kb_over_ka = 3.0;   //!< k_b / k_a of the final stage
-  double final_kc_over_ka = 2.0;   //!< k_c / k_a of the final stage
+  double final_kb_over_ka = 6.0;   //!< k_b / k_a of the final stage (measured: examples/finish_study.py)
+  double final_kc_over_ka = 8.0;   //!< k_c / k_a of the final stage (measured: examples/finish_study.py)
 };
 
 //! Everything a Guidance is built from. Defaults are the paper's where it gives one (Sections IV-VI).

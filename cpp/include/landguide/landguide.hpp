@@ -5,4 +5,5 @@
 #include "landguide/guidance.hpp"
 #include "landguide/law.hpp"
 #include "landguide/result.hpp"
+#include "landguide/setpoint.hpp"
 #include "landguide/version.hpp"

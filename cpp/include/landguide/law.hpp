@@ -63,6 +63,7 @@ struct Limits {
   double gamma_dot_max = kPi / 2;     //!< N3, rad/s
   double v_p_min = 0.1;               //!< M1, m/s: below it v_p is not commanded to fall further
   double cos_gamma_min = 0.15;        //!< M2: below it |gamma| is not commanded to grow further
+  bool turn_around = true;            //!< slow, slowing and heading away from the LOS: turn toward it at N2
 };
 
 //! Where the solve is refused rather than attempted (the law's singularities, paper Section III-C).
@@ -102,6 +103,7 @@ enum CommandFlag : std::uint32_t {
   kFlagClampGammaDot = 1u << 4,     //!< |gamma_dot| clamped to N3
   kFlagPhaseSwitched = 1u << 5,     //!< Guidance: phase 1 -> 2 on this step
   kFlagStageSwitched = 1u << 6,     //!< Guidance: a new multi-stage stage began on this step
+  kFlagTurnAround = 1u << 7,        //!< v_p <= M1, slowing, heading away from the LOS: alpha_p_dot = +-N2
 };
 
 //! What one evaluation of the law gives.
@@ -139,7 +141,11 @@ Result solve_command(const Eigen::Matrix3d& a, const Eigen::Vector3d& b, double 
                      Eigen::Vector3d& u) noexcept;
 
 //! Algorithm 1: the M1 and M2 guards, then the symmetric clamps to [-N_i, N_i]. ORs CommandFlag bits into flags.
-void apply_algorithm1(double v_p, double gamma, const Limits& limits, Eigen::Vector3d& u,
+//! With limits.turn_around (ours, not the paper's): when v_p <= M1, the raw v_p_dot < 0 and the UAV heads away from
+//! the LOS (cos(alpha_p - psi) < 0), the law is asking to reverse the velocity through zero speed, which V_p >= 0
+//! cannot give; alpha_p_dot is set to +-N2 toward the LOS (+N2 when exactly opposite) so the UAV turns instead of
+//! stalling at M1 while flying away.
+void apply_algorithm1(const EngagementState& state, const Limits& limits, Eigen::Vector3d& u,
                       std::uint32_t& flags) noexcept;
 
 //! One evaluation of the law: check, kinematics, S, A and B, solve, Algorithm 1.

@@ -1,0 +1,406 @@
+#!/usr/bin/env python3
+"""landguide benchmarks from Python, in one run (medians of repeats; the machine may be shared and noisy).
+
+Measures
+
+  (a) one ``Guidance.step(state)`` call through the bindings (default config and fixed gains), ns per call;
+  (b) one ``landguide.evaluate_law(state, params)`` call, ns per call;
+  (c) one reference step: ``reference.law(...)`` on one scalar state (and ``ReferenceGuidance.step``), ns per call;
+  (d) batch throughput of ``landguide.evaluate_law_batch(states (N, 11), params)``, states/s on one core;
+  (e) the reference vectorized over the same N states, states/s, for comparison;
+
+and, when given the path of the C++ benchmark binary (``--cpp-bench``), runs it in the same run so that the
+ratio "reference step / C++ step" compares figures taken minutes apart on the same machine. Writes every figure
+to a JSON file (``--json``) and prints a Markdown table. Nothing here asserts a time: benchmarks measure.
+
+Usage::
+
+    python benchmarks/bench_python.py --cpp-bench build/bench/benchmarks/bench_step \\
+        --json benchmarks/results/core.json
+"""
+
+from __future__ import annotations
+
+import argparse
+import datetime as _dt
+import gc
+import hashlib
+import json
+import os
+import platform
+import statistics
+import subprocess
+import sys
+import time
+import timeit
+from pathlib import Path
+
+import numpy as np
+
+import landguide as lg
+from landguide import reference as ref
+
+# The paper's Table 1 (phase 1 / one-phase) and Table 2 (phase 2) gains, and Algorithm 1's constants (Section IV).
+G1 = {"k_a": 0.015, "k_b": 0.045, "k_c": 0.03, "k_1": 0.0914, "k_2": 0.1297, "k_3": 0.0169}
+G2 = {"k_a": 0.2, "k_b": 0.6, "k_c": 0.4, "k_1": 0.3542, "k_2": 0.1231, "k_3": 0.2828}
+LIMITS = {"v_p_dot_max": 10.0, "alpha_p_dot_max": np.pi / 2, "gamma_dot_max": np.pi / 2,
+          "v_p_min": 0.1, "cos_gamma_min": 0.15}
+
+# Targets (BENCHMARKS.md). Reported as met / not met; never asserted.
+TARGET_CPP_STEP_NS = 250.0
+TARGET_PY_STEP_NS = 1500.0
+TARGET_BATCH_STATES_PER_S = 3.0e6
+TARGET_REF_OVER_CPP = 100.0
+
+
+# ---------------------------------------------------------------------------------------------------------------
+# States
+
+
+def random_states(n: int, seed: int) -> np.ndarray:
+    """(n, 11) states in STATE_FIELDS order over the envelope of bench_step.cpp (same ranges, other numbers)."""
+    rng = np.random.default_rng(seed)
+    cols = {
+        "r_xy": rng.uniform(1.0, 100.0, n),
+        "r_z": rng.uniform(-100.0, -1.0, n),
+        "psi": rng.uniform(-np.pi, np.pi, n),
+        "v_p": rng.uniform(1.0, 10.0, n),
+        "alpha_p": rng.uniform(-np.pi, np.pi, n),
+        "gamma": rng.uniform(-np.pi / 3, np.pi / 3, n),
+        "v_t": rng.uniform(0.0, 5.0, n),
+        "alpha_t": rng.uniform(-np.pi, np.pi, n),
+        "v_t_dot": rng.uniform(-0.5, 0.5, n),
+        "alpha_t_dot": rng.uniform(-0.1, 0.1, n),
+        "alpha_t_ddot": rng.uniform(-0.02, 0.02, n),
+    }
+    return np.ascontiguousarray(np.stack([cols[f] for f in lg.STATE_FIELDS], axis=1))
+
+
+def fixed_config() -> "lg.GuidanceConfig":
+    return lg.GuidanceConfig(tuning=lg.Tuning.Fixed, gains=lg.Gains(**G1), gains_phase2=lg.Gains(**G2))
+
+
+def reference_guidance(multistage: bool) -> "ref.ReferenceGuidance":
+    common = dict(two_phase=True, theta_des=np.pi / 4, zeta_des=0.0, xi=0.0, r_switch=7.5, n=3, m=5, limits=LIMITS)
+    if multistage:
+        return ref.ReferenceGuidance(multistage=True, c=1.5, kb_over_ka=3.0, kc_over_ka=2.0, k1_margin=1.0,
+                                     k_min=0.01, stage_shrink_ratio=0.5, stage_regrow_m=5.0, r_xy_floor=3.0,
+                                     final_kb_over_ka=3.0, final_kc_over_ka=2.0, **common)
+    return ref.ReferenceGuidance(multistage=False, gains=G1, gains_phase2=G2, **common)
+
+
+# ---------------------------------------------------------------------------------------------------------------
+# Timing
+
+
+def per_call_ns(fn, repeats: int, min_time_s: float) -> dict:
+    """ns per call of fn(): `repeats` timeit repeats of `number` calls each (number chosen so one repeat takes at
+    least min_time_s); median and min over the repeats. timeit turns the garbage collector off while timing."""
+    timer = timeit.Timer(fn)
+    number = 1
+    while True:
+        t = timer.timeit(number)
+        if t >= min_time_s or number >= 10_000_000:
+            break
+        number = max(number * 2, int(number * min_time_s / max(t, 1e-9) * 1.1))
+    runs = [t / number * 1e9 for t in timer.repeat(repeats, number)]
+    return {"median_ns": statistics.median(runs), "min_ns": min(runs), "max_ns": max(runs), "repeats": repeats,
+            "number": number, "runs_ns": runs}
+
+
+def loop_ns(fn, items, repeats: int) -> dict:
+    """ns per item of `for x in items: fn(x)` (Python loop overhead included), median over repeats."""
+    runs = []
+    gc_was = gc.isenabled()
+    gc.disable()
+    try:
+        for _ in range(repeats):
+            t0 = time.perf_counter()
+            for x in items:
+                fn(x)
+            runs.append((time.perf_counter() - t0) / len(items) * 1e9)
+    finally:
+        if gc_was:
+            gc.enable()
+    return {"median_ns": statistics.median(runs), "min_ns": min(runs), "max_ns": max(runs), "repeats": repeats,
+            "items": len(items), "runs_ns": runs}
+
+
+def throughput(fn, n: int, repeats: int) -> dict:
+    """States per second of fn() over n states: median over repeats of wall time; CPU time reported beside it."""
+    walls, cpus = [], []
+    for _ in range(repeats):
+        gc.collect()
+        c0, t0 = time.process_time(), time.perf_counter()
+        out = fn()
+        t1, c1 = time.perf_counter(), time.process_time()
+        walls.append(t1 - t0)
+        cpus.append(c1 - c0)
+        del out
+    med = statistics.median(walls)
+    return {"median_s": med, "min_s": min(walls), "max_s": max(walls), "states_per_s": n / med,
+            "best_states_per_s": n / min(walls), "cpu_over_wall": statistics.median(cpus) / med, "repeats": repeats,
+            "n": n, "runs_s": walls}
+
+
+# ---------------------------------------------------------------------------------------------------------------
+# Environment
+
+
+def _sh(cmd: list[str]) -> str:
+    try:
+        return subprocess.run(cmd, capture_output=True, text=True, check=False, timeout=30).stdout.strip()
+    except (OSError, subprocess.SubprocessError):
+        return ""
+
+
+def environment() -> dict:
+    model = ""
+    try:
+        for line in Path("/proc/cpuinfo").read_text().splitlines():
+            if line.startswith("model name"):
+                model = line.split(":", 1)[1].strip()
+                break
+    except OSError:
+        pass
+    return {
+        "date": _dt.datetime.now(_dt.timezone.utc).isoformat(timespec="seconds"),
+        "python": sys.version.split()[0],
+        "python_executable": sys.executable,
+        "numpy": np.__version__,
+        "landguide": lg.__version__,
+        "landguide_path": str(Path(lg.__file__).parent),
+        "platform": platform.platform(),
+        "cpu_model": model,
+        "nproc": os.cpu_count(),
+        "affinity": sorted(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity") else None,
+    }
+
+
+def staleness(repo: Path) -> dict:
+    """Whether the installed landguide may lag the source tree this script sits in (a warning, not an error)."""
+    installed = Path(lg.__file__).parent
+    info: dict = {"repo": str(repo), "installed": str(installed), "python_files_differ": [], "core_older_than": []}
+    src_py = repo / "python" / "landguide"
+    if not src_py.is_dir():
+        info["checked"] = False
+        return info
+    info["checked"] = True
+    for f in sorted(src_py.glob("*.py")):
+        g = installed / f.name
+        if not g.exists() or hashlib.sha256(f.read_bytes()).digest() != hashlib.sha256(g.read_bytes()).digest():
+            info["python_files_differ"].append(f.name)
+    cores = sorted(installed.glob("_core*.so")) + sorted(installed.glob("_core*.pyd"))
+    if cores:
+        t_core = cores[0].stat().st_mtime
+        for d in (repo / "cpp", repo / "python" / "bindings"):
+            for f in d.rglob("*"):
+                if f.is_file() and f.suffix in {".cpp", ".hpp", ".in", ".txt"} and f.stat().st_mtime > t_core:
+                    info["core_older_than"].append(str(f.relative_to(repo)))
+    info["stale"] = bool(info["python_files_differ"] or info["core_older_than"])
+    return info
+
+
+# ---------------------------------------------------------------------------------------------------------------
+# C++ benchmark
+
+
+def run_cpp(path: str, extra: list[str]) -> dict:
+    proc = subprocess.run([path, *extra], capture_output=True, text=True, check=True)
+    sys.stderr.write(proc.stderr)
+    lines = [ln for ln in proc.stdout.splitlines() if ln.startswith("{")]
+    return json.loads(lines[-1])
+
+
+# ---------------------------------------------------------------------------------------------------------------
+
+
+def main(argv=None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    ap.add_argument("--cpp-bench", help="path of the bench_step binary; run in the same run for the ratios")
+    ap.add_argument("--cpp-args", default="", help="extra arguments for bench_step, e.g. '--pin 1'")
+    ap.add_argument("--json", help="write the results here")
+    ap.add_argument("--n-batch", type=int, default=1_000_000, help="states of the batch benchmark (default 1e6)")
+    ap.add_argument("--batch-repeats", type=int, default=7)
+    ap.add_argument("--ref-batch-repeats", type=int, default=3)
+    ap.add_argument("--repeats", type=int, default=15, help="timeit repeats of the per-call figures")
+    ap.add_argument("--min-time", type=float, default=0.1, help="seconds per timeit repeat (at least)")
+    ap.add_argument("--no-ref-batch", action="store_true", help="skip (e) the vectorized reference")
+    ap.add_argument("--pin", type=int, default=None, help="pin this process (and bench_step) to one CPU")
+    ap.add_argument("--seed", type=int, default=20240601)
+    args = ap.parse_args(argv)
+
+    if args.pin is not None and hasattr(os, "sched_setaffinity"):
+        os.sched_setaffinity(0, {args.pin})
+
+    repo = Path(__file__).resolve().parent.parent
+    env = environment()
+    stale = staleness(repo)
+    if stale.get("stale"):
+        print(f"WARNING: the installed landguide ({stale['installed']}) may be stale against {repo}: "
+              f"python files differ: {stale['python_files_differ']}, sources newer than _core: "
+              f"{stale['core_older_than'][:5]}", file=sys.stderr)
+
+    results: dict = {"environment": env, "staleness": stale, "python": {}, "cpp": None, "ratios": {}}
+    py = results["python"]
+
+    # --- C++ first (nothing of ours allocated yet).
+    cpp = None
+    if args.cpp_bench:
+        extra = args.cpp_args.split()
+        if args.pin is not None and "--pin" not in extra:
+            extra += ["--pin", str(args.pin)]
+        print(f"running {args.cpp_bench} {' '.join(extra)} ...", file=sys.stderr)
+        cpp = run_cpp(args.cpp_bench, extra)
+        results["cpp"] = cpp
+
+    # --- Single states.
+    states = random_states(4096, args.seed)
+    s_arr = states[0].copy()
+    s_arr[0], s_arr[1] = 30.0, -20.0  # a phase-1 state (r_xy > R_switch) for the stateful calls
+    state = lg.EngagementState.from_array(s_arr)
+    state_dict = {f: float(v) for f, v in zip(lg.STATE_FIELDS, s_arr)}
+    params = lg.LawParams(surface=lg.Surface.OnePhase, gains=lg.Gains(**G1))
+
+    # (a) Guidance.step through the bindings. Same state each call: after the first step no new stage starts,
+    # so this is the binding cost plus a non-re-tuning step.
+    g_default = lg.Guidance()
+    g_fixed = lg.Guidance(fixed_config())
+    g_default.step(state)
+    g_fixed.step(state)
+    print("timing (a) Guidance.step ...", file=sys.stderr)
+    py["step_default"] = per_call_ns(lambda: g_default.step(state), args.repeats, args.min_time)
+    py["step_fixed"] = per_call_ns(lambda: g_fixed.step(state), args.repeats, args.min_time)
+    state_objs = [lg.EngagementState.from_array(row) for row in states]
+    g_loop = lg.Guidance(fixed_config())
+    py["step_fixed_loop_random"] = loop_ns(g_loop.step, state_objs, max(3, args.repeats // 3))
+
+    # (b) evaluate_law.
+    print("timing (b) evaluate_law ...", file=sys.stderr)
+    py["evaluate_law"] = per_call_ns(lambda: lg.evaluate_law(state, params), args.repeats, args.min_time)
+
+    # (c) reference on one scalar state.
+    print("timing (c) reference.law ...", file=sys.stderr)
+    th, ze, xi = np.pi / 4, 0.0, 0.0
+    ref_out = ref.law(state_dict, G1, "one_phase", th, ze, xi, 3, 5, LIMITS)
+    core_out = lg.evaluate_law(state, params)
+    py["reference_law_vs_core_max_abs_du"] = float(np.max(np.abs(np.asarray(ref_out["u"]) - np.asarray(core_out.u))))
+    rep_ref = max(5, args.repeats // 2)
+    py["reference_law"] = per_call_ns(lambda: ref.law(state_dict, G1, "one_phase", th, ze, xi, 3, 5, LIMITS),
+                                      rep_ref, args.min_time)
+    rg_fixed = reference_guidance(multistage=False)
+    rg_default = reference_guidance(multistage=True)
+    rg_fixed.step(state_dict)
+    rg_default.step(state_dict)
+    py["reference_guidance_step_fixed"] = per_call_ns(lambda: rg_fixed.step(state_dict), rep_ref, args.min_time)
+    py["reference_guidance_step_default"] = per_call_ns(lambda: rg_default.step(state_dict), rep_ref, args.min_time)
+
+    # (d) batch throughput.
+    n = args.n_batch
+    print(f"timing (d) evaluate_law_batch, N = {n} ...", file=sys.stderr)
+    big = random_states(n, args.seed + 7)
+    lg.evaluate_law_batch(big[:1000], params)  # warm-up
+    py["batch"] = throughput(lambda: lg.evaluate_law_batch(big, params), n, args.batch_repeats)
+    core_batch = lg.evaluate_law_batch(big, params)
+    py["batch_ok_fraction"] = float(np.mean(core_batch["status"] == 0))
+
+    # (e) the reference vectorized over the same N states.
+    if not args.no_ref_batch:
+        print(f"timing (e) reference.law vectorized, N = {n} ...", file=sys.stderr)
+        cols = {f: big[:, j] for j, f in enumerate(lg.STATE_FIELDS)}
+        py["reference_batch"] = throughput(lambda: ref.law(cols, G1, "one_phase", th, ze, xi, 3, 5, LIMITS), n,
+                                           args.ref_batch_repeats)
+        ref_big = ref.law(cols, G1, "one_phase", th, ze, xi, 3, 5, LIMITS)
+        ok = core_batch["status"] == 0
+        py["reference_batch_vs_core_max_abs_du"] = float(np.max(np.abs(ref_big["u"][ok] - core_batch["u"][ok])))
+        del ref_big, cols
+    del big, core_batch
+
+    # --- Ratios (same run).
+    r = results["ratios"]
+    ref_ns = py["reference_law"]["median_ns"]
+    if cpp is not None:
+        c = cpp["cases"]
+        r["reference_law_over_cpp_step_default_track"] = ref_ns / c["step_default_track"]["batch"]["median_ns"]
+        r["reference_law_over_cpp_step_default_random"] = ref_ns / c["step_default_random"]["batch"]["median_ns"]
+        r["reference_law_over_cpp_step_fixed_random"] = ref_ns / c["step_fixed_random"]["batch"]["median_ns"]
+        r["reference_law_over_cpp_evaluate_law"] = ref_ns / c["evaluate_law_random"]["batch"]["median_ns"]
+        r["reference_guidance_over_cpp_step_default_track"] = (
+            py["reference_guidance_step_default"]["median_ns"] / c["step_default_track"]["batch"]["median_ns"])
+        r["python_step_over_cpp_step_default_track"] = (
+            py["step_default"]["median_ns"] / c["step_default_track"]["batch"]["median_ns"])
+    if "reference_batch" in py:
+        r["batch_over_reference_batch"] = py["batch"]["states_per_s"] / py["reference_batch"]["states_per_s"]
+
+    results["markdown"] = markdown(results)
+    print(results["markdown"])
+    if args.json:
+        out = Path(args.json)
+        out.parent.mkdir(parents=True, exist_ok=True)
+        out.write_text(json.dumps(results, indent=2) + "\n")
+        print(f"wrote {out}", file=sys.stderr)
+    return 0
+
+
+def _met(ok: bool) -> str:
+    return "yes" if ok else "**no**"
+
+
+def markdown(res: dict) -> str:
+    py, cpp, r = res["python"], res["cpp"], res["ratios"]
+    rows = []
+    if cpp is not None:
+        c = cpp["cases"]
+        oh = cpp["clock_overhead"]["median_ns"]
+        for key, label in (("step_default_track", "C++ `Guidance::step`, default config, approach tracks"),
+                           ("step_default_random", "C++ `Guidance::step`, default config, random states"),
+                           ("step_fixed_random", "C++ `Guidance::step`, fixed gains, random states"),
+                           ("step_fixed_track", "C++ `Guidance::step`, fixed gains, approach tracks"),
+                           ("evaluate_law_random", "C++ `evaluate_law`, random states"),
+                           ("select_gains_random", "C++ `select_gains` (cost of a stage switch)")):
+            b, k = c[key]["batch"], c[key]["call_net"]
+            is_step = key.startswith("step_default")
+            target = f"<= {TARGET_CPP_STEP_NS:.0f} ns" if is_step else "-"
+            met = _met(b["median_ns"] <= TARGET_CPP_STEP_NS) if is_step else "-"
+            rows.append((label, f"{b['median_ns']:.0f} ns (p99 {b['p99_ns']:.0f}; per call {k['median_ns']:.0f}, "
+                                f"p99 {k['p99_ns']:.0f})", target, met))
+        rows.append(("steady_clock::now() pair (subtracted from per-call)", f"{oh:.0f} ns", "-", "-"))
+    for key, label in (("step_default", "Python `Guidance.step(state)`, default config"),
+                       ("step_fixed", "Python `Guidance.step(state)`, fixed gains")):
+        v = py[key]["median_ns"]
+        rows.append((label, f"{v:.0f} ns (min {py[key]['min_ns']:.0f})", f"<= {TARGET_PY_STEP_NS:.0f} ns",
+                     _met(v <= TARGET_PY_STEP_NS)))
+    v = py["step_fixed_loop_random"]["median_ns"]
+    rows.append(("Python loop `for s in 4096 states: g.step(s)`, fixed gains", f"{v:.0f} ns per step", "-", "-"))
+    rows.append(("Python `evaluate_law(state, params)`", f"{py['evaluate_law']['median_ns']:.0f} ns", "-", "-"))
+    b = py["batch"]
+    rows.append((f"`evaluate_law_batch`, N = {b['n']:,}", f"{b['states_per_s'] / 1e6:.2f} M states/s "
+                 f"({b['median_s'] * 1e3:.0f} ms; cpu/wall {b['cpu_over_wall']:.2f})",
+                 f">= {TARGET_BATCH_STATES_PER_S / 1e6:.0f} M states/s",
+                 _met(b["states_per_s"] >= TARGET_BATCH_STATES_PER_S)))
+    rows.append(("reference `law` on one scalar state", f"{py['reference_law']['median_ns'] / 1e3:.0f} us", "-", "-"))
+    rows.append(("reference `ReferenceGuidance.step`, default config",
+                 f"{py['reference_guidance_step_default']['median_ns'] / 1e3:.0f} us", "-", "-"))
+    if "reference_batch" in py:
+        rb = py["reference_batch"]
+        rows.append((f"reference `law` vectorized, N = {rb['n']:,}", f"{rb['states_per_s'] / 1e6:.2f} M states/s", "-",
+                     "-"))
+    if "reference_law_over_cpp_step_default_track" in r:
+        for key, label in (("reference_law_over_cpp_step_default_track",
+                            "reference `law` / C++ step (default config, tracks)"),
+                           ("reference_law_over_cpp_step_default_random",
+                            "reference `law` / C++ step (default config, random)"),
+                           ("reference_law_over_cpp_evaluate_law", "reference `law` / C++ `evaluate_law`"),
+                           ("reference_guidance_over_cpp_step_default_track",
+                            "`ReferenceGuidance.step` / C++ step (default, tracks)")):
+            rows.append((label, f"{r[key]:,.0f}x", f">= {TARGET_REF_OVER_CPP:.0f}x",
+                         _met(r[key] >= TARGET_REF_OVER_CPP)))
+    if "batch_over_reference_batch" in r:
+        rows.append(("batch / vectorized reference", f"{r['batch_over_reference_batch']:.1f}x", "-", "-"))
+    out = ["| measurement | median | target | met |", "|---|---|---|---|"]
+    out += [f"| {a} | {b} | {c} | {d} |" for a, b, c, d in rows]
+    return "\n".join(out)
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,478 @@
+// bench_step — how long one guidance step takes, measured with std::chrono::steady_clock (no dependency).
+//
+// Cases (every one on a set of states generated before timing, deterministic from --seed):
+//   step_default_random  Guidance::step, default config (two-phase, multi-stage), independent random states.
+//                        Consecutive random states are far apart, so almost every step starts a new stage
+//                        and runs select_gains: the worst case of the default config, not its usual cost.
+//   step_default_track   Guidance::step, default config, on synthetic approaches (engagements of --batch steps
+//                        with r_xy shrinking geometrically from 20..100 m to 1..2 m, reset() at each start):
+//                        stages switch as in flight (about 8 per engagement), phase 1 -> 2 once.
+//   step_fixed_random    Guidance::step, fixed gains (two-phase, the paper's Table 1/2 gains), random states.
+//   step_fixed_track     Guidance::step, fixed gains, the synthetic approaches.
+//   evaluate_law_random  evaluate_law, one-phase surface with the Table 1 gains, random states.
+//   select_gains_random  select_gains alone (what a stage switch adds), random states.
+//
+// Two timings per case:
+//   batch     time --batch consecutive calls with one pair of clock reads, divide by --batch; --samples
+//             batches. Median and p99 over the batches (p99 of a batch mean, so it hides single slow calls).
+//   per-call  time every call with its own pair of clock reads, --calls calls. The pair's own cost (clock
+//             overhead) is measured the same way around nothing and reported; "net" figures subtract its
+//             median. Per-call figures are quantised by the clock (vDSO clock_gettime, ns resolution).
+//
+// Output: a human-readable table on stderr, one JSON line on stdout (and in --json PATH if given).
+// Benchmarks measure; they assert nothing about time.
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <string>
+#include <vector>
+
+#ifdef __linux__
+#include <sched.h>
+#endif
+
+#include "landguide/landguide.hpp"
+
+#ifndef LANDGUIDE_BENCH_BUILD_TYPE
+#define LANDGUIDE_BENCH_BUILD_TYPE "unknown"
+#endif
+#ifndef LANDGUIDE_BENCH_CXX_FLAGS
+#define LANDGUIDE_BENCH_CXX_FLAGS "unknown"
+#endif
+#ifndef LANDGUIDE_BENCH_COMPILER
+#define LANDGUIDE_BENCH_COMPILER "unknown"
+#endif
+
+namespace {
+
+using namespace landguide;
+using Clock = std::chrono::steady_clock;
+
+// ---------------------------------------------------------------------------------------------------------------
+// Sink: keeps every result alive so the compiler cannot drop the work (the core is in another translation unit
+// already, but the benchmark must not depend on that).
+volatile double g_sink = 0.0;
+
+template <typename T>
+inline void escape(T& value) {
+  asm volatile("" : : "g"(&value) : "memory");
+}
+
+inline std::int64_t ns_between(Clock::time_point a, Clock::time_point b) {
+  return std::chrono::duration_cast<std::chrono::nanoseconds>(b - a).count();
+}
+
+// ---------------------------------------------------------------------------------------------------------------
+// Deterministic generator (splitmix64), independent of the standard library's distributions.
+struct Rng {
+  std::uint64_t s;
+  explicit Rng(std::uint64_t seed) : s(seed) {}
+  std::uint64_t next() {
+    std::uint64_t z = (s += 0x9E3779B97F4A7C15ull);
+    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+    z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+    return z ^ (z >> 31);
+  }
+  double uniform(double lo, double hi) { return lo + (hi - lo) * (static_cast<double>(next() >> 11) * 0x1.0p-53); }
+};
+
+// The envelope: r_xy in [1, 100] m, r_z in [-100, -1] m (UAV above), psi, alpha_p, alpha_t uniform on (-pi, pi],
+// gamma in [-pi/3, pi/3], v_p in [1, 10] m/s, v_t in [0, 5] m/s, |v_t_dot| <= 0.5 m/s^2, |alpha_t_dot| <= 0.1
+// rad/s, |alpha_t_ddot| <= 0.02 rad/s^2.
+EngagementState random_state(Rng& rng) {
+  EngagementState s;
+  s.r_xy = rng.uniform(1.0, 100.0);
+  s.r_z = rng.uniform(-100.0, -1.0);
+  s.psi = rng.uniform(-kPi, kPi);
+  s.v_p = rng.uniform(1.0, 10.0);
+  s.alpha_p = rng.uniform(-kPi, kPi);
+  s.gamma = rng.uniform(-kPi / 3, kPi / 3);
+  s.v_t = rng.uniform(0.0, 5.0);
+  s.alpha_t = rng.uniform(-kPi, kPi);
+  s.v_t_dot = rng.uniform(-0.5, 0.5);
+  s.alpha_t_dot = rng.uniform(-0.1, 0.1);
+  s.alpha_t_ddot = rng.uniform(-0.02, 0.02);
+  return s;
+}
+
+std::vector<EngagementState> random_states(int n, std::uint64_t seed) {
+  Rng rng(seed);
+  std::vector<EngagementState> v;
+  v.reserve(static_cast<std::size_t>(n));
+  for (int i = 0; i < n; ++i) v.push_back(random_state(rng));
+  return v;
+}
+
+// Synthetic approaches: not a simulation (the law's output is not integrated), but states that evolve the way
+// an approach does, so that the stage and phase logic switches as often as in flight. Each engagement has `len`
+// steps; r_xy falls geometrically from r0 in [20, 100] m to r1 in [1, 2] m, the LOS elevation moves from its
+// start value to 45 deg, headings drift slowly around a pursuit course.
+std::vector<EngagementState> track_states(int n_engagements, int len, std::uint64_t seed) {
+  Rng rng(seed);
+  std::vector<EngagementState> v;
+  v.reserve(static_cast<std::size_t>(n_engagements) * static_cast<std::size_t>(len));
+  for (int e = 0; e < n_engagements; ++e) {
+    const double r0 = rng.uniform(20.0, 100.0), r1 = rng.uniform(1.0, 2.0);
+    const double th0 = rng.uniform(0.1, 1.3), th1 = kPi / 4;
+    double psi = rng.uniform(-kPi, kPi);
+    double alpha_t = rng.uniform(-kPi, kPi);
+    const double v_t = rng.uniform(0.0, 5.0);
+    const double v_p0 = rng.uniform(3.0, 10.0);
+    const double dpsi = rng.uniform(-0.01, 0.01);
+    const double alpha_t_dot = rng.uniform(-0.05, 0.05);
+    const double off0 = rng.uniform(-0.5, 0.5);
+    for (int k = 0; k < len; ++k) {
+      const double f = static_cast<double>(k) / static_cast<double>(len - 1);
+      EngagementState s;
+      s.r_xy = r0 * std::pow(r1 / r0, f);
+      const double th = th0 + (th1 - th0) * f;
+      s.r_z = std::min(-1.0, -s.r_xy * std::tan(th));
+      s.r_z = std::max(s.r_z, -100.0);
+      psi += dpsi + rng.uniform(-0.002, 0.002);
+      alpha_t += 0.05 * alpha_t_dot;
+      s.psi = wrap_angle(psi);
+      s.alpha_t = wrap_angle(alpha_t);
+      s.alpha_p = wrap_angle(psi + off0 * (1.0 - f) + rng.uniform(-0.02, 0.02));
+      s.gamma = -th * 0.8 + rng.uniform(-0.02, 0.02);
+      s.v_p = std::max(1.0, v_p0 * (1.0 - 0.7 * f) + rng.uniform(-0.05, 0.05));
+      s.v_t = v_t;
+      s.v_t_dot = rng.uniform(-0.1, 0.1);
+      s.alpha_t_dot = alpha_t_dot;
+      s.alpha_t_ddot = rng.uniform(-0.005, 0.005);
+      v.push_back(s);
+    }
+  }
+  return v;
+}
+
+// ---------------------------------------------------------------------------------------------------------------
+// Statistics.
+struct Summary {
+  double median = 0, p99 = 0, p01 = 0, min = 0, max = 0, mean = 0;
+  std::size_t count = 0;
+};
+
+double quantile_sorted(const std::vector<double>& v, double q) {
+  if (v.empty()) return 0.0;
+  const double pos = q * static_cast<double>(v.size() - 1);
+  const std::size_t lo = static_cast<std::size_t>(std::floor(pos));
+  const std::size_t hi = std::min(lo + 1, v.size() - 1);
+  const double w = pos - static_cast<double>(lo);
+  return v[lo] * (1.0 - w) + v[hi] * w;
+}
+
+Summary summarize(std::vector<double> v) {
+  Summary s;
+  if (v.empty()) return s;
+  std::sort(v.begin(), v.end());
+  s.count = v.size();
+  s.median = quantile_sorted(v, 0.5);
+  s.p99 = quantile_sorted(v, 0.99);
+  s.p01 = quantile_sorted(v, 0.01);
+  s.min = v.front();
+  s.max = v.back();
+  double sum = 0;
+  for (double x : v) sum += x;
+  s.mean = sum / static_cast<double>(v.size());
+  return s;
+}
+
+// ---------------------------------------------------------------------------------------------------------------
+struct Options {
+  int states = 4096;
+  int batch = 256;
+  int samples = 4000;
+  int calls = 200000;
+  int warmup_batches = 200;
+  std::uint64_t seed = 20240601;
+  int pin_cpu = -1;
+  std::string json_path;
+  std::string only;
+};
+
+struct CaseResult {
+  std::string name;
+  std::string description;
+  Summary batch;     // ns per call, from batch means
+  Summary call_raw;  // ns per call, individually timed, clock overhead included
+  double ok_fraction = 0, stage_switch_fraction = 0, phase2_fraction = 0;
+};
+
+// Times `body(i)` (i cycling over n_states) as batches and as individual calls.
+template <typename Body>
+void time_case(const Options& o, int n_states, Body&& body, CaseResult& r) {
+  int idx = 0;
+  auto next = [&]() {
+    const int i = idx;
+    idx = (idx + 1 == n_states) ? 0 : idx + 1;
+    return i;
+  };
+  for (int w = 0; w < o.warmup_batches; ++w)
+    for (int k = 0; k < o.batch; ++k) body(next());
+
+  // Batches: every batch starts at a multiple of --batch (a whole engagement for the track cases).
+  std::vector<double> per_step;
+  per_step.reserve(static_cast<std::size_t>(o.samples));
+  idx = 0;
+  for (int s = 0; s < o.samples; ++s) {
+    const Clock::time_point t0 = Clock::now();
+    for (int k = 0; k < o.batch; ++k) body(next());
+    const Clock::time_point t1 = Clock::now();
+    per_step.push_back(static_cast<double>(ns_between(t0, t1)) / o.batch);
+  }
+  r.batch = summarize(std::move(per_step));
+
+  // Individually timed calls.
+  std::vector<double> calls;
+  calls.reserve(static_cast<std::size_t>(o.calls));
+  idx = 0;
+  for (int c = 0; c < o.calls; ++c) {
+    const int i = next();
+    const Clock::time_point t0 = Clock::now();
+    body(i);
+    const Clock::time_point t1 = Clock::now();
+    calls.push_back(static_cast<double>(ns_between(t0, t1)));
+  }
+  r.call_raw = summarize(std::move(calls));
+}
+
+Summary clock_overhead(int n) {
+  std::vector<double> v;
+  v.reserve(static_cast<std::size_t>(n));
+  for (int i = 0; i < 10000; ++i) {
+    Clock::time_point a = Clock::now();
+    escape(a);
+  }
+  for (int i = 0; i < n; ++i) {
+    const Clock::time_point t0 = Clock::now();
+    const Clock::time_point t1 = Clock::now();
+    v.push_back(static_cast<double>(ns_between(t0, t1)));
+  }
+  return summarize(std::move(v));
+}
+
+GuidanceConfig fixed_config() {
+  GuidanceConfig c;  // two-phase
+  c.tuning = Tuning::Fixed;
+  c.gains = Gains{0.015, 0.045, 0.03, 0.0914, 0.1297, 0.0169};         // paper Table 1 (phase 1)
+  c.gains_phase2 = Gains{0.2, 0.6, 0.4, 0.3542, 0.1231, 0.2828};       // paper Table 2 (phase 2)
+  return c;
+}
+
+// One pass over the states without timing: the fraction of Ok steps, of steps that selected gains (a new
+// multi-stage stage, counting the first step of an engagement) and of phase-2 steps.
+void census(const std::vector<EngagementState>& states, int reset_every, Guidance& g, CaseResult& r) {
+  g.reset();
+  std::size_t ok = 0, selected = 0, p2 = 0;
+  int prev_stage = 0;
+  Command out;
+  const bool multistage = g.config().tuning == Tuning::MultiStage;
+  for (std::size_t i = 0; i < states.size(); ++i) {
+    if (reset_every > 0 && i % static_cast<std::size_t>(reset_every) == 0) {
+      g.reset();
+      prev_stage = 0;
+    }
+    g.step(states[i], out);
+    ok += out.status == Result::Ok;
+    selected += multistage && out.stage != prev_stage;
+    prev_stage = out.stage;
+    p2 += out.phase == 2;
+  }
+  const double n = static_cast<double>(states.size());
+  r.ok_fraction = static_cast<double>(ok) / n;
+  r.stage_switch_fraction = static_cast<double>(selected) / n;
+  r.phase2_fraction = static_cast<double>(p2) / n;
+  g.reset();
+}
+
+void print_summary_json(std::FILE* f, const char* key, const Summary& s, double subtract = 0.0) {
+  std::fprintf(f,
+               "\"%s\":{\"median_ns\":%.2f,\"p99_ns\":%.2f,\"p01_ns\":%.2f,\"min_ns\":%.2f,\"max_ns\":%.1f,"
+               "\"mean_ns\":%.2f,\"count\":%zu}",
+               key, s.median - subtract, s.p99 - subtract, s.p01 - subtract, s.min - subtract, s.max - subtract,
+               s.mean - subtract, s.count);
+}
+
+void write_json(std::FILE* f, const Options& o, const Summary& overhead, const std::vector<CaseResult>& cases) {
+  std::fprintf(f, "{\"bench\":\"bench_step\",\"landguide_version\":\"%s\",\"compiler\":\"%s\",\"build_type\":\"%s\","
+               "\"cxx_flags\":\"%s\",\"states\":%d,\"batch\":%d,\"samples\":%d,\"calls\":%d,\"seed\":%llu,"
+               "\"pin_cpu\":%d,",
+               kVersion, LANDGUIDE_BENCH_COMPILER, LANDGUIDE_BENCH_BUILD_TYPE, LANDGUIDE_BENCH_CXX_FLAGS, o.states,
+               o.batch, o.samples, o.calls, static_cast<unsigned long long>(o.seed), o.pin_cpu);
+  print_summary_json(f, "clock_overhead", overhead);
+  std::fprintf(f, ",\"cases\":{");
+  for (std::size_t i = 0; i < cases.size(); ++i) {
+    const CaseResult& c = cases[i];
+    std::fprintf(f, "%s\"%s\":{\"description\":\"%s\",", i ? "," : "", c.name.c_str(), c.description.c_str());
+    print_summary_json(f, "batch", c.batch);
+    std::fprintf(f, ",");
+    print_summary_json(f, "call_raw", c.call_raw);
+    std::fprintf(f, ",");
+    print_summary_json(f, "call_net", c.call_raw, overhead.median);
+    std::fprintf(f, ",\"ok_fraction\":%.4f,\"stage_switch_fraction\":%.4f,\"phase2_fraction\":%.4f}", c.ok_fraction,
+                 c.stage_switch_fraction, c.phase2_fraction);
+  }
+  std::fprintf(f, "},\"sink\":%.6g}\n", static_cast<double>(g_sink));
+}
+
+[[noreturn]] void usage(const char* argv0) {
+  std::fprintf(stderr,
+               "usage: %s [--states N] [--batch N] [--samples N] [--calls N] [--seed S] [--pin CPU] [--json PATH]\n"
+               "          [--only CASE]\n",
+               argv0);
+  std::exit(2);
+}
+
+Options parse(int argc, char** argv) {
+  Options o;
+  for (int i = 1; i < argc; ++i) {
+    const char* a = argv[i];
+    auto value = [&]() -> const char* {
+      if (i + 1 >= argc) usage(argv[0]);
+      return argv[++i];
+    };
+    if (!std::strcmp(a, "--states")) o.states = std::atoi(value());
+    else if (!std::strcmp(a, "--batch")) o.batch = std::atoi(value());
+    else if (!std::strcmp(a, "--samples")) o.samples = std::atoi(value());
+    else if (!std::strcmp(a, "--calls")) o.calls = std::atoi(value());
+    else if (!std::strcmp(a, "--seed")) o.seed = std::strtoull(value(), nullptr, 10);
+    else if (!std::strcmp(a, "--pin")) o.pin_cpu = std::atoi(value());
+    else if (!std::strcmp(a, "--json")) o.json_path = value();
+    else if (!std::strcmp(a, "--only")) o.only = value();
+    else usage(argv[0]);
+  }
+  if (o.states < 1 || o.batch < 2 || o.samples < 1 || o.calls < 1 || o.states % o.batch != 0) {
+    std::fprintf(stderr, "need states >= 1, batch >= 2, samples >= 1, calls >= 1, states a multiple of batch\n");
+    std::exit(2);
+  }
+  return o;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const Options o = parse(argc, argv);
+#ifdef __linux__
+  if (o.pin_cpu >= 0) {
+    cpu_set_t set;
+    CPU_ZERO(&set);
+    CPU_SET(o.pin_cpu, &set);
+    if (sched_setaffinity(0, sizeof(set), &set) != 0) std::perror("sched_setaffinity");
+  }
+#endif
+
+  const std::vector<EngagementState> rnd = random_states(o.states, o.seed);
+  const std::vector<EngagementState> trk = track_states(o.states / o.batch, o.batch, o.seed + 1);
+  const int n = o.states;
+  const int len = o.batch;
+
+  const Summary overhead = clock_overhead(1000000);
+  std::vector<CaseResult> cases;
+  auto want = [&](const char* name) { return o.only.empty() || o.only == name; };
+
+  Guidance g_default{GuidanceConfig{}};
+  Guidance g_fixed{fixed_config()};
+  if (!g_default.ok() || !g_fixed.ok()) {
+    std::fprintf(stderr, "invalid config: %s\n", g_default.ok() ? g_fixed.config_check().message
+                                                                : g_default.config_check().message);
+    return 1;
+  }
+  Command cmd;
+
+  auto guidance_case = [&](const char* name, const char* desc, Guidance& g, const std::vector<EngagementState>& st,
+                           bool track) {
+    if (!want(name)) return;
+    CaseResult r;
+    r.name = name;
+    r.description = desc;
+    census(st, track ? len : 0, g, r);
+    double acc = 0.0;
+    g.reset();
+    time_case(o, n, [&](int i) {
+      if (track && i % len == 0) g.reset();
+      g.step(st[static_cast<std::size_t>(i)], cmd);
+      escape(cmd);
+      acc += cmd.v_p_dot + cmd.alpha_p_dot + cmd.gamma_dot;
+    }, r);
+    g_sink = g_sink + acc;
+    cases.push_back(r);
+  };
+
+  guidance_case("step_default_random",
+                "Guidance::step, default config (two-phase, multi-stage), independent random states", g_default, rnd,
+                false);
+  guidance_case("step_default_track",
+                "Guidance::step, default config, synthetic approaches (reset per engagement)", g_default, trk, true);
+  guidance_case("step_fixed_random", "Guidance::step, fixed gains (two-phase, Table 1/2), random states", g_fixed,
+                rnd, false);
+  guidance_case("step_fixed_track", "Guidance::step, fixed gains, synthetic approaches", g_fixed, trk, true);
+
+  LawParams law_params;
+  law_params.surface = Surface::OnePhase;
+  law_params.gains = fixed_config().gains;
+  if (want("evaluate_law_random")) {
+    CaseResult r;
+    r.name = "evaluate_law_random";
+    r.description = "evaluate_law, one-phase surface, Table 1 gains, random states";
+    LawOutput out;
+    std::size_t ok = 0;
+    for (const EngagementState& s : rnd) ok += evaluate_law(s, law_params, out) == Result::Ok;
+    r.ok_fraction = static_cast<double>(ok) / static_cast<double>(rnd.size());
+    double acc = 0.0;
+    time_case(o, n, [&](int i) {
+      evaluate_law(rnd[static_cast<std::size_t>(i)], law_params, out);
+      escape(out);
+      acc += out.u(0) + out.u(1) + out.u(2);
+    }, r);
+    g_sink = g_sink + acc;
+    cases.push_back(r);
+  }
+  if (want("select_gains_random")) {
+    CaseResult r;
+    r.name = "select_gains_random";
+    r.description = "select_gains alone (the extra work of a stage switch), phase-1 surface, random states";
+    LawParams p = law_params;
+    p.surface = Surface::Phase1;
+    const GainFactors factors;
+    double acc = 0.0;
+    time_case(o, n, [&](int i) {
+      Gains gg = select_gains(rnd[static_cast<std::size_t>(i)], p, factors, 3.0);
+      escape(gg);
+      acc += gg.k_1 + gg.k_2 + gg.k_3;
+    }, r);
+    r.ok_fraction = 1.0;
+    g_sink = g_sink + acc;
+    cases.push_back(r);
+  }
+
+  // Human-readable table.
+  std::fprintf(stderr, "bench_step: landguide %s, %s, %s [%s], %d states, batches of %d x %d, %d single calls\n",
+               kVersion, LANDGUIDE_BENCH_COMPILER, LANDGUIDE_BENCH_BUILD_TYPE, LANDGUIDE_BENCH_CXX_FLAGS, o.states,
+               o.samples, o.batch, o.calls);
+  std::fprintf(stderr, "clock overhead (steady_clock::now() pair): median %.1f ns, p99 %.1f ns\n", overhead.median,
+               overhead.p99);
+  std::fprintf(stderr, "%-22s %10s %10s %10s | %10s %10s %10s | %6s %6s %6s\n", "case (ns per call)", "batch med",
+               "batch p99", "batch min", "call med", "call p99", "net p99", "ok", "retune", "ph2");
+  for (const CaseResult& c : cases) {
+    std::fprintf(stderr, "%-22s %10.1f %10.1f %10.1f | %10.1f %10.1f %10.1f | %6.3f %6.3f %6.3f\n", c.name.c_str(),
+                 c.batch.median, c.batch.p99, c.batch.min, c.call_raw.median, c.call_raw.p99,
+                 c.call_raw.p99 - overhead.median, c.ok_fraction, c.stage_switch_fraction, c.phase2_fraction);
+  }
+
+  write_json(stdout, o, overhead, cases);
+  std::fflush(stdout);
+  if (!o.json_path.empty()) {
+    std::FILE* f = std::fopen(o.json_path.c_str(), "w");
+    if (!f) {
+      std::perror(o.json_path.c_str());
+      return 1;
+    }
+    write_json(f, o, overhead, cases);
+    std::fclose(f);
+  }
+  return 0;
+}

@@ -1,0 +1,31 @@
+// landguide — from commanded rates to a velocity setpoint (the paper's Section VI), in one place for the
+// simulator and the bridge alike.
+#pragma once
+
+#include <Eigen/Core>
+
+#include "landguide/law.hpp"
+
+namespace landguide {
+
+//! The velocity setpoint the commanded rates integrate into: speed, heading and flight-path angle.
+struct VelocitySetpoint {
+  double v_p = 0.0;      //!< speed, m/s (>= 0)
+  double alpha_p = 0.0;  //!< heading, bearing from North, rad, in (-pi, pi]
+  double gamma = 0.0;    //!< flight-path angle, rad, positive climbing
+};
+
+//! Integrates the commanded rates u = (v_p_dot, alpha_p_dot, gamma_dot) over dt_s (explicit Euler, as the paper
+//! integrates its commands), keeping Algorithm 1's guards within the period: integration does not take v_p below
+//! min(v_p, M1) nor |gamma| past max(|gamma|, acos(M2)); alpha_p is wrapped. Non-finite input leaves sp unchanged.
+VelocitySetpoint integrate_rates(const VelocitySetpoint& sp, const Eigen::Vector3d& u, double dt_s,
+                                 const Limits& limits) noexcept;
+
+//! NED velocity of a setpoint: (v cos(gamma) cos(alpha), v cos(gamma) sin(alpha), -v sin(gamma)), m/s.
+Eigen::Vector3d velocity_ned(const VelocitySetpoint& sp) noexcept;
+
+//! NED acceleration that the rates u produce at sp: the derivative of velocity_ned along u, m/s^2
+//! (the feed-forward of a velocity setpoint).
+Eigen::Vector3d acceleration_ned(const VelocitySetpoint& sp, const Eigen::Vector3d& u) noexcept;
+
+}  // namespace landguide

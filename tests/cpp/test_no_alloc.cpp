@@ -1,0 +1,166 @@
+// Guidance::step and evaluate_law allocate nothing (guidance.hpp, law.hpp).
+//
+// Two witnesses: a counting replacement of every global operator new (sees the whole program, the separately
+// compiled core included), and Eigen's EIGEN_RUNTIME_NO_MALLOC check, which asserts on any Eigen heap allocation
+// in code compiled with it (this translation unit and the core's inline Eigen code instantiated here; the core's
+// own translation units are compiled without it, so the counter is what proves it for the library).
+// Its own executable: the replacement operator new is global.
+#define EIGEN_RUNTIME_NO_MALLOC
+#include <Eigen/Core>
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <cmath>
+#include <cstdlib>
+#include <limits>
+#include <new>
+#include <random>
+#include <vector>
+
+#include "landguide/landguide.hpp"
+#include "test_support.hpp"
+
+namespace {
+std::atomic<long> g_allocations{0};
+
+void* counted_alloc(std::size_t size, std::size_t align) noexcept {
+  g_allocations.fetch_add(1, std::memory_order_relaxed);
+  if (size == 0) size = 1;
+  if (align <= alignof(std::max_align_t)) return std::malloc(size);
+  void* p = nullptr;
+  return posix_memalign(&p, align, size) == 0 ? p : nullptr;
+}
+void* counted_alloc_or_throw(std::size_t size, std::size_t align) {
+  void* p = counted_alloc(size, align);
+  if (p == nullptr) throw std::bad_alloc();
+  return p;
+}
+constexpr std::size_t kDefault = alignof(std::max_align_t);
+}  // namespace
+
+// The replaceable allocation functions ([new.delete]): plain, array, nothrow and aligned forms.
+void* operator new(std::size_t n) { return counted_alloc_or_throw(n, kDefault); }
+void* operator new[](std::size_t n) { return counted_alloc_or_throw(n, kDefault); }
+void* operator new(std::size_t n, const std::nothrow_t&) noexcept { return counted_alloc(n, kDefault); }
+void* operator new[](std::size_t n, const std::nothrow_t&) noexcept { return counted_alloc(n, kDefault); }
+void* operator new(std::size_t n, std::align_val_t a) {
+  return counted_alloc_or_throw(n, static_cast<std::size_t>(a));
+}
+void* operator new[](std::size_t n, std::align_val_t a) {
+  return counted_alloc_or_throw(n, static_cast<std::size_t>(a));
+}
+void* operator new(std::size_t n, std::align_val_t a, const std::nothrow_t&) noexcept {
+  return counted_alloc(n, static_cast<std::size_t>(a));
+}
+void* operator new[](std::size_t n, std::align_val_t a, const std::nothrow_t&) noexcept {
+  return counted_alloc(n, static_cast<std::size_t>(a));
+}
+void operator delete(void* p) noexcept { std::free(p); }
+void operator delete[](void* p) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
+void operator delete(void* p, const std::nothrow_t&) noexcept { std::free(p); }
+void operator delete[](void* p, const std::nothrow_t&) noexcept { std::free(p); }
+void operator delete(void* p, std::align_val_t) noexcept { std::free(p); }
+void operator delete[](void* p, std::align_val_t) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t, std::align_val_t) noexcept { std::free(p); }
+void operator delete[](void* p, std::size_t, std::align_val_t) noexcept { std::free(p); }
+void operator delete(void* p, std::align_val_t, const std::nothrow_t&) noexcept { std::free(p); }
+void operator delete[](void* p, std::align_val_t, const std::nothrow_t&) noexcept { std::free(p); }
+
+namespace lg = landguide;
+
+namespace {
+void* volatile g_sink = nullptr;  // keeps the probe allocations observable
+struct alignas(64) OverAligned {
+  double x[8];
+};
+}  // namespace
+
+// The counter sees every form of operator new (else the main test could not fail).
+TEST(NoAlloc, CounterSeesEveryForm) {
+  const long before = g_allocations.load();
+  g_sink = ::operator new(16);
+  ::operator delete(g_sink);
+  g_sink = ::operator new[](16);
+  ::operator delete[](g_sink);
+  g_sink = ::operator new(16, std::nothrow);
+  ::operator delete(g_sink);
+  g_sink = ::operator new(64, std::align_val_t{64});
+  ::operator delete(g_sink, std::align_val_t{64});
+  OverAligned* o = new OverAligned();
+  g_sink = o;
+  delete o;
+  std::vector<double> v(100);
+  g_sink = v.data();
+  EXPECT_EQ(g_allocations.load() - before, 6);
+  EXPECT_TRUE(Eigen::internal::is_malloc_allowed());
+}
+
+TEST(NoAlloc, StepAndEvaluateLawAllocateNothing) {
+  // 10,000 states, prepared before the measured region: a fifth of them refused for each kind of reason.
+  const double inf = std::numeric_limits<double>::infinity();
+  std::mt19937_64 rng(11);
+  std::vector<lg::EngagementState> states;
+  for (int k = 0; k < 10000; ++k) {
+    lg::EngagementState s = lgtest::random_state(rng);
+    const auto& field = lgtest::kStateFields[static_cast<std::size_t>(k) % 11];
+    switch (k % 10) {
+      case 1: s.*field.member = std::numeric_limits<double>::quiet_NaN(); break;
+      case 2: s.*field.member = (k % 4 == 0) ? inf : -inf; break;
+      case 3: s.v_p = 0.0; break;
+      case 4: s.gamma = lg::kPi / 2; break;
+      case 5: s.r_xy = 1e-4; break;
+      case 6: s.*field.member = 1e300; break;
+      case 7: s.v_t = -1.0; break;
+      default: break;
+    }
+    states.push_back(s);
+  }
+  lg::GuidanceConfig configs[4] = {lgtest::fixed_config(lg::Scheme::OnePhase),
+                                   lgtest::fixed_config(lg::Scheme::TwoPhase), lg::GuidanceConfig{},
+                                   lg::GuidanceConfig{}};
+  configs[2].scheme = lg::Scheme::OnePhase;
+  lg::GuidanceConfig bad_config;
+  bad_config.n = 4;
+  const lg::LawParams params[3] = {lgtest::table1_params(lg::Surface::OnePhase),
+                                   lgtest::table1_params(lg::Surface::Phase1),
+                                   lgtest::table1_params(lg::Surface::Phase2)};
+  int by_code[16] = {};
+  bool all_finite = true;
+
+  const long before = g_allocations.load();
+  Eigen::internal::set_is_malloc_allowed(false);
+  {
+    lg::Guidance guidance[4] = {lg::Guidance(configs[0]), lg::Guidance(configs[1]), lg::Guidance(configs[2]),
+                                lg::Guidance(configs[3])};
+    lg::Guidance refusing(bad_config);
+    lg::Command cmd;
+    lg::LawOutput law;
+    for (std::size_t k = 0; k < states.size(); ++k) {
+      if (k % 2500 == 0)
+        for (auto& g : guidance) g.reset();
+      for (auto& g : guidance) {
+        const lg::Result r = g.step(states[k], cmd);
+        ++by_code[-static_cast<int>(r)];
+        all_finite = all_finite && std::isfinite(cmd.v_p_dot + cmd.alpha_p_dot + cmd.gamma_dot);
+      }
+      ++by_code[-static_cast<int>(refusing.step(states[k], cmd))];
+      const lg::Result r = lg::evaluate_law(states[k], params[k % 3], law);
+      ++by_code[-static_cast<int>(r)];
+      all_finite = all_finite && law.u.allFinite();
+    }
+    (void)lg::validate_config(bad_config);
+  }
+  Eigen::internal::set_is_malloc_allowed(true);
+  const long after = g_allocations.load();
+
+  EXPECT_EQ(after - before, 0) << "operator new was called inside Guidance or the law";
+  EXPECT_TRUE(all_finite);
+  // Every path ran: success and each refusal.
+  for (lg::Result r : {lg::Result::Ok, lg::Result::ErrorNonFiniteInput, lg::Result::ErrorInvalidState,
+                       lg::Result::ErrorRangeTooSmall, lg::Result::ErrorSpeedTooSmall,
+                       lg::Result::ErrorFlightPathVertical, lg::Result::ErrorInvalidConfig}) {
+    EXPECT_GT(by_code[-static_cast<int>(r)], 0) << lg::result_name(r);
+  }
+}
