@@ -47,10 +47,10 @@ def measured_setpoint(vel_ned: np.ndarray, fallback: lg.VelocitySetpoint) -> lg.
 
 
 def fly(rule: lg.MultiStageRule, case=CASES[-1], t_max_s: float = 120.0, law_sees_measured: bool = True,
-        feed_forward: bool = True) -> dict[str, float]:
+        feed_forward: bool = True, limits: lg.Limits | None = None) -> dict[str, float]:
     _, v_t, alpha_t, turn_rate_of, turn_accel_of, zeta_des = case
     config = lg.GuidanceConfig(scheme=lg.Scheme.TwoPhase, tuning=lg.Tuning.MultiStage, zeta_des=zeta_des,
-                               multistage=rule)
+                               multistage=rule, limits=limits or lg.Limits())
     guidance = lg.Guidance(config)
     target_ned = np.zeros(3)
     # psi_0 = 0: the target is due north of the UAV, 20 m away; the UAV is 20 m up.
@@ -107,7 +107,8 @@ def main() -> None:
 
 
 def table(law_sees_measured: bool, feed_forward: bool) -> None:
-    variants = [("as printed (no floor)", lg.MultiStageRule(r_xy_floor_m=0.0))]
+    variants = [("as printed (no floor)", lg.MultiStageRule(r_xy_floor_m=0.0)),
+                ("landguide default", lg.MultiStageRule())]
     for floor in (2.0, 3.0, 5.0):
         for kb, kc in ((3.0, 2.0), (3.0, 4.0), (6.0, 8.0)):
             variants.append((f"floor {floor:g} m, final {kb:g}/{kc:g}",
