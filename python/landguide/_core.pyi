@@ -1,0 +1,1216 @@
+"""
+landguide's compiled guidance core (private: use the `landguide` package).
+"""
+from __future__ import annotations
+import numpy
+import numpy.typing
+import typing
+__all__: list[str] = ['Command', 'CommandFlag', 'ConfigCheck', 'EngagementState', 'GainFactors', 'Gains', 'Guidance', 'GuidanceConfig', 'Kinematics', 'LawOutput', 'LawParams', 'Limits', 'MultiStageRule', 'Result', 'STATE_FIELDS', 'Scheme', 'SingularityGuards', 'Surface', 'Tuning', 'VelocitySetpoint', 'acceleration_ned', 'check_state', 'evaluate_law', 'evaluate_law_batch', 'integrate_rates', 'k1_sufficient', 'k_equal_time', 'kinematics', 'matrices', 'odd_power', 'range_time_lower_bound', 'reaching_gain', 'reaching_time', 'result_message', 'select_gains', 'sliding_variables', 'validate_config', 'velocity_ned', 'wrap_angle']
+class Result:
+    """
+    Result codes: 0 is success, negative values are errors.
+    
+    Members:
+    
+      Ok
+    
+      ErrorNonFiniteInput
+    
+      ErrorInvalidState
+    
+      ErrorRangeTooSmall
+    
+      ErrorSpeedTooSmall
+    
+      ErrorFlightPathVertical
+    
+      ErrorIllConditioned
+    
+      ErrorNonFiniteCommand
+    
+      ErrorInvalidConfig
+    """
+    ErrorFlightPathVertical: typing.ClassVar[Result]
+    ErrorIllConditioned: typing.ClassVar[Result]
+    ErrorInvalidConfig: typing.ClassVar[Result]
+    ErrorInvalidState: typing.ClassVar[Result]
+    ErrorNonFiniteCommand: typing.ClassVar[Result]
+    ErrorNonFiniteInput: typing.ClassVar[Result]
+    ErrorRangeTooSmall: typing.ClassVar[Result]
+    ErrorSpeedTooSmall: typing.ClassVar[Result]
+    Ok: typing.ClassVar[Result]
+    __members__: typing.ClassVar[dict[str, Result]]
+    @typing.overload
+    def __eq__(self, other: Result) -> bool:
+        ...
+    @typing.overload
+    def __eq__(self, other: typing.Any) -> bool:
+        ...
+    def __getstate__(self) -> int:
+        ...
+    def __hash__(self) -> int:
+        ...
+    def __index__(self) -> int:
+        ...
+    def __init__(self, value: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __int__(self) -> int:
+        ...
+    @typing.overload
+    def __ne__(self, other: Result) -> bool:
+        ...
+    @typing.overload
+    def __ne__(self, other: typing.Any) -> bool:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, state: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __str__(self) -> str:
+        ...
+    @property
+    def name(self) -> str:
+        ...
+    @property
+    def value(self) -> int:
+        ...
+class Surface:
+    """
+    Which sliding surface is in force.
+    
+    Members:
+    
+      OnePhase : Eq. (Sdefn)
+    
+      Phase1 : Eq. (Sdefn2i): fixed LOS azimuth xi
+    
+      Phase2 : Eq. (Sdefn2ii)
+    """
+    OnePhase: typing.ClassVar[Surface]
+    Phase1: typing.ClassVar[Surface]
+    Phase2: typing.ClassVar[Surface]
+    __members__: typing.ClassVar[dict[str, Surface]]
+    @typing.overload
+    def __eq__(self, other: Surface) -> bool:
+        ...
+    @typing.overload
+    def __eq__(self, other: typing.Any) -> bool:
+        ...
+    def __getstate__(self) -> int:
+        ...
+    def __hash__(self) -> int:
+        ...
+    def __index__(self) -> int:
+        ...
+    def __init__(self, value: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __int__(self) -> int:
+        ...
+    @typing.overload
+    def __ne__(self, other: Surface) -> bool:
+        ...
+    @typing.overload
+    def __ne__(self, other: typing.Any) -> bool:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, state: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __str__(self) -> str:
+        ...
+    @property
+    def name(self) -> str:
+        ...
+    @property
+    def value(self) -> int:
+        ...
+class Scheme:
+    """
+    One-phase (Section III) or two-phase (Section V) guidance.
+    
+    Members:
+    
+      OnePhase
+    
+      TwoPhase
+    """
+    OnePhase: typing.ClassVar[Scheme]
+    TwoPhase: typing.ClassVar[Scheme]
+    __members__: typing.ClassVar[dict[str, Scheme]]
+    @typing.overload
+    def __eq__(self, other: Scheme) -> bool:
+        ...
+    @typing.overload
+    def __eq__(self, other: typing.Any) -> bool:
+        ...
+    def __getstate__(self) -> int:
+        ...
+    def __hash__(self) -> int:
+        ...
+    def __index__(self) -> int:
+        ...
+    def __init__(self, value: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __int__(self) -> int:
+        ...
+    @typing.overload
+    def __ne__(self, other: Scheme) -> bool:
+        ...
+    @typing.overload
+    def __ne__(self, other: typing.Any) -> bool:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, state: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __str__(self) -> str:
+        ...
+    @property
+    def name(self) -> str:
+        ...
+    @property
+    def value(self) -> int:
+        ...
+class Tuning:
+    """
+    Fixed gains (the paper's tables) or multi-stage re-tuning (Section VI).
+    
+    Members:
+    
+      Fixed
+    
+      MultiStage
+    """
+    Fixed: typing.ClassVar[Tuning]
+    MultiStage: typing.ClassVar[Tuning]
+    __members__: typing.ClassVar[dict[str, Tuning]]
+    @typing.overload
+    def __eq__(self, other: Tuning) -> bool:
+        ...
+    @typing.overload
+    def __eq__(self, other: typing.Any) -> bool:
+        ...
+    def __getstate__(self) -> int:
+        ...
+    def __hash__(self) -> int:
+        ...
+    def __index__(self) -> int:
+        ...
+    def __init__(self, value: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __int__(self) -> int:
+        ...
+    @typing.overload
+    def __ne__(self, other: Tuning) -> bool:
+        ...
+    @typing.overload
+    def __ne__(self, other: typing.Any) -> bool:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, state: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __str__(self) -> str:
+        ...
+    @property
+    def name(self) -> str:
+        ...
+    @property
+    def value(self) -> int:
+        ...
+class CommandFlag:
+    """
+    Bits of Command.flags.
+    
+    Members:
+    
+      GuardSpeed : Algorithm 1: v_p < M1 and v_p_dot < 0, v_p_dot set to 0
+    
+      GuardFlightPath : Algorithm 1: cos(gamma) < M2 and gamma_dot gamma > 0
+    
+      ClampVpDot : |v_p_dot| clamped to N1
+    
+      ClampAlphaPDot : |alpha_p_dot| clamped to N2
+    
+      ClampGammaDot : |gamma_dot| clamped to N3
+    
+      PhaseSwitched : phase 1 -> 2 on this step
+    
+      StageSwitched : a new stage began on this step
+    
+      TurnAround : M1 guard while heading away from the LOS: turning toward it at N2
+    """
+    ClampAlphaPDot: typing.ClassVar[CommandFlag]
+    ClampGammaDot: typing.ClassVar[CommandFlag]
+    ClampVpDot: typing.ClassVar[CommandFlag]
+    GuardFlightPath: typing.ClassVar[CommandFlag]
+    GuardSpeed: typing.ClassVar[CommandFlag]
+    PhaseSwitched: typing.ClassVar[CommandFlag]
+    StageSwitched: typing.ClassVar[CommandFlag]
+    TurnAround: typing.ClassVar[CommandFlag]
+    __members__: typing.ClassVar[dict[str, CommandFlag]]
+    @typing.overload
+    def __and__(self, other: CommandFlag) -> int:
+        ...
+    @typing.overload
+    def __and__(self, other: typing.SupportsInt | typing.SupportsIndex) -> int:
+        ...
+    @typing.overload
+    def __eq__(self, other: CommandFlag) -> bool:
+        ...
+    @typing.overload
+    def __eq__(self, other: typing.SupportsInt | typing.SupportsIndex) -> bool:
+        ...
+    @typing.overload
+    def __eq__(self, other: typing.Any) -> bool:
+        ...
+    @typing.overload
+    def __ge__(self, other: CommandFlag) -> bool:
+        ...
+    @typing.overload
+    def __ge__(self, other: typing.SupportsInt | typing.SupportsIndex) -> bool:
+        ...
+    def __getstate__(self) -> int:
+        ...
+    @typing.overload
+    def __gt__(self, other: CommandFlag) -> bool:
+        ...
+    @typing.overload
+    def __gt__(self, other: typing.SupportsInt | typing.SupportsIndex) -> bool:
+        ...
+    def __hash__(self) -> int:
+        ...
+    def __index__(self) -> int:
+        ...
+    def __init__(self, value: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __int__(self) -> int:
+        ...
+    def __invert__(self) -> typing.Any:
+        ...
+    @typing.overload
+    def __le__(self, other: CommandFlag) -> bool:
+        ...
+    @typing.overload
+    def __le__(self, other: typing.SupportsInt | typing.SupportsIndex) -> bool:
+        ...
+    @typing.overload
+    def __lt__(self, other: CommandFlag) -> bool:
+        ...
+    @typing.overload
+    def __lt__(self, other: typing.SupportsInt | typing.SupportsIndex) -> bool:
+        ...
+    @typing.overload
+    def __ne__(self, other: CommandFlag) -> bool:
+        ...
+    @typing.overload
+    def __ne__(self, other: typing.SupportsInt | typing.SupportsIndex) -> bool:
+        ...
+    @typing.overload
+    def __ne__(self, other: typing.Any) -> bool:
+        ...
+    @typing.overload
+    def __or__(self, other: CommandFlag) -> int:
+        ...
+    @typing.overload
+    def __or__(self, other: typing.SupportsInt | typing.SupportsIndex) -> int:
+        ...
+    @typing.overload
+    def __rand__(self, other: CommandFlag) -> int:
+        ...
+    @typing.overload
+    def __rand__(self, other: typing.SupportsInt | typing.SupportsIndex) -> int:
+        ...
+    def __repr__(self) -> str:
+        ...
+    @typing.overload
+    def __ror__(self, other: CommandFlag) -> int:
+        ...
+    @typing.overload
+    def __ror__(self, other: typing.SupportsInt | typing.SupportsIndex) -> int:
+        ...
+    @typing.overload
+    def __rxor__(self, other: CommandFlag) -> int:
+        ...
+    @typing.overload
+    def __rxor__(self, other: typing.SupportsInt | typing.SupportsIndex) -> int:
+        ...
+    def __setstate__(self, state: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __str__(self) -> str:
+        ...
+    @typing.overload
+    def __xor__(self, other: CommandFlag) -> int:
+        ...
+    @typing.overload
+    def __xor__(self, other: typing.SupportsInt | typing.SupportsIndex) -> int:
+        ...
+    @property
+    def name(self) -> str:
+        ...
+    @property
+    def value(self) -> int:
+        ...
+class EngagementState:
+    """
+    Engagement state (paper Section II-B). Units m, m/s, rad, rad/s, rad/s^2; bearings from North toward East; r_z is target height minus UAV height.
+    """
+    @staticmethod
+    def from_array(values: typing.Annotated[numpy.typing.ArrayLike, numpy.float64]) -> EngagementState:
+        """
+        A state from 11 values in STATE_FIELDS order.
+        """
+    def __init__(self, *, r_xy: typing.SupportsFloat | typing.SupportsIndex = 0.0, r_z: typing.SupportsFloat | typing.SupportsIndex = 0.0, psi: typing.SupportsFloat | typing.SupportsIndex = 0.0, v_p: typing.SupportsFloat | typing.SupportsIndex = 0.0, alpha_p: typing.SupportsFloat | typing.SupportsIndex = 0.0, gamma: typing.SupportsFloat | typing.SupportsIndex = 0.0, v_t: typing.SupportsFloat | typing.SupportsIndex = 0.0, alpha_t: typing.SupportsFloat | typing.SupportsIndex = 0.0, v_t_dot: typing.SupportsFloat | typing.SupportsIndex = 0.0, alpha_t_dot: typing.SupportsFloat | typing.SupportsIndex = 0.0, alpha_t_ddot: typing.SupportsFloat | typing.SupportsIndex = 0.0) -> None:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def to_array(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        The 11 fields in STATE_FIELDS order.
+        """
+    @property
+    def alpha_p(self) -> float:
+        """
+        UAV heading, bearing from North, rad
+        """
+    @alpha_p.setter
+    def alpha_p(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def alpha_t(self) -> float:
+        """
+        target heading, bearing from North, rad
+        """
+    @alpha_t.setter
+    def alpha_t(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def alpha_t_ddot(self) -> float:
+        """
+        target heading acceleration, rad/s^2
+        """
+    @alpha_t_ddot.setter
+    def alpha_t_ddot(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def alpha_t_dot(self) -> float:
+        """
+        target heading rate, rad/s
+        """
+    @alpha_t_dot.setter
+    def alpha_t_dot(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def gamma(self) -> float:
+        """
+        UAV flight-path angle, rad, positive climbing
+        """
+    @gamma.setter
+    def gamma(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def psi(self) -> float:
+        """
+        LOS azimuth UAV -> target, bearing from North, rad
+        """
+    @psi.setter
+    def psi(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def r_xy(self) -> float:
+        """
+        horizontal range UAV -> target, m (>= 0)
+        """
+    @r_xy.setter
+    def r_xy(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def r_z(self) -> float:
+        """
+        target height minus UAV height, m (negative: UAV above)
+        """
+    @r_z.setter
+    def r_z(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def v_p(self) -> float:
+        """
+        UAV speed, m/s
+        """
+    @v_p.setter
+    def v_p(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def v_t(self) -> float:
+        """
+        target speed, m/s
+        """
+    @v_t.setter
+    def v_t(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def v_t_dot(self) -> float:
+        """
+        target speed rate, m/s^2
+        """
+    @v_t_dot.setter
+    def v_t_dot(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+class Kinematics:
+    """
+    Kinematics derived from a state (Eqs. Rxydot, Rzdot, psidot).
+    """
+    def __init__(self) -> None:
+        ...
+    def __repr__(self) -> str:
+        ...
+    @property
+    def psi_dot(self) -> float:
+        """
+        rad/s, Eq. (psidot)
+        """
+    @property
+    def r(self) -> float:
+        """
+        range, m
+        """
+    @property
+    def r_xy_dot(self) -> float:
+        """
+        m/s, Eq. (Rxydot)
+        """
+    @property
+    def r_z_dot(self) -> float:
+        """
+        m/s, Eq. (Rzdot)
+        """
+    @property
+    def theta(self) -> float:
+        """
+        LOS elevation atan2(-r_z, r_xy), rad
+        """
+class Gains:
+    """
+    The six gains: k_a, k_b, k_c (surface, Eq. Sdefn) and k_1..k_3 (Eq. Sdotdefn).
+    """
+    def __init__(self, *, k_a: typing.SupportsFloat | typing.SupportsIndex = 0.0, k_b: typing.SupportsFloat | typing.SupportsIndex = 0.0, k_c: typing.SupportsFloat | typing.SupportsIndex = 0.0, k_1: typing.SupportsFloat | typing.SupportsIndex = 0.0, k_2: typing.SupportsFloat | typing.SupportsIndex = 0.0, k_3: typing.SupportsFloat | typing.SupportsIndex = 0.0) -> None:
+        ...
+    def __repr__(self) -> str:
+        ...
+    @property
+    def k_1(self) -> float:
+        """
+        reaching gain of S1
+        """
+    @k_1.setter
+    def k_1(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def k_2(self) -> float:
+        """
+        reaching gain of S2
+        """
+    @k_2.setter
+    def k_2(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def k_3(self) -> float:
+        """
+        reaching gain of S3
+        """
+    @k_3.setter
+    def k_3(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def k_a(self) -> float:
+        """
+        decay rate of r_xy on the surface, 1/s
+        """
+    @k_a.setter
+    def k_a(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def k_b(self) -> float:
+        """
+        decay rate of r_z + tan(theta_des) r_xy, 1/s
+        """
+    @k_b.setter
+    def k_b(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def k_c(self) -> float:
+        """
+        decay rate of the azimuth error, 1/s
+        """
+    @k_c.setter
+    def k_c(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+class Limits:
+    """
+    Algorithm 1: guards M1, M2 and symmetric clamps N1..N3 (paper Section IV).
+    """
+    def __init__(self, *, v_p_dot_max: typing.SupportsFloat | typing.SupportsIndex = 10.0, alpha_p_dot_max: typing.SupportsFloat | typing.SupportsIndex = 1.5707963267948966, gamma_dot_max: typing.SupportsFloat | typing.SupportsIndex = 1.5707963267948966, v_p_min: typing.SupportsFloat | typing.SupportsIndex = 0.1, cos_gamma_min: typing.SupportsFloat | typing.SupportsIndex = 0.15, turn_around: bool = True) -> None:
+        ...
+    def __repr__(self) -> str:
+        ...
+    @property
+    def alpha_p_dot_max(self) -> float:
+        """
+        N2, rad/s
+        """
+    @alpha_p_dot_max.setter
+    def alpha_p_dot_max(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def cos_gamma_min(self) -> float:
+        """
+        M2
+        """
+    @cos_gamma_min.setter
+    def cos_gamma_min(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def gamma_dot_max(self) -> float:
+        """
+        N3, rad/s
+        """
+    @gamma_dot_max.setter
+    def gamma_dot_max(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def turn_around(self) -> bool:
+        """
+        M1 guard while heading away from the LOS: turn toward it at N2 (ours, not the paper's)
+        """
+    @turn_around.setter
+    def turn_around(self, arg0: bool) -> None:
+        ...
+    @property
+    def v_p_dot_max(self) -> float:
+        """
+        N1, m/s^2
+        """
+    @v_p_dot_max.setter
+    def v_p_dot_max(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def v_p_min(self) -> float:
+        """
+        M1, m/s
+        """
+    @v_p_min.setter
+    def v_p_min(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+class SingularityGuards:
+    """
+    Where the solve is refused rather than attempted.
+    """
+    def __init__(self, *, r_xy_min_m: typing.SupportsFloat | typing.SupportsIndex = 0.001, v_p_min_mps: typing.SupportsFloat | typing.SupportsIndex = 0.001, cos_gamma_min: typing.SupportsFloat | typing.SupportsIndex = 1e-06, rcond_min: typing.SupportsFloat | typing.SupportsIndex = 1e-12) -> None:
+        ...
+    def __repr__(self) -> str:
+        ...
+    @property
+    def cos_gamma_min(self) -> float:
+        """
+        refuse below this cos(gamma)
+        """
+    @cos_gamma_min.setter
+    def cos_gamma_min(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def r_xy_min_m(self) -> float:
+        """
+        refuse below this r_xy, m
+        """
+    @r_xy_min_m.setter
+    def r_xy_min_m(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def rcond_min(self) -> float:
+        """
+        refuse below this reciprocal condition of A
+        """
+    @rcond_min.setter
+    def rcond_min(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def v_p_min_mps(self) -> float:
+        """
+        refuse below this v_p, m/s
+        """
+    @v_p_min_mps.setter
+    def v_p_min_mps(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+class LawParams:
+    """
+    Everything the law needs besides the state (for the pure functions).
+    """
+    def __init__(self, *, surface: Surface = Surface.OnePhase, gains: Gains = ..., theta_des: typing.SupportsFloat | typing.SupportsIndex = 0.7853981633974483, zeta_des: typing.SupportsFloat | typing.SupportsIndex = 0.0, xi: typing.SupportsFloat | typing.SupportsIndex = 0.0, n: typing.SupportsInt | typing.SupportsIndex = 3, m: typing.SupportsInt | typing.SupportsIndex = 5, limits: Limits = ..., guards: SingularityGuards = ...) -> None:
+        ...
+    @property
+    def gains(self) -> Gains:
+        """
+        gains in force
+        """
+    @gains.setter
+    def gains(self, arg0: Gains) -> None:
+        ...
+    @property
+    def guards(self) -> SingularityGuards:
+        """
+        refusal thresholds
+        """
+    @guards.setter
+    def guards(self, arg0: SingularityGuards) -> None:
+        ...
+    @property
+    def limits(self) -> Limits:
+        """
+        Algorithm 1
+        """
+    @limits.setter
+    def limits(self, arg0: Limits) -> None:
+        ...
+    @property
+    def m(self) -> int:
+        """
+        exponent denominator
+        """
+    @m.setter
+    def m(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def n(self) -> int:
+        """
+        exponent numerator
+        """
+    @n.setter
+    def n(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def surface(self) -> Surface:
+        """
+        sliding-variable form
+        """
+    @surface.setter
+    def surface(self, arg0: Surface) -> None:
+        ...
+    @property
+    def theta_des(self) -> float:
+        """
+        desired LOS elevation, rad
+        """
+    @theta_des.setter
+    def theta_des(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def xi(self) -> float:
+        """
+        phase-1 LOS azimuth, rad
+        """
+    @xi.setter
+    def xi(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def zeta_des(self) -> float:
+        """
+        desired psi - alpha_t, rad
+        """
+    @zeta_des.setter
+    def zeta_des(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+class LawOutput:
+    """
+    One evaluation of the law.
+    """
+    @property
+    def flags(self) -> int:
+        """
+        CommandFlag bits
+        """
+    @property
+    def kinematics(self) -> Kinematics:
+        """
+        kinematics at the state
+        """
+    @property
+    def sliding(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
+        """
+        (S1, S2, S3)
+        """
+    @property
+    def status(self) -> Result:
+        """
+        Result
+        """
+    @property
+    def u(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
+        """
+        (v_p_dot, alpha_p_dot, gamma_dot) after Algorithm 1
+        """
+    @property
+    def u_raw(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
+        """
+        A^-1 B
+        """
+class GainFactors:
+    """
+    Factors of the automatic gain selection (Section III-D).
+    """
+    def __init__(self, *, c: typing.SupportsFloat | typing.SupportsIndex = 1.5, kb_over_ka: typing.SupportsFloat | typing.SupportsIndex = 3.0, kc_over_ka: typing.SupportsFloat | typing.SupportsIndex = 2.0, k1_margin: typing.SupportsFloat | typing.SupportsIndex = 1.0, k_min: typing.SupportsFloat | typing.SupportsIndex = 0.01) -> None:
+        ...
+    def __repr__(self) -> str:
+        ...
+    @property
+    def c(self) -> float:
+        """
+        k_a = c / max(r_xy0, floor)
+        """
+    @c.setter
+    def c(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def k1_margin(self) -> float:
+        """
+        k_1 = margin x the sufficient value
+        """
+    @k1_margin.setter
+    def k1_margin(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def k_min(self) -> float:
+        """
+        floor of k_1, k_2, k_3
+        """
+    @k_min.setter
+    def k_min(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def kb_over_ka(self) -> float:
+        """
+        k_b / k_a
+        """
+    @kb_over_ka.setter
+    def kb_over_ka(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def kc_over_ka(self) -> float:
+        """
+        k_c / k_a
+        """
+    @kc_over_ka.setter
+    def kc_over_ka(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+class MultiStageRule:
+    """
+    Section VI's multi-stage re-tuning plus our finish.
+    """
+    def __init__(self, *, factors: GainFactors = ..., stage_shrink_ratio: typing.SupportsFloat | typing.SupportsIndex = 0.5, stage_regrow_m: typing.SupportsFloat | typing.SupportsIndex = 5.0, r_xy_floor_m: typing.SupportsFloat | typing.SupportsIndex = 3.0, final_kb_over_ka: typing.SupportsFloat | typing.SupportsIndex = 6.0, final_kc_over_ka: typing.SupportsFloat | typing.SupportsIndex = 8.0) -> None:
+        ...
+    def __repr__(self) -> str:
+        ...
+    @property
+    def factors(self) -> GainFactors:
+        """
+        selection factors of the ordinary stages
+        """
+    @factors.setter
+    def factors(self, arg0: GainFactors) -> None:
+        ...
+    @property
+    def final_kb_over_ka(self) -> float:
+        """
+        k_b / k_a of the final stage
+        """
+    @final_kb_over_ka.setter
+    def final_kb_over_ka(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def final_kc_over_ka(self) -> float:
+        """
+        k_c / k_a of the final stage
+        """
+    @final_kc_over_ka.setter
+    def final_kc_over_ka(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def r_xy_floor_m(self) -> float:
+        """
+        no ordinary re-tuning below this, m
+        """
+    @r_xy_floor_m.setter
+    def r_xy_floor_m(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def stage_regrow_m(self) -> float:
+        """
+        new stage at r_xy >= r0 + this, m
+        """
+    @stage_regrow_m.setter
+    def stage_regrow_m(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def stage_shrink_ratio(self) -> float:
+        """
+        new stage at r_xy <= ratio x r0
+        """
+    @stage_shrink_ratio.setter
+    def stage_shrink_ratio(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+class GuidanceConfig:
+    """
+    Everything a Guidance is built from (paper defaults).
+    """
+    def __init__(self, *, scheme: Scheme = Scheme.TwoPhase, tuning: Tuning = Tuning.MultiStage, theta_des: typing.SupportsFloat | typing.SupportsIndex = 0.7853981633974483, zeta_des: typing.SupportsFloat | typing.SupportsIndex = 0.0, xi: typing.SupportsFloat | typing.SupportsIndex = 0.0, r_switch_m: typing.SupportsFloat | typing.SupportsIndex = 7.5, n: typing.SupportsInt | typing.SupportsIndex = 3, m: typing.SupportsInt | typing.SupportsIndex = 5, gains: Gains = ..., gains_phase2: Gains = ..., multistage: MultiStageRule = ..., limits: Limits = ..., guards: SingularityGuards = ...) -> None:
+        ...
+    def __repr__(self) -> str:
+        ...
+    @property
+    def gains(self) -> Gains:
+        """
+        Fixed: one-phase or phase-1 gains
+        """
+    @gains.setter
+    def gains(self, arg0: Gains) -> None:
+        ...
+    @property
+    def gains_phase2(self) -> Gains:
+        """
+        Fixed, two-phase: phase-2 gains
+        """
+    @gains_phase2.setter
+    def gains_phase2(self, arg0: Gains) -> None:
+        ...
+    @property
+    def guards(self) -> SingularityGuards:
+        """
+        refusal thresholds
+        """
+    @guards.setter
+    def guards(self, arg0: SingularityGuards) -> None:
+        ...
+    @property
+    def limits(self) -> Limits:
+        """
+        Algorithm 1
+        """
+    @limits.setter
+    def limits(self, arg0: Limits) -> None:
+        ...
+    @property
+    def m(self) -> int:
+        """
+        exponent denominator
+        """
+    @m.setter
+    def m(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def multistage(self) -> MultiStageRule:
+        """
+        MultiStage: the rule
+        """
+    @multistage.setter
+    def multistage(self, arg0: MultiStageRule) -> None:
+        ...
+    @property
+    def n(self) -> int:
+        """
+        exponent numerator
+        """
+    @n.setter
+    def n(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def r_switch_m(self) -> float:
+        """
+        phase switch range, m
+        """
+    @r_switch_m.setter
+    def r_switch_m(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def scheme(self) -> Scheme:
+        """
+        one- or two-phase
+        """
+    @scheme.setter
+    def scheme(self, arg0: Scheme) -> None:
+        ...
+    @property
+    def theta_des(self) -> float:
+        """
+        desired LOS elevation at touchdown, rad
+        """
+    @theta_des.setter
+    def theta_des(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def tuning(self) -> Tuning:
+        """
+        fixed or multi-stage gains
+        """
+    @tuning.setter
+    def tuning(self, arg0: Tuning) -> None:
+        ...
+    @property
+    def xi(self) -> float:
+        """
+        phase-1 LOS azimuth, rad
+        """
+    @xi.setter
+    def xi(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def zeta_des(self) -> float:
+        """
+        desired psi - alpha_t at touchdown, rad
+        """
+    @zeta_des.setter
+    def zeta_des(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+class ConfigCheck:
+    """
+    What validation found.
+    """
+    def __repr__(self) -> str:
+        ...
+    @property
+    def code(self) -> Result:
+        """
+        Result.Ok or Result.ErrorInvalidConfig
+        """
+    @property
+    def field(self) -> str:
+        """
+        offending field
+        """
+    @property
+    def message(self) -> str:
+        """
+        why
+        """
+class Command:
+    """
+    The command of one guidance step.
+    """
+    def __repr__(self) -> str:
+        ...
+    @property
+    def alpha_p_dot(self) -> float:
+        """
+        commanded heading rate, rad/s
+        """
+    @property
+    def flags(self) -> int:
+        """
+        CommandFlag bits
+        """
+    @property
+    def gains(self) -> Gains:
+        """
+        gains in force
+        """
+    @property
+    def gamma_dot(self) -> float:
+        """
+        commanded flight-path-angle rate, rad/s
+        """
+    @property
+    def kinematics(self) -> Kinematics:
+        """
+        kinematics at the state
+        """
+    @property
+    def ok(self) -> bool:
+        """
+        status is Ok
+        """
+    @property
+    def phase(self) -> int:
+        """
+        0 one-phase, 1 or 2 two-phase
+        """
+    @property
+    def sliding(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
+        """
+        (S1, S2, S3)
+        """
+    @property
+    def stage(self) -> int:
+        """
+        stage number from 1
+        """
+    @property
+    def status(self) -> Result:
+        """
+        Result
+        """
+    @property
+    def u(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
+        """
+        (v_p_dot, alpha_p_dot, gamma_dot)
+        """
+    @property
+    def u_raw(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
+        """
+        A^-1 B before Algorithm 1
+        """
+    @property
+    def v_p_dot(self) -> float:
+        """
+        commanded speed rate, m/s^2
+        """
+class VelocitySetpoint:
+    """
+    The velocity setpoint the rates integrate into.
+    """
+    def __init__(self, *, v_p: typing.SupportsFloat | typing.SupportsIndex = 0.0, alpha_p: typing.SupportsFloat | typing.SupportsIndex = 0.0, gamma: typing.SupportsFloat | typing.SupportsIndex = 0.0) -> None:
+        ...
+    def __repr__(self) -> str:
+        ...
+    @property
+    def alpha_p(self) -> float:
+        """
+        heading, bearing from North, rad
+        """
+    @alpha_p.setter
+    def alpha_p(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def gamma(self) -> float:
+        """
+        flight-path angle, rad, positive climbing
+        """
+    @gamma.setter
+    def gamma(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def v_p(self) -> float:
+        """
+        speed, m/s
+        """
+    @v_p.setter
+    def v_p(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+class Guidance:
+    """
+    The stateful guidance law: build once from a config, step once per period.
+    """
+    def __init__(self, config: GuidanceConfig = ...) -> None:
+        """
+        Raises ConfigError (with .code and .field) on an invalid config.
+        """
+    def __repr__(self) -> str:
+        ...
+    def reset(self) -> None:
+        """
+        Start a new engagement.
+        """
+    def step(self, state: EngagementState) -> Command:
+        """
+        One step; errors are values: see Command.status (the command is then zero).
+        """
+    @property
+    def config(self) -> GuidanceConfig:
+        """
+        the config
+        """
+    @property
+    def gains(self) -> Gains:
+        """
+        gains in force
+        """
+    @property
+    def phase(self) -> int:
+        """
+        current phase
+        """
+    @property
+    def stage(self) -> int:
+        """
+        current stage (0 before the first step)
+        """
+    @property
+    def stage_start_r_xy_m(self) -> float:
+        """
+        r_xy when the stage began, m
+        """
+def acceleration_ned(setpoint: VelocitySetpoint, u: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"]) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
+    """
+    NED acceleration the rates u produce at the setpoint, m/s^2 (velocity feed-forward).
+    """
+def check_state(state: EngagementState, guards: SingularityGuards = ...) -> Result:
+    """
+    Result of checking a state against its domain and the singularity guards.
+    """
+def evaluate_law(state: EngagementState, params: LawParams) -> LawOutput:
+    """
+    One evaluation of the law (check, S, A, B, solve, Algorithm 1).
+    """
+def evaluate_law_batch(states: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], params: LawParams) -> dict:
+    """
+    Evaluates the law at N states, an (N, 11) array in STATE_FIELDS order, without the GIL. Returns a dict of arrays: u, u_raw, sliding (N, 3), kinematics (N, 5: r_xy_dot, r_z_dot, psi_dot, theta, r), status (N,) int32 Result codes, flags (N,) uint32.
+    """
+def integrate_rates(setpoint: VelocitySetpoint, u: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"], dt_s: typing.SupportsFloat | typing.SupportsIndex, limits: Limits = ...) -> VelocitySetpoint:
+    """
+    Integrates commanded rates over dt_s (Euler, Section VI), holding Algorithm 1's guards within the period.
+    """
+def k1_sufficient(s1_0: typing.SupportsFloat | typing.SupportsIndex, r_xy0_m: typing.SupportsFloat | typing.SupportsIndex, r_xy_dot0_mps: typing.SupportsFloat | typing.SupportsIndex, k_a: typing.SupportsFloat | typing.SupportsIndex, n: typing.SupportsInt | typing.SupportsIndex, m: typing.SupportsInt | typing.SupportsIndex) -> float:
+    """
+    Section III-D's sufficient condition on k_1.
+    """
+def k_equal_time(k1: typing.SupportsFloat | typing.SupportsIndex, s1_0: typing.SupportsFloat | typing.SupportsIndex, si_0: typing.SupportsFloat | typing.SupportsIndex, n: typing.SupportsInt | typing.SupportsIndex, m: typing.SupportsInt | typing.SupportsIndex) -> float:
+    """
+    Section III-D: k_i = k_1 (|S_i0| / |S_10|)^((m-n)/m), for equal convergence times.
+    """
+def kinematics(state: EngagementState) -> Kinematics:
+    """
+    Eqs. (Rxydot), (Rzdot), (psidot), theta and R.
+    """
+def matrices(state: EngagementState, params: LawParams) -> tuple[typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 3]"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]]:
+    """
+    (A, B) of A U = B, Eqs. (matrixformA), (matrixformAp), (matrixformB).
+    """
+def odd_power(s: typing.SupportsFloat | typing.SupportsIndex, n: typing.SupportsInt | typing.SupportsIndex, m: typing.SupportsInt | typing.SupportsIndex) -> float:
+    """
+    The real odd root sign(s)|s|^(n/m).
+    """
+def range_time_lower_bound(r_xy0_m: typing.SupportsFloat | typing.SupportsIndex, r_xy_dot0_mps: typing.SupportsFloat | typing.SupportsIndex, k_a: typing.SupportsFloat | typing.SupportsIndex) -> float:
+    """
+    Eq. (tR1): r_xy0 / (|r_xy_dot0| + k_a r_xy0), s.
+    """
+def reaching_gain(s0: typing.SupportsFloat | typing.SupportsIndex, time_s: typing.SupportsFloat | typing.SupportsIndex, n: typing.SupportsInt | typing.SupportsIndex, m: typing.SupportsInt | typing.SupportsIndex) -> float:
+    """
+    The gain that brings s0 to 0 in time_s (inverse of reaching_time).
+    """
+def reaching_time(s0: typing.SupportsFloat | typing.SupportsIndex, k: typing.SupportsFloat | typing.SupportsIndex, n: typing.SupportsInt | typing.SupportsIndex, m: typing.SupportsInt | typing.SupportsIndex) -> float:
+    """
+    Eq. (tsliding): time for S to reach 0 from s0 under S_dot = -k S^(n/m), s.
+    """
+def result_message(result: Result) -> str:
+    """
+    One-sentence description of a result code.
+    """
+def select_gains(state0: EngagementState, params: LawParams, factors: GainFactors = ..., r_xy_floor_m: typing.SupportsFloat | typing.SupportsIndex = 0.0) -> Gains:
+    """
+    Gains selected at a stage's start state by Section III-D.
+    """
+def sliding_variables(state: EngagementState, params: LawParams) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
+    """
+    S of Eq. (Sdefn), (Sdefn2i) or (Sdefn2ii) by params.surface.
+    """
+def validate_config(config: GuidanceConfig) -> ConfigCheck:
+    """
+    Validates a config; names the first bad field.
+    """
+def velocity_ned(setpoint: VelocitySetpoint) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
+    """
+    NED velocity of a setpoint, m/s.
+    """
+def wrap_angle(angle_rad: typing.SupportsFloat | typing.SupportsIndex) -> float:
+    """
+    Wraps an angle to (-pi, pi].
+    """
+STATE_FIELDS: tuple = ('r_xy', 'r_z', 'psi', 'v_p', 'alpha_p', 'gamma', 'v_t', 'alpha_t', 'v_t_dot', 'alpha_t_dot', 'alpha_t_ddot')
+__version__: str = '0.1.0'
