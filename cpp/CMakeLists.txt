@@ -1,4 +1,5 @@
 # The guidance core: a static library, landguide::core. Knows nothing of Python, MAVLink or files.
+include(GNUInstallDirs)
 configure_file(include/landguide/version.hpp.in "${CMAKE_CURRENT_BINARY_DIR}/generated/landguide/version.hpp" @ONLY)
 
 add_library(landguide_core STATIC
@@ -28,7 +29,6 @@ if(LANDGUIDE_EMBEDDED)
   target_compile_options(landguide_core PRIVATE -fno-exceptions -fno-rtti)
 endif()
 
-include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 install(TARGETS landguide_core EXPORT landguideTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} COMPONENT dev)

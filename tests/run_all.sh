@@ -1,0 +1,48 @@
+#!/usr/bin/env bash
+# Sets up and runs every test of landguide from a fresh clone: the GoogleTest suite (strict build, then ASan+UBSan),
+# the core built with -fno-exceptions -fno-rtti, the install check, and pytest against the installed package.
+# Installs what it needs: Debian's libgtest-dev and libeigen3-dev (apt-get, as root or with sudo), and a fresh
+# virtual environment .venv-test with the package and its test extras from PyPI.
+set -euo pipefail
+root=$(cd "$(dirname "$0")/.." && pwd)
+cd "$root"
+jobs=$(nproc 2>/dev/null || echo 2)
+step() { printf '\n=== %s\n' "$*"; }
+
+step "system packages (GoogleTest, Eigen, a C++ compiler)"
+need=()
+for pkg in libgtest-dev libgmock-dev libeigen3-dev g++; do
+  dpkg -s "$pkg" >/dev/null 2>&1 || need+=("$pkg")
+done
+if [ ${#need[@]} -gt 0 ]; then
+  sudo=""; [ "$(id -u)" -eq 0 ] || sudo="sudo"
+  $sudo apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq "${need[@]}"
+fi
+
+step "fresh virtual environment .venv-test with landguide[test]"
+rm -rf .venv-test
+python3 -m venv .venv-test
+# shellcheck disable=SC1091
+. .venv-test/bin/activate
+python -m pip install -q --upgrade pip
+python -m pip install -q cmake ninja
+python -m pip install -q ".[test]"
+
+step "C++: strict build (-Wall -Wextra -Wpedantic -Wconversion -Wshadow -Werror) and GoogleTest"
+cmake -S . -B build/test -G Ninja -DLANDGUIDE_BUILD_TESTS=ON -DLANDGUIDE_STRICT=ON -DCMAKE_BUILD_TYPE=Release
+cmake --build build/test -j "$jobs"
+ctest --test-dir build/test --output-on-failure -j "$jobs"
+
+step "C++: AddressSanitizer + UndefinedBehaviorSanitizer"
+cmake -S . -B build/asan -G Ninja -DLANDGUIDE_BUILD_TESTS=ON -DLANDGUIDE_SANITIZE=ON -DCMAKE_BUILD_TYPE=Debug
+cmake --build build/asan -j "$jobs"
+ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+  ctest --test-dir build/asan --output-on-failure -j "$jobs" -E install_and_build_example
+
+step "C++: the core with -fno-exceptions -fno-rtti (companion-computer build)"
+cmake -S . -B build/embedded -G Ninja -DLANDGUIDE_EMBEDDED=ON -DLANDGUIDE_STRICT=ON -DCMAKE_BUILD_TYPE=Release
+cmake --build build/embedded -j "$jobs"
+
+step "Python: pytest against the installed package"
+python -m pytest tests/python -q
