@@ -39,11 +39,14 @@ endif()
 if(LANDGUIDE_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests/cpp)
-  # A companion program finds the installed core with find_package(landguide) and steps the law.
+  # A companion program finds the installed core with find_package(landguide) and steps the law
+  # (not under the sanitizers: the installed library would carry ASan's symbols into a plain build).
+  if(NOT LANDGUIDE_SANITIZE)
   add_test(NAME install_and_build_example
            COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${CMAKE_BINARY_DIR} -DSOURCE_DIR=${CMAKE_SOURCE_DIR}
                    -DWORK_DIR=${CMAKE_BINARY_DIR}/install-check -DGENERATOR=${CMAKE_GENERATOR}
                    -P ${CMAKE_SOURCE_DIR}/tests/install/check_install.cmake)
+  endif()
 endif()
 
 if(LANDGUIDE_BUILD_BENCHMARKS)

@@ -43,8 +43,10 @@ from landguide import reference as ref
 # The paper's Table 1 (phase 1 / one-phase) and Table 2 (phase 2) gains, and Algorithm 1's constants (Section IV).
 G1 = {"k_a": 0.015, "k_b": 0.045, "k_c": 0.03, "k_1": 0.0914, "k_2": 0.1297, "k_3": 0.0169}
 G2 = {"k_a": 0.2, "k_b": 0.6, "k_c": 0.4, "k_1": 0.3542, "k_2": 0.1231, "k_3": 0.2828}
-LIMITS = {"v_p_dot_max": 10.0, "alpha_p_dot_max": np.pi / 2, "gamma_dot_max": np.pi / 2,
-          "v_p_min": 0.1, "cos_gamma_min": 0.15}
+# Algorithm 1's constants for the reference: the core's defaults (the paper's Section IV values), field by field,
+# so that the reference and the core run with the same limits whatever fields Limits gains.
+_CORE_LIMITS = lg.Limits()
+LIMITS = {k: getattr(_CORE_LIMITS, k) for k in ref.LIMIT_FIELDS}
 
 # Targets (BENCHMARKS.md). Reported as met / not met; never asserted.
 TARGET_CPP_STEP_NS = 250.0
@@ -154,6 +156,31 @@ def _sh(cmd: list[str]) -> str:
         return ""
 
 
+def load_snapshot() -> dict:
+    """1-minute load average and the cumulative CPU jiffies (incl. steal) of /proc/stat, to judge the run's noise."""
+    snap: dict = {"time": time.time()}
+    try:
+        snap["loadavg_1m"] = float(Path("/proc/loadavg").read_text().split()[0])
+        f = Path("/proc/stat").read_text().splitlines()[0].split()[1:]
+        vals = [int(x) for x in f]
+        snap["jiffies_total"] = sum(vals[:8])
+        snap["jiffies_idle"] = vals[3] + vals[4]
+        snap["jiffies_steal"] = vals[7] if len(vals) > 7 else 0
+    except (OSError, ValueError, IndexError):
+        pass
+    return snap
+
+
+def load_summary(a: dict, b: dict) -> dict:
+    """Machine-wide busy and steal fractions between two snapshots (all CPUs, every process)."""
+    out = {"loadavg_1m_start": a.get("loadavg_1m"), "loadavg_1m_end": b.get("loadavg_1m")}
+    if "jiffies_total" in a and "jiffies_total" in b:
+        tot = max(b["jiffies_total"] - a["jiffies_total"], 1)
+        out["busy_fraction"] = 1.0 - (b["jiffies_idle"] - a["jiffies_idle"]) / tot
+        out["steal_fraction"] = (b["jiffies_steal"] - a["jiffies_steal"]) / tot
+    return out
+
+
 def environment() -> dict:
     model = ""
     try:
@@ -234,6 +261,7 @@ def main(argv=None) -> int:
         os.sched_setaffinity(0, {args.pin})
 
     repo = Path(__file__).resolve().parent.parent
+    snap0 = load_snapshot()
     env = environment()
     stale = staleness(repo)
     if stale.get("stale"):
@@ -332,6 +360,7 @@ def main(argv=None) -> int:
     if "reference_batch" in py:
         r["batch_over_reference_batch"] = py["batch"]["states_per_s"] / py["reference_batch"]["states_per_s"]
 
+    env["load"] = load_summary(snap0, load_snapshot())
     results["markdown"] = markdown(results)
     print(results["markdown"])
     if args.json:
@@ -399,6 +428,12 @@ def markdown(res: dict) -> str:
         rows.append(("batch / vectorized reference", f"{r['batch_over_reference_batch']:.1f}x", "-", "-"))
     out = ["| measurement | median | target | met |", "|---|---|---|---|"]
     out += [f"| {a} | {b} | {c} | {d} |" for a, b, c, d in rows]
+    load = res["environment"].get("load", {})
+    if "busy_fraction" in load:
+        out.append("")
+        out.append(f"Machine during the run: {100 * load['busy_fraction']:.0f}% of all CPUs busy (every process, this "
+                   f"one included), steal {100 * load['steal_fraction']:.1f}%, load average "
+                   f"{load['loadavg_1m_start']:.2f} -> {load['loadavg_1m_end']:.2f}.")
     return "\n".join(out)
 
 

@@ -38,7 +38,7 @@ step "C++: AddressSanitizer + UndefinedBehaviorSanitizer"
 cmake -S . -B build/asan -G Ninja -DLANDGUIDE_BUILD_TESTS=ON -DLANDGUIDE_SANITIZE=ON -DCMAKE_BUILD_TYPE=Debug
 cmake --build build/asan -j "$jobs"
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
-  ctest --test-dir build/asan --output-on-failure -j "$jobs" -E install_and_build_example
+  ctest --test-dir build/asan --output-on-failure -j "$jobs"
 
 step "C++: the core with -fno-exceptions -fno-rtti (companion-computer build)"
 cmake -S . -B build/embedded -G Ninja -DLANDGUIDE_EMBEDDED=ON -DLANDGUIDE_STRICT=ON -DCMAKE_BUILD_TYPE=Release

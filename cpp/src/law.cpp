@@ -35,8 +35,9 @@ Result evaluate_law_into(const EngagementState& s, const LawParams& p, LawOutput
 }  // namespace
 
 double wrap_angle(double angle_rad) noexcept {
-  // (-pi, pi]: +pi stays +pi, -pi becomes +pi.
-  return angle_rad - kTwoPi * std::ceil((angle_rad - kPi) / kTwoPi);
+  // (-pi, pi]: std::remainder is exact and lands in [-pi, pi] for any finite angle; -pi becomes +pi.
+  const double wrapped = std::remainder(angle_rad, kTwoPi);
+  return wrapped <= -kPi ? kPi : wrapped;
 }
 
 double odd_power(double s, int n, int m) noexcept {

@@ -15,3 +15,9 @@ gtest_discover_tests(landguide_tests DISCOVERY_MODE PRE_TEST)
 add_executable(landguide_no_alloc_tests test_no_alloc.cpp)
 target_link_libraries(landguide_no_alloc_tests PRIVATE landguide::core GTest::gtest_main landguide_warnings)
 gtest_discover_tests(landguide_no_alloc_tests DISCOVERY_MODE PRE_TEST)
+if(CMAKE_SYSTEM_NAME STREQUAL "Linux")
+  # Also count the C allocators called from the core's own objects (Eigen's heap is malloc, not operator new).
+  target_link_options(landguide_no_alloc_tests PRIVATE -Wl,--wrap=malloc -Wl,--wrap=calloc -Wl,--wrap=realloc
+                      -Wl,--wrap=aligned_alloc -Wl,--wrap=posix_memalign)
+  target_compile_definitions(landguide_no_alloc_tests PRIVATE LANDGUIDE_TEST_WRAP_MALLOC)
+endif()

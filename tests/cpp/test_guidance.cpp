@@ -129,9 +129,9 @@ TEST(Stage, NewStageWhenRangeHalvesOrRegrowsAndAFinalStageBelowTheFloor) {
   EXPECT_EQ(g.stage(), 0);
   struct Step {
     double r_xy;
-    int stage;    // expected stage number
-    bool fresh;   // a new stage begins on this step
-    bool final;   // ... and it is the final one
+    int stage;      // expected stage number
+    bool fresh;     // a new stage begins on this step
+    bool is_final;  // ... and it is the final one
   };
   const Step steps[] = {
       {40.0, 1, true, false},  // first step: stage 1, but no switch flag
@@ -162,7 +162,7 @@ TEST(Stage, NewStageWhenRangeHalvesOrRegrowsAndAFinalStageBelowTheFloor) {
     } else {
       EXPECT_EQ(g.stage_start_r_xy_m(), s.r_xy);
       lg::GainFactors f = c.multistage.factors;
-      if (s.final) {
+      if (s.is_final) {
         f.kb_over_ka = c.multistage.final_kb_over_ka;
         f.kc_over_ka = c.multistage.final_kc_over_ka;
         EXPECT_DOUBLE_EQ(out.gains.k_a, 1.5 / 3.0);  // c / r_xy_floor_m

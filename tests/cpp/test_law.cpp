@@ -57,6 +57,47 @@ TEST(WrapAngle, SweepStaysInRangeAndDiffersByWholeTurns) {
   }
 }
 
+TEST(WrapAngle, StaysInRangeForHugeAngles) {
+  for (double x : {9259516858843662.0, 1e17, -3.3e100, 1.7e308, -1.7976931348623157e308}) {
+    const double w = lg::wrap_angle(x);
+    EXPECT_GT(w, -kPi) << x;
+    EXPECT_LE(w, kPi) << x;
+  }
+}
+
+// integrate_rates: the paper's Section VI integration, with Algorithm 1's guards held within the period.
+TEST(IntegrateRates, EulerStepWrapsHeadingAndHoldsTheGuards) {
+  const lg::Limits limits;
+  const lg::VelocitySetpoint sp{3.0, 3.1, 0.2};
+  const lg::VelocitySetpoint next = lg::integrate_rates(sp, Eigen::Vector3d(1.0, 0.5, -0.1), 0.1, limits);
+  EXPECT_DOUBLE_EQ(next.v_p, 3.1);
+  EXPECT_DOUBLE_EQ(next.alpha_p, lg::wrap_angle(3.15));
+  EXPECT_DOUBLE_EQ(next.gamma, 0.19);
+  // v_p does not fall through M1 by integration; above M1 it may fall to M1 but not below.
+  EXPECT_DOUBLE_EQ(lg::integrate_rates({0.15, 0.0, 0.0}, Eigen::Vector3d(-10.0, 0, 0), 0.1, limits).v_p, limits.v_p_min);
+  EXPECT_DOUBLE_EQ(lg::integrate_rates({0.05, 0.0, 0.0}, Eigen::Vector3d(-10.0, 0, 0), 0.1, limits).v_p, 0.05);
+  // |gamma| does not grow past acos(M2) by integration.
+  EXPECT_DOUBLE_EQ(lg::integrate_rates({2.0, 0.0, -1.4}, Eigen::Vector3d(0, 0, -1.0), 0.5, limits).gamma,
+                   -std::acos(limits.cos_gamma_min));
+}
+
+TEST(IntegrateRates, NonFiniteInputLeavesTheSetpoint) {
+  const lg::VelocitySetpoint sp{3.0, 1.0, 0.2};
+  for (double bad : {std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::infinity()}) {
+    const lg::VelocitySetpoint a = lg::integrate_rates(sp, Eigen::Vector3d(bad, 0, 0), 0.1, lg::Limits{});
+    const lg::VelocitySetpoint b = lg::integrate_rates(sp, Eigen::Vector3d(0, 0, 0), bad, lg::Limits{});
+    EXPECT_EQ(a.v_p, sp.v_p);
+    EXPECT_EQ(b.alpha_p, sp.alpha_p);
+  }
+}
+
+TEST(VelocityNed, FollowsTheNotesConvention) {
+  const Eigen::Vector3d v = lg::velocity_ned({2.0, kPi / 2, kPi / 6});
+  EXPECT_NEAR(v.x(), 0.0, 1e-15);
+  EXPECT_NEAR(v.y(), 2.0 * std::cos(kPi / 6), 1e-15);
+  EXPECT_NEAR(v.z(), -1.0, 1e-15);
+}
+
 // odd_power: the real odd root sign(s) |s|^(n/m) (NOTES).
 TEST(OddPower, SignAndZero) {
   EXPECT_EQ(lg::odd_power(0.0, 3, 5), 0.0);
@@ -341,7 +382,8 @@ TEST(SolveCommand, OverflowIsErrorNonFiniteCommand) {
   EXPECT_TRUE(u.isZero(0.0));
 }
 
-// Inputs near the top of the double range: an error, or a finite command; never a non-finite one.
+// Inputs near the top of the double range: an error, or a finite command; never a non-finite one. Through the
+// law and through a Guidance (whose multi-stage gains are selected from the same state).
 TEST(EvaluateLaw, HugeInputsGiveAnErrorOrAFiniteCommand) {
   const lg::LawParams p = lgtest::table1_params();
   int ok = 0, errors = 0;
@@ -356,12 +398,25 @@ TEST(EvaluateLaw, HugeInputsGiveAnErrorOrAFiniteCommand) {
       EXPECT_TRUE(out.u.allFinite());
       EXPECT_TRUE(out.u_raw.allFinite());
       EXPECT_TRUE(out.sliding.allFinite());
+      EXPECT_TRUE(std::isfinite(out.kin.r_xy_dot + out.kin.r_z_dot + out.kin.psi_dot + out.kin.theta + out.kin.r));
       if (r == Result::Ok) {
         ++ok;
       } else {
         ++errors;
         EXPECT_TRUE(out.u.isZero(0.0));
         EXPECT_TRUE(out.u_raw.isZero(0.0));
+      }
+      for (lg::Tuning tuning : {lg::Tuning::Fixed, lg::Tuning::MultiStage}) {
+        lg::GuidanceConfig c = lgtest::fixed_config(lg::Scheme::TwoPhase);
+        c.tuning = tuning;
+        lg::Guidance g(c);
+        lg::Command cmd;
+        const Result rg = g.step(s, cmd);
+        EXPECT_TRUE(std::isfinite(cmd.v_p_dot) && std::isfinite(cmd.alpha_p_dot) && std::isfinite(cmd.gamma_dot));
+        EXPECT_TRUE(cmd.u_raw.allFinite());
+        if (rg != Result::Ok) {
+          EXPECT_TRUE(lgtest::is_zero_command(cmd)) << lg::result_name(rg);
+        }
       }
     }
   }

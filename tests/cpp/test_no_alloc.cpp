@@ -1,37 +1,82 @@
 // Guidance::step and evaluate_law allocate nothing (guidance.hpp, law.hpp).
 //
-// Two witnesses: a counting replacement of every global operator new (sees the whole program, the separately
-// compiled core included), and Eigen's EIGEN_RUNTIME_NO_MALLOC check, which asserts on any Eigen heap allocation
-// in code compiled with it (this translation unit and the core's inline Eigen code instantiated here; the core's
-// own translation units are compiled without it, so the counter is what proves it for the library).
-// Its own executable: the replacement operator new is global.
+// Three witnesses, counted only around the measured region:
+//  * a counting replacement of every global operator new: sees the whole program, the core included;
+//  * on Linux, the C allocators wrapped at link time (-Wl,--wrap, see CMakeLists.txt): Eigen's heap goes through
+//    malloc, not operator new, and the wrap catches it in the core's own objects too;
+//  * Eigen's EIGEN_RUNTIME_NO_MALLOC check with set_is_malloc_allowed(false), its eigen_assert redirected to a
+//    counter so that it also acts in Release builds. It covers the Eigen code compiled here (this file and the
+//    core's inline Eigen code instantiated here); the core's translation units are compiled without it.
+// Its own executable: the replacement operator new and the wraps are global.
+#include <atomic>
+#include <cstddef>
+#include <cstdlib>
+#include <new>
+
+namespace {
+std::atomic<long> g_news{0};             // operator new calls
+std::atomic<long> g_c_allocations{0};    // malloc, calloc, realloc, aligned_alloc, posix_memalign calls
+std::atomic<long> g_eigen_violations{0}; // Eigen heap allocations while forbidden
+}  // namespace
+void lgtest_eigen_violation() noexcept { g_eigen_violations.fetch_add(1); }
 #define EIGEN_RUNTIME_NO_MALLOC
+#define eigen_assert(x) ((x) ? static_cast<void>(0) : lgtest_eigen_violation())
 #include <Eigen/Core>
 #include <gtest/gtest.h>
 
-#include <atomic>
 #include <cmath>
-#include <cstdlib>
 #include <limits>
-#include <new>
 #include <random>
 #include <vector>
 
 #include "landguide/landguide.hpp"
 #include "test_support.hpp"
 
-namespace {
-std::atomic<long> g_allocations{0};
-
-void* counted_alloc(std::size_t size, std::size_t align) noexcept {
-  g_allocations.fetch_add(1, std::memory_order_relaxed);
-  if (size == 0) size = 1;
-  if (align <= alignof(std::max_align_t)) return std::malloc(size);
-  void* p = nullptr;
-  return posix_memalign(&p, align, size) == 0 ? p : nullptr;
+#ifdef LANDGUIDE_TEST_WRAP_MALLOC
+extern "C" {
+void* __real_malloc(std::size_t size);
+void* __real_calloc(std::size_t count, std::size_t size);
+void* __real_realloc(void* p, std::size_t size);
+void* __real_aligned_alloc(std::size_t align, std::size_t size);
+int __real_posix_memalign(void** p, std::size_t align, std::size_t size);
+void* __wrap_malloc(std::size_t size) {
+  g_c_allocations.fetch_add(1);
+  return __real_malloc(size);
 }
-void* counted_alloc_or_throw(std::size_t size, std::size_t align) {
-  void* p = counted_alloc(size, align);
+void* __wrap_calloc(std::size_t count, std::size_t size) {
+  g_c_allocations.fetch_add(1);
+  return __real_calloc(count, size);
+}
+void* __wrap_realloc(void* p, std::size_t size) {
+  g_c_allocations.fetch_add(1);
+  return __real_realloc(p, size);
+}
+void* __wrap_aligned_alloc(std::size_t align, std::size_t size) {
+  g_c_allocations.fetch_add(1);
+  return __real_aligned_alloc(align, size);
+}
+int __wrap_posix_memalign(void** p, std::size_t align, std::size_t size) {
+  g_c_allocations.fetch_add(1);
+  return __real_posix_memalign(p, align, size);
+}
+}
+#define LGTEST_MALLOC __real_malloc
+#define LGTEST_POSIX_MEMALIGN __real_posix_memalign
+#else
+#define LGTEST_MALLOC std::malloc
+#define LGTEST_POSIX_MEMALIGN posix_memalign
+#endif
+
+namespace {
+void* counted_new(std::size_t size, std::size_t align) noexcept {
+  g_news.fetch_add(1, std::memory_order_relaxed);
+  if (size == 0) size = 1;
+  if (align <= alignof(std::max_align_t)) return LGTEST_MALLOC(size);
+  void* p = nullptr;
+  return LGTEST_POSIX_MEMALIGN(&p, align, size) == 0 ? p : nullptr;
+}
+void* counted_new_or_throw(std::size_t size, std::size_t align) {
+  void* p = counted_new(size, align);
   if (p == nullptr) throw std::bad_alloc();
   return p;
 }
@@ -39,21 +84,19 @@ constexpr std::size_t kDefault = alignof(std::max_align_t);
 }  // namespace
 
 // The replaceable allocation functions ([new.delete]): plain, array, nothrow and aligned forms.
-void* operator new(std::size_t n) { return counted_alloc_or_throw(n, kDefault); }
-void* operator new[](std::size_t n) { return counted_alloc_or_throw(n, kDefault); }
-void* operator new(std::size_t n, const std::nothrow_t&) noexcept { return counted_alloc(n, kDefault); }
-void* operator new[](std::size_t n, const std::nothrow_t&) noexcept { return counted_alloc(n, kDefault); }
-void* operator new(std::size_t n, std::align_val_t a) {
-  return counted_alloc_or_throw(n, static_cast<std::size_t>(a));
-}
+void* operator new(std::size_t n) { return counted_new_or_throw(n, kDefault); }
+void* operator new[](std::size_t n) { return counted_new_or_throw(n, kDefault); }
+void* operator new(std::size_t n, const std::nothrow_t&) noexcept { return counted_new(n, kDefault); }
+void* operator new[](std::size_t n, const std::nothrow_t&) noexcept { return counted_new(n, kDefault); }
+void* operator new(std::size_t n, std::align_val_t a) { return counted_new_or_throw(n, static_cast<std::size_t>(a)); }
 void* operator new[](std::size_t n, std::align_val_t a) {
-  return counted_alloc_or_throw(n, static_cast<std::size_t>(a));
+  return counted_new_or_throw(n, static_cast<std::size_t>(a));
 }
 void* operator new(std::size_t n, std::align_val_t a, const std::nothrow_t&) noexcept {
-  return counted_alloc(n, static_cast<std::size_t>(a));
+  return counted_new(n, static_cast<std::size_t>(a));
 }
 void* operator new[](std::size_t n, std::align_val_t a, const std::nothrow_t&) noexcept {
-  return counted_alloc(n, static_cast<std::size_t>(a));
+  return counted_new(n, static_cast<std::size_t>(a));
 }
 void operator delete(void* p) noexcept { std::free(p); }
 void operator delete[](void* p) noexcept { std::free(p); }
@@ -77,9 +120,9 @@ struct alignas(64) OverAligned {
 };
 }  // namespace
 
-// The counter sees every form of operator new (else the main test could not fail).
-TEST(NoAlloc, CounterSeesEveryForm) {
-  const long before = g_allocations.load();
+// Each witness sees what it must (else the main test could not fail).
+TEST(NoAlloc, CounterSeesEveryFormOfNew) {
+  const long before = g_news.load();
   g_sink = ::operator new(16);
   ::operator delete(g_sink);
   g_sink = ::operator new[](16);
@@ -93,8 +136,30 @@ TEST(NoAlloc, CounterSeesEveryForm) {
   delete o;
   std::vector<double> v(100);
   g_sink = v.data();
-  EXPECT_EQ(g_allocations.load() - before, 6);
-  EXPECT_TRUE(Eigen::internal::is_malloc_allowed());
+  EXPECT_EQ(g_news.load() - before, 6);
+}
+
+#ifdef LANDGUIDE_TEST_WRAP_MALLOC
+TEST(NoAlloc, CounterSeesCAllocations) {
+  const long before = g_c_allocations.load();
+  g_sink = std::malloc(8);
+  g_sink = std::realloc(g_sink, 64);
+  std::free(g_sink);
+  g_sink = std::calloc(4, 8);
+  std::free(g_sink);
+  EXPECT_EQ(g_c_allocations.load() - before, 3);
+}
+#endif
+
+TEST(NoAlloc, EigenWitnessSeesDynamicAllocations) {
+  const long before = g_eigen_violations.load();
+  Eigen::internal::set_is_malloc_allowed(false);
+  {
+    Eigen::VectorXd v(16);
+    g_sink = v.data();
+  }
+  Eigen::internal::set_is_malloc_allowed(true);
+  EXPECT_EQ(g_eigen_violations.load() - before, 1);
 }
 
 TEST(NoAlloc, StepAndEvaluateLawAllocateNothing) {
@@ -129,7 +194,7 @@ TEST(NoAlloc, StepAndEvaluateLawAllocateNothing) {
   int by_code[16] = {};
   bool all_finite = true;
 
-  const long before = g_allocations.load();
+  const long news = g_news.load(), c_allocations = g_c_allocations.load(), violations = g_eigen_violations.load();
   Eigen::internal::set_is_malloc_allowed(false);
   {
     lg::Guidance guidance[4] = {lg::Guidance(configs[0]), lg::Guidance(configs[1]), lg::Guidance(configs[2]),
@@ -153,9 +218,11 @@ TEST(NoAlloc, StepAndEvaluateLawAllocateNothing) {
     (void)lg::validate_config(bad_config);
   }
   Eigen::internal::set_is_malloc_allowed(true);
-  const long after = g_allocations.load();
+  const long news_after = g_news.load(), c_after = g_c_allocations.load(), violations_after = g_eigen_violations.load();
 
-  EXPECT_EQ(after - before, 0) << "operator new was called inside Guidance or the law";
+  EXPECT_EQ(news_after - news, 0) << "operator new was called";
+  EXPECT_EQ(c_after - c_allocations, 0) << "malloc & co. were called";
+  EXPECT_EQ(violations_after - violations, 0) << "Eigen allocated on the heap";
   EXPECT_TRUE(all_finite);
   // Every path ran: success and each refusal.
   for (lg::Result r : {lg::Result::Ok, lg::Result::ErrorNonFiniteInput, lg::Result::ErrorInvalidState,
