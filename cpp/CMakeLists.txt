@@ -25,6 +25,8 @@ if(LANDGUIDE_STRICT)
     -Wpedantic -Wconversion -Wsign-conversion -Wshadow -Wdouble-promotion -Wold-style-cast -Werror)
 endif()
 target_link_libraries(landguide_core PRIVATE $<BUILD_INTERFACE:landguide_warnings>)
+# The core never reads errno: without it GCC inlines sqrt and pairs sin/cos into sincos (results unchanged).
+target_compile_options(landguide_core PRIVATE -fno-math-errno)
 if(LANDGUIDE_EMBEDDED)
   target_compile_options(landguide_core PRIVATE -fno-exceptions -fno-rtti)
 endif()

@@ -142,6 +142,18 @@ ConfigCheck validate_config(const GuidanceConfig& c) noexcept {
 }
 
 Guidance::Guidance(const GuidanceConfig& config) noexcept : config_(config), check_(validate_config(config)) {
+  constexpr Surface kSurfaceOfPhase[3] = {Surface::OnePhase, Surface::Phase1, Surface::Phase2};
+  for (int phase = 0; phase < 3; ++phase) {
+    LawParams& p = params_[phase];
+    p.surface = kSurfaceOfPhase[phase];
+    p.theta_des = config_.theta_des;
+    p.zeta_des = config_.zeta_des;
+    p.xi = config_.xi;
+    p.n = config_.n;
+    p.m = config_.m;
+    p.limits = config_.limits;
+    p.guards = config_.guards;
+  }
   reset();
 }
 
@@ -154,27 +166,14 @@ void Guidance::reset() noexcept {
   gains_ = Gains{};
 }
 
-LawParams Guidance::params_for_phase(int phase) const noexcept {
-  LawParams p;
-  p.surface = phase == 0 ? Surface::OnePhase : (phase == 1 ? Surface::Phase1 : Surface::Phase2);
-  p.theta_des = config_.theta_des;
-  p.zeta_des = config_.zeta_des;
-  p.xi = config_.xi;
-  p.n = config_.n;
-  p.m = config_.m;
-  p.limits = config_.limits;
-  p.guards = config_.guards;
-  return p;
-}
-
 Result Guidance::step(const EngagementState& state, Command& out) noexcept {
   out = Command{};
   out.phase = phase_;
   out.stage = stage_;
   out.gains = gains_;
   if (!ok()) return out.status = Result::ErrorInvalidConfig;
-  const Result checked = check_state(state, config_.guards);
-  if (checked != Result::Ok) return out.status = checked;
+  // evaluate_law checks the state; nothing below is committed unless it succeeds, so an invalid state (for which
+  // the tentative phase, stage and gains are meaningless) changes nothing.
 
   // Phase (one-way): two-phase leaves phase 1 at the first r_xy <= R_switch.
   int phase = phase_;
@@ -183,7 +182,7 @@ Result Guidance::step(const EngagementState& state, Command& out) noexcept {
     phase = 2;
     phase_switched = started_;
   }
-  LawParams params = params_for_phase(phase);
+  LawParams params = params_[phase];
 
   // Stage and gains.
   int stage = stage_;

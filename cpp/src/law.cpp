@@ -26,17 +26,42 @@ struct Trig {
 };
 
 Trig trig_of(const EngagementState& s) noexcept {
-  return {std::cos(s.alpha_p - s.psi), std::sin(s.alpha_p - s.psi), std::cos(s.alpha_t - s.psi),
-          std::sin(s.alpha_t - s.psi), std::cos(s.gamma),           std::sin(s.gamma)};
+  const double heading_p = s.alpha_p - s.psi;
+  const double heading_t = s.alpha_t - s.psi;
+  return {std::cos(heading_p), std::sin(heading_p), std::cos(heading_t),
+          std::sin(heading_t), std::cos(s.gamma),   std::sin(s.gamma)};
 }
 
+// check_state without the cos(gamma) guard, which evaluate_law checks on the cosine it computes anyway.
+Result check_domain(const EngagementState& s, const SingularityGuards& guards) noexcept {
+  if (!all_finite(s)) return Result::ErrorNonFiniteInput;
+  if (s.r_xy < 0.0 || s.v_p < 0.0 || s.v_t < 0.0 || std::abs(s.gamma) > kPi / 2) return Result::ErrorInvalidState;
+  if (s.r_xy < guards.r_xy_min_m) return Result::ErrorRangeTooSmall;
+  if (s.v_p < guards.v_p_min_mps) return Result::ErrorSpeedTooSmall;
+  return Result::Ok;
+}
+
+Kinematics kinematics_of(const EngagementState& s, const Trig& t) noexcept;
+void algorithm1_of(const EngagementState& s, const Trig& t, const Limits& limits, Eigen::Vector3d& u,
+                   std::uint32_t& flags) noexcept;
+Eigen::Vector3d sliding_of(const EngagementState& s, const Kinematics& k, const LawParams& p, double tan_td) noexcept;
+void matrices_of(const EngagementState& s, const Trig& t, const Kinematics& k, const LawParams& p, double tan_td,
+                 const Eigen::Vector3d& sv, Eigen::Matrix3d& a, Eigen::Vector3d& b) noexcept;
 Result evaluate_law_into(const EngagementState& s, const LawParams& p, LawOutput& out) noexcept;
 
 }  // namespace
 
 double wrap_angle(double angle_rad) noexcept {
-  // (-pi, pi]: std::remainder is exact and lands in [-pi, pi] for any finite angle; -pi becomes +pi.
-  const double wrapped = std::remainder(angle_rad, kTwoPi);
+  // (-pi, pi]. Within one turn of the interval a single exact subtraction (Sterbenz) does it; beyond,
+  // std::remainder is exact and lands in [-pi, pi] for any finite angle. -pi becomes +pi.
+  double wrapped = angle_rad;
+  if (wrapped > kPi && wrapped <= 3.0 * kPi) {
+    wrapped -= kTwoPi;
+  } else if (wrapped <= -kPi && wrapped > -3.0 * kPi) {
+    wrapped += kTwoPi;
+  } else if (!(wrapped > -kPi && wrapped <= kPi)) {
+    wrapped = std::remainder(wrapped, kTwoPi);
+  }
   return wrapped <= -kPi ? kPi : wrapped;
 }
 
@@ -45,8 +70,49 @@ double odd_power(double s, int n, int m) noexcept {
   return s < 0.0 ? -magnitude : magnitude;
 }
 
-Kinematics kinematics(const EngagementState& s) noexcept {
-  const Trig t = trig_of(s);
+Kinematics kinematics(const EngagementState& s) noexcept { return kinematics_of(s, trig_of(s)); }
+
+Eigen::Vector3d sliding_variables(const EngagementState& s, const Kinematics& k, const LawParams& p) noexcept {
+  return sliding_of(s, k, p, std::tan(p.theta_des));
+}
+
+void matrices(const EngagementState& s, const Kinematics& k, const LawParams& p, const Eigen::Vector3d& sv,
+              Eigen::Matrix3d& a, Eigen::Vector3d& b) noexcept {
+  matrices_of(s, trig_of(s), k, p, std::tan(p.theta_des), sv, a, b);
+}
+
+Result check_state(const EngagementState& s, const SingularityGuards& guards) noexcept {
+  const Result domain = check_domain(s, guards);
+  if (domain != Result::Ok) return domain;
+  return std::cos(s.gamma) < guards.cos_gamma_min ? Result::ErrorFlightPathVertical : Result::Ok;
+}
+
+Result solve_command(const Eigen::Matrix3d& a, const Eigen::Vector3d& b, double rcond_min,
+                     Eigen::Vector3d& u) noexcept {
+  u.setZero();
+  const Eigen::Matrix3d a_inv = a.inverse();  // fixed-size 3x3: cofactors, no allocation
+  if (!a_inv.allFinite()) return Result::ErrorIllConditioned;
+  const double rcond = 1.0 / (norm1(a) * norm1(a_inv));
+  if (!(rcond >= rcond_min)) return Result::ErrorIllConditioned;
+  const Eigen::Vector3d x = a_inv * b;  // Eq. (input): U = A^-1 B
+  if (!x.allFinite()) return Result::ErrorNonFiniteCommand;
+  u = x;
+  return Result::Ok;
+}
+
+void apply_algorithm1(const EngagementState& s, const Limits& limits, Eigen::Vector3d& u,
+                      std::uint32_t& flags) noexcept {
+  algorithm1_of(s, trig_of(s), limits, u, flags);
+}
+
+Result evaluate_law(const EngagementState& s, const LawParams& p, LawOutput& out) noexcept {
+  out.status = evaluate_law_into(s, p, out);
+  return out.status;
+}
+
+namespace {
+
+Kinematics kinematics_of(const EngagementState& s, const Trig& t) noexcept {
   Kinematics k;
   k.r_xy_dot = s.v_t * t.ct - s.v_p * t.cg * t.ca;           // Eq. (Rxydot)
   k.r_z_dot = -s.v_p * t.sg;                                  // Eq. (Rzdot)
@@ -56,8 +122,7 @@ Kinematics kinematics(const EngagementState& s) noexcept {
   return k;
 }
 
-Eigen::Vector3d sliding_variables(const EngagementState& s, const Kinematics& k, const LawParams& p) noexcept {
-  const double tan_td = std::tan(p.theta_des);
+Eigen::Vector3d sliding_of(const EngagementState& s, const Kinematics& k, const LawParams& p, double tan_td) noexcept {
   const Gains& g = p.gains;
   Eigen::Vector3d sv;
   sv(0) = k.r_xy_dot + g.k_a * s.r_xy;                                         // S1
@@ -70,10 +135,8 @@ Eigen::Vector3d sliding_variables(const EngagementState& s, const Kinematics& k,
   return sv;
 }
 
-void matrices(const EngagementState& s, const Kinematics& k, const LawParams& p, const Eigen::Vector3d& sv,
-              Eigen::Matrix3d& a, Eigen::Vector3d& b) noexcept {
-  const Trig t = trig_of(s);
-  const double tan_td = std::tan(p.theta_des);
+void matrices_of(const EngagementState& s, const Trig& t, const Kinematics& k, const LawParams& p, double tan_td,
+                 const Eigen::Vector3d& sv, Eigen::Matrix3d& a, Eigen::Vector3d& b) noexcept {
   const Gains& g = p.gains;
   const double vp = s.v_p;
 
@@ -99,32 +162,10 @@ void matrices(const EngagementState& s, const Kinematics& k, const LawParams& p,
          s.v_t * t.ct * los_rate_diff - s.v_t_dot * t.st;
 }
 
-Result check_state(const EngagementState& s, const SingularityGuards& guards) noexcept {
-  if (!all_finite(s)) return Result::ErrorNonFiniteInput;
-  if (s.r_xy < 0.0 || s.v_p < 0.0 || s.v_t < 0.0 || std::abs(s.gamma) > kPi / 2) return Result::ErrorInvalidState;
-  if (s.r_xy < guards.r_xy_min_m) return Result::ErrorRangeTooSmall;
-  if (s.v_p < guards.v_p_min_mps) return Result::ErrorSpeedTooSmall;
-  if (std::cos(s.gamma) < guards.cos_gamma_min) return Result::ErrorFlightPathVertical;
-  return Result::Ok;
-}
-
-Result solve_command(const Eigen::Matrix3d& a, const Eigen::Vector3d& b, double rcond_min,
-                     Eigen::Vector3d& u) noexcept {
-  u.setZero();
-  const Eigen::Matrix3d a_inv = a.inverse();  // fixed-size 3x3: cofactors, no allocation
-  if (!a_inv.allFinite()) return Result::ErrorIllConditioned;
-  const double rcond = 1.0 / (norm1(a) * norm1(a_inv));
-  if (!(rcond >= rcond_min)) return Result::ErrorIllConditioned;
-  const Eigen::Vector3d x = a_inv * b;  // Eq. (input): U = A^-1 B
-  if (!x.allFinite()) return Result::ErrorNonFiniteCommand;
-  u = x;
-  return Result::Ok;
-}
-
-void apply_algorithm1(const EngagementState& s, const Limits& limits, Eigen::Vector3d& u,
-                      std::uint32_t& flags) noexcept {
+void algorithm1_of(const EngagementState& s, const Trig& t, const Limits& limits, Eigen::Vector3d& u,
+                   std::uint32_t& flags) noexcept {
   // Ours, not the paper's: at or below M1, still asked to slow, and heading away from the LOS -> turn toward it.
-  if (limits.turn_around && s.v_p <= limits.v_p_min && u(0) < 0.0 && std::cos(s.alpha_p - s.psi) < 0.0) {
+  if (limits.turn_around && s.v_p <= limits.v_p_min && u(0) < 0.0 && t.ca < 0.0) {
     u(1) = wrap_angle(s.psi - s.alpha_p) >= 0.0 ? limits.alpha_p_dot_max : -limits.alpha_p_dot_max;
     flags |= kFlagTurnAround;
   }
@@ -132,7 +173,7 @@ void apply_algorithm1(const EngagementState& s, const Limits& limits, Eigen::Vec
     u(0) = 0.0;
     flags |= kFlagGuardSpeed;
   }
-  if (std::cos(s.gamma) < limits.cos_gamma_min && u(2) * s.gamma > 0.0) {  // M2 guard
+  if (t.cg < limits.cos_gamma_min && u(2) * s.gamma > 0.0) {  // M2 guard
     u(2) = 0.0;
     flags |= kFlagGuardFlightPath;
   }
@@ -150,27 +191,23 @@ void apply_algorithm1(const EngagementState& s, const Limits& limits, Eigen::Vec
   }
 }
 
-Result evaluate_law(const EngagementState& s, const LawParams& p, LawOutput& out) noexcept {
-  out.status = evaluate_law_into(s, p, out);
-  return out.status;
-}
-
-namespace {
-
 Result evaluate_law_into(const EngagementState& s, const LawParams& p, LawOutput& out) noexcept {
   out.u.setZero();
   out.u_raw.setZero();
   out.sliding.setZero();
   out.kin = Kinematics{};
   out.flags = 0;
-  const Result checked = check_state(s, p.guards);
+  const Result checked = check_domain(s, p.guards);
   if (checked != Result::Ok) return checked;
+  const Trig t = trig_of(s);
+  if (t.cg < p.guards.cos_gamma_min) return Result::ErrorFlightPathVertical;
 
-  out.kin = kinematics(s);
-  out.sliding = sliding_variables(s, out.kin, p);
+  const double tan_td = std::tan(p.theta_des);
+  out.kin = kinematics_of(s, t);
+  out.sliding = sliding_of(s, out.kin, p, tan_td);
   Eigen::Matrix3d a;
   Eigen::Vector3d b;
-  matrices(s, out.kin, p, out.sliding, a, b);
+  matrices_of(s, t, out.kin, p, tan_td, out.sliding, a, b);
   Eigen::Vector3d u;
   const Result solved = solve_command(a, b, p.guards.rcond_min, u);
   if (solved != Result::Ok) {
@@ -182,7 +219,7 @@ Result evaluate_law_into(const EngagementState& s, const LawParams& p, LawOutput
     return solved;
   }
   out.u_raw = u;
-  apply_algorithm1(s, p.limits, u, out.flags);
+  algorithm1_of(s, t, p.limits, u, out.flags);
   out.u = u;
   return Result::Ok;
 }

@@ -114,10 +114,10 @@ class Guidance {
   double stage_start_r_xy_m() const noexcept { return stage_r0_; }
 
  private:
-  LawParams params_for_phase(int phase) const noexcept;
 
   GuidanceConfig config_;
   ConfigCheck check_;
+  LawParams params_[3];  // the law's parameters in phase 0, 1 and 2 (gains filled per step)
   int phase_ = 0;
   int stage_ = 0;
   bool started_ = false;
