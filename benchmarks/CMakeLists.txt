@@ -4,7 +4,11 @@
 add_executable(bench_step bench_step.cpp)
 target_link_libraries(bench_step PRIVATE landguide::core)
 target_compile_features(bench_step PRIVATE cxx_std_17)
-target_compile_options(bench_step PRIVATE -Wall -Wextra)
+if(TARGET landguide_warnings)  # the project's flags (-Wall -Wextra; the strict set with LANDGUIDE_STRICT)
+  target_link_libraries(bench_step PRIVATE landguide_warnings)
+else()
+  target_compile_options(bench_step PRIVATE -Wall -Wextra)
+endif()
 
 # Record how the benchmark (and the core, built with the same flags) was compiled, for the JSON it prints.
 string(TOUPPER "${CMAKE_BUILD_TYPE}" _landguide_bench_bt)

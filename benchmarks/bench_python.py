@@ -9,9 +9,12 @@ Measures
   (d) batch throughput of ``landguide.evaluate_law_batch(states (N, 11), params)``, states/s on one core;
   (e) the reference vectorized over the same N states, states/s, for comparison;
 
-and, when given the path of the C++ benchmark binary (``--cpp-bench``), runs it in the same run so that the
-ratio "reference step / C++ step" compares figures taken minutes apart on the same machine. Writes every figure
-to a JSON file (``--json``) and prints a Markdown table. Nothing here asserts a time: benchmarks measure.
+and, when given the path of the C++ benchmark binary (``--cpp-bench``), runs it in the same run, before and
+after the Python part, so that the ratio "reference step / C++ step" compares figures taken a minute apart on the
+same machine (the ratios use the mean of the two C++ medians; their spread shows the machine's drift). The
+per-call figures (a)-(c) are timed in interleaved rounds, as are (d) and (e), so that a burst of load on a shared
+machine hits them alike. Writes every figure to a JSON file (``--json``) and prints a Markdown table. Nothing
+here asserts a time: benchmarks measure.
 
 Usage::
 
@@ -35,10 +38,15 @@ import time
 import timeit
 from pathlib import Path
 
-import numpy as np
+# One core: numpy's BLAS (used by the reference's batched solve) must not start worker threads that spin on the
+# other core and steal time from whatever is timed next. Set before numpy is imported; an explicit setting wins.
+for _var in ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS", "MKL_NUM_THREADS"):
+    os.environ.setdefault(_var, "1")
 
-import landguide as lg
-from landguide import reference as ref
+import numpy as np  # noqa: E402
+
+import landguide as lg  # noqa: E402
+from landguide import reference as ref  # noqa: E402
 
 # The paper's Table 1 (phase 1 / one-phase) and Table 2 (phase 2) gains, and Algorithm 1's constants (Section IV).
 G1 = {"k_a": 0.015, "k_b": 0.045, "k_c": 0.03, "k_1": 0.0914, "k_2": 0.1297, "k_3": 0.0169}
@@ -95,54 +103,53 @@ def reference_guidance(multistage: bool) -> "ref.ReferenceGuidance":
 # Timing
 
 
-def per_call_ns(fn, repeats: int, min_time_s: float) -> dict:
-    """ns per call of fn(): `repeats` timeit repeats of `number` calls each (number chosen so one repeat takes at
-    least min_time_s); median and min over the repeats. timeit turns the garbage collector off while timing."""
-    timer = timeit.Timer(fn)
+def _calibrate(timer: timeit.Timer, min_time_s: float) -> int:
+    """Calls per timeit repeat so that one repeat takes at least min_time_s."""
     number = 1
     while True:
         t = timer.timeit(number)
         if t >= min_time_s or number >= 10_000_000:
-            break
+            return number
         number = max(number * 2, int(number * min_time_s / max(t, 1e-9) * 1.1))
-    runs = [t / number * 1e9 for t in timer.repeat(repeats, number)]
-    return {"median_ns": statistics.median(runs), "min_ns": min(runs), "max_ns": max(runs), "repeats": repeats,
-            "number": number, "runs_ns": runs}
 
 
-def loop_ns(fn, items, repeats: int) -> dict:
-    """ns per item of `for x in items: fn(x)` (Python loop overhead included), median over repeats."""
-    runs = []
-    gc_was = gc.isenabled()
-    gc.disable()
-    try:
-        for _ in range(repeats):
-            t0 = time.perf_counter()
-            for x in items:
-                fn(x)
-            runs.append((time.perf_counter() - t0) / len(items) * 1e9)
-    finally:
-        if gc_was:
-            gc.enable()
-    return {"median_ns": statistics.median(runs), "min_ns": min(runs), "max_ns": max(runs), "repeats": repeats,
-            "items": len(items), "runs_ns": runs}
-
-
-def throughput(fn, n: int, repeats: int) -> dict:
-    """States per second of fn() over n states: median over repeats of wall time; CPU time reported beside it."""
-    walls, cpus = [], []
+def interleaved_per_call(fns: dict, repeats: int, min_time_s: float) -> dict:
+    """ns per call of each fn(): `repeats` rounds, each timing `number` calls of every fn in turn (timeit, garbage
+    collector off while timing), so a burst of load on the machine hits every fn alike. Median and min over the
+    rounds."""
+    timers = {k: timeit.Timer(f) for k, f in fns.items()}
+    numbers = {k: _calibrate(t, min_time_s) for k, t in timers.items()}
+    runs: dict = {k: [] for k in fns}
     for _ in range(repeats):
-        gc.collect()
-        c0, t0 = time.process_time(), time.perf_counter()
-        out = fn()
-        t1, c1 = time.perf_counter(), time.process_time()
-        walls.append(t1 - t0)
-        cpus.append(c1 - c0)
-        del out
-    med = statistics.median(walls)
-    return {"median_s": med, "min_s": min(walls), "max_s": max(walls), "states_per_s": n / med,
-            "best_states_per_s": n / min(walls), "cpu_over_wall": statistics.median(cpus) / med, "repeats": repeats,
-            "n": n, "runs_s": walls}
+        for k, t in timers.items():
+            runs[k].append(t.timeit(numbers[k]) / numbers[k] * 1e9)
+    return {k: {"median_ns": statistics.median(v), "min_ns": min(v), "max_ns": max(v), "repeats": repeats,
+                "number": numbers[k], "runs_ns": v} for k, v in runs.items()}
+
+
+def interleaved_throughput(fns: dict, n: int, repeats: dict) -> dict:
+    """States per second of each fn() over n states, in rounds (each fn once per round while it has repeats
+    left): median of the wall times; the process's CPU time over wall time beside it (1.0: one core, busy)."""
+    walls: dict = {k: [] for k in fns}
+    cpus: dict = {k: [] for k in fns}
+    for i in range(max(repeats.values())):
+        for k, fn in fns.items():
+            if i >= repeats[k]:
+                continue
+            gc.collect()
+            c0, t0 = time.process_time(), time.perf_counter()
+            out = fn()
+            t1, c1 = time.perf_counter(), time.process_time()
+            del out
+            walls[k].append(t1 - t0)
+            cpus[k].append(c1 - c0)
+    res = {}
+    for k in fns:
+        med = statistics.median(walls[k])
+        res[k] = {"median_s": med, "min_s": min(walls[k]), "max_s": max(walls[k]), "states_per_s": n / med,
+                  "best_states_per_s": n / min(walls[k]), "cpu_over_wall": statistics.median(cpus[k]) / med,
+                  "repeats": repeats[k], "n": n, "runs_s": walls[k]}
+    return res
 
 
 # ---------------------------------------------------------------------------------------------------------------
@@ -201,6 +208,7 @@ def environment() -> dict:
         "cpu_model": model,
         "nproc": os.cpu_count(),
         "affinity": sorted(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity") else None,
+        "blas_threads": {v: os.environ.get(v) for v in ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS", "MKL_NUM_THREADS")},
     }
 
 
@@ -246,6 +254,8 @@ def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("--cpp-bench", help="path of the bench_step binary; run in the same run for the ratios")
     ap.add_argument("--cpp-args", default="", help="extra arguments for bench_step, e.g. '--pin 1'")
+    ap.add_argument("--cpp-once", action="store_true",
+                    help="run bench_step only before the Python part (default: before and after)")
     ap.add_argument("--json", help="write the results here")
     ap.add_argument("--n-batch", type=int, default=1_000_000, help="states of the batch benchmark (default 1e6)")
     ap.add_argument("--batch-repeats", type=int, default=7)
@@ -274,8 +284,8 @@ def main(argv=None) -> int:
 
     # --- C++ first (nothing of ours allocated yet).
     cpp = None
+    extra = args.cpp_args.split()
     if args.cpp_bench:
-        extra = args.cpp_args.split()
         if args.pin is not None and "--pin" not in extra:
             extra += ["--pin", str(args.pin)]
         print(f"running {args.cpp_bench} {' '.join(extra)} ...", file=sys.stderr)
@@ -289,74 +299,99 @@ def main(argv=None) -> int:
     state = lg.EngagementState.from_array(s_arr)
     state_dict = {f: float(v) for f, v in zip(lg.STATE_FIELDS, s_arr)}
     params = lg.LawParams(surface=lg.Surface.OnePhase, gains=lg.Gains(**G1))
+    th, ze, xi = np.pi / 4, 0.0, 0.0
 
     # (a) Guidance.step through the bindings. Same state each call: after the first step no new stage starts,
-    # so this is the binding cost plus a non-re-tuning step.
+    # so this is the binding cost plus a non-re-tuning step. The loop variant walks 4096 random states.
     g_default = lg.Guidance()
     g_fixed = lg.Guidance(fixed_config())
-    g_default.step(state)
-    g_fixed.step(state)
-    print("timing (a) Guidance.step ...", file=sys.stderr)
-    py["step_default"] = per_call_ns(lambda: g_default.step(state), args.repeats, args.min_time)
-    py["step_fixed"] = per_call_ns(lambda: g_fixed.step(state), args.repeats, args.min_time)
-    state_objs = [lg.EngagementState.from_array(row) for row in states]
     g_loop = lg.Guidance(fixed_config())
-    py["step_fixed_loop_random"] = loop_ns(g_loop.step, state_objs, max(3, args.repeats // 3))
+    state_objs = [lg.EngagementState.from_array(row) for row in states]
+    loop_step = g_loop.step
 
-    # (b) evaluate_law.
-    print("timing (b) evaluate_law ...", file=sys.stderr)
-    py["evaluate_law"] = per_call_ns(lambda: lg.evaluate_law(state, params), args.repeats, args.min_time)
+    def step_loop():
+        for x in state_objs:
+            loop_step(x)
 
-    # (c) reference on one scalar state.
-    print("timing (c) reference.law ...", file=sys.stderr)
-    th, ze, xi = np.pi / 4, 0.0, 0.0
+    # (c) the reference on one scalar state, and its guidance mirror.
+    rg_fixed = reference_guidance(multistage=False)
+    rg_default = reference_guidance(multistage=True)
     ref_out = ref.law(state_dict, G1, "one_phase", th, ze, xi, 3, 5, LIMITS)
     core_out = lg.evaluate_law(state, params)
     py["reference_law_vs_core_max_abs_du"] = float(np.max(np.abs(np.asarray(ref_out["u"]) - np.asarray(core_out.u))))
-    rep_ref = max(5, args.repeats // 2)
-    py["reference_law"] = per_call_ns(lambda: ref.law(state_dict, G1, "one_phase", th, ze, xi, 3, 5, LIMITS),
-                                      rep_ref, args.min_time)
-    rg_fixed = reference_guidance(multistage=False)
-    rg_default = reference_guidance(multistage=True)
-    rg_fixed.step(state_dict)
-    rg_default.step(state_dict)
-    py["reference_guidance_step_fixed"] = per_call_ns(lambda: rg_fixed.step(state_dict), rep_ref, args.min_time)
-    py["reference_guidance_step_default"] = per_call_ns(lambda: rg_default.step(state_dict), rep_ref, args.min_time)
 
-    # (d) batch throughput.
+    # (d') evaluate_law_batch on 4096 states (480 KB of outputs, reused memory), beside (d) below.
+    small = np.ascontiguousarray(states)
+
+    calls = {
+        "step_default": lambda: g_default.step(state),
+        "step_fixed": lambda: g_fixed.step(state),
+        "step_fixed_loop_random": step_loop,
+        "evaluate_law": lambda: lg.evaluate_law(state, params),
+        "batch_4096": lambda: lg.evaluate_law_batch(small, params),
+        "reference_law": lambda: ref.law(state_dict, G1, "one_phase", th, ze, xi, 3, 5, LIMITS),
+        "reference_guidance_step_fixed": lambda: rg_fixed.step(state_dict),
+        "reference_guidance_step_default": lambda: rg_default.step(state_dict),
+    }
+    for fn in calls.values():  # first calls: the stateful objects take their first stage here
+        fn()
+    print(f"timing (a), (b), (c) interleaved: {', '.join(calls)} ...", file=sys.stderr)
+    py.update(interleaved_per_call(calls, args.repeats, args.min_time))
+    for key in ("median_ns", "min_ns", "max_ns"):
+        py["step_fixed_loop_random"][key] /= len(state_objs)
+    py["step_fixed_loop_random"]["runs_ns"] = [v / len(state_objs) for v in py["step_fixed_loop_random"]["runs_ns"]]
+    py["step_fixed_loop_random"]["items"] = len(state_objs)
+    py["batch_4096"]["n"] = len(small)
+    py["batch_4096"]["states_per_s"] = len(small) / (py["batch_4096"]["median_ns"] * 1e-9)
+
+    # (d) batch throughput and (e) the vectorized reference, interleaved.
     n = args.n_batch
-    print(f"timing (d) evaluate_law_batch, N = {n} ...", file=sys.stderr)
     big = random_states(n, args.seed + 7)
+    cols = {f: big[:, j] for j, f in enumerate(lg.STATE_FIELDS)}
     lg.evaluate_law_batch(big[:1000], params)  # warm-up
-    py["batch"] = throughput(lambda: lg.evaluate_law_batch(big, params), n, args.batch_repeats)
-    core_batch = lg.evaluate_law_batch(big, params)
-    py["batch_ok_fraction"] = float(np.mean(core_batch["status"] == 0))
-
-    # (e) the reference vectorized over the same N states.
+    batch_fns = {"batch": lambda: lg.evaluate_law_batch(big, params)}
+    reps = {"batch": args.batch_repeats}
     if not args.no_ref_batch:
-        print(f"timing (e) reference.law vectorized, N = {n} ...", file=sys.stderr)
-        cols = {f: big[:, j] for j, f in enumerate(lg.STATE_FIELDS)}
-        py["reference_batch"] = throughput(lambda: ref.law(cols, G1, "one_phase", th, ze, xi, 3, 5, LIMITS), n,
-                                           args.ref_batch_repeats)
+        batch_fns["reference_batch"] = lambda: ref.law(cols, G1, "one_phase", th, ze, xi, 3, 5, LIMITS)
+        reps["reference_batch"] = args.ref_batch_repeats
+    print(f"timing (d), (e) interleaved, N = {n} ...", file=sys.stderr)
+    py.update(interleaved_throughput(batch_fns, n, reps))
+    core_batch = lg.evaluate_law_batch(big, params)
+    ok = core_batch["status"] == 0
+    py["batch_ok_fraction"] = float(np.mean(ok))
+    if not args.no_ref_batch:
         ref_big = ref.law(cols, G1, "one_phase", th, ze, xi, 3, 5, LIMITS)
-        ok = core_batch["status"] == 0
         py["reference_batch_vs_core_max_abs_du"] = float(np.max(np.abs(ref_big["u"][ok] - core_batch["u"][ok])))
-        del ref_big, cols
-    del big, core_batch
+        del ref_big
+    del big, cols, core_batch
 
-    # --- Ratios (same run).
+    # --- C++ again: the spread of the two C++ runs brackets the drift of the machine during the Python part.
+    if args.cpp_bench and not args.cpp_once:
+        print(f"running {args.cpp_bench} again ...", file=sys.stderr)
+        results["cpp_after"] = run_cpp(args.cpp_bench, extra)
+
+    # --- Ratios (same run): the reference against the mean of the C++ medians before and after.
     r = results["ratios"]
     ref_ns = py["reference_law"]["median_ns"]
     if cpp is not None:
-        c = cpp["cases"]
-        r["reference_law_over_cpp_step_default_track"] = ref_ns / c["step_default_track"]["batch"]["median_ns"]
-        r["reference_law_over_cpp_step_default_random"] = ref_ns / c["step_default_random"]["batch"]["median_ns"]
-        r["reference_law_over_cpp_step_fixed_random"] = ref_ns / c["step_fixed_random"]["batch"]["median_ns"]
-        r["reference_law_over_cpp_evaluate_law"] = ref_ns / c["evaluate_law_random"]["batch"]["median_ns"]
-        r["reference_guidance_over_cpp_step_default_track"] = (
-            py["reference_guidance_step_default"]["median_ns"] / c["step_default_track"]["batch"]["median_ns"])
-        r["python_step_over_cpp_step_default_track"] = (
-            py["step_default"]["median_ns"] / c["step_default_track"]["batch"]["median_ns"])
+        def cpp_ns(case: str) -> float:
+            vals = [cpp["cases"][case]["batch"]["median_ns"]]
+            if results.get("cpp_after"):
+                vals.append(results["cpp_after"]["cases"][case]["batch"]["median_ns"])
+            return statistics.fmean(vals)
+
+        r["cpp_median_ns_used"] = {k: cpp_ns(k) for k in cpp["cases"]}
+        have = cpp["cases"]  # all six unless bench_step ran with --only
+        for name, num, case in (
+                ("reference_law_over_cpp_step_default_track", ref_ns, "step_default_track"),
+                ("reference_law_over_cpp_step_default_random", ref_ns, "step_default_random"),
+                ("reference_law_over_cpp_step_fixed_random", ref_ns, "step_fixed_random"),
+                ("reference_law_over_cpp_evaluate_law", ref_ns, "evaluate_law_random"),
+                ("reference_guidance_over_cpp_step_default_track", py["reference_guidance_step_default"]["median_ns"],
+                 "step_default_track"),
+                ("python_step_over_cpp_step_default_track", py["step_default"]["median_ns"], "step_default_track")):
+            if case in have:
+                r[name] = num / cpp_ns(case)
     if "reference_batch" in py:
         r["batch_over_reference_batch"] = py["batch"]["states_per_s"] / py["reference_batch"]["states_per_s"]
 
@@ -387,6 +422,8 @@ def markdown(res: dict) -> str:
                            ("step_fixed_track", "C++ `Guidance::step`, fixed gains, approach tracks"),
                            ("evaluate_law_random", "C++ `evaluate_law`, random states"),
                            ("select_gains_random", "C++ `select_gains` (cost of a stage switch)")):
+            if key not in c:
+                continue
             b, k = c[key]["batch"], c[key]["call_net"]
             is_step = key.startswith("step_default")
             target = f"<= {TARGET_CPP_STEP_NS:.0f} ns" if is_step else "-"
@@ -394,6 +431,13 @@ def markdown(res: dict) -> str:
             rows.append((label, f"{b['median_ns']:.0f} ns (p99 {b['p99_ns']:.0f}; per call {k['median_ns']:.0f}, "
                                 f"p99 {k['p99_ns']:.0f})", target, met))
         rows.append(("steady_clock::now() pair (subtracted from per-call)", f"{oh:.0f} ns", "-", "-"))
+        after = res.get("cpp_after")
+        if after:
+            a = after["cases"]
+            parts = [f"{label} {a[key]['batch']['median_ns']:.0f} ns"
+                     for key, label in (("step_default_track", "tracks"), ("step_default_random", "random"),
+                                        ("evaluate_law_random", "evaluate_law")) if key in a]
+            rows.append(("C++ rerun after the Python part (drift check)", ", ".join(parts), "-", "-"))
     for key, label in (("step_default", "Python `Guidance.step(state)`, default config"),
                        ("step_fixed", "Python `Guidance.step(state)`, fixed gains")):
         v = py[key]["median_ns"]
@@ -407,6 +451,9 @@ def markdown(res: dict) -> str:
                  f"({b['median_s'] * 1e3:.0f} ms; cpu/wall {b['cpu_over_wall']:.2f})",
                  f">= {TARGET_BATCH_STATES_PER_S / 1e6:.0f} M states/s",
                  _met(b["states_per_s"] >= TARGET_BATCH_STATES_PER_S)))
+    b4 = py["batch_4096"]
+    rows.append((f"`evaluate_law_batch`, N = {b4['n']:,} (outputs stay in cache)",
+                 f"{b4['states_per_s'] / 1e6:.2f} M states/s", "-", "-"))
     rows.append(("reference `law` on one scalar state", f"{py['reference_law']['median_ns'] / 1e3:.0f} us", "-", "-"))
     rows.append(("reference `ReferenceGuidance.step`, default config",
                  f"{py['reference_guidance_step_default']['median_ns'] / 1e3:.0f} us", "-", "-"))
@@ -414,7 +461,7 @@ def markdown(res: dict) -> str:
         rb = py["reference_batch"]
         rows.append((f"reference `law` vectorized, N = {rb['n']:,}", f"{rb['states_per_s'] / 1e6:.2f} M states/s", "-",
                      "-"))
-    if "reference_law_over_cpp_step_default_track" in r:
+    if any(k.startswith("reference_") and k.endswith(("_track", "_random", "_law")) for k in r):
         for key, label in (("reference_law_over_cpp_step_default_track",
                             "reference `law` / C++ step (default config, tracks)"),
                            ("reference_law_over_cpp_step_default_random",
@@ -422,6 +469,8 @@ def markdown(res: dict) -> str:
                            ("reference_law_over_cpp_evaluate_law", "reference `law` / C++ `evaluate_law`"),
                            ("reference_guidance_over_cpp_step_default_track",
                             "`ReferenceGuidance.step` / C++ step (default, tracks)")):
+            if key not in r:
+                continue
             rows.append((label, f"{r[key]:,.0f}x", f">= {TARGET_REF_OVER_CPP:.0f}x",
                          _met(r[key] >= TARGET_REF_OVER_CPP)))
     if "batch_over_reference_batch" in r:

@@ -2,11 +2,11 @@
 //
 // Cases (every one on a set of states generated before timing, deterministic from --seed):
 //   step_default_random  Guidance::step, default config (two-phase, multi-stage), independent random states.
-//                        Consecutive random states are far apart, so almost every step starts a new stage
-//                        and runs select_gains: the worst case of the default config, not its usual cost.
+//                        Consecutive random states are far apart, so two steps in three start a new stage
+//                        and run select_gains: the worst case of the default config, not its usual cost.
 //   step_default_track   Guidance::step, default config, on synthetic approaches (engagements of --batch steps
 //                        with r_xy shrinking geometrically from 20..100 m to 1..2 m, reset() at each start):
-//                        stages switch as in flight (about 8 per engagement), phase 1 -> 2 once.
+//                        stages switch as in flight (about 6 per engagement), phase 1 -> 2 once.
 //   step_fixed_random    Guidance::step, fixed gains (two-phase, the paper's Table 1/2 gains), random states.
 //   step_fixed_track     Guidance::step, fixed gains, the synthetic approaches.
 //   evaluate_law_random  evaluate_law, one-phase surface with the Table 1 gains, random states.
@@ -18,6 +18,8 @@
 //   per-call  time every call with its own pair of clock reads, --calls calls. The pair's own cost (clock
 //             overhead) is measured the same way around nothing and reported; "net" figures subtract its
 //             median. Per-call figures are quantised by the clock (vDSO clock_gettime, ns resolution).
+// Cases are interleaved: one batch of each case in turn, --samples rounds; then chunks of 1000 single calls of
+// each case (and of the empty case) in turn. On a shared machine a burst of load then hits every case alike.
 //
 // Output: a human-readable table on stderr, one JSON line on stdout (and in --json PATH if given).
 // Benchmarks measure; they assert nothing about time.
@@ -28,6 +30,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -202,57 +205,59 @@ struct CaseResult {
   double ok_fraction = 0, stage_switch_fraction = 0, phase2_fraction = 0;
 };
 
-// Times `body(i)` (i cycling over n_states) as batches and as individual calls.
+// A timed case: `body(i)` on state i, i cycling over the states. Cases are timed in rounds (one batch of every
+// case, then the next batch of every case; then chunks of single calls likewise) so that every case sees the same
+// machine: on a shared, noisy host a burst of load then hits all cases alike rather than one of them.
+class TimedCase {
+ public:
+  virtual ~TimedCase() = default;
+  virtual void warm(int steps) = 0;
+  //! ns per call of one batch of `batch` consecutive calls.
+  virtual double batch(int batch) = 0;
+  //! `count` individually timed calls, ns each, appended to `out`.
+  virtual void calls(int count, std::vector<double>& out) = 0;
+  //! Start the next timing phase at state 0.
+  virtual void rewind() = 0;
+};
+
 template <typename Body>
-void time_case(const Options& o, int n_states, Body&& body, CaseResult& r) {
-  int idx = 0;
-  auto next = [&]() {
-    const int i = idx;
-    idx = (idx + 1 == n_states) ? 0 : idx + 1;
+class TimedBody final : public TimedCase {
+ public:
+  TimedBody(int n_states, Body body) : n_(n_states), body_(std::move(body)) {}
+  void warm(int steps) override {
+    for (int k = 0; k < steps; ++k) body_(next());
+  }
+  double batch(int batch) override {
+    const Clock::time_point t0 = Clock::now();
+    for (int k = 0; k < batch; ++k) body_(next());
+    const Clock::time_point t1 = Clock::now();
+    return static_cast<double>(ns_between(t0, t1)) / batch;
+  }
+  void calls(int count, std::vector<double>& out) override {
+    for (int c = 0; c < count; ++c) {
+      const int i = next();
+      const Clock::time_point t0 = Clock::now();
+      body_(i);
+      const Clock::time_point t1 = Clock::now();
+      out.push_back(static_cast<double>(ns_between(t0, t1)));
+    }
+  }
+  void rewind() override { idx_ = 0; }
+
+ private:
+  int next() {
+    const int i = idx_;
+    idx_ = (idx_ + 1 == n_) ? 0 : idx_ + 1;
     return i;
-  };
-  for (int w = 0; w < o.warmup_batches; ++w)
-    for (int k = 0; k < o.batch; ++k) body(next());
+  }
+  int n_;
+  int idx_ = 0;
+  Body body_;
+};
 
-  // Batches: every batch starts at a multiple of --batch (a whole engagement for the track cases).
-  std::vector<double> per_step;
-  per_step.reserve(static_cast<std::size_t>(o.samples));
-  idx = 0;
-  for (int s = 0; s < o.samples; ++s) {
-    const Clock::time_point t0 = Clock::now();
-    for (int k = 0; k < o.batch; ++k) body(next());
-    const Clock::time_point t1 = Clock::now();
-    per_step.push_back(static_cast<double>(ns_between(t0, t1)) / o.batch);
-  }
-  r.batch = summarize(std::move(per_step));
-
-  // Individually timed calls.
-  std::vector<double> calls;
-  calls.reserve(static_cast<std::size_t>(o.calls));
-  idx = 0;
-  for (int c = 0; c < o.calls; ++c) {
-    const int i = next();
-    const Clock::time_point t0 = Clock::now();
-    body(i);
-    const Clock::time_point t1 = Clock::now();
-    calls.push_back(static_cast<double>(ns_between(t0, t1)));
-  }
-  r.call_raw = summarize(std::move(calls));
-}
-
-Summary clock_overhead(int n) {
-  std::vector<double> v;
-  v.reserve(static_cast<std::size_t>(n));
-  for (int i = 0; i < 10000; ++i) {
-    Clock::time_point a = Clock::now();
-    escape(a);
-  }
-  for (int i = 0; i < n; ++i) {
-    const Clock::time_point t0 = Clock::now();
-    const Clock::time_point t1 = Clock::now();
-    v.push_back(static_cast<double>(ns_between(t0, t1)));
-  }
-  return summarize(std::move(v));
+template <typename Body>
+std::unique_ptr<TimedCase> make_case(int n_states, Body body) {
+  return std::make_unique<TimedBody<Body>>(n_states, std::move(body));
 }
 
 GuidanceConfig fixed_config() {
@@ -335,6 +340,13 @@ Options parse(int argc, char** argv) {
       if (i + 1 >= argc) usage(argv[0]);
       return argv[++i];
     };
+    if (!std::strcmp(a, "--help") || !std::strcmp(a, "-h")) {
+      std::printf("usage: %s [--states N] [--batch N] [--samples N] [--calls N] [--seed S] [--pin CPU] [--json PATH]"
+                  " [--only CASE]\n  defaults: --states 4096 --batch 256 --samples 4000 --calls 200000\n"
+                  "  cases: step_default_random step_default_track step_fixed_random step_fixed_track\n"
+                  "         evaluate_law_random select_gains_random\n", argv[0]);
+      std::exit(0);
+    }
     if (!std::strcmp(a, "--states")) o.states = std::atoi(value());
     else if (!std::strcmp(a, "--batch")) o.batch = std::atoi(value());
     else if (!std::strcmp(a, "--samples")) o.samples = std::atoi(value());
@@ -360,7 +372,7 @@ int main(int argc, char** argv) {
   if (o.pin_cpu >= 0) {
     cpu_set_t set;
     CPU_ZERO(&set);
-    CPU_SET(o.pin_cpu, &set);
+    CPU_SET(static_cast<std::size_t>(o.pin_cpu), &set);
     if (sched_setaffinity(0, sizeof(set), &set) != 0) std::perror("sched_setaffinity");
   }
 #endif
@@ -370,18 +382,22 @@ int main(int argc, char** argv) {
   const int n = o.states;
   const int len = o.batch;
 
-  const Summary overhead = clock_overhead(1000000);
   std::vector<CaseResult> cases;
+  std::vector<std::unique_ptr<TimedCase>> timed;
   auto want = [&](const char* name) { return o.only.empty() || o.only == name; };
 
   Guidance g_default{GuidanceConfig{}};
   Guidance g_fixed{fixed_config()};
+  Guidance g_default_track{GuidanceConfig{}};
+  Guidance g_fixed_track{fixed_config()};
   if (!g_default.ok() || !g_fixed.ok()) {
     std::fprintf(stderr, "invalid config: %s\n", g_default.ok() ? g_fixed.config_check().message
                                                                 : g_default.config_check().message);
     return 1;
   }
+  double acc = 0.0;  // everything computed is summed here and written to g_sink at the end
   Command cmd;
+  LawOutput law_out;
 
   auto guidance_case = [&](const char* name, const char* desc, Guidance& g, const std::vector<EngagementState>& st,
                            bool track) {
@@ -390,26 +406,26 @@ int main(int argc, char** argv) {
     r.name = name;
     r.description = desc;
     census(st, track ? len : 0, g, r);
-    double acc = 0.0;
-    g.reset();
-    time_case(o, n, [&](int i) {
-      if (track && i % len == 0) g.reset();
-      g.step(st[static_cast<std::size_t>(i)], cmd);
+    cases.push_back(r);
+    const EngagementState* states = st.data();
+    Guidance* gp = &g;
+    timed.push_back(make_case(n, [gp, states, track, len, &cmd, &acc](int i) {
+      if (track && i % len == 0) gp->reset();
+      gp->step(states[i], cmd);
       escape(cmd);
       acc += cmd.v_p_dot + cmd.alpha_p_dot + cmd.gamma_dot;
-    }, r);
-    g_sink = g_sink + acc;
-    cases.push_back(r);
+    }));
   };
 
   guidance_case("step_default_random",
                 "Guidance::step, default config (two-phase, multi-stage), independent random states", g_default, rnd,
                 false);
   guidance_case("step_default_track",
-                "Guidance::step, default config, synthetic approaches (reset per engagement)", g_default, trk, true);
+                "Guidance::step, default config, synthetic approaches (reset per engagement)", g_default_track, trk,
+                true);
   guidance_case("step_fixed_random", "Guidance::step, fixed gains (two-phase, Table 1/2), random states", g_fixed,
                 rnd, false);
-  guidance_case("step_fixed_track", "Guidance::step, fixed gains, synthetic approaches", g_fixed, trk, true);
+  guidance_case("step_fixed_track", "Guidance::step, fixed gains, synthetic approaches", g_fixed_track, trk, true);
 
   LawParams law_params;
   law_params.surface = Surface::OnePhase;
@@ -418,36 +434,64 @@ int main(int argc, char** argv) {
     CaseResult r;
     r.name = "evaluate_law_random";
     r.description = "evaluate_law, one-phase surface, Table 1 gains, random states";
-    LawOutput out;
     std::size_t ok = 0;
-    for (const EngagementState& s : rnd) ok += evaluate_law(s, law_params, out) == Result::Ok;
+    for (const EngagementState& s : rnd) ok += evaluate_law(s, law_params, law_out) == Result::Ok;
     r.ok_fraction = static_cast<double>(ok) / static_cast<double>(rnd.size());
-    double acc = 0.0;
-    time_case(o, n, [&](int i) {
-      evaluate_law(rnd[static_cast<std::size_t>(i)], law_params, out);
-      escape(out);
-      acc += out.u(0) + out.u(1) + out.u(2);
-    }, r);
-    g_sink = g_sink + acc;
     cases.push_back(r);
+    const EngagementState* states = rnd.data();
+    const LawParams* pp = &law_params;
+    timed.push_back(make_case(n, [states, pp, &law_out, &acc](int i) {
+      evaluate_law(states[i], *pp, law_out);
+      escape(law_out);
+      acc += law_out.u(0) + law_out.u(1) + law_out.u(2);
+    }));
   }
+  LawParams p1 = law_params;
+  p1.surface = Surface::Phase1;
+  const GainFactors factors;
   if (want("select_gains_random")) {
     CaseResult r;
     r.name = "select_gains_random";
     r.description = "select_gains alone (the extra work of a stage switch), phase-1 surface, random states";
-    LawParams p = law_params;
-    p.surface = Surface::Phase1;
-    const GainFactors factors;
-    double acc = 0.0;
-    time_case(o, n, [&](int i) {
-      Gains gg = select_gains(rnd[static_cast<std::size_t>(i)], p, factors, 3.0);
+    r.ok_fraction = 1.0;
+    cases.push_back(r);
+    const EngagementState* states = rnd.data();
+    const LawParams* pp = &p1;
+    const GainFactors* fp = &factors;
+    timed.push_back(make_case(n, [states, pp, fp, &acc](int i) {
+      Gains gg = select_gains(states[i], *pp, *fp, 3.0);
       escape(gg);
       acc += gg.k_1 + gg.k_2 + gg.k_3;
-    }, r);
-    r.ok_fraction = 1.0;
-    g_sink = g_sink + acc;
-    cases.push_back(r);
+    }));
   }
+  // The clock's own cost: the same pair of reads around nothing.
+  std::unique_ptr<TimedCase> empty = make_case(n, [](int) {});
+
+  // Warm-up, then the batches in rounds.
+  for (auto& t : timed) t->warm(o.warmup_batches * o.batch);
+  std::vector<std::vector<double>> batch_ns(timed.size()), call_ns(timed.size());
+  for (auto& v : batch_ns) v.reserve(static_cast<std::size_t>(o.samples));
+  for (auto& t : timed) t->rewind();
+  for (int s = 0; s < o.samples; ++s)
+    for (std::size_t c = 0; c < timed.size(); ++c) batch_ns[c].push_back(timed[c]->batch(o.batch));
+
+  // Single calls in rounds of `chunk`, the empty case (clock overhead) among them.
+  std::vector<double> overhead_ns;
+  overhead_ns.reserve(static_cast<std::size_t>(o.calls));
+  for (auto& v : call_ns) v.reserve(static_cast<std::size_t>(o.calls));
+  for (auto& t : timed) t->rewind();
+  const int chunk = 1000;
+  for (int done = 0; done < o.calls; done += chunk) {
+    const int count = std::min(chunk, o.calls - done);
+    empty->calls(count, overhead_ns);
+    for (std::size_t c = 0; c < timed.size(); ++c) timed[c]->calls(count, call_ns[c]);
+  }
+  const Summary overhead = summarize(std::move(overhead_ns));
+  for (std::size_t c = 0; c < timed.size(); ++c) {
+    cases[c].batch = summarize(std::move(batch_ns[c]));
+    cases[c].call_raw = summarize(std::move(call_ns[c]));
+  }
+  g_sink = g_sink + acc;
 
   // Human-readable table.
   std::fprintf(stderr, "bench_step: landguide %s, %s, %s [%s], %d states, batches of %d x %d, %d single calls\n",

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Builds the C++ benchmark, runs it and the Python benchmarks in one run, writes benchmarks/results/core.json
-# (every figure) and benchmarks/results/core.md (the Markdown table).
+# (every figure), benchmarks/results/core.md (the Markdown table) and benchmarks/results/machine.txt (lscpu, nproc,
+# free -h, compiler, Python, date).
 #
 # Needs: cmake >= 3.18, a C++17 compiler, Eigen 3 (system package, or cmeel-eigen in $PYTHON), and landguide
 # installed in the active Python (`pip install .`). Run from anywhere:
@@ -30,20 +31,39 @@ if ! "$PYTHON" -c "import landguide" >/dev/null 2>&1; then
 fi
 
 echo "== configure and build bench_step (Release) in $BUILD_DIR" >&2
-cmake -S . -B "$BUILD_DIR" -DLANDGUIDE_BUILD_BENCHMARKS=ON -DCMAKE_BUILD_TYPE=Release \
-  -DPython_EXECUTABLE="$PYTHON" >/dev/null
+# Python_EXECUTABLE is only read when Eigen comes from cmeel-eigen (cmake/LandguideFindEigen.cmake); the configure
+# log (with CMake's "not used" notice otherwise) is shown only on failure.
+configure() {
+  local log
+  log="$(mktemp)"
+  if ! cmake "$@" >"$log" 2>&1; then cat "$log" >&2; rm -f "$log"; exit 1; fi
+  rm -f "$log"
+}
+configure -S . -B "$BUILD_DIR" -DLANDGUIDE_BUILD_BENCHMARKS=ON -DCMAKE_BUILD_TYPE=Release \
+  -DPython_EXECUTABLE="$PYTHON"
 cmake --build "$BUILD_DIR" --target bench_step --parallel "$JOBS"
 BENCH="$BUILD_DIR/benchmarks/bench_step"
 
 mkdir -p "$RESULTS"
+{
+  echo "date: $(date)"
+  echo "command: benchmarks/run.sh $*"
+  echo "nproc: $(nproc 2>/dev/null || echo '?')"
+  CXX_USED="$(sed -n 's/^CMAKE_CXX_COMPILER:[A-Z]*=//p' "$BUILD_DIR/CMakeCache.txt" | head -n 1)"
+  echo "compiler: ${CXX_USED:-?} ($("${CXX_USED:-c++}" --version 2>/dev/null | head -n 1))"
+  echo "python: $("$PYTHON" -c 'import sys, numpy, landguide; print(sys.version.split()[0], "numpy", numpy.__version__, "landguide", landguide.__version__)')"
+  echo "loadavg: $(cat /proc/loadavg 2>/dev/null || echo '?')"
+  echo; lscpu 2>/dev/null || true
+  echo; free -h 2>/dev/null || true
+} >"$RESULTS/machine.txt"
 echo "== run (C++ then Python, one run)" >&2
 "$PYTHON" benchmarks/bench_python.py --cpp-bench "$BENCH" --json "$RESULTS/core.json" "$@" | tee "$RESULTS/core.md"
 
 if [[ "${BENCH_NATIVE:-0}" == "1" ]]; then
   echo "== -march=native build of bench_step in $BUILD_DIR-native" >&2
-  cmake -S . -B "$BUILD_DIR-native" -DLANDGUIDE_BUILD_BENCHMARKS=ON -DCMAKE_BUILD_TYPE=Release \
-    -DCMAKE_CXX_FLAGS=-march=native -DPython_EXECUTABLE="$PYTHON" >/dev/null
+  configure -S . -B "$BUILD_DIR-native" -DLANDGUIDE_BUILD_BENCHMARKS=ON -DCMAKE_BUILD_TYPE=Release \
+    -DCMAKE_CXX_FLAGS=-march=native -DPython_EXECUTABLE="$PYTHON"
   cmake --build "$BUILD_DIR-native" --target bench_step --parallel "$JOBS"
   "$BUILD_DIR-native/benchmarks/bench_step" --json "$RESULTS/core-native.json" >/dev/null
 fi
-echo "== wrote $RESULTS/core.json and $RESULTS/core.md" >&2
+echo "== wrote $RESULTS/core.json, $RESULTS/core.md and $RESULTS/machine.txt" >&2
