@@ -7,7 +7,10 @@ add_library(landguide_core STATIC
   src/law.cpp
   src/gain_selection.cpp
   src/guidance.cpp
-  src/setpoint.cpp)
+  src/setpoint.cpp
+  src/motion.cpp
+  src/engagement.cpp
+  src/simulator.cpp)
 add_library(landguide::core ALIAS landguide_core)
 set_target_properties(landguide_core PROPERTIES EXPORT_NAME core OUTPUT_NAME landguide)
 target_include_directories(landguide_core PUBLIC

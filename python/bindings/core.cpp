@@ -6,6 +6,8 @@
 #include <pybind11/stl.h>
 
 #include <array>
+#include <memory>
+#include <vector>
 #include <cstdint>
 #include <sstream>
 #include <string>
@@ -99,6 +101,79 @@ py::dict evaluate_law_batch(py::array_t<double, py::array::c_style | py::array::
   d["u_raw"] = u_raw;
   d["sliding"] = sliding;
   d["kinematics"] = kin;
+  d["status"] = status;
+  d["flags"] = flags;
+  return d;
+}
+
+
+// The simulator's samples as numpy arrays, one row per control period.
+py::dict records_of(const Simulator& sim) {
+  const std::vector<Sample>& samples = sim.samples();
+  const py::ssize_t n = static_cast<py::ssize_t>(samples.size());
+  py::array_t<double> t(n), uav({n, py::ssize_t{3}}), tgt({n, py::ssize_t{3}}), state({n, py::ssize_t{11}});
+  py::array_t<double> u({n, py::ssize_t{3}}), u_raw({n, py::ssize_t{3}}), sliding({n, py::ssize_t{3}});
+  py::array_t<double> kin({n, py::ssize_t{5}}), gains({n, py::ssize_t{6}});
+  py::array_t<std::int32_t> phase(n), stage(n), status(n);
+  py::array_t<std::uint32_t> flags(n);
+  auto pt = t.mutable_unchecked<1>();
+  auto pu = uav.mutable_unchecked<2>();
+  auto pg = tgt.mutable_unchecked<2>();
+  auto ps = state.mutable_unchecked<2>();
+  auto pc = u.mutable_unchecked<2>();
+  auto pr = u_raw.mutable_unchecked<2>();
+  auto pl = sliding.mutable_unchecked<2>();
+  auto pk = kin.mutable_unchecked<2>();
+  auto pn = gains.mutable_unchecked<2>();
+  auto pph = phase.mutable_unchecked<1>();
+  auto pst = stage.mutable_unchecked<1>();
+  auto pss = status.mutable_unchecked<1>();
+  auto pf = flags.mutable_unchecked<1>();
+  for (py::ssize_t i = 0; i < n; ++i) {
+    const Sample& x = samples[static_cast<std::size_t>(i)];
+    pt(i) = x.t_s;
+    EngagementState st = x.state;
+    const std::array<double*, 11> members = state_members(st);
+    for (int j = 0; j < 3; ++j) {
+      pu(i, j) = x.uav_ned_m(j);
+      pg(i, j) = x.target_ned_m(j);
+      pr(i, j) = x.command.u_raw(j);
+      pl(i, j) = x.command.sliding(j);
+    }
+    for (std::size_t j = 0; j < 11; ++j) ps(i, static_cast<py::ssize_t>(j)) = *members[j];
+    pc(i, 0) = x.command.v_p_dot;
+    pc(i, 1) = x.command.alpha_p_dot;
+    pc(i, 2) = x.command.gamma_dot;
+    const Kinematics& k = x.command.kin;
+    pk(i, 0) = k.r_xy_dot;
+    pk(i, 1) = k.r_z_dot;
+    pk(i, 2) = k.psi_dot;
+    pk(i, 3) = k.theta;
+    pk(i, 4) = k.r;
+    const Gains& g = x.command.gains;
+    pn(i, 0) = g.k_a;
+    pn(i, 1) = g.k_b;
+    pn(i, 2) = g.k_c;
+    pn(i, 3) = g.k_1;
+    pn(i, 4) = g.k_2;
+    pn(i, 5) = g.k_3;
+    pph(i) = x.command.phase;
+    pst(i) = x.command.stage;
+    pss(i) = static_cast<std::int32_t>(x.command.status);
+    pf(i) = x.command.flags;
+  }
+  py::dict d;
+  d["t_s"] = t;
+  d["uav_ned_m"] = uav;
+  d["target_ned_m"] = tgt;
+  d["state"] = state;
+  d["u"] = u;
+  d["u_raw"] = u_raw;
+  d["sliding"] = sliding;
+  d["kinematics"] = kin;
+  d["gains"] = gains;
+  d["phase"] = phase;
+  d["stage"] = stage;
   d["status"] = status;
   d["flags"] = flags;
   return d;
@@ -481,4 +556,177 @@ PYBIND11_MODULE(_core, m) {
         return "Guidance(phase=" + std::to_string(g.phase()) + ", stage=" + std::to_string(g.stage()) + ", " +
                repr_gains(g.gains()) + ")";
       });
+
+  // ---- the ground vehicle's motion models (motion.hpp) ----
+  py::enum_<MotionKind>(m, "MotionKind", "The ground vehicle's motion model.")
+      .value("Stationary", MotionKind::Stationary)
+      .value("Straight", MotionKind::Straight)
+      .value("ConstantTurn", MotionKind::ConstantTurn)
+      .value("SinusoidalTurn", MotionKind::SinusoidalTurn)
+      .value("ConstantAcceleration", MotionKind::ConstantAcceleration)
+      .value("Schedule", MotionKind::Schedule);
+  py::class_<MotionSegment>(m, "MotionSegment", "One piece of a schedule: duration, speed rate, heading rate.")
+      .def(py::init([](double d, double a, double w) { return MotionSegment{d, a, w}; }), py::kw_only(),
+           py::arg("duration_s"), py::arg("accel_mps2") = 0.0, py::arg("turn_rate_rads") = 0.0)
+      .def_readwrite("duration_s", &MotionSegment::duration_s, "s")
+      .def_readwrite("accel_mps2", &MotionSegment::accel_mps2, "m/s^2")
+      .def_readwrite("turn_rate_rads", &MotionSegment::turn_rate_rads, "rad/s")
+      .def("__repr__", [](const MotionSegment& g) {
+        return "MotionSegment(duration_s=" + fmt(g.duration_s) + ", accel_mps2=" + fmt(g.accel_mps2) +
+               ", turn_rate_rads=" + fmt(g.turn_rate_rads) + ")";
+      });
+  py::class_<TargetMotion>(m, "TargetMotion", "A motion model of the ground vehicle, as plain data.")
+      .def(py::init([](MotionKind kind, double speed, double heading, double turn, double amp, double omega,
+                       double accel, double speed_max, const std::vector<MotionSegment>& segments) {
+             if (segments.size() > static_cast<std::size_t>(kMaxMotionSegments)) {
+               throw py::value_error("segments: at most " + std::to_string(kMaxMotionSegments) + " segments");
+             }
+             TargetMotion t;
+             t.kind = kind;
+             t.speed_mps = speed;
+             t.heading_rad = heading;
+             t.turn_rate_rads = turn;
+             t.amplitude_rads = amp;
+             t.omega_rads = omega;
+             t.accel_mps2 = accel;
+             t.speed_max_mps = speed_max;
+             for (std::size_t k = 0; k < segments.size(); ++k) t.segments[k] = segments[k];
+             t.segment_count = static_cast<int>(segments.size());
+             return t;
+           }),
+           py::kw_only(), py::arg("kind") = MotionKind::Stationary, py::arg("speed_mps") = 0.0,
+           py::arg("heading_rad") = 0.0, py::arg("turn_rate_rads") = 0.0, py::arg("amplitude_rads") = 0.0,
+           py::arg("omega_rads") = 0.0, py::arg("accel_mps2") = 0.0, py::arg("speed_max_mps") = 1e9,
+           py::arg("segments") = std::vector<MotionSegment>{})
+      .def_readwrite("kind", &TargetMotion::kind, "the model")
+      .def_readwrite("speed_mps", &TargetMotion::speed_mps, "initial speed, m/s")
+      .def_readwrite("heading_rad", &TargetMotion::heading_rad, "initial heading, rad")
+      .def_readwrite("turn_rate_rads", &TargetMotion::turn_rate_rads, "ConstantTurn: rad/s")
+      .def_readwrite("amplitude_rads", &TargetMotion::amplitude_rads, "SinusoidalTurn: A, rad/s")
+      .def_readwrite("omega_rads", &TargetMotion::omega_rads, "SinusoidalTurn: w, rad/s")
+      .def_readwrite("accel_mps2", &TargetMotion::accel_mps2, "ConstantAcceleration: m/s^2")
+      .def_readwrite("speed_max_mps", &TargetMotion::speed_max_mps, "speed ceiling, m/s")
+      .def_property_readonly("segments", [](const TargetMotion& t) {
+        return std::vector<MotionSegment>(t.segments.begin(), t.segments.begin() + t.segment_count);
+      }, "Schedule: the segments")
+      .def("__repr__", [](const TargetMotion& t) {
+        return "TargetMotion(kind=" + std::to_string(static_cast<int>(t.kind)) + ", speed_mps=" + fmt(t.speed_mps) +
+               ", heading_rad=" + fmt(t.heading_rad) + ", segments=" + std::to_string(t.segment_count) + ")";
+      });
+  py::class_<TargetRates>(m, "TargetRates", "The vehicle's rates the law reads.")
+      .def(py::init([](double a, double b, double c) { return TargetRates{a, b, c}; }), py::kw_only(),
+           py::arg("v_t_dot") = 0.0, py::arg("alpha_t_dot") = 0.0, py::arg("alpha_t_ddot") = 0.0)
+      .def_readwrite("v_t_dot", &TargetRates::v_t_dot, "m/s^2")
+      .def_readwrite("alpha_t_dot", &TargetRates::alpha_t_dot, "rad/s")
+      .def_readwrite("alpha_t_ddot", &TargetRates::alpha_t_ddot, "rad/s^2");
+  py::class_<TargetState>(m, "TargetState", "The vehicle's horizontal state.")
+      .def(py::init([](double n, double e, double v, double a) { return TargetState{n, e, v, a}; }), py::kw_only(),
+           py::arg("north_m") = 0.0, py::arg("east_m") = 0.0, py::arg("speed_mps") = 0.0, py::arg("heading_rad") = 0.0)
+      .def_readwrite("north_m", &TargetState::north_m, "m")
+      .def_readwrite("east_m", &TargetState::east_m, "m")
+      .def_readwrite("speed_mps", &TargetState::speed_mps, "m/s")
+      .def_readwrite("heading_rad", &TargetState::heading_rad, "rad (continuous, not wrapped)")
+      .def("__repr__", [](const TargetState& t) {
+        return "TargetState(north_m=" + fmt(t.north_m) + ", east_m=" + fmt(t.east_m) + ", speed_mps=" +
+               fmt(t.speed_mps) + ", heading_rad=" + fmt(t.heading_rad) + ")";
+      });
+  m.def("target_rates", &target_rates, py::arg("motion"), py::arg("t_s"), py::arg("v_mps"),
+        "The vehicle's rates at time t_s and speed v_mps.");
+  m.def("target_initial", &target_initial, py::arg("motion"), py::arg("north_m") = 0.0, py::arg("east_m") = 0.0,
+        "The vehicle's state at t = 0.");
+  m.def("advance_target", &advance_target, py::arg("motion"), py::arg("state"), py::arg("t_s"), py::arg("dt_s"),
+        "Advances the vehicle from t_s by dt_s (RK4).");
+  m.def("validate_motion", [](const TargetMotion& t) {
+        char message[160];
+        const char* field = validate_motion(t, message, static_cast<int>(sizeof(message)));
+        return py::make_tuple(std::string(field), std::string(message));
+      }, py::arg("motion"), "(field, message) of the first problem, or ('', '') when valid.");
+
+  // ---- frames (engagement.hpp) ----
+  m.def("engagement_from_ned", &engagement_from_ned, py::arg("uav_pos_ned_m"), py::arg("uav_velocity"),
+        py::arg("target_pos_ned_m"), py::arg("v_t_mps"), py::arg("alpha_t_rad"), py::arg("target_rates"),
+        "The engagement state from NED positions: the one place frames are converted.");
+  m.def("polar_from_velocity_ned", &polar_from_velocity_ned, py::arg("vel_ned_mps"), py::arg("fallback_heading_rad"),
+        "(v_p, alpha_p, gamma) of a NED velocity; the fallback heading when hovering.");
+
+  // ---- the point-mass simulator (simulator.hpp) ----
+  py::enum_<StopReason>(m, "StopReason", "Why a simulation stopped.")
+      .value("Running", StopReason::Running)
+      .value("Touchdown", StopReason::Touchdown)
+      .value("TimeLimit", StopReason::TimeLimit)
+      .value("GuidanceError", StopReason::GuidanceError)
+      .value("BelowDeck", StopReason::BelowDeck);
+  py::class_<SimConfig>(m, "SimConfig", "Everything a simulation is built from (paper Section IV start by default).")
+      .def(py::init([](const GuidanceConfig& g, const TargetMotion& t, double r_xy0, double r_z0, double psi0,
+                       double v_p0, double alpha_p0, double gamma0, double dt, int substeps, double t_max,
+                       double td_xy, double td_z, bool record) {
+             SimConfig c;
+             c.guidance = g;
+             c.target = t;
+             c.r_xy0_m = r_xy0;
+             c.r_z0_m = r_z0;
+             c.psi0_rad = psi0;
+             c.v_p0_mps = v_p0;
+             c.alpha_p0_rad = alpha_p0;
+             c.gamma0_rad = gamma0;
+             c.control_period_s = dt;
+             c.substeps = substeps;
+             c.t_max_s = t_max;
+             c.touchdown_r_xy_m = td_xy;
+             c.touchdown_r_z_m = td_z;
+             c.record = record;
+             return c;
+           }),
+           py::kw_only(), py::arg("guidance") = GuidanceConfig{}, py::arg("target") = TargetMotion{},
+           py::arg("r_xy0_m") = SimConfig{}.r_xy0_m, py::arg("r_z0_m") = SimConfig{}.r_z0_m,
+           py::arg("psi0_rad") = SimConfig{}.psi0_rad, py::arg("v_p0_mps") = SimConfig{}.v_p0_mps,
+           py::arg("alpha_p0_rad") = SimConfig{}.alpha_p0_rad, py::arg("gamma0_rad") = 0.0,
+           py::arg("control_period_s") = SimConfig{}.control_period_s, py::arg("substeps") = 1,
+           py::arg("t_max_s") = SimConfig{}.t_max_s, py::arg("touchdown_r_xy_m") = 0.3,
+           py::arg("touchdown_r_z_m") = 0.3, py::arg("record") = true)
+      .def_readwrite("guidance", &SimConfig::guidance, "the guidance config")
+      .def_readwrite("target", &SimConfig::target, "the vehicle's motion model")
+      .def_readwrite("r_xy0_m", &SimConfig::r_xy0_m, "initial horizontal range, m")
+      .def_readwrite("r_z0_m", &SimConfig::r_z0_m, "initial vehicle minus UAV height, m")
+      .def_readwrite("psi0_rad", &SimConfig::psi0_rad, "initial LOS azimuth, rad")
+      .def_readwrite("v_p0_mps", &SimConfig::v_p0_mps, "initial UAV speed, m/s")
+      .def_readwrite("alpha_p0_rad", &SimConfig::alpha_p0_rad, "initial UAV heading, rad")
+      .def_readwrite("gamma0_rad", &SimConfig::gamma0_rad, "initial flight-path angle, rad")
+      .def_readwrite("control_period_s", &SimConfig::control_period_s, "guidance period, s")
+      .def_readwrite("substeps", &SimConfig::substeps, "RK4 steps per period")
+      .def_readwrite("t_max_s", &SimConfig::t_max_s, "time limit, s")
+      .def_readwrite("touchdown_r_xy_m", &SimConfig::touchdown_r_xy_m, "touchdown r_xy, m")
+      .def_readwrite("touchdown_r_z_m", &SimConfig::touchdown_r_z_m, "touchdown |r_z|, m")
+      .def_readwrite("record", &SimConfig::record, "keep a sample per period");
+  m.def("validate_sim_config", &validate_sim_config, py::arg("config"), "Validates a SimConfig; names the field.");
+
+  py::class_<Summary>(m, "Summary", "What a run came to.")
+      .def_readonly("reason", &Summary::reason, "StopReason")
+      .def_readonly("guidance_status", &Summary::guidance_status, "the last guidance Result")
+      .def_readonly("time_s", &Summary::time_s, "time at the stop, s")
+      .def_readonly("final_state", &Summary::final_state, "engagement state at the stop")
+      .def_readonly("final_kinematics", &Summary::final_kinematics, "its kinematics")
+      .def_readonly("zeta_error_rad", &Summary::zeta_error_rad, "wrap(psi - alpha_t - zeta_des) at the stop")
+      .def_readonly("alpha_error_rad", &Summary::alpha_error_rad, "wrap(alpha_p - alpha_t) at the stop")
+      .def_readonly("v_p_max_mps", &Summary::v_p_max_mps, "largest UAV speed, m/s")
+      .def_readonly("v_p_dot_abs_max", &Summary::v_p_dot_abs_max, "largest |v_p_dot|, m/s^2")
+      .def_readonly("alpha_p_dot_abs_max", &Summary::alpha_p_dot_abs_max, "largest |alpha_p_dot|, rad/s")
+      .def_readonly("gamma_dot_abs_max", &Summary::gamma_dot_abs_max, "largest |gamma_dot|, rad/s")
+      .def_readonly("phase_switch_time_s", &Summary::phase_switch_time_s, "phase 2 began, s (-1: never)")
+      .def_readonly("stage_switch_times_s", &Summary::stage_switch_times_s, "new stages began, s")
+      .def_readonly("steps", &Summary::steps, "control periods run");
+
+  py::class_<Simulator>(m, "Simulator", "The point-mass engagement simulator (Sections IV-V).")
+      .def(py::init([](const SimConfig& c) {
+             const ConfigCheck check = validate_sim_config(c);
+             if (check.code != Result::Ok) raise_config_error(check);
+             return std::make_unique<Simulator>(c);
+           }),
+           py::arg("config"), "Raises ConfigError (with .field) on an invalid config.")
+      .def("step", &Simulator::step, "One control period; returns the StopReason (Running while it goes on).")
+      .def("run", &Simulator::run, py::call_guard<py::gil_scoped_release>(), "Runs to a stop (without the GIL).")
+      .def_property_readonly("summary", &Simulator::summary, "the summary so far")
+      .def_property_readonly("time_s", &Simulator::time_s, "current time, s")
+      .def_property_readonly("config", &Simulator::config, "the config")
+      .def("records", &records_of, "The recorded samples as a dict of numpy arrays, one row per control period.");
 }

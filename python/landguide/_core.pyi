@@ -2,10 +2,11 @@
 landguide's compiled guidance core (private: use the `landguide` package).
 """
 from __future__ import annotations
+import collections.abc
 import numpy
 import numpy.typing
 import typing
-__all__: list[str] = ['Command', 'CommandFlag', 'ConfigCheck', 'EngagementState', 'GainFactors', 'Gains', 'Guidance', 'GuidanceConfig', 'Kinematics', 'LawOutput', 'LawParams', 'Limits', 'MultiStageRule', 'Result', 'STATE_FIELDS', 'Scheme', 'SingularityGuards', 'Surface', 'Tuning', 'VelocitySetpoint', 'acceleration_ned', 'check_state', 'evaluate_law', 'evaluate_law_batch', 'integrate_rates', 'k1_sufficient', 'k_equal_time', 'kinematics', 'matrices', 'odd_power', 'range_time_lower_bound', 'reaching_gain', 'reaching_time', 'result_message', 'select_gains', 'sliding_variables', 'validate_config', 'velocity_ned', 'wrap_angle']
+__all__: list[str] = ['Command', 'CommandFlag', 'ConfigCheck', 'EngagementState', 'GainFactors', 'Gains', 'Guidance', 'GuidanceConfig', 'Kinematics', 'LawOutput', 'LawParams', 'Limits', 'MotionKind', 'MotionSegment', 'MultiStageRule', 'Result', 'STATE_FIELDS', 'Scheme', 'SimConfig', 'Simulator', 'SingularityGuards', 'StopReason', 'Summary', 'Surface', 'TargetMotion', 'TargetRates', 'TargetState', 'Tuning', 'VelocitySetpoint', 'acceleration_ned', 'advance_target', 'check_state', 'engagement_from_ned', 'evaluate_law', 'evaluate_law_batch', 'integrate_rates', 'k1_sufficient', 'k_equal_time', 'kinematics', 'matrices', 'odd_power', 'polar_from_velocity_ned', 'range_time_lower_bound', 'reaching_gain', 'reaching_time', 'result_message', 'select_gains', 'sliding_variables', 'target_initial', 'target_rates', 'validate_config', 'validate_motion', 'validate_sim_config', 'velocity_ned', 'wrap_angle']
 class Result:
     """
     Result codes: 0 is success, negative values are errors.
@@ -1136,13 +1137,542 @@ class Guidance:
         """
         r_xy when the stage began, m
         """
+class MotionKind:
+    """
+    The ground vehicle's motion model.
+    
+    Members:
+    
+      Stationary
+    
+      Straight
+    
+      ConstantTurn
+    
+      SinusoidalTurn
+    
+      ConstantAcceleration
+    
+      Schedule
+    """
+    ConstantAcceleration: typing.ClassVar[MotionKind]
+    ConstantTurn: typing.ClassVar[MotionKind]
+    Schedule: typing.ClassVar[MotionKind]
+    SinusoidalTurn: typing.ClassVar[MotionKind]
+    Stationary: typing.ClassVar[MotionKind]
+    Straight: typing.ClassVar[MotionKind]
+    __members__: typing.ClassVar[dict[str, MotionKind]]
+    @typing.overload
+    def __eq__(self, other: MotionKind) -> bool:
+        ...
+    @typing.overload
+    def __eq__(self, other: typing.Any) -> bool:
+        ...
+    def __getstate__(self) -> int:
+        ...
+    def __hash__(self) -> int:
+        ...
+    def __index__(self) -> int:
+        ...
+    def __init__(self, value: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __int__(self) -> int:
+        ...
+    @typing.overload
+    def __ne__(self, other: MotionKind) -> bool:
+        ...
+    @typing.overload
+    def __ne__(self, other: typing.Any) -> bool:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, state: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __str__(self) -> str:
+        ...
+    @property
+    def name(self) -> str:
+        ...
+    @property
+    def value(self) -> int:
+        ...
+class MotionSegment:
+    """
+    One piece of a schedule: duration, speed rate, heading rate.
+    """
+    def __init__(self, *, duration_s: typing.SupportsFloat | typing.SupportsIndex, accel_mps2: typing.SupportsFloat | typing.SupportsIndex = 0.0, turn_rate_rads: typing.SupportsFloat | typing.SupportsIndex = 0.0) -> None:
+        ...
+    def __repr__(self) -> str:
+        ...
+    @property
+    def accel_mps2(self) -> float:
+        """
+        m/s^2
+        """
+    @accel_mps2.setter
+    def accel_mps2(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def duration_s(self) -> float:
+        """
+        s
+        """
+    @duration_s.setter
+    def duration_s(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def turn_rate_rads(self) -> float:
+        """
+        rad/s
+        """
+    @turn_rate_rads.setter
+    def turn_rate_rads(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+class TargetMotion:
+    """
+    A motion model of the ground vehicle, as plain data.
+    """
+    def __init__(self, *, kind: MotionKind = MotionKind.Stationary, speed_mps: typing.SupportsFloat | typing.SupportsIndex = 0.0, heading_rad: typing.SupportsFloat | typing.SupportsIndex = 0.0, turn_rate_rads: typing.SupportsFloat | typing.SupportsIndex = 0.0, amplitude_rads: typing.SupportsFloat | typing.SupportsIndex = 0.0, omega_rads: typing.SupportsFloat | typing.SupportsIndex = 0.0, accel_mps2: typing.SupportsFloat | typing.SupportsIndex = 0.0, speed_max_mps: typing.SupportsFloat | typing.SupportsIndex = 1000000000.0, segments: collections.abc.Sequence[MotionSegment] = []) -> None:
+        ...
+    def __repr__(self) -> str:
+        ...
+    @property
+    def accel_mps2(self) -> float:
+        """
+        ConstantAcceleration: m/s^2
+        """
+    @accel_mps2.setter
+    def accel_mps2(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def amplitude_rads(self) -> float:
+        """
+        SinusoidalTurn: A, rad/s
+        """
+    @amplitude_rads.setter
+    def amplitude_rads(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def heading_rad(self) -> float:
+        """
+        initial heading, rad
+        """
+    @heading_rad.setter
+    def heading_rad(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def kind(self) -> MotionKind:
+        """
+        the model
+        """
+    @kind.setter
+    def kind(self, arg0: MotionKind) -> None:
+        ...
+    @property
+    def omega_rads(self) -> float:
+        """
+        SinusoidalTurn: w, rad/s
+        """
+    @omega_rads.setter
+    def omega_rads(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def segments(self) -> list[MotionSegment]:
+        """
+        Schedule: the segments
+        """
+    @property
+    def speed_max_mps(self) -> float:
+        """
+        speed ceiling, m/s
+        """
+    @speed_max_mps.setter
+    def speed_max_mps(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def speed_mps(self) -> float:
+        """
+        initial speed, m/s
+        """
+    @speed_mps.setter
+    def speed_mps(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def turn_rate_rads(self) -> float:
+        """
+        ConstantTurn: rad/s
+        """
+    @turn_rate_rads.setter
+    def turn_rate_rads(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+class TargetRates:
+    """
+    The vehicle's rates the law reads.
+    """
+    def __init__(self, *, v_t_dot: typing.SupportsFloat | typing.SupportsIndex = 0.0, alpha_t_dot: typing.SupportsFloat | typing.SupportsIndex = 0.0, alpha_t_ddot: typing.SupportsFloat | typing.SupportsIndex = 0.0) -> None:
+        ...
+    @property
+    def alpha_t_ddot(self) -> float:
+        """
+        rad/s^2
+        """
+    @alpha_t_ddot.setter
+    def alpha_t_ddot(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def alpha_t_dot(self) -> float:
+        """
+        rad/s
+        """
+    @alpha_t_dot.setter
+    def alpha_t_dot(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def v_t_dot(self) -> float:
+        """
+        m/s^2
+        """
+    @v_t_dot.setter
+    def v_t_dot(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+class TargetState:
+    """
+    The vehicle's horizontal state.
+    """
+    def __init__(self, *, north_m: typing.SupportsFloat | typing.SupportsIndex = 0.0, east_m: typing.SupportsFloat | typing.SupportsIndex = 0.0, speed_mps: typing.SupportsFloat | typing.SupportsIndex = 0.0, heading_rad: typing.SupportsFloat | typing.SupportsIndex = 0.0) -> None:
+        ...
+    def __repr__(self) -> str:
+        ...
+    @property
+    def east_m(self) -> float:
+        """
+        m
+        """
+    @east_m.setter
+    def east_m(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def heading_rad(self) -> float:
+        """
+        rad (continuous, not wrapped)
+        """
+    @heading_rad.setter
+    def heading_rad(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def north_m(self) -> float:
+        """
+        m
+        """
+    @north_m.setter
+    def north_m(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def speed_mps(self) -> float:
+        """
+        m/s
+        """
+    @speed_mps.setter
+    def speed_mps(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+class StopReason:
+    """
+    Why a simulation stopped.
+    
+    Members:
+    
+      Running
+    
+      Touchdown
+    
+      TimeLimit
+    
+      GuidanceError
+    
+      BelowDeck
+    """
+    BelowDeck: typing.ClassVar[StopReason]
+    GuidanceError: typing.ClassVar[StopReason]
+    Running: typing.ClassVar[StopReason]
+    TimeLimit: typing.ClassVar[StopReason]
+    Touchdown: typing.ClassVar[StopReason]
+    __members__: typing.ClassVar[dict[str, StopReason]]
+    @typing.overload
+    def __eq__(self, other: StopReason) -> bool:
+        ...
+    @typing.overload
+    def __eq__(self, other: typing.Any) -> bool:
+        ...
+    def __getstate__(self) -> int:
+        ...
+    def __hash__(self) -> int:
+        ...
+    def __index__(self) -> int:
+        ...
+    def __init__(self, value: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __int__(self) -> int:
+        ...
+    @typing.overload
+    def __ne__(self, other: StopReason) -> bool:
+        ...
+    @typing.overload
+    def __ne__(self, other: typing.Any) -> bool:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, state: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __str__(self) -> str:
+        ...
+    @property
+    def name(self) -> str:
+        ...
+    @property
+    def value(self) -> int:
+        ...
+class SimConfig:
+    """
+    Everything a simulation is built from (paper Section IV start by default).
+    """
+    def __init__(self, *, guidance: GuidanceConfig = ..., target: TargetMotion = ..., r_xy0_m: typing.SupportsFloat | typing.SupportsIndex = 100.0, r_z0_m: typing.SupportsFloat | typing.SupportsIndex = -173.20508075688772, psi0_rad: typing.SupportsFloat | typing.SupportsIndex = -1.0471975511965976, v_p0_mps: typing.SupportsFloat | typing.SupportsIndex = 5.0, alpha_p0_rad: typing.SupportsFloat | typing.SupportsIndex = -1.0471975511965976, gamma0_rad: typing.SupportsFloat | typing.SupportsIndex = 0.0, control_period_s: typing.SupportsFloat | typing.SupportsIndex = 0.016666666666666666, substeps: typing.SupportsInt | typing.SupportsIndex = 1, t_max_s: typing.SupportsFloat | typing.SupportsIndex = 300.0, touchdown_r_xy_m: typing.SupportsFloat | typing.SupportsIndex = 0.3, touchdown_r_z_m: typing.SupportsFloat | typing.SupportsIndex = 0.3, record: bool = True) -> None:
+        ...
+    @property
+    def alpha_p0_rad(self) -> float:
+        """
+        initial UAV heading, rad
+        """
+    @alpha_p0_rad.setter
+    def alpha_p0_rad(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def control_period_s(self) -> float:
+        """
+        guidance period, s
+        """
+    @control_period_s.setter
+    def control_period_s(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def gamma0_rad(self) -> float:
+        """
+        initial flight-path angle, rad
+        """
+    @gamma0_rad.setter
+    def gamma0_rad(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def guidance(self) -> GuidanceConfig:
+        """
+        the guidance config
+        """
+    @guidance.setter
+    def guidance(self, arg0: GuidanceConfig) -> None:
+        ...
+    @property
+    def psi0_rad(self) -> float:
+        """
+        initial LOS azimuth, rad
+        """
+    @psi0_rad.setter
+    def psi0_rad(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def r_xy0_m(self) -> float:
+        """
+        initial horizontal range, m
+        """
+    @r_xy0_m.setter
+    def r_xy0_m(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def r_z0_m(self) -> float:
+        """
+        initial vehicle minus UAV height, m
+        """
+    @r_z0_m.setter
+    def r_z0_m(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def record(self) -> bool:
+        """
+        keep a sample per period
+        """
+    @record.setter
+    def record(self, arg0: bool) -> None:
+        ...
+    @property
+    def substeps(self) -> int:
+        """
+        RK4 steps per period
+        """
+    @substeps.setter
+    def substeps(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def t_max_s(self) -> float:
+        """
+        time limit, s
+        """
+    @t_max_s.setter
+    def t_max_s(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def target(self) -> TargetMotion:
+        """
+        the vehicle's motion model
+        """
+    @target.setter
+    def target(self, arg0: TargetMotion) -> None:
+        ...
+    @property
+    def touchdown_r_xy_m(self) -> float:
+        """
+        touchdown r_xy, m
+        """
+    @touchdown_r_xy_m.setter
+    def touchdown_r_xy_m(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def touchdown_r_z_m(self) -> float:
+        """
+        touchdown |r_z|, m
+        """
+    @touchdown_r_z_m.setter
+    def touchdown_r_z_m(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def v_p0_mps(self) -> float:
+        """
+        initial UAV speed, m/s
+        """
+    @v_p0_mps.setter
+    def v_p0_mps(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+class Summary:
+    """
+    What a run came to.
+    """
+    @property
+    def alpha_error_rad(self) -> float:
+        """
+        wrap(alpha_p - alpha_t) at the stop
+        """
+    @property
+    def alpha_p_dot_abs_max(self) -> float:
+        """
+        largest |alpha_p_dot|, rad/s
+        """
+    @property
+    def final_kinematics(self) -> Kinematics:
+        """
+        its kinematics
+        """
+    @property
+    def final_state(self) -> EngagementState:
+        """
+        engagement state at the stop
+        """
+    @property
+    def gamma_dot_abs_max(self) -> float:
+        """
+        largest |gamma_dot|, rad/s
+        """
+    @property
+    def guidance_status(self) -> Result:
+        """
+        the last guidance Result
+        """
+    @property
+    def phase_switch_time_s(self) -> float:
+        """
+        phase 2 began, s (-1: never)
+        """
+    @property
+    def reason(self) -> StopReason:
+        """
+        StopReason
+        """
+    @property
+    def stage_switch_times_s(self) -> list[float]:
+        """
+        new stages began, s
+        """
+    @property
+    def steps(self) -> int:
+        """
+        control periods run
+        """
+    @property
+    def time_s(self) -> float:
+        """
+        time at the stop, s
+        """
+    @property
+    def v_p_dot_abs_max(self) -> float:
+        """
+        largest |v_p_dot|, m/s^2
+        """
+    @property
+    def v_p_max_mps(self) -> float:
+        """
+        largest UAV speed, m/s
+        """
+    @property
+    def zeta_error_rad(self) -> float:
+        """
+        wrap(psi - alpha_t - zeta_des) at the stop
+        """
+class Simulator:
+    """
+    The point-mass engagement simulator (Sections IV-V).
+    """
+    def __init__(self, config: SimConfig) -> None:
+        """
+        Raises ConfigError (with .field) on an invalid config.
+        """
+    def records(self) -> dict:
+        """
+        The recorded samples as a dict of numpy arrays, one row per control period.
+        """
+    def run(self) -> StopReason:
+        """
+        Runs to a stop (without the GIL).
+        """
+    def step(self) -> StopReason:
+        """
+        One control period; returns the StopReason (Running while it goes on).
+        """
+    @property
+    def config(self) -> SimConfig:
+        """
+        the config
+        """
+    @property
+    def summary(self) -> Summary:
+        """
+        the summary so far
+        """
+    @property
+    def time_s(self) -> float:
+        """
+        current time, s
+        """
 def acceleration_ned(setpoint: VelocitySetpoint, u: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"]) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
     """
     NED acceleration the rates u produce at the setpoint, m/s^2 (velocity feed-forward).
     """
+def advance_target(motion: TargetMotion, state: TargetState, t_s: typing.SupportsFloat | typing.SupportsIndex, dt_s: typing.SupportsFloat | typing.SupportsIndex) -> TargetState:
+    """
+    Advances the vehicle from t_s by dt_s (RK4).
+    """
 def check_state(state: EngagementState, guards: SingularityGuards = ...) -> Result:
     """
     Result of checking a state against its domain and the singularity guards.
+    """
+def engagement_from_ned(uav_pos_ned_m: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"], uav_velocity: VelocitySetpoint, target_pos_ned_m: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"], v_t_mps: typing.SupportsFloat | typing.SupportsIndex, alpha_t_rad: typing.SupportsFloat | typing.SupportsIndex, target_rates: TargetRates) -> EngagementState:
+    """
+    The engagement state from NED positions: the one place frames are converted.
     """
 def evaluate_law(state: EngagementState, params: LawParams) -> LawOutput:
     """
@@ -1176,6 +1706,10 @@ def odd_power(s: typing.SupportsFloat | typing.SupportsIndex, n: typing.Supports
     """
     The real odd root sign(s)|s|^(n/m).
     """
+def polar_from_velocity_ned(vel_ned_mps: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"], fallback_heading_rad: typing.SupportsFloat | typing.SupportsIndex) -> VelocitySetpoint:
+    """
+    (v_p, alpha_p, gamma) of a NED velocity; the fallback heading when hovering.
+    """
 def range_time_lower_bound(r_xy0_m: typing.SupportsFloat | typing.SupportsIndex, r_xy_dot0_mps: typing.SupportsFloat | typing.SupportsIndex, k_a: typing.SupportsFloat | typing.SupportsIndex) -> float:
     """
     Eq. (tR1): r_xy0 / (|r_xy_dot0| + k_a r_xy0), s.
@@ -1200,9 +1734,25 @@ def sliding_variables(state: EngagementState, params: LawParams) -> typing.Annot
     """
     S of Eq. (Sdefn), (Sdefn2i) or (Sdefn2ii) by params.surface.
     """
+def target_initial(motion: TargetMotion, north_m: typing.SupportsFloat | typing.SupportsIndex = 0.0, east_m: typing.SupportsFloat | typing.SupportsIndex = 0.0) -> TargetState:
+    """
+    The vehicle's state at t = 0.
+    """
+def target_rates(motion: TargetMotion, t_s: typing.SupportsFloat | typing.SupportsIndex, v_mps: typing.SupportsFloat | typing.SupportsIndex) -> TargetRates:
+    """
+    The vehicle's rates at time t_s and speed v_mps.
+    """
 def validate_config(config: GuidanceConfig) -> ConfigCheck:
     """
     Validates a config; names the first bad field.
+    """
+def validate_motion(motion: TargetMotion) -> tuple[str, str]:
+    """
+    (field, message) of the first problem, or ('', '') when valid.
+    """
+def validate_sim_config(config: SimConfig) -> ConfigCheck:
+    """
+    Validates a SimConfig; names the field.
     """
 def velocity_ned(setpoint: VelocitySetpoint) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
     """

@@ -1,9 +1,13 @@
-// landguide — umbrella header: the law, the gain selection and the stateful guidance.
+// landguide — umbrella header: the law, the gain selection, the stateful guidance, the setpoint integration, the
+// vehicle's motion models and the point-mass engagement simulator.
 #pragma once
 
+#include "landguide/engagement.hpp"
 #include "landguide/gain_selection.hpp"
 #include "landguide/guidance.hpp"
 #include "landguide/law.hpp"
+#include "landguide/motion.hpp"
 #include "landguide/result.hpp"
 #include "landguide/setpoint.hpp"
+#include "landguide/simulator.hpp"
 #include "landguide/version.hpp"

@@ -1,0 +1,120 @@
+// landguide — the point-mass engagement simulator of the paper's Sections IV and V, stepped from Python or C++.
+//
+// The UAV is a point mass whose speed, heading and flight-path angle integrate the commanded rates (the paper's
+// point-mass model); the ground vehicle follows a TargetMotion. The guidance runs once per control period; in
+// between, UAV and vehicle are integrated together by classical RK4 (substeps per period) with the command held.
+// Positions are integrated in NED; r_xy, r_z and psi come from positions (engagement_from_ned), so nothing is
+// singular as r_xy -> 0. Algorithm 1's guards hold within the period as in integrate_rates.
+//
+// Memory: the constructor reserves the whole record (t_max_s / control_period_s samples) when recording; step()
+// then allocates nothing.
+#pragma once
+
+#include <vector>
+
+#include "landguide/engagement.hpp"
+#include "landguide/guidance.hpp"
+#include "landguide/motion.hpp"
+
+namespace landguide {
+
+//! Why a simulation stopped (or that it runs on).
+enum class StopReason : int {
+  Running = 0,        //!< not stopped
+  Touchdown = 1,      //!< r_xy < touchdown_r_xy_m and |r_z| < touchdown_r_z_m
+  TimeLimit = 2,      //!< t reached t_max_s
+  GuidanceError = 3,  //!< the guidance returned an error status (Summary::guidance_status says which)
+  BelowDeck = 4,      //!< the UAV went more than touchdown_r_z_m below the deck away from it
+};
+
+//! Everything a simulation is built from. Defaults: the paper's Section IV start (V_p0 = 5 m/s, R_xy0 = 100 m,
+//! R_z0 = -100 sqrt(3) m, alpha_p0 = psi_0 = -pi/3, gamma_0 = 0), a stationary vehicle at the origin, 60 Hz.
+struct SimConfig {
+  GuidanceConfig guidance;              //!< the guidance under test
+  TargetMotion target;                  //!< the vehicle's motion model
+  double r_xy0_m = 100.0;               //!< initial horizontal range, m
+  double r_z0_m = -173.20508075688772;  //!< initial vehicle height minus UAV height, m
+  double psi0_rad = -kPi / 3;           //!< initial LOS azimuth, rad
+  double v_p0_mps = 5.0;                //!< initial UAV speed, m/s
+  double alpha_p0_rad = -kPi / 3;       //!< initial UAV heading, rad
+  double gamma0_rad = 0.0;              //!< initial UAV flight-path angle, rad
+  double control_period_s = 1.0 / 60.0; //!< guidance period, s
+  int substeps = 1;                     //!< RK4 steps per control period
+  double t_max_s = 300.0;               //!< time limit, s
+  double touchdown_r_xy_m = 0.3;        //!< touchdown when r_xy is below this ...
+  double touchdown_r_z_m = 0.3;         //!< ... and |r_z| below this, m
+  bool record = true;                   //!< keep a Sample per control period
+};
+
+//! One control period's record: the state the guidance saw and what it commanded.
+struct Sample {
+  double t_s = 0.0;                 //!< time, s
+  Eigen::Vector3d uav_ned_m;        //!< UAV position, NED, m
+  Eigen::Vector3d target_ned_m;     //!< vehicle position, NED, m (down = 0: the deck)
+  EngagementState state;            //!< engagement state
+  Command command;                  //!< the guidance's command (with kinematics, S, gains, phase, stage)
+};
+
+//! What a run came to.
+struct Summary {
+  StopReason reason = StopReason::Running;  //!< why it stopped
+  Result guidance_status = Result::Ok;      //!< the last guidance status
+  double time_s = 0.0;                      //!< time at the stop, s
+  EngagementState final_state;              //!< state at the stop
+  Kinematics final_kinematics;              //!< its kinematics (r_xy_dot, r_z_dot, theta, ...)
+  double zeta_error_rad = 0.0;              //!< wrap(psi - alpha_t - zeta_des) at the stop
+  double alpha_error_rad = 0.0;             //!< wrap(alpha_p - alpha_t) at the stop
+  double v_p_max_mps = 0.0;                 //!< largest UAV speed
+  double v_p_dot_abs_max = 0.0;             //!< largest |v_p_dot| commanded, m/s^2
+  double alpha_p_dot_abs_max = 0.0;         //!< largest |alpha_p_dot| commanded, rad/s
+  double gamma_dot_abs_max = 0.0;           //!< largest |gamma_dot| commanded, rad/s
+  double phase_switch_time_s = -1.0;        //!< when phase 2 began, s (-1: never)
+  std::vector<double> stage_switch_times_s; //!< when each new stage began, s
+  long steps = 0;                           //!< control periods run
+};
+
+//! Validates a SimConfig: the guidance config, the motion model and the simulation's own numbers.
+ConfigCheck validate_sim_config(const SimConfig& config) noexcept;
+
+//! The simulator. Build from a config, then step() or run().
+class Simulator {
+ public:
+  //! Validates the config (check() tells) and sets the initial state; reserves the record.
+  explicit Simulator(const SimConfig& config);
+
+  //! One control period: touchdown check, guidance step, RK4 over the period. Returns the reason once stopped.
+  StopReason step() noexcept;
+  //! Steps until a stop; returns the reason.
+  StopReason run() noexcept;
+
+  //! The validation result.
+  const ConfigCheck& check() const noexcept { return check_; }
+  //! The config as given.
+  const SimConfig& config() const noexcept { return config_; }
+  //! Recorded samples (empty unless config.record).
+  const std::vector<Sample>& samples() const noexcept { return samples_; }
+  //! The summary so far (final once stopped).
+  const Summary& summary() const noexcept { return summary_; }
+  //! Current time, s.
+  double time_s() const noexcept { return t_s_; }
+
+ private:
+  struct State {  // what RK4 integrates
+    Eigen::Vector3d uav_ned;
+    VelocitySetpoint uav_vel;
+    TargetState target;
+  };
+  State derivative(const State& s, double t, const Eigen::Vector3d& u) const noexcept;
+  EngagementState engagement(const State& s, double t) const noexcept;
+  void stop(StopReason reason, const EngagementState& state) noexcept;
+
+  SimConfig config_;
+  ConfigCheck check_;
+  Guidance guidance_;
+  State state_;
+  double t_s_ = 0.0;
+  Summary summary_;
+  std::vector<Sample> samples_;
+};
+
+}  // namespace landguide
