@@ -1,6 +1,9 @@
 """The ``landguide`` command line.
 
 ``landguide command``: the guidance command for one engagement state given on the command line.
+``landguide scenarios``: the built-in scenarios (``--show NAME`` prints one to copy and edit).
+``landguide simulate``: one engagement, with its JSON summary, CSV trajectory and figures.
+``landguide montecarlo``: a randomized campaign around a scenario, in parallel, with its report and histograms.
 """
 
 from __future__ import annotations
@@ -63,7 +66,107 @@ def _parser() -> argparse.ArgumentParser:
     cmd.add_argument("--xi", type=_finite_float, default=0.0, help="phase-1 LOS azimuth, rad (default 0)")
     cmd.add_argument("--r-switch", type=_finite_float, default=7.5, help="phase switch range, m (default 7.5)")
     cmd.add_argument("--json", action="store_true", help="print JSON instead of text")
+
+    lst = sub.add_parser("scenarios", help="list the built-in scenarios",
+                         description="Lists the built-in scenarios (the paper's Tables 1-3).")
+    lst.add_argument("--show", metavar="NAME", help="print the TOML of one built-in scenario, to copy and edit")
+
+    sim = sub.add_parser("simulate", help="fly one engagement in the point-mass simulator",
+                         description="Runs one scenario to touchdown (or a time limit, a guidance error, or below "
+                                     "the deck) and prints its summary.")
+    _scenario_args(sim)
+    sim.add_argument("--json", metavar="FILE", help="write the JSON summary here")
+    sim.add_argument("--csv", metavar="FILE", help="write the trajectory at every control step here")
+    sim.add_argument("--plot", metavar="DIR", help="write the figures (PNG) into this folder")
+
+    mc = sub.add_parser("montecarlo", help="run a randomized campaign around a scenario",
+                        description="Draws runs inside an envelope (default: around the scenario's start), runs them "
+                                    "in parallel and reports success rate, touchdown errors, peak commands and "
+                                    "failures (each written as a scenario file that replays exactly).")
+    _scenario_args(mc)
+    mc.add_argument("--runs", type=int, default=1000, help="number of runs (default 1000)")
+    mc.add_argument("--seed", type=int, default=1, help="campaign seed (default 1)")
+    mc.add_argument("--envelope", metavar="FILE", help="TOML envelope of the randomized keys")
+    mc.add_argument("--out", metavar="DIR", default="montecarlo", help="output folder (default ./montecarlo)")
+    mc.add_argument("--jobs", type=int, default=None, help="parallel runs (default: all cores)")
+    mc.add_argument("--backend", choices=("threads", "dask"), default="threads",
+                    help="threads on this machine (default), or a Dask cluster")
+    mc.add_argument("--dask-address", metavar="URL", help="scheduler address for --backend dask (default: local)")
+    mc.add_argument("--max-speed", type=_finite_float, default=0.5,
+                    help="success: touchdown relative speed at most this, m/s (default 0.5)")
+    mc.add_argument("--max-angle-deg", type=_finite_float, default=5.0,
+                    help="success: azimuth and elevation errors at most this, deg (default 5)")
+    mc.add_argument("--no-progress", action="store_true", help="no progress bar")
     return parser
+
+
+def _scenario_args(p: argparse.ArgumentParser) -> None:
+    group = p.add_mutually_exclusive_group(required=True)
+    group.add_argument("--scenario", metavar="NAME", help="a built-in scenario (see `landguide scenarios`)")
+    group.add_argument("--scenario-file", metavar="FILE", help="a scenario TOML file")
+
+
+def _load_scenario(args: argparse.Namespace):  # type: ignore[no-untyped-def]
+    from landguide import scenarios
+
+    return scenarios.builtin(args.scenario) if args.scenario else scenarios.load(args.scenario_file)
+
+
+def _scenarios(args: argparse.Namespace) -> int:
+    from landguide import scenarios
+
+    if args.show:
+        print(scenarios.builtin_text(args.show), end="")
+        return 0
+    for name in scenarios.builtin_names():
+        print(f"{name:26s} {scenarios.builtin(name).description}")
+    return 0
+
+
+def _simulate(args: argparse.Namespace) -> int:
+    from landguide import sim
+
+    run = sim.simulate(_load_scenario(args), record=bool(args.csv or args.plot))
+    summary = sim.summary_dict(run)
+    if args.json:
+        sim.write_json(run, args.json)
+    if args.csv:
+        sim.write_csv(run, args.csv)
+    if args.plot:
+        from landguide import figures
+
+        figures.plot_run(run, args.plot)
+    print(f"{summary['scenario']}: {summary['reason']} at t = {summary['time_s']:.2f} s")
+    print(f"  r_xy {summary['r_xy_m']:.3f} m, r_z {summary['r_z_m']:+.3f} m, relative speed "
+          f"{summary['relative_speed_mps']:.3f} m/s (vertical {summary['relative_vertical_speed_mps']:.3f})")
+    print(f"  azimuth error {math.degrees(summary['zeta_error_rad']):+.2f} deg, elevation error "
+          f"{math.degrees(summary['theta_error_rad']):+.2f} deg, heading error "
+          f"{math.degrees(summary['alpha_error_rad']):+.2f} deg")
+    print(f"  peak speed {summary['v_p_max_mps']:.2f} m/s, peak |commands| {summary['v_p_dot_abs_max_mps2']:.2f} "
+          f"m/s^2, {summary['alpha_p_dot_abs_max_rads']:.2f} rad/s, {summary['gamma_dot_abs_max_rads']:.2f} rad/s")
+    return 0 if run.landed else 1
+
+
+def _montecarlo(args: argparse.Namespace) -> int:
+    from landguide import montecarlo
+
+    base = _load_scenario(args)
+    envelope = montecarlo.load_envelope(args.envelope) if args.envelope else None
+    campaign = montecarlo.run_campaign(base, args.runs, args.seed, envelope, jobs=args.jobs, backend=args.backend,
+                                       dask_address=args.dask_address, progress=not args.no_progress,
+                                       max_speed_mps=args.max_speed, max_angle_rad=math.radians(args.max_angle_deg))
+    report = montecarlo.write_outputs(campaign, args.out)
+    td = report["touchdown"]["relative_speed_mps"]
+    print(f"{report['scenario']}: {report['runs']} runs, seed {report['seed']}: success "
+          f"{100 * report['success_rate']:.1f} %, touchdown {100 * report['touchdown_rate']:.1f} %")
+    if td:
+        print(f"  touchdown relative speed p50 {td['p50']:.3f} / p95 {td['p95']:.3f} / max {td['max']:.3f} m/s")
+    for failure in report["failures"][:10]:
+        print(f"  run {failure['run']}: {failure['reason']}, replay: {failure['replay']}")
+    if len(report["failures"]) > 10:
+        print(f"  ... {len(report['failures']) - 10} more in {args.out}/report.json")
+    print(f"  report, runs and histograms in {args.out}/")
+    return 0
 
 
 def _command(args: argparse.Namespace) -> int:
@@ -106,9 +209,14 @@ def _command(args: argparse.Namespace) -> int:
 
 def main(argv: Sequence[str] | None = None) -> int:
     args = _parser().parse_args(argv)
-    if args.verb == "command":
-        return _command(args)
-    raise AssertionError(f"unhandled verb {args.verb}")  # argparse's required=True rules this out
+    from landguide.scenarios import ScenarioError
+
+    verbs = {"command": _command, "scenarios": _scenarios, "simulate": _simulate, "montecarlo": _montecarlo}
+    try:
+        return verbs[args.verb](args)
+    except (ScenarioError, lg.ConfigError) as err:
+        print(f"landguide: {err}", file=sys.stderr)
+        return 2
 
 
 if __name__ == "__main__":
