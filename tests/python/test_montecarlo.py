@@ -1,0 +1,65 @@
+"""Monte-Carlo campaigns: reproducible draws, failures that replay exactly, the report and the histogram, the
+thread pool and the Dask backend agreeing run for run."""
+
+from __future__ import annotations
+
+import json
+import math
+import pathlib
+
+import pytest
+
+from landguide import cli, montecarlo, scenarios, sim
+
+
+def test_draws_are_reproducible_and_inside_the_envelope() -> None:
+    base = scenarios.builtin("paper-sitl-straight")
+    envelope = montecarlo.default_envelope(base)
+    a = montecarlo.draw(base.data, envelope, seed=7, run=3)
+    assert a == montecarlo.draw(base.data, envelope, seed=7, run=3)
+    assert a != montecarlo.draw(base.data, envelope, seed=7, run=4)
+    assert 10.0 <= a["initial"]["r_xy0_m"] <= 30.0 and 1.5 <= a["target"]["speed_mps"] <= 4.5
+
+
+def test_campaign_report_failures_replay_exactly(tmp_path: pathlib.Path) -> None:
+    base = scenarios.builtin("paper-sitl-circle")
+    campaign = montecarlo.run_campaign(base, runs=40, seed=11, progress=False, max_speed_mps=0.1)
+    report = montecarlo.write_outputs(campaign, tmp_path)
+    assert report["runs"] == 40 and 0.0 <= report["success_rate"] <= report["touchdown_rate"] <= 1.0
+    assert sum(report["reasons"].values()) == 40
+    assert (tmp_path / "histograms.png").stat().st_size > 20_000
+    assert json.loads((tmp_path / "report.json").read_text())["seed"] == 11
+    assert report["failures"], "a 0.1 m/s tolerance on this envelope leaves failures to replay"
+    for failure in report["failures"][:3]:
+        replay = sim.summary_dict(sim.simulate(scenarios.load(tmp_path / "failures" /
+                                                              f"run_{failure['run']:05d}.toml"), record=False))
+        assert replay == campaign.summaries[failure["run"]] | {"scenario": replay["scenario"]}
+
+
+def test_envelope_file_and_its_errors(tmp_path: pathlib.Path) -> None:
+    path = tmp_path / "env.toml"
+    path.write_text('[initial]\nr_xy0_m = [10, 20]\npsi0_rad = ["-pi", "pi"]\n[target]\n'
+                    'kind = ["straight", "constant-turn"]\nspeed_mps = [1, 3]\nturn_rate_rads = 0.05\n')
+    envelope = montecarlo.load_envelope(path)
+    assert envelope.ranges["initial"]["psi0_rad"] == (-math.pi, math.pi) and len(envelope.kinds) == 2
+    path.write_text("[initial]\nr_xy0_m = [20, 10]\n")
+    with pytest.raises(scenarios.ScenarioError, match="initial.r_xy0_m"):
+        montecarlo.load_envelope(path)
+    path.write_text("[initial]\naltitude_ft = [1, 2]\n")
+    with pytest.raises(scenarios.ScenarioError, match="initial.altitude_ft"):
+        montecarlo.load_envelope(path)
+
+
+def test_dask_backend_agrees_with_the_thread_pool() -> None:
+    pytest.importorskip("dask.distributed")
+    base = scenarios.builtin("paper-sitl-straight")
+    threads = montecarlo.run_campaign(base, runs=8, seed=5, progress=False)
+    dask = montecarlo.run_campaign(base, runs=8, seed=5, progress=False, backend="dask", jobs=2)
+    assert threads.summaries == dask.summaries
+
+
+def test_cli_montecarlo(tmp_path: pathlib.Path, capsys: pytest.CaptureFixture[str]) -> None:
+    assert cli.main(["montecarlo", "--scenario", "paper-sitl-straight", "--runs", "16", "--seed", "2", "--out",
+                     str(tmp_path), "--no-progress"]) == 0
+    out = capsys.readouterr().out
+    assert "16 runs, seed 2" in out and (tmp_path / "report.json").is_file()

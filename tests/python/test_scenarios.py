@@ -1,0 +1,101 @@
+"""Scenario files: the built-ins load and round-trip; bad files give a clear error naming the key; the CLI writes
+the JSON, CSV and figures for every built-in."""
+
+from __future__ import annotations
+
+import json
+import math
+import pathlib
+
+import pytest
+
+import landguide as lg
+from landguide import cli, scenarios
+from landguide.scenarios import ScenarioError
+
+
+def test_builtins_are_the_papers_twelve() -> None:
+    names = scenarios.builtin_names()
+    assert len(names) == 12
+    for table in ("1phase", "2phase", "sitl"):
+        for kind in ("stationary", "straight", "circle", "sinusoid"):
+            assert f"paper-{table}-{kind}" in names
+
+
+def test_paper_numbers_are_read_as_the_paper_writes_them() -> None:
+    c = scenarios.builtin("paper-1phase-stationary").config
+    assert c.r_z0_m == -100 * math.sqrt(3) and c.psi0_rad == -math.pi / 3
+    assert c.guidance.zeta_des == math.pi and c.guidance.gains.k_1 == 0.1395
+    sinus = scenarios.builtin("paper-sitl-sinusoid").config
+    assert sinus.target.amplitude_rads == math.pi / 6 and sinus.target.omega_rads == math.pi / 4
+    assert sinus.guidance.zeta_des == -3 * math.pi / 4 and sinus.guidance.tuning == lg.Tuning.MultiStage
+
+
+def test_round_trip_through_to_toml(tmp_path: pathlib.Path) -> None:
+    base = scenarios.builtin("paper-2phase-circle")
+    path = tmp_path / "copy.toml"
+    path.write_text(scenarios.to_toml(base.data))
+    again = scenarios.load(path)
+    assert again.config.guidance.gains_phase2.k_3 == base.config.guidance.gains_phase2.k_3
+    assert again.config.target.turn_rate_rads == base.config.target.turn_rate_rads
+
+
+@pytest.mark.parametrize("text, key", [
+    ('[guidance]\ntheta_des_deg = 45', "guidance.theta_des_deg"),                       # wrong unit
+    ('[initial]\nr_xy0_ft = 60', "initial.r_xy0_ft"),                                   # wrong unit
+    ('[initial]\nr_xy0_m = nan', "initial.r_xy0_m"),                                    # non-finite
+    ('[target]\nkind = "straight"\nspeed_mps = inf', "target.speed_mps"),               # non-finite
+    ('[guidance]\ntheta_des = "pi/2"', "guidance.theta_des"),                           # impossible
+    ('[guidance.limits]\nv_p_dot_max = -1.0', "guidance.limits.v_p_dot_max"),          # impossible limit
+    ('[guidance]\nm = 4', "guidance.m"),
+    ('[guidance]\nscheme = "three-phase"', "guidance.scheme"),
+    ('[guidance]\ntuning = "fixed"', "guidance.gains.k_a"),                            # fixed without gains
+    ('[simulation]\ncontrol_period_s = 0', "simulation.control_period_s"),
+    ('[simulation]\nsubsteps = 2.5', "simulation.substeps"),
+    ('[target]\nkind = "schedule"', "target.segments"),
+    ('[target]\nkind = "schedule"\nsegments = [{duration_s = -1}]', "target.segments.duration_s"),
+    ('[target]\nsegments = [{duration_s = 1, speed = 2}]', "target.segments[0].speed"),
+    ('[initial]\npsi0_rad = "import os"', "initial.psi0_rad"),                           # not an expression
+    ('[initial]\npsi0_rad = true', "initial.psi0_rad"),
+    ('wind_mps = 3', "wind_mps"),
+    ('[initial]\ngamma0_rad = 2.0', "initial.gamma0_rad"),
+])
+def test_bad_scenario_files_name_the_key(tmp_path: pathlib.Path, text: str, key: str) -> None:
+    path = tmp_path / "bad.toml"
+    path.write_text(text + "\n")
+    with pytest.raises(ScenarioError) as info:
+        scenarios.load(path)
+    assert info.value.field == key
+    assert key in str(info.value) and str(path) in str(info.value)
+
+
+def test_not_toml_at_all(tmp_path: pathlib.Path) -> None:
+    path = tmp_path / "bad.toml"
+    path.write_text("[initial\n")
+    with pytest.raises(ScenarioError, match="not valid TOML"):
+        scenarios.load(path)
+
+
+def test_cli_lists_and_shows_the_builtins(capsys: pytest.CaptureFixture[str]) -> None:
+    assert cli.main(["scenarios"]) == 0
+    assert "paper-sitl-circle" in capsys.readouterr().out
+    assert cli.main(["scenarios", "--show", "paper-sitl-circle"]) == 0
+    assert 'turn_rate_rads = "pi/12"' in capsys.readouterr().out
+
+
+def test_cli_reports_a_bad_file_by_key(tmp_path: pathlib.Path, capsys: pytest.CaptureFixture[str]) -> None:
+    path = tmp_path / "bad.toml"
+    path.write_text("[guidance]\ntheta_des_deg = 45\n")
+    assert cli.main(["simulate", "--scenario-file", str(path)]) == 2
+    assert "guidance.theta_des_deg" in capsys.readouterr().err
+
+
+@pytest.mark.parametrize("name", scenarios.builtin_names())
+def test_simulate_writes_json_csv_and_figures_for_every_builtin(tmp_path: pathlib.Path, name: str) -> None:
+    code = cli.main(["simulate", "--scenario", name, "--json", str(tmp_path / "s.json"), "--csv",
+                     str(tmp_path / "t.csv"), "--plot", str(tmp_path / "fig")])
+    summary = json.loads((tmp_path / "s.json").read_text())
+    assert code == (0 if summary["landed"] else 1)
+    assert (tmp_path / "t.csv").stat().st_size > 1000
+    for figure in ("trajectory", "ranges", "commands", "uav_state", "sliding", "gains"):
+        assert (tmp_path / "fig" / f"{figure}.png").stat().st_size > 10_000, figure
