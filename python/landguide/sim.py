@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import csv
 import json
 import math
 import pathlib
@@ -103,12 +102,10 @@ def trajectory_table(run: Run) -> np.ndarray:
 
 
 def write_csv(run: Run, path: str | pathlib.Path) -> None:
+    """The trajectory at every control step, floats to 17 significant digits (they round-trip)."""
     table = trajectory_table(run)
-    pathlib.Path(path).parent.mkdir(parents=True, exist_ok=True)
+    path = pathlib.Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
     integer_columns = {"phase", "stage", "status", "flags"}
-    with open(path, "w", newline="") as f:
-        writer = csv.writer(f)
-        writer.writerow(CSV_COLUMNS)
-        for row in table:
-            writer.writerow([int(v) if name in integer_columns else repr(float(v))
-                             for name, v in zip(CSV_COLUMNS, row)])
+    fmt = ["%d" if name in integer_columns else "%.17g" for name in CSV_COLUMNS]
+    np.savetxt(path, table, fmt=fmt, delimiter=",", header=",".join(CSV_COLUMNS), comments="")
