@@ -231,3 +231,29 @@ TEST(NoAlloc, StepAndEvaluateLawAllocateNothing) {
     EXPECT_GT(by_code[-static_cast<int>(r)], 0) << lg::result_name(r);
   }
 }
+
+// The simulator reserves its record and switch-time list in the constructor; stepping it allocates nothing.
+TEST(NoAlloc, SimulatorStepAllocatesNothingAfterConstruction) {
+  lg::SimConfig config;  // the paper's Section IV start
+  config.r_xy0_m = 20.0;
+  config.r_z0_m = -20.0;
+  config.psi0_rad = 0.0;
+  config.alpha_p0_rad = lg::kPi;  // Table 3: flying away, the turn-around, stages and the phase switch
+  config.target.kind = lg::MotionKind::SinusoidalTurn;
+  config.target.speed_mps = 3.0;
+  config.target.amplitude_rads = lg::kPi / 6;
+  config.target.omega_rads = lg::kPi / 4;
+  config.t_max_s = 120.0;
+  lg::Simulator sim(config);
+  ASSERT_EQ(sim.check().code, lg::Result::Ok);
+  const long news = g_news.load(), c_allocations = g_c_allocations.load();
+  Eigen::internal::set_is_malloc_allowed(false);
+  while (sim.step() == lg::StopReason::Running) {
+  }
+  Eigen::internal::set_is_malloc_allowed(true);
+  EXPECT_EQ(g_news.load(), news);
+  EXPECT_EQ(g_c_allocations.load(), c_allocations);
+  EXPECT_EQ(sim.summary().reason, lg::StopReason::Touchdown);
+  EXPECT_GE(sim.summary().stage_switch_times_s.size(), 2u);
+  EXPECT_GT(sim.samples().size(), 100u);
+}
