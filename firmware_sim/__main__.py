@@ -1,0 +1,96 @@
+"""python -m firmware_sim: start a simulated ArduCopter (GUIDED) with a ground vehicle."""
+
+from __future__ import annotations
+
+import argparse
+import sys
+
+import numpy as np
+
+from firmware_sim.links import SerialLink, TcpServerLink, UdpLink
+from firmware_sim.server import Config, Faults, Server, parse_pair
+from firmware_sim.ship import GroundVehicle
+
+
+def host_port(text: str) -> tuple[str, int]:
+    host, _, port = text.rpartition(":")
+    if not host or not port.isdigit():
+        raise argparse.ArgumentTypeError(f"expected HOST:PORT, got {text!r}")
+    return host, int(port)
+
+
+def main(argv: list[str] | None = None) -> int:
+    p = argparse.ArgumentParser(prog="python -m firmware_sim", description=__doc__)
+    p.add_argument("--tcp", type=host_port, help="TCP server HOST:PORT (default 127.0.0.1:5760 when no link given)")
+    p.add_argument("--udp", type=host_port, help="UDP HOST:PORT to listen on (replies to the last sender)")
+    p.add_argument("--serial", help="serial device, or 'pty' for a pseudo-terminal pair (its device is printed)")
+    p.add_argument("--baud", type=int, default=57600, help="serial baud rate; its byte budget is enforced")
+    p.add_argument("--speedup", type=float, default=1.0, help="simulated time per wall time (SITL's --speedup)")
+    p.add_argument("--seed", type=int, default=0, help="seed of the noise and the faults")
+    p.add_argument("--ekf-delay-s", type=float, default=5.0,
+                   help="simulated seconds from boot until the EKF has a position and arming is allowed (SITL: ~42)")
+    p.add_argument("--home", default="-35.363261,149.165230,584,353", help="LAT,LON,ALT_M,YAW_DEG of home")
+    p.add_argument("--target", help="ground vehicle: a landguide scenario (built-in name or TOML file) whose target "
+                                    "it drives; default: SITL's ship, 3 m/s on a 1000 m circle")
+    p.add_argument("--target-offset-m", default="30,0", help="N,E start of the ground vehicle from home, m")
+    p.add_argument("--no-ship", action="store_true", help="no ground vehicle")
+    p.add_argument("--ship-sysid", type=int, default=17)
+    p.add_argument("--ship-rate-hz", type=float, default=5.0, help="rate of its GLOBAL_POSITION_INT and ATTITUDE")
+    p.add_argument("--follow-target", action="store_true", help="it also sends FOLLOW_TARGET")
+    p.add_argument("--wind", default="0,0", help="wind N,E in m/s (the velocity loop's integrator cancels it)")
+    p.add_argument("--gps-noise-m", type=float, default=0.0, help="1-sigma of the reported position's random walk")
+    p.add_argument("--gps-latency-ms", type=float, default=0.0, help="age of the reported position")
+    p.add_argument("--loss", type=float, default=0.0, help="fraction of outgoing messages dropped")
+    p.add_argument("--latency-ms", type=float, default=0.0, help="added latency of outgoing messages")
+    p.add_argument("--corrupt", type=float, default=0.0, help="fraction of outgoing messages with a byte flipped")
+    p.add_argument("--signing-key", help="MAVLink2 signing key, 64 hex digits: unsigned messages are then rejected")
+    p.add_argument("--control", type=host_port, help="JSON-lines control channel HOST:PORT for tests")
+    p.add_argument("--duration-s", type=float, help="exit after this many wall seconds")
+    a = p.parse_args(argv)
+
+    links = []
+    if a.tcp or not (a.udp or a.serial):
+        host, port = a.tcp or ("127.0.0.1", 5760)
+        links.append(TcpServerLink(host, port))
+    if a.udp:
+        links.append(UdpLink(*a.udp))
+    if a.serial:
+        links.append(SerialLink(a.serial, a.baud))
+    key = None
+    if a.signing_key:
+        try:
+            key = bytes.fromhex(a.signing_key)
+        except ValueError:
+            key = b""
+        if len(key) != 32:
+            p.error("--signing-key must be 64 hex digits (32 bytes)")
+    lat, lon, alt, yaw = (float(x) for x in a.home.split(","))
+    ship = None
+    if not a.no_ship:
+        offset = parse_pair(a.target_offset_m, "--target-offset-m")
+        if a.target:
+            from landguide import scenarios
+
+            scenario = (scenarios.load(a.target) if a.target.endswith(".toml") else scenarios.builtin(a.target))
+            ship = GroundVehicle(scenario.config.target, offset)
+        else:
+            ship = GroundVehicle.sitl_ship(offset_ned=offset)
+    wind = parse_pair(a.wind, "--wind")
+    config = Config(links=links, speedup=a.speedup, seed=a.seed, ekf_delay_s=a.ekf_delay_s, home=(lat, lon, alt, yaw),
+                    ground_vehicle=ship, ship_sysid=a.ship_sysid, ship_rate_hz=a.ship_rate_hz,
+                    follow_target=a.follow_target, wind_ned=np.array([wind[0], wind[1], 0.0]),
+                    gps_noise_m=a.gps_noise_m, gps_latency_ms=a.gps_latency_ms, signing_key=key, control=a.control,
+                    duration_s=a.duration_s, faults=Faults(loss=a.loss, latency_ms=a.latency_ms, corrupt=a.corrupt))
+    server = Server(config)
+    try:
+        server.run()
+    except KeyboardInterrupt:
+        pass
+    finally:
+        for link in links:
+            link.close()
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
