@@ -43,6 +43,14 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--loss", type=float, default=0.0, help="fraction of outgoing messages dropped")
     p.add_argument("--latency-ms", type=float, default=0.0, help="added latency of outgoing messages")
     p.add_argument("--corrupt", type=float, default=0.0, help="fraction of outgoing messages with a byte flipped")
+    p.add_argument("--link-outage", metavar="START,DURATION", action="append", default=[],
+                   help="no traffic in or out from START for DURATION simulated seconds (repeatable)")
+    p.add_argument("--target-outage", metavar="START,DURATION", action="append", default=[],
+                   help="no ground-vehicle messages from START for DURATION simulated seconds (repeatable)")
+    p.add_argument("--gps-glitch", metavar="T,NORTH,EAST", action="append", default=[],
+                   help="at simulated time T the reported position jumps by NORTH,EAST m (repeatable)")
+    p.add_argument("--reboot-at", metavar="T", type=float, action="append", default=[],
+                   help="reboot at simulated time T (repeatable)")
     p.add_argument("--signing-key", help="MAVLink2 signing key, 64 hex digits: unsigned messages are then rejected")
     p.add_argument("--control", type=host_port, help="JSON-lines control channel HOST:PORT for tests")
     p.add_argument("--duration-s", type=float, help="exit after this many wall seconds")
@@ -81,6 +89,21 @@ def main(argv: list[str] | None = None) -> int:
                     follow_target=a.follow_target, wind_ned=np.array([wind[0], wind[1], 0.0]),
                     gps_noise_m=a.gps_noise_m, gps_latency_ms=a.gps_latency_ms, signing_key=key, control=a.control,
                     duration_s=a.duration_s, faults=Faults(loss=a.loss, latency_ms=a.latency_ms, corrupt=a.corrupt))
+    for text in a.link_outage:
+        start, duration = parse_pair(text, "--link-outage")
+        config.scheduled.append((start, {"cmd": "link_outage", "duration_s": duration}))
+    for text in a.target_outage:
+        start, duration = parse_pair(text, "--target-outage")
+        config.scheduled.append((start, {"cmd": "target_outage", "duration_s": duration}))
+    for text in a.gps_glitch:
+        try:
+            t, north, east = (float(x) for x in text.split(","))
+        except ValueError:
+            p.error(f"--gps-glitch takes T,NORTH,EAST, got {text!r}")
+        config.scheduled.append((t, {"cmd": "gps_glitch", "north_m": north, "east_m": east}))
+    for t in a.reboot_at:
+        config.scheduled.append((t, {"cmd": "reboot"}))
+    config.scheduled.sort(key=lambda item: item[0])
     server = Server(config)
     try:
         server.run()

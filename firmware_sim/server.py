@@ -62,6 +62,7 @@ class Config:
     control: tuple[str, int] | None = None
     duration_s: float | None = None
     faults: Faults = field(default_factory=Faults)
+    scheduled: list[tuple[float, dict[str, Any]]] = field(default_factory=list)  # (sim time, control request)
 
 
 class Outbox:
@@ -454,6 +455,8 @@ class Server:
     def tick(self) -> None:
         """One physics step of PHYSICS_DT_S simulated seconds, with its I/O."""
         f = self.config.faults
+        while self.config.scheduled and self.config.scheduled[0][0] <= self.t_s:
+            self.control(self.config.scheduled.pop(0)[1])  # faults given as flags, at their simulated time
         for peer in self.peers:
             data = peer.link.poll()
             if getattr(peer.link, "new_client", False):

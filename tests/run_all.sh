@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Sets up and runs every test of landguide from a fresh clone: the GoogleTest suite (strict build, then ASan+UBSan),
-# the core built with -fno-exceptions -fno-rtti, the install check, and pytest against the installed package.
+# the core built with -fno-exceptions -fno-rtti, the install check, pytest against the installed package, and
+# firmware_sim's conformance suite (which flies the stock guided_flight.py against it in real time).
 # Installs what it needs: Debian's libgtest-dev and libeigen3-dev (apt-get, as root or with sudo), and a fresh
 # virtual environment .venv-test with the package and its test extras from PyPI.
 set -euo pipefail
@@ -44,5 +45,5 @@ step "C++: the core with -fno-exceptions -fno-rtti (companion-computer build)"
 cmake -S . -B build/embedded -G Ninja -DLANDGUIDE_EMBEDDED=ON -DLANDGUIDE_STRICT=ON -DCMAKE_BUILD_TYPE=Release
 cmake --build build/embedded -j "$jobs"
 
-step "Python: pytest against the installed package"
-python -m pytest tests/python -q
+step "Python: pytest against the installed package, and firmware_sim's conformance suite"
+python -m pytest tests/python tests/firmware_sim -q

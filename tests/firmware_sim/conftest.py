@@ -129,10 +129,10 @@ def open_serial(device: str, baud: int = 57600, **kw: Any) -> Any:
 class Sim:
     """One running firmware_sim: process, MAVLink connection, control channel, helpers."""
 
-    def __init__(self, args: list[str], speedup: float, ekf_delay: float, transport: str, connect: bool,
+    def __init__(self, args: list[str], speedup: float, ekf_delay: Optional[float], transport: str,
                  duration_s: float) -> None:
         self.speedup = float(speedup)
-        self.ekf_delay = float(ekf_delay)
+        self.ekf_delay = float(ekf_delay) if ekf_delay is not None else 5.0
         self.transport = transport
         self.lines: list[str] = []
         self._lines_lock = threading.Lock()
@@ -150,8 +150,11 @@ class Sim:
             cmd += ["--serial", "pty"]
         else:
             raise ValueError(transport)
-        cmd += ["--control", "127.0.0.1:0", "--speedup", f"{speedup:g}", "--ekf-delay-s", f"{ekf_delay:g}",
-                "--duration-s", f"{duration_s:g}", *args]
+        cmd += ["--control", "127.0.0.1:0", "--speedup", f"{speedup:g}", "--duration-s", f"{duration_s:g}"]
+        if ekf_delay is not None:
+            cmd += ["--ekf-delay-s", f"{ekf_delay:g}"]
+        else:
+        cmd += args
         self.cmd = cmd
         env = dict(os.environ, PYTHONUNBUFFERED="1", MAVLINK20="1")
         self.proc = subprocess.Popen(cmd, cwd=REPO, stdin=subprocess.DEVNULL, stdout=subprocess.PIPE,
@@ -356,6 +359,11 @@ class Sim:
         r = self.command(ML.MAV_CMD_SET_MESSAGE_INTERVAL, msgid, interval)
         assert r == ACCEPTED, f"SET_MESSAGE_INTERVAL({msgid}, {interval}) -> {r}"
 
+    def logged(self, start: int, msg_type: str, src: Optional[int] = VEHICLE_SYSID) -> list[Any]:
+        """Messages of `msg_type` logged since log index `start`."""
+        return [m for _, _, m in self.log[start:]
+                if m.get_type() == msg_type and (src is None or m.get_srcSystem() == src)]
+
     def heartbeat_of(self, timeout: float = 3.0) -> Any:
         return self.must("HEARTBEAT", timeout, what="from the vehicle")
 
@@ -425,9 +433,9 @@ def fsim(request: pytest.FixtureRequest) -> Iterator[Callable[..., Sim]]:
     sims: list[Sim] = []
     request.node.stash[_SIMS] = sims
 
-    def start(*args: str, speedup: float = DEFAULT_SPEEDUP, ekf_delay: float = DEFAULT_EKF_DELAY,
+    def start(*args: str, speedup: float = DEFAULT_SPEEDUP, ekf_delay: Optional[float] = DEFAULT_EKF_DELAY,
               transport: str = "tcp", connect: bool = True, duration_s: float = 120.0) -> Sim:
-        s = Sim([str(a) for a in args], speedup, ekf_delay, transport, connect, duration_s)
+        s = Sim([str(a) for a in args], speedup, ekf_delay, transport, duration_s)
         sims.append(s)
         s.start(connect)     # on failure the process is still killed at teardown
         return s
