@@ -107,6 +107,8 @@ class Copter:
         self.on_ground = True
         self.landed_state = LANDED_ON_GROUND
         self.target = Target()
+        self.guided_braking = False
+        self.track_down = 0.0
         self.takeoff_alt_m: float | None = None
         self.hold_pos = np.zeros(3)
         self.landed_since_s: float | None = None
@@ -123,6 +125,7 @@ class Copter:
             self.hold_pos = self.pos.copy()
             self.target = Target(pos=self.pos.copy(), received_s=self.t_s)
             self.takeoff_alt_m = None
+            self.guided_braking = False
             self.rtl_phase = "climb" if mode == RTL else ""
         return True
 
@@ -139,12 +142,16 @@ class Copter:
     def takeoff(self, alt_m: float) -> None:
         self.takeoff_alt_m = alt_m
         self.target = Target(pos=np.array([self.pos[0], self.pos[1], -alt_m]), received_s=self.t_s)
+        self.guided_braking = False
         self.landed_state = LANDED_TAKEOFF
         self.on_ground = False
 
     def set_target(self, target: Target) -> None:
+        if not (target.uses_vel and self.target.uses_vel and not self.guided_braking):
+            self.track_down = self.pos[2]  # a new velocity leg starts from where the vehicle is
         self.target = target
         self.takeoff_alt_m = None
+        self.guided_braking = False
 
     # ---- control ---------------------------------------------------------------------------------------------
     def _limits(self) -> tuple[float, float, float, float]:
@@ -167,7 +174,7 @@ class Copter:
         v[2] = float(np.clip(1.0 * err[2], -speed_up, speed_dn))
         return v
 
-    def _desired(self) -> tuple[np.ndarray, np.ndarray]:
+    def _desired(self, dt: float) -> tuple[np.ndarray, np.ndarray]:
         """(velocity target, acceleration feed-forward) for the mode in force."""
         accel_xy, up, dn, speed_xy = self._limits()
         zero = np.zeros(3)
@@ -200,19 +207,29 @@ class Copter:
             t = self.target
             if self.takeoff_alt_m is not None:
                 return self._position_velocity(t.pos, speed_xy, up, dn, accel_xy), zero
+            if self.guided_braking:
+                # After GUID_TIMEOUT: brake to a hover and hold where the vehicle stops (the echoed target).
+                v = self._brake_then_hold(accel_xy, speed_xy, up, dn)
+                t.pos = self.hold_pos.copy()
+                return v, zero
             stale = (self.t_s - t.received_s) > self.params["GUID_TIMEOUT"]
             if (t.uses_vel or t.uses_acc) and not t.uses_pos and stale:
-                # GUID_TIMEOUT: the velocity/acceleration target is dropped to a stop, then the position held.
-                if np.any(t.vel) or np.any(t.acc):
-                    self.target = Target(pos=self.pos.copy(), received_s=self.t_s, vel=np.zeros(3),
-                                         type_mask=IGNORE_POS | IGNORE_ACC | IGNORE_YAW_RATE)
-                    self.hold_pos = self.pos.copy()
+                # GUID_TIMEOUT: the velocity/acceleration target is dropped (silently, as Copter).
+                self.target = Target(pos=self.pos.copy(), received_s=self.t_s)
+                self.hold_pos = self.pos.copy()
+                self.guided_braking = True
                 return self._brake_then_hold(accel_xy, speed_xy, up, dn), zero
             v = np.zeros(3)
             if t.uses_pos:
                 v = self._position_velocity(t.pos, speed_xy, up, dn, accel_xy)
-            if t.uses_vel:
-                v = v + t.vel if t.uses_pos else t.vel.copy()
+            if t.uses_vel and t.uses_pos:
+                v = v + t.vel
+            elif t.uses_vel:
+                # As Copter's position controller, a velocity target moves a position target along with it: the
+                # altitude is held (horizontally the velocity loop alone, so a step does not overshoot).
+                self.track_down += t.vel[2] * dt
+                v = t.vel.copy()
+                v[2] += float(np.clip(1.0 * (self.track_down - self.pos[2]), -1.0, 1.0))
             a = t.acc.copy() if t.uses_acc else np.zeros(3)
             if t.uses_acc and not t.uses_vel and not t.uses_pos:
                 v = self.vel.copy()  # acceleration only: no velocity error, the feed-forward acts alone
@@ -230,7 +247,7 @@ class Copter:
         """Advances dt seconds. deck_vel_ned: the deck's velocity when the vehicle is over the deck, else None."""
         self.t_s += dt
         accel_xy, up, dn, _ = self._limits()
-        v_des, a_ff = self._desired()
+        v_des, a_ff = self._desired(dt)
         v_des[2] = float(np.clip(v_des[2], -up, dn))
         ground = deck_vel_ned if deck_vel_ned is not None else np.zeros(3)
 

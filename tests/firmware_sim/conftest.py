@@ -14,7 +14,6 @@ import json
 import math
 import os
 import pathlib
-import select
 import socket
 import subprocess
 import sys
@@ -153,7 +152,6 @@ class Sim:
         cmd += ["--control", "127.0.0.1:0", "--speedup", f"{speedup:g}", "--duration-s", f"{duration_s:g}"]
         if ekf_delay is not None:
             cmd += ["--ekf-delay-s", f"{ekf_delay:g}"]
-        else:
         cmd += args
         self.cmd = cmd
         env = dict(os.environ, PYTHONUNBUFFERED="1", MAVLINK20="1")
@@ -353,10 +351,15 @@ class Sim:
         ack = self.wait("COMMAND_ACK", timeout, cond=lambda a: a.command == cmd)
         return None if ack is None else int(ack.result)
 
-    def request(self, msgid: int, hz: float) -> None:
-        """SET_MESSAGE_INTERVAL (rate in simulated Hz; hz <= 0 disables), ACK 0 asserted."""
+    def request(self, msgid: int, hz: float, tries: int = 1) -> None:
+        """SET_MESSAGE_INTERVAL (rate in simulated Hz; hz <= 0 disables), ACK 0 asserted; `tries` > 1 resends
+        when no ACK comes (a lossy link)."""
         interval = 1e6 / hz if hz > 0 else -1
-        r = self.command(ML.MAV_CMD_SET_MESSAGE_INTERVAL, msgid, interval)
+        r = None
+        for _ in range(tries):
+            r = self.command(ML.MAV_CMD_SET_MESSAGE_INTERVAL, msgid, interval, timeout=3.0 if tries == 1 else 1.0)
+            if r is not None:
+                break
         assert r == ACCEPTED, f"SET_MESSAGE_INTERVAL({msgid}, {interval}) -> {r}"
 
     def logged(self, start: int, msg_type: str, src: Optional[int] = VEHICLE_SYSID) -> list[Any]:
