@@ -1,0 +1,203 @@
+"""The ground vehicle's state for the law, from what its telemetry gives: position, maybe velocity and heading, at
+10 Hz or less, late by a latency.
+
+The model it assumes (constant turn-rate acceleration, with the turn rate's rate a random walk): the vehicle moves on
+the ground plane with speed v and heading alpha,
+
+    n' = v cos(alpha),  e' = v sin(alpha),  v' = a,  alpha' = omega,  omega' = omega_dot,
+    a' = w_a,  omega_dot' = w_w            (w_a, w_w white noise)
+
+so it carries the law's v_t, alpha_t, v_t_dot = a, alpha_t_dot = omega and alpha_t_ddot = omega_dot, which the paper
+got from finite differences (its Section VI names that as the source of its tracking errors). An extended Kalman
+filter updates the state with each measurement at the time it was taken (receive time minus the latency), and
+``at(t)`` predicts it to the moment the guidance runs: the latency is compensated, not inherited.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+N_STATE = 7  # n, e, v, alpha, omega, a, omega_dot
+
+
+@dataclass(frozen=True)
+class TargetEstimate:
+    """The vehicle's state at one time, in the law's variables (NED position, m; m/s; rad; rad/s; rad/s^2)."""
+
+    t_s: float
+    north_m: float
+    east_m: float
+    v_t: float
+    alpha_t: float
+    v_t_dot: float
+    alpha_t_dot: float
+    alpha_t_ddot: float
+    age_s: float  # time since the newest measurement was taken
+
+
+def _f(x: np.ndarray) -> np.ndarray:
+    v, alpha = x[2], x[3]
+    return np.array([v * math.cos(alpha), v * math.sin(alpha), x[5], x[4], x[6], 0.0, 0.0])
+
+
+def _propagate(x: np.ndarray, dt: float) -> np.ndarray:
+    """RK4 over dt (split so that no step exceeds 0.05 s)."""
+    steps = max(1, int(math.ceil(abs(dt) / 0.05)))
+    h = dt / steps
+    for _ in range(steps):
+        k1 = _f(x)
+        k2 = _f(x + h / 2 * k1)
+        k3 = _f(x + h / 2 * k2)
+        k4 = _f(x + h * k3)
+        x = x + h / 6 * (k1 + 2 * k2 + 2 * k3 + k4)
+    return x
+
+
+def _jacobian(x: np.ndarray) -> np.ndarray:
+    v, alpha = x[2], x[3]
+    j = np.zeros((N_STATE, N_STATE))
+    j[0, 2], j[0, 3] = math.cos(alpha), -v * math.sin(alpha)
+    j[1, 2], j[1, 3] = math.sin(alpha), v * math.cos(alpha)
+    j[2, 5] = 1.0
+    j[3, 4] = 1.0
+    j[4, 6] = 1.0
+    return j
+
+
+class TargetEstimator:
+    """An EKF of the constant-turn-rate-acceleration model above.
+
+    latency_s: how late measurements arrive (their age at reception); accel_noise, turn_jerk_noise: the white
+    noises' spectral densities (m/s^3, rad/s^3), the model's only tuning; pos_sigma_m, vel_sigma_mps,
+    heading_sigma_rad: the measurements' 1-sigma noise.
+    """
+
+    def __init__(self, *, latency_s: float = 0.0, accel_noise: float = 0.5, turn_jerk_noise: float = 0.3,
+                 pos_sigma_m: float = 0.1, vel_sigma_mps: float = 0.1, heading_sigma_rad: float = 0.02) -> None:
+        for name, value in (("latency_s", latency_s), ("accel_noise", accel_noise),
+                            ("turn_jerk_noise", turn_jerk_noise), ("pos_sigma_m", pos_sigma_m),
+                            ("vel_sigma_mps", vel_sigma_mps), ("heading_sigma_rad", heading_sigma_rad)):
+            if not (math.isfinite(value) and value >= 0.0):
+                raise ValueError(f"{name} must be finite and >= 0, got {value}")
+        self.latency_s = latency_s
+        self.q = np.array([accel_noise, turn_jerk_noise]) ** 2
+        self.sigma = (max(pos_sigma_m, 1e-3), max(vel_sigma_mps, 1e-3), max(heading_sigma_rad, 1e-4))
+        self.x: np.ndarray | None = None
+        self.p = np.eye(N_STATE)
+        self.t_s = -math.inf
+        self.last_measurement_s = -math.inf
+        self.rejected = 0
+
+    @property
+    def initialized(self) -> bool:
+        return self.x is not None
+
+    def _predict(self, dt: float) -> None:
+        assert self.x is not None
+        if dt <= 0:
+            return
+        f = np.eye(N_STATE) + _jacobian(self.x) * dt
+        self.x = _propagate(self.x, dt)
+        q = np.zeros((N_STATE, N_STATE))
+        # White noise on a' and omega_dot': the integrated (discrete) noise of a random walk on a and omega_dot.
+        for index, density in ((5, self.q[0]), (6, self.q[1])):
+            q[index, index] += density * dt
+        self.p = f @ self.p @ f.T + q
+
+    def update(self, received_s: float, north_m: float, east_m: float, vel_ne_mps: tuple[float, float] | None = None,
+               heading_rad: float | None = None) -> bool:
+        """One measurement, received at received_s (taken latency_s earlier). False when rejected: non-finite, or
+        older than one already used."""
+        values = [received_s, north_m, east_m] + (list(vel_ne_mps) if vel_ne_mps is not None else []) + \
+            ([heading_rad] if heading_rad is not None else [])
+        if not all(math.isfinite(v) for v in values):
+            self.rejected += 1
+            return False
+        taken = received_s - self.latency_s
+        if taken < self.t_s:
+            self.rejected += 1
+            return False
+        if self.x is None:
+            speed, heading = 0.0, heading_rad if heading_rad is not None else 0.0
+            if vel_ne_mps is not None:
+                speed = math.hypot(*vel_ne_mps)
+                if speed > 0.2:
+                    heading = math.atan2(vel_ne_mps[1], vel_ne_mps[0])
+            self.x = np.array([north_m, east_m, speed, heading, 0.0, 0.0, 0.0])
+            self.p = np.diag([self.sigma[0] ** 2, self.sigma[0] ** 2, 1.0, 0.5, 0.1, 0.5, 0.05])
+            self.t_s = self.last_measurement_s = taken
+            return True
+        self._predict(taken - self.t_s)
+        self.t_s = taken
+        x = self.x
+        rows, z, h, r = [], [], [], []
+        rows.append(("n", north_m - x[0], [1, 0, 0, 0, 0, 0, 0], self.sigma[0]))
+        rows.append(("e", east_m - x[1], [0, 1, 0, 0, 0, 0, 0], self.sigma[0]))
+        if vel_ne_mps is not None:
+            v, a = x[2], x[3]
+            rows.append(("vn", vel_ne_mps[0] - v * math.cos(a), [0, 0, math.cos(a), -v * math.sin(a), 0, 0, 0],
+                         self.sigma[1]))
+            rows.append(("ve", vel_ne_mps[1] - v * math.sin(a), [0, 0, math.sin(a), v * math.cos(a), 0, 0, 0],
+                         self.sigma[1]))
+        if heading_rad is not None:
+            rows.append(("heading", math.remainder(heading_rad - x[3], 2 * math.pi), [0, 0, 0, 1, 0, 0, 0],
+                         self.sigma[2]))
+        for _, innovation, row, sigma in rows:
+            z.append(innovation)
+            h.append(row)
+            r.append(sigma ** 2)
+        hm, innovation, rm = np.array(h), np.array(z), np.diag(r)
+        s = hm @ self.p @ hm.T + rm
+        gain = self.p @ hm.T @ np.linalg.inv(s)
+        self.x = x + gain @ innovation
+        self.p = (np.eye(N_STATE) - gain @ hm) @ self.p
+        self.p = 0.5 * (self.p + self.p.T)
+        self.x[3] = math.remainder(self.x[3], 2 * math.pi)  # v may go negative: a vehicle backing up
+        self.last_measurement_s = taken
+        return True
+
+    def at(self, t_s: float) -> TargetEstimate:
+        """The state predicted to t_s (the moment the guidance runs). Raises RuntimeError before any measurement."""
+        if self.x is None:
+            raise RuntimeError("no measurement yet")
+        x = _propagate(self.x, t_s - self.t_s) if t_s > self.t_s else self.x
+        v, alpha, v_dot = float(x[2]), float(x[3]), float(x[5])
+        if v < -0.05:  # clearly backing up: the law's v_t >= 0 along the direction of motion
+            v, alpha, v_dot = -v, alpha + math.pi, -v_dot
+        return TargetEstimate(t_s=t_s, north_m=float(x[0]), east_m=float(x[1]), v_t=max(v, 0.0),
+                              alpha_t=math.remainder(alpha, 2 * math.pi), v_t_dot=v_dot,
+                              alpha_t_dot=float(x[4]), alpha_t_ddot=float(x[6]),
+                              age_s=t_s - self.last_measurement_s)
+
+
+class FiniteDifferenceEstimator:
+    """The paper's estimate (Section VI: "simple euler methods"): rates by differencing successive headings and
+    speeds, held between measurements, latency not compensated. Kept as the baseline the filter is measured against."""
+
+    def __init__(self) -> None:
+        self.last: tuple[float, float, float, float, float] | None = None  # t, n, e, v, alpha
+        self.alpha_dot = 0.0
+        self.alpha_ddot = 0.0
+        self.v_dot = 0.0
+
+    def update(self, received_s: float, north_m: float, east_m: float, vel_ne_mps: tuple[float, float],
+               heading_rad: float) -> None:
+        v = math.hypot(*vel_ne_mps)
+        if self.last is not None:
+            dt = received_s - self.last[0]
+            if dt > 0:
+                alpha_dot = math.remainder(heading_rad - self.last[4], 2 * math.pi) / dt
+                self.alpha_ddot = (alpha_dot - self.alpha_dot) / dt
+                self.alpha_dot = alpha_dot
+                self.v_dot = (v - self.last[3]) / dt
+        self.last = (received_s, north_m, east_m, v, heading_rad)
+
+    def at(self, t_s: float) -> TargetEstimate:
+        if self.last is None:
+            raise RuntimeError("no measurement yet")
+        t, n, e, v, alpha = self.last
+        return TargetEstimate(t_s=t_s, north_m=n, east_m=e, v_t=v, alpha_t=alpha, v_t_dot=self.v_dot,
+                              alpha_t_dot=self.alpha_dot, alpha_t_ddot=self.alpha_ddot, age_s=t_s - t)
