@@ -97,6 +97,20 @@ def _parser() -> argparse.ArgumentParser:
     mc.add_argument("--max-angle-deg", type=_finite_float, default=5.0,
                     help="success: azimuth and elevation errors at most this, deg (default 5)")
     mc.add_argument("--no-progress", action="store_true", help="no progress bar")
+
+    fly = sub.add_parser("fly", help="fly the landing on an autopilot over MAVLink (in progress)",
+                         description="Connects (pymavlink connection strings), optionally takes off in GUIDED, flies "
+                                     "the guidance at 60 Hz as velocity setpoints with feed-forward onto the ground "
+                                     "vehicle (a MAVLink system, sysid 17 by default) and touches down on its deck. "
+                                     "Failsafes so far: release on a mode change, stale telemetry, guidance errors.")
+    fly.add_argument("--connect", required=True, help="tcp:127.0.0.1:5760, udpin:0.0.0.0:14550, /dev/ttyACM0,921600")
+    fly.add_argument("--takeoff", type=_finite_float, metavar="ALT_M", help="GUIDED, arm, take off to ALT_M first")
+    fly.add_argument("--target-sysid", type=int, default=17, help="the ground vehicle's MAVLink system (default 17)")
+    fly.add_argument("--theta-des", type=_finite_float, default=math.pi / 4, help="approach elevation, rad")
+    fly.add_argument("--zeta-des", type=_finite_float, default=0.0, help="approach azimuth psi - alpha_t, rad")
+    fly.add_argument("--rate", type=_finite_float, default=60.0, help="guidance rate, Hz (default 60)")
+    fly.add_argument("--speedup", type=_finite_float, default=1.0, help="the simulator's speedup (firmware_sim, SITL)")
+    fly.add_argument("--record", metavar="DIR", default="flight", help="summary.json and cycles.csv here")
     return parser
 
 
@@ -207,11 +221,27 @@ def _command(args: argparse.Namespace) -> int:
     return 0 if cmd.ok else 1
 
 
+def _fly(args: argparse.Namespace) -> int:
+    from landguide.bridge.fly import Bridge, FlyOptions
+
+    options = FlyOptions(connect=args.connect, target_sysid=args.target_sysid, rate_hz=args.rate,
+                         speedup=args.speedup, takeoff_alt_m=args.takeoff, record_dir=args.record,
+                         config=lg.GuidanceConfig(theta_des=args.theta_des, zeta_des=args.zeta_des))
+    bridge = Bridge(options)
+    try:
+        result = bridge.fly()
+    finally:
+        bridge.close()
+    print(json.dumps(result.summary, indent=2))
+    return 0 if result.landed else 1
+
+
 def main(argv: Sequence[str] | None = None) -> int:
     args = _parser().parse_args(argv)
     from landguide.scenarios import ScenarioError
 
-    verbs = {"command": _command, "scenarios": _scenarios, "simulate": _simulate, "montecarlo": _montecarlo}
+    verbs = {"command": _command, "scenarios": _scenarios, "simulate": _simulate, "montecarlo": _montecarlo,
+             "fly": _fly}
     try:
         return verbs[args.verb](args)
     except (ScenarioError, lg.ConfigError) as err:
