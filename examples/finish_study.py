@@ -38,14 +38,6 @@ CASES = (
 )
 
 
-def measured_setpoint(vel_ned: np.ndarray, fallback: lg.VelocitySetpoint) -> lg.VelocitySetpoint:
-    """(v_p, alpha_p, gamma) of a measured NED velocity; the heading of the fallback when hovering."""
-    v = float(np.linalg.norm(vel_ned))
-    v_h = math.hypot(vel_ned[0], vel_ned[1])
-    alpha = math.atan2(vel_ned[1], vel_ned[0]) if v_h > 1e-6 else fallback.alpha_p
-    return lg.VelocitySetpoint(v_p=v, alpha_p=alpha, gamma=math.atan2(-vel_ned[2], v_h))
-
-
 def fly(rule: lg.MultiStageRule, case=CASES[-1], t_max_s: float = 120.0, law_sees_measured: bool = True,
         feed_forward: bool = True, limits: lg.Limits | None = None) -> dict[str, float]:
     _, v_t, alpha_t, turn_rate_of, turn_accel_of, zeta_des = case
@@ -64,7 +56,7 @@ def fly(rule: lg.MultiStageRule, case=CASES[-1], t_max_s: float = 120.0, law_see
         rel = target_ned - uav_ned
         r_xy = math.hypot(rel[0], rel[1])
         r_z = -(rel[2])  # target height minus UAV height (Up positive)
-        seen = measured_setpoint(uav_vel, setpoint) if law_sees_measured else setpoint
+        seen = lg.polar_from_velocity_ned(uav_vel, setpoint.alpha_p) if law_sees_measured else setpoint
         state = lg.EngagementState(r_xy=r_xy, r_z=r_z, psi=math.atan2(rel[1], rel[0]), v_p=seen.v_p,
                                    alpha_p=seen.alpha_p, gamma=seen.gamma, v_t=v_t, alpha_t=alpha_t, alpha_t_dot=turn_rate,
                                    alpha_t_ddot=turn_accel_of(t))

@@ -35,8 +35,9 @@ from landguide import scenarios
 from landguide.scenarios import ScenarioError, number
 from landguide.sim import simulate, summary_dict
 
-_INITIAL_KEYS = ("r_xy0_m", "r_z0_m", "psi0_rad", "v_p0_mps", "alpha_p0_rad", "gamma0_rad")
-_TARGET_KEYS = ("speed_mps", "heading_rad", "turn_rate_rads", "amplitude_rads", "omega_rads", "accel_mps2")
+# The keys an envelope may draw: a scenario's initial conditions and its vehicle's motion (not its speed ceiling).
+_INITIAL_KEYS = scenarios.INITIAL_KEYS
+_TARGET_KEYS = tuple(k for k in scenarios.TARGET_KEYS if k != "speed_max_mps")
 
 
 @dataclass

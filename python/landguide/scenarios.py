@@ -66,15 +66,15 @@ _MULTISTAGE_KEYS = ("stage_shrink_ratio", "stage_regrow_m", "r_xy_floor_m", "fin
 _LIMIT_KEYS = ("v_p_dot_max", "alpha_p_dot_max", "gamma_dot_max", "v_p_min", "cos_gamma_min")
 _GUARD_KEYS = ("r_xy_min_m", "v_p_min_mps", "cos_gamma_min", "rcond_min")
 _GUIDANCE_KEYS = ("theta_des", "zeta_des", "xi", "r_switch_m")
-_INITIAL_KEYS = ("r_xy0_m", "r_z0_m", "psi0_rad", "v_p0_mps", "alpha_p0_rad", "gamma0_rad")
-_TARGET_KEYS = ("speed_mps", "heading_rad", "turn_rate_rads", "amplitude_rads", "omega_rads", "accel_mps2",
+INITIAL_KEYS = ("r_xy0_m", "r_z0_m", "psi0_rad", "v_p0_mps", "alpha_p0_rad", "gamma0_rad")
+TARGET_KEYS = ("speed_mps", "heading_rad", "turn_rate_rads", "amplitude_rads", "omega_rads", "accel_mps2",
                 "speed_max_mps")
 _SEGMENT_KEYS = ("duration_s", "accel_mps2", "turn_rate_rads")
 _SIMULATION_KEYS = ("control_period_s", "t_max_s", "touchdown_r_xy_m", "touchdown_r_z_m")
 
 # Where each field the core's validation names lives in a scenario file.
 _CORE_FIELD_TO_KEY: dict[str, str] = {
-    **{k: f"initial.{k}" for k in _INITIAL_KEYS},
+    **{k: f"initial.{k}" for k in INITIAL_KEYS},
     **{k: f"simulation.{k}" for k in _SIMULATION_KEYS + ("substeps",)},
 }
 
@@ -207,15 +207,15 @@ def from_dict(data: Mapping[str, Any], source: str = "") -> Scenario:
     guidance.guards = guards
 
     config = lg.SimConfig(guidance=guidance)
-    _set_numbers(config, _table(data, "initial", _INITIAL_KEYS, source), _INITIAL_KEYS, "initial", source)
+    _set_numbers(config, _table(data, "initial", INITIAL_KEYS, source), INITIAL_KEYS, "initial", source)
     sim_table = _table(data, "simulation", _SIMULATION_KEYS + ("substeps",), source)
     _set_numbers(config, sim_table, _SIMULATION_KEYS, "simulation", source)
     if "substeps" in sim_table:
         config.substeps = _integer(sim_table["substeps"], "simulation.substeps", source)
 
-    t = _table(data, "target", ("kind", "segments") + _TARGET_KEYS, source)
+    t = _table(data, "target", ("kind", "segments") + TARGET_KEYS, source)
     kind = _choice(t.get("kind", "stationary"), "target.kind", MOTION_KINDS, source)
-    motion_args = {key: number(t[key], f"target.{key}", source) for key in _TARGET_KEYS if key in t}
+    motion_args = {key: number(t[key], f"target.{key}", source) for key in TARGET_KEYS if key in t}
     segments = []
     raw_segments = t.get("segments", [])
     if not isinstance(raw_segments, list):
