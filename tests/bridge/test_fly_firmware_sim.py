@@ -1,6 +1,6 @@
 """The bridge (in progress) flies a landing against firmware_sim over TCP: take off, engage, 60 Hz velocity setpoints
-with feed-forward, touch down on a moving ground vehicle. The approach-angle tolerances of the bridge issue are not
-met yet (see the issue note); this asserts what the bridge does today: a soft touchdown on the moving deck."""
+with feed-forward, touch down on a moving ground vehicle from 20 m away and 20 m up (the paper's Table 3 start), with
+the ground vehicle's telemetry at 5 Hz: within 0.3 m/s relative speed and 5 deg of the approach angles."""
 
 from __future__ import annotations
 
@@ -10,7 +10,10 @@ import socket
 import subprocess
 import sys
 
+import pytest
+
 import landguide as lg
+from landguide import scenarios
 from landguide.bridge.fly import Bridge, FlyOptions
 
 ROOT = pathlib.Path(__file__).resolve().parents[2]
@@ -22,15 +25,18 @@ def free_port() -> int:
         return int(s.getsockname()[1])
 
 
-def test_lands_softly_on_a_moving_vehicle(tmp_path: pathlib.Path) -> None:
+@pytest.mark.parametrize("target", ["paper-sitl-straight", "paper-sitl-stationary"])
+def test_lands_softly_on_the_approach_angles(tmp_path: pathlib.Path, target: str) -> None:
+    """The circle (pi/12 rad/s) and sinusoid targets do not pass yet (see the bridge issue's note)."""
     port = free_port()
     sim = subprocess.Popen([sys.executable, "-m", "firmware_sim", "--tcp", f"127.0.0.1:{port}", "--speedup", "3",
-                            "--ekf-delay-s", "2", "--target", "paper-sitl-straight", "--target-offset-m", "20,0",
+                            "--ekf-delay-s", "2", "--target", target, "--target-offset-m", "20,0",
                             "--duration-s", "120"], cwd=ROOT, stdout=subprocess.PIPE, stderr=subprocess.STDOUT)
     try:
         assert sim.stdout is not None and "tcp:" in sim.stdout.readline().decode()
         options = FlyOptions(connect=f"tcp:127.0.0.1:{port}", speedup=3, takeoff_alt_m=20.0,
-                             config=lg.GuidanceConfig(zeta_des=math.pi / 2), record_dir=str(tmp_path))
+                             config=lg.GuidanceConfig(zeta_des=scenarios.builtin(target).config.guidance.zeta_des),
+                             record_dir=str(tmp_path))
         bridge = Bridge(options)
         try:
             result = bridge.fly()
@@ -43,5 +49,6 @@ def test_lands_softly_on_a_moving_vehicle(tmp_path: pathlib.Path) -> None:
             sim.stdout.close()
     assert result.landed, result.reason
     assert result.summary["relative_speed_mps"] < 0.3
-    assert abs(result.summary["theta_rad"] - math.pi / 4) < math.radians(10)
+    assert abs(result.summary["zeta_error_rad"]) < math.radians(5)
+    assert abs(result.summary["theta_rad"] - math.pi / 4) < math.radians(5)
     assert (tmp_path / "summary.json").is_file() and (tmp_path / "cycles.csv").stat().st_size > 10_000

@@ -49,7 +49,7 @@ class FlyOptions:
     engage_speed_mps: float = 1.0
     touchdown_r_xy_m: float = 0.3
     touchdown_r_z_m: float = 0.3
-    target_latency_s: float = 0.1
+    target_latency_s: float = 0.0     # age of the target telemetry at reception (0: SITL and firmware_sim)
     stale_uav_s: float = 0.5          # no UAV telemetry for this long: stop commanding
     stale_target_s: float = 2.0       # no target telemetry for this long: abort (brake, hand back in LOITER)
     timeout_s: float = 180.0
