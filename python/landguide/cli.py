@@ -110,6 +110,8 @@ def _parser() -> argparse.ArgumentParser:
     fly.add_argument("--zeta-des", type=_finite_float, default=0.0, help="approach azimuth psi - alpha_t, rad")
     fly.add_argument("--rate", type=_finite_float, default=60.0, help="guidance rate, Hz (default 60)")
     fly.add_argument("--speedup", type=_finite_float, default=1.0, help="the simulator's speedup (firmware_sim, SITL)")
+    fly.add_argument("--target-latency-ms", type=_finite_float, default=0.0,
+                     help="age of the ground vehicle's telemetry when it arrives, ms (default 0: SITL, firmware_sim)")
     fly.add_argument("--record", metavar="DIR", default="flight", help="summary.json and cycles.csv here")
     return parser
 
@@ -226,6 +228,7 @@ def _fly(args: argparse.Namespace) -> int:
 
     options = FlyOptions(connect=args.connect, target_sysid=args.target_sysid, rate_hz=args.rate,
                          speedup=args.speedup, takeoff_alt_m=args.takeoff, record_dir=args.record,
+                         target_latency_s=args.target_latency_ms / 1000.0,
                          config=lg.GuidanceConfig(theta_des=args.theta_des, zeta_des=args.zeta_des))
     bridge = Bridge(options)
     try:
