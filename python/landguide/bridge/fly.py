@@ -81,6 +81,7 @@ class Bridge:
         self.armed = False
         self.target_time = -math.inf
         self.records: list[list[float]] = []
+        self.at_1m: dict[str, float] = {}
         self.t0 = time.monotonic()
 
     def close(self) -> None:
@@ -232,6 +233,10 @@ class Bridge:
             assert self.uav_pos is not None
             state = lg.engagement_from_ned(self.uav_pos, sp, np.array([est.north_m, est.east_m, 0.0]), est.v_t,
                                            est.alpha_t, rates)
+            if state.r_xy < 1.0 and not self.at_1m:
+                # The approach angles where they still mean a direction: at 0.3 m a 6 cm offset is 11 deg.
+                self.at_1m = {"zeta_error_at_1m_rad": lg.wrap_angle(state.psi - state.alpha_t - o.config.zeta_des),
+                              "theta_at_1m_rad": math.atan2(-state.r_z, state.r_xy)}
             if state.r_xy < o.touchdown_r_xy_m and abs(state.r_z) < o.touchdown_r_z_m:
                 return self.touch_down(est, t - start, state)
             cmd = guidance.step(state)
@@ -272,7 +277,7 @@ class Bridge:
         summary = {"r_xy_m": state.r_xy, "r_z_m": state.r_z, "relative_speed_mps": float(np.linalg.norm(rel)),
                    "relative_vertical_speed_mps": float(abs(rel[2])),
                    "zeta_error_rad": lg.wrap_angle(state.psi - state.alpha_t - self.o.config.zeta_des),
-                   "theta_rad": math.atan2(-state.r_z, state.r_xy)}
+                   "theta_rad": math.atan2(-state.r_z, state.r_xy), **self.at_1m}
         deadline = self.now() + 10.0
         while self.now() < deadline:
             self.drain()
