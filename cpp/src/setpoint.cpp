@@ -11,12 +11,16 @@ VelocitySetpoint integrate_rates(const VelocitySetpoint& sp, const Eigen::Vector
         std::isfinite(sp.gamma))) {
     return sp;
   }
-  VelocitySetpoint next;
-  next.v_p = std::max(sp.v_p + u(0) * dt_s, std::min(sp.v_p, limits.v_p_min));  // M1 held within the period
-  next.alpha_p = wrap_angle(sp.alpha_p + u(1) * dt_s);
-  const double gamma_max = std::max(std::abs(sp.gamma), std::acos(limits.cos_gamma_min));  // M2 held likewise
-  next.gamma = std::clamp(sp.gamma + u(2) * dt_s, -gamma_max, gamma_max);
-  return next;
+  const VelocitySetpoint next{sp.v_p + u(0) * dt_s, sp.alpha_p + u(1) * dt_s, sp.gamma + u(2) * dt_s};
+  return hold_guards(sp, next, limits);
+}
+
+VelocitySetpoint hold_guards(const VelocitySetpoint& before, VelocitySetpoint after, const Limits& limits) noexcept {
+  after.v_p = std::max(after.v_p, std::min(before.v_p, limits.v_p_min));  // M1 held within the period
+  after.alpha_p = wrap_angle(after.alpha_p);
+  const double gamma_max = std::max(std::abs(before.gamma), std::acos(limits.cos_gamma_min));  // M2 likewise
+  after.gamma = std::clamp(after.gamma, -gamma_max, gamma_max);
+  return after;
 }
 
 Eigen::Vector3d velocity_ned(const VelocitySetpoint& sp) noexcept {

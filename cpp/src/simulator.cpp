@@ -171,11 +171,7 @@ StopReason Simulator::step() noexcept {
     t += h;
   }
   // As integrate_rates: the guards hold within the period, the heading is wrapped.
-  const Limits& lim = config_.guidance.limits;
-  state_.uav_vel.v_p = std::max(state_.uav_vel.v_p, std::min(before.v_p, lim.v_p_min));
-  const double gamma_max = std::max(std::abs(before.gamma), std::acos(lim.cos_gamma_min));
-  state_.uav_vel.gamma = std::clamp(state_.uav_vel.gamma, -gamma_max, gamma_max);
-  state_.uav_vel.alpha_p = wrap_angle(state_.uav_vel.alpha_p);
+  state_.uav_vel = hold_guards(before, state_.uav_vel, config_.guidance.limits);
   state_.target.speed_mps = std::max(state_.target.speed_mps, 0.0);
   ++summary_.steps;
   t_s_ = config_.t_max_s - t < 1e-9 * config_.control_period_s ? config_.t_max_s : t;

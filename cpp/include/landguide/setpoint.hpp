@@ -21,6 +21,11 @@ struct VelocitySetpoint {
 VelocitySetpoint integrate_rates(const VelocitySetpoint& sp, const Eigen::Vector3d& u, double dt_s,
                                  const Limits& limits) noexcept;
 
+//! Algorithm 1's guards held over a period that took the setpoint from `before` to `after`: v_p not below
+//! min(before.v_p, M1), |gamma| not past max(|before.gamma|, acos(M2)), alpha_p wrapped. integrate_rates and the
+//! simulator's RK4 step both end with it.
+VelocitySetpoint hold_guards(const VelocitySetpoint& before, VelocitySetpoint after, const Limits& limits) noexcept;
+
 //! NED velocity of a setpoint: (v cos(gamma) cos(alpha), v cos(gamma) sin(alpha), -v sin(gamma)), m/s.
 Eigen::Vector3d velocity_ned(const VelocitySetpoint& sp) noexcept;
 
