@@ -219,6 +219,10 @@ class Copter:
                 self.hold_pos = self.pos.copy()
                 self.guided_braking = True
                 return self._brake_then_hold(accel_xy, speed_xy, up, dn), zero
+            if t.uses_pos and (t.uses_vel or t.uses_acc) and stale:
+                # Copter's pos-vel-accel controller after GUID_TIMEOUT: velocity and acceleration zeroed, the
+                # position target held (mode_guided.cpp, posvelaccel_control_run).
+                t.vel, t.acc = np.zeros(3), np.zeros(3)
             v = np.zeros(3)
             if t.uses_pos:
                 v = self._position_velocity(t.pos, speed_xy, up, dn, accel_xy)

@@ -108,16 +108,16 @@ class TargetEstimator:
         self.p = f @ self.p @ f.T + q
 
     def update(self, received_s: float, north_m: float, east_m: float, vel_ne_mps: tuple[float, float] | None = None,
-               heading_rad: float | None = None) -> bool:
-        """One measurement, received at received_s (taken latency_s earlier). False when rejected: non-finite, or
-        older than one already used."""
+               heading_rad: float | None = None, age_s: float | None = None) -> bool:
+        """One measurement, received at received_s and taken age_s earlier (default: the latency_s given at
+        construction). False when rejected: non-finite, or older than one already used."""
         values = [received_s, north_m, east_m] + (list(vel_ne_mps) if vel_ne_mps is not None else []) + \
             ([heading_rad] if heading_rad is not None else [])
         if not all(math.isfinite(v) for v in values):
             self.rejected += 1
             return False
-        taken = received_s - self.latency_s
-        if taken < self.t_s:
+        taken = received_s - (self.latency_s if age_s is None else age_s)
+        if not math.isfinite(taken) or taken < self.t_s:
             self.rejected += 1
             return False
         if self.x is None:

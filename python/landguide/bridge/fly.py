@@ -1,29 +1,31 @@
-"""The bridge's flight: connect, take off or engage, fly the guidance at 60 Hz as GUIDED velocity setpoints with
-their acceleration feed-forward, and finish on the deck. In progress (the bridge issue): the first complete path
-through, against firmware_sim or ArduPilot SITL; failsafes so far: release on a mode change, stale telemetry, a
-non-finite setpoint is never sent.
+"""The bridge's flight: connect, take off (or engage a vehicle already flying in GUIDED), fly the guidance at 60 Hz
+as GUIDED setpoints, finish on the deck, and keep the aircraft safe whatever happens on the way.
 
-Design choices (see the README when the bridge is complete):
-- The law reads the integrated setpoint (v_p, alpha_p, gamma) as the paper's Section VI does, and the setpoint goes to
-  the autopilot with its acceleration (acceleration_ned) as feed-forward: examples/finish_study.py shows that without
-  the feed-forward a 0.6 s autopilot lag leaves the law circling a turning vehicle.
-- At engagement the integrator is seeded from the measured velocity, with at least engage_speed_mps along the line
-  of sight (a hover has no heading).
-- The vehicle's position comes from its own telemetry (LOCAL_POSITION_NED); the ground vehicle's from its
-  GLOBAL_POSITION_INT, placed in the same local frame through the UAV's GLOBAL_POSITION_INT / LOCAL_POSITION_NED pair,
-  and filtered by TargetEstimator.
+How the law meets the autopilot (the README's "Flying it" section says why):
+- The law flies a reference: its state is the integrated setpoint (v_p, alpha_p, gamma) as in the paper's Section VI,
+  at a reference position integrated from the same setpoint. Each cycle sends SET_POSITION_TARGET_LOCAL_NED with that
+  position, the velocity and the acceleration (acceleration_ned) as feed-forward, so ArduCopter's position controller
+  tracks the law's path without the steady lag a velocity-only stream leaves on a turning vehicle.
+- The reference is seeded from the measured position and velocity (at least engage_speed_mps along the line of
+  sight) at engagement, and re-seeded when the measured position is more than reseed_m from it (a gust, a limit the
+  autopilot enforced), after a hold, and after a link loss.
+- Touchdown, go-around and the approach angles are judged on the measured position and velocity.
+
+Failsafes: a mode change by anyone else releases control at once and for good; stale UAV telemetry or a lost link
+stops the setpoints (the autopilot's GUID_TIMEOUT then stops the vehicle) and resumes when the link returns with the
+vehicle still in GUIDED; stale target data holds position, then resumes or hands back; a non-finite or
+out-of-envelope setpoint is never sent; the geofence and the low-and-wide rule go around or hand back; Ctrl-C
+brakes and hands back.
 """
 
 from __future__ import annotations
 
-import csv
-import json
 import math
 import os
-import pathlib
+import sys
 import time
 from dataclasses import dataclass, field
-from typing import Any
+from typing import Any, Callable, TextIO
 
 import numpy as np
 
@@ -31,31 +33,110 @@ os.environ.setdefault("MAVLINK20", "1")
 from pymavlink import mavutil  # noqa: E402
 
 import landguide as lg  # noqa: E402
-from landguide.bridge.estimator import TargetEstimator  # noqa: E402
+from landguide.bridge.estimator import TargetEstimate, TargetEstimator  # noqa: E402
+from landguide.bridge.record import CYCLE_COLUMNS, FlightRecord  # noqa: E402
+from landguide.bridge.targets import LocalFrame, MavlinkTarget, TargetSource, deck_velocity_ned  # noqa: E402
 
-GUIDED, LAND = 4, 9
-VELOCITY_ACCEL_MASK = 0b110000000111  # use velocity and acceleration; ignore position, yaw and yaw rate
-EARTH_RADIUS_M = 6378137.0
+ML = mavutil.mavlink
+MODES = {"STABILIZE": 0, "ALT_HOLD": 2, "GUIDED": 4, "LOITER": 5, "RTL": 6, "LAND": 9, "BRAKE": 17}
+MODE_NAMES = {v: k for k, v in MODES.items()}
+GUIDED, LAND = MODES["GUIDED"], MODES["LAND"]
+# SET_POSITION_TARGET type_mask: bits 0-2 ignore position, 3-5 velocity, 6-8 acceleration, 10 yaw, 11 yaw rate.
+POS_VEL_ACCEL_MASK = 0b110000000000
+VEL_ACCEL_MASK = 0b110000000111
+FORCE_DISARM = 21196  # MAV_CMD_COMPONENT_ARM_DISARM param2: disarm even in flight (used on the deck only)
+
+
+class BridgeError(RuntimeError):
+    """The flight cannot start or go on (no heartbeat, arming refused, a parameter not confirmed, ...)."""
 
 
 @dataclass
 class FlyOptions:
     connect: str = "tcp:127.0.0.1:5760"
+    target: str = "mavlink"               # see landguide.bridge.targets.target_source
     target_sysid: int = 17
+    target_offset_m: tuple[float, float] = (20.0, 0.0)  # scenario target: start N,E of the local origin
+    target_rate_hz: float = 10.0          # scenario target: its report rate
+    target_latency_s: float = 0.0         # age of the target telemetry at reception (0: SITL and firmware_sim)
     rate_hz: float = 60.0
-    speedup: float = 1.0              # when flying firmware_sim faster than real time
-    takeoff_alt_m: float | None = None
+    speedup: float = 1.0                  # firmware_sim or SITL faster than real time
+    takeoff_alt_m: float | None = None    # GUIDED, arm, take off to this height first
+    engage: bool = False                  # the vehicle already flies in GUIDED: engage it where it is
     config: lg.GuidanceConfig = field(default_factory=lg.GuidanceConfig)
     engage_speed_mps: float = 1.0
+    reseed_m: float = 2.0
+    law_position: str = "measured"        # the law's UAV position: "measured" or "reference" (its own path)
+    send_position: bool = True            # send the reference position with the velocity (else velocity only)
+    # touchdown and the finish
     touchdown_r_xy_m: float = 0.3
     touchdown_r_z_m: float = 0.3
-    target_latency_s: float = 0.0     # age of the target telemetry at reception (0: SITL and firmware_sim)
-    stale_uav_s: float = 0.5          # no UAV telemetry for this long: stop commanding
-    stale_target_s: float = 2.0       # no target telemetry for this long: abort (brake, hand back in LOITER)
-    timeout_s: float = 180.0
+    finish: str = "disarm"                # "disarm": match the deck and disarm on contact; "land": LAND mode
+    finish_descent_mps: float = 0.3
+    finish_timeout_s: float = 10.0
+    # go-around
+    max_touchdown_speed_mps: float = 0.5  # relative speed at the touchdown box above this: go around
+    go_around_angle_deg: float = 10.0     # approach angle errors at r_xy = 1 m above this: go around
+    go_around_height_m: float = 1.0       # lower than this above the deck ...
+    go_around_r_xy_m: float = 1.5         # ... while farther than this from it: go around
+    go_around_climb_m: float = 5.0        # climb this high above the deck, then retry
+    retries: int = 1                      # go-arounds that retry; after them, hand back
+    # failsafes
+    stale_uav_s: float = 0.5              # no LOCAL_POSITION_NED for this long: stop commanding
+    link_lost_s: float = 3.0              # no HEARTBEAT for this long: the link is lost
+    reconnect_timeout_s: float = 15.0     # no UAV data back within this: end the flight
+    stale_target_s: float = 1.0           # no target fix for this long: hold position ...
+    target_timeout_s: float = 5.0         # ... and hand back when it goes on this long
+    fence_radius_m: float = 300.0         # horizontal, around where the guidance engaged
+    fence_alt_max_m: float = 100.0        # above the local origin
+    max_speed_mps: float = 15.0           # the envelope of what is sent
+    max_vertical_mps: float = 5.0
+    max_accel_mps2: float = 20.0
+    hand_back_mode: str = "LOITER"
+    timeout_s: float = 300.0
+    # link and record
+    set_guid_timeout_s: float | None = None  # the user's consent to set GUID_TIMEOUT to this
+    signing_key: bytes | None = None
     record_dir: str | None = None
+    figures: bool = True
+    status: TextIO | None = None          # the live one-line status (sys.stderr from the CLI)
     source_system: int = 1
     source_component: int = 191
+
+    def check(self) -> None:
+        """Raises ValueError naming the first option that is out of range."""
+        positive = ("rate_hz", "speedup", "engage_speed_mps", "reseed_m", "touchdown_r_xy_m", "touchdown_r_z_m",
+                    "finish_descent_mps", "finish_timeout_s", "max_touchdown_speed_mps", "go_around_angle_deg",
+                    "go_around_height_m", "go_around_r_xy_m", "go_around_climb_m", "stale_uav_s", "link_lost_s",
+                    "reconnect_timeout_s", "stale_target_s", "target_timeout_s", "fence_radius_m",
+                    "fence_alt_max_m", "max_speed_mps", "max_vertical_mps", "max_accel_mps2", "timeout_s",
+                    "target_rate_hz")
+        for name in positive:
+            value = getattr(self, name)
+            if not (isinstance(value, (int, float)) and math.isfinite(value) and value > 0):
+                raise ValueError(f"{name} must be a finite number > 0, got {value!r}")
+        if not (math.isfinite(self.target_latency_s) and 0 <= self.target_latency_s < 5):
+            raise ValueError(f"target_latency_s must be within 0..5 s, got {self.target_latency_s}")
+        if self.takeoff_alt_m is not None and not (math.isfinite(self.takeoff_alt_m) and
+                                                   1.0 <= self.takeoff_alt_m <= self.fence_alt_max_m):
+            raise ValueError(f"takeoff_alt_m must be within 1..fence_alt_max_m, got {self.takeoff_alt_m}")
+        if self.takeoff_alt_m is not None and self.engage:
+            raise ValueError("takeoff_alt_m and engage exclude each other")
+        if self.law_position not in ("measured", "reference"):
+            raise ValueError(f"law_position must be 'measured' or 'reference', got {self.law_position!r}")
+        if self.finish not in ("disarm", "land"):
+            raise ValueError(f"finish must be 'disarm' or 'land', got {self.finish!r}")
+        if self.hand_back_mode not in MODES or self.hand_back_mode == "GUIDED":
+            raise ValueError(f"hand_back_mode must be one of LOITER, BRAKE, RTL, LAND, got {self.hand_back_mode!r}")
+        if self.retries < 0:
+            raise ValueError(f"retries must be >= 0, got {self.retries}")
+        if self.set_guid_timeout_s is not None and not (0.1 <= self.set_guid_timeout_s <= 5.0):
+            raise ValueError(f"set_guid_timeout_s must be within 0.1..5 s, got {self.set_guid_timeout_s}")
+        if self.signing_key is not None and len(self.signing_key) != 32:
+            raise ValueError("signing_key must be 32 bytes (64 hex digits)")
+        check = lg.validate_config(self.config)
+        if check.field:
+            raise ValueError(f"config.{check.field}: {check.message}")
 
 
 @dataclass
@@ -66,107 +147,117 @@ class FlightResult:
     summary: dict[str, Any]
 
 
+@dataclass
+class _Reference:
+    """The law's reference: the integrated setpoint and the position integrated with it (local NED)."""
+
+    setpoint: lg.VelocitySetpoint
+    pos_ned: np.ndarray
+
+
 class Bridge:
-    def __init__(self, options: FlyOptions) -> None:
+    def __init__(self, options: FlyOptions, target: TargetSource | None = None) -> None:
+        options.check()
         self.o = options
         self.m = mavutil.mavlink_connection(options.connect, source_system=options.source_system,
                                             source_component=options.source_component, autoreconnect=True)
+        if options.signing_key is not None:
+            # Sign what we send; accept unsigned only for RADIO_STATUS (as ArduPilot does).
+            self.m.setup_signing(options.signing_key, sign_outgoing=True,
+                                 allow_unsigned_callback=lambda _mav, msg_id: msg_id == ML.MAVLINK_MSG_ID_RADIO_STATUS)
+        if target is None:
+            from landguide.bridge.targets import target_source
+
+            target = target_source(options.target, sysid=options.target_sysid, offset_ne_m=options.target_offset_m,
+                                   rate_hz=options.target_rate_hz)
+        self.target = target
         self.estimator = TargetEstimator(latency_s=options.target_latency_s)
+        self.record = FlightRecord(options.record_dir, 1.0 / (options.rate_hz * options.speedup),
+                                   name=f"flight ({target.name})")
+        self.record.attach(self.m)
+        self.t0 = time.monotonic()
+        # The autopilot's state, from its telemetry (times in the bridge's clock, simulated seconds).
         self.uav_pos: np.ndarray | None = None
         self.uav_vel = np.zeros(3)
         self.uav_time = -math.inf
-        self.uav_global: tuple[float, float] | None = None  # lat, lon (deg) matching uav_pos
-        self.origin: tuple[float, float] | None = None      # lat, lon of the local frame's origin
+        self.uav_wall = -math.inf
+        self.heartbeat_time = -math.inf
+        self.frame: LocalFrame | None = None
         self.mode = -1
         self.armed = False
-        self.target_time = -math.inf
-        self.records: list[list[float]] = []
+        self.params: dict[str, float] = {}
+        self.acks: dict[int, int] = {}
+        self.texts: list[str] = []
+        # The flight.
+        self.in_control = False
+        self.start_s = 0.0
+        self.summary: dict[str, Any] = {}
         self.at_1m: dict[str, float] = {}
-        self.t0 = time.monotonic()
+        self.go_arounds = 0
+        self.reseeds = 0
+        self.not_sent = 0
+        self.last_status_wall = -math.inf
+        self.last_row: list[float] | None = None
+        self.fence_centre = np.zeros(2)
+        self.last_refusal = ""
 
     def close(self) -> None:
-        """Closes the link."""
+        """Closes the link, the target source and the record's files."""
+        self.record.close()
+        self.target.close()
         self.m.close()
 
-    # ---- time: simulated seconds when firmware_sim runs faster than real time --------------------------------
+    # ---- time: simulated seconds when the autopilot runs faster than real time --------------------------------
     def now(self) -> float:
         return (time.monotonic() - self.t0) * self.o.speedup
 
+    def sleep(self, sim_s: float) -> None:
+        time.sleep(max(0.0, sim_s) / self.o.speedup)
+
     # ---- MAVLink -------------------------------------------------------------------------------------------------
-    def command(self, command: int, *params: float, timeout_s: float = 3.0) -> int | None:
-        p = list(params) + [0.0] * (7 - len(params))
-        self.m.mav.command_long_send(self.m.target_system, self.m.target_component, command, 0, *p)
-        deadline = time.monotonic() + timeout_s
-        while time.monotonic() < deadline:
-            msg = self.m.recv_match(type="COMMAND_ACK", blocking=True, timeout=0.1)
-            if msg is not None and msg.command == command:
-                return int(msg.result)
-            self.drain()
-        return None
-
     def drain(self) -> None:
-        """Takes every message waiting, without blocking: the loop never waits on a receive."""
-        while True:
-            msg = self.m.recv_match(blocking=False)
-            if msg is None:
-                return
-            self.handle(msg)
+        """Takes every message waiting, without blocking (the loop never waits on a receive), and the target's."""
+        now = self.now()
+        while (msg := self.m.recv_match(blocking=False)) is not None:
+            self.handle(msg, now)
+        for fix in self.target.poll(now, self.frame):
+            self.estimator.update(fix.received_s, fix.north_m, fix.east_m, fix.vel_ne_mps, fix.heading_rad,
+                                  fix.age_s)
 
-    def handle(self, msg: Any) -> None:
+    def handle(self, msg: Any, now: float) -> None:
         kind = msg.get_type()
-        src = msg.get_srcSystem()
-        if src == self.o.target_sysid:
-            if kind == "GLOBAL_POSITION_INT" and self.origin is not None:
-                n, e = self.local_of(msg.lat / 1e7, msg.lon / 1e7)
-                heading = math.radians(msg.hdg / 100.0) if msg.hdg != 65535 else None
-                if self.estimator.update(self.now(), n, e, (msg.vx / 100.0, msg.vy / 100.0), heading):
-                    self.target_time = self.now()
+        if kind == "BAD_DATA":
             return
-        if src != self.m.target_system:
+        self.target.offer(msg, now, self.frame)
+        if msg.get_srcSystem() != self.m.target_system or msg.get_srcComponent() != 1:
             return
-        if kind == "HEARTBEAT" and msg.type != mavutil.mavlink.MAV_TYPE_GCS:
+        if kind == "HEARTBEAT":
             self.mode = int(msg.custom_mode)
-            self.armed = bool(msg.base_mode & mavutil.mavlink.MAV_MODE_FLAG_SAFETY_ARMED)
+            self.armed = bool(msg.base_mode & ML.MAV_MODE_FLAG_SAFETY_ARMED)
+            self.heartbeat_time = now
         elif kind == "LOCAL_POSITION_NED":
-            self.uav_pos = np.array([msg.x, msg.y, msg.z])
-            self.uav_vel = np.array([msg.vx, msg.vy, msg.vz])
-            self.uav_time = self.now()
-        elif kind == "GLOBAL_POSITION_INT" and self.uav_pos is not None and self.origin is None:
-            # The local frame's origin: the UAV's global position less its local offset.
-            lat, lon = msg.lat / 1e7, msg.lon / 1e7
-            self.origin = (lat - math.degrees(self.uav_pos[0] / EARTH_RADIUS_M),
-                           lon - math.degrees(self.uav_pos[1] / (EARTH_RADIUS_M * math.cos(math.radians(lat)))))
-
-    def local_of(self, lat: float, lon: float) -> tuple[float, float]:
-        assert self.origin is not None
-        lat0, lon0 = self.origin
-        return (math.radians(lat - lat0) * EARTH_RADIUS_M,
-                math.radians(lon - lon0) * EARTH_RADIUS_M * math.cos(math.radians(lat0)))
+            values = (msg.x, msg.y, msg.z, msg.vx, msg.vy, msg.vz)
+            if all(math.isfinite(v) for v in values):
+                self.uav_pos = np.array(values[:3])
+                self.uav_vel = np.array(values[3:])
+                self.uav_time, self.uav_wall = now, time.monotonic()
+        elif kind == "GLOBAL_POSITION_INT" and self.uav_pos is not None and self.frame is None:
+            self.frame = LocalFrame.from_pair(msg.lat / 1e7, msg.lon / 1e7, self.uav_pos[0], self.uav_pos[1])
+        elif kind == "COMMAND_ACK":
+            self.acks[int(msg.command)] = int(msg.result)
+        elif kind == "PARAM_VALUE":
+            self.params[msg.param_id.rstrip("\x00")] = float(msg.param_value)
+        elif kind == "STATUSTEXT":
+            self.texts.append(msg.text)
 
     def heartbeat(self) -> None:
-        self.m.mav.heartbeat_send(mavutil.mavlink.MAV_TYPE_ONBOARD_CONTROLLER, mavutil.mavlink.MAV_AUTOPILOT_INVALID,
-                                  0, 0, mavutil.mavlink.MAV_STATE_ACTIVE)
+        self.m.mav.heartbeat_send(ML.MAV_TYPE_ONBOARD_CONTROLLER, ML.MAV_AUTOPILOT_INVALID, 0, 0,
+                                  ML.MAV_STATE_ACTIVE)
 
-    def send_velocity(self, vel_ned: np.ndarray, accel_ned: np.ndarray) -> bool:
-        """SET_POSITION_TARGET_LOCAL_NED with velocity and feed-forward; never a non-finite one."""
-        if not (np.all(np.isfinite(vel_ned)) and np.all(np.isfinite(accel_ned))):
-            return False
-        self.m.mav.set_position_target_local_ned_send(
-            int(self.now() * 1000) & 0xFFFFFFFF, self.m.target_system, self.m.target_component,
-            mavutil.mavlink.MAV_FRAME_LOCAL_NED, VELOCITY_ACCEL_MASK, 0, 0, 0, *vel_ned, *accel_ned, 0, 0)
-        return True
-
-    # ---- the flight ------------------------------------------------------------------------------------------------
-    def setup(self) -> None:
-        if self.m.wait_heartbeat(timeout=30) is None:
-            raise RuntimeError(f"no heartbeat on {self.o.connect}")
-        self.heartbeat()  # ArduPilot routes other systems' messages only to links that have sent something
-        for msg_id, hz in ((32, 50), (33, 10)):
-            self.command(mavutil.mavlink.MAV_CMD_SET_MESSAGE_INTERVAL, msg_id, 1e6 / hz)
-
-    def wait_until(self, condition, timeout_s: float) -> bool:  # type: ignore[no-untyped-def]
+    def wait_until(self, condition: Callable[[], bool], timeout_s: float) -> bool:
+        """Drains and heartbeats until condition() or timeout_s simulated seconds."""
         deadline = self.now() + timeout_s
-        next_hb = 0.0
+        next_hb = -math.inf
         while self.now() < deadline:
             self.drain()
             if self.now() >= next_hb:
@@ -177,129 +268,467 @@ class Bridge:
             time.sleep(0.005)
         return False
 
-    def take_off(self, alt_m: float) -> None:
-        self.m.mav.set_mode_send(self.m.target_system, mavutil.mavlink.MAV_MODE_FLAG_CUSTOM_MODE_ENABLED, GUIDED)
-        if not self.wait_until(lambda: self.mode == GUIDED, 10):
-            raise RuntimeError("the vehicle did not enter GUIDED")
-        deadline = self.now() + 120
-        while self.command(mavutil.mavlink.MAV_CMD_COMPONENT_ARM_DISARM, 1) != 0:
-            if self.now() > deadline:
-                raise RuntimeError("arming refused for 120 s")
-            self.wait_until(lambda: False, 1.0)
-        if self.command(mavutil.mavlink.MAV_CMD_NAV_TAKEOFF, 0, 0, 0, 0, 0, 0, alt_m) != 0:
-            raise RuntimeError("take-off refused")
-        if not self.wait_until(lambda: self.uav_pos is not None and -self.uav_pos[2] > alt_m - 0.3
-                               and abs(self.uav_vel[2]) < 0.3, 60):
-            raise RuntimeError(f"did not reach {alt_m} m")
+    def command(self, command: int, *params: float, timeout_s: float = 3.0) -> int | None:
+        """COMMAND_LONG and its COMMAND_ACK's result (None: no answer)."""
+        p = list(params) + [0.0] * (7 - len(params))
+        self.m.mav.command_long_send(self.m.target_system, self.m.target_component, command, 0, *p)
+        self.acks.pop(command, None)
+        self.wait_until(lambda: command in self.acks, timeout_s)
+        return self.acks.pop(command, None)
 
-    def fly(self) -> FlightResult:
+    def set_mode(self, name: str) -> None:
+        self.m.mav.set_mode_send(self.m.target_system, ML.MAV_MODE_FLAG_CUSTOM_MODE_ENABLED, MODES[name])
+
+    def param(self, name: str, value: float | None = None, timeout_s: float = 3.0) -> float | None:
+        """Reads (or sets, then reads back) a parameter; None when the autopilot does not answer."""
+        self.params.pop(name, None)
+        if value is None:
+            self.m.mav.param_request_read_send(self.m.target_system, self.m.target_component, name.encode(), -1)
+        else:
+            self.m.mav.param_set_send(self.m.target_system, self.m.target_component, name.encode(), value,
+                                      ML.MAV_PARAM_TYPE_REAL32)
+        self.wait_until(lambda: name in self.params, timeout_s)
+        return self.params.get(name)
+
+    def refusal(self, pos_ned: np.ndarray | None, vel_ned: np.ndarray, accel_ned: np.ndarray) -> str:
+        """Why a setpoint may not be sent ('' when it may)."""
         o = self.o
-        self.setup()
-        if o.takeoff_alt_m is not None:
-            self.take_off(o.takeoff_alt_m)
-        if not self.wait_until(lambda: self.estimator.initialized and self.uav_pos is not None, 20):
-            return self.finish(False, "no target or UAV telemetry", 0.0, {})
-        guidance = lg.Guidance(o.config)
+        if not self.in_control:
+            return "not in control"
+        if not all(np.all(np.isfinite(v)) for v in [vel_ned, accel_ned] + ([pos_ned] if pos_ned is not None else [])):
+            return "non-finite setpoint"
+        if math.hypot(vel_ned[0], vel_ned[1]) > o.max_speed_mps:
+            return f"horizontal speed {math.hypot(vel_ned[0], vel_ned[1]):.1f} m/s > max_speed_mps"
+        if abs(vel_ned[2]) > o.max_vertical_mps:
+            return f"vertical speed {vel_ned[2]:.1f} m/s beyond max_vertical_mps"
+        if float(np.linalg.norm(accel_ned)) > o.max_accel_mps2:
+            return f"acceleration {float(np.linalg.norm(accel_ned)):.1f} m/s^2 > max_accel_mps2"
+        if pos_ned is not None and not self.inside_fence(pos_ned):
+            return "position outside the geofence"
+        return ""
+
+    def send(self, pos_ned: np.ndarray | None, vel_ned: np.ndarray, accel_ned: np.ndarray) -> bool:
+        """One SET_POSITION_TARGET_LOCAL_NED; never a non-finite or out-of-envelope one (False: not sent)."""
+        why = self.refusal(pos_ned, vel_ned, accel_ned)
+        if why:
+            self.not_sent += 1
+            self.last_refusal = why
+            return False
+        mask = POS_VEL_ACCEL_MASK if pos_ned is not None else VEL_ACCEL_MASK
+        pos = pos_ned if pos_ned is not None else np.zeros(3)
+        self.m.mav.set_position_target_local_ned_send(
+            int(self.now() * 1000) & 0xFFFFFFFF, self.m.target_system, self.m.target_component,
+            ML.MAV_FRAME_LOCAL_NED, mask, *pos, *vel_ned, *accel_ned, 0, 0)
+        return True
+
+    def hold(self, pos_ned: np.ndarray) -> bool:
+        """Brake and hold a position (zero velocity and acceleration)."""
+        return self.send(pos_ned, np.zeros(3), np.zeros(3))
+
+    # ---- start -----------------------------------------------------------------------------------------------------
+    def setup(self) -> None:
+        if self.m.wait_heartbeat(timeout=30) is None:
+            raise BridgeError(f"no heartbeat on {self.o.connect} within 30 s")
+        self.heartbeat_time = self.now()
+        self.heartbeat()  # ArduPilot routes other systems' messages only to links that have sent something
+        for msg_id, hz in ((ML.MAVLINK_MSG_ID_LOCAL_POSITION_NED, 50), (ML.MAVLINK_MSG_ID_GLOBAL_POSITION_INT, 10)):
+            result = self.command(ML.MAV_CMD_SET_MESSAGE_INTERVAL, msg_id, 1e6 / hz)
+            if result != ML.MAV_RESULT_ACCEPTED:
+                self.record.event(0.0, "warning", f"SET_MESSAGE_INTERVAL {msg_id} at {hz} Hz: result {result}")
+        self.check_guid_timeout()
+
+    def check_guid_timeout(self) -> None:
+        """GUID_TIMEOUT is how long the autopilot keeps the last setpoint when the stream stops."""
+        o = self.o
+        if o.set_guid_timeout_s is not None:
+            value = self.param("GUID_TIMEOUT", o.set_guid_timeout_s)
+            if value is None or abs(value - o.set_guid_timeout_s) > 1e-3:
+                raise BridgeError(f"GUID_TIMEOUT not confirmed at {o.set_guid_timeout_s} s (read back {value})")
+            self.record.event(0.0, "param", f"GUID_TIMEOUT set to {value:g} s")
+            return
+        value = self.param("GUID_TIMEOUT")
+        if value is None:
+            self.record.event(0.0, "warning", "GUID_TIMEOUT could not be read")
+        elif value > 1.0:
+            self.record.event(0.0, "warning", f"GUID_TIMEOUT is {value:g} s: a lost stream keeps the last setpoint "
+                                              "that long; --set-guid-timeout 0.5 suits a 60 Hz stream")
+
+    def take_off(self, alt_m: float) -> None:
+        self.set_mode("GUIDED")
+        if not self.wait_until(lambda: self.mode == GUIDED, 10):
+            raise BridgeError("the vehicle did not enter GUIDED")
+        deadline = self.now() + 120
+        while (result := self.command(ML.MAV_CMD_COMPONENT_ARM_DISARM, 1)) != ML.MAV_RESULT_ACCEPTED:
+            if self.now() > deadline:
+                raise BridgeError(f"arming refused for 120 s (last result {result}; {self.texts[-1:]})")
+            self.wait_until(lambda: False, 1.0)
+        if self.command(ML.MAV_CMD_NAV_TAKEOFF, 0, 0, 0, 0, 0, 0, alt_m) != ML.MAV_RESULT_ACCEPTED:
+            raise BridgeError("take-off refused")
+        if not self.wait_until(lambda: self.uav_pos is not None and -self.uav_pos[2] > alt_m - 0.3
+                               and abs(self.uav_vel[2]) < 0.3, 90):
+            raise BridgeError(f"did not reach {alt_m} m within 90 s")
+        if self.mode != GUIDED:
+            raise BridgeError(f"mode changed to {MODE_NAMES.get(self.mode, self.mode)} during the take-off")
+
+    # ---- the flight ------------------------------------------------------------------------------------------------
+    def fly(self) -> FlightResult:
+        """The whole flight; the record is written however it ends."""
+        result: FlightResult | None = None
+        try:
+            self.setup()
+            if self.o.takeoff_alt_m is not None:
+                self.take_off(self.o.takeoff_alt_m)
+            elif self.o.engage:
+                if not self.wait_until(lambda: self.mode == GUIDED and self.armed and self.uav_pos is not None, 10):
+                    raise BridgeError("--engage: the vehicle is not armed and flying in GUIDED")
+            if not self.wait_until(lambda: self.estimator.initialized and self.uav_pos is not None, 20):
+                raise BridgeError(f"no target ({self.target.name}: {self.target.last_error or 'nothing'}) or UAV "
+                                  "telemetry within 20 s")
+            result = self.guide()
+        except KeyboardInterrupt:
+            result = self.interrupted()
+        except BridgeError as e:
+            result = self.end(False, str(e))
+        finally:
+            if result is None:  # an unexpected exception: still brake, hand back and record
+                self.hand_back("internal error")
+                result = self.end(False, "internal error (see the traceback)")
+            summary = self.record.write(result.summary, self.o.config, figures=self.o.figures)
+            result.summary = summary
+            if self.o.status is not None:
+                print(f"\nlandguide fly: {result.reason}", file=self.o.status)
+        return result
+
+    def interrupted(self) -> FlightResult:
+        """Ctrl-C: brake, hand back, record."""
+        if self.in_control and self.mode == GUIDED and self.uav_pos is not None:
+            for _ in range(3):
+                self.hold(self.uav_pos)
+            self.hand_back("interrupted (Ctrl-C)")
+        return self.end(False, "interrupted (Ctrl-C): braked and handed back in " + self.o.hand_back_mode)
+
+    def hand_back(self, why: str) -> None:
+        if self.in_control:
+            self.set_mode(self.o.hand_back_mode)
+            self.record.event(self.now() - self.start_s, "hand_back", f"{why}: {self.o.hand_back_mode}")
+        self.in_control = False
+
+    def seed(self) -> _Reference:
+        """The reference from the measured state (see the module's text)."""
+        assert self.uav_pos is not None
+        est = self.estimator.at(self.now())
+        los = math.atan2(est.east_m - self.uav_pos[1], est.north_m - self.uav_pos[0])
+        sp = lg.polar_from_velocity_ned(self.uav_vel, los)
+        sp.v_p = max(sp.v_p, self.o.engage_speed_mps)
+        # A climb or descent at engagement is not a flight path to keep: start within +-30 deg of level.
+        sp.gamma = float(np.clip(sp.gamma, -math.pi / 6, math.pi / 6))
+        return _Reference(sp, self.uav_pos.copy())
+
+    def inside_fence(self, pos_ned: np.ndarray) -> bool:
+        return (math.hypot(pos_ned[0] - self.fence_centre[0], pos_ned[1] - self.fence_centre[1])
+                <= self.o.fence_radius_m and -pos_ned[2] <= self.o.fence_alt_max_m)
+
+    def guide(self) -> FlightResult:
+        o = self.o
         period = 1.0 / o.rate_hz
-        start = self.now()
-        sp = self.seed_setpoint()
-        next_cycle = start
-        next_hb = start
-        errors_since: float | None = None
+        assert self.uav_pos is not None
+        self.fence_centre = self.uav_pos[:2].copy()
+        guidance = lg.Guidance(o.config)
+        ref = self.seed()
+        self.in_control = True
+        self.start_s = t_prev = self.now()
+        next_cycle, next_hb = self.start_s, self.start_s
+        last_wall: float | None = None
+        phase_switch_s: float | None = None
+        stage_switch_s: list[float] = []
+        peaks = np.zeros(4)  # v_p max, |u| max
+        stage = "approach"
+        lost_since: float | None = None
+        hold_since: float | None = None
+        hold_pos = self.uav_pos.copy()
+        refused_since: float | None = None
+        finish: dict[str, Any] = {}
+        climb_target_d = 0.0
+        self.record.event(0.0, "engage", f"guidance engaged on {self.target.name}")
         while True:
-            # Deadline scheduling on the monotonic clock (in simulated seconds at a speedup).
-            wait = (next_cycle - self.now()) / o.speedup
-            if wait > 0:
-                time.sleep(wait)
+            # Deadline scheduling on the monotonic clock (simulated seconds at a speedup).
+            self.sleep(next_cycle - self.now())
+            wall = time.monotonic()
             t = self.now()
+            late_s = (t - next_cycle) / o.speedup
             next_cycle += period
             if next_cycle < t:  # late by more than a period: skip the missed cycles, do not bunch them
                 next_cycle = t + period
+            if last_wall is not None:
+                self.record.timing.periods_s.append(wall - last_wall)
+            self.record.timing.late_s.append(max(late_s, 0.0))
+            last_wall = wall
+            dt = t - t_prev
+            t_prev = t
+            elapsed = t - self.start_s
             self.drain()
             if t >= next_hb:
                 self.heartbeat()
                 next_hb = t + 1.0
-            if self.mode != GUIDED:
-                return self.finish(False, f"control released: mode changed to {self.mode}", t - start, {})
-            if t - self.uav_time > o.stale_uav_s:
-                return self.finish(False, "stale UAV telemetry: stopped commanding", t - start, {})
-            if t - self.target_time > o.stale_target_s:
-                self.m.mav.set_mode_send(self.m.target_system, mavutil.mavlink.MAV_MODE_FLAG_CUSTOM_MODE_ENABLED, 5)
-                return self.finish(False, "stale target telemetry: handed back in LOITER", t - start, {})
-            if t - start > o.timeout_s:
-                return self.finish(False, "time limit", t - start, {})
-            est = self.estimator.at(t)
-            rates = lg.TargetRates(v_t_dot=est.v_t_dot, alpha_t_dot=est.alpha_t_dot, alpha_t_ddot=est.alpha_t_ddot)
-            assert self.uav_pos is not None
-            state = lg.engagement_from_ned(self.uav_pos, sp, np.array([est.north_m, est.east_m, 0.0]), est.v_t,
-                                           est.alpha_t, rates)
-            if state.r_xy < 1.0 and not self.at_1m:
-                # The approach angles where they still mean a direction: at 0.3 m a 6 cm offset is 11 deg.
-                self.at_1m = {"zeta_error_at_1m_rad": lg.wrap_angle(state.psi - state.alpha_t - o.config.zeta_des),
-                              "theta_at_1m_rad": math.atan2(-state.r_z, state.r_xy)}
-            if state.r_xy < o.touchdown_r_xy_m and abs(state.r_z) < o.touchdown_r_z_m:
-                return self.touch_down(est, t - start, state)
-            cmd = guidance.step(state)
-            if not cmd.ok:
-                # The law refused the state: brake (zero velocity) and hand back if it goes on for a second.
-                errors_since = t if errors_since is None else errors_since
-                self.send_velocity(np.zeros(3), np.zeros(3))
-                if t - errors_since > 1.0:
-                    self.m.mav.set_mode_send(self.m.target_system,
-                                             mavutil.mavlink.MAV_MODE_FLAG_CUSTOM_MODE_ENABLED, 5)
-                    return self.finish(False, f"guidance error {cmd.status.name}: handed back in LOITER",
-                                       t - start, {})
+
+            # -- release: anyone else's mode change, or a disarm, ends our control for good
+            if stage == "finish" and o.finish == "land":
+                # LAND is our own mode change: wait for the autopilot's touchdown and disarm, commanding nothing.
+                if not self.armed:
+                    return self.end(True, "touchdown in LAND mode: disarmed", self.summary)
+                if self.mode != LAND:
+                    return self.end(False, f"LAND left for {MODE_NAMES.get(self.mode, self.mode)} by another system")
+                if t - finish["since"] > 120.0:
+                    return self.end(False, "LAND did not touch down within 120 s")
                 continue
-            errors_since = None
-            u = cmd.u
-            accel = lg.acceleration_ned(sp, u)
-            sp = lg.integrate_rates(sp, u, period, o.config.limits)
-            velocity = lg.velocity_ned(sp)
-            self.send_velocity(velocity, accel)
-            self.records.append([t - start, *self.uav_pos, *self.uav_vel, est.north_m, est.east_m, est.v_t, est.alpha_t,
-                                 state.r_xy, state.r_z, state.psi, *cmd.u, *velocity, cmd.phase, cmd.stage,
-                                 int(cmd.status)])
+            if self.mode != GUIDED:
+                self.in_control = False
+                name = MODE_NAMES.get(self.mode, str(self.mode))
+                if stage == "finish" and not self.armed:
+                    return self.end(True, "touchdown: disarmed on the deck", self.summary)
+                self.record.event(elapsed, "release", f"mode changed to {name} by another system")
+                return self.end(False, f"control released: mode changed to {name}")
+            if not self.armed:
+                self.in_control = False
+                return self.end(stage == "finish", "disarmed" + (" on the deck" if stage == "finish" else ""),
+                                self.summary if stage == "finish" else {})
 
-    def seed_setpoint(self) -> lg.VelocitySetpoint:
+            # -- the link and the UAV's telemetry: stop commanding while they are stale; resume when back
+            if t - self.heartbeat_time > o.link_lost_s or t - self.uav_time > o.stale_uav_s:
+                if lost_since is None:
+                    lost_since = t
+                    what = "link lost (no HEARTBEAT)" if t - self.heartbeat_time > o.link_lost_s else \
+                        "stale UAV telemetry (no LOCAL_POSITION_NED)"
+                    self.record.event(elapsed, "stale_uav", f"{what}: setpoints stopped")
+                if t - lost_since > o.reconnect_timeout_s:
+                    self.in_control = False
+                    return self.end(False, f"link lost for {o.reconnect_timeout_s:g} s: setpoints stopped, the "
+                                           "autopilot's GUID_TIMEOUT brakes the vehicle")
+                continue
+            if lost_since is not None:
+                self.record.event(elapsed, "resume", f"UAV telemetry back after {t - lost_since:.2f} s")
+                lost_since = None
+                ref = self.seed()
+                self.reseeds += 1
+            assert self.uav_pos is not None
+            if elapsed > o.timeout_s:
+                self.hand_back("time limit")
+                return self.end(False, f"time limit {o.timeout_s:g} s: handed back")
+
+            # -- the geofence
+            if not self.inside_fence(self.uav_pos):
+                self.hold(self.uav_pos)
+                self.hand_back("geofence")
+                return self.end(False, "geofence: braked and handed back")
+
+            # -- the target: hold while its data is stale, resume when it is back, hand back if it stays away
+            target_age = t - self.estimator.last_measurement_s
+            if target_age > o.stale_target_s:
+                if hold_since is None:
+                    hold_since, hold_pos = t, self.uav_pos.copy()
+                    hold_pos[2] = min(hold_pos[2], -o.go_around_height_m)  # never hold below the low limit
+                    self.record.event(elapsed, "stale_target", f"no target data for {target_age:.2f} s: holding")
+                if t - hold_since > o.target_timeout_s:
+                    self.hand_back("stale target")
+                    return self.end(False, f"stale target data for {o.target_timeout_s:g} s: handed back")
+                self.hold(hold_pos)
+                self.status(t, "hold (stale target)", None)
+                continue
+            if hold_since is not None:
+                self.record.event(elapsed, "resume", f"target data back after {t - hold_since:.2f} s")
+                hold_since = None
+                ref = self.seed()
+                self.reseeds += 1
+
+            est = self.estimator.at(t)
+            target_ned = np.array([est.north_m, est.east_m, 0.0])
+            rates = lg.TargetRates(v_t_dot=est.v_t_dot, alpha_t_dot=est.alpha_t_dot, alpha_t_ddot=est.alpha_t_ddot)
+            measured_sp = lg.polar_from_velocity_ned(self.uav_vel, ref.setpoint.alpha_p)
+            meas = lg.engagement_from_ned(self.uav_pos, measured_sp, target_ned, est.v_t, est.alpha_t, rates)
+            deck_vel = deck_velocity_ned(est.v_t, est.alpha_t)
+
+            # -- finish, go-around: their own setpoints
+            if stage == "finish":
+                result = self.finish_step(t, dt, est, finish)
+                if result is not None:
+                    return result
+                if t - finish["since"] > o.finish_timeout_s:
+                    stage, climb_target_d = self.go_around(elapsed, "no contact within the finish's time")
+                self.status(t, "finish", meas)
+                continue
+            if stage == "go_around":
+                if -meas.r_z >= climb_target_d:
+                    if self.go_arounds > o.retries:
+                        self.hand_back("go-around")
+                        return self.end(False, f"go-around {self.go_arounds}: retries used up, handed back")
+                    guidance = lg.Guidance(o.config)
+                    ref = self.seed()
+                    stage = "approach"
+                    self.at_1m = {}
+                    self.record.event(elapsed, "retry", "guidance re-engaged after the go-around")
+                else:
+                    climb = deck_vel + np.array([0.0, 0.0, -1.5])
+                    self.send(None, climb, np.zeros(3))
+                    self.status(t, "go-around", meas)
+                    continue
+
+            # -- the approach
+            if np.linalg.norm(ref.pos_ned - self.uav_pos) > o.reseed_m:
+                self.record.event(elapsed, "reseed", f"reference {np.linalg.norm(ref.pos_ned - self.uav_pos):.2f} m "
+                                                     "from the measured position: re-seeded")
+                ref = self.seed()
+                self.reseeds += 1
+            if meas.r_xy < 1.0 and not self.at_1m:
+                # The approach angles where they still mean a direction: at 0.3 m a 3 cm offset is 6 deg.
+                self.at_1m = {"zeta_error_at_1m_rad": lg.wrap_angle(meas.psi - meas.alpha_t - o.config.zeta_des),
+                              "theta_at_1m_rad": math.atan2(-meas.r_z, meas.r_xy)}
+                off = max(abs(self.at_1m["zeta_error_at_1m_rad"]),
+                          abs(self.at_1m["theta_at_1m_rad"] - o.config.theta_des))
+                if off > math.radians(o.go_around_angle_deg):
+                    stage, climb_target_d = self.go_around(elapsed, f"approach angles {math.degrees(off):.1f} deg "
+                                                                    "off at 1 m")
+                    continue
+            if meas.r_xy < o.touchdown_r_xy_m and abs(meas.r_z) < o.touchdown_r_z_m:
+                self.summary = self.touchdown_summary(meas, deck_vel, elapsed, phase_switch_s, stage_switch_s, peaks)
+                if self.summary["relative_speed_mps"] > o.max_touchdown_speed_mps:
+                    stage, climb_target_d = self.go_around(
+                        elapsed, f"relative speed {self.summary['relative_speed_mps']:.2f} m/s at the deck")
+                    continue
+                self.record.event(elapsed, "touchdown", "touchdown conditions met: finish "
+                                                        f"({o.finish}, {self.summary['relative_speed_mps']:.2f} m/s)")
+                stage = "finish"
+                if o.finish == "land":
+                    self.set_mode("LAND")
+                    self.in_control = False
+                finish["since"] = t
+                continue
+            if -meas.r_z < o.go_around_height_m and meas.r_xy > o.go_around_r_xy_m:
+                stage, climb_target_d = self.go_around(elapsed, f"{-meas.r_z:.2f} m above the deck "
+                                                                f"{meas.r_xy:.2f} m from it")
+                continue
+
+            law_pos = ref.pos_ned if o.law_position == "reference" else self.uav_pos
+            state = lg.engagement_from_ned(law_pos, ref.setpoint, target_ned, est.v_t, est.alpha_t, rates)
+            cmd = guidance.step(state)
+            sent = False
+            accel = vel = np.full(3, math.nan)
+            if cmd.ok:
+                accel = lg.acceleration_ned(ref.setpoint, cmd.u)
+                v_before = lg.velocity_ned(ref.setpoint)
+                next_sp = lg.integrate_rates(ref.setpoint, cmd.u, period, o.config.limits)
+                vel = lg.velocity_ned(next_sp)
+                next_pos = ref.pos_ned + 0.5 * (v_before + vel) * period
+                sent = self.send(next_pos if o.send_position else None, vel, accel)
+                if sent:
+                    ref = _Reference(next_sp, next_pos)
+                    self.record.timing.telemetry_to_setpoint_s.append(time.monotonic() - self.uav_wall)
+                    refused_since = None
+                    if cmd.phase == 2 and phase_switch_s is None:
+                        phase_switch_s = elapsed
+                    if cmd.stage > len(stage_switch_s) + 1:
+                        stage_switch_s.append(elapsed)
+                    peaks = np.maximum(peaks, [next_sp.v_p, *np.abs(cmd.u)])
+            if not sent:
+                # The law refused the state, or its setpoint is not one to send: brake, hand back after a second.
+                refused_since = t if refused_since is None else refused_since
+                why = cmd.status.name if not cmd.ok else self.last_refusal
+                if refused_since == t:
+                    self.record.event(elapsed, "refused", f"{why}: braking")
+                self.hold(self.uav_pos)
+                if t - refused_since > 1.0:
+                    self.hand_back(why)
+                    return self.end(False, f"{why} for 1 s: braked and handed back")
+            kin = cmd.kinematics
+            row = [elapsed, self.mode, *self.uav_pos, *self.uav_vel, *ref.pos_ned, est.north_m, est.east_m,
+                   target_age, *[getattr(state, n) for n in lg.STATE_FIELDS],
+                   kin.r_xy_dot, kin.r_z_dot, kin.psi_dot, kin.theta, kin.r, meas.r_xy, meas.r_z, meas.psi,
+                   *cmd.u, *cmd.u_raw, *cmd.sliding,
+                   cmd.gains.k_a, cmd.gains.k_b, cmd.gains.k_c, cmd.gains.k_1, cmd.gains.k_2, cmd.gains.k_3,
+                   cmd.phase, cmd.stage, int(cmd.status), int(cmd.flags), *vel, *accel, int(sent),
+                   self.record.timing.periods_s[-1] if self.record.timing.periods_s else math.nan, max(late_s, 0.0),
+                   time.monotonic() - self.uav_wall]
+            assert len(row) == len(CYCLE_COLUMNS)
+            self.record.cycle(row)
+            self.last_row = row
+            self.status(t, f"phase {cmd.phase} stage {cmd.stage}", meas)
+
+    def go_around(self, elapsed: float, why: str) -> tuple[str, float]:
+        self.go_arounds += 1
+        self.record.event(elapsed, "go_around", why)
+        return "go_around", self.o.go_around_climb_m
+
+    def finish_step(self, t: float, dt: float, est: TargetEstimate, finish: dict[str, Any]) -> FlightResult | None:
+        """Match the deck: hold the offset from its centre in the deck's frame, descend, disarm on contact."""
         assert self.uav_pos is not None
-        est = self.estimator.at(self.now())
-        measured = lg.polar_from_velocity_ned(self.uav_vel, math.atan2(est.east_m - self.uav_pos[1],
-                                                                       est.north_m - self.uav_pos[0]))
-        measured.v_p = max(measured.v_p, self.o.engage_speed_mps)
-        # A climb or descent at engagement is not a flight path to keep: start within +-30 deg of level.
-        measured.gamma = float(np.clip(measured.gamma, -math.pi / 6, math.pi / 6))
-        return measured
+        c, s = math.cos(est.alpha_t), math.sin(est.alpha_t)
+        deck = np.array([est.north_m, est.east_m])
+        if "offset" not in finish:
+            d = self.uav_pos[:2] - deck
+            finish["offset"] = np.array([c * d[0] + s * d[1], -s * d[0] + c * d[1]])
+            finish["down"] = float(self.uav_pos[2])
+        finish["down"] = min(finish["down"] + self.o.finish_descent_mps * dt, 0.5)
+        off = finish["offset"]
+        pos = np.array([deck[0] + c * off[0] - s * off[1], deck[1] + s * off[0] + c * off[1], finish["down"]])
+        vel = deck_velocity_ned(est.v_t, est.alpha_t) + np.array([0.0, 0.0, self.o.finish_descent_mps])
+        acc = np.array([est.v_t_dot * c - est.v_t * est.alpha_t_dot * s,
+                        est.v_t_dot * s + est.v_t * est.alpha_t_dot * c, 0.0])
+        self.send(pos, vel, acc)
+        if -self.uav_pos[2] < 0.05 and abs(self.uav_vel[2]) < 0.2:
+            # Contact: the autopilot's own landing detector would take seconds while the deck moves; disarm now.
+            self.command(ML.MAV_CMD_COMPONENT_ARM_DISARM, 0, FORCE_DISARM)
+            self.in_control = False
+            self.record.event(t - self.start_s, "disarm", "contact with the deck: disarmed")
+            return self.end(True, "touchdown: disarmed on the deck", self.summary)
+        return None
 
-    def touch_down(self, est: Any, elapsed_s: float, state: lg.EngagementState) -> FlightResult:
-        """Finish: match the deck's velocity while settling onto it, then disarm on contact."""
-        deck_vel = np.array([est.v_t * math.cos(est.alpha_t), est.v_t * math.sin(est.alpha_t), 0.0])
+    def touchdown_summary(self, meas: lg.EngagementState, deck_vel: np.ndarray, elapsed: float,
+                          phase_switch_s: float | None, stage_switch_s: list[float],
+                          peaks: np.ndarray) -> dict[str, Any]:
+        """The fields of `landguide simulate --json`, from the measured state at the touchdown box."""
         rel = self.uav_vel - deck_vel
-        summary = {"r_xy_m": state.r_xy, "r_z_m": state.r_z, "relative_speed_mps": float(np.linalg.norm(rel)),
-                   "relative_vertical_speed_mps": float(abs(rel[2])),
-                   "zeta_error_rad": lg.wrap_angle(state.psi - state.alpha_t - self.o.config.zeta_des),
-                   "theta_rad": math.atan2(-state.r_z, state.r_xy), **self.at_1m}
-        deadline = self.now() + 10.0
-        while self.now() < deadline:
-            self.drain()
-            e = self.estimator.at(self.now())
-            deck_vel = np.array([e.v_t * math.cos(e.alpha_t), e.v_t * math.sin(e.alpha_t), 0.3])
-            self.send_velocity(deck_vel, np.zeros(3))
-            if self.uav_pos is not None and -self.uav_pos[2] < 0.05:
-                self.command(mavutil.mavlink.MAV_CMD_COMPONENT_ARM_DISARM, 0, 21196)
-                break
-            time.sleep(0.02 / self.o.speedup)
-        return self.finish(True, "touchdown", elapsed_s, summary)
+        kin = lg.kinematics(meas)
+        cfg = self.o.config
+        return {
+            "r_xy_m": meas.r_xy, "r_z_m": meas.r_z, "r_xy_dot_mps": kin.r_xy_dot, "r_z_dot_mps": kin.r_z_dot,
+            "relative_speed_mps": float(np.linalg.norm(rel)), "relative_vertical_speed_mps": float(abs(rel[2])),
+            "v_p_mps": meas.v_p, "v_t_mps": meas.v_t,
+            "zeta_error_rad": lg.wrap_angle(meas.psi - meas.alpha_t - cfg.zeta_des),
+            "theta_rad": kin.theta, "theta_error_rad": kin.theta - cfg.theta_des,
+            "alpha_error_rad": lg.wrap_angle(meas.alpha_p - meas.alpha_t), "gamma_rad": meas.gamma,
+            "v_p_max_mps": float(peaks[0]), "v_p_dot_abs_max_mps2": float(peaks[1]),
+            "alpha_p_dot_abs_max_rads": float(peaks[2]), "gamma_dot_abs_max_rads": float(peaks[3]),
+            "phase_switch_time_s": phase_switch_s, "stage_switch_times_s": list(stage_switch_s),
+            "touchdown_time_s": elapsed, **self.at_1m,
+        }
 
-    def finish(self, landed: bool, reason: str, elapsed_s: float, summary: dict[str, Any]) -> FlightResult:
-        summary = {"landed": landed, "reason": reason, "time_s": elapsed_s, **summary}
-        if self.o.record_dir:
-            out = pathlib.Path(self.o.record_dir)
-            out.mkdir(parents=True, exist_ok=True)
-            (out / "summary.json").write_text(json.dumps(summary, indent=2) + "\n")
-            with open(out / "cycles.csv", "w", newline="") as f:
-                writer = csv.writer(f)
-                writer.writerow(["t_s", "uav_n", "uav_e", "uav_d", "uav_vn", "uav_ve", "uav_vd", "target_n",
-                                 "target_e", "v_t", "alpha_t", "r_xy", "r_z", "psi", "v_p_dot", "alpha_p_dot",
-                                 "gamma_dot", "sp_vn", "sp_ve", "sp_vd", "phase", "stage", "status"])
-                writer.writerows(self.records)
-        return FlightResult(landed=landed, reason=reason, time_s=elapsed_s, summary=summary)
+    def end(self, landed: bool, reason: str, summary: dict[str, Any] | None = None) -> FlightResult:
+        elapsed = self.now() - self.start_s if self.start_s else 0.0
+        out = {"scenario": self.record.name, "landed": landed, "reason": reason, "time_s": elapsed,
+               **(summary or {}), "steps": len(self.record.rows), "go_arounds": self.go_arounds,
+               "reseeds": self.reseeds, "setpoints_not_sent": self.not_sent,
+               "target_source": self.target.name, "target_rejected": self.target.rejected + self.estimator.rejected,
+               "autopilot_texts": self.texts[-20:]}
+        return FlightResult(landed=landed, reason=reason, time_s=elapsed, summary=out)
+
+    def status(self, t: float, what: str, meas: lg.EngagementState | None) -> None:
+        """The live one-line status, four times a second (wall clock)."""
+        if self.o.status is None or time.monotonic() - self.last_status_wall < 0.25:
+            return
+        self.last_status_wall = time.monotonic()
+        line = f"t {t - self.start_s:6.1f} s  {what:18s}"
+        if meas is not None:
+            line += (f"  r_xy {meas.r_xy:6.2f} m  h {-meas.r_z:5.2f} m  zeta err "
+                     f"{math.degrees(lg.wrap_angle(meas.psi - meas.alpha_t - self.o.config.zeta_des)):6.1f} deg  "
+                     f"theta {math.degrees(math.atan2(-meas.r_z, meas.r_xy)):5.1f} deg")
+        periods = self.record.timing.periods_s[-60:]
+        if periods:
+            line += f"  loop {1.0 / max(np.mean(periods), 1e-9) / self.o.speedup:5.1f} Hz"
+        end = "\r" if getattr(self.o.status, "isatty", lambda: False)() else "\n"
+        print(line, end=end, file=self.o.status, flush=True)
+
+
+def default_status() -> TextIO:
+    return sys.stderr
+
+
+__all__ = ["Bridge", "BridgeError", "FlightResult", "FlyOptions", "MavlinkTarget", "MODES"]

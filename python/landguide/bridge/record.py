@@ -1,0 +1,194 @@
+"""The record of a flight, written whatever way the flight ends:
+
+- ``session.tlog``: every MAVLink message received and sent, each after its 8-byte big-endian microsecond timestamp
+  (the format MAVProxy writes and MAVExplorer, mavlogdump.py and pymavlink's mavutil read);
+- ``cycles.csv``: one row per guidance cycle (states, commands, phase, stage, timing);
+- ``summary.json``: the fields of ``landguide simulate --json`` from the flight, plus the loop's timing statistics,
+  the events (failsafes, go-arounds, warnings) and the target source's counts;
+- ``figures/``: the simulator's figures (landguide.figures) drawn from the flight.
+"""
+
+from __future__ import annotations
+
+import csv
+import json
+import math
+import pathlib
+import struct
+import time
+from dataclasses import dataclass, field
+from typing import Any
+
+import numpy as np
+
+import landguide as lg
+
+CYCLE_COLUMNS = (
+    ["t_s", "mode", "uav_north_m", "uav_east_m", "uav_down_m", "uav_vn_mps", "uav_ve_mps", "uav_vd_mps",
+     "ref_north_m", "ref_east_m", "ref_down_m", "target_north_m", "target_east_m", "target_age_s"]
+    + list(lg.STATE_FIELDS)
+    + ["r_xy_dot_mps", "r_z_dot_mps", "psi_dot_rads", "theta_rad", "r_m",
+       "meas_r_xy_m", "meas_r_z_m", "meas_psi_rad",
+       "v_p_dot_mps2", "alpha_p_dot_rads", "gamma_dot_rads", "v_p_dot_raw", "alpha_p_dot_raw", "gamma_dot_raw",
+       "s1", "s2", "s3", "k_a", "k_b", "k_c", "k_1", "k_2", "k_3", "phase", "stage", "status", "flags",
+       "sp_vn_mps", "sp_ve_mps", "sp_vd_mps", "sp_an_mps2", "sp_ae_mps2", "sp_ad_mps2", "sent",
+       "period_wall_s", "late_wall_s", "telemetry_to_setpoint_wall_s"]
+)
+_INT_COLUMNS = {"mode", "phase", "stage", "status", "flags", "sent"}
+
+
+def percentile(values: list[float] | np.ndarray, q: float) -> float | None:
+    return float(np.percentile(values, q)) if len(values) else None
+
+
+@dataclass
+class LoopTiming:
+    """Wall-clock timing of the guidance loop: periods between cycle starts, lateness against each deadline,
+    telemetry age at the setpoint's send, CPU time."""
+
+    nominal_period_s: float
+    periods_s: list[float] = field(default_factory=list)
+    late_s: list[float] = field(default_factory=list)
+    telemetry_to_setpoint_s: list[float] = field(default_factory=list)
+    cpu_start_s: float = field(default_factory=time.process_time)
+    wall_start_s: float = field(default_factory=time.monotonic)
+
+    def stats(self) -> dict[str, Any]:
+        wall = time.monotonic() - self.wall_start_s
+        periods = np.asarray(self.periods_s)
+        error = np.abs(periods - self.nominal_period_s) if len(periods) else periods
+        late = np.asarray(self.late_s)
+        ms = 1e3
+        return {
+            "cycles": len(self.late_s),
+            "nominal_period_ms": self.nominal_period_s * ms,
+            "period_p50_ms": None if not len(periods) else percentile(periods, 50) * ms,  # type: ignore[operator]
+            "period_p99_ms": None if not len(periods) else percentile(periods, 99) * ms,  # type: ignore[operator]
+            "period_max_ms": None if not len(periods) else float(periods.max()) * ms,
+            "period_error_p99_ms": None if not len(error) else percentile(error, 99) * ms,  # type: ignore[operator]
+            "late_p99_ms": None if not len(late) else percentile(late, 99) * ms,  # type: ignore[operator]
+            "late_max_ms": None if not len(late) else float(late.max()) * ms,
+            "missed_cycles": int(np.sum(late > self.nominal_period_s)) if len(late) else 0,
+            "telemetry_to_setpoint_p50_ms": (None if not self.telemetry_to_setpoint_s else
+                                             percentile(self.telemetry_to_setpoint_s, 50) * ms),  # type: ignore
+            "telemetry_to_setpoint_p99_ms": (None if not self.telemetry_to_setpoint_s else
+                                             percentile(self.telemetry_to_setpoint_s, 99) * ms),  # type: ignore
+            "cpu_share_of_one_core": (time.process_time() - self.cpu_start_s) / wall if wall > 0 else None,
+        }
+
+
+class FlightRecord:
+    """Collects the flight and writes it into out_dir (None: nothing written, the summary is still built)."""
+
+    def __init__(self, out_dir: str | pathlib.Path | None, nominal_period_s: float, name: str = "flight") -> None:
+        self.out = pathlib.Path(out_dir) if out_dir else None
+        self.name = name
+        self.rows: list[list[float]] = []
+        self.events: list[dict[str, Any]] = []
+        self.timing = LoopTiming(nominal_period_s)
+        self.tlog: Any = None
+        self._t0_us = time.time_ns() // 1000
+        if self.out is not None:
+            self.out.mkdir(parents=True, exist_ok=True)
+
+    # ---- the tlog ----------------------------------------------------------------------------------------------
+    def attach(self, connection: Any) -> None:
+        """Logs every message received (pymavlink's own logfile) and sent (a send callback) on a connection."""
+        if self.out is None:
+            return
+        connection.setup_logfile(str(self.out / "session.tlog"), "wb")
+        self.tlog = connection.logfile
+
+        def sent(msg: Any) -> None:
+            if self.tlog is not None and not self.tlog.closed:
+                self.tlog.write(struct.pack(">Q", time.time_ns() // 1000) + msg.get_msgbuf())
+
+        connection.mav.set_send_callback(sent)
+
+    # ---- cycles and events -------------------------------------------------------------------------------------
+    def event(self, t_s: float, kind: str, text: str) -> None:
+        self.events.append({"t_s": round(t_s, 3), "kind": kind, "text": text})
+
+    def cycle(self, row: list[float]) -> None:
+        self.rows.append(row)
+
+    def table(self) -> np.ndarray:
+        return np.array(self.rows, dtype=float).reshape(-1, len(CYCLE_COLUMNS))
+
+    # ---- writing -----------------------------------------------------------------------------------------------
+    def write(self, summary: dict[str, Any], guidance: lg.GuidanceConfig, figures: bool = True) -> dict[str, Any]:
+        summary = {**summary, "loop_timing": self.timing.stats(), "events": self.events}
+        summary = _finite_or_none(summary)
+        if self.out is None:
+            return summary
+        if self.tlog is not None:
+            self.tlog.flush()
+        (self.out / "summary.json").write_text(json.dumps(summary, indent=2) + "\n")
+        with open(self.out / "cycles.csv", "w", newline="") as f:
+            writer = csv.writer(f)
+            writer.writerow(CYCLE_COLUMNS)
+            for row in self.rows:
+                writer.writerow([int(v) if name in _INT_COLUMNS else repr(float(v))
+                                 for name, v in zip(CYCLE_COLUMNS, row)])
+        if figures and len(self.rows) >= 2:
+            from landguide import figures as figs
+
+            figs.plot_run(self.as_run(summary, guidance), self.out / "figures")
+        return summary
+
+    def as_run(self, summary: dict[str, Any], guidance: lg.GuidanceConfig) -> Any:
+        """The flight as a landguide.sim.Run look-alike, so that landguide.figures draws it."""
+        t = self.table()
+        col = {name: i for i, name in enumerate(CYCLE_COLUMNS)}
+
+        def cols(*names: str) -> np.ndarray:
+            return t[:, [col[n] for n in names]]
+
+        records = {
+            "t_s": t[:, col["t_s"]],
+            "uav_ned_m": cols("uav_north_m", "uav_east_m", "uav_down_m"),
+            "target_ned_m": np.column_stack([cols("target_north_m", "target_east_m"), np.zeros(len(t))]),
+            "state": cols(*lg.STATE_FIELDS),
+            "kinematics": cols("r_xy_dot_mps", "r_z_dot_mps", "psi_dot_rads", "theta_rad", "r_m"),
+            "u": cols("v_p_dot_mps2", "alpha_p_dot_rads", "gamma_dot_rads"),
+            "u_raw": cols("v_p_dot_raw", "alpha_p_dot_raw", "gamma_dot_raw"),
+            "sliding": cols("s1", "s2", "s3"),
+            "gains": cols("k_a", "k_b", "k_c", "k_1", "k_2", "k_3"),
+            "phase": t[:, col["phase"]], "stage": t[:, col["stage"]],
+            "status": t[:, col["status"]], "flags": t[:, col["flags"]],
+        }
+
+        class _Summary:
+            phase_switch_time_s = summary.get("phase_switch_time_s") or -1.0
+            stage_switch_times_s = summary.get("stage_switch_times_s") or []
+
+        class _Config:
+            pass
+
+        class _Scenario:
+            name = self.name
+            config = _Config()
+
+        _Scenario.config.guidance = guidance  # type: ignore[attr-defined]
+
+        class _Run:
+            pass
+
+        run = _Run()
+        run.scenario, run.summary, run.records = _Scenario, _Summary, records  # type: ignore[attr-defined]
+        return run
+
+    def close(self) -> None:
+        if self.tlog is not None and not self.tlog.closed:
+            self.tlog.close()
+
+
+def _finite_or_none(value: Any) -> Any:
+    """JSON has no NaN or infinity: they become null."""
+    if isinstance(value, float) and not math.isfinite(value):
+        return None
+    if isinstance(value, dict):
+        return {k: _finite_or_none(v) for k, v in value.items()}
+    if isinstance(value, list):
+        return [_finite_or_none(v) for v in value]
+    return value

@@ -1,0 +1,285 @@
+"""Where the ground vehicle's state comes from: one interface, three sources.
+
+- ``MavlinkTarget``: a MAVLink system (ArduPilot SITL's ship is sysid 17) on the autopilot's link or a second one:
+  FOLLOW_TARGET when it sends it, else GLOBAL_POSITION_INT (lat, lon, vx, vy, hdg).
+- ``ScenarioTarget``: a simulated vehicle in-process, driving a landguide scenario's motion model (the core's, the one
+  the simulator and firmware_sim use) from an offset to the local origin.
+- ``UdpJsonTarget``: a plain UDP feed, one JSON object per datagram, for anything else (a rover's own computer, a
+  motion-capture system): ``{"north_m": N, "east_m": E}`` or ``{"lat_deg": LAT, "lon_deg": LON}``, optionally
+  ``"vel_north_mps"``/``"vel_east_mps"``, ``"heading_rad"`` and ``"age_s"`` (how old the fix is when sent).
+
+Each source turns what arrives into ``TargetFix`` values in the UAV's local NED frame (``LocalFrame``: geodetic to
+local NED, flat earth around the autopilot's origin); the bridge feeds them to its estimator.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+import os
+import socket
+from dataclasses import dataclass
+from typing import Any
+
+import numpy as np
+
+os.environ.setdefault("MAVLINK20", "1")
+from pymavlink import mavutil  # noqa: E402
+
+import landguide as lg  # noqa: E402
+
+EARTH_RADIUS_M = 6378137.0
+
+
+class LocalFrame:
+    """The autopilot's local NED frame: flat earth around its origin (lat0, lon0 in degrees)."""
+
+    def __init__(self, lat0_deg: float, lon0_deg: float) -> None:
+        self.lat0_deg, self.lon0_deg = lat0_deg, lon0_deg
+        self._cos_lat0 = math.cos(math.radians(lat0_deg))
+
+    @classmethod
+    def from_pair(cls, lat_deg: float, lon_deg: float, north_m: float, east_m: float) -> "LocalFrame":
+        """The origin from one global position and the local position that goes with it."""
+        lat0 = lat_deg - math.degrees(north_m / EARTH_RADIUS_M)
+        lon0 = lon_deg - math.degrees(east_m / (EARTH_RADIUS_M * math.cos(math.radians(lat_deg))))
+        return cls(lat0, lon0)
+
+    def to_local(self, lat_deg: float, lon_deg: float) -> tuple[float, float]:
+        return (math.radians(lat_deg - self.lat0_deg) * EARTH_RADIUS_M,
+                math.radians(lon_deg - self.lon0_deg) * EARTH_RADIUS_M * self._cos_lat0)
+
+
+@dataclass(frozen=True)
+class TargetFix:
+    """One report of the ground vehicle, in local NED: position (m), maybe velocity (m/s) and heading (rad)."""
+
+    received_s: float
+    north_m: float
+    east_m: float
+    vel_ne_mps: tuple[float, float] | None = None
+    heading_rad: float | None = None
+    age_s: float | None = None  # how old the fix was when it arrived; None: the estimator's configured latency
+
+
+class TargetSource:
+    """The interface. ``offer`` sees every message of the autopilot's link; ``poll`` returns the fixes since the last
+    call. ``rejected`` counts what arrived and could not be used, ``last_error`` says why the last one was not."""
+
+    name = "target"
+
+    def __init__(self) -> None:
+        self.rejected = 0
+        self.last_error = ""
+
+    def offer(self, msg: Any, now_s: float, frame: LocalFrame | None) -> None:
+        """A message of the autopilot's link (ignored unless the source listens there)."""
+
+    def poll(self, now_s: float, frame: LocalFrame | None) -> list[TargetFix]:
+        raise NotImplementedError
+
+    def close(self) -> None:
+        """Releases what the source holds."""
+
+    def _reject(self, why: str) -> None:
+        self.rejected += 1
+        self.last_error = why
+
+
+class MavlinkTarget(TargetSource):
+    """A MAVLink system's GLOBAL_POSITION_INT or FOLLOW_TARGET, on the autopilot's link or on its own (connect)."""
+
+    def __init__(self, sysid: int = 17, connect: str | None = None, source_system: int = 1,
+                 source_component: int = 191) -> None:
+        super().__init__()
+        if not 1 <= sysid <= 255:
+            raise ValueError(f"target sysid must be 1..255, got {sysid}")
+        self.sysid = sysid
+        self.name = f"mavlink sysid {sysid}" + (f" on {connect}" if connect else "")
+        self.pending: list[TargetFix] = []
+        self.follow_target_seen = False
+        self.link = (mavutil.mavlink_connection(connect, source_system=source_system,
+                                                source_component=source_component, autoreconnect=True)
+                     if connect else None)
+        self._next_heartbeat_s = -math.inf
+
+    def offer(self, msg: Any, now_s: float, frame: LocalFrame | None) -> None:
+        if msg.get_srcSystem() != self.sysid:
+            return
+        kind = msg.get_type()
+        if kind not in ("GLOBAL_POSITION_INT", "FOLLOW_TARGET"):
+            return
+        if frame is None:
+            self._reject("no local frame yet (the autopilot's GLOBAL_POSITION_INT / LOCAL_POSITION_NED pair)")
+            return
+        if kind == "FOLLOW_TARGET":
+            self.follow_target_seen = True
+            if not msg.est_capabilities & 1:
+                self._reject("FOLLOW_TARGET without position (est_capabilities bit 0)")
+                return
+            n, e = frame.to_local(msg.lat / 1e7, msg.lon / 1e7)
+            vel = (float(msg.vel[0]), float(msg.vel[1])) if msg.est_capabilities & 2 else None
+            self.pending.append(TargetFix(now_s, n, e, vel, None))
+        elif not self.follow_target_seen:  # FOLLOW_TARGET, when it comes, is the richer source
+            n, e = frame.to_local(msg.lat / 1e7, msg.lon / 1e7)
+            heading = math.radians(msg.hdg / 100.0) if msg.hdg != 65535 else None
+            self.pending.append(TargetFix(now_s, n, e, (msg.vx / 100.0, msg.vy / 100.0), heading))
+
+    def poll(self, now_s: float, frame: LocalFrame | None) -> list[TargetFix]:
+        if self.link is not None:
+            if now_s >= self._next_heartbeat_s:  # ArduPilot forwards other systems' messages only to a talking link
+                self.link.mav.heartbeat_send(mavutil.mavlink.MAV_TYPE_ONBOARD_CONTROLLER,
+                                             mavutil.mavlink.MAV_AUTOPILOT_INVALID, 0, 0,
+                                             mavutil.mavlink.MAV_STATE_ACTIVE)
+                self._next_heartbeat_s = now_s + 1.0
+            while (msg := self.link.recv_match(blocking=False)) is not None:
+                self.offer(msg, now_s, frame)
+        fixes, self.pending = self.pending, []
+        return fixes
+
+    def close(self) -> None:
+        if self.link is not None:
+            self.link.close()
+
+
+class ScenarioTarget(TargetSource):
+    """A simulated ground vehicle in-process: a scenario's motion model from offset_ne_m, reported at rate_hz."""
+
+    def __init__(self, motion: lg.TargetMotion, offset_ne_m: tuple[float, float] = (20.0, 0.0),
+                 rate_hz: float = 10.0, name: str = "scenario") -> None:
+        super().__init__()
+        field, message = lg.validate_motion(motion)
+        if field:
+            raise ValueError(f"target.{field}: {message}")
+        if not (math.isfinite(rate_hz) and rate_hz > 0):
+            raise ValueError(f"target rate_hz must be > 0, got {rate_hz}")
+        self.name = f"scenario {name}"
+        self.motion = motion
+        self.state = lg.target_initial(motion, float(offset_ne_m[0]), float(offset_ne_m[1]))
+        self.period_s = 1.0 / rate_hz
+        self.t_s: float | None = None  # the vehicle's own clock starts at the first poll
+        self.next_report_s = 0.0
+
+    @classmethod
+    def from_scenario(cls, name_or_file: str, offset_ne_m: tuple[float, float] = (20.0, 0.0),
+                      rate_hz: float = 10.0) -> "ScenarioTarget":
+        from landguide import scenarios
+
+        scenario = (scenarios.load(name_or_file) if name_or_file.endswith(".toml")
+                    else scenarios.builtin(name_or_file))
+        return cls(scenario.config.target, offset_ne_m, rate_hz, scenario.name)
+
+    def poll(self, now_s: float, frame: LocalFrame | None) -> list[TargetFix]:
+        if self.t_s is None:
+            self.t_s, self.start_s = 0.0, now_s
+        fixes = []
+        local_t = now_s - self.start_s
+        while self.t_s + 1e-9 < local_t:
+            dt = min(0.01, local_t - self.t_s)
+            self.state = lg.advance_target(self.motion, self.state, self.t_s, dt)
+            self.t_s += dt
+            if self.t_s + 1e-9 >= self.next_report_s:
+                s = self.state
+                vel = (s.speed_mps * math.cos(s.heading_rad), s.speed_mps * math.sin(s.heading_rad))
+                fixes.append(TargetFix(self.start_s + self.t_s, s.north_m, s.east_m, vel, s.heading_rad, 0.0))
+                self.next_report_s += self.period_s
+        return fixes
+
+
+class UdpJsonTarget(TargetSource):
+    """JSON fixes over UDP, one object per datagram (see the module's text for the fields)."""
+
+    def __init__(self, host: str = "0.0.0.0", port: int = 14600) -> None:
+        super().__init__()
+        self.sock = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
+        self.sock.bind((host, port))
+        self.sock.setblocking(False)
+        self.port = int(self.sock.getsockname()[1])
+        self.name = f"udp json {host}:{self.port}"
+
+    def parse(self, data: bytes, now_s: float, frame: LocalFrame | None) -> TargetFix | None:
+        """One datagram to a fix, or None with last_error naming the field."""
+        try:
+            obj = json.loads(data)
+        except (UnicodeDecodeError, json.JSONDecodeError) as e:
+            self._reject(f"not JSON: {e}")
+            return None
+        if not isinstance(obj, dict):
+            self._reject("not a JSON object")
+            return None
+
+        def number(key: str, required: bool) -> float | None:
+            if key not in obj:
+                if required:
+                    raise KeyError(key)
+                return None
+            value = obj[key]
+            if isinstance(value, bool) or not isinstance(value, (int, float)) or not math.isfinite(value):
+                raise ValueError(f"{key} must be a finite number, got {value!r}")
+            return float(value)
+
+        try:
+            if "north_m" in obj or "east_m" in obj:
+                n, e = number("north_m", True), number("east_m", True)
+            elif "lat_deg" in obj or "lon_deg" in obj:
+                lat, lon = number("lat_deg", True), number("lon_deg", True)
+                assert lat is not None and lon is not None
+                if not (-90 <= lat <= 90 and -180 <= lon <= 180):
+                    raise ValueError(f"lat_deg/lon_deg out of range: {lat}, {lon}")
+                if frame is None:
+                    self._reject("lat_deg/lon_deg before the local frame is known")
+                    return None
+                n, e = frame.to_local(lat, lon)
+            else:
+                raise KeyError("north_m/east_m or lat_deg/lon_deg")
+            vn, ve = number("vel_north_mps", False), number("vel_east_mps", False)
+            if (vn is None) != (ve is None):
+                raise KeyError("vel_north_mps and vel_east_mps go together")
+            heading = number("heading_rad", False)
+            age = number("age_s", False)
+            if age is not None and not 0 <= age <= 5:
+                raise ValueError(f"age_s must be within 0..5 s, got {age}")
+        except KeyError as e:
+            self._reject(f"missing field {e.args[0]}")
+            return None
+        except ValueError as e:
+            self._reject(str(e))
+            return None
+        assert n is not None and e is not None
+        return TargetFix(now_s, n, e, None if vn is None or ve is None else (vn, ve), heading, age)
+
+    def poll(self, now_s: float, frame: LocalFrame | None) -> list[TargetFix]:
+        fixes = []
+        while True:
+            try:
+                data = self.sock.recv(65536)
+            except BlockingIOError:
+                return fixes
+            fix = self.parse(data, now_s, frame)
+            if fix is not None:
+                fixes.append(fix)
+
+    def close(self) -> None:
+        self.sock.close()
+
+
+def target_source(spec: str, *, sysid: int = 17, offset_ne_m: tuple[float, float] = (20.0, 0.0),
+                  rate_hz: float = 10.0) -> TargetSource:
+    """From the CLI's --target: 'mavlink' (on the autopilot's link), 'mavlink:URL' (a second link),
+    'scenario:NAME' (built-in name or TOML file), 'udp:[HOST:]PORT'."""
+    kind, _, rest = spec.partition(":")
+    if kind == "mavlink":
+        return MavlinkTarget(sysid, rest or None)
+    if kind == "scenario" and rest:
+        return ScenarioTarget.from_scenario(rest, offset_ne_m, rate_hz)
+    if kind == "udp" and rest:
+        host, _, port = rest.rpartition(":")
+        if not port.isdigit():
+            raise ValueError(f"--target udp: expected udp:[HOST:]PORT, got {spec!r}")
+        return UdpJsonTarget(host or "0.0.0.0", int(port))
+    raise ValueError(f"--target: expected mavlink, mavlink:URL, scenario:NAME or udp:[HOST:]PORT, got {spec!r}")
+
+
+def deck_velocity_ned(v_t: float, alpha_t: float) -> np.ndarray:
+    """The ground vehicle's velocity in NED from the law's (v_t, alpha_t)."""
+    return np.array([v_t * math.cos(alpha_t), v_t * math.sin(alpha_t), 0.0])
