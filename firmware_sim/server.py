@@ -41,6 +41,7 @@ class Faults:
     corrupt: float = 0.0          # fraction of outgoing messages with one byte flipped
     link_outage_until_s: float = -1.0    # nothing in or out before this simulated time
     target_outage_until_s: float = -1.0  # no ground-vehicle messages before this time
+    position_outage_until_s: float = -1.0  # the EKF has no position (no LOCAL/GLOBAL_POSITION) before this time
     gps_offset_ned: np.ndarray = field(default_factory=lambda: np.zeros(3))  # a GPS glitch: reported position jump
 
 
@@ -190,10 +191,12 @@ class Server:
             status = mavlink2.MAV_STATE_ACTIVE if c.armed else mavlink2.MAV_STATE_STANDBY
             mav.heartbeat_send(mavlink2.MAV_TYPE_QUADROTOR, mavlink2.MAV_AUTOPILOT_ARDUPILOTMEGA, base, c.mode, status)
         elif msg_id == mavlink2.MAVLINK_MSG_ID_LOCAL_POSITION_NED:
-            if not self.ekf_ready:
+            if not self.ekf_ready or self.t_s < self.config.faults.position_outage_until_s:
                 return False
             mav.local_position_ned_send(self.boot_ms, *pos, *vel)
         elif msg_id == mavlink2.MAVLINK_MSG_ID_GLOBAL_POSITION_INT:
+            if self.t_s < self.config.faults.position_outage_until_s:
+                return False
             lat, lon, alt, rel = self.to_global(pos)
             hdg = int(math.degrees(c.yaw) % 360 * 100)
             mav.global_position_int_send(self.boot_ms, lat, lon, alt, rel, *(int(100 * x) for x in vel), hdg)
@@ -402,6 +405,17 @@ class Server:
         if what == "target_outage":
             f.target_outage_until_s = self.t_s + float(request["duration_s"])
             return {"ok": True, "until_s": f.target_outage_until_s}
+        if what == "position_outage":
+            f.position_outage_until_s = self.t_s + float(request["duration_s"])
+            return {"ok": True, "until_s": f.position_outage_until_s}
+        if what == "pilot_mode":
+            # The pilot's mode switch (an RC channel): the mode changes whoever is commanding.
+            name = str(request.get("mode", ""))
+            mode = {v: k for k, v in MODES.items()}.get(name)
+            if mode is None or not c.set_mode(mode):
+                return {"ok": False, "error": f"mode {name!r} not available"}
+            self.statustext(f"Mode {name} (pilot)")
+            return {"ok": True, "mode": c.mode}
         if what == "gps_glitch":
             f.gps_offset_ned = np.array([float(request.get("north_m", 0.0)), float(request.get("east_m", 0.0)), 0.0])
             return {"ok": True}

@@ -4,6 +4,8 @@
 ``landguide scenarios``: the built-in scenarios (``--show NAME`` prints one to copy and edit).
 ``landguide simulate``: one engagement, with its JSON summary, CSV trajectory and figures.
 ``landguide montecarlo``: a randomized campaign around a scenario, in parallel, with its report and histograms.
+``landguide fly``: the landing on an autopilot over MAVLink (ArduPilot SITL, a flight controller, firmware_sim).
+``landguide demo``: firmware_sim with a manoeuvring ground vehicle, the landing against it, and its record.
 """
 
 from __future__ import annotations
@@ -12,7 +14,7 @@ import argparse
 import json
 import math
 import sys
-from typing import Sequence
+from typing import Any, Sequence
 
 import landguide as lg
 
@@ -98,22 +100,64 @@ def _parser() -> argparse.ArgumentParser:
                     help="success: azimuth and elevation errors at most this, deg (default 5)")
     mc.add_argument("--no-progress", action="store_true", help="no progress bar")
 
-    fly = sub.add_parser("fly", help="fly the landing on an autopilot over MAVLink (in progress)",
-                         description="Connects (pymavlink connection strings), optionally takes off in GUIDED, flies "
-                                     "the guidance at 60 Hz as velocity setpoints with feed-forward onto the ground "
-                                     "vehicle (a MAVLink system, sysid 17 by default) and touches down on its deck. "
-                                     "Failsafes so far: release on a mode change, stale telemetry, guidance errors.")
+    fly = sub.add_parser("fly", help="fly the landing on an autopilot over MAVLink",
+                         description="Connects (pymavlink connection strings), takes off in GUIDED (--takeoff) or "
+                                     "engages a vehicle already flying in GUIDED (--engage), flies the guidance at "
+                                     "60 Hz as GUIDED setpoints onto the ground vehicle and finishes on its deck. "
+                                     "Writes session.tlog, cycles.csv, summary.json and figures/ into --record.")
     fly.add_argument("--connect", required=True, help="tcp:127.0.0.1:5760, udpin:0.0.0.0:14550, /dev/ttyACM0,921600")
-    fly.add_argument("--takeoff", type=_finite_float, metavar="ALT_M", help="GUIDED, arm, take off to ALT_M first")
-    fly.add_argument("--target-sysid", type=int, default=17, help="the ground vehicle's MAVLink system (default 17)")
-    fly.add_argument("--theta-des", type=_finite_float, default=math.pi / 4, help="approach elevation, rad")
-    fly.add_argument("--zeta-des", type=_finite_float, default=0.0, help="approach azimuth psi - alpha_t, rad")
-    fly.add_argument("--rate", type=_finite_float, default=60.0, help="guidance rate, Hz (default 60)")
-    fly.add_argument("--speedup", type=_finite_float, default=1.0, help="the simulator's speedup (firmware_sim, SITL)")
-    fly.add_argument("--target-latency-ms", type=_finite_float, default=0.0,
-                     help="age of the ground vehicle's telemetry when it arrives, ms (default 0: SITL, firmware_sim)")
-    fly.add_argument("--record", metavar="DIR", default="flight", help="summary.json and cycles.csv here")
+    _fly_args(fly)
+
+    demo = sub.add_parser("demo", help="the whole loop without an autopilot: firmware_sim, a manoeuvring vehicle, "
+                                       "a landing and its record",
+                          description="Starts firmware_sim (python -m firmware_sim) with the ground vehicle driving "
+                                      "a scenario's target 20 m north of home, takes off to 20 m, flies the landing "
+                                      "and writes the record; firmware_sim is stopped at the end.")
+    demo.add_argument("--firmware-sim-args", default="", help="extra firmware_sim flags, e.g. '--wind 2,0 "
+                                                              "--gps-noise-m 0.02'")
+    _fly_args(demo, demo=True)
     return parser
+
+
+def _fly_args(p: argparse.ArgumentParser, demo: bool = False) -> None:
+    if demo:
+        p.add_argument("--scenario", default="paper-sitl-sinusoid",
+                       help="the vehicle's motion and the guidance (default paper-sitl-sinusoid)")
+    else:
+        p.add_argument("--scenario", default="paper-sitl-circle",
+                       help="the guidance configuration (scheme, tuning, approach angles) of this scenario (built-in "
+                            "name or TOML file; default paper-sitl-circle: two-phase, multi-stage); with --target "
+                            "scenario its vehicle too")
+        group = p.add_mutually_exclusive_group()
+        group.add_argument("--takeoff", type=_finite_float, metavar="ALT_M", help="GUIDED, arm, take off to ALT_M")
+        group.add_argument("--engage", action="store_true", help="engage a vehicle already flying in GUIDED")
+        p.add_argument("--target", default="mavlink",
+                       help="the ground vehicle: mavlink (a MAVLink system on this link, default), mavlink:URL (on a "
+                            "second link), scenario:NAME (simulated in-process), udp:[HOST:]PORT (JSON datagrams)")
+        p.add_argument("--target-sysid", type=int, default=17, help="its MAVLink system (default 17, SITL's ship)")
+        p.add_argument("--target-offset", default="20,0", metavar="N,E",
+                       help="scenario target: its start from the local origin, m (default 20,0)")
+        p.add_argument("--target-latency-ms", type=_finite_float, default=0.0,
+                       help="age of the vehicle's telemetry on arrival, ms (default 0: SITL, firmware_sim)")
+        p.add_argument("--set-guid-timeout", type=_finite_float, metavar="S",
+                       help="consent to set GUID_TIMEOUT to S seconds (checked and reported otherwise)")
+        p.add_argument("--signing-key", metavar="HEX", help="MAVLink2 signing key, 64 hex digits")
+    p.add_argument("--theta-des", type=_finite_float, help="approach elevation, rad (default: the scenario's)")
+    p.add_argument("--zeta-des", type=_finite_float, help="approach azimuth psi - alpha_t, rad (default: the "
+                                                          "scenario's)")
+    p.add_argument("--finish", choices=("disarm", "land"), default="disarm",
+                   help="disarm: match the deck and disarm on contact (default); land: switch to LAND")
+    p.add_argument("--retries", type=int, default=1, help="go-arounds that retry before handing back (default 1)")
+    p.add_argument("--hand-back", default="LOITER", choices=("LOITER", "BRAKE", "RTL", "LAND"),
+                   help="the mode control is handed back in (default LOITER)")
+    p.add_argument("--fence-radius", type=_finite_float, default=300.0, help="geofence radius, m (default 300)")
+    p.add_argument("--fence-alt", type=_finite_float, default=100.0, help="geofence ceiling, m (default 100)")
+    p.add_argument("--rate", type=_finite_float, default=60.0, help="guidance rate, Hz (default 60)")
+    p.add_argument("--speedup", type=_finite_float, default=1.0, help="the simulator's speedup (firmware_sim, SITL)")
+    p.add_argument("--record", metavar="DIR", default="demo" if demo else "flight",
+                   help="the flight's record goes here")
+    p.add_argument("--no-figures", action="store_true", help="no figures in the record")
+    p.add_argument("--quiet", action="store_true", help="no live status line")
 
 
 def _scenario_args(p: argparse.ArgumentParser) -> None:
@@ -223,20 +267,113 @@ def _command(args: argparse.Namespace) -> int:
     return 0 if cmd.ok else 1
 
 
-def _fly(args: argparse.Namespace) -> int:
-    from landguide.bridge.fly import Bridge, FlyOptions
+def _fly_options(args: argparse.Namespace, connect: str) -> Any:
+    """FlyOptions from the fly or demo flags; ValueError names the flag at fault."""
+    from landguide import scenarios
+    from landguide.bridge.fly import FlyOptions
 
-    options = FlyOptions(connect=args.connect, target_sysid=args.target_sysid, rate_hz=args.rate,
-                         speedup=args.speedup, takeoff_alt_m=args.takeoff, record_dir=args.record,
-                         target_latency_s=args.target_latency_ms / 1000.0,
-                         config=lg.GuidanceConfig(theta_des=args.theta_des, zeta_des=args.zeta_des))
-    bridge = Bridge(options)
+    scenario = scenarios.load(args.scenario) if args.scenario.endswith(".toml") else scenarios.builtin(args.scenario)
+    config = scenario.config.guidance
+    if args.theta_des is not None:
+        config.theta_des = args.theta_des
+    if args.zeta_des is not None:
+        config.zeta_des = args.zeta_des
+    options = FlyOptions(connect=connect, config=config, rate_hz=args.rate, speedup=args.speedup,
+                         finish=args.finish, retries=args.retries, hand_back_mode=args.hand_back,
+                         fence_radius_m=args.fence_radius, fence_alt_max_m=args.fence_alt, record_dir=args.record,
+                         figures=not args.no_figures, status=None if args.quiet else sys.stderr)
+    options.takeoff_alt_m = 20.0  # the demo: the paper's software-in-the-loop start, 20 m up
+    if hasattr(args, "target"):
+        if args.takeoff is None and not args.engage:
+            raise ValueError("give --takeoff ALT_M or --engage")
+        options.takeoff_alt_m, options.engage = args.takeoff, args.engage
+        target = args.target
+        if target == "scenario" or target == "scenario:":
+            target = f"scenario:{args.scenario}"
+        options.target, options.target_sysid = target, args.target_sysid
+        north, _, east = args.target_offset.partition(",")
+        try:
+            options.target_offset_m = (float(north), float(east))
+        except ValueError:
+            raise ValueError(f"--target-offset takes N,E in m, got {args.target_offset!r}") from None
+        options.target_latency_s = args.target_latency_ms / 1000.0
+        options.set_guid_timeout_s = args.set_guid_timeout
+        if args.signing_key is not None:
+            try:
+                options.signing_key = bytes.fromhex(args.signing_key)
+            except ValueError:
+                raise ValueError("--signing-key must be 64 hex digits") from None
+    return options
+
+
+def _run_flight(options) -> int:  # type: ignore[no-untyped-def]
+    from landguide.bridge.fly import Bridge
+
+    try:
+        bridge = Bridge(options)
+    except ValueError as err:
+        print(f"landguide: {err}", file=sys.stderr)
+        return 2
     try:
         result = bridge.fly()
     finally:
         bridge.close()
-    print(json.dumps(result.summary, indent=2))
+    s = result.summary
+    print(f"{'landed' if result.landed else 'not landed'}: {result.reason} after {result.time_s:.1f} s")
+    if result.landed:
+        print(f"  touchdown {s['relative_speed_mps']:.3f} m/s relative ({s['relative_vertical_speed_mps']:.3f} "
+              f"vertical), azimuth error {math.degrees(s['zeta_error_rad']):+.2f} deg, elevation "
+              f"{math.degrees(s['theta_rad']):.2f} deg")
+    timing = s["loop_timing"]
+    if timing["cycles"]:
+        print(f"  loop: {timing['cycles']} cycles, period p50 {timing['period_p50_ms']:.2f} / p99 "
+              f"{timing['period_p99_ms']:.2f} / max {timing['period_max_ms']:.2f} ms, missed "
+              f"{timing['missed_cycles']}, CPU {100 * timing['cpu_share_of_one_core']:.1f} % of one core")
+    if options.record_dir:
+        print(f"  record: {options.record_dir}/ (session.tlog, cycles.csv, summary.json, figures/)")
     return 0 if result.landed else 1
+
+
+def _fly(args: argparse.Namespace) -> int:
+    try:
+        options = _fly_options(args, args.connect)
+    except ValueError as err:
+        print(f"landguide: {err}", file=sys.stderr)
+        return 2
+    return _run_flight(options)
+
+
+def _demo(args: argparse.Namespace) -> int:
+    import shlex
+    import subprocess
+
+    sim_cmd = [sys.executable, "-m", "firmware_sim", "--tcp", "127.0.0.1:0", "--speedup", str(args.speedup),
+               "--ekf-delay-s", "2", "--target", args.scenario, "--target-offset-m", "20,0",
+               *shlex.split(args.firmware_sim_args)]
+    sim = subprocess.Popen(sim_cmd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+    try:
+        assert sim.stdout is not None
+        line = sim.stdout.readline().strip()
+        if not line.startswith("firmware_sim: tcp:"):
+            print(f"landguide demo: firmware_sim did not start: {line}{sim.stdout.read()}", file=sys.stderr)
+            return 2
+        connect = line.split(": ", 1)[1]
+        print(f"landguide demo: firmware_sim on {connect}, ground vehicle: {args.scenario}", file=sys.stderr)
+        try:
+            options = _fly_options(args, connect)
+        except ValueError as err:
+            print(f"landguide: {err}", file=sys.stderr)
+            return 2
+        return _run_flight(options)
+    finally:
+        sim.terminate()
+        try:
+            sim.wait(timeout=5)
+        except subprocess.TimeoutExpired:
+            sim.kill()
+            sim.wait()
+        if sim.stdout is not None:
+            sim.stdout.close()
 
 
 def main(argv: Sequence[str] | None = None) -> int:
@@ -244,7 +381,7 @@ def main(argv: Sequence[str] | None = None) -> int:
     from landguide.scenarios import ScenarioError
 
     verbs = {"command": _command, "scenarios": _scenarios, "simulate": _simulate, "montecarlo": _montecarlo,
-             "fly": _fly}
+             "fly": _fly, "demo": _demo}
     try:
         return verbs[args.verb](args)
     except (ScenarioError, lg.ConfigError) as err:

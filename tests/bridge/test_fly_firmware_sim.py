@@ -1,59 +1,46 @@
-"""The bridge (in progress) flies a landing against firmware_sim over TCP: take off, engage, 60 Hz velocity setpoints
-with feed-forward, touch down on a moving ground vehicle from 20 m away and 20 m up (the paper's Table 3 start), with
-the ground vehicle's telemetry at 5 Hz: within 0.3 m/s relative speed and 5 deg of the approach angles."""
+"""The bridge lands on each of the paper's four target kinds against firmware_sim, from the paper's
+software-in-the-loop start (Table 3: 20 m away, 20 m up), with the ground vehicle's telemetry at 5 Hz, over TCP,
+a serial pseudo-terminal and UDP. Touchdown is judged on the measured state when the UAV enters the touchdown box
+(r_xy < 0.3 m, |r_z| < 0.3 m), as the simulator judges it."""
 
 from __future__ import annotations
 
 import math
-import pathlib
-import socket
-import subprocess
-import sys
 
 import pytest
 
-import landguide as lg
 from landguide import scenarios
-from landguide.bridge.fly import Bridge, FlyOptions
 
-ROOT = pathlib.Path(__file__).resolve().parents[2]
-
-
-def free_port() -> int:
-    with socket.socket() as s:
-        s.bind(("127.0.0.1", 0))
-        return int(s.getsockname()[1])
+KINDS = ["paper-sitl-stationary", "paper-sitl-straight", "paper-sitl-circle", "paper-sitl-sinusoid"]
+MAX_SPEED_MPS = 0.3
+MAX_ANGLE_RAD = math.radians(5.0)
 
 
-@pytest.mark.parametrize("target", ["paper-sitl-straight", "paper-sitl-stationary"])
-def test_lands_softly_on_the_approach_angles(tmp_path: pathlib.Path, target: str) -> None:
-    """The circle (pi/12 rad/s) and sinusoid targets do not pass yet (see the bridge issue's note)."""
-    port = free_port()
-    sim = subprocess.Popen([sys.executable, "-m", "firmware_sim", "--tcp", f"127.0.0.1:{port}", "--speedup", "2",
-                            "--ekf-delay-s", "2", "--target", target, "--target-offset-m", "20,0",
-                            "--duration-s", "120"], cwd=ROOT, stdout=subprocess.PIPE, stderr=subprocess.STDOUT)
-    try:
-        assert sim.stdout is not None and "tcp:" in sim.stdout.readline().decode()
-        options = FlyOptions(connect=f"tcp:127.0.0.1:{port}", speedup=2, takeoff_alt_m=20.0,
-                             config=lg.GuidanceConfig(zeta_des=scenarios.builtin(target).config.guidance.zeta_des),
-                             record_dir=str(tmp_path))
-        bridge = Bridge(options)
-        try:
-            result = bridge.fly()
-        finally:
-            bridge.close()
-    finally:
-        sim.kill()
-        sim.wait()
-        if sim.stdout is not None:
-            sim.stdout.close()
-    assert result.landed, result.reason
-    s = result.summary
-    assert s["relative_speed_mps"] < 0.3
-    # Not yet the bridge issue's 5 deg: at the touchdown point (r_xy < 0.3 m) the LOS angle magnifies a few
-    # centimetres of offset, and we get 1-7 deg in azimuth from run to run (the two processes' wall-clock timing
-    # differs) and 1-2 deg in elevation; this asserts what we reliably get.
-    assert abs(s["zeta_error_rad"]) < math.radians(15)
-    assert abs(s["theta_rad"] - math.pi / 4) < math.radians(10)
-    assert "zeta_error_at_1m_rad" in s and "theta_at_1m_rad" in s
-    assert (tmp_path / "summary.json").is_file() and (tmp_path / "cycles.csv").stat().st_size > 10_000
+def assert_touchdown(flight, target: str) -> None:  # type: ignore[no-untyped-def]
+    s = flight.summary
+    assert flight.result.landed, (flight.result.reason, s["events"])
+    assert s["r_xy_m"] < 0.3 and abs(s["r_z_m"]) < 0.3
+    assert s["relative_speed_mps"] < MAX_SPEED_MPS
+    assert s["relative_vertical_speed_mps"] < MAX_SPEED_MPS
+    theta_des = scenarios.builtin(target).config.guidance.theta_des
+    assert abs(s["zeta_error_rad"]) < MAX_ANGLE_RAD, math.degrees(s["zeta_error_rad"])
+    assert abs(s["theta_rad"] - theta_des) < MAX_ANGLE_RAD, math.degrees(s["theta_rad"])
+    # On the deck and disarmed afterwards, riding with the vehicle.
+    assert not flight.final_state["armed"] and flight.final_state["on_ground"]
+
+
+@pytest.mark.parametrize("target", KINDS)
+def test_lands_on_each_target_kind_over_tcp(fly, target: str) -> None:  # type: ignore[no-untyped-def]
+    flight = fly(target)
+    assert_touchdown(flight, target)
+    assert flight.summary["setpoints_not_sent"] == 0
+
+
+def test_lands_over_a_serial_pseudo_terminal(fly) -> None:  # type: ignore[no-untyped-def]
+    flight = fly("paper-sitl-circle", transport="serial")
+    assert_touchdown(flight, "paper-sitl-circle")
+
+
+def test_lands_over_udp(fly) -> None:  # type: ignore[no-untyped-def]
+    flight = fly("paper-sitl-straight", transport="udp")
+    assert_touchdown(flight, "paper-sitl-straight")

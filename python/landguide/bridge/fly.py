@@ -327,7 +327,11 @@ class Bridge:
 
     # ---- start -----------------------------------------------------------------------------------------------------
     def setup(self) -> None:
-        if self.m.wait_heartbeat(timeout=30) is None:
+        for _ in range(30):  # ours first: a UDP (udpout) peer learns where we are from what we send
+            self.heartbeat()
+            if self.m.wait_heartbeat(timeout=1.0) is not None and self.m.target_system != 0:
+                break
+        else:
             raise BridgeError(f"no heartbeat on {self.o.connect} within 30 s")
         self.heartbeat_time = self.now()
         self.heartbeat()  # ArduPilot routes other systems' messages only to links that have sent something
@@ -727,8 +731,4 @@ class Bridge:
         print(line, end=end, file=self.o.status, flush=True)
 
 
-def default_status() -> TextIO:
-    return sys.stderr
-
-
-__all__ = ["Bridge", "BridgeError", "FlightResult", "FlyOptions", "MavlinkTarget", "MODES"]
+__all__ = ["MODES", "Bridge", "BridgeError", "FlightResult", "FlyOptions"]

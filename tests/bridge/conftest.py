@@ -1,0 +1,179 @@
+"""Fixtures of the bridge's tests: firmware_sim as a separate process (the bridge talks to it over MAVLink only),
+its control channel for faults and the true state, and a flight helper that runs the real Bridge against it.
+
+Times: firmware_sim and the bridge run `speedup` times faster than the wall clock; fault times are simulated
+seconds from firmware_sim's boot. Every process started is stopped at the end of the test.
+"""
+
+from __future__ import annotations
+
+import json
+import os
+import pathlib
+import socket
+import subprocess
+import sys
+import threading
+import time
+from dataclasses import dataclass
+from typing import Any, Callable, Iterator
+
+os.environ.setdefault("MAVLINK20", "1")
+
+import pytest  # noqa: E402
+from pymavlink import mavutil  # noqa: E402
+
+from landguide import scenarios  # noqa: E402
+from landguide.bridge.fly import Bridge, FlightResult, FlyOptions  # noqa: E402
+
+ROOT = pathlib.Path(__file__).resolve().parents[2]
+SPEEDUP = 3.0
+
+
+class FirmwareSim:
+    """python -m firmware_sim on free ports: its link URL for the bridge, and the control channel."""
+
+    def __init__(self, args: list[str], transport: str = "tcp", speedup: float = SPEEDUP) -> None:
+        link = {"tcp": ["--tcp", "127.0.0.1:0"], "udp": ["--udp", "127.0.0.1:0"],
+                "serial": ["--serial", "pty", "--baud", "921600"]}[transport]
+        self.cmd = [sys.executable, "-m", "firmware_sim", *link, "--control", "127.0.0.1:0", "--speedup",
+                    f"{speedup:g}", "--ekf-delay-s", "2", "--duration-s", "600", *args]
+        self.proc = subprocess.Popen(self.cmd, cwd=ROOT, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+        self.lines: list[str] = []
+        found: dict[str, str] = {}
+        deadline = time.monotonic() + 20
+        assert self.proc.stdout is not None
+        while len(found) < 2 and time.monotonic() < deadline:
+            line = self.proc.stdout.readline()
+            if not line:
+                break
+            self.lines.append(line.rstrip())
+            if line.startswith("firmware_sim: "):
+                kind, _, rest = line[len("firmware_sim: "):].strip().partition(":")
+                found[kind] = rest
+        if "control" not in found:
+            self.stop()
+            raise RuntimeError("firmware_sim did not start:\n" + "\n".join(self.lines))
+        self._drain = threading.Thread(target=self._read, daemon=True)
+        self._drain.start()
+        host, _, port = found["control"].rpartition(":")
+        self.ctl = socket.create_connection((host, int(port)), timeout=10)
+        self.ctl_file = self.ctl.makefile("r")
+        self.lock = threading.Lock()
+        if transport == "tcp":
+            self.url = "tcp:" + found["tcp"]
+        elif transport == "udp":
+            self.url = "udpout:" + found["udp"]
+        else:
+            self.url = found["serial"] + ",921600"
+
+    def _read(self) -> None:
+        assert self.proc.stdout is not None
+        for line in self.proc.stdout:
+            self.lines.append(line.rstrip())
+
+    def control(self, **request: Any) -> dict[str, Any]:
+        with self.lock:
+            self.ctl.sendall((json.dumps(request) + "\n").encode())
+            answer = json.loads(self.ctl_file.readline())
+        assert answer.get("ok"), answer
+        return answer
+
+    def state(self) -> dict[str, Any]:
+        return self.control(cmd="state")
+
+    def at(self, t_s: float, action: Callable[[], Any]) -> threading.Thread:
+        """Runs action once firmware_sim's simulated clock passes t_s (in a thread)."""
+        def run() -> None:
+            deadline = time.monotonic() + 300
+            while time.monotonic() < deadline and self.proc.poll() is None:
+                try:
+                    if self.state()["t_s"] >= t_s:
+                        action()
+                        return
+                except (OSError, ValueError, AssertionError):
+                    return
+                time.sleep(0.02)
+        thread = threading.Thread(target=run, daemon=True)
+        thread.start()
+        return thread
+
+    def stop(self) -> None:
+        if getattr(self, "ctl", None) is not None:
+            self.ctl_file.close()
+            self.ctl.close()
+        self.proc.terminate()
+        try:
+            self.proc.wait(timeout=5)
+        except subprocess.TimeoutExpired:
+            self.proc.kill()
+            self.proc.wait()
+        if self.proc.stdout is not None:
+            self.proc.stdout.close()
+
+
+@dataclass
+class Flight:
+    result: FlightResult
+    sim: FirmwareSim
+    record: pathlib.Path
+    final_state: dict[str, Any]
+
+    @property
+    def summary(self) -> dict[str, Any]:
+        return self.result.summary
+
+    def events(self, kind: str) -> list[dict[str, Any]]:
+        return [e for e in self.summary["events"] if e["kind"] == kind]
+
+    def tlog(self) -> list[Any]:
+        """Every message of the session's tlog, in order, each with its _timestamp."""
+        log = mavutil.mavlink_connection(str(self.record / "session.tlog"))
+        messages = []
+        while (msg := log.recv_match()) is not None:
+            messages.append(msg)
+        log.close()
+        return messages
+
+
+@pytest.fixture
+def firmware_sim() -> Iterator[Callable[..., FirmwareSim]]:
+    started: list[FirmwareSim] = []
+
+    def start(*args: str, transport: str = "tcp", speedup: float = SPEEDUP) -> FirmwareSim:
+        sim = FirmwareSim(list(args), transport, speedup)
+        started.append(sim)
+        return sim
+
+    yield start
+    for sim in started:
+        sim.stop()
+
+
+@pytest.fixture
+def fly(firmware_sim: Callable[..., FirmwareSim], tmp_path: pathlib.Path) -> Callable[..., Flight]:
+    """fly(target="paper-sitl-straight", sim_args=[...], faults=[(t_s, request)], **options): a take-off to 20 m and
+    a landing on the scenario's vehicle 20 m north of home, with its guidance configuration."""
+
+    def run(target: str = "paper-sitl-straight", sim_args: tuple[str, ...] = (), transport: str = "tcp",
+            faults: tuple[tuple[float, dict[str, Any]], ...] = (), speedup: float = SPEEDUP,
+            source: Any = None, **options: Any) -> Flight:
+        args = list(sim_args)
+        if "--no-ship" not in args:
+            args = ["--target", target, "--target-offset-m", "20,0", *args]
+        sim = firmware_sim(*args, transport=transport, speedup=speedup)
+        for t_s, request in faults:
+            sim.at(t_s, lambda request=request: sim.control(**request))
+        record = tmp_path / "record"
+        o = FlyOptions(connect=sim.url, speedup=speedup, takeoff_alt_m=20.0,
+                       config=scenarios.builtin(target).config.guidance, record_dir=str(record), figures=False)
+        for key, value in options.items():
+            setattr(o, key, value)
+        bridge = Bridge(o, target=source)
+        try:
+            result = bridge.fly()
+        finally:
+            bridge.close()
+        return Flight(result, sim, record, sim.state())
+
+    return run
