@@ -150,7 +150,7 @@ def _fly_args(p: argparse.ArgumentParser, demo: bool = False) -> None:
     p.add_argument("--retries", type=int, default=1, help="go-arounds that retry before handing back (default 1)")
     p.add_argument("--hand-back", default="LOITER", choices=("LOITER", "BRAKE", "RTL", "LAND"),
                    help="the mode control is handed back in (default LOITER)")
-    p.add_argument("--fence-radius", type=_finite_float, default=300.0, help="geofence radius, m (default 300)")
+    p.add_argument("--fence-radius", type=_finite_float, default=1000.0, help="geofence radius, m (default 1000)")
     p.add_argument("--fence-alt", type=_finite_float, default=100.0, help="geofence ceiling, m (default 100)")
     p.add_argument("--rate", type=_finite_float, default=60.0, help="guidance rate, Hz (default 60)")
     p.add_argument("--speedup", type=_finite_float, default=1.0, help="the simulator's speedup (firmware_sim, SITL)")

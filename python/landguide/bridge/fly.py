@@ -87,7 +87,7 @@ class FlyOptions:
     reconnect_timeout_s: float = 15.0     # no UAV data back within this: end the flight
     stale_target_s: float = 1.0           # no target fix for this long: hold position ...
     target_timeout_s: float = 5.0         # ... and hand back when it goes on this long
-    fence_radius_m: float = 300.0         # horizontal, around where the guidance engaged
+    fence_radius_m: float = 1000.0        # horizontal, around where the guidance engaged
     fence_alt_max_m: float = 100.0        # above the local origin
     max_speed_mps: float = 15.0           # the envelope of what is sent
     max_vertical_mps: float = 5.0
@@ -512,7 +512,9 @@ class Bridge:
             if lost_since is not None:
                 self.record.event(elapsed, "resume", f"UAV telemetry back after {t - lost_since:.2f} s")
                 lost_since = None
-                ref = self.seed()
+                # Re-engage from the state the vehicle is in now: phases and stages are one-way, and the ones in
+                # force were chosen for where the engagement was before the outage.
+                guidance, ref, self.at_1m = lg.Guidance(o.config), self.seed(), {}
                 self.reseeds += 1
             assert self.uav_pos is not None
             if elapsed > o.timeout_s:
@@ -541,7 +543,7 @@ class Bridge:
             if hold_since is not None:
                 self.record.event(elapsed, "resume", f"target data back after {t - hold_since:.2f} s")
                 hold_since = None
-                ref = self.seed()
+                guidance, ref, self.at_1m = lg.Guidance(o.config), self.seed(), {}
                 self.reseeds += 1
 
             est = self.estimator.at(t)

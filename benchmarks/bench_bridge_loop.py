@@ -1,0 +1,66 @@
+"""The bridge's loop in real time (speedup 1) for a long run: period p50/p99/max, missed cycles, telemetry-to-setpoint
+latency and CPU share of one core, from the flight record's loop_timing.
+
+firmware_sim runs beside it (its own process, as an autopilot would be) with a stationary ground vehicle far away, so
+the guidance runs its whole pipeline (telemetry in, estimator, law, integrator, setpoint out) for the full duration;
+the flight ends on its time limit.
+
+    python benchmarks/bench_bridge_loop.py --minutes 10 --out benchmarks/results/bridge_loop.json
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import pathlib
+import platform
+import subprocess
+import sys
+import tempfile
+import time
+
+from landguide import scenarios
+from landguide.bridge.fly import Bridge, FlyOptions
+
+ROOT = pathlib.Path(__file__).resolve().parents[1]
+
+
+def main() -> int:
+    p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    p.add_argument("--minutes", type=float, default=10.0)
+    p.add_argument("--rate", type=float, default=60.0)
+    p.add_argument("--out", default=None, help="write the figures as JSON here")
+    a = p.parse_args()
+    sim = subprocess.Popen([sys.executable, "-m", "firmware_sim", "--tcp", "127.0.0.1:0", "--ekf-delay-s", "2",
+                            "--target", "paper-sitl-stationary", "--target-offset-m", "4000,0"],
+                           cwd=ROOT, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+    try:
+        assert sim.stdout is not None
+        url = sim.stdout.readline().strip().split(": ", 1)[1]
+        with tempfile.TemporaryDirectory() as record:
+            o = FlyOptions(connect=url, takeoff_alt_m=20.0, rate_hz=a.rate, timeout_s=a.minutes * 60.0,
+                           fence_radius_m=10_000.0, config=scenarios.builtin("paper-sitl-stationary").config.guidance,
+                           record_dir=record, figures=False)
+            bridge = Bridge(o)
+            try:
+                result = bridge.fly()
+            finally:
+                bridge.close()
+    finally:
+        sim.terminate()
+        sim.wait()
+        if sim.stdout is not None:
+            sim.stdout.close()
+    timing = result.summary["loop_timing"]
+    out = {"date": time.strftime("%Y-%m-%d"), "machine": f"{platform.machine()} {platform.processor()} "
+           f"{platform.system()} {platform.release()}, python {platform.python_version()}",
+           "minutes": a.minutes, "rate_hz": a.rate, "reason": result.reason, **timing}
+    print(json.dumps(out, indent=2))
+    if a.out:
+        pathlib.Path(a.out).parent.mkdir(parents=True, exist_ok=True)
+        pathlib.Path(a.out).write_text(json.dumps(out, indent=2) + "\n")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,171 @@
+"""Every failsafe of the bridge under firmware_sim's faults, asserting the vehicle's true state afterwards (from
+firmware_sim's control channel), what was sent (from the session's tlog) and the record."""
+
+from __future__ import annotations
+
+import math
+import time
+
+import numpy as np
+import pytest
+
+import landguide as lg
+from landguide.bridge.fly import Bridge, FlyOptions
+
+ML = None  # filled lazily: pymavlink's mavlink module
+FAULT_T_S = 25.0  # simulated seconds after boot: take-off done (about 14 s), the approach under way
+GUIDED, LOITER = 4, 5
+
+
+def setpoints(messages):  # type: ignore[no-untyped-def]
+    return [m for m in messages if m.get_type() == "SET_POSITION_TARGET_LOCAL_NED"]
+
+
+def assert_handed_back_hovering(flight, min_alt_m: float = 3.0) -> None:  # type: ignore[no-untyped-def]
+    s = flight.final_state
+    assert s["mode_name"] == "LOITER" and s["armed"], s
+    assert -s["pos_ned"][2] > min_alt_m, s
+
+
+def test_stale_target_holds_then_resumes_and_lands(fly) -> None:  # type: ignore[no-untyped-def]
+    flight = fly("paper-sitl-straight", faults=((FAULT_T_S, {"cmd": "target_outage", "duration_s": 2.5}),))
+    assert flight.result.landed, flight.result.reason
+    assert flight.events("stale_target") and flight.events("resume")
+    # While holding, the setpoints are a hold: zero velocity and acceleration.
+    holds = [m for m in setpoints(flight.tlog()) if (m.vx, m.vy, m.vz, m.afx, m.afy, m.afz) == (0,) * 6]
+    assert len(holds) > 20
+
+
+def test_stale_target_for_too_long_hands_back(fly) -> None:  # type: ignore[no-untyped-def]
+    flight = fly("paper-sitl-straight", faults=((FAULT_T_S, {"cmd": "target_outage", "duration_s": 60}),))
+    assert not flight.result.landed and "stale target" in flight.result.reason
+    assert_handed_back_hovering(flight)
+    assert flight.events("hand_back")
+    messages = flight.tlog()
+    last_setpoint = max(i for i, m in enumerate(messages) if m.get_type() == "SET_POSITION_TARGET_LOCAL_NED")
+    hand_back = max(i for i, m in enumerate(messages) if m.get_type() == "SET_MODE")
+    assert last_setpoint < hand_back  # nothing sent after handing back
+
+
+def test_stale_uav_telemetry_stops_the_setpoints_then_resumes(fly) -> None:  # type: ignore[no-untyped-def]
+    flight = fly("paper-sitl-straight", faults=((FAULT_T_S, {"cmd": "position_outage", "duration_s": 2.0}),))
+    assert flight.result.landed, flight.result.reason
+    assert "stale UAV telemetry" in flight.events("stale_uav")[0]["text"] and flight.events("resume")
+    # From stale_uav_s after the last position report before the gap until the first one after it: nothing sent.
+    messages = flight.tlog()
+    times = [(m._timestamp, m.get_type()) for m in messages
+             if m.get_type() in ("LOCAL_POSITION_NED", "SET_POSITION_TARGET_LOCAL_NED")]
+    positions = [t for t, kind in times if kind == "LOCAL_POSITION_NED"]
+    gaps = [(a, b) for a, b in zip(positions, positions[1:]) if b - a > 1.0 / 3.0]  # > 1 simulated s
+    assert len(gaps) == 1
+    start, end = gaps[0]
+    quiet_from = start + 0.5 / 3.0 + 0.02
+    assert not [t for t, kind in times if kind == "SET_POSITION_TARGET_LOCAL_NED" and quiet_from < t < end]
+
+
+def test_link_loss_stops_then_resumes_on_reconnection(fly) -> None:  # type: ignore[no-untyped-def]
+    flight = fly("paper-sitl-straight", faults=((FAULT_T_S, {"cmd": "link_outage", "duration_s": 4.0}),))
+    assert flight.result.landed, flight.result.reason
+    assert flight.events("stale_uav") and flight.events("resume")
+
+
+def test_long_link_loss_ends_the_flight_and_the_autopilot_stops_the_vehicle(fly) -> None:  # type: ignore
+    flight = fly("paper-sitl-straight", faults=((FAULT_T_S, {"cmd": "link_outage", "duration_s": 60}),),
+                 reconnect_timeout_s=8.0)
+    assert not flight.result.landed and "link lost" in flight.result.reason
+    s = flight.final_state
+    # GUID_TIMEOUT (3 s) after the last setpoint, Copter's pos-vel-accel controller holds its last position.
+    assert s["mode_name"] == "GUIDED" and s["armed"]
+    assert np.linalg.norm(s["vel_ned"]) < 0.5 and -s["pos_ned"][2] > 3.0
+
+
+def test_a_pilot_mode_change_releases_control_at_once_and_for_good(fly) -> None:  # type: ignore[no-untyped-def]
+    flight = fly("paper-sitl-straight", faults=((FAULT_T_S, {"cmd": "pilot_mode", "mode": "LOITER"}),))
+    assert not flight.result.landed and "control released" in flight.result.reason
+    messages = flight.tlog()
+    first_loiter = next(i for i, m in enumerate(messages)
+                        if m.get_type() == "HEARTBEAT" and m.get_srcSystem() == 1 and m.get_srcComponent() == 1
+                        and m.custom_mode == LOITER)
+    sent_after = [m for m in messages[first_loiter:]
+                  if m.get_type() in ("SET_POSITION_TARGET_LOCAL_NED", "SET_MODE", "COMMAND_LONG")]
+    assert sent_after == []
+    time.sleep(1.0)
+    assert flight.sim.state()["mode_name"] == "LOITER"  # never taken back
+
+
+def test_geofence_brakes_and_hands_back(fly) -> None:  # type: ignore[no-untyped-def]
+    # The fence (8 m around where the guidance engaged) is smaller than the way to the vehicle (20 m).
+    flight = fly("paper-sitl-straight", fence_radius_m=8.0)
+    assert not flight.result.landed
+    assert "geofence" in flight.result.reason or "outside the geofence" in flight.result.reason
+    assert_handed_back_hovering(flight)
+    home = np.zeros(2)
+    assert np.linalg.norm(np.array(flight.final_state["pos_ned"][:2]) - home) < 8.0 + 6.0
+
+
+def test_low_and_wide_goes_around_then_hands_back(fly) -> None:  # type: ignore[no-untyped-def]
+    # A 3-degree elevation brings the UAV below 1 m over the ground well away from the deck: go around, retry once.
+    config = lg.GuidanceConfig(theta_des=math.radians(3), zeta_des=0.0)
+    flight = fly("paper-sitl-straight", config=config, retries=1)
+    assert not flight.result.landed and "retries used up" in flight.result.reason
+    assert len(flight.events("go_around")) == 2 and flight.events("retry")
+    assert_handed_back_hovering(flight, min_alt_m=4.0)
+
+
+def test_non_finite_or_out_of_envelope_setpoints_are_never_sent(firmware_sim, tmp_path) -> None:  # type: ignore
+    sim = firmware_sim("--no-ship")
+    bridge = Bridge(FlyOptions(connect=sim.url, speedup=3, record_dir=str(tmp_path)))
+    try:
+        bridge.setup()
+        bridge.in_control = True
+        z = np.zeros(3)
+        for pos, vel, acc in [(None, np.array([math.nan, 0, 0]), z), (np.array([0, 0, math.inf]), z, z),
+                              (None, np.array([30.0, 0, 0]), z), (None, np.array([0, 0, 9.0]), z),
+                              (None, z, np.array([50.0, 0, 0])), (np.array([1000.0, 0, -10]), z, z)]:
+            assert not bridge.send(pos, vel, acc)
+        assert bridge.not_sent == 6
+        assert bridge.refusal(None, np.array([1.0, 0, 0]), z) == ""
+    finally:
+        bridge.record.close()
+        bridge.close()
+    from pymavlink import mavutil
+
+    log = mavutil.mavlink_connection(str(tmp_path / "session.tlog"))
+    kinds = set()
+    while (msg := log.recv_match()) is not None:
+        kinds.add(msg.get_type())
+    log.close()
+    assert "HEARTBEAT" in kinds and "SET_POSITION_TARGET_LOCAL_NED" not in kinds
+
+
+def test_guid_timeout_is_checked_and_set_only_with_consent(firmware_sim, tmp_path) -> None:  # type: ignore
+    sim = firmware_sim("--no-ship")
+    for consent, expect in ((None, "warning"), (0.5, "param")):
+        bridge = Bridge(FlyOptions(connect=sim.url, speedup=3, set_guid_timeout_s=consent))
+        try:
+            bridge.setup()
+            kinds = [e["kind"] for e in bridge.record.events if "GUID_TIMEOUT" in e["text"]]
+            assert kinds == [expect]
+        finally:
+            bridge.close()
+    bridge = Bridge(FlyOptions(connect=sim.url, speedup=3))
+    try:
+        bridge.setup()  # reads it back, and no warning now
+        assert bridge.params["GUID_TIMEOUT"] == pytest.approx(0.5)
+        assert not [e for e in bridge.record.events if "GUID_TIMEOUT" in e["text"]]
+    finally:
+        bridge.close()
+
+
+def test_signed_link(fly, firmware_sim) -> None:  # type: ignore[no-untyped-def]
+    key = bytes(range(32))
+    flight = fly("paper-sitl-stationary", sim_args=("--signing-key", key.hex()), signing_key=key)
+    assert flight.result.landed, flight.result.reason
+    # Without the key nothing we send is accepted: the flight does not start.
+    sim = firmware_sim("--no-ship", "--signing-key", key.hex())
+    bridge = Bridge(FlyOptions(connect=sim.url, speedup=3, takeoff_alt_m=10.0))
+    try:
+        result = bridge.fly()
+    finally:
+        bridge.close()
+    assert not result.landed and "GUIDED" in result.reason
