@@ -307,11 +307,11 @@ def _fly_options(args: argparse.Namespace, connect: str) -> Any:
 
 
 def _run_flight(options) -> int:  # type: ignore[no-untyped-def]
-    from landguide.bridge.fly import Bridge
+    from landguide.bridge.fly import Bridge, BridgeError
 
     try:
         bridge = Bridge(options)
-    except ValueError as err:
+    except (ValueError, BridgeError) as err:
         print(f"landguide: {err}", file=sys.stderr)
         return 2
     try:

@@ -157,11 +157,13 @@ def fly(firmware_sim: Callable[..., FirmwareSim], tmp_path: pathlib.Path) -> Cal
 
     def run(target: str = "paper-sitl-straight", sim_args: tuple[str, ...] = (), transport: str = "tcp",
             faults: tuple[tuple[float, dict[str, Any]], ...] = (), speedup: float = SPEEDUP,
-            source: Any = None, **options: Any) -> Flight:
+            source: Any = None, on_start: Callable[[FirmwareSim], Any] | None = None, **options: Any) -> Flight:
         args = list(sim_args)
         if "--no-ship" not in args:
             args = ["--target", target, "--target-offset-m", "20,0", *args]
         sim = firmware_sim(*args, transport=transport, speedup=speedup)
+        if on_start is not None:
+            on_start(sim)
         for t_s, request in faults:
             sim.at(t_s, lambda request=request: sim.control(**request))
         record = tmp_path / "record"

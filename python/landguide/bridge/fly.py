@@ -159,18 +159,22 @@ class Bridge:
     def __init__(self, options: FlyOptions, target: TargetSource | None = None) -> None:
         options.check()
         self.o = options
-        self.m = mavutil.mavlink_connection(options.connect, source_system=options.source_system,
-                                            source_component=options.source_component, autoreconnect=True)
-        if options.signing_key is not None:
-            # Sign what we send; accept unsigned only for RADIO_STATUS (as ArduPilot does).
-            self.m.setup_signing(options.signing_key, sign_outgoing=True,
-                                 allow_unsigned_callback=lambda _mav, msg_id: msg_id == ML.MAVLINK_MSG_ID_RADIO_STATUS)
         if target is None:
             from landguide.bridge.targets import target_source
 
             target = target_source(options.target, sysid=options.target_sysid, offset_ne_m=options.target_offset_m,
                                    rate_hz=options.target_rate_hz)
         self.target = target
+        try:
+            self.m = mavutil.mavlink_connection(options.connect, source_system=options.source_system,
+                                                source_component=options.source_component, autoreconnect=True)
+        except (OSError, ValueError) as e:
+            target.close()
+            raise BridgeError(f"cannot open --connect {options.connect}: {e}") from e
+        if options.signing_key is not None:
+            # Sign what we send; accept unsigned only for RADIO_STATUS (as ArduPilot does).
+            self.m.setup_signing(options.signing_key, sign_outgoing=True,
+                                 allow_unsigned_callback=lambda _mav, msg_id: msg_id == ML.MAVLINK_MSG_ID_RADIO_STATUS)
         self.estimator = TargetEstimator(latency_s=options.target_latency_s)
         self.record = FlightRecord(options.record_dir, 1.0 / (options.rate_hz * options.speedup),
                                    name=f"flight ({target.name})")

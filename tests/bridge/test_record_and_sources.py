@@ -1,0 +1,133 @@
+"""The flight's record (tlog, cycles.csv, summary.json, figures) and the target sources other than MAVLink: the
+in-process scenario vehicle and the UDP JSON feed, each flown to touchdown against firmware_sim."""
+
+from __future__ import annotations
+
+import csv
+import json
+import math
+import socket
+import threading
+import time
+
+import pytest
+
+import landguide as lg
+from landguide import scenarios, sim
+from landguide.bridge.record import CYCLE_COLUMNS
+from landguide.bridge.targets import LocalFrame, ScenarioTarget, UdpJsonTarget, target_source
+
+
+def test_the_record_of_a_landing(fly) -> None:  # type: ignore[no-untyped-def]
+    flight = fly("paper-sitl-stationary", figures=True)
+    assert flight.result.landed, flight.result.reason
+    s = json.loads((flight.record / "summary.json").read_text())
+    # The fields of `landguide simulate --json`, plus the loop's timing and the events.
+    simulated = sim.summary_dict(sim.simulate(scenarios.builtin("paper-sitl-stationary"), record=False))
+    assert set(simulated) - {"guidance_status"} <= set(s), set(simulated) - set(s)
+    for key in ("period_p50_ms", "period_p99_ms", "period_max_ms", "missed_cycles", "telemetry_to_setpoint_p99_ms",
+                "cpu_share_of_one_core"):
+        assert key in s["loop_timing"]
+    with open(flight.record / "cycles.csv") as f:
+        rows = list(csv.reader(f))
+    assert tuple(rows[0]) == tuple(CYCLE_COLUMNS) and len(rows) - 1 == s["steps"] > 300
+    assert {p.name for p in (flight.record / "figures").iterdir()} >= {"trajectory.png", "commands.png",
+                                                                      "sliding.png"}
+    # The tlog: what the autopilot sent and what we sent, readable by pymavlink (MAVExplorer reads the same).
+    messages = flight.tlog()
+    ours = [m for m in messages if m.get_srcSystem() == 1 and m.get_srcComponent() == 191]
+    theirs = [m for m in messages if m.get_srcComponent() == 1]
+    assert {"HEARTBEAT", "SET_POSITION_TARGET_LOCAL_NED", "COMMAND_LONG"} <= {m.get_type() for m in ours}
+    assert {"HEARTBEAT", "LOCAL_POSITION_NED", "COMMAND_ACK"} <= {m.get_type() for m in theirs}
+    sent = sum(1 for m in ours if m.get_type() == "SET_POSITION_TARGET_LOCAL_NED")
+    assert sent >= sum(1 for r in rows[1:] if r[CYCLE_COLUMNS.index("sent")] == "1")
+    stamps = [m._timestamp for m in messages]
+    assert stamps == sorted(stamps)
+
+
+def test_lands_on_an_in_process_scenario_vehicle(fly) -> None:  # type: ignore[no-untyped-def]
+    # firmware_sim has no ship: the ground vehicle lives in the bridge (landguide's motion model, 10 Hz reports).
+    source = ScenarioTarget.from_scenario("paper-sitl-straight", offset_ne_m=(20.0, 0.0), rate_hz=10.0)
+    flight = fly("paper-sitl-straight", sim_args=("--no-ship",), source=source)
+    assert flight.result.landed, flight.result.reason
+    assert flight.summary["target_source"].startswith("scenario paper-sitl-straight")
+    assert flight.summary["relative_speed_mps"] < 0.5
+
+
+def test_lands_on_a_udp_json_feed(fly) -> None:  # type: ignore[no-untyped-def]
+    source = UdpJsonTarget("127.0.0.1", 0)
+    stop = threading.Event()
+    holder: dict = {}
+
+    def feed() -> None:  # the ship's truth from firmware_sim, at 5 Hz simulated, as a rover's computer would send
+        with socket.socket(socket.AF_INET, socket.SOCK_DGRAM) as out:
+            while not stop.is_set():
+                sim_ = holder.get("sim")
+                if sim_ is not None:
+                    try:
+                        st = sim_.state()
+                    except Exception:  # noqa: BLE001 - firmware_sim gone at the end
+                        return
+                    n, e, _ = st["ship_pos_ned"]
+                    vn, ve, _ = st["ship_vel_ned"]
+                    out.sendto(json.dumps({"north_m": n, "east_m": e, "vel_north_mps": vn, "vel_east_mps": ve,
+                                           "heading_rad": st["ship_heading_rad"]}).encode(),
+                               ("127.0.0.1", source.port))
+                time.sleep(0.2 / 3.0)
+
+    # firmware_sim's local frame is home-centred like the feed; the bridge listens for no MAVLink ship (sysid 250).
+    thread = threading.Thread(target=feed, daemon=True)
+    thread.start()
+    try:
+        flight = fly("paper-sitl-circle", source=source, on_start=lambda s: holder.update(sim=s))
+    finally:
+        stop.set()
+        thread.join(timeout=2)
+    assert flight.result.landed, flight.result.reason
+    assert flight.summary["target_source"].startswith("udp json")
+
+
+def test_udp_json_fixes_name_the_bad_field() -> None:
+    source = UdpJsonTarget("127.0.0.1", 0)
+    frame = LocalFrame(-35.0, 149.0)
+    try:
+        assert source.parse(b'{"north_m": 1, "east_m": 2}', 0.0, None) is not None
+        fix = source.parse(b'{"lat_deg": -35.0001, "lon_deg": 149.0, "age_s": 0.2}', 1.0, frame)
+        assert fix is not None and fix.north_m == pytest.approx(-11.13, abs=0.01) and fix.age_s == 0.2
+        for data, field in [(b"not json", "not JSON"), (b"[1, 2]", "not a JSON object"),
+                            (b'{"north_m": 1}', "east_m"), (b'{"north_m": "x", "east_m": 0}', "north_m"),
+                            (b'{"north_m": NaN, "east_m": 0}', "north_m"),
+                            (b'{"north_m": 0, "east_m": 0, "vel_north_mps": 1}', "vel_east_mps"),
+                            (b'{"lat_deg": 95, "lon_deg": 0}', "lat_deg"), (b'{"speed": 3}', "north_m/east_m"),
+                            (b'{"north_m": 0, "east_m": 0, "age_s": -1}', "age_s")]:
+            assert source.parse(data, 0.0, frame) is None
+            assert field in source.last_error, (data, source.last_error)
+        assert source.parse(b'{"lat_deg": -35, "lon_deg": 149}', 0.0, None) is None  # no frame yet
+        assert source.rejected == 10
+    finally:
+        source.close()
+
+
+def test_scenario_target_follows_the_core_motion_model() -> None:
+    source = ScenarioTarget.from_scenario("paper-sitl-circle", offset_ne_m=(5.0, -3.0), rate_hz=5.0)
+    fixes = source.poll(100.0, None) + source.poll(110.0, None)
+    assert len(fixes) == pytest.approx(50, abs=1)
+    motion = scenarios.builtin("paper-sitl-circle").config.target
+    state = lg.target_initial(motion, 5.0, -3.0)
+    for _ in range(1000):
+        state = lg.advance_target(motion, state, 0.0, 0.01)  # a constant turn: time-invariant
+    assert fixes[-1].north_m == pytest.approx(state.north_m, abs=1e-6)
+    assert fixes[-1].heading_rad == pytest.approx(state.heading_rad, abs=1e-9)
+
+
+def test_target_source_specs() -> None:
+    assert target_source("mavlink").name == "mavlink sysid 17"
+    assert target_source("scenario:paper-sitl-sinusoid").name == "scenario paper-sitl-sinusoid"
+    udp = target_source("udp:127.0.0.1:0")
+    udp.close()
+    for bad in ("mqtt:x", "udp:", "udp:host:port", "scenario:"):
+        with pytest.raises(ValueError, match="--target"):
+            target_source(bad)
+    with pytest.raises(ValueError, match="target.speed_mps"):
+        ScenarioTarget(lg.TargetMotion(kind=lg.MotionKind.Straight, speed_mps=-1.0))
+    assert math.isfinite(LocalFrame.from_pair(-35.0, 149.0, 10.0, 20.0).lat0_deg)
