@@ -38,9 +38,10 @@ def main() -> int:
         assert sim.stdout is not None
         url = sim.stdout.readline().strip().split(": ", 1)[1]
         with tempfile.TemporaryDirectory() as record:
+            config = scenarios.builtin("paper-sitl-stationary").config.guidance
+            config.theta_des = 0.005  # level with the far vehicle: the UAV stays low for the whole run
             o = FlyOptions(connect=url, takeoff_alt_m=20.0, rate_hz=a.rate, timeout_s=a.minutes * 60.0,
-                           fence_radius_m=10_000.0, config=scenarios.builtin("paper-sitl-stationary").config.guidance,
-                           record_dir=record, figures=False)
+                           fence_radius_m=10_000.0, config=config, record_dir=record, figures=False)
             bridge = Bridge(o)
             try:
                 result = bridge.fly()
