@@ -68,6 +68,22 @@ class FlyOptions:
     reseed_m: float = 2.0
     law_position: str = "measured"        # the law's UAV position: "measured" or "reference" (its own path)
     send_position: bool = True            # send the reference position with the velocity (else velocity only)
+    # the final approach (0: off): below final_approach_m of horizontal range the bridge stops flying the law and
+    # flies a straight line to the deck along the desired approach direction (zeta_des, theta_des), in the deck's
+    # frame, closing at a speed that falls linearly with the distance to final_approach_speed_mps at the box
+    final_approach_m: float = 4.0
+    final_approach_speed_mps: float = 0.2
+    final_approach_shape: float = 3.0     # the offset from the line shrinks as (distance past the box)^shape
+    # the final approach's outer integral loop on the tracking error (1/s; 0: off): the position target leads the
+    # line by the integrated error between the line and the measured position, so a steady error the autopilot
+    # leaves (linear drag its velocity loop's integrator must hold off, a turning deck) is flown out
+    final_track_ki: float = 1.5
+    drag_ff_per_s: float = 0.0            # acceleration feed-forward of linear airframe drag: + drag * velocity
+    # the UAV's measured position brought to the cycle's time (+ velocity x telemetry age), as the target's estimate
+    # is, so the relative position compares the two at one instant (LOCAL_POSITION_NED at 50 Hz, a 60 Hz loop:
+    # the age runs 0-20 ms, 0-6 cm at 3 m/s, degrees at the box); used by the law, the final approach, the box and
+    # the summary (whose raw_* fields keep the un-extrapolated values)
+    uav_lead: bool = True
     # touchdown and the finish
     touchdown_r_xy_m: float = 0.3
     touchdown_r_z_m: float = 0.3
@@ -76,7 +92,7 @@ class FlyOptions:
     finish_timeout_s: float = 10.0
     # go-around
     max_touchdown_speed_mps: float = 0.5  # relative speed at the touchdown box above this: go around
-    go_around_angle_deg: float = 10.0     # approach angle errors at r_xy = 1 m above this: go around
+    go_around_angle_deg: float = 20.0     # approach angle errors at r_xy = 1 m above this: go around
     go_around_height_m: float = 1.0       # lower than this above the deck ...
     go_around_r_xy_m: float = 1.5         # ... while farther than this from it: go around
     go_around_climb_m: float = 5.0        # climb this high above the deck, then retry
@@ -122,6 +138,16 @@ class FlyOptions:
             raise ValueError(f"takeoff_alt_m must be within 1..fence_alt_max_m, got {self.takeoff_alt_m}")
         if self.takeoff_alt_m is not None and self.engage:
             raise ValueError("takeoff_alt_m and engage exclude each other")
+        if not (math.isfinite(self.final_approach_m) and self.final_approach_m >= 0):
+            raise ValueError(f"final_approach_m must be a finite number >= 0, got {self.final_approach_m!r}")
+        if not (math.isfinite(self.final_approach_speed_mps) and
+                0 < self.final_approach_speed_mps < self.max_touchdown_speed_mps):
+            raise ValueError("final_approach_speed_mps must be within 0..max_touchdown_speed_mps, got "
+                             f"{self.final_approach_speed_mps!r}")
+        for name in ("final_approach_shape", "final_track_ki", "drag_ff_per_s"):
+            value = getattr(self, name)
+            if not (math.isfinite(value) and value >= (1.0 if name == "final_approach_shape" else 0.0)):
+                raise ValueError(f"{name} out of range, got {value!r}")
         if self.law_position not in ("measured", "reference"):
             raise ValueError(f"law_position must be 'measured' or 'reference', got {self.law_position!r}")
         if self.finish not in ("disarm", "land"):
@@ -182,6 +208,7 @@ class Bridge:
         self.t0 = time.monotonic()
         # The autopilot's state, from its telemetry (times in the bridge's clock, simulated seconds).
         self.uav_pos: np.ndarray | None = None
+        self.uav_pos_c: np.ndarray | None = None  # uav_pos at the cycle's time (FlyOptions.uav_lead)
         self.uav_vel = np.zeros(3)
         self.uav_time = -math.inf
         self.uav_wall = -math.inf
@@ -456,6 +483,7 @@ class Bridge:
         hold_pos = self.uav_pos.copy()
         refused_since: float | None = None
         finish: dict[str, Any] = {}
+        final: dict[str, Any] | None = None  # the final approach's state, once it has begun
         climb_target_d = 0.0
         self.record.event(0.0, "engage", f"guidance engaged on {self.target.name}")
         while True:
@@ -521,6 +549,7 @@ class Bridge:
                 guidance, ref, self.at_1m = lg.Guidance(o.config), self.seed(), {}
                 self.reseeds += 1
             assert self.uav_pos is not None
+            self.uav_pos_c = self.uav_pos + self.uav_vel * (t - self.uav_time) if o.uav_lead else self.uav_pos
             if elapsed > o.timeout_s:
                 self.hand_back("time limit")
                 return self.end(False, f"time limit {o.timeout_s:g} s: handed back")
@@ -554,7 +583,7 @@ class Bridge:
             target_ned = np.array([est.north_m, est.east_m, 0.0])
             rates = lg.TargetRates(v_t_dot=est.v_t_dot, alpha_t_dot=est.alpha_t_dot, alpha_t_ddot=est.alpha_t_ddot)
             measured_sp = lg.polar_from_velocity_ned(self.uav_vel, ref.setpoint.alpha_p)
-            meas = lg.engagement_from_ned(self.uav_pos, measured_sp, target_ned, est.v_t, est.alpha_t, rates)
+            meas = lg.engagement_from_ned(self.uav_pos_c, measured_sp, target_ned, est.v_t, est.alpha_t, rates)
             deck_vel = deck_velocity_ned(est.v_t, est.alpha_t)
 
             # -- finish, go-around: their own setpoints
@@ -574,6 +603,7 @@ class Bridge:
                     guidance = lg.Guidance(o.config)
                     ref = self.seed()
                     stage = "approach"
+                    final = None
                     self.at_1m = {}
                     self.record.event(elapsed, "retry", "guidance re-engaged after the go-around")
                 else:
@@ -600,6 +630,10 @@ class Bridge:
                     continue
             if meas.r_xy < o.touchdown_r_xy_m and abs(meas.r_z) < o.touchdown_r_z_m:
                 self.summary = self.touchdown_summary(meas, deck_vel, elapsed, phase_switch_s, stage_switch_s, peaks)
+                raw = lg.engagement_from_ned(self.uav_pos, measured_sp, target_ned, est.v_t, est.alpha_t, rates)
+                self.summary.update(raw_zeta_error_rad=lg.wrap_angle(raw.psi - raw.alpha_t - o.config.zeta_des),
+                                    raw_theta_rad=math.atan2(-raw.r_z, raw.r_xy), raw_r_xy_m=raw.r_xy,
+                                    raw_r_z_m=raw.r_z, uav_age_s=t - self.uav_time)
                 if self.summary["relative_speed_mps"] > o.max_touchdown_speed_mps:
                     stage, climb_target_d = self.go_around(
                         elapsed, f"relative speed {self.summary['relative_speed_mps']:.2f} m/s at the deck")
@@ -617,12 +651,24 @@ class Bridge:
                                                                 f"{meas.r_xy:.2f} m from it")
                 continue
 
-            law_pos = ref.pos_ned if o.law_position == "reference" else self.uav_pos
+            law_pos = ref.pos_ned if o.law_position == "reference" else self.uav_pos_c
             state = lg.engagement_from_ned(law_pos, ref.setpoint, target_ned, est.v_t, est.alpha_t, rates)
             cmd = guidance.step(state)
             sent = False
             accel = vel = np.full(3, math.nan)
-            if cmd.ok:
+            if final is None and o.final_approach_m > 0 and meas.r_xy < o.final_approach_m:
+                final = self.final_start(est)
+                self.record.event(elapsed, "final_approach",
+                                  f"final approach from {final['s']:.2f} m at {final['v0']:.2f} m/s "
+                                  f"(offset {np.linalg.norm(final['e0']):.2f} m from the line)")
+            if final is not None:
+                # The law's command is recorded, not flown: the line to the deck is (see final_step).
+                next_pos, vel, accel = self.final_step(final, est, dt)
+                sent = self.send(next_pos, vel, accel)
+                if sent:
+                    ref = _Reference(lg.polar_from_velocity_ned(vel, ref.setpoint.alpha_p), next_pos)
+                    refused_since = None
+            elif cmd.ok:
                 accel = lg.acceleration_ned(ref.setpoint, cmd.u)
                 v_before = lg.velocity_ned(ref.setpoint)
                 next_sp = lg.integrate_rates(ref.setpoint, cmd.u, period, o.config.limits)
@@ -661,6 +707,92 @@ class Bridge:
             self.record.cycle(row)
             self.last_row = row
             self.status(t, f"phase {cmd.phase} stage {cmd.stage}", meas)
+
+    @staticmethod
+    def _deck_frame(est: TargetEstimate) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+        """The deck's rotation (deck frame -> NED, horizontal), its position, velocity and acceleration (NED)."""
+        c, s = math.cos(est.alpha_t), math.sin(est.alpha_t)
+        rot = np.array([[c, -s], [s, c]])
+        pos = np.array([est.north_m, est.east_m, 0.0])
+        vel = np.array([est.v_t * c, est.v_t * s, 0.0])
+        acc = np.array([est.v_t_dot * c - est.v_t * est.alpha_t_dot * s,
+                        est.v_t_dot * s + est.v_t * est.alpha_t_dot * c, 0.0])
+        return rot, pos, vel, acc
+
+    def final_start(self, est: TargetEstimate) -> dict[str, Any]:
+        """The final approach's line, in the deck's frame (x forward, y right, z down, origin at the deck centre):
+        the unit vector u from the deck toward the UAV at the desired approach angles, the distance s along it, the
+        measured offset e0 from the line (flown out by the box) and the closing speed to start at (the measured)."""
+        assert self.uav_pos is not None
+        cfg = self.o.config
+        rot, deck, deck_vel, _ = self._deck_frame(est)
+        w = est.alpha_t_dot
+        # The UAV sits at psi + pi from the deck, psi = alpha_t + zeta_des, and theta_des above the horizon.
+        bearing = cfg.zeta_des + math.pi
+        u = np.array([math.cos(cfg.theta_des) * math.cos(bearing), math.cos(cfg.theta_des) * math.sin(bearing),
+                      -math.sin(cfg.theta_des)])
+        rel = self.uav_pos_c - deck
+        q = np.array([*(rot.T @ rel[:2]), rel[2]])
+        rel_v = self.uav_vel - deck_vel
+        qd = np.array([*(rot.T @ rel_v[:2]), rel_v[2]])
+        qd[:2] -= w * np.array([-q[1], q[0]])  # the velocity seen in the rotating deck frame
+        s0 = float(q @ u)
+        # The box's distance along the line: where the line enters r_xy < touchdown_r_xy_m and |r_z| < _r_z_m.
+        s_box = min(self.o.touchdown_r_xy_m / max(math.cos(cfg.theta_des), 1e-6),
+                    self.o.touchdown_r_z_m / max(math.sin(cfg.theta_des), 1e-6))
+        v_f = self.o.final_approach_speed_mps
+        v0 = max(v_f, float(-(qd @ u)))
+        return {"u": u, "s": s0, "s0": max(s0, s_box + 1e-3), "e0": q - s0 * u, "s_box": s_box, "v0": v0,
+                "v_f": v_f, "z": np.zeros(3)}
+
+    def final_step(self, final: dict[str, Any], est: TargetEstimate, dt: float
+                   ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """One cycle of the final approach: the position, velocity and acceleration (NED) of a point that moves
+        along the line with s_dot = -v(s), v falling linearly from v0 at s0 to v_f at the box and v_f after it, the
+        offset from the line shrinking as ((s - s_box) / (s0 - s_box))^2 to none at the box; in the deck's frame,
+        so the feed-forward carries the deck's velocity, acceleration and turn (Coriolis and centripetal terms)."""
+        u, s0, s_box, v0, v_f, e0 = (final[k] for k in ("u", "s0", "s_box", "v0", "v_f", "e0"))
+        k = (v0 - v_f) / (s0 - s_box)
+
+        def speed(s: float) -> tuple[float, float]:  # v(s) and dv/ds
+            return (v_f + k * (s - s_box), k) if s > s_box else (v_f, 0.0)
+
+        v, _ = speed(final["s"])
+        final["s"] = max(final["s"] - v * dt, 0.0)
+        s = final["s"]
+        v, dv = speed(s)
+        s_dot = -v if s > 0 else 0.0
+        s_ddot = -dv * s_dot
+        x = max(s - s_box, 0.0) / (s0 - s_box)
+        x_dot = s_dot / (s0 - s_box) if s > s_box else 0.0
+        x_ddot = s_ddot / (s0 - s_box) if s > s_box else 0.0
+        n = self.o.final_approach_shape
+        xn = x ** n
+        xn1 = n * x ** (n - 1)
+        xn2 = n * (n - 1) * x ** (n - 2) if x > 0 else 0.0
+        q = s * u + e0 * xn
+        qd = s_dot * u + e0 * xn1 * x_dot
+        qdd = s_ddot * u + e0 * (xn2 * x_dot * x_dot + xn1 * x_ddot)
+        rot, deck, deck_vel, deck_acc = self._deck_frame(est)
+        w, wd = est.alpha_t_dot, est.alpha_t_ddot
+
+        def perp(a: np.ndarray) -> np.ndarray:  # J a: the horizontal part turned 90 deg (w x a for a turn about z)
+            return np.array([-a[1], a[0]])
+
+        pos = deck + np.array([*(rot @ q[:2]), q[2]])
+        vel = deck_vel + np.array([*(rot @ (qd[:2] + w * perp(q))), qd[2]])
+        acc = deck_acc + np.array([*(rot @ (qdd[:2] + 2 * w * perp(qd) + wd * perp(q) - w * w * q[:2])), qdd[2]])
+        assert self.uav_pos is not None
+        # The outer integral loop, in the deck's frame: the offset the autopilot leaves while it rides with the deck
+        # (drag at the deck's speed, its velocity loop's lag) is steady there, not in NED where it turns with the deck.
+        err = pos - self.uav_pos_c
+        ki = self.o.final_track_ki
+        e_deck = np.array([*(rot.T @ err[:2]), err[2]])
+        z = final["z"] = final["z"] + ki * e_deck * dt
+        z_ned = np.array([*(rot @ z[:2]), z[2]])
+        z_dot = np.array([*(rot @ (ki * e_deck[:2] + w * perp(z))), ki * e_deck[2]])
+        z_acc = np.array([*(rot @ (wd * perp(z) - w * w * z[:2])), 0.0])
+        return pos + z_ned, vel + z_dot, acc + z_acc + self.o.drag_ff_per_s * vel
 
     def go_around(self, elapsed: float, why: str) -> tuple[str, float]:
         self.go_arounds += 1
