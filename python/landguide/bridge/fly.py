@@ -10,6 +10,9 @@ How the law meets the autopilot (the README's "Flying it" section says why):
   sight) at engagement, and re-seeded when the measured position is more than reseed_m from it (a gust, a limit the
   autopilot enforced), after a hold, and after a link loss.
 - Touchdown, go-around and the approach angles are judged on the measured position and velocity.
+- The final approach (below final_approach_m): a deck-fixed straight line at (zeta_des, theta_des) with the deck's
+  motion fed forward and an integral loop on the tracking error in the deck's frame, since the autopilot's lag is
+  degrees at the touchdown box (the README's bridge section has the figures).
 
 Failsafes: a mode change by anyone else releases control at once and for good; stale UAV telemetry or a lost link
 stops the setpoints (the autopilot's GUID_TIMEOUT then stops the vehicle) and resumes when the link returns with the
