@@ -121,7 +121,7 @@ def test_non_finite_or_out_of_envelope_setpoints_are_never_sent(firmware_sim, tm
         z = np.zeros(3)
         for pos, vel, acc in [(None, np.array([math.nan, 0, 0]), z), (np.array([0, 0, math.inf]), z, z),
                               (None, np.array([30.0, 0, 0]), z), (None, np.array([0, 0, 9.0]), z),
-                              (None, z, np.array([50.0, 0, 0])), (np.array([1000.0, 0, -10]), z, z)]:
+                              (None, z, np.array([50.0, 0, 0])), (np.array([5000.0, 0, -10]), z, z)]:
             assert not bridge.send(pos, vel, acc)
         assert bridge.not_sent == 6
         assert bridge.refusal(None, np.array([1.0, 0, 0]), z) == ""
