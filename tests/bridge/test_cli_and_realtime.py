@@ -63,8 +63,9 @@ def test_ctrl_c_brakes_and_hands_back(firmware_sim, tmp_path) -> None:  # type: 
 def test_real_time_loop_rate_and_jitter(firmware_sim, tmp_path) -> None:  # type: ignore[no-untyped-def]
     """Speedup 1: the loop holds 60 Hz with a p99 period error under 2 ms and no cycle late by a whole period."""
     sim = firmware_sim("--target", "paper-sitl-stationary", "--target-offset-m", "20,0", speedup=1.0)
-    o = FlyOptions(connect=sim.url, takeoff_alt_m=8.0, config=scenarios.builtin("paper-sitl-stationary").config.guidance,
-                   record_dir=str(tmp_path), figures=False, timeout_s=20.0)
+    config = scenarios.builtin("paper-sitl-stationary").config.guidance
+    o = FlyOptions(connect=sim.url, takeoff_alt_m=8.0, config=config, record_dir=str(tmp_path), figures=False,
+                   timeout_s=20.0)
     bridge = Bridge(o)
     try:
         result = bridge.fly()

@@ -2,10 +2,11 @@
 as GUIDED setpoints, finish on the deck, and keep the aircraft safe whatever happens on the way.
 
 How the law meets the autopilot (the README's "Flying it" section says why):
-- The law flies a reference: its state is the integrated setpoint (v_p, alpha_p, gamma) as in the paper's Section VI,
-  at a reference position integrated from the same setpoint. Each cycle sends SET_POSITION_TARGET_LOCAL_NED with that
-  position, the velocity and the acceleration (acceleration_ned) as feed-forward, so ArduCopter's position controller
-  tracks the law's path without the steady lag a velocity-only stream leaves on a turning vehicle.
+- The law reads the measured position and, as its velocity, the integrated setpoint (v_p, alpha_p, gamma) as in the
+  paper's Section VI. The setpoint's path (a reference position integrated with it) goes to the autopilot with the
+  velocity and the acceleration (acceleration_ned) as feed-forward in SET_POSITION_TARGET_LOCAL_NED, so ArduCopter's
+  position controller tracks the law's path without the steady lag a velocity-only stream leaves on a turning
+  vehicle (law_position="reference" lets the law fly its own path instead).
 - The reference is seeded from the measured position and velocity (at least engage_speed_mps along the line of
   sight) at engagement, and re-seeded when the measured position is more than reseed_m from it (a gust, a limit the
   autopilot enforced), after a hold, and after a link loss.
@@ -25,7 +26,6 @@ from __future__ import annotations
 
 import math
 import os
-import sys
 import time
 from dataclasses import dataclass, field
 from typing import Any, Callable, TextIO
@@ -38,7 +38,7 @@ from pymavlink import mavutil  # noqa: E402
 import landguide as lg  # noqa: E402
 from landguide.bridge.estimator import TargetEstimate, TargetEstimator  # noqa: E402
 from landguide.bridge.record import CYCLE_COLUMNS, FlightRecord  # noqa: E402
-from landguide.bridge.targets import LocalFrame, MavlinkTarget, TargetSource, deck_velocity_ned  # noqa: E402
+from landguide.bridge.targets import LocalFrame, TargetSource, deck_velocity_ned  # noqa: E402
 
 ML = mavutil.mavlink
 MODES = {"STABILIZE": 0, "ALT_HOLD": 2, "GUIDED": 4, "LOITER": 5, "RTL": 6, "LAND": 9, "BRAKE": 17}
@@ -147,10 +147,12 @@ class FlyOptions:
                 0 < self.final_approach_speed_mps < self.max_touchdown_speed_mps):
             raise ValueError("final_approach_speed_mps must be within 0..max_touchdown_speed_mps, got "
                              f"{self.final_approach_speed_mps!r}")
-        for name in ("final_approach_shape", "final_track_ki", "drag_ff_per_s"):
+        if not (math.isfinite(self.final_approach_shape) and self.final_approach_shape >= 1.0):
+            raise ValueError(f"final_approach_shape must be a finite number >= 1, got {self.final_approach_shape!r}")
+        for name in ("final_track_ki", "drag_ff_per_s"):
             value = getattr(self, name)
-            if not (math.isfinite(value) and value >= (1.0 if name == "final_approach_shape" else 0.0)):
-                raise ValueError(f"{name} out of range, got {value!r}")
+            if not (math.isfinite(value) and value >= 0.0):
+                raise ValueError(f"{name} must be a finite number >= 0, got {value!r}")
         if self.law_position not in ("measured", "reference"):
             raise ValueError(f"law_position must be 'measured' or 'reference', got {self.law_position!r}")
         if self.finish not in ("disarm", "land"):
@@ -231,7 +233,6 @@ class Bridge:
         self.reseeds = 0
         self.not_sent = 0
         self.last_status_wall = -math.inf
-        self.last_row: list[float] | None = None
         self.fence_centre = np.zeros(2)
         self.last_refusal = ""
 
@@ -545,12 +546,9 @@ class Bridge:
                                            "autopilot's GUID_TIMEOUT brakes the vehicle")
                 continue
             if lost_since is not None:
-                self.record.event(elapsed, "resume", f"UAV telemetry back after {t - lost_since:.2f} s")
+                guidance, ref, final = self.reengage(elapsed, "resume",
+                                                     f"UAV telemetry back after {t - lost_since:.2f} s")
                 lost_since = None
-                # Re-engage from the state the vehicle is in now: phases and stages are one-way, and the ones in
-                # force were chosen for where the engagement was before the outage.
-                guidance, ref, self.at_1m = lg.Guidance(o.config), self.seed(), {}
-                self.reseeds += 1
             assert self.uav_pos is not None
             self.uav_pos_c = self.uav_pos + self.uav_vel * (t - self.uav_time) if o.uav_lead else self.uav_pos
             if elapsed > o.timeout_s:
@@ -577,10 +575,9 @@ class Bridge:
                 self.status(t, "hold (stale target)", None)
                 continue
             if hold_since is not None:
-                self.record.event(elapsed, "resume", f"target data back after {t - hold_since:.2f} s")
+                guidance, ref, final = self.reengage(elapsed, "resume",
+                                                     f"target data back after {t - hold_since:.2f} s")
                 hold_since = None
-                guidance, ref, self.at_1m = lg.Guidance(o.config), self.seed(), {}
-                self.reseeds += 1
 
             est = self.estimator.at(t)
             target_ned = np.array([est.north_m, est.east_m, 0.0])
@@ -603,12 +600,8 @@ class Bridge:
                     if self.go_arounds > o.retries:
                         self.hand_back("go-around")
                         return self.end(False, f"go-around {self.go_arounds}: retries used up, handed back")
-                    guidance = lg.Guidance(o.config)
-                    ref = self.seed()
+                    guidance, ref, final = self.reengage(elapsed, "retry", "guidance re-engaged after the go-around")
                     stage = "approach"
-                    final = None
-                    self.at_1m = {}
-                    self.record.event(elapsed, "retry", "guidance re-engaged after the go-around")
                 else:
                     climb = deck_vel + np.array([0.0, 0.0, -1.5])
                     self.send(None, climb, np.zeros(3))
@@ -680,14 +673,15 @@ class Bridge:
                 sent = self.send(next_pos if o.send_position else None, vel, accel)
                 if sent:
                     ref = _Reference(next_sp, next_pos)
-                    self.record.timing.telemetry_to_setpoint_s.append(time.monotonic() - self.uav_wall)
                     refused_since = None
                     if cmd.phase == 2 and phase_switch_s is None:
                         phase_switch_s = elapsed
                     if cmd.stage > len(stage_switch_s) + 1:
                         stage_switch_s.append(elapsed)
                     peaks = np.maximum(peaks, [next_sp.v_p, *np.abs(cmd.u)])
-            if not sent:
+            if sent:
+                self.record.timing.telemetry_to_setpoint_s.append(time.monotonic() - self.uav_wall)
+            else:
                 # The law refused the state, or its setpoint is not one to send: brake, hand back after a second.
                 refused_since = t if refused_since is None else refused_since
                 why = cmd.status.name if not cmd.ok else self.last_refusal
@@ -708,7 +702,6 @@ class Bridge:
                    time.monotonic() - self.uav_wall]
             assert len(row) == len(CYCLE_COLUMNS)
             self.record.cycle(row)
-            self.last_row = row
             self.status(t, f"phase {cmd.phase} stage {cmd.stage}", meas)
 
     @staticmethod
@@ -797,6 +790,14 @@ class Bridge:
         z_acc = np.array([*(rot @ (wd * perp(z) - w * w * z[:2])), 0.0])
         return pos + z_ned, vel + z_dot, acc + z_acc + self.o.drag_ff_per_s * vel
 
+    def reengage(self, elapsed: float, kind: str, why: str) -> tuple[lg.Guidance, _Reference, None]:
+        """A fresh guidance, reference and final approach from the state the vehicle is in now (after an outage or a
+        go-around): phases and stages are one-way, and the ones in force were chosen for the engagement before."""
+        self.record.event(elapsed, kind, why)
+        self.at_1m = {}
+        self.reseeds += 1
+        return lg.Guidance(self.o.config), self.seed(), None
+
     def go_around(self, elapsed: float, why: str) -> tuple[str, float]:
         self.go_arounds += 1
         self.record.event(elapsed, "go_around", why)
@@ -805,19 +806,14 @@ class Bridge:
     def finish_step(self, t: float, dt: float, est: TargetEstimate, finish: dict[str, Any]) -> FlightResult | None:
         """Match the deck: hold the offset from its centre in the deck's frame, descend, disarm on contact."""
         assert self.uav_pos is not None
-        c, s = math.cos(est.alpha_t), math.sin(est.alpha_t)
-        deck = np.array([est.north_m, est.east_m])
+        rot, deck, deck_vel, deck_acc = self._deck_frame(est)
         if "offset" not in finish:
-            d = self.uav_pos[:2] - deck
-            finish["offset"] = np.array([c * d[0] + s * d[1], -s * d[0] + c * d[1]])
+            finish["offset"] = rot.T @ (self.uav_pos[:2] - deck[:2])
             finish["down"] = float(self.uav_pos[2])
         finish["down"] = min(finish["down"] + self.o.finish_descent_mps * dt, 0.5)
-        off = finish["offset"]
-        pos = np.array([deck[0] + c * off[0] - s * off[1], deck[1] + s * off[0] + c * off[1], finish["down"]])
-        vel = deck_velocity_ned(est.v_t, est.alpha_t) + np.array([0.0, 0.0, self.o.finish_descent_mps])
-        acc = np.array([est.v_t_dot * c - est.v_t * est.alpha_t_dot * s,
-                        est.v_t_dot * s + est.v_t * est.alpha_t_dot * c, 0.0])
-        self.send(pos, vel, acc)
+        pos = np.array([*(deck[:2] + rot @ finish["offset"]), finish["down"]])
+        vel = deck_vel + np.array([0.0, 0.0, self.o.finish_descent_mps])
+        self.send(pos, vel, deck_acc)
         if -self.uav_pos[2] < 0.05 and abs(self.uav_vel[2]) < 0.2:
             # Contact: the autopilot's own landing detector would take seconds while the deck moves; disarm now.
             self.command(ML.MAV_CMD_COMPONENT_ARM_DISARM, 0, FORCE_DISARM)

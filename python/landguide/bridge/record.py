@@ -17,6 +17,7 @@ import pathlib
 import struct
 import time
 from dataclasses import dataclass, field
+from types import SimpleNamespace
 from typing import Any
 
 import numpy as np
@@ -37,8 +38,11 @@ CYCLE_COLUMNS = (
 _INT_COLUMNS = {"mode", "phase", "stage", "status", "flags", "sent"}
 
 
-def percentile(values: list[float] | np.ndarray, q: float) -> float | None:
-    return float(np.percentile(values, q)) if len(values) else None
+def _ms(values: list[float] | np.ndarray, q: float | None = None) -> float | None:
+    """The q-th percentile (None: the maximum) of seconds, in ms; None when there are none."""
+    if not len(values):
+        return None
+    return 1e3 * float(np.max(values) if q is None else np.percentile(values, q))
 
 
 @dataclass
@@ -56,23 +60,19 @@ class LoopTiming:
     def stats(self) -> dict[str, Any]:
         wall = time.monotonic() - self.wall_start_s
         periods = np.asarray(self.periods_s)
-        error = np.abs(periods - self.nominal_period_s) if len(periods) else periods
         late = np.asarray(self.late_s)
-        ms = 1e3
         return {
             "cycles": len(self.late_s),
-            "nominal_period_ms": self.nominal_period_s * ms,
-            "period_p50_ms": None if not len(periods) else percentile(periods, 50) * ms,  # type: ignore[operator]
-            "period_p99_ms": None if not len(periods) else percentile(periods, 99) * ms,  # type: ignore[operator]
-            "period_max_ms": None if not len(periods) else float(periods.max()) * ms,
-            "period_error_p99_ms": None if not len(error) else percentile(error, 99) * ms,  # type: ignore[operator]
-            "late_p99_ms": None if not len(late) else percentile(late, 99) * ms,  # type: ignore[operator]
-            "late_max_ms": None if not len(late) else float(late.max()) * ms,
-            "missed_cycles": int(np.sum(late > self.nominal_period_s)) if len(late) else 0,
-            "telemetry_to_setpoint_p50_ms": (None if not self.telemetry_to_setpoint_s else
-                                             percentile(self.telemetry_to_setpoint_s, 50) * ms),  # type: ignore
-            "telemetry_to_setpoint_p99_ms": (None if not self.telemetry_to_setpoint_s else
-                                             percentile(self.telemetry_to_setpoint_s, 99) * ms),  # type: ignore
+            "nominal_period_ms": self.nominal_period_s * 1e3,
+            "period_p50_ms": _ms(periods, 50),
+            "period_p99_ms": _ms(periods, 99),
+            "period_max_ms": _ms(periods),
+            "period_error_p99_ms": _ms(np.abs(periods - self.nominal_period_s), 99),
+            "late_p99_ms": _ms(late, 99),
+            "late_max_ms": _ms(late),
+            "missed_cycles": int(np.sum(late > self.nominal_period_s)),
+            "telemetry_to_setpoint_p50_ms": _ms(self.telemetry_to_setpoint_s, 50),
+            "telemetry_to_setpoint_p99_ms": _ms(self.telemetry_to_setpoint_s, 99),
             "cpu_share_of_one_core": (time.process_time() - self.cpu_start_s) / wall if wall > 0 else None,
         }
 
@@ -158,25 +158,11 @@ class FlightRecord:
             "status": t[:, col["status"]], "flags": t[:, col["flags"]],
         }
 
-        class _Summary:
-            phase_switch_time_s = summary.get("phase_switch_time_s") or -1.0
-            stage_switch_times_s = summary.get("stage_switch_times_s") or []
-
-        class _Config:
-            pass
-
-        class _Scenario:
-            name = self.name
-            config = _Config()
-
-        _Scenario.config.guidance = guidance  # type: ignore[attr-defined]
-
-        class _Run:
-            pass
-
-        run = _Run()
-        run.scenario, run.summary, run.records = _Scenario, _Summary, records  # type: ignore[attr-defined]
-        return run
+        return SimpleNamespace(
+            scenario=SimpleNamespace(name=self.name, config=SimpleNamespace(guidance=guidance)),
+            summary=SimpleNamespace(phase_switch_time_s=summary.get("phase_switch_time_s") or -1.0,
+                                    stage_switch_times_s=summary.get("stage_switch_times_s") or []),
+            records=records)
 
     def close(self) -> None:
         if self.tlog is not None and not self.tlog.closed:

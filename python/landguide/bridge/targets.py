@@ -239,11 +239,11 @@ class UdpJsonTarget(TargetSource):
             age = number("age_s", False)
             if age is not None and not 0 <= age <= 5:
                 raise ValueError(f"age_s must be within 0..5 s, got {age}")
-        except KeyError as e:
-            self._reject(f"missing field {e.args[0]}")
+        except KeyError as err:  # (not e: that is the east coordinate here)
+            self._reject(f"missing field {err.args[0]}")
             return None
-        except ValueError as e:
-            self._reject(str(e))
+        except ValueError as err:
+            self._reject(str(err))
             return None
         assert n is not None and e is not None
         return TargetFix(now_s, n, e, None if vn is None or ve is None else (vn, ve), heading, age)
