@@ -79,7 +79,7 @@ def main(argv: list[str] | None = None) -> int:
         if a.target:
             from landguide import scenarios
 
-            scenario = (scenarios.load(a.target) if a.target.endswith(".toml") else scenarios.builtin(a.target))
+            scenario = scenarios.builtin_or_file(a.target)
             ship = GroundVehicle(scenario.config.target, offset)
         else:
             ship = GroundVehicle.sitl_ship(offset_ned=offset)

@@ -272,7 +272,7 @@ def _fly_options(args: argparse.Namespace, connect: str) -> Any:
     from landguide import scenarios
     from landguide.bridge.fly import FlyOptions
 
-    scenario = scenarios.load(args.scenario) if args.scenario.endswith(".toml") else scenarios.builtin(args.scenario)
+    scenario = scenarios.builtin_or_file(args.scenario)
     config = scenario.config.guidance
     if args.theta_des is not None:
         config.theta_des = args.theta_des

@@ -275,6 +275,11 @@ def builtin(name: str) -> Scenario:
     return from_dict(tomllib.loads(path.read_text()), source=f"{name}.toml")
 
 
+def builtin_or_file(name_or_path: str) -> Scenario:
+    """A built-in scenario by name, or a scenario file when the text ends in .toml."""
+    return load(name_or_path) if name_or_path.endswith(".toml") else builtin(name_or_path)
+
+
 def builtin_text(name: str) -> str:
     """The TOML text of a built-in scenario (to copy and edit)."""
     builtin(name)

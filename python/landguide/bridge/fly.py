@@ -38,7 +38,7 @@ from pymavlink import mavutil  # noqa: E402
 import landguide as lg  # noqa: E402
 from landguide.bridge.estimator import TargetEstimate, TargetEstimator  # noqa: E402
 from landguide.bridge.record import CYCLE_COLUMNS, FlightRecord  # noqa: E402
-from landguide.bridge.targets import LocalFrame, TargetSource, deck_velocity_ned  # noqa: E402
+from landguide.bridge.targets import LocalFrame, TargetSource, deck_velocity_ned, onboard_heartbeat  # noqa: E402
 
 ML = mavutil.mavlink
 MODES = {"STABILIZE": 0, "ALT_HOLD": 2, "GUIDED": 4, "LOITER": 5, "RTL": 6, "LAND": 9, "BRAKE": 17}
@@ -286,8 +286,7 @@ class Bridge:
             self.texts.append(msg.text)
 
     def heartbeat(self) -> None:
-        self.m.mav.heartbeat_send(ML.MAV_TYPE_ONBOARD_CONTROLLER, ML.MAV_AUTOPILOT_INVALID, 0, 0,
-                                  ML.MAV_STATE_ACTIVE)
+        onboard_heartbeat(self.m)
 
     def wait_until(self, condition: Callable[[], bool], timeout_s: float) -> bool:
         """Drains and heartbeats until condition() or timeout_s simulated seconds."""

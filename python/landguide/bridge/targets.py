@@ -50,6 +50,12 @@ class LocalFrame:
                 math.radians(lon_deg - self.lon0_deg) * EARTH_RADIUS_M * self._cos_lat0)
 
 
+def onboard_heartbeat(link: Any) -> None:
+    """The companion's HEARTBEAT on a pymavlink connection: an onboard controller, not an autopilot."""
+    link.mav.heartbeat_send(mavutil.mavlink.MAV_TYPE_ONBOARD_CONTROLLER, mavutil.mavlink.MAV_AUTOPILOT_INVALID, 0, 0,
+                            mavutil.mavlink.MAV_STATE_ACTIVE)
+
+
 @dataclass(frozen=True)
 class TargetFix:
     """One report of the ground vehicle, in local NED: position (m), maybe velocity (m/s) and heading (rad)."""
@@ -128,9 +134,7 @@ class MavlinkTarget(TargetSource):
     def poll(self, now_s: float, frame: LocalFrame | None) -> list[TargetFix]:
         if self.link is not None:
             if now_s >= self._next_heartbeat_s:  # ArduPilot forwards other systems' messages only to a talking link
-                self.link.mav.heartbeat_send(mavutil.mavlink.MAV_TYPE_ONBOARD_CONTROLLER,
-                                             mavutil.mavlink.MAV_AUTOPILOT_INVALID, 0, 0,
-                                             mavutil.mavlink.MAV_STATE_ACTIVE)
+                onboard_heartbeat(self.link)
                 self._next_heartbeat_s = now_s + 1.0
             while (msg := self.link.recv_match(blocking=False)) is not None:
                 self.offer(msg, now_s, frame)
@@ -157,7 +161,8 @@ class ScenarioTarget(TargetSource):
         self.motion = motion
         self.state = lg.target_initial(motion, float(offset_ne_m[0]), float(offset_ne_m[1]))
         self.period_s = 1.0 / rate_hz
-        self.t_s: float | None = None  # the vehicle's own clock starts at the first poll
+        self.start_s: float | None = None  # the vehicle's clock (t_s) starts at the first poll
+        self.t_s = 0.0
         self.next_report_s = 0.0
 
     @classmethod
@@ -165,13 +170,12 @@ class ScenarioTarget(TargetSource):
                       rate_hz: float = 10.0) -> "ScenarioTarget":
         from landguide import scenarios
 
-        scenario = (scenarios.load(name_or_file) if name_or_file.endswith(".toml")
-                    else scenarios.builtin(name_or_file))
+        scenario = scenarios.builtin_or_file(name_or_file)
         return cls(scenario.config.target, offset_ne_m, rate_hz, scenario.name)
 
     def poll(self, now_s: float, frame: LocalFrame | None) -> list[TargetFix]:
-        if self.t_s is None:
-            self.t_s, self.start_s = 0.0, now_s
+        if self.start_s is None:
+            self.start_s = now_s
         fixes = []
         local_t = now_s - self.start_s
         while self.t_s + 1e-9 < local_t:
