@@ -24,7 +24,6 @@ brakes and hands back.
 
 from __future__ import annotations
 
-import gc
 import math
 import os
 import time
@@ -468,16 +467,6 @@ class Bridge:
                 <= self.o.fence_radius_m and -pos_ned[2] <= self.o.fence_alt_max_m)
 
     def guide(self) -> FlightResult:
-        """The loop, with the start-up's objects frozen out of the garbage collector: a full collection over them
-        takes 14-34 ms on this machine, one or two periods, and would otherwise come at whatever cycle it falls on."""
-        gc.collect()
-        gc.freeze()
-        try:
-            return self._guide()
-        finally:
-            gc.unfreeze()
-
-    def _guide(self) -> FlightResult:
         o = self.o
         period = 1.0 / o.rate_hz
         assert self.uav_pos is not None

@@ -83,7 +83,7 @@ class FlightRecord:
     def __init__(self, out_dir: str | pathlib.Path | None, nominal_period_s: float, name: str = "flight") -> None:
         self.out = pathlib.Path(out_dir) if out_dir else None
         self.name = name
-        self.rows: list[tuple[float, ...]] = []
+        self.rows: list[list[float]] = []
         self.events: list[dict[str, Any]] = []
         self.timing = LoopTiming(nominal_period_s)
         self.tlog: Any = None
@@ -110,8 +110,7 @@ class FlightRecord:
         self.events.append({"t_s": round(t_s, 3), "kind": kind, "text": text})
 
     def cycle(self, row: list[float]) -> None:
-        # A tuple of numbers: the garbage collector stops tracking it, so a long flight adds nothing to its passes.
-        self.rows.append(tuple(row))
+        self.rows.append(row)
 
     def table(self) -> np.ndarray:
         return np.array(self.rows, dtype=float).reshape(-1, len(CYCLE_COLUMNS))
