@@ -48,7 +48,9 @@ DEFAULT_PARAMS: dict[str, float] = {
     "RTL_ALT": 1500.0,         # cm
     "WP_YAW_BEHAVIOR": 2.0,    # 2: face the direction of travel when the setpoint ignores yaw
     "DISARM_DELAY": 2.0,       # s: automatic disarm after landing
+    "EK3_DRAG_MCOEF": 0.3,     # 1/s: EKF3's rotor momentum-drag coefficient, set as for this airframe (SIM_DRAG_MCOEF)
     "SIM_SPEEDUP": 1.0,
+    "SIM_DRAG_MCOEF": 0.3,     # 1/s: the airframe's linear drag, 0.3 (wind - v); the velocity loop's I term holds it
     "SIM_WIND_SPD": 0.0,       # m/s
     "SIM_WIND_DIR": 0.0,       # deg, the direction the wind comes from
     "SIM_GPS_NOISE": 0.0,      # m, 1-sigma of the reported position's random walk
@@ -237,6 +239,12 @@ class Copter:
             a = t.acc.copy() if t.uses_acc else np.zeros(3)
             if t.uses_acc and not t.uses_vel and not t.uses_pos:
                 v = self.vel.copy()  # acceleration only: no velocity error, the feed-forward acts alone
+            # As Copter between updates, the target moves on along its own velocity and acceleration
+            # (AC_PosControl::input_pos_vel_accel_xy/_z advance the guided targets they are given by reference).
+            if t.uses_pos and t.uses_vel:
+                t.pos = t.pos + t.vel * dt + 0.5 * a * dt * dt
+            if t.uses_vel:
+                t.vel = t.vel + a * dt
             return v, a
         # STABILIZE, ALT_HOLD, LOITER, BRAKE without a pilot: stop and hold where the mode began.
         return self._brake_then_hold(accel_xy, speed_xy, up, dn), zero
@@ -278,7 +286,7 @@ class Copter:
         da = np.clip(a_cmd - self.acc, -jerk * dt, jerk * dt)
         da[2] = a_cmd[2] - self.acc[2]  # vertical thrust responds at once
         self.acc = self.acc + da
-        drag = 0.3 * (wind_ned - self.vel)  # wind pushes the airframe; the velocity loop's I term cancels it
+        drag = self.params["SIM_DRAG_MCOEF"] * (wind_ned - self.vel)  # the velocity loop's I term holds it off
         drag[2] = 0.0
         self.vel = self.vel + (self.acc + drag) * dt
         self.pos = self.pos + self.vel * dt
