@@ -59,12 +59,14 @@ SINUSOID = lg.TargetMotion(kind=lg.MotionKind.SinusoidalTurn, speed_mps=3.0, amp
 def test_filter_beats_the_papers_finite_differences_on_the_sinusoid() -> None:
     samples, truth = telemetry(SINUSOID, 60.0, 5.0, np.random.default_rng(1), 0.1, 0.05, math.radians(1.0))
     latency = 0.2
+    # A heading this noisy (1 deg at 5 Hz) wants less process noise than the default (1.0, for a clean feed such as
+    # SITL's ship or an RTK receiver): at 1.0 alpha_t_dot's RMS error is 0.17 rad/s here, at 0.3 it is 0.094.
     ekf = fly(TargetEstimator(latency_s=latency, pos_sigma_m=0.1, vel_sigma_mps=0.05,
-                              heading_sigma_rad=math.radians(1.0)), samples, truth, latency)
+                              heading_sigma_rad=math.radians(1.0), turn_snap_noise=0.3), samples, truth, latency)
     fd = fly(FiniteDifferenceEstimator(), samples, truth, latency)
-    # What we get (seed 1): alpha_t_dot RMS 0.098 vs 0.172 rad/s, alpha_t_ddot 0.20 vs 1.12 rad/s^2, position 0.05
-    # vs 0.91 m. The heading noise (1 deg at 5 Hz) bounds alpha_t_dot; the second derivative is where differencing
-    # fails, and the latency is where holding the last sample fails.
+    # What we get (seed 1): alpha_t_dot RMS 0.094 vs 0.172 rad/s, alpha_t_ddot 0.19 vs 1.12 rad/s^2, position 0.05
+    # vs 0.91 m. The heading noise bounds alpha_t_dot; the second derivative is where differencing fails, and the
+    # latency is where holding the last sample fails.
     assert ekf["alpha_t_dot"] < 0.7 * fd["alpha_t_dot"], (ekf, fd)
     assert ekf["alpha_t_ddot"] < 0.25 * fd["alpha_t_ddot"], (ekf, fd)
     assert ekf["position"] < 0.1 * fd["position"], (ekf, fd)
