@@ -139,6 +139,12 @@ def _fly_args(p: argparse.ArgumentParser, demo: bool = False) -> None:
                        help="scenario target: its start from the local origin, m (default 20,0)")
         p.add_argument("--target-latency-ms", type=_finite_float, default=0.0,
                        help="age of the vehicle's telemetry on arrival, ms (default 0: SITL, firmware_sim)")
+        p.add_argument("--target-turn-noise", type=_finite_float, default=1.0, metavar="Q",
+                       help="the target estimator's turn-snap noise, rad/s^4 (default 1.0, a clean feed such as SITL's "
+                            "ship or RTK; lower it, 0.3, for a noisy heading)")
+        p.add_argument("--drag-coef", type=_finite_float, metavar="PER_S",
+                       help="the airframe's linear drag, 1/s, fed forward in the setpoints (default: the autopilot's "
+                            "EK3_DRAG_MCOEF, 0 when unset)")
         p.add_argument("--set-guid-timeout", type=_finite_float, metavar="S",
                        help="consent to set GUID_TIMEOUT to S seconds (checked and reported otherwise)")
         p.add_argument("--signing-key", metavar="HEX", help="MAVLink2 signing key, 64 hex digits")
@@ -297,6 +303,8 @@ def _fly_options(args: argparse.Namespace, connect: str) -> Any:
         except ValueError:
             raise ValueError(f"--target-offset takes N,E in m, got {args.target_offset!r}") from None
         options.target_latency_s = args.target_latency_ms / 1000.0
+        options.target_turn_noise = args.target_turn_noise
+        options.drag_ff_per_s = args.drag_coef
         options.set_guid_timeout_s = args.set_guid_timeout
         if args.signing_key is not None:
             try:

@@ -38,7 +38,8 @@ from pymavlink import mavutil  # noqa: E402
 import landguide as lg  # noqa: E402
 from landguide.bridge.estimator import TargetEstimate, TargetEstimator  # noqa: E402
 from landguide.bridge.record import CYCLE_COLUMNS, FlightRecord  # noqa: E402
-from landguide.bridge.targets import LocalFrame, TargetSource, deck_velocity_ned, onboard_heartbeat  # noqa: E402
+from landguide.bridge.targets import (BootClock, LocalFrame, TargetSource, deck_velocity_ned,  # noqa: E402
+                                      onboard_heartbeat)
 
 ML = mavutil.mavlink
 MODES = {"STABILIZE": 0, "ALT_HOLD": 2, "GUIDED": 4, "LOITER": 5, "RTL": 6, "LAND": 9, "BRAKE": 17}
@@ -61,7 +62,8 @@ class FlyOptions:
     target_sysid: int = 17
     target_offset_m: tuple[float, float] = (20.0, 0.0)  # scenario target: start N,E of the local origin
     target_rate_hz: float = 10.0          # scenario target: its report rate
-    target_latency_s: float = 0.0         # age of the target telemetry at reception (0: SITL and firmware_sim)
+    target_latency_s: float = 0.0         # age of the target telemetry beyond the link's delay (0: SITL, firmware_sim)
+    target_turn_noise: float = 1.0        # the estimator's turn-snap noise (TargetEstimator.turn_snap_noise)
     rate_hz: float = 60.0
     speedup: float = 1.0                  # firmware_sim or SITL faster than real time
     takeoff_alt_m: float | None = None    # GUIDED, arm, take off to this height first
@@ -80,8 +82,10 @@ class FlyOptions:
     # the final approach's outer integral loop on the tracking error (1/s; 0: off): the position target leads the
     # line by the integrated error between the line and the measured position, so a steady error the autopilot
     # leaves (linear drag its velocity loop's integrator must hold off, a turning deck) is flown out
-    final_track_ki: float = 1.5
-    drag_ff_per_s: float = 0.0            # acceleration feed-forward of linear airframe drag: + drag * velocity
+    final_track_ki: float = 3.0
+    # the airframe's linear (rotor momentum) drag, 1/s, fed forward in every setpoint's acceleration; None: read
+    # the autopilot's EK3_DRAG_MCOEF (the same coefficient, set for EKF3's wind estimation; 0 when unset)
+    drag_ff_per_s: float | None = None
     # the UAV's measured position brought to the cycle's time (+ velocity x telemetry age), as the target's estimate
     # is, so the relative position compares the two at one instant (LOCAL_POSITION_NED at 50 Hz, a 60 Hz loop:
     # the age runs 0-20 ms, 0-6 cm at 3 m/s, degrees at the box); used by the law, the final approach, the box and
@@ -136,6 +140,8 @@ class FlyOptions:
                 raise ValueError(f"{name} must be a finite number > 0, got {value!r}")
         if not (math.isfinite(self.target_latency_s) and 0 <= self.target_latency_s < 5):
             raise ValueError(f"target_latency_s must be within 0..5 s, got {self.target_latency_s}")
+        if not (math.isfinite(self.target_turn_noise) and 0 < self.target_turn_noise <= 100):
+            raise ValueError(f"target_turn_noise must be within 0..100 (exclusive of 0), got {self.target_turn_noise}")
         if self.takeoff_alt_m is not None and not (math.isfinite(self.takeoff_alt_m) and
                                                    1.0 <= self.takeoff_alt_m <= self.fence_alt_max_m):
             raise ValueError(f"takeoff_alt_m must be within 1..fence_alt_max_m, got {self.takeoff_alt_m}")
@@ -151,7 +157,9 @@ class FlyOptions:
             raise ValueError(f"final_approach_shape must be a finite number >= 1, got {self.final_approach_shape!r}")
         for name in ("final_track_ki", "drag_ff_per_s"):
             value = getattr(self, name)
-            if not (math.isfinite(value) and value >= 0.0):
+            if value is None and name == "drag_ff_per_s":
+                continue
+            if not (isinstance(value, (int, float)) and math.isfinite(value) and value >= 0.0):
                 raise ValueError(f"{name} must be a finite number >= 0, got {value!r}")
         if self.law_position not in ("measured", "reference"):
             raise ValueError(f"law_position must be 'measured' or 'reference', got {self.law_position!r}")
@@ -206,7 +214,7 @@ class Bridge:
             # Sign what we send; accept unsigned only for RADIO_STATUS (as ArduPilot does).
             self.m.setup_signing(options.signing_key, sign_outgoing=True,
                                  allow_unsigned_callback=lambda _mav, msg_id: msg_id == ML.MAVLINK_MSG_ID_RADIO_STATUS)
-        self.estimator = TargetEstimator(latency_s=options.target_latency_s)
+        self.estimator = TargetEstimator(latency_s=options.target_latency_s, turn_snap_noise=options.target_turn_noise)
         self.record = FlightRecord(options.record_dir, 1.0 / (options.rate_hz * options.speedup),
                                    name=f"flight ({target.name})")
         self.record.attach(self.m)
@@ -215,8 +223,9 @@ class Bridge:
         self.uav_pos: np.ndarray | None = None
         self.uav_pos_c: np.ndarray | None = None  # uav_pos at the cycle's time (FlyOptions.uav_lead)
         self.uav_vel = np.zeros(3)
-        self.uav_time = -math.inf
-        self.uav_wall = -math.inf
+        self.uav_time = -math.inf  # when the newest LOCAL_POSITION_NED was sent (its time_boot_ms, BootClock)
+        self.uav_wall = -math.inf  # the same on the wall clock (the telemetry-to-setpoint figure starts there)
+        self.uav_clock = BootClock()
         self.heartbeat_time = -math.inf
         self.frame: LocalFrame | None = None
         self.mode = -1
@@ -232,6 +241,7 @@ class Bridge:
         self.go_arounds = 0
         self.reseeds = 0
         self.not_sent = 0
+        self.drag_per_s = self.o.drag_ff_per_s or 0.0  # read_drag() settles it at setup
         self.last_status_wall = -math.inf
         self.fence_centre = np.zeros(2)
         self.last_refusal = ""
@@ -256,7 +266,7 @@ class Bridge:
         while (msg := self.m.recv_match(blocking=False)) is not None:
             self.handle(msg, now)
         for fix in self.target.poll(now, self.frame):
-            self.estimator.update(fix.received_s, fix.north_m, fix.east_m, fix.vel_ne_mps, fix.heading_rad,
+            self.estimator.update(fix.time_s, fix.north_m, fix.east_m, fix.vel_ne_mps, fix.heading_rad,
                                   fix.age_s)
 
     def handle(self, msg: Any, now: float) -> None:
@@ -275,7 +285,8 @@ class Bridge:
             if all(math.isfinite(v) for v in values):
                 self.uav_pos = np.array(values[:3])
                 self.uav_vel = np.array(values[3:])
-                self.uav_time, self.uav_wall = now, time.monotonic()
+                self.uav_time = self.uav_clock.local(msg.time_boot_ms, now)
+                self.uav_wall = self.t0 + self.uav_time / self.o.speedup
         elif kind == "GLOBAL_POSITION_INT" and self.uav_pos is not None and self.frame is None:
             self.frame = LocalFrame.from_pair(msg.lat / 1e7, msg.lon / 1e7, self.uav_pos[0], self.uav_pos[1])
         elif kind == "COMMAND_ACK":
@@ -342,7 +353,10 @@ class Bridge:
         return ""
 
     def send(self, pos_ned: np.ndarray | None, vel_ned: np.ndarray, accel_ned: np.ndarray) -> bool:
-        """One SET_POSITION_TARGET_LOCAL_NED; never a non-finite or out-of-envelope one (False: not sent)."""
+        """One SET_POSITION_TARGET_LOCAL_NED; never a non-finite or out-of-envelope one (False: not sent).
+        The acceleration carries the airframe's linear drag at the commanded velocity (drag_ff_per_s), so the
+        autopilot's velocity-loop integrator is not left to hold it off as the velocity turns."""
+        accel_ned = accel_ned + self.drag_per_s * np.array([vel_ned[0], vel_ned[1], 0.0])
         why = self.refusal(pos_ned, vel_ned, accel_ned)
         if why:
             self.not_sent += 1
@@ -374,6 +388,7 @@ class Bridge:
             if result != ML.MAV_RESULT_ACCEPTED:
                 self.record.event(0.0, "warning", f"SET_MESSAGE_INTERVAL {msg_id} at {hz} Hz: result {result}")
         self.check_guid_timeout()
+        self.read_drag()
 
     def check_guid_timeout(self) -> None:
         """GUID_TIMEOUT is how long the autopilot keeps the last setpoint when the stream stops."""
@@ -390,6 +405,15 @@ class Bridge:
         elif value > 1.0:
             self.record.event(0.0, "warning", f"GUID_TIMEOUT is {value:g} s: a lost stream keeps the last setpoint "
                                               "that long; --set-guid-timeout 0.5 suits a 60 Hz stream")
+
+    def read_drag(self) -> None:
+        """The drag coefficient to feed forward: the user's, else EK3_DRAG_MCOEF (1/s: acceleration per m/s)."""
+        if self.o.drag_ff_per_s is not None:
+            self.drag_per_s = self.o.drag_ff_per_s
+            return
+        value = self.param("EK3_DRAG_MCOEF")
+        self.drag_per_s = value if value is not None and math.isfinite(value) and 0.0 <= value <= 1.0 else 0.0
+        self.record.event(0.0, "param", f"drag feed-forward {self.drag_per_s:g} /s (EK3_DRAG_MCOEF {value})")
 
     def take_off(self, alt_m: float) -> None:
         self.set_mode("GUIDED")
@@ -737,7 +761,18 @@ class Bridge:
                     self.o.touchdown_r_z_m / max(math.sin(cfg.theta_des), 1e-6))
         v_f = self.o.final_approach_speed_mps
         v0 = max(v_f, float(-(qd @ u)))
-        return {"u": u, "s": s0, "s0": max(s0, s_box + 1e-3), "e0": q - s0 * u, "s_box": s_box, "v0": v0,
+        s0_line = max(s0, s_box + 1e-3)
+        # The offset from the line starts with the UAV's own offset e0 and its rate across the line (so the plan
+        # begins at the measured relative position and velocity, not with a step in velocity):
+        # offset(x) = A x^n + B x^(n+1), offset(1) = e0, d offset/dx (1) = d0.
+        e0 = q - s0 * u
+        d0 = -(qd - (qd @ u) * u) * (s0_line - s_box) / v0
+        n = self.o.final_approach_shape
+        cap = (n + 1) * float(np.linalg.norm(e0))  # a slow closing speed: match no more than keeps the plan near e0
+        if np.linalg.norm(d0) > cap:
+            d0 *= cap / float(np.linalg.norm(d0))
+        b = d0 - n * e0
+        return {"u": u, "s": s0, "s0": s0_line, "e0": e0, "A": e0 - b, "B": b, "s_box": s_box, "v0": v0,
                 "v_f": v_f, "z": np.zeros(3)}
 
     def final_step(self, final: dict[str, Any], est: TargetEstimate, dt: float
@@ -746,7 +781,7 @@ class Bridge:
         along the line with s_dot = -v(s), v falling linearly from v0 at s0 to v_f at the box and v_f after it, the
         offset from the line shrinking as ((s - s_box) / (s0 - s_box))^2 to none at the box; in the deck's frame,
         so the feed-forward carries the deck's velocity, acceleration and turn (Coriolis and centripetal terms)."""
-        u, s0, s_box, v0, v_f, e0 = (final[k] for k in ("u", "s0", "s_box", "v0", "v_f", "e0"))
+        u, s0, s_box, v0, v_f = (final[k] for k in ("u", "s0", "s_box", "v0", "v_f"))
         k = (v0 - v_f) / (s0 - s_box)
 
         def speed(s: float) -> tuple[float, float]:  # v(s) and dv/ds
@@ -762,12 +797,13 @@ class Bridge:
         x_dot = s_dot / (s0 - s_box) if s > s_box else 0.0
         x_ddot = s_ddot / (s0 - s_box) if s > s_box else 0.0
         n = self.o.final_approach_shape
-        xn = x ** n
-        xn1 = n * x ** (n - 1)
-        xn2 = n * (n - 1) * x ** (n - 2) if x > 0 else 0.0
-        q = s * u + e0 * xn
-        qd = s_dot * u + e0 * xn1 * x_dot
-        qdd = s_ddot * u + e0 * (xn2 * x_dot * x_dot + xn1 * x_ddot)
+        a_off, b_off = final["A"], final["B"]
+        off = a_off * x ** n + b_off * x ** (n + 1)
+        off1 = a_off * n * x ** (n - 1) + b_off * (n + 1) * x ** n
+        off2 = (a_off * n * (n - 1) * x ** (n - 2) if x > 0 else 0.0) + b_off * (n + 1) * n * x ** (n - 1)
+        q = s * u + off
+        qd = s_dot * u + off1 * x_dot
+        qdd = s_ddot * u + off2 * x_dot * x_dot + off1 * x_ddot
         rot, deck, deck_vel, deck_acc = self._deck_frame(est)
         w, wd = est.alpha_t_dot, est.alpha_t_ddot
 
@@ -787,7 +823,7 @@ class Bridge:
         z_ned = np.array([*(rot @ z[:2]), z[2]])
         z_dot = np.array([*(rot @ (ki * e_deck[:2] + w * perp(z))), ki * e_deck[2]])
         z_acc = np.array([*(rot @ (wd * perp(z) - w * w * z[:2])), 0.0])
-        return pos + z_ned, vel + z_dot, acc + z_acc + self.o.drag_ff_per_s * vel
+        return pos + z_ned, vel + z_dot, acc + z_acc
 
     def reengage(self, elapsed: float, kind: str, why: str) -> tuple[lg.Guidance, _Reference, None]:
         """A fresh guidance, reference and final approach from the state the vehicle is in now (after an outage or a

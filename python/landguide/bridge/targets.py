@@ -56,16 +56,44 @@ def onboard_heartbeat(link: Any) -> None:
                             mavutil.mavlink.MAV_STATE_ACTIVE)
 
 
+class BootClock:
+    """One MAVLink system's clock (time_boot_ms) on the bridge's: sample times, not reception times.
+
+    The bridge takes its messages once a cycle, so a reception time is late by up to a period (16.7 ms: 5 cm at
+    3 m/s). The offset between the two clocks is the least (received - sent) seen: the link's shortest delay, which
+    stays in the result (microseconds on UDP, about a millisecond on a serial link; target_latency_s adds what is
+    known beyond it). It may creep up by drift_per_s (clock drift between the two) and starts again when the
+    system's clock goes back (a reboot)."""
+
+    def __init__(self, drift_per_s: float = 1e-4) -> None:
+        self.drift_per_s = drift_per_s
+        self.offset_s: float | None = None
+        self.offset_at_s = 0.0  # the system's time when the offset was last lowered
+        self.last_s = -math.inf
+
+    def local(self, boot_ms: float, received_s: float) -> float:
+        """The bridge-clock time of a sample the system stamped boot_ms (never later than its reception)."""
+        sent_s = boot_ms / 1000.0
+        if sent_s < self.last_s - 1.0:  # the system rebooted
+            self.offset_s = None
+        self.last_s = sent_s
+        seen = received_s - sent_s
+        if self.offset_s is None or seen < self.offset_s + self.drift_per_s * (sent_s - self.offset_at_s):
+            self.offset_s, self.offset_at_s = seen, sent_s
+        offset = self.offset_s + self.drift_per_s * (sent_s - self.offset_at_s)
+        return min(sent_s + offset, received_s)
+
+
 @dataclass(frozen=True)
 class TargetFix:
     """One report of the ground vehicle, in local NED: position (m), maybe velocity (m/s) and heading (rad)."""
 
-    received_s: float
+    time_s: float  # on the bridge's clock: when it was sent (boot-time stamps) or received
     north_m: float
     east_m: float
     vel_ne_mps: tuple[float, float] | None = None
     heading_rad: float | None = None
-    age_s: float | None = None  # how old the fix was when it arrived; None: the estimator's configured latency
+    age_s: float | None = None  # how old the fix was at time_s; None: the estimator's configured latency
 
 
 class TargetSource:
@@ -104,6 +132,7 @@ class MavlinkTarget(TargetSource):
         self.name = f"mavlink sysid {sysid}" + (f" on {connect}" if connect else "")
         self.pending: list[TargetFix] = []
         self.follow_target_seen = False
+        self.clock = BootClock()
         self.link = (mavutil.mavlink_connection(connect, source_system=source_system,
                                                 source_component=source_component, autoreconnect=True)
                      if connect else None)
@@ -125,11 +154,12 @@ class MavlinkTarget(TargetSource):
                 return
             n, e = frame.to_local(msg.lat / 1e7, msg.lon / 1e7)
             vel = (float(msg.vel[0]), float(msg.vel[1])) if msg.est_capabilities & 2 else None
-            self.pending.append(TargetFix(now_s, n, e, vel, None))
+            self.pending.append(TargetFix(self.clock.local(msg.timestamp, now_s), n, e, vel, None))
         elif not self.follow_target_seen:  # FOLLOW_TARGET, when it comes, is the richer source
             n, e = frame.to_local(msg.lat / 1e7, msg.lon / 1e7)
             heading = math.radians(msg.hdg / 100.0) if msg.hdg != 65535 else None
-            self.pending.append(TargetFix(now_s, n, e, (msg.vx / 100.0, msg.vy / 100.0), heading))
+            self.pending.append(TargetFix(self.clock.local(msg.time_boot_ms, now_s), n, e,
+                                          (msg.vx / 100.0, msg.vy / 100.0), heading))
 
     def poll(self, now_s: float, frame: LocalFrame | None) -> list[TargetFix]:
         if self.link is not None:
