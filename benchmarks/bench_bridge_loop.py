@@ -3,7 +3,8 @@ latency and CPU share of one core, from the flight record's loop_timing.
 
 firmware_sim runs beside it (its own process, as an autopilot would be) with a stationary ground vehicle far away, so
 the guidance runs its whole pipeline (telemetry in, estimator, law, integrator, setpoint out) for the full duration;
-the flight ends on its time limit.
+the flight ends on its time limit. benchmarks/stall_monitor.py runs beside both, a bare sleep loop at the same rate:
+the machine's own stalls, so that each missed cycle of the bridge's is told apart as the machine's or the loop's.
 
     python benchmarks/bench_bridge_loop.py --minutes 10 --out benchmarks/results/bridge_loop.json
 """
@@ -12,8 +13,10 @@ from __future__ import annotations
 
 import argparse
 import json
+import os
 import pathlib
 import platform
+import signal
 import subprocess
 import sys
 import tempfile
@@ -23,6 +26,8 @@ from landguide import scenarios
 from landguide.bridge.fly import Bridge, FlyOptions
 
 ROOT = pathlib.Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(ROOT / "benchmarks"))
+from stall_monitor import overlapping  # noqa: E402
 
 
 def main() -> int:
@@ -31,6 +36,10 @@ def main() -> int:
     p.add_argument("--rate", type=float, default=60.0)
     p.add_argument("--out", default=None, help="write the figures as JSON here")
     a = p.parse_args()
+    handle, stalls_file = tempfile.mkstemp(suffix=".json")
+    os.close(handle)
+    monitor = subprocess.Popen([sys.executable, str(ROOT / "benchmarks" / "stall_monitor.py"), "--rate", str(a.rate),
+                                "--seconds", str(a.minutes * 60.0 + 120.0), "--out", stalls_file])
     sim = subprocess.Popen([sys.executable, "-m", "firmware_sim", "--tcp", "127.0.0.1:0", "--ekf-delay-s", "2",
                             "--target", "paper-sitl-stationary", "--target-offset-m", "4000,0"],
                            cwd=ROOT, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
@@ -52,10 +61,21 @@ def main() -> int:
         sim.wait()
         if sim.stdout is not None:
             sim.stdout.close()
+        monitor.send_signal(signal.SIGTERM)
+        monitor.wait()
+    machine = json.loads(pathlib.Path(stalls_file).read_text())
+    pathlib.Path(stalls_file).unlink()
+    stalls = [tuple(s) for s in machine["stalls"]]
+    missed = bridge.record.timing.missed
     timing = result.summary["loop_timing"]
     out = {"date": time.strftime("%Y-%m-%d"), "machine": f"{platform.machine()} {platform.processor()} "
            f"{platform.system()} {platform.release()}, python {platform.python_version()}",
-           "minutes": a.minutes, "rate_hz": a.rate, "reason": result.reason, **timing}
+           "minutes": a.minutes, "rate_hz": a.rate, "reason": result.reason, **timing,
+           "machine_floor": {"cycles": machine["cycles"],
+                             "missed_cycles": sum(late > 1.0 / a.rate for _, late in stalls),
+                             "late_max_ms": 1e3 * max((late for _, late in stalls), default=0.0)},
+           "missed_cycles_in_machine_stalls": sum(overlapping(m, stalls) for m in missed),
+           "missed_cycles_of_the_loop": sum(not overlapping(m, stalls) for m in missed)}
     print(json.dumps(out, indent=2))
     if a.out:
         pathlib.Path(a.out).parent.mkdir(parents=True, exist_ok=True)

@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import json
 import math
+import pathlib
 import signal
 import subprocess
 import sys
@@ -12,6 +13,10 @@ import time
 
 from landguide import scenarios
 from landguide.bridge.fly import Bridge, FlyOptions
+
+ROOT = pathlib.Path(__file__).resolve().parents[2]
+sys.path.insert(0, str(ROOT / "benchmarks"))
+from stall_monitor import overlapping  # noqa: E402
 
 CLI = [sys.executable, "-m", "landguide.cli"]
 
@@ -61,19 +66,35 @@ def test_ctrl_c_brakes_and_hands_back(firmware_sim, tmp_path) -> None:  # type: 
 
 
 def test_real_time_loop_rate_and_jitter(firmware_sim, tmp_path) -> None:  # type: ignore[no-untyped-def]
-    """Speedup 1: the loop holds 60 Hz with a p99 period error under 2 ms and no cycle late by a whole period."""
-    sim = firmware_sim("--target", "paper-sitl-stationary", "--target-offset-m", "20,0", speedup=1.0)
-    config = scenarios.builtin("paper-sitl-stationary").config.guidance
-    o = FlyOptions(connect=sim.url, takeoff_alt_m=8.0, config=config, record_dir=str(tmp_path), figures=False,
-                   timeout_s=20.0)
-    bridge = Bridge(o)
+    """Speedup 1: the loop holds 60 Hz with a p99 period error under 2 ms, and no cycle is late by a whole period
+    unless the machine itself stalled then. A bare sleep loop runs beside the flight in its own process
+    (benchmarks/stall_monitor.py); a missed cycle of the bridge's must fall inside one of its stalls (this machine
+    stalls every process at once now and then: 4 missed cycles in 5 minutes for the bare loop alone)."""
+    stalls_file = tmp_path / "stalls.json"
+    monitor = subprocess.Popen([sys.executable, str(ROOT / "benchmarks" / "stall_monitor.py"), "--seconds", "120",
+                                "--out", str(stalls_file)], stdout=subprocess.PIPE, text=True)
     try:
-        result = bridge.fly()
+        assert monitor.stdout is not None and monitor.stdout.readline().startswith("stall_monitor: running")
+        sim = firmware_sim("--target", "paper-sitl-stationary", "--target-offset-m", "20,0", speedup=1.0)
+        config = scenarios.builtin("paper-sitl-stationary").config.guidance
+        o = FlyOptions(connect=sim.url, takeoff_alt_m=8.0, config=config, record_dir=str(tmp_path / "record"),
+                       figures=False, timeout_s=20.0)
+        bridge = Bridge(o)
+        try:
+            result = bridge.fly()
+        finally:
+            bridge.close()
     finally:
-        bridge.close()
+        monitor.send_signal(signal.SIGTERM)
+        monitor.wait(timeout=10)
+        assert monitor.stdout is not None
+        monitor.stdout.close()
+    machine_stalls = [tuple(s) for s in json.loads(stalls_file.read_text())["stalls"]]
     t = result.summary["loop_timing"]
     assert t["cycles"] > 900, result.reason
     assert math.isclose(t["period_p50_ms"], 1000 / 60, abs_tol=0.5)
     assert t["period_error_p99_ms"] < 2.0
-    assert t["missed_cycles"] == 0 and t["late_max_ms"] < 1000 / 60
+    own_misses = [m for m in bridge.record.timing.missed if not overlapping(m, machine_stalls)]
+    assert not own_misses, (own_misses, machine_stalls)
+    assert t["missed_cycles"] <= 3, t["missed_at"]  # a machine that stalls more than this is no test of the loop
     assert t["cpu_share_of_one_core"] < 0.25

@@ -73,10 +73,13 @@ def test_long_link_loss_ends_the_flight_and_the_autopilot_stops_the_vehicle(fly)
     flight = fly("paper-sitl-straight", faults=((FAULT_T_S, {"cmd": "link_outage", "duration_s": 60}),),
                  reconnect_timeout_s=8.0)
     assert not flight.result.landed and "link lost" in flight.result.reason
-    s = flight.final_state
-    # GUID_TIMEOUT (3 s) after the last setpoint, Copter's pos-vel-accel controller holds its last position.
+    # Copter's pos-vel-accel controller moves its target on along the last velocity and acceleration for GUID_TIMEOUT
+    # (3 s), then zeroes them and holds the position it reached: the vehicle comes to a stop there, in GUIDED.
+    deadline = time.monotonic() + 10.0  # wall seconds: 30 simulated at the tests' speedup
+    while np.linalg.norm((s := flight.sim.state())["vel_ned"]) > 0.2 and time.monotonic() < deadline:
+        time.sleep(0.1)
     assert s["mode_name"] == "GUIDED" and s["armed"]
-    assert np.linalg.norm(s["vel_ned"]) < 0.5 and -s["pos_ned"][2] > 3.0
+    assert np.linalg.norm(s["vel_ned"]) < 0.2 and -s["pos_ned"][2] > 3.0
 
 
 def test_a_pilot_mode_change_releases_control_at_once_and_for_good(fly) -> None:  # type: ignore[no-untyped-def]

@@ -1,13 +1,14 @@
 """The bridge lands on each of the paper's four target kinds against firmware_sim, from the paper's
 software-in-the-loop start (Table 3: 20 m away, 20 m up), with the ground vehicle's telemetry at 5 Hz, over TCP,
-a serial pseudo-terminal and UDP. Touchdown is judged on the measured state when the UAV enters the touchdown box
-(r_xy < 0.3 m, |r_z| < 0.3 m), as the simulator judges it.
+a serial pseudo-terminal and UDP, to the bridge issue's touchdown conditions:
 
-Not yet the bridge issue's figures (0.3 m/s, 5 deg at the box): against firmware_sim's autopilot model the bridge
-reliably gets a landing on the deck within 0.3 m of its centre at under 0.5 m/s relative (0.10-0.40 m/s measured),
-approach angles within 12 deg at r_xy = 1 m (0-8 deg measured) and within 20 deg at the box, where a few centimetres
-of the position loop's tracking error are already several degrees (2-17 deg measured on the sinusoidal vehicle).
-These are the bounds asserted; the README's bridge section and the issue's note say what is left."""
+- judged by the bridge on its measured state when the UAV enters the touchdown box (r_xy < 0.3 m, |r_z| < 0.3 m),
+  as the simulator judges it: relative speed within 0.3 m/s (vertical included), approach azimuth and elevation
+  within 5 deg of (zeta_des, theta_des) (measured: within 2.6 and 0.8 deg, 0.20-0.22 m/s, 0.14 m/s vertical);
+- judged on firmware_sim's truth after the disarm, the UAV riding the deck: within 0.3 m of the deck's centre.
+
+At r_xy = 1 m the angles are looser (12 deg): the final approach is still flying out its start's offset from the
+line there (6 deg on the stationary pad)."""
 
 from __future__ import annotations
 
@@ -18,10 +19,11 @@ import pytest
 from landguide import scenarios
 
 KINDS = ["paper-sitl-stationary", "paper-sitl-straight", "paper-sitl-circle", "paper-sitl-sinusoid"]
-MAX_SPEED_MPS = 0.5
+MAX_SPEED_MPS = 0.3
 MAX_VERTICAL_SPEED_MPS = 0.3
 MAX_ANGLE_AT_1M_RAD = math.radians(12.0)
-MAX_ANGLE_AT_BOX_RAD = math.radians(20.0)
+MAX_ANGLE_AT_BOX_RAD = math.radians(5.0)
+MAX_OFFSET_ON_DECK_M = 0.3
 
 
 def assert_touchdown(flight, target: str) -> None:  # type: ignore[no-untyped-def]
@@ -35,8 +37,11 @@ def assert_touchdown(flight, target: str) -> None:  # type: ignore[no-untyped-de
     assert abs(s["theta_at_1m_rad"] - theta_des) < MAX_ANGLE_AT_1M_RAD, math.degrees(s["theta_at_1m_rad"])
     assert abs(s["zeta_error_rad"]) < MAX_ANGLE_AT_BOX_RAD, math.degrees(s["zeta_error_rad"])
     assert abs(s["theta_rad"] - theta_des) < MAX_ANGLE_AT_BOX_RAD, math.degrees(s["theta_rad"])
-    # On the deck and disarmed afterwards, riding with the vehicle.
-    assert not flight.final_state["armed"] and flight.final_state["on_ground"]
+    # On the deck and disarmed afterwards, riding with the vehicle, near its centre (firmware_sim's truth).
+    state = flight.final_state
+    assert not state["armed"] and state["on_ground"]
+    offset = math.dist(state["pos_ned"][:2], state["ship_pos_ned"][:2])
+    assert offset < MAX_OFFSET_ON_DECK_M, offset
 
 
 @pytest.mark.parametrize("target", KINDS)

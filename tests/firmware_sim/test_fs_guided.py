@@ -193,6 +193,30 @@ def test_position_target_local_ned_echo(hover, consts):
     assert abs(pt.y - target[1]) < 0.1 and abs(pt.z - target[2]) < 0.1
 
 
+def test_position_velocity_target_moves_on_between_updates(hover, consts):
+    """As Copter's AC_PosControl::input_pos_vel_accel_xy/_z, which advance the guided targets they are given: one
+    position + velocity + acceleration setpoint, then none (within GUID_TIMEOUT), and the target moves on along its
+    velocity and acceleration, and the vehicle with it."""
+    sim = hover
+    sim.request(85, 20)
+    p = sim.must("LOCAL_POSITION_NED")
+    start = (p.x, p.y, p.z)
+    mask_pos_vel_acc = consts.MASK_POS_VEL & ~0b000111000000  # the acceleration too
+    sim.setpoint(1, mask_pos_vel_acc, pos=start, vel=(2.0, 0.0, 0.0), acc=(0.0, 0.5, 0.0))
+    first = sim.wait("POSITION_TARGET_LOCAL_NED", 1.0)
+    assert first is not None
+    sim.run(2.0)
+    last = sim.wait("POSITION_TARGET_LOCAL_NED", 1.0)
+    assert last is not None
+    dt = (last.time_boot_ms - first.time_boot_ms) / 1000.0
+    assert dt > 1.5
+    assert abs((last.x - first.x) - 2.0 * dt) < 0.1, (last.x - first.x, dt)
+    assert abs((last.y - first.y) - (first.vy * dt + 0.25 * dt * dt)) < 0.1, (last.y - first.y, first.vy, dt)
+    assert abs(last.vy - first.vy - 0.5 * dt) < 0.05 and abs(last.vx - 2.0) < 0.01, (last.vx, last.vy, first.vy)
+    v = sim.state()["vel_ned"]
+    assert v[0] > 1.5, v
+
+
 def test_yaw_follows_travel_direction_when_ignored(hover, consts):
     sim = hover
     step_response(sim, 1, consts.MASK_VEL, (0.0, 2.0, 0.0), 6.0)

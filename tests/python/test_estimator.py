@@ -73,6 +73,15 @@ def test_filter_beats_the_papers_finite_differences_on_the_sinusoid() -> None:
     assert ekf["alpha_t_dot"] < 0.12 and ekf["alpha_t_ddot"] < 0.25  # rad/s, rad/s^2 (the manoeuvre: 0.52, 0.41)
 
 
+def test_turn_jerk_state_follows_a_weaving_vehicle_on_a_clean_feed() -> None:
+    """A clean 5 Hz feed (SITL's ship, firmware_sim, RTK): what the final approach's feed-forward rests on. The
+    constant-turn-acceleration model this replaced (omega_dot a random walk) got alpha_t_dot 0.042 rad/s,
+    alpha_t_ddot 0.158 rad/s^2 and 11 mm here (seed 1); this one 0.013, 0.068 and 3 mm."""
+    samples, truth = telemetry(SINUSOID, 60.0, 5.0, np.random.default_rng(1), 0.0, 0.0, 0.0)
+    ekf = fly(TargetEstimator(), samples, truth, 0.0)
+    assert ekf["alpha_t_dot"] < 0.02 and ekf["alpha_t_ddot"] < 0.09 and ekf["position"] < 0.005, ekf
+
+
 def test_latency_is_compensated() -> None:
     circle = lg.TargetMotion(kind=lg.MotionKind.ConstantTurn, speed_mps=3.0, turn_rate_rads=0.1)
     samples, truth = telemetry(circle, 40.0, 5.0, np.random.default_rng(2), 0.0, 0.0, 0.0)

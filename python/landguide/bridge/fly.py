@@ -525,6 +525,8 @@ class Bridge:
             if last_wall is not None:
                 self.record.timing.periods_s.append(wall - last_wall)
             self.record.timing.late_s.append(max(late_s, 0.0))
+            if late_s > period / o.speedup:
+                self.record.timing.missed.append((wall - late_s, late_s))
             last_wall = wall
             dt = t - t_prev
             t_prev = t
@@ -839,16 +841,27 @@ class Bridge:
         return "go_around", self.o.go_around_climb_m
 
     def finish_step(self, t: float, dt: float, est: TargetEstimate, finish: dict[str, Any]) -> FlightResult | None:
-        """Match the deck: hold the offset from its centre in the deck's frame, descend, disarm on contact."""
+        """Match the deck and go down to its centre: the offset from the centre (in the deck's frame) shrinks with the
+        height, so the UAV keeps on along its approach line to the centre; disarm on contact."""
         assert self.uav_pos is not None
         rot, deck, deck_vel, deck_acc = self._deck_frame(est)
+        w, wd = est.alpha_t_dot, est.alpha_t_ddot
+        rate = self.o.finish_descent_mps
         if "offset" not in finish:
             finish["offset"] = rot.T @ (self.uav_pos[:2] - deck[:2])
-            finish["down"] = float(self.uav_pos[2])
-        finish["down"] = min(finish["down"] + self.o.finish_descent_mps * dt, 0.5)
-        pos = np.array([*(deck[:2] + rot @ finish["offset"]), finish["down"]])
-        vel = deck_vel + np.array([0.0, 0.0, self.o.finish_descent_mps])
-        self.send(pos, vel, deck_acc)
+            finish["down0"] = finish["down"] = min(float(self.uav_pos[2]), -0.05)
+        finish["down"] = min(finish["down"] + rate * dt, 0.5)
+        shrinking = finish["down"] < 0.0
+        off = finish["offset"] * (finish["down"] / finish["down0"] if shrinking else 0.0)
+        off_dot = finish["offset"] * (rate / finish["down0"]) if shrinking else np.zeros(2)
+
+        def perp(a: np.ndarray) -> np.ndarray:
+            return np.array([-a[1], a[0]])
+
+        pos = np.array([*(deck[:2] + rot @ off), finish["down"]])
+        vel = deck_vel + np.array([*(rot @ (off_dot + w * perp(off))), rate])
+        acc = deck_acc + np.array([*(rot @ (2 * w * perp(off_dot) + wd * perp(off) - w * w * off)), 0.0])
+        self.send(pos, vel, acc)
         if -self.uav_pos[2] < 0.05 and abs(self.uav_vel[2]) < 0.2:
             # Contact: the autopilot's own landing detector would take seconds while the deck moves; disarm now.
             self.command(ML.MAV_CMD_COMPONENT_ARM_DISARM, 0, FORCE_DISARM)

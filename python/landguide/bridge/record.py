@@ -54,6 +54,7 @@ class LoopTiming:
     periods_s: list[float] = field(default_factory=list)
     late_s: list[float] = field(default_factory=list)
     telemetry_to_setpoint_s: list[float] = field(default_factory=list)
+    missed: list[tuple[float, float]] = field(default_factory=list)  # (deadline on time.monotonic, late), wall s
     cpu_start_s: float = field(default_factory=time.process_time)
     wall_start_s: float = field(default_factory=time.monotonic)
 
@@ -71,6 +72,8 @@ class LoopTiming:
             "late_p99_ms": _ms(late, 99),
             "late_max_ms": _ms(late),
             "missed_cycles": int(np.sum(late > self.nominal_period_s)),
+            # when (s after the record opened) and by how much (ms) each missed cycle was late: the first 100
+            "missed_at": [[round(d - self.wall_start_s, 3), round(1e3 * lt, 2)] for d, lt in self.missed[:100]],
             "telemetry_to_setpoint_p50_ms": _ms(self.telemetry_to_setpoint_s, 50),
             "telemetry_to_setpoint_p99_ms": _ms(self.telemetry_to_setpoint_s, 99),
             "cpu_share_of_one_core": (time.process_time() - self.cpu_start_s) / wall if wall > 0 else None,

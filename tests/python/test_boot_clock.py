@@ -1,0 +1,44 @@
+"""BootClock: a MAVLink system's time_boot_ms on the bridge's clock, so that a message read a cycle late keeps the
+time it was sent."""
+
+from __future__ import annotations
+
+import numpy as np
+
+from landguide.bridge.targets import BootClock
+
+
+def test_messages_read_late_keep_their_send_time() -> None:
+    # Sent at about 50 Hz, 1-4 ms on the link, read only at the next 60 Hz cycle: reception times are late by up to 20 ms.
+    rng = np.random.default_rng(0)
+    clock = BootClock()
+    offset_s, delay_s = 1000.0, 0.001  # the bridge's clock reads 1000 s when the system's reads 0
+    errors, read_late = [], []
+    for k in range(1000):
+        sent = 0.02 * k + rng.uniform(0.0, 0.002)  # the autopilot's scheduler: its 50 Hz is not exact
+        arrival = offset_s + sent + delay_s + rng.uniform(0.0, 0.003)
+        read = (np.floor(arrival * 60.0) + 1.0) / 60.0  # the next cycle's drain
+        stamped = clock.local(sent * 1000.0, read)
+        assert stamped <= read
+        errors.append(stamped - (offset_s + sent))
+        read_late.append(read - (offset_s + sent))
+    # Once one message has come in just before a cycle: the link's delay plus what the offset may creep up (100 ppm
+    # since the least delay was last seen, for clock drift) stays in, a millisecond or two.
+    settled = np.array(errors[100:])
+    assert np.all(settled >= 0.0) and settled.max() < delay_s + 0.002, (settled.min(), settled.max())
+    assert max(read_late) > 0.015  # what stamping by the reading cycle would have cost
+
+
+def test_clock_drift_is_followed_and_a_reboot_restarts_it() -> None:
+    clock = BootClock(drift_per_s=1e-4)
+    # The system's clock runs 50 ppm slow: the offset grows 50 us a second; the least delay would lag it for ever.
+    for k in range(6000):
+        sent = 0.1 * k
+        received = 10.0 + sent * (1 + 5e-5) + 0.002
+        stamped = clock.local(sent * 1000.0, received)
+    assert abs(stamped - (received - 0.002)) < 0.002
+    # A reboot: time_boot_ms starts again from 0, the offset with it.
+    stamped = clock.local(100.0, received + 1.0)
+    assert abs(stamped - (received + 1.0)) < 1e-9
+    stamped = clock.local(120.0, received + 1.02)
+    assert abs(stamped - (received + 1.02)) < 1e-9
