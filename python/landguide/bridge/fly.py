@@ -55,6 +55,19 @@ class BridgeError(RuntimeError):
     """The flight cannot start or go on (no heartbeat, arming refused, a parameter not confirmed, ...)."""
 
 
+def _perp(a: np.ndarray) -> np.ndarray:
+    """J a: a vector's horizontal part turned 90 deg (w J a is w x a for a turn at rate w about the down axis)."""
+    return np.array([-a[1], a[0]])
+
+
+def _turning_frame_to_ned(rot: np.ndarray, w: float, w_dot: float, q: np.ndarray, q_dot: np.ndarray,
+                          q_ddot: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """A horizontal point's position, velocity and acceleration in a frame turning at w (rot: that frame to NED),
+    seen in NED relative to the frame's origin: R q, R (q' + w J q), R (q'' + 2 w J q' + w' J q - w^2 q)."""
+    return (rot @ q, rot @ (q_dot + w * _perp(q)),
+            rot @ (q_ddot + 2 * w * _perp(q_dot) + w_dot * _perp(q) - w * w * q))
+
+
 @dataclass
 class FlyOptions:
     connect: str = "tcp:127.0.0.1:5760"
@@ -86,10 +99,10 @@ class FlyOptions:
     # the airframe's linear (rotor momentum) drag, 1/s, fed forward in every setpoint's acceleration; None: read
     # the autopilot's EK3_DRAG_MCOEF (the same coefficient, set for EKF3's wind estimation; 0 when unset)
     drag_ff_per_s: float | None = None
-    # the UAV's measured position brought to the cycle's time (+ velocity x telemetry age), as the target's estimate
-    # is, so the relative position compares the two at one instant (LOCAL_POSITION_NED at 50 Hz, a 60 Hz loop:
-    # the age runs 0-20 ms, 0-6 cm at 3 m/s, degrees at the box); used by the law, the final approach, the box and
-    # the summary (whose raw_* fields keep the un-extrapolated values)
+    # the UAV's measured position brought to the cycle's time (+ velocity x telemetry age, the age from the message's
+    # time_boot_ms), as the target's estimate is, so the relative position compares the two at one instant
+    # (LOCAL_POSITION_NED at 50 Hz read by a 60 Hz loop: the age runs 0-37 ms, up to 11 cm at 3 m/s, degrees at the
+    # box); used by the law, the final approach, the box and the summary (whose raw_* fields keep the raw values)
     uav_lead: bool = True
     # touchdown and the finish
     touchdown_r_xy_m: float = 0.3
@@ -781,7 +794,8 @@ class Bridge:
                    ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """One cycle of the final approach: the position, velocity and acceleration (NED) of a point that moves
         along the line with s_dot = -v(s), v falling linearly from v0 at s0 to v_f at the box and v_f after it, the
-        offset from the line shrinking as ((s - s_box) / (s0 - s_box))^2 to none at the box; in the deck's frame,
+        offset from the line shrinking as A x^n + B x^(n+1), x = (s - s_box) / (s0 - s_box), to none at the box
+        (final_start chose A and B); in the deck's frame,
         so the feed-forward carries the deck's velocity, acceleration and turn (Coriolis and centripetal terms)."""
         u, s0, s_box, v0, v_f = (final[k] for k in ("u", "s0", "s_box", "v0", "v_f"))
         k = (v0 - v_f) / (s0 - s_box)
@@ -809,12 +823,8 @@ class Bridge:
         rot, deck, deck_vel, deck_acc = self._deck_frame(est)
         w, wd = est.alpha_t_dot, est.alpha_t_ddot
 
-        def perp(a: np.ndarray) -> np.ndarray:  # J a: the horizontal part turned 90 deg (w x a for a turn about z)
-            return np.array([-a[1], a[0]])
-
-        pos = deck + np.array([*(rot @ q[:2]), q[2]])
-        vel = deck_vel + np.array([*(rot @ (qd[:2] + w * perp(q))), qd[2]])
-        acc = deck_acc + np.array([*(rot @ (qdd[:2] + 2 * w * perp(qd) + wd * perp(q) - w * w * q[:2])), qdd[2]])
+        p, v, a = _turning_frame_to_ned(rot, w, wd, q[:2], qd[:2], qdd[:2])
+        pos, vel, acc = deck + [*p, q[2]], deck_vel + [*v, qd[2]], deck_acc + [*a, qdd[2]]
         assert self.uav_pos is not None
         # The outer integral loop, in the deck's frame: the offset the autopilot leaves while it rides with the deck
         # (drag at the deck's speed, its velocity loop's lag) is steady there, not in NED where it turns with the deck.
@@ -823,8 +833,8 @@ class Bridge:
         e_deck = np.array([*(rot.T @ err[:2]), err[2]])
         z = final["z"] = final["z"] + ki * e_deck * dt
         z_ned = np.array([*(rot @ z[:2]), z[2]])
-        z_dot = np.array([*(rot @ (ki * e_deck[:2] + w * perp(z))), ki * e_deck[2]])
-        z_acc = np.array([*(rot @ (wd * perp(z) - w * w * z[:2])), 0.0])
+        z_dot = np.array([*(rot @ (ki * e_deck[:2] + w * _perp(z))), ki * e_deck[2]])
+        z_acc = np.array([*(rot @ (wd * _perp(z) - w * w * z[:2])), 0.0])
         return pos + z_ned, vel + z_dot, acc + z_acc
 
     def reengage(self, elapsed: float, kind: str, why: str) -> tuple[lg.Guidance, _Reference, None]:
@@ -855,12 +865,8 @@ class Bridge:
         off = finish["offset"] * (finish["down"] / finish["down0"] if shrinking else 0.0)
         off_dot = finish["offset"] * (rate / finish["down0"]) if shrinking else np.zeros(2)
 
-        def perp(a: np.ndarray) -> np.ndarray:
-            return np.array([-a[1], a[0]])
-
-        pos = np.array([*(deck[:2] + rot @ off), finish["down"]])
-        vel = deck_vel + np.array([*(rot @ (off_dot + w * perp(off))), rate])
-        acc = deck_acc + np.array([*(rot @ (2 * w * perp(off_dot) + wd * perp(off) - w * w * off)), 0.0])
+        p, v, a = _turning_frame_to_ned(rot, w, wd, off, off_dot, np.zeros(2))
+        pos, vel, acc = deck + [*p, finish["down"]], deck_vel + [*v, rate], deck_acc + [*a, 0.0]
         self.send(pos, vel, acc)
         if -self.uav_pos[2] < 0.05 and abs(self.uav_vel[2]) < 0.2:
             # Contact: the autopilot's own landing detector would take seconds while the deck moves; disarm now.
