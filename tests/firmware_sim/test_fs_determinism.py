@@ -1,12 +1,17 @@
 """Two runs with the same seed and the same scripted input (at the same simulated times) fly the same
-trajectory."""
+trajectory.
+
+The script sends its input when it sees the simulated time cross a mark, so an input lands late by however long the
+client was held up, times the speedup. This machine stalls every process for 20-40 ms now and then: at speedup 4 that
+was 0.16 s of simulated time, and one run in many differed by 0.53 m. At speedup 1 the same stall shifts an input by
+20-40 ms, under 0.1 m at the script's 2.2 m/s."""
 
 from __future__ import annotations
 
 import bisect
 import math
 
-SPEEDUP = 4.0
+SPEEDUP = 1.0
 END_S = 20.0
 
 

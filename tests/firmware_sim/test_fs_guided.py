@@ -142,7 +142,10 @@ def stop_profile(sim, consts, after_s):
     sim.run(3.0, tick=tick, tick_s=0.1)
     t_last = sent[-1]
     got = sim.collect(after_s)
-    return [(t - t_last, math.hypot(m.vx, m.vy), m.vx) for t, m in got if m.get_type() == "LOCAL_POSITION_NED"]
+    # Each sample at the simulated time firmware_sim stamped it (time_boot_ms; no reboot here, so it is t_s), not when
+    # this client read it: a stall of the client's, times the speedup, would shift the reading by tenths of a second.
+    return [(m.time_boot_ms / 1000.0 - t_last, math.hypot(m.vx, m.vy), m.vx) for _, m in got
+            if m.get_type() == "LOCAL_POSITION_NED"]
 
 
 def brake_time(prof):

@@ -42,3 +42,10 @@ def test_clock_drift_is_followed_and_a_reboot_restarts_it() -> None:
     assert abs(stamped - (received + 1.0)) < 1e-9
     stamped = clock.local(120.0, received + 1.02)
     assert abs(stamped - (received + 1.02)) < 1e-9
+
+
+def test_a_stamp_that_does_not_advance_gives_the_reception_time() -> None:
+    clock = BootClock()
+    assert clock.local(0.0, 5.0) == 5.0
+    assert clock.local(0.0, 5.2) == 5.2  # a sender that always stamps 0: its fixes still move on in time
+    assert clock.local(0.0, 5.4) == 5.4

@@ -63,7 +63,7 @@ class BootClock:
     3 m/s). The offset between the two clocks is the least (received - sent) seen: the link's shortest delay, which
     stays in the result (microseconds on UDP, about a millisecond on a serial link; target_latency_s adds what is
     known beyond it). It may creep up by drift_per_s (clock drift between the two) and starts again when the
-    system's clock goes back (a reboot)."""
+    system's clock goes back (a reboot); a stamp that does not advance gives the reception time."""
 
     def __init__(self, drift_per_s: float = 1e-4) -> None:
         self.drift_per_s = drift_per_s
@@ -76,6 +76,8 @@ class BootClock:
         sent_s = boot_ms / 1000.0
         if sent_s < self.last_s - 1.0:  # the system rebooted
             self.offset_s = None
+        elif sent_s <= self.last_s:  # a stamp that does not advance (a sender without a clock) says nothing
+            return received_s
         self.last_s = sent_s
         seen = received_s - sent_s
         if self.offset_s is None or seen < self.offset_s + self.drift_per_s * (sent_s - self.offset_at_s):
