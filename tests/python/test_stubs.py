@@ -1,5 +1,5 @@
 """The type stub of landguide._core is generated, not hand-written: it matches a fresh pybind11-stubgen run, and
-a typed use of the public API passes `mypy --strict` against it."""
+a typed use of the public API passes `mypy --strict` against it, and the bridge passes mypy."""
 
 from __future__ import annotations
 
@@ -31,5 +31,13 @@ def test_installed_package_ships_the_stub_and_py_typed() -> None:
 def test_typed_usage_passes_mypy_strict() -> None:
     result = subprocess.run([sys.executable, "-m", "mypy", "--strict", "--no-incremental",
                              str(ROOT / "tests" / "python" / "typed_usage.py")],
+                            capture_output=True, text=True, cwd=ROOT / "tests")
+    assert result.returncode == 0, result.stdout + result.stderr
+
+
+def test_the_bridge_passes_mypy() -> None:
+    # pymavlink ships no types: its imports are Any; everything else is checked.
+    result = subprocess.run([sys.executable, "-m", "mypy", "--no-incremental", "--ignore-missing-imports",
+                             str(ROOT / "python" / "landguide" / "bridge")],
                             capture_output=True, text=True, cwd=ROOT / "tests")
     assert result.returncode == 0, result.stdout + result.stderr

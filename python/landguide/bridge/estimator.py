@@ -137,7 +137,8 @@ class TargetEstimator:
         self._predict(taken - self.t_s)
         self.t_s = taken
         x = self.x
-        rows, z, h, r = [], [], [], []
+        rows: list[tuple[str, float, list[float], float]] = []
+        z, h, r = [], [], []
         rows.append(("n", north_m - x[0], [1, 0, 0, 0, 0, 0, 0, 0], self.sigma[0]))
         rows.append(("e", east_m - x[1], [0, 1, 0, 0, 0, 0, 0, 0], self.sigma[0]))
         if vel_ne_mps is not None:
@@ -149,8 +150,8 @@ class TargetEstimator:
         if heading_rad is not None:
             rows.append(("heading", math.remainder(heading_rad - x[3], 2 * math.pi), [0, 0, 0, 1, 0, 0, 0, 0],
                          self.sigma[2]))
-        for _, innovation, row, sigma in rows:
-            z.append(innovation)
+        for _, residual, row, sigma in rows:
+            z.append(residual)
             h.append(row)
             r.append(sigma ** 2)
         hm, innovation, rm = np.array(h), np.array(z), np.diag(r)

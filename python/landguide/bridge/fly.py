@@ -823,8 +823,8 @@ class Bridge:
         rot, deck, deck_vel, deck_acc = self._deck_frame(est)
         w, wd = est.alpha_t_dot, est.alpha_t_ddot
 
-        p, v, a = _turning_frame_to_ned(rot, w, wd, q[:2], qd[:2], qdd[:2])
-        pos, vel, acc = deck + [*p, q[2]], deck_vel + [*v, qd[2]], deck_acc + [*a, qdd[2]]
+        p_h, v_h, a_h = _turning_frame_to_ned(rot, w, wd, q[:2], qd[:2], qdd[:2])
+        pos, vel, acc = deck + [*p_h, q[2]], deck_vel + [*v_h, qd[2]], deck_acc + [*a_h, qdd[2]]
         assert self.uav_pos is not None
         # The outer integral loop, in the deck's frame: the offset the autopilot leaves while it rides with the deck
         # (drag at the deck's speed, its velocity loop's lag) is steady there, not in NED where it turns with the deck.
@@ -865,8 +865,8 @@ class Bridge:
         off = finish["offset"] * (finish["down"] / finish["down0"] if shrinking else 0.0)
         off_dot = finish["offset"] * (rate / finish["down0"]) if shrinking else np.zeros(2)
 
-        p, v, a = _turning_frame_to_ned(rot, w, wd, off, off_dot, np.zeros(2))
-        pos, vel, acc = deck + [*p, finish["down"]], deck_vel + [*v, rate], deck_acc + [*a, 0.0]
+        p_h, v_h, a_h = _turning_frame_to_ned(rot, w, wd, off, off_dot, np.zeros(2))
+        pos, vel, acc = deck + [*p_h, finish["down"]], deck_vel + [*v_h, rate], deck_acc + [*a_h, 0.0]
         self.send(pos, vel, acc)
         if -self.uav_pos[2] < 0.05 and abs(self.uav_vel[2]) < 0.2:
             # Contact: the autopilot's own landing detector would take seconds while the deck moves; disarm now.
@@ -917,7 +917,7 @@ class Bridge:
                      f"theta {math.degrees(math.atan2(-meas.r_z, meas.r_xy)):5.1f} deg")
         periods = self.record.timing.periods_s[-60:]
         if periods:
-            line += f"  loop {1.0 / max(np.mean(periods), 1e-9) / self.o.speedup:5.1f} Hz"
+            line += f"  loop {1.0 / max(float(np.mean(periods)), 1e-9) / self.o.speedup:5.1f} Hz"
         end = "\r" if getattr(self.o.status, "isatty", lambda: False)() else "\n"
         print(line, end=end, file=self.o.status, flush=True)
 

@@ -237,8 +237,8 @@ class UdpJsonTarget(TargetSource):
         """One datagram to a fix, or None with last_error naming the field."""
         try:
             obj = json.loads(data)
-        except (UnicodeDecodeError, json.JSONDecodeError) as e:
-            self._reject(f"not JSON: {e}")
+        except (UnicodeDecodeError, json.JSONDecodeError) as err:
+            self._reject(f"not JSON: {err}")
             return None
         if not isinstance(obj, dict):
             self._reject("not a JSON object")
@@ -285,7 +285,7 @@ class UdpJsonTarget(TargetSource):
         return TargetFix(now_s, n, e, None if vn is None or ve is None else (vn, ve), heading, age)
 
     def poll(self, now_s: float, frame: LocalFrame | None) -> list[TargetFix]:
-        fixes = []
+        fixes: list[TargetFix] = []
         while True:
             try:
                 data = self.sock.recv(65536)
