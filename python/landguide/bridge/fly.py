@@ -513,7 +513,6 @@ class Bridge:
         self.in_control = True
         self.start_s = t_prev = self.now()
         next_cycle, next_hb = self.start_s, self.start_s
-        last_wall: float | None = None
         phase_switch_s: float | None = None
         stage_switch_s: list[float] = []
         peaks = np.zeros(4)  # v_p max, |u| max
@@ -535,12 +534,7 @@ class Bridge:
             next_cycle += period
             if next_cycle < t:  # late by more than a period: skip the missed cycles, do not bunch them
                 next_cycle = t + period
-            if last_wall is not None:
-                self.record.timing.periods_s.append(wall - last_wall)
-            self.record.timing.late_s.append(max(late_s, 0.0))
-            if late_s > period / o.speedup:
-                self.record.timing.missed.append((wall - late_s, late_s))
-            last_wall = wall
+            self.record.timing.tick(wall, late_s)
             dt = t - t_prev
             t_prev = t
             elapsed = t - self.start_s

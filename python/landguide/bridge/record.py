@@ -57,6 +57,16 @@ class LoopTiming:
     missed: list[tuple[float, float]] = field(default_factory=list)  # (deadline on time.monotonic, late), wall s
     cpu_start_s: float = field(default_factory=time.process_time)
     wall_start_s: float = field(default_factory=time.monotonic)
+    last_wall_s: float | None = None  # the previous cycle's start
+
+    def tick(self, wall_s: float, late_s: float) -> None:
+        """One cycle began at wall_s (time.monotonic), late_s after its deadline."""
+        if self.last_wall_s is not None:
+            self.periods_s.append(wall_s - self.last_wall_s)
+        self.last_wall_s = wall_s
+        self.late_s.append(max(late_s, 0.0))
+        if late_s > self.nominal_period_s:
+            self.missed.append((wall_s - late_s, late_s))
 
     def stats(self) -> dict[str, Any]:
         wall = time.monotonic() - self.wall_start_s
@@ -71,7 +81,7 @@ class LoopTiming:
             "period_error_p99_ms": _ms(np.abs(periods - self.nominal_period_s), 99),
             "late_p99_ms": _ms(late, 99),
             "late_max_ms": _ms(late),
-            "missed_cycles": int(np.sum(late > self.nominal_period_s)),
+            "missed_cycles": len(self.missed),
             # when (s after the record opened) and by how much (ms) each missed cycle was late: the first 100
             "missed_at": [[round(d - self.wall_start_s, 3), round(1e3 * lt, 2)] for d, lt in self.missed[:100]],
             "telemetry_to_setpoint_p50_ms": _ms(self.telemetry_to_setpoint_s, 50),
