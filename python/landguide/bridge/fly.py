@@ -129,6 +129,7 @@ class FlyOptions:
     max_vertical_mps: float = 5.0
     max_accel_mps2: float = 20.0
     hand_back_mode: str = "LOITER"
+    arm_timeout_s: float = 120.0          # --takeoff: keep trying to arm this long (Copter SITL: about 42 s)
     timeout_s: float = 300.0
     # link and record
     set_guid_timeout_s: float | None = None  # the user's consent to set GUID_TIMEOUT to this
@@ -145,7 +146,7 @@ class FlyOptions:
                     "finish_descent_mps", "finish_timeout_s", "max_touchdown_speed_mps", "go_around_angle_deg",
                     "go_around_height_m", "go_around_r_xy_m", "go_around_climb_m", "stale_uav_s", "link_lost_s",
                     "reconnect_timeout_s", "stale_target_s", "target_timeout_s", "fence_radius_m",
-                    "fence_alt_max_m", "max_speed_mps", "max_vertical_mps", "max_accel_mps2", "timeout_s",
+                    "fence_alt_max_m", "max_speed_mps", "max_vertical_mps", "max_accel_mps2", "timeout_s", "arm_timeout_s",
                     "target_rate_hz")
         for name in positive:
             value = getattr(self, name)
@@ -248,6 +249,7 @@ class Bridge:
         self.texts: list[str] = []
         # The flight.
         self.in_control = False
+        self.took_vehicle = False  # armed by the bridge's take-off, and not yet handed back or disarmed
         self.start_s = 0.0
         self.summary: dict[str, Any] = {}
         self.at_1m: dict[str, float] = {}
@@ -428,22 +430,90 @@ class Bridge:
         self.drag_per_s = value if value is not None and math.isfinite(value) and 0.0 <= value <= 1.0 else 0.0
         self.record.event(0.0, "param", f"drag feed-forward {self.drag_per_s:g} /s (EK3_DRAG_MCOEF {value})")
 
+    def texts_since(self, n: int, prefixes: tuple[str, ...] = ("Arm", "PreArm")) -> str:
+        """The autopilot's newest refusal text among those received after the n-th (e.g. 'Arm: Need Position
+        Estimate'), '' when it gave none."""
+        reasons = [t for t in self.texts[n:] if t.startswith(prefixes)]
+        return reasons[-1] if reasons else ""
+
+    def ensure_guided(self, timeout_s: float = 3.0) -> bool:
+        """Sends GUIDED until the HEARTBEAT shows it (Copter acknowledges a mode set before it is ready, then starts
+        in STABILIZE: only the heartbeat tells)."""
+        deadline = self.now() + timeout_s
+        while self.now() < deadline:
+            self.set_mode("GUIDED")
+            if self.wait_until(lambda: self.mode == GUIDED, 1.0):
+                return True
+        return self.mode == GUIDED
+
     def take_off(self, alt_m: float) -> None:
-        self.set_mode("GUIDED")
-        if not self.wait_until(lambda: self.mode == GUIDED, 10):
-            raise BridgeError("the vehicle did not enter GUIDED")
-        deadline = self.now() + 120
-        while (result := self.command(ML.MAV_CMD_COMPONENT_ARM_DISARM, 1)) != ML.MAV_RESULT_ACCEPTED:
+        """GUIDED, arm, NAV_TAKEOFF, climb to alt_m, as ArduCopter needs it: GUIDED re-sent until the HEARTBEAT shows
+        it, arming retried (with the autopilot's reason shown) while the EKF has no position, which takes about
+        42 s after boot, and the mode checked again before NAV_TAKEOFF. A refusal disarms a vehicle on the ground;
+        a failure in the air hands it back."""
+        o = self.o
+        deadline = self.now() + o.arm_timeout_s
+        attempt, reason = 0, ""
+        while True:
+            n = len(self.texts)
+            if not self.ensure_guided():
+                reason = f"the vehicle stays in {MODE_NAMES.get(self.mode, self.mode)}, not GUIDED"
+            else:
+                attempt += 1
+                result = self.command(ML.MAV_CMD_COMPONENT_ARM_DISARM, 1)
+                if result == ML.MAV_RESULT_ACCEPTED and self.wait_until(lambda: self.armed, 2.0):
+                    break
+                why = self.texts_since(n) or f"COMMAND_ACK result {result}"
+                if why != reason:  # say each new reason once, not every attempt
+                    self.note(f"arming refused (attempt {attempt}): {why}; retrying")
+                reason = why
             if self.now() > deadline:
-                raise BridgeError(f"arming refused for 120 s (last result {result}; {self.texts[-1:]})")
+                raise BridgeError(f"arming refused for {o.arm_timeout_s:g} s: {reason}")
             self.wait_until(lambda: False, 1.0)
-        if self.command(ML.MAV_CMD_NAV_TAKEOFF, 0, 0, 0, 0, 0, 0, alt_m) != ML.MAV_RESULT_ACCEPTED:
-            raise BridgeError("take-off refused")
-        if not self.wait_until(lambda: self.uav_pos is not None and -self.uav_pos[2] > alt_m - 0.3
-                               and abs(self.uav_vel[2]) < 0.3, 90):
-            raise BridgeError(f"did not reach {alt_m} m within 90 s")
-        if self.mode != GUIDED:
-            raise BridgeError(f"mode changed to {MODE_NAMES.get(self.mode, self.mode)} during the take-off")
+        self.took_vehicle = True  # armed by us: from here on a failure must not leave it armed on the ground
+        self.record.event(0.0, "armed", f"armed after {attempt} attempt(s)")
+        # Copter disarms an armed vehicle left on the ground for about 10 s: the take-off goes now or not at all.
+        for attempt in range(3):
+            n = len(self.texts)
+            if self.mode != GUIDED and not self.ensure_guided():
+                self.abort_take_off(f"mode changed to {MODE_NAMES.get(self.mode, self.mode)} before the take-off")
+            result = self.command(ML.MAV_CMD_NAV_TAKEOFF, 0, 0, 0, 0, 0, 0, alt_m)
+            if result == ML.MAV_RESULT_ACCEPTED:
+                break
+            reason = self.texts_since(n, ("Takeoff", "Arm", "PreArm", "Mode")) or f"COMMAND_ACK result {result}"
+            self.note(f"take-off refused: {reason}")
+            if not self.armed:
+                raise BridgeError(f"take-off refused ({reason}) and the vehicle disarmed")
+        else:
+            self.abort_take_off(f"take-off refused: {reason}")
+        self.record.event(0.0, "takeoff", f"taking off to {alt_m:g} m")
+        climbing = self.wait_until(lambda: self.uav_pos is not None and -self.uav_pos[2] > alt_m - 0.3
+                                   and abs(self.uav_vel[2]) < 0.3 or self.mode != GUIDED or not self.armed, 90)
+        if self.mode != GUIDED or not self.armed:
+            self.took_vehicle = False
+            raise BridgeError(f"mode changed to {MODE_NAMES.get(self.mode, self.mode)}"
+                              f"{'' if self.armed else ' (disarmed)'} during the take-off: control released")
+        if not climbing:
+            self.abort_take_off(f"did not reach {alt_m:g} m within 90 s")
+
+    def abort_take_off(self, why: str) -> None:
+        """A take-off that cannot go on: disarm on the ground, hand back in the air; then raise."""
+        on_ground = self.uav_pos is None or -self.uav_pos[2] < 1.0
+        if on_ground and self.armed:
+            self.command(ML.MAV_CMD_COMPONENT_ARM_DISARM, 0)
+            self.wait_until(lambda: not self.armed, 3.0)
+            self.took_vehicle = False
+            raise BridgeError(f"{why}: {'disarmed' if not self.armed else 'disarm NOT confirmed'} on the ground")
+        self.in_control = True
+        self.hand_back(why)
+        self.took_vehicle = False
+        raise BridgeError(f"{why}: handed back in {self.o.hand_back_mode}")
+
+    def note(self, text: str) -> None:
+        """A line for the live status stream and the record's events."""
+        self.record.event(self.now() - self.start_s if self.start_s else 0.0, "note", text)
+        if self.o.status is not None:
+            print(f"landguide fly: {text}", file=self.o.status, flush=True)
 
     # ---- the flight ------------------------------------------------------------------------------------------------
     def fly(self) -> FlightResult:
@@ -475,18 +545,24 @@ class Bridge:
         return result
 
     def interrupted(self) -> FlightResult:
-        """Ctrl-C: brake, hand back, record."""
-        if self.in_control and self.mode == GUIDED and self.uav_pos is not None:
-            for _ in range(3):
-                self.hold(self.uav_pos)
-            self.hand_back("interrupted (Ctrl-C)")
+        """Ctrl-C: whenever the bridge has the vehicle (its take-off or the guidance), disarm it on the ground or
+        brake and hand it back; the reason says which was done."""
+        if not (self.in_control or self.took_vehicle) or self.mode != GUIDED or self.uav_pos is None:
+            return self.end(False, "interrupted (Ctrl-C): the bridge did not have the vehicle")
+        if not self.in_control and self.armed and -self.uav_pos[2] < 1.0:
+            self.command(ML.MAV_CMD_COMPONENT_ARM_DISARM, 0)
+            return self.end(False, "interrupted (Ctrl-C): disarmed on the ground")
+        self.in_control = True
+        for _ in range(3):
+            self.hold(self.uav_pos)
+        self.hand_back("interrupted (Ctrl-C)")
         return self.end(False, "interrupted (Ctrl-C): braked and handed back in " + self.o.hand_back_mode)
 
     def hand_back(self, why: str) -> None:
-        if self.in_control:
+        if self.in_control or self.took_vehicle:
             self.set_mode(self.o.hand_back_mode)
             self.record.event(self.now() - self.start_s, "hand_back", f"{why}: {self.o.hand_back_mode}")
-        self.in_control = False
+        self.in_control = self.took_vehicle = False
 
     def seed(self) -> _Reference:
         """The reference from the measured state (see the module's text)."""
@@ -510,7 +586,7 @@ class Bridge:
         self.fence_centre = self.uav_pos[:2].copy()
         guidance = lg.Guidance(o.config)
         ref = self.seed()
-        self.in_control = True
+        self.in_control, self.took_vehicle = True, False  # the guidance holds the vehicle from here
         self.start_s = t_prev = self.now()
         next_cycle, next_hb = self.start_s, self.start_s
         phase_switch_s: float | None = None
