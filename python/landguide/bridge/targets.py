@@ -123,13 +123,22 @@ class TargetSource:
 
 
 class MavlinkTarget(TargetSource):
-    """A MAVLink system's GLOBAL_POSITION_INT or FOLLOW_TARGET, on the autopilot's link or on its own (connect)."""
+    """A MAVLink system's GLOBAL_POSITION_INT or FOLLOW_TARGET, on the autopilot's link or on its own (connect).
+
+    On its own link (a rover's telemetry radio, a second SITL) the source talks to the vehicle: it sends a HEARTBEAT
+    every second (ArduPilot routes nothing to a link that has not spoken) and asks the vehicle (sysid, component 1)
+    for GLOBAL_POSITION_INT at rate_hz with MAV_CMD_SET_MESSAGE_INTERVAL, again every ask_every_s while the rate
+    seen on the vehicle's own clock stays below 80 % of it (ArduRover streams it at 1 Hz until asked; a request sent
+    while the vehicle boots, or lost, is sent again; a vehicle that reboots is asked again). Only that link's messages
+    are used then: the same system forwarded on the autopilot's link too would come twice."""
 
     def __init__(self, sysid: int = 17, connect: str | None = None, source_system: int = 1,
-                 source_component: int = 191) -> None:
+                 source_component: int = 191, rate_hz: float = 10.0, ask_every_s: float = 2.0) -> None:
         super().__init__()
         if not 1 <= sysid <= 255:
             raise ValueError(f"target sysid must be 1..255, got {sysid}")
+        if not (math.isfinite(rate_hz) and 0 < rate_hz <= 100):
+            raise ValueError(f"target rate_hz must be within 0..100 Hz, got {rate_hz}")
         self.sysid = sysid
         self.name = f"mavlink sysid {sysid}" + (f" on {connect}" if connect else "")
         self.pending: list[TargetFix] = []
@@ -139,13 +148,32 @@ class MavlinkTarget(TargetSource):
                                                 source_component=source_component, autoreconnect=True)
                      if connect else None)
         self._next_heartbeat_s = -math.inf
+        # The rate request on the own link.
+        self.rate_hz = rate_hz
+        self.ask_every_s = ask_every_s
+        self.rate_requests = 0           # SET_MESSAGE_INTERVAL sent
+        self.rate_ack: int | None = None  # the vehicle's COMMAND_ACK result to the last one (0: accepted)
+        self.rate_seen_hz = 0.0          # GLOBAL_POSITION_INT per second over the last second of the vehicle's clock
+        self._stamps: list[float] = []   # the vehicle's time_boot_ms (s) of its recent GLOBAL_POSITION_INT
+        self._next_ask_s = -math.inf
+        self._last_rx_s = -math.inf
 
     def offer(self, msg: Any, now_s: float, frame: LocalFrame | None) -> None:
+        if self.link is None:
+            self._take(msg, now_s, frame)
+
+    def _take(self, msg: Any, now_s: float, frame: LocalFrame | None) -> None:
         if msg.get_srcSystem() != self.sysid:
             return
         kind = msg.get_type()
+        if kind == "COMMAND_ACK" and msg.command == mavutil.mavlink.MAV_CMD_SET_MESSAGE_INTERVAL:
+            self.rate_ack = int(msg.result)
+            return
         if kind not in ("GLOBAL_POSITION_INT", "FOLLOW_TARGET"):
             return
+        if kind == "GLOBAL_POSITION_INT":
+            self._count(msg.time_boot_ms / 1000.0)
+            self._last_rx_s = now_s
         if frame is None:
             self._reject("no local frame yet (the autopilot's GLOBAL_POSITION_INT / LOCAL_POSITION_NED pair)")
             return
@@ -163,13 +191,36 @@ class MavlinkTarget(TargetSource):
             self.pending.append(TargetFix(self.clock.local(msg.time_boot_ms, now_s), n, e,
                                           (msg.vx / 100.0, msg.vy / 100.0), heading))
 
+    def _count(self, sent_s: float) -> None:
+        """The rate of GLOBAL_POSITION_INT on the vehicle's clock (a reboot starts it again)."""
+        if self._stamps and sent_s < self._stamps[-1] - 1.0:
+            self._stamps = []
+        self._stamps.append(sent_s)
+        while self._stamps and self._stamps[0] <= sent_s - 1.0:
+            self._stamps.pop(0)
+        self.rate_seen_hz = float(len(self._stamps))
+
+    def _ask_rate(self, now_s: float) -> None:
+        assert self.link is not None
+        if now_s - self._last_rx_s > 2.0:  # nothing for a while: whatever rate was seen is not the rate now
+            self._stamps, self.rate_seen_hz = [], 0.0
+        seen = self.rate_seen_hz >= 0.8 * self.rate_hz and self._stamps[-1] - self._stamps[0] > 0.5
+        if seen or now_s < self._next_ask_s:
+            return
+        self.link.mav.command_long_send(self.sysid, 1, mavutil.mavlink.MAV_CMD_SET_MESSAGE_INTERVAL, 0,
+                                        mavutil.mavlink.MAVLINK_MSG_ID_GLOBAL_POSITION_INT, 1e6 / self.rate_hz,
+                                        0, 0, 0, 0, 0)
+        self.rate_requests += 1
+        self._next_ask_s = now_s + self.ask_every_s
+
     def poll(self, now_s: float, frame: LocalFrame | None) -> list[TargetFix]:
         if self.link is not None:
             if now_s >= self._next_heartbeat_s:  # ArduPilot forwards other systems' messages only to a talking link
                 onboard_heartbeat(self.link)
                 self._next_heartbeat_s = now_s + 1.0
             while (msg := self.link.recv_match(blocking=False)) is not None:
-                self.offer(msg, now_s, frame)
+                self._take(msg, now_s, frame)
+            self._ask_rate(now_s)
         fixes, self.pending = self.pending, []
         return fixes
 
@@ -305,7 +356,7 @@ def target_source(spec: str, *, sysid: int = 17, offset_ne_m: tuple[float, float
     'scenario:NAME' (built-in name or TOML file), 'udp:[HOST:]PORT'."""
     kind, _, rest = spec.partition(":")
     if kind == "mavlink":
-        return MavlinkTarget(sysid, rest or None)
+        return MavlinkTarget(sysid, rest or None, rate_hz=rate_hz)
     if kind == "scenario" and rest:
         return ScenarioTarget.from_scenario(rest, offset_ne_m, rate_hz)
     if kind == "udp" and rest:
