@@ -157,6 +157,13 @@ Guidance::Guidance(const GuidanceConfig& config) noexcept : config_(config), che
   reset();
 }
 
+Result Guidance::set_xi(double xi_rad) noexcept {
+  if (!std::isfinite(xi_rad)) return Result::ErrorNonFiniteInput;
+  config_.xi = xi_rad;
+  for (LawParams& p : params_) p.xi = xi_rad;
+  return Result::Ok;
+}
+
 void Guidance::reset() noexcept {
   phase_ = config_.scheme == Scheme::TwoPhase ? 1 : 0;
   stage_ = 0;

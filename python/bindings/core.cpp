@@ -547,6 +547,14 @@ PYBIND11_MODULE(_core, m) {
           },
           py::arg("state"), "One step; errors are values: see Command.status (the command is then zero).")
       .def("reset", &Guidance::reset, "Start a new engagement.")
+      .def(
+          "set_xi",
+          [](Guidance& g, double xi_rad) {
+            if (g.set_xi(xi_rad) != Result::Ok) throw py::value_error("xi_rad must be finite, got " + std::to_string(xi_rad));
+          },
+          py::arg("xi_rad"),
+          "Sets the phase-1 LOS azimuth xi, rad, for the steps that follow (e.g. alpha_t + zeta_des). "
+          "Raises ValueError on a non-finite value.")
       .def_property_readonly("config", &Guidance::config, "the config")
       .def_property_readonly("phase", &Guidance::phase, "current phase")
       .def_property_readonly("stage", &Guidance::stage, "current stage (0 before the first step)")

@@ -98,6 +98,12 @@ class Guidance {
   //! Starts a new engagement: phase and stage return to their initial values.
   void reset() noexcept;
 
+  //! Sets the phase-1 LOS azimuth xi (rad) for the steps that follow, e.g. to the bearing the touchdown will
+  //! need (alpha_t + zeta_des) so that phase 2 has only a small swing left. Phase 1's S3 = psi - xi treats xi as
+  //! constant (Eq. Sdefn2i): a caller moving it should move it slowly against k_c. A non-finite xi is refused
+  //! (ErrorNonFiniteInput) and the old one kept.
+  Result set_xi(double xi_rad) noexcept;
+
   //! The config as given.
   const GuidanceConfig& config() const noexcept { return config_; }
   //! The validation result of the config.

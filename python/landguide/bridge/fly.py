@@ -40,6 +40,7 @@ from landguide.bridge.estimator import TargetEstimate, TargetEstimator  # noqa: 
 from landguide.bridge.record import CYCLE_COLUMNS, FlightRecord  # noqa: E402
 from landguide.bridge.targets import (BootClock, LocalFrame, TargetSource, deck_velocity_ned,  # noqa: E402
                                       onboard_heartbeat)
+from landguide.bridge.truth import Truth  # noqa: E402
 
 ML = mavutil.mavlink
 MODES = {"STABILIZE": 0, "ALT_HOLD": 2, "GUIDED": 4, "LOITER": 5, "RTL": 6, "LAND": 9, "BRAKE": 17}
@@ -85,7 +86,11 @@ class FlyOptions:
     engage_speed_mps: float = 1.0
     reseed_m: float = 2.0
     law_position: str = "measured"        # the law's UAV position: "measured" or "reference" (its own path)
-    send_position: bool = True            # send the reference position with the velocity (else velocity only)
+    # phase 1's LOS azimuth xi set each cycle to alpha_t + zeta_des (the estimated deck heading plus the chosen
+    # azimuth), so phase 1 already closes from the side the touchdown needs and phase 2 has a small swing left; off:
+    # the config's fixed xi (the paper's 0), which on SITL left phase 2 a swing of up to 140 deg inside 7.5 m
+    xi_follows_target: bool = True
+    send_position: bool = False           # approach: send the reference position too (else velocity + acceleration)
     # the final approach (0: off): below final_approach_m of horizontal range the bridge stops flying the law and
     # flies a straight line to the deck along the desired approach direction (zeta_des, theta_des), in the deck's
     # frame, closing at a speed that falls linearly with the distance to final_approach_speed_mps at the box
@@ -95,7 +100,7 @@ class FlyOptions:
     # the final approach's outer integral loop on the tracking error (1/s; 0: off): the position target leads the
     # line by the integrated error between the line and the measured position, so a steady error the autopilot
     # leaves (linear drag its velocity loop's integrator must hold off, a turning deck) is flown out
-    final_track_ki: float = 3.0
+    final_track_ki: float = 0.6
     # the airframe's linear (rotor momentum) drag, 1/s, fed forward in every setpoint's acceleration; None: read
     # the autopilot's EK3_DRAG_MCOEF (the same coefficient, set for EKF3's wind estimation; 0 when unset)
     drag_ff_per_s: float | None = None
@@ -240,6 +245,11 @@ class Bridge:
         self.uav_time = -math.inf  # when the newest LOCAL_POSITION_NED was sent (its time_boot_ms, BootClock)
         self.uav_wall = -math.inf  # the same on the wall clock (the telemetry-to-setpoint figure starts there)
         self.uav_clock = BootClock()
+        self.truth = Truth(options.target_sysid)  # SITL's SIM_STATE and the deck's own reports, to judge by
+        self.deck_clock = BootClock()
+        self.sim_state: tuple[Any, float] | None = None  # a SIM_STATE waiting for the LOCAL_POSITION_NED's stamp
+        self.box_time_s: float | None = None  # when the touchdown box was entered (the bridge's clock)
+        self.box_uav_pos = np.zeros(3)
         self.heartbeat_time = -math.inf
         self.frame: LocalFrame | None = None
         self.mode = -1
@@ -289,8 +299,13 @@ class Bridge:
         if kind == "BAD_DATA":
             return
         self.target.offer(msg, now, self.frame)
+        if kind == "GLOBAL_POSITION_INT" and msg.get_srcSystem() == self.truth.deck_sysid:
+            self.truth.offer_deck(msg, self.deck_clock.local(msg.time_boot_ms, now), self.frame)
         if msg.get_srcSystem() != self.m.target_system or msg.get_srcComponent() != 1:
             return
+        if self.sim_state is not None and kind != "LOCAL_POSITION_NED":  # no stamped partner: its reception time
+            self.truth.offer_sim_state(self.sim_state[0], self.sim_state[1], self.frame)
+            self.sim_state = None
         if kind == "HEARTBEAT":
             self.mode = int(msg.custom_mode)
             self.armed = bool(msg.base_mode & ML.MAV_MODE_FLAG_SAFETY_ARMED)
@@ -302,8 +317,14 @@ class Bridge:
                 self.uav_vel = np.array(values[3:])
                 self.uav_time = self.uav_clock.local(msg.time_boot_ms, now)
                 self.uav_wall = self.t0 + self.uav_time / self.o.speedup
+            if self.sim_state is not None:  # SITL sends SIM_STATE just before the LOCAL_POSITION_NED of its loop
+                self.truth.offer_sim_state(self.sim_state[0], self.uav_clock.local(msg.time_boot_ms, now), self.frame)
+                self.sim_state = None
         elif kind == "GLOBAL_POSITION_INT" and self.uav_pos is not None and self.frame is None:
             self.frame = LocalFrame.from_pair(msg.lat / 1e7, msg.lon / 1e7, self.uav_pos[0], self.uav_pos[1])
+            self.truth.set_origin_alt(msg.alt / 1000.0, float(self.uav_pos[2]))
+        elif kind == "SIM_STATE":
+            self.sim_state = (msg, now)
         elif kind == "COMMAND_ACK":
             self.acks[int(msg.command)] = int(msg.result)
         elif kind == "PARAM_VALUE":
@@ -402,6 +423,8 @@ class Bridge:
             result = self.command(ML.MAV_CMD_SET_MESSAGE_INTERVAL, msg_id, 1e6 / hz)
             if result != ML.MAV_RESULT_ACCEPTED:
                 self.record.event(0.0, "warning", f"SET_MESSAGE_INTERVAL {msg_id} at {hz} Hz: result {result}")
+        # A simulator's truth (SITL answers; a flight controller refuses, and nothing is lost): judges, never flies.
+        self.command(ML.MAV_CMD_SET_MESSAGE_INTERVAL, ML.MAVLINK_MSG_ID_SIM_STATE, 1e6 / 50, timeout_s=1.0)
         self.check_guid_timeout()
         self.read_drag()
 
@@ -530,6 +553,7 @@ class Bridge:
                 raise BridgeError(f"no target ({self.target.name}: {self.target.last_error or 'nothing'}) or UAV "
                                   "telemetry within 20 s")
             result = self.guide()
+            self.judge_on_truth(result)
         except KeyboardInterrupt:
             result = self.interrupted()
         except BridgeError as e:
@@ -543,6 +567,23 @@ class Bridge:
             if self.o.status is not None:
                 print(f"\nlandguide fly: {result.reason}", file=self.o.status)
         return result
+
+    def judge_on_truth(self, result: FlightResult, settle_s: float = 3.0) -> None:
+        """The touchdown figures again on the simulator's truth (summary 'true'), and the UAV's distance from the
+        deck's centre settle_s after the disarm, riding the deck: only where the autopilot sends SIM_STATE."""
+        if not self.truth.uav:
+            return
+        true: dict[str, Any] = {}
+        rest = None
+        if result.landed:
+            self.wait_until(lambda: False, settle_s)
+            rest = self.truth.on_deck(self.now() - 0.3)
+        if self.box_time_s is not None:
+            true.update(self.truth.touchdown(self.box_time_s, self.o.config.zeta_des, self.box_uav_pos,
+                                             rest[1] if rest else None) or {})
+        if rest is not None:
+            true["deck_offset_after_disarm_m"] = rest[0]
+        result.summary["true"] = true
 
     def interrupted(self) -> FlightResult:
         """Ctrl-C: whenever the bridge has the vehicle (its take-off or the guidance), disarm it on the ground or
@@ -734,6 +775,7 @@ class Bridge:
                     continue
             if meas.r_xy < o.touchdown_r_xy_m and abs(meas.r_z) < o.touchdown_r_z_m:
                 self.summary = self.touchdown_summary(meas, deck_vel, elapsed, phase_switch_s, stage_switch_s, peaks)
+                self.box_time_s, self.box_uav_pos = t, self.uav_pos_c.copy()
                 raw = lg.engagement_from_ned(self.uav_pos, measured_sp, target_ned, est.v_t, est.alpha_t, rates)
                 self.summary.update(raw_zeta_error_rad=lg.wrap_angle(raw.psi - raw.alpha_t - o.config.zeta_des),
                                     raw_theta_rad=math.atan2(-raw.r_z, raw.r_xy), raw_r_xy_m=raw.r_xy,
@@ -756,6 +798,8 @@ class Bridge:
                 continue
 
             law_pos = ref.pos_ned if o.law_position == "reference" else self.uav_pos_c
+            if o.xi_follows_target:  # phase 1 heads for the bearing the touchdown needs (FlyOptions.xi_follows_target)
+                guidance.set_xi(lg.wrap_angle(est.alpha_t + o.config.zeta_des))
             state = lg.engagement_from_ned(law_pos, ref.setpoint, target_ned, est.v_t, est.alpha_t, rates)
             cmd = guidance.step(state)
             sent = False
