@@ -18,6 +18,7 @@ can be compared on; ``at(wall_s)`` interpolates them.
 
 from __future__ import annotations
 
+import bisect
 import math
 import os
 import sys
@@ -27,6 +28,7 @@ from dataclasses import dataclass, field
 from typing import Any, Callable, Sequence
 
 os.environ.setdefault("MAVLINK20", "1")
+import numpy as np  # noqa: E402
 from pymavlink import mavutil  # noqa: E402
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
@@ -36,6 +38,7 @@ ML = mavutil.mavlink
 ROVER_SYSID = 2
 ROVER_GUIDED = 15
 EARTH_RADIUS_M = 6378137.0
+PAIRED_S = 0.002  # SIM_STATE and GLOBAL_POSITION_INT received this close together: sent by one loop
 VELOCITY_ONLY = 0b110111000111  # SET_POSITION_TARGET_LOCAL_NED: velocity used; position, acceleration, yaw ignored
 ROUNDED_RECTANGLE: tuple[tuple[float, float], ...] = ((20.0, 0.0), (9.0, -10.0)) * 4
 WEAVE: tuple[tuple[float, float], ...] = ((15.0, 0.0),) + ((6.0, 10.0), (6.0, -10.0), (6.0, -10.0), (6.0, 10.0)) * 4
@@ -78,6 +81,7 @@ class Sample:
     alt_m: float
     vel_ned: tuple[float, float, float]
     yaw_rad: float
+    boot_s: float | None = None  # the vehicle's time_boot_ms of the loop that sent it (see Truth.restamp)
 
 
 @dataclass
@@ -96,18 +100,35 @@ def interpolate(samples: Sequence[Sample], wall_s: float) -> tuple[float, float]
     """lat, lon (deg) at wall_s, linear between the samples around it (the nearest one beyond them)."""
     if not samples:
         raise ValueError("no samples")
-    if wall_s <= samples[0].wall_s:
+    i = bisect.bisect_right([s.wall_s for s in samples] if not isinstance(samples, _Samples) else samples.walls,
+                            wall_s)
+    if i == 0:
         return samples[0].lat_deg, samples[0].lon_deg
-    for a, b in zip(samples, samples[1:]):
-        if a.wall_s <= wall_s <= b.wall_s:
-            f = (wall_s - a.wall_s) / max(b.wall_s - a.wall_s, 1e-9)
-            return a.lat_deg + f * (b.lat_deg - a.lat_deg), a.lon_deg + f * (b.lon_deg - a.lon_deg)
-    return samples[-1].lat_deg, samples[-1].lon_deg
+    if i == len(samples):
+        return samples[-1].lat_deg, samples[-1].lon_deg
+    a, b = samples[i - 1], samples[i]
+    f = (wall_s - a.wall_s) / max(b.wall_s - a.wall_s, 1e-9)
+    return a.lat_deg + f * (b.lat_deg - a.lat_deg), a.lon_deg + f * (b.lon_deg - a.lon_deg)
+
+
+class _Samples(list):  # type: ignore[type-arg]
+    """Samples in reception order, with their times kept beside them for bisect."""
+
+    def __init__(self) -> None:
+        super().__init__()
+        self.walls: list[float] = []
+
+    def append(self, sample: Sample) -> None:  # type: ignore[override]
+        super().append(sample)  # first: a reader in another thread never finds a time without its sample
+        self.walls.append(sample.wall_s)
 
 
 def connect(url: str, timeout_s: float = 20.0, source_system: int = 250) -> Any:
     """A pymavlink link to a SITL port, retried while it does not listen yet (SITL opens SERIAL1/2 once booted)."""
     deadline = time.monotonic() + timeout_s
+    port = int(url.rpartition(":")[2])
+    while port_free(port) and time.monotonic() < deadline:  # pymavlink would retry with a print and a 1 s sleep
+        time.sleep(0.05)
     while True:
         try:
             return mavutil.mavlink_connection(url, source_system=source_system, source_component=191)
@@ -126,8 +147,9 @@ class Truth:
         self.url, self.sysid, self.speedup, self.truth_hz, self.name = url, sysid, speedup, truth_hz, name
         self.link = connect(url, source_system=source_system)
         self.lock = threading.Lock()  # sends from the thread and the test's
-        self.samples: list[Sample] = []
+        self.samples: list[Sample] = _Samples()
         self.reports: list[Report] = []
+        self._unpaired_boot: tuple[float, float] | None = None
         self.texts: list[tuple[float, str]] = []
         self.armed = False
         self.armed_changes: list[tuple[float, bool]] = []
@@ -169,7 +191,7 @@ class Truth:
 
     def streams(self) -> dict[int, float]:
         """The messages and rates (Hz, simulated) to ask for on this link."""
-        return {ML.MAVLINK_MSG_ID_SIM_STATE: self.truth_hz}
+        return {ML.MAVLINK_MSG_ID_SIM_STATE: self.truth_hz, ML.MAVLINK_MSG_ID_GLOBAL_POSITION_INT: self.truth_hz}
 
     def _ask_streams(self, now: float) -> None:
         """SET_MESSAGE_INTERVAL, again each wall second for a message not coming at 70 % of its rate (a request
@@ -196,10 +218,17 @@ class Truth:
         if times is not None:
             times.append(wall)
         if kind == "SIM_STATE":
-            self.samples.append(Sample(wall, msg.lat_int / 1e7, msg.lon_int / 1e7, msg.alt,
-                                       (msg.vn, msg.ve, msg.vd), msg.yaw))
+            sample = Sample(wall, msg.lat_int / 1e7, msg.lon_int / 1e7, msg.alt, (msg.vn, msg.ve, msg.vd), msg.yaw)
+            if self._unpaired_boot is not None and wall - self._unpaired_boot[0] < PAIRED_S:
+                sample.boot_s, self._unpaired_boot = self._unpaired_boot[1], None
+            self.samples.append(sample)
         elif kind == "GLOBAL_POSITION_INT":
             self.boot_s, self.boot_wall_s = msg.time_boot_ms / 1000.0, wall
+            last = self.samples[-1] if self.samples else None
+            if last is not None and last.boot_s is None and wall - last.wall_s < PAIRED_S:
+                last.boot_s = self.boot_s  # SIM_STATE and GLOBAL_POSITION_INT of one loop, asked at one rate
+            else:
+                self._unpaired_boot = (wall, self.boot_s)
             self.reports.append(Report(wall, msg.time_boot_ms / 1000.0, msg.lat / 1e7, msg.lon / 1e7,
                                        (msg.vx / 100.0, msg.vy / 100.0),
                                        math.radians(msg.hdg / 100.0) if msg.hdg != 65535 else None))
@@ -220,13 +249,60 @@ class Truth:
     def at(self, wall_s: float) -> tuple[float, float]:
         return interpolate(self.samples, wall_s)
 
+    def clock_ratio(self, since_wall_s: float = -math.inf) -> float | None:
+        """The vehicle's clock against the wall clock times the speedup since since_wall_s (1: it kept its
+        speedup; below 1: it fell behind), from the reception of its GLOBAL_POSITION_INT."""
+        pairs = [(r.wall_s, r.boot_s) for r in self.reports if r.wall_s >= since_wall_s]
+        if len(pairs) < 2 or pairs[-1][0] - pairs[0][0] < 1.0:
+            return None
+        return (pairs[-1][1] - pairs[0][1]) / ((pairs[-1][0] - pairs[0][0]) * self.speedup)
+
+    def restamp(self, window_s: float = 1.0) -> dict[str, float]:
+        """After the flight: each sample's and report's time from the vehicle's own clock (time_boot_ms) instead of
+        its reception, put on the wall clock by the least delay seen within window_s around it (the link's delay,
+        drift followed), so two SITLs' samples compare at one instant whatever the threads reading them were doing.
+        Samples without a paired time_boot_ms keep their reception time. Returns what it found."""
+        if len(self.reports) < 2:
+            return {}
+        wall = np.array([r.wall_s for r in self.reports])
+        boot = np.array([r.boot_s for r in self.reports])
+        order = np.argsort(boot)
+        wall, boot = wall[order], boot[order]
+        offset = wall - boot / self.speedup
+        lo = np.searchsorted(wall, wall - window_s)
+        hi = np.searchsorted(wall, wall + window_s)
+        least = np.array([offset[a:b].min() for a, b in zip(lo, hi)])
+
+        def on_wall(b: float) -> float:
+            return float(b / self.speedup + np.interp(b, boot, least))
+
+        delays = offset - least
+        paired = 0
+        for s in self.samples:
+            if s.boot_s is not None:
+                s.wall_s = on_wall(s.boot_s)
+                paired += 1
+        for r in self.reports:
+            r.wall_s = on_wall(r.boot_s)
+        ordered = sorted(self.samples, key=lambda x: x.wall_s)
+        self.samples = _Samples()
+        for s in ordered:
+            self.samples.append(s)
+        return {"paired_share": paired / max(len(self.samples), 1),
+                "delay_above_least_p50_ms": float(1e3 * np.percentile(delays, 50)),
+                "delay_above_least_p99_ms": float(1e3 * np.percentile(delays, 99))}
+
     def check(self) -> None:
         if self.error is not None:
             raise RuntimeError(f"{self.name} link thread failed: {self.error!r}") from self.error
 
-    def close(self) -> None:
+    def stop_reading(self) -> None:
+        """Ends the thread (the records stay)."""
         self._stop.set()
         self.thread.join(timeout=5)
+
+    def close(self) -> None:
+        self.stop_reading()
         self.link.close()
 
 
@@ -280,7 +356,8 @@ class Rover(Truth):
         return self.sitl.url_serial2
 
     def streams(self) -> dict[int, float]:
-        return {ML.MAVLINK_MSG_ID_SIM_STATE: self.truth_hz, ML.MAVLINK_MSG_ID_GLOBAL_POSITION_INT: self.report_hz}
+        return {ML.MAVLINK_MSG_ID_SIM_STATE: self.truth_hz,
+                ML.MAVLINK_MSG_ID_GLOBAL_POSITION_INT: max(self.truth_hz, self.report_hz)}
 
     def wait_s(self) -> float:
         return min(0.05, self.send_period / 2)

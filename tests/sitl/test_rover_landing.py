@@ -5,8 +5,9 @@ link of its own (`--target mavlink:URL --target-sysid 2`).
 Table 3's start: the copter takes off to 20 m; the rover, armed meanwhile, starts 20 m north of it and begins to drive
 (east, then left turns of 90 deg at 10 deg/s every 20 s) once the copter is above 18 m. Judged on the bridge's
 touchdown figures (relative speed within 0.3 m/s, vertical too, approach azimuth and elevation within 5 deg of
-zeta_des = pi/2, theta_des = pi/4, no go-around) and on both simulators' truth (SIM_STATE): the copter, which stops
-where it touches its ground, within 0.5 m of where the rover's centre was at that moment.
+zeta_des = pi/2, theta_des = pi/4, no go-around) and on both simulators' truth (SIM_STATE): where the copter touched
+its ground within 0.5 m of where the rover's centre was at that moment (the copter's ground is not the rover's deck:
+it does not ride on, it slides to a stop and the rover drives away, so the distance after the disarm says nothing).
 
 Both SITLs and the 60 Hz bridge share the machine: LANDGUIDE_SITL_SPEEDUP (default 3) sets the speedup;
 LANDGUIDE_SITL_RECORD a folder to keep the flight's record in (summary.json, cycles.csv, session.tlog, rover.json).
@@ -28,7 +29,7 @@ import pytest
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import sitl_process  # noqa: E402
-from rover import Rover, Truth, ne_m  # noqa: E402
+from rover import Rover, Sample, Truth, ne_m  # noqa: E402
 
 from landguide import scenarios  # noqa: E402
 from landguide.bridge.fly import Bridge, FlyOptions  # noqa: E402
@@ -53,13 +54,13 @@ def percentiles(values: list[float] | np.ndarray) -> dict[str, float] | None:
             "max": round(float(np.max(np.abs(v))), 4)}
 
 
-def contact_wall_s(copter: Truth, after_wall_s: float) -> float | None:
-    """When the copter touched its ground: the first truth sample after after_wall_s at which it has stopped
-    (SITL's copter stops dead on contact) within 0.5 m of the ground it took off from."""
+def contact(copter: Truth, after_wall_s: float) -> Sample | None:
+    """The copter's truth when it touched its ground: the first sample after after_wall_s back at the height it
+    took off from (SITL's copter then slides to a stop over about 0.15 s: its rest is not where it touched)."""
     ground = copter.samples[0].alt_m
     for s in copter.samples:
-        if s.wall_s > after_wall_s and s.alt_m - ground < 0.5 and math.hypot(*s.vel_ned[:2]) < 0.2:
-            return s.wall_s
+        if s.wall_s > after_wall_s and s.alt_m - ground < 0.02:
+            return s
     return None
 
 
@@ -67,7 +68,6 @@ def rover_figures(rover: Rover, bridge: Bridge, target: MavlinkTarget) -> dict[s
     """The rover as reported and as the bridge's estimator saw it, against the truth."""
     drive = rover.drive
     reports = [r for r in rover.reports if r.wall_s > drive.start_wall_s]
-    gaps = [b.boot_s - a.boot_s for a, b in zip(reports, reports[1:])]
     lat0, lon0 = rover.samples[0].lat_deg, rover.samples[0].lon_deg
     along, across, slip = [], [], []
     for r in reports:
@@ -77,17 +77,17 @@ def rover_figures(rover: Rover, bridge: Bridge, target: MavlinkTarget) -> dict[s
         n, e = ne_m(r.lat_deg, r.lon_deg, lat0, lon0)
         tn, te = ne_m(*rover.at(r.wall_s), lat0, lon0)
         un, ue = r.vel_ne[0] / speed, r.vel_ne[1] / speed
-        along.append((n - tn) * un + (e - te) * ue)  # < 0: the report lags the truth at its reception
+        along.append((n - tn) * un + (e - te) * ue)  # > 0: the EKF's report is ahead of the truth of its instant
         across.append(-(n - tn) * ue + (e - te) * un)
         if r.hdg_rad is not None:
             slip.append(math.degrees(math.remainder(r.hdg_rad - math.atan2(r.vel_ne[1], r.vel_ne[0]), 2 * math.pi)))
     out: dict[str, Any] = {
         "drive": {k: v for k, v in vars(drive).items() if k != "refusals"},
-        "report_gap_s": percentiles(gaps),
-        "report_along_track_m": percentiles(along),
-        "report_lag_s_p50": round(-statistics.median(along) / rover.speed_mps, 4) if along else None,
+        "report_ahead_of_truth_m": percentiles(along),
+        "report_ahead_s_p50": round(statistics.median(along) / rover.speed_mps, 4) if along else None,
         "report_across_track_m": percentiles(across),
         "hdg_minus_course_deg": percentiles(slip),
+        "rover_clock_ratio": rover.clock_ratio(drive.start_wall_s),
         "bridge_link": {"rate_seen_hz": target.rate_seen_hz, "rate_requests": target.rate_requests,
                         "rate_ack": target.rate_ack, "boot_clock_offset_s": target.clock.offset_s},
     }
@@ -97,8 +97,9 @@ def rover_figures(rover: Rover, bridge: Bridge, target: MavlinkTarget) -> dict[s
         from landguide.bridge.record import CYCLE_COLUMNS
 
         col = {n: i for i, n in enumerate(CYCLE_COLUMNS)}
-        err, v_err, a_err, w_est, ages = [], [], [], [], []
+        err, v_err, a_err, w_est = [], [], [], []
         truth_w = []
+        ages = rows[:, col["target_age_s"]]
         for row in rows[::6]:
             wall = bridge.t0 + (bridge.start_s + row[col["t_s"]]) / bridge.o.speedup
             if wall > rover.samples[-1].wall_s:
@@ -113,7 +114,6 @@ def rover_figures(rover: Rover, bridge: Bridge, target: MavlinkTarget) -> dict[s
                                                                                           near.vel_ned[0]),
                                                          2 * math.pi)))
             w_est.append(math.degrees(row[col["alpha_t_dot"]]))
-            ages.append(row[col["target_age_s"]])
         # the truth's turn rate: the course's rate over 0.4 s windows
         s = rover.samples
         for a, b in zip(s, s[10:]):
@@ -125,6 +125,22 @@ def rover_figures(rover: Rover, bridge: Bridge, target: MavlinkTarget) -> dict[s
                             "alpha_t_error_deg": percentiles(a_err), "alpha_t_dot_deg_s": percentiles(w_est),
                             "truth_turn_rate_deg_s": percentiles(truth_w), "target_age_s": percentiles(ages)}
     return out
+
+
+def write_truth(path: pathlib.Path, rover: Rover, copter: Truth, engage_wall: float, bridge: Bridge) -> None:
+    """Both simulators' truth on the copter's local frame, at the copter's samples: t_s (simulated, from the
+    engagement), copter north, east, height, velocity; the rover's north, east there."""
+    frame = bridge.frame
+    if frame is None or not copter.samples or not rover.samples:
+        return
+    ground = copter.samples[0].alt_m
+    lines = ["t_s,copter_n,copter_e,copter_h,copter_vn,copter_ve,copter_vd,rover_n,rover_e"]
+    for s in copter.samples:
+        cn, ce = frame.to_local(s.lat_deg, s.lon_deg)
+        rn, re = frame.to_local(*rover.at(s.wall_s))
+        lines.append(f"{(s.wall_s - engage_wall) * rover.speedup:.3f},{cn:.3f},{ce:.3f},{s.alt_m - ground:.3f},"
+                     f"{s.vel_ned[0]:.3f},{s.vel_ned[1]:.3f},{s.vel_ned[2]:.3f},{rn:.3f},{re:.3f}")
+    path.write_text("\n".join(lines) + "\n")
 
 
 def test_lands_on_a_driving_ardurover(tmp_path: pathlib.Path) -> None:
@@ -153,24 +169,32 @@ def test_lands_on_a_driving_ardurover(tmp_path: pathlib.Path) -> None:
         rover.stop_driving()
         rover.check()
         copter_truth.check()
+        rover.stop_reading()
+        copter_truth.stop_reading()
+        clocks = {"rover_link": rover.restamp(), "copter_link": copter_truth.restamp()}
         target = bridge.target
         assert isinstance(target, MavlinkTarget)
         s = result.summary
         # The truth: where the copter came to rest against where the rover's centre was when it touched down.
-        figures: dict[str, Any] = {"speedup": SPEEDUP, "flight_wall_s": round(end_wall - wall0, 1),
-                                   **rover_figures(rover, bridge, target)}
         engage_wall = bridge.t0 + bridge.start_s / SPEEDUP
-        contact = contact_wall_s(copter_truth, engage_wall) if result.landed else None
-        if contact is not None:
+        figures: dict[str, Any] = {"speedup": SPEEDUP, "flight_wall_s": round(end_wall - wall0, 1),
+                                   "copter_clock_ratio": copter_truth.clock_ratio(engage_wall),
+                                   "truth_clocks": clocks,
+                                   **rover_figures(rover, bridge, target)}
+        touch = contact(copter_truth, engage_wall) if result.landed else None
+        if touch is not None:
+            lat0, lon0 = touch.lat_deg, touch.lon_deg
+            figures["offset_at_contact_m"] = math.hypot(*ne_m(*rover.at(touch.wall_s), lat0, lon0))
+            figures["copter_speed_at_contact_mps"] = math.hypot(*touch.vel_ned[:2])
             rest = copter_truth.samples[-1]
-            lat0, lon0 = rest.lat_deg, rest.lon_deg
-            figures["offset_at_contact_m"] = math.hypot(*ne_m(*rover.at(contact), lat0, lon0))
+            figures["slide_after_contact_m"] = math.hypot(*ne_m(rest.lat_deg, rest.lon_deg, lat0, lon0))
             disarms = [w for w, armed in copter_truth.armed_changes if not armed and w > engage_wall]
             if disarms:
-                figures["offset_at_disarm_m"] = math.hypot(*ne_m(*rover.at(disarms[0]), lat0, lon0))
-                figures["contact_to_disarm_s"] = (disarms[0] - contact) * SPEEDUP
-        figures["copter_texts"] = [t for w, t in copter_truth.texts if w > engage_wall][-10:]
+                figures["contact_to_disarm_s"] = (disarms[0] - touch.wall_s) * SPEEDUP
+        figures["copter_texts"] = [[round((w - engage_wall) * SPEEDUP, 2), t] for w, t in copter_truth.texts
+                                   if w > engage_wall][-10:]
         record.mkdir(parents=True, exist_ok=True)
+        write_truth(record / "truth.csv", rover, copter_truth, engage_wall, bridge)
         (record / "rover.json").write_text(json.dumps(figures, indent=2, default=str) + "\n")
         print(json.dumps({k: s.get(k) for k in ("landed", "reason", "time_s", "relative_speed_mps",
                                                 "relative_vertical_speed_mps", "zeta_error_rad", "theta_rad",
@@ -185,7 +209,7 @@ def test_lands_on_a_driving_ardurover(tmp_path: pathlib.Path) -> None:
         assert s["relative_vertical_speed_mps"] < MAX_VERTICAL_SPEED_MPS, s["relative_vertical_speed_mps"]
         assert abs(s["zeta_error_rad"]) < MAX_ANGLE_RAD, math.degrees(s["zeta_error_rad"])
         assert abs(s["theta_rad"] - config.theta_des) < MAX_ANGLE_RAD, math.degrees(s["theta_rad"])
-        assert contact is not None, "no contact with the ground seen in the copter's truth"
+        assert touch is not None, "no contact with the ground seen in the copter's truth"
         assert figures["offset_at_contact_m"] < MAX_OFFSET_M, figures["offset_at_contact_m"]
     finally:
         if bridge is not None:
