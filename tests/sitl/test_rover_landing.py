@@ -29,7 +29,7 @@ import pytest
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import sitl_process  # noqa: E402
-from rover import Rover, Sample, Truth, ne_m  # noqa: E402
+from rover import ROUNDED_RECTANGLE, WEAVE, Rover, Sample, Truth, ne_m  # noqa: E402
 
 from landguide import scenarios  # noqa: E402
 from landguide.bridge.fly import Bridge, FlyOptions  # noqa: E402
@@ -143,16 +143,21 @@ def write_truth(path: pathlib.Path, rover: Rover, copter: Truth, engage_wall: fl
     path.write_text("\n".join(lines) + "\n")
 
 
-def test_lands_on_a_driving_ardurover(tmp_path: pathlib.Path) -> None:
+ROUTES = {"rectangle": ROUNDED_RECTANGLE, "weave": WEAVE}
+
+
+@pytest.mark.parametrize("route", list(ROUTES))
+def test_lands_on_a_driving_ardurover(tmp_path: pathlib.Path, route: str) -> None:
     wall0 = time.monotonic()
-    record = pathlib.Path(os.environ.get("LANDGUIDE_SITL_RECORD") or tmp_path / "flight")
+    keep = os.environ.get("LANDGUIDE_SITL_RECORD")
+    record = pathlib.Path(keep) / route if keep else tmp_path / "flight"
     copter_truth: Truth | None = None
 
     def copter_up() -> bool:
         return (copter_truth is not None and len(copter_truth.samples) > 0
                 and copter_truth.samples[-1].alt_m - copter_truth.samples[0].alt_m > 18.0)
 
-    rover = Rover(speedup=SPEEDUP, instance=ROVER_INSTANCE, start=copter_up)
+    rover = Rover(speedup=SPEEDUP, instance=ROVER_INSTANCE, route=ROUTES[route], start=copter_up)
     copter = bridge = None
     try:
         copter = sitl_process.Sitl("arducopter", instance=COPTER_INSTANCE, speedup=SPEEDUP)
