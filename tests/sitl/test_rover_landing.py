@@ -9,7 +9,7 @@ zeta_des = pi/2, theta_des = pi/4, no go-around) and on both simulators' truth (
 its ground within 0.5 m of where the rover's centre was at that moment (the copter's ground is not the rover's deck:
 it does not ride on, it slides to a stop and the rover drives away, so the distance after the disarm says nothing).
 
-Both SITLs and the 60 Hz bridge share the machine: LANDGUIDE_SITL_SPEEDUP (default 3) sets the speedup;
+Both SITLs and the 60 Hz bridge share the machine: LANDGUIDE_SITL_ROVER_SPEEDUP (default 3) sets the speedup;
 LANDGUIDE_SITL_RECORD a folder to keep the flight's record in (summary.json, cycles.csv, session.tlog, rover.json).
 """
 
@@ -38,7 +38,8 @@ from landguide.bridge.targets import MavlinkTarget  # noqa: E402
 WHY_NOT = sitl_process.missing("arducopter") or sitl_process.missing("ardurover")
 pytestmark = pytest.mark.skipif(bool(WHY_NOT), reason=f"ArduPilot SITL not available: {WHY_NOT}")
 
-SPEEDUP = float(os.environ.get("LANDGUIDE_SITL_SPEEDUP", "3"))
+# two SITLs and the bridge on 2 cores: 3 holds the 60 Hz loop, 5 misses cycles
+SPEEDUP = float(os.environ.get("LANDGUIDE_SITL_ROVER_SPEEDUP", "3"))
 ROVER_INSTANCE, COPTER_INSTANCE = 1, 2  # 0 and 3 are others' (the ship needs 0)
 MAX_SPEED_MPS = 0.3
 MAX_VERTICAL_SPEED_MPS = 0.3
