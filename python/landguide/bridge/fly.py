@@ -49,6 +49,7 @@ GUIDED, LAND = MODES["GUIDED"], MODES["LAND"]
 # SET_POSITION_TARGET type_mask: bits 0-2 ignore position, 3-5 velocity, 6-8 acceleration, 10 yaw, 11 yaw rate.
 POS_VEL_ACCEL_MASK = 0b110000000000
 VEL_ACCEL_MASK = 0b110000000111
+AIR_DENSITY_KG_M3 = 1.225  # sea level: EKF3's drag model uses it the same way
 FORCE_DISARM = 21196  # MAV_CMD_COMPONENT_ARM_DISARM param2: disarm even in flight (used on the deck only)
 
 
@@ -90,7 +91,12 @@ class FlyOptions:
     # azimuth), so phase 1 already closes from the side the touchdown needs and phase 2 has a small swing left; off:
     # the config's fixed xi (the paper's 0), which on SITL left phase 2 a swing of up to 140 deg inside 7.5 m
     xi_follows_target: bool = True
-    send_position: bool = False           # approach: send the reference position too (else velocity + acceleration)
+    xi_min_closing_mps: float = 1.0       # the closing speed below which xi's time to the phase switch stops growing
+    xi_tau_s: float = 1.0                 # xi's smoothing time constant
+    # setpoints: velocity + acceleration throughout (default), or position + velocity + acceleration throughout (the
+    # law's integrated path, then the final approach's line); never a mix within a flight, since a switch of
+    # ArduCopter's GUIDED sub-mode re-initialises its position controller (see final_track_kp)
+    send_position: bool = False
     # the final approach (0: off): below final_approach_m of horizontal range the bridge stops flying the law and
     # flies a straight line to the deck along the desired approach direction (zeta_des, theta_des), in the deck's
     # frame, closing at a speed that falls linearly with the distance to final_approach_speed_mps at the box
@@ -104,6 +110,15 @@ class FlyOptions:
     # the airframe's linear (rotor momentum) drag, 1/s, fed forward in every setpoint's acceleration; None: read
     # the autopilot's EK3_DRAG_MCOEF (the same coefficient, set for EKF3's wind estimation; 0 when unset)
     drag_ff_per_s: float | None = None
+    # the airframe's quadratic (body) drag as EKF3's ballistic coefficient, kg/m^2 (drag acceleration
+    # 0.5 rho v^2 / B); None: the autopilot's EK3_DRAG_BCOEF_X/_Y (their mean; 0 or unset: none). SITL prints the
+    # pair its airframe has at start-up ("Suggested EK3_DRAG_BCOEF_* = 17.209, EK3_DRAG_MCOEF = 0.209")
+    drag_bcoef_kg_m2: float | None = None
+    # the final approach's proportional gain, 1/s, when the setpoints are velocity + acceleration (send_position
+    # False): the line's velocity plus this times the distance to the line's point, so the autopilot's GUIDED mode is
+    # never switched between its velocity and position sub-modes (a switch re-initialises ArduCopter's position
+    # controller with its velocity integrator holding the whole acceleration, and the UAV swung 0.35 m off the line)
+    final_track_kp: float = 1.0
     # the UAV's measured position brought to the cycle's time (+ velocity x telemetry age, the age from the message's
     # time_boot_ms), as the target's estimate is, so the relative position compares the two at one instant
     # (LOCAL_POSITION_NED at 50 Hz read by a 60 Hz loop: the age runs 0-37 ms, up to 11 cm at 3 m/s, degrees at the
@@ -119,9 +134,11 @@ class FlyOptions:
     max_touchdown_speed_mps: float = 0.5  # relative speed at the touchdown box above this: go around
     go_around_angle_deg: float = 20.0     # approach angle errors at r_xy = 1 m above this: go around
     go_around_height_m: float = 1.0       # lower than this above the deck ...
-    go_around_r_xy_m: float = 1.5         # ... while farther than this from it: go around
+    go_around_r_xy_m: float = 1.5         # ... while farther than this from it (scaled by 1/tan(theta_des) for an
+                                          # approach shallower than 45 deg, whose line is that far out): go around
     go_around_climb_m: float = 5.0        # climb this high above the deck, then retry
     retries: int = 1                      # go-arounds that retry; after them, hand back
+    phase2_max_r_xy_m: float = 20.0       # the range growing past this after the phase switch: go around
     # failsafes
     stale_uav_s: float = 0.5              # no LOCAL_POSITION_NED for this long: stop commanding
     link_lost_s: float = 3.0              # no HEARTBEAT for this long: the link is lost
@@ -148,7 +165,8 @@ class FlyOptions:
     def check(self) -> None:
         """Raises ValueError naming the first option that is out of range."""
         positive = ("rate_hz", "speedup", "engage_speed_mps", "reseed_m", "touchdown_r_xy_m", "touchdown_r_z_m",
-                    "finish_descent_mps", "finish_timeout_s", "max_touchdown_speed_mps", "go_around_angle_deg",
+                    "finish_descent_mps", "finish_timeout_s", "xi_min_closing_mps", "xi_tau_s", "phase2_max_r_xy_m",
+                    "max_touchdown_speed_mps", "go_around_angle_deg",
                     "go_around_height_m", "go_around_r_xy_m", "go_around_climb_m", "stale_uav_s", "link_lost_s",
                     "reconnect_timeout_s", "stale_target_s", "target_timeout_s", "fence_radius_m",
                     "fence_alt_max_m", "max_speed_mps", "max_vertical_mps", "max_accel_mps2", "timeout_s", "arm_timeout_s",
@@ -174,9 +192,9 @@ class FlyOptions:
                              f"{self.final_approach_speed_mps!r}")
         if not (math.isfinite(self.final_approach_shape) and self.final_approach_shape >= 1.0):
             raise ValueError(f"final_approach_shape must be a finite number >= 1, got {self.final_approach_shape!r}")
-        for name in ("final_track_ki", "drag_ff_per_s"):
+        for name in ("final_track_ki", "final_track_kp", "drag_ff_per_s", "drag_bcoef_kg_m2"):
             value = getattr(self, name)
-            if value is None and name == "drag_ff_per_s":
+            if value is None and name in ("drag_ff_per_s", "drag_bcoef_kg_m2"):
                 continue
             if not (isinstance(value, (int, float)) and math.isfinite(value) and value >= 0.0):
                 raise ValueError(f"{name} must be a finite number >= 0, got {value!r}")
@@ -267,6 +285,7 @@ class Bridge:
         self.reseeds = 0
         self.not_sent = 0
         self.drag_per_s = self.o.drag_ff_per_s or 0.0  # read_drag() settles it at setup
+        self.drag_quad_per_m = 0.0  # 0.5 rho / B: the quadratic drag's acceleration per (m/s)^2
         self.last_status_wall = -math.inf
         self.fence_centre = np.zeros(2)
         self.last_refusal = ""
@@ -392,7 +411,8 @@ class Bridge:
         """One SET_POSITION_TARGET_LOCAL_NED; never a non-finite or out-of-envelope one (False: not sent).
         The acceleration carries the airframe's linear drag at the commanded velocity (drag_ff_per_s), so the
         autopilot's velocity-loop integrator is not left to hold it off as the velocity turns."""
-        accel_ned = accel_ned + self.drag_per_s * np.array([vel_ned[0], vel_ned[1], 0.0])
+        drag_per_s = self.drag_per_s + self.drag_quad_per_m * math.hypot(vel_ned[0], vel_ned[1])
+        accel_ned = accel_ned + drag_per_s * np.array([vel_ned[0], vel_ned[1], 0.0])
         why = self.refusal(pos_ned, vel_ned, accel_ned)
         if why:
             self.not_sent += 1
@@ -445,13 +465,23 @@ class Bridge:
                                               "that long; --set-guid-timeout 0.5 suits a 60 Hz stream")
 
     def read_drag(self) -> None:
-        """The drag coefficient to feed forward: the user's, else EK3_DRAG_MCOEF (1/s: acceleration per m/s)."""
-        if self.o.drag_ff_per_s is not None:
-            self.drag_per_s = self.o.drag_ff_per_s
-            return
-        value = self.param("EK3_DRAG_MCOEF")
-        self.drag_per_s = value if value is not None and math.isfinite(value) and 0.0 <= value <= 1.0 else 0.0
-        self.record.event(0.0, "param", f"drag feed-forward {self.drag_per_s:g} /s (EK3_DRAG_MCOEF {value})")
+        """The drag to feed forward: the user's coefficients, else the autopilot's EKF3 drag parameters
+        (EK3_DRAG_MCOEF, 1/s: acceleration per m/s; EK3_DRAG_BCOEF_X/_Y, kg/m^2: acceleration 0.5 rho v^2 / B)."""
+        o = self.o
+        if o.drag_ff_per_s is not None:
+            self.drag_per_s = o.drag_ff_per_s
+        else:
+            value = self.param("EK3_DRAG_MCOEF")
+            self.drag_per_s = value if value is not None and math.isfinite(value) and 0.0 <= value <= 1.0 else 0.0
+        if o.drag_bcoef_kg_m2 is not None:
+            bcoef = o.drag_bcoef_kg_m2
+        else:
+            values = [self.param(f"EK3_DRAG_BCOEF_{axis}") for axis in "XY"]
+            usable = [v for v in values if v is not None and math.isfinite(v) and v > 0.0]
+            bcoef = sum(usable) / len(usable) if usable else 0.0
+        self.drag_quad_per_m = 0.5 * AIR_DENSITY_KG_M3 / bcoef if bcoef > 0.0 else 0.0
+        self.record.event(0.0, "param", f"drag feed-forward {self.drag_per_s:g} /s (momentum) + "
+                                        f"{self.drag_quad_per_m:g} /m x speed (body, B {bcoef:g} kg/m^2)")
 
     def texts_since(self, n: int, prefixes: tuple[str, ...] = ("Arm", "PreArm")) -> str:
         """The autopilot's newest refusal text among those received after the n-th (e.g. 'Arm: Need Position
@@ -641,6 +671,8 @@ class Bridge:
         finish: dict[str, Any] = {}
         final: dict[str, Any] | None = None  # the final approach's state, once it has begun
         climb_target_d = 0.0
+        low_and_wide_r_xy_m = o.go_around_r_xy_m * max(1.0, 1.0 / math.tan(o.config.theta_des))
+        xi_rad: float | None = None  # phase 1's LOS azimuth (FlyOptions.xi_follows_target)
         self.record.event(0.0, "engage", f"guidance engaged on {self.target.name}")
         while True:
             # Deadline scheduling on the monotonic clock (simulated seconds at a speedup).
@@ -792,14 +824,19 @@ class Bridge:
                     self.in_control = False
                 finish["since"] = t
                 continue
-            if -meas.r_z < o.go_around_height_m and meas.r_xy > o.go_around_r_xy_m:
+            if guidance.phase == 2 and final is None and meas.r_xy > o.phase2_max_r_xy_m:
+                stage, climb_target_d = self.go_around(elapsed, f"the range grew to {meas.r_xy:.1f} m after the "
+                                                                "phase switch")
+                continue
+            if -meas.r_z < o.go_around_height_m and meas.r_xy > low_and_wide_r_xy_m:
                 stage, climb_target_d = self.go_around(elapsed, f"{-meas.r_z:.2f} m above the deck "
                                                                 f"{meas.r_xy:.2f} m from it")
                 continue
 
             law_pos = ref.pos_ned if o.law_position == "reference" else self.uav_pos_c
-            if o.xi_follows_target:  # phase 1 heads for the bearing the touchdown needs (FlyOptions.xi_follows_target)
-                guidance.set_xi(lg.wrap_angle(est.alpha_t + o.config.zeta_des))
+            if o.xi_follows_target and guidance.phase == 1:
+                xi_rad = self.phase1_xi(meas, est, xi_rad, dt)
+                guidance.set_xi(xi_rad)
             state = lg.engagement_from_ned(law_pos, ref.setpoint, target_ned, est.v_t, est.alpha_t, rates)
             cmd = guidance.step(state)
             sent = False
@@ -812,7 +849,10 @@ class Bridge:
             if final is not None:
                 # The law's command is recorded, not flown: the line to the deck is (see final_step).
                 next_pos, vel, accel = self.final_step(final, est, dt)
-                sent = self.send(next_pos, vel, accel)
+                if o.send_position:
+                    sent = self.send(next_pos, vel, accel)
+                else:  # velocity + acceleration, as in the approach: the line's velocity and a pull toward its point
+                    sent = self.send(None, vel + o.final_track_kp * (next_pos - self.uav_pos_c), accel)
                 if sent:
                     ref = _Reference(lg.polar_from_velocity_ned(vel, ref.setpoint.alpha_p), next_pos)
                     refused_since = None
@@ -851,7 +891,9 @@ class Bridge:
                    cmd.gains.k_a, cmd.gains.k_b, cmd.gains.k_c, cmd.gains.k_1, cmd.gains.k_2, cmd.gains.k_3,
                    cmd.phase, cmd.stage, int(cmd.status), int(cmd.flags), *vel, *accel, int(sent),
                    self.record.timing.periods_s[-1] if self.record.timing.periods_s else math.nan, max(late_s, 0.0),
-                   time.monotonic() - self.uav_wall]
+                   time.monotonic() - self.uav_wall,
+                   *(final["err"] if final is not None and "err" in final else [math.nan] * 3),
+                   *(final["z"] if final is not None else [math.nan] * 3)]
             assert len(row) == len(CYCLE_COLUMNS)
             self.record.cycle(row)
             self.status(t, f"phase {cmd.phase} stage {cmd.stage}", meas)
@@ -944,12 +986,26 @@ class Bridge:
         # (drag at the deck's speed, its velocity loop's lag) is steady there, not in NED where it turns with the deck.
         err = pos - self.uav_pos_c
         ki = self.o.final_track_ki
-        e_deck = np.array([*(rot.T @ err[:2]), err[2]])
+        e_deck = final["err"] = np.array([*(rot.T @ err[:2]), err[2]])
         z = final["z"] = final["z"] + ki * e_deck * dt
         z_ned = np.array([*(rot @ z[:2]), z[2]])
         z_dot = np.array([*(rot @ (ki * e_deck[:2] + w * _perp(z))), ki * e_deck[2]])
         z_acc = np.array([*(rot @ (wd * _perp(z) - w * w * z[:2])), 0.0])
         return pos + z_ned, vel + z_dot, acc + z_acc
+
+    def phase1_xi(self, meas: lg.EngagementState, est: TargetEstimate, xi_prev: float | None, dt: float) -> float:
+        """Phase 1's LOS azimuth: the bearing the touchdown needs, alpha_t + zeta_des, at the time phase 2 is predicted
+        to begin (t_go = (r_xy - r_switch) / closing speed), so phase 2 is left a small swing on a turning vehicle too.
+        On a circle that prediction hardly moves (t_go shrinks as the heading turns), which phase 1's S3 = psi - xi,
+        blind to xi's rate, needs; a xi that followed alpha_t itself left the UAV 165 deg behind on the 23 m circle.
+        Smoothed over xi_tau_s; the prediction is held within half a turn."""
+        kin = lg.kinematics(meas)
+        t_go = max(0.0, meas.r_xy - self.o.config.r_switch_m) / max(-kin.r_xy_dot, self.o.xi_min_closing_mps)
+        turn = float(np.clip(est.alpha_t_dot * t_go, -math.pi, math.pi))
+        target = est.alpha_t + turn + self.o.config.zeta_des
+        if xi_prev is None:
+            return lg.wrap_angle(target)
+        return lg.wrap_angle(xi_prev + lg.wrap_angle(target - xi_prev) * min(1.0, dt / self.o.xi_tau_s))
 
     def reengage(self, elapsed: float, kind: str, why: str) -> tuple[lg.Guidance, _Reference, None]:
         """A fresh guidance, reference and final approach from the state the vehicle is in now (after an outage or a
@@ -981,7 +1037,10 @@ class Bridge:
 
         p_h, v_h, a_h = _turning_frame_to_ned(rot, w, wd, off, off_dot, np.zeros(2))
         pos, vel, acc = deck + [*p_h, finish["down"]], deck_vel + [*v_h, rate], deck_acc + [*a_h, 0.0]
-        self.send(pos, vel, acc)
+        if self.o.send_position:
+            self.send(pos, vel, acc)
+        else:  # never a switch of ArduCopter's GUIDED sub-mode (see final_track_kp)
+            self.send(None, vel + self.o.final_track_kp * (pos - self.uav_pos_c), acc)
         if -self.uav_pos[2] < 0.05 and abs(self.uav_vel[2]) < 0.2:
             # Contact: the autopilot's own landing detector would take seconds while the deck moves; disarm now.
             self.command(ML.MAV_CMD_COMPONENT_ARM_DISARM, 0, FORCE_DISARM)

@@ -33,7 +33,10 @@ CYCLE_COLUMNS = (
        "v_p_dot_mps2", "alpha_p_dot_rads", "gamma_dot_rads", "v_p_dot_raw", "alpha_p_dot_raw", "gamma_dot_raw",
        "s1", "s2", "s3", "k_a", "k_b", "k_c", "k_1", "k_2", "k_3", "phase", "stage", "status", "flags",
        "sp_vn_mps", "sp_ve_mps", "sp_vd_mps", "sp_an_mps2", "sp_ae_mps2", "sp_ad_mps2", "sent",
-       "period_wall_s", "late_wall_s", "telemetry_to_setpoint_wall_s"]
+       "period_wall_s", "late_wall_s", "telemetry_to_setpoint_wall_s",
+       # the final approach, in the deck's frame (x forward, y right, z down): the line's point minus the UAV (the
+       # tracking error its integral loop flies out) and that loop's integral; NaN before the final approach
+       "final_err_x_m", "final_err_y_m", "final_err_z_m", "final_int_x_m", "final_int_y_m", "final_int_z_m"]
 )
 _INT_COLUMNS = {"mode", "phase", "stage", "status", "flags", "sent"}
 

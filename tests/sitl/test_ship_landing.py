@@ -1,0 +1,54 @@
+"""The bridge lands on real ArduCopter SITL's ship from Table 3's start (ship 20 m north, copter taken off to 20 m by
+the bridge, the ship started once the copter is up), on the issue's cases and a spread of the envelope.
+
+Judged at the touchdown box (r_xy < 0.3 m, |r_z| < 0.3 m):
+- on what the bridge flies by (the autopilot's EKF and the ship's telemetry): relative speed and vertical speed under
+  0.3 m/s, azimuth and elevation within 5 deg, no go-around;
+- on SITL's truth (SIM_STATE, the ship's own reports): the same speeds, and after the disarm the copter riding the
+  deck within 0.5 m of its centre. The true angles are looser (12 deg): at r = 0.42 m a degree is 7 mm, and
+  ArduCopter's EKF position is 4-6 cm off SITL's truth at the box (summary 'true.uav_position_error_m'); the bridge
+  cannot see that error, and no autopilot flies closer than its estimate.
+"""
+
+from __future__ import annotations
+
+import math
+
+import pytest
+
+MAX_SPEED_MPS = 0.3
+MAX_ANGLE_RAD = math.radians(5.0)
+MAX_TRUE_ANGLE_RAD = math.radians(12.0)
+MAX_DECK_OFFSET_M = 0.5
+
+CASES = {
+    # name: (SIM_SHIP_PSIZE m, SIM_SHIP_SPEED m/s, zeta_des, theta_des)
+    "circle-200m-zeta-pi/2": (200.0, 3.0, math.pi / 2, math.pi / 4),   # the issue's first case
+    "circle-23m-zeta-pi/2": (23.0, 3.0, math.pi / 2, math.pi / 4),     # the paper's SITL case, pi/12 rad/s
+    "stationary-zeta-pi/2": (200.0, 0.0, math.pi / 2, math.pi / 4),
+    "circle-200m-zeta-pi": (200.0, 3.0, math.pi, math.pi / 4),         # from ahead of the ship
+    "circle-1000m-5mps-zeta-0-theta-pi/3": (1000.0, 5.0, 0.0, math.pi / 3),       # from behind, steep
+    "circle-60m-2mps-zeta--pi/2-theta-pi/6": (60.0, 2.0, -math.pi / 2, math.pi / 6),  # from the left, shallow
+}
+
+
+def assert_landed(flight, theta_des: float) -> None:  # type: ignore[no-untyped-def]
+    s = flight.summary
+    events = [(e["t_s"], e["kind"], e["text"]) for e in s["events"] if e["kind"] not in ("note", "param")]
+    assert flight.result.landed, (flight.result.reason, events)
+    assert s["go_arounds"] == 0, events
+    assert s["relative_speed_mps"] < MAX_SPEED_MPS and s["relative_vertical_speed_mps"] < MAX_SPEED_MPS, s
+    assert abs(s["zeta_error_rad"]) < MAX_ANGLE_RAD, math.degrees(s["zeta_error_rad"])
+    assert abs(s["theta_rad"] - theta_des) < MAX_ANGLE_RAD, math.degrees(s["theta_rad"])
+    true = s["true"]
+    assert true["relative_speed_mps"] < MAX_SPEED_MPS and true["relative_vertical_speed_mps"] < MAX_SPEED_MPS, true
+    assert abs(true["zeta_error_rad"]) < MAX_TRUE_ANGLE_RAD, math.degrees(true["zeta_error_rad"])
+    assert abs(true["theta_rad"] - theta_des) < MAX_TRUE_ANGLE_RAD, math.degrees(true["theta_rad"])
+    assert true["deck_offset_after_disarm_m"] < MAX_DECK_OFFSET_M, true
+
+
+@pytest.mark.parametrize("case", list(CASES))
+def test_lands_on_the_sitl_ship(fly_ship, case: str) -> None:  # type: ignore[no-untyped-def]
+    psize, speed, zeta, theta = CASES[case]
+    flight = fly_ship(psize_m=psize, speed_mps=speed, zeta_des=zeta, theta_des=theta)
+    assert_landed(flight, theta)
