@@ -91,8 +91,12 @@ class FlyOptions:
     # azimuth), so phase 1 already closes from the side the touchdown needs and phase 2 has a small swing left; off:
     # the config's fixed xi (the paper's 0), which on SITL left phase 2 a swing of up to 140 deg inside 7.5 m
     xi_follows_target: bool = True
+    # the law's accelerations kept within what ArduCopter's GUIDED mode gives its own corrections (its WP_ACC,
+    # WP_ACC_Z and lean-angle limit, read at start-up; see Bridge.read_reach), the rates scaled down together
+    autopilot_reach: bool = True
     xi_min_closing_mps: float = 1.0       # the closing speed below which xi's time to the phase switch stops growing
     xi_tau_s: float = 1.0                 # xi's smoothing time constant
+    xi_window_s: float = 8.0              # the headings xi's prediction is fitted to
     # setpoints: velocity + acceleration throughout (default), or position + velocity + acceleration throughout (the
     # law's integrated path, then the final approach's line); never a mix within a flight, since a switch of
     # ArduCopter's GUIDED sub-mode re-initialises its position controller (see final_track_kp)
@@ -165,7 +169,7 @@ class FlyOptions:
     def check(self) -> None:
         """Raises ValueError naming the first option that is out of range."""
         positive = ("rate_hz", "speedup", "engage_speed_mps", "reseed_m", "touchdown_r_xy_m", "touchdown_r_z_m",
-                    "finish_descent_mps", "finish_timeout_s", "xi_min_closing_mps", "xi_tau_s", "phase2_max_r_xy_m",
+                    "finish_descent_mps", "finish_timeout_s", "xi_min_closing_mps", "xi_tau_s", "xi_window_s", "phase2_max_r_xy_m",
                     "max_touchdown_speed_mps", "go_around_angle_deg",
                     "go_around_height_m", "go_around_r_xy_m", "go_around_climb_m", "stale_uav_s", "link_lost_s",
                     "reconnect_timeout_s", "stale_target_s", "target_timeout_s", "fence_radius_m",
@@ -268,6 +272,7 @@ class Bridge:
         self.sim_state: tuple[Any, float] | None = None  # a SIM_STATE waiting for the LOCAL_POSITION_NED's stamp
         self.box_time_s: float | None = None  # when the touchdown box was entered (the bridge's clock)
         self.box_uav_pos = np.zeros(3)
+        self.heading_history: list[tuple[float, float]] = []  # (t, unwrapped alpha_t) for phase 1's xi
         self.heartbeat_time = -math.inf
         self.frame: LocalFrame | None = None
         self.mode = -1
@@ -286,6 +291,7 @@ class Bridge:
         self.not_sent = 0
         self.drag_per_s = self.o.drag_ff_per_s or 0.0  # read_drag() settles it at setup
         self.drag_quad_per_m = 0.0  # 0.5 rho / B: the quadratic drag's acceleration per (m/s)^2
+        self.reach_xy_mps2 = self.reach_z_mps2 = math.inf  # read_reach() settles them at setup
         self.last_status_wall = -math.inf
         self.fence_centre = np.zeros(2)
         self.last_refusal = ""
@@ -447,6 +453,7 @@ class Bridge:
         self.command(ML.MAV_CMD_SET_MESSAGE_INTERVAL, ML.MAVLINK_MSG_ID_SIM_STATE, 1e6 / 50, timeout_s=1.0)
         self.check_guid_timeout()
         self.read_drag()
+        self.read_reach()
 
     def check_guid_timeout(self) -> None:
         """GUID_TIMEOUT is how long the autopilot keeps the last setpoint when the stream stops."""
@@ -463,6 +470,40 @@ class Bridge:
         elif value > 1.0:
             self.record.event(0.0, "warning", f"GUID_TIMEOUT is {value:g} s: a lost stream keeps the last setpoint "
                                               "that long; --set-guid-timeout 0.5 suits a 60 Hz stream")
+
+    def read_reach(self) -> None:
+        """The accelerations ArduCopter's GUIDED mode gives its own corrections, from its parameters (4.8's names,
+        else the older ones): WP_ACC (WPNAV_ACCEL, cm/s^2) horizontally, WP_ACC_Z (WPNAV_ACCEL_Z) vertically, and no
+        more than 80 % of the lean-angle limit g tan(ATC_ANGLE_MAX) (ANGLE_MAX, cdeg) leaves for drag and margin."""
+        o = self.o
+        if not o.autopilot_reach:
+            return
+
+        def first(*names_scales: tuple[str, float]) -> float | None:
+            for name, scale in names_scales:
+                value = self.param(name, timeout_s=1.0)
+                if value is not None and math.isfinite(value) and value > 0:
+                    return value * scale
+            return None
+
+        acc_xy = first(("WP_ACC", 1.0), ("WPNAV_ACCEL", 0.01))
+        acc_z = first(("WP_ACC_Z", 1.0), ("WPNAV_ACCEL_Z", 0.01))
+        angle = first(("ATC_ANGLE_MAX", 1.0), ("ANGLE_MAX", 0.01))
+        lean = 0.8 * 9.80665 * math.tan(math.radians(min(angle, 80.0))) if angle is not None else None
+        limits = [v for v in (acc_xy, lean) if v is not None]
+        self.reach_xy_mps2 = min(limits) if limits else math.inf
+        self.reach_z_mps2 = acc_z if acc_z is not None else math.inf
+        self.record.event(0.0, "param", f"the law's accelerations within {self.reach_xy_mps2:.2f} m/s^2 horizontally "
+                                        f"and {self.reach_z_mps2:.2f} vertically (WP_ACC {acc_xy}, WP_ACC_Z {acc_z}, "
+                                        f"lean limit {angle} deg)")
+
+    def within_reach(self, sp: lg.VelocitySetpoint, u: np.ndarray) -> np.ndarray:
+        """The law's rates scaled down together (the acceleration's direction kept) until the acceleration they ask
+        of the vehicle is within what the autopilot flies (read_reach)."""
+        a = lg.acceleration_ned(sp, u)
+        h, v = math.hypot(a[0], a[1]), abs(a[2])
+        scale = min(1.0, self.reach_xy_mps2 / h if h > 0 else 1.0, self.reach_z_mps2 / v if v > 0 else 1.0)
+        return np.asarray(u) * scale
 
     def read_drag(self) -> None:
         """The drag to feed forward: the user's coefficients, else the autopilot's EKF3 drag parameters
@@ -857,9 +898,10 @@ class Bridge:
                     ref = _Reference(lg.polar_from_velocity_ned(vel, ref.setpoint.alpha_p), next_pos)
                     refused_since = None
             elif cmd.ok:
-                accel = lg.acceleration_ned(ref.setpoint, cmd.u)
+                u = self.within_reach(ref.setpoint, cmd.u)
+                accel = lg.acceleration_ned(ref.setpoint, u)
                 v_before = lg.velocity_ned(ref.setpoint)
-                next_sp = lg.integrate_rates(ref.setpoint, cmd.u, period, o.config.limits)
+                next_sp = lg.integrate_rates(ref.setpoint, u, period, o.config.limits)
                 vel = lg.velocity_ned(next_sp)
                 next_pos = ref.pos_ned + 0.5 * (v_before + vel) * period
                 sent = self.send(next_pos if o.send_position else None, vel, accel)
@@ -996,16 +1038,29 @@ class Bridge:
     def phase1_xi(self, meas: lg.EngagementState, est: TargetEstimate, xi_prev: float | None, dt: float) -> float:
         """Phase 1's LOS azimuth: the bearing the touchdown needs, alpha_t + zeta_des, at the time phase 2 is predicted
         to begin (t_go = (r_xy - r_switch) / closing speed), so phase 2 is left a small swing on a turning vehicle too.
-        On a circle that prediction hardly moves (t_go shrinks as the heading turns), which phase 1's S3 = psi - xi,
-        blind to xi's rate, needs; a xi that followed alpha_t itself left the UAV 165 deg behind on the 23 m circle.
-        Smoothed over xi_tau_s; the prediction is held within half a turn."""
+        The heading is predicted by a straight line fitted to the last xi_window_s of estimated headings: on a circle
+        that is exact and hardly moves (t_go shrinks as the heading turns), which phase 1's S3 = psi - xi, blind to
+        xi's rate, needs (a xi that followed alpha_t itself left the UAV 165 deg behind on the 23 m circle); on a
+        weaving vehicle it is the mean heading, not the swing of the moment. Smoothed over xi_tau_s."""
+        o = self.o
+        history = self.heading_history
+        if not history or est.t_s - history[-1][0] >= 0.2:
+            unwrapped = est.alpha_t if not history else history[-1][1] + lg.wrap_angle(est.alpha_t - history[-1][1])
+            history.append((est.t_s, unwrapped))
+            while history[0][0] < est.t_s - o.xi_window_s:
+                history.pop(0)
         kin = lg.kinematics(meas)
-        t_go = max(0.0, meas.r_xy - self.o.config.r_switch_m) / max(-kin.r_xy_dot, self.o.xi_min_closing_mps)
-        turn = float(np.clip(est.alpha_t_dot * t_go, -math.pi, math.pi))
-        target = est.alpha_t + turn + self.o.config.zeta_des
+        t_go = min(max(0.0, meas.r_xy - o.config.r_switch_m) / max(-kin.r_xy_dot, o.xi_min_closing_mps), 60.0)
+        if len(history) >= 5 and history[-1][0] - history[0][0] >= 1.0:
+            times, headings = np.array(history).T
+            slope, offset = np.polyfit(times - times[-1], headings, 1)
+            heading = offset + slope * (est.t_s - times[-1] + t_go)
+        else:
+            heading = est.alpha_t
+        target = heading + o.config.zeta_des
         if xi_prev is None:
             return lg.wrap_angle(target)
-        return lg.wrap_angle(xi_prev + lg.wrap_angle(target - xi_prev) * min(1.0, dt / self.o.xi_tau_s))
+        return lg.wrap_angle(xi_prev + lg.wrap_angle(target - xi_prev) * min(1.0, dt / o.xi_tau_s))
 
     def reengage(self, elapsed: float, kind: str, why: str) -> tuple[lg.Guidance, _Reference, None]:
         """A fresh guidance, reference and final approach from the state the vehicle is in now (after an outage or a
