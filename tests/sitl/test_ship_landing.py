@@ -52,7 +52,7 @@ def assert_landed(flight, theta_des: float) -> None:  # type: ignore[no-untyped-
 
 
 @pytest.mark.parametrize("case", list(CASES))
-def test_lands_on_the_sitl_ship(fly_ship, case: str) -> None:  # type: ignore[no-untyped-def]
+def test_lands_on_the_sitl_ship(ship_flight, case: str) -> None:  # type: ignore[no-untyped-def]
     psize, speed, zeta, theta = CASES[case]
-    flight = fly_ship(psize_m=psize, speed_mps=speed, zeta_des=zeta, theta_des=theta)
+    flight = ship_flight(psize_m=psize, speed_mps=speed, zeta_des=zeta, theta_des=theta)
     assert_landed(flight, theta)

@@ -1,0 +1,105 @@
+"""One landing on ArduCopter SITL's ship, as the SITL tests and benchmarks/sitl_landings.py fly it: one SITL process
+(instance 0: the ship simulator connects to 5762 whatever the instance), a second client on SERIAL2 (5763) that starts
+the ship once the copter is up (SIM_SHIP_SPEED over PARAM_SET), and the real Bridge over MAVLink on SERIAL0, from
+Table 3's start: the ship 20 m north of the copter (SIM_SHIP_OFS_X), the copter taken off to 20 m by the bridge.
+"""
+
+from __future__ import annotations
+
+import math
+import os
+import pathlib
+import sys
+import threading
+import time
+from dataclasses import dataclass
+from typing import Any
+
+os.environ.setdefault("MAVLINK20", "1")
+
+from pymavlink import mavutil  # noqa: E402
+
+sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
+from sitl_process import Sitl  # noqa: E402
+
+import landguide as lg  # noqa: E402
+from landguide.bridge.fly import Bridge, FlightResult, FlyOptions  # noqa: E402
+
+ML = mavutil.mavlink
+SPEEDUP = float(os.environ.get("LANDGUIDE_SITL_SPEEDUP", "5"))
+
+
+class ShipStarter(threading.Thread):
+    """On SERIAL2: once the copter is above start_alt_m, sets SIM_SHIP_SPEED (the ship then ramps up at 3 m/s^2)."""
+
+    def __init__(self, url: str, speed_mps: float, start_alt_m: float = 18.0) -> None:
+        super().__init__(daemon=True)
+        self.url, self.speed_mps, self.start_alt_m = url, speed_mps, start_alt_m
+        self.started_at: float | None = None
+        self.stop_event = threading.Event()
+        self.error = ""
+
+    def run(self) -> None:
+        try:
+            m = mavutil.mavlink_connection(self.url, source_system=250, source_component=190)
+        except OSError as e:
+            self.error = str(e)
+            return
+        try:
+            next_hb = 0.0
+            asked = False
+            while not self.stop_event.is_set():
+                if time.monotonic() >= next_hb:  # ArduPilot talks to a link only after it has heard from it
+                    m.mav.heartbeat_send(ML.MAV_TYPE_GCS, ML.MAV_AUTOPILOT_INVALID, 0, 0, 0)
+                    next_hb = time.monotonic() + 1.0 / SPEEDUP
+                    if not asked:
+                        m.mav.command_long_send(1, 1, ML.MAV_CMD_SET_MESSAGE_INTERVAL, 0,
+                                                ML.MAVLINK_MSG_ID_LOCAL_POSITION_NED, 2e5, 0, 0, 0, 0, 0)
+                msg = m.recv_match(type=["LOCAL_POSITION_NED", "COMMAND_ACK"], blocking=True, timeout=0.2)
+                if msg is None:
+                    continue
+                if msg.get_type() == "COMMAND_ACK":
+                    asked = asked or msg.command == ML.MAV_CMD_SET_MESSAGE_INTERVAL
+                elif self.started_at is None and -msg.z > self.start_alt_m:
+                    m.mav.param_set_send(1, 1, b"SIM_SHIP_SPEED", self.speed_mps, ML.MAV_PARAM_TYPE_REAL32)
+                    self.started_at = time.monotonic()
+        finally:
+            m.close()
+
+
+
+@dataclass
+class ShipFlight:
+    result: FlightResult
+    record: pathlib.Path
+    config: lg.GuidanceConfig
+
+    @property
+    def summary(self) -> dict[str, Any]:
+        return self.result.summary
+
+
+def fly_ship(record: pathlib.Path, psize_m: float = 200.0, speed_mps: float = 3.0, zeta_des: float = math.pi / 2,
+             theta_des: float = math.pi / 4, speedup: float = SPEEDUP, **options: Any) -> ShipFlight:
+    """One SITL, one take-off to 20 m and one landing on its ship; the flight's record under record."""
+    sitl = Sitl("arducopter", instance=0, speedup=speedup,
+                params={"SIM_SHIP_ENABLE": 1, "SIM_SHIP_SPEED": 0, "SIM_SHIP_PSIZE": psize_m, "SIM_SHIP_OFS_X": 20})
+    starter = ShipStarter(sitl.url_serial2, speed_mps)
+    try:
+        starter.start()
+        config = lg.GuidanceConfig(zeta_des=zeta_des, theta_des=theta_des)
+        o = FlyOptions(connect=sitl.url, speedup=speedup, takeoff_alt_m=20.0, config=config,
+                       set_guid_timeout_s=0.5, record_dir=str(record), figures=False,
+                       hand_back_mode="BRAKE")  # SITL has no RC: LOITER at zero throttle would descend
+        for key, value in options.items():
+            setattr(o, key, value)
+        bridge = Bridge(o)
+        try:
+            result = bridge.fly()
+        finally:
+            bridge.close()
+        return ShipFlight(result, record, config)
+    finally:
+        starter.stop_event.set()
+        starter.join(timeout=5)
+        sitl.stop()
