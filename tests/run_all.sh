@@ -46,4 +46,4 @@ cmake -S . -B build/embedded -G Ninja -DLANDGUIDE_EMBEDDED=ON -DLANDGUIDE_STRICT
 cmake --build build/embedded -j "$jobs"
 
 step "Python: pytest against the installed package, and firmware_sim's conformance suite"
-python -m pytest tests/python tests/firmware_sim tests/bridge -q
+python -m pytest tests/python tests/firmware_sim tests/bridge tests/sitl -q

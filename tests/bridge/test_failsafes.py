@@ -107,9 +107,11 @@ def test_geofence_brakes_and_hands_back(fly) -> None:  # type: ignore[no-untyped
 
 
 def test_low_and_wide_goes_around_then_hands_back(fly) -> None:  # type: ignore[no-untyped-def]
-    # A 3-degree elevation brings the UAV below 1 m over the ground well away from the deck: go around, retry once.
-    config = lg.GuidanceConfig(theta_des=math.radians(3), zeta_des=0.0)
-    flight = fly("paper-sitl-straight", config=config, retries=1)
+    # "Low" set above the whole flight (25 m) while the UAV is 20 m from the deck, well off a 45-degree line: go
+    # around, retry once, hand back. (A shallow theta_des is not low and wide: the rule's range scales with
+    # 1 / tan(theta_des), so a 3-degree approach flown on its line lands.)
+    config = lg.GuidanceConfig(theta_des=math.pi / 4, zeta_des=0.0)
+    flight = fly("paper-sitl-straight", config=config, retries=1, go_around_height_m=25.0)
     assert not flight.result.landed and "retries used up" in flight.result.reason
     assert len(flight.events("go_around")) == 2 and flight.events("retry")
     assert_handed_back_hovering(flight, min_alt_m=4.0)
