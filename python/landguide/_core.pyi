@@ -1108,6 +1108,10 @@ class Guidance:
         """
         Start a new engagement.
         """
+    def set_xi(self, xi_rad: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        """
+        Sets the phase-1 LOS azimuth xi, rad, for the steps that follow (e.g. alpha_t + zeta_des). Raises ValueError on a non-finite value.
+        """
     def step(self, state: EngagementState) -> Command:
         """
         One step; errors are values: see Command.status (the command is then zero).

@@ -327,3 +327,24 @@ TEST(GuidanceErrors, IllConditionedBeforeTheFirstStepLeavesTheEngagementUnstarte
   EXPECT_EQ(out.stage, 0);
   expect_gains_eq(g.gains(), lg::Gains{});
 }
+
+// set_xi: the phase-1 LOS azimuth the caller sets per step (the bridge: the bearing the touchdown will need) is the
+// one the law then uses; a non-finite xi is refused and the old one kept.
+TEST(SetXi, PhaseOneUsesTheNewXiAndRefusesNonFinite) {
+  lg::GuidanceConfig c;  // two-phase, multi-stage
+  lg::Guidance g(c);
+  ASSERT_TRUE(g.ok());
+  const double r_xy = 40.0;  // beyond r_switch: phase 1
+  lg::Command before = step_ok(g, r_xy);
+  ASSERT_EQ(before.phase, 1);
+  EXPECT_EQ(g.set_xi(0.7), Result::Ok);
+  EXPECT_EQ(g.config().xi, 0.7);
+  lg::Command after = step_ok(g, r_xy);
+  lg::GuidanceConfig with_xi = c;
+  with_xi.xi = 0.7;
+  expect_law_output(with_xi, r_xy, after);
+  EXPECT_NE(after.sliding(2), before.sliding(2));
+  EXPECT_EQ(g.set_xi(std::numeric_limits<double>::quiet_NaN()), Result::ErrorNonFiniteInput);
+  EXPECT_EQ(g.set_xi(std::numeric_limits<double>::infinity()), Result::ErrorNonFiniteInput);
+  EXPECT_EQ(g.config().xi, 0.7);
+}

@@ -159,3 +159,17 @@ def test_cli_reports_a_bad_config_by_field(capsys: pytest.CaptureFixture[str]) -
 def test_cli_reports_an_error_status(capsys: pytest.CaptureFixture[str]) -> None:
     assert cli.main(["command", "--r-xy", "20", "--r-z", "-20", "--v-p", "0"]) == 1
     assert "ErrorSpeedTooSmall" in capsys.readouterr().out
+
+
+def test_set_xi_moves_phase_one_azimuth_and_refuses_non_finite() -> None:
+    state = lg.EngagementState(r_xy=40.0, r_z=-20.0, psi=0.3, v_p=5.0, alpha_p=0.2, gamma=0.0, v_t=3.0, alpha_t=0.1)
+    g = lg.Guidance(lg.GuidanceConfig())
+    s3_at_zero = g.step(state).sliding[2]
+    g.set_xi(0.7)
+    assert g.config.xi == 0.7
+    fresh = lg.Guidance(lg.GuidanceConfig(xi=0.7))
+    fresh.step(state)
+    assert g.step(state).sliding[2] == fresh.step(state).sliding[2] != s3_at_zero
+    with pytest.raises(ValueError, match="xi_rad"):
+        g.set_xi(math.nan)
+    assert g.config.xi == 0.7

@@ -169,11 +169,13 @@ class FlyOptions:
     def check(self) -> None:
         """Raises ValueError naming the first option that is out of range."""
         positive = ("rate_hz", "speedup", "engage_speed_mps", "reseed_m", "touchdown_r_xy_m", "touchdown_r_z_m",
-                    "finish_descent_mps", "finish_timeout_s", "xi_min_closing_mps", "xi_tau_s", "xi_window_s", "phase2_max_r_xy_m",
+                    "finish_descent_mps", "finish_timeout_s", "xi_min_closing_mps", "xi_tau_s", "xi_window_s",
+                    "phase2_max_r_xy_m",
                     "max_touchdown_speed_mps", "go_around_angle_deg",
                     "go_around_height_m", "go_around_r_xy_m", "go_around_climb_m", "stale_uav_s", "link_lost_s",
                     "reconnect_timeout_s", "stale_target_s", "target_timeout_s", "fence_radius_m",
-                    "fence_alt_max_m", "max_speed_mps", "max_vertical_mps", "max_accel_mps2", "timeout_s", "arm_timeout_s",
+                    "fence_alt_max_m", "max_speed_mps", "max_vertical_mps", "max_accel_mps2", "timeout_s",
+                    "arm_timeout_s",
                     "target_rate_hz")
         for name in positive:
             value = getattr(self, name)
