@@ -122,7 +122,7 @@ class FlyOptions:
     # False): the line's velocity plus this times the distance to the line's point, so the autopilot's GUIDED mode is
     # never switched between its velocity and position sub-modes (a switch re-initialises ArduCopter's position
     # controller with its velocity integrator holding the whole acceleration, and the UAV swung 0.35 m off the line)
-    final_track_kp: float = 1.5
+    final_track_kp: float = 1.0
     # the UAV's measured position brought to the cycle's time (+ velocity x telemetry age, the age from the message's
     # time_boot_ms), as the target's estimate is, so the relative position compares the two at one instant
     # (LOCAL_POSITION_NED at 50 Hz read by a 60 Hz loop: the age runs 0-37 ms, up to 11 cm at 3 m/s, degrees at the
