@@ -1,11 +1,23 @@
-"""The simulated multirotor: ArduCopter's modes, arming, takeoff, landing and GUIDED setpoints, over a point-mass
-model whose velocity controller tracks its target with acceleration, jerk, tilt and climb-rate limits like
-ArduCopter's position controller. Frame: NED from home, m and m/s; down is positive.
+"""The simulated multirotor: ArduCopter's modes, arming, take-off, landing and GUIDED setpoints, flown by a port of
+ArduCopter's position controller (firmware_sim/poscontrol.py: AC_PosControl with AP_Math/control.cpp's jerk-limited
+shaping) over a point-mass airframe that tilts to accelerate. Frame: NED from home, m and m/s; down is positive.
 
-What it models and how (README of firmware_sim): velocity loop first order with tau = 1 / PSC_VEL_P (0.625 s) plus
-feed-forward and an integrator (for wind), horizontal acceleration within min(WPNAV_ACCEL x 2, g tan(ANGLE_MAX)),
-jerk within PSC_JERK_XY, climb within WPNAV_SPEED_UP, descent within WPNAV_SPEED_DN (LAND_SPEED below 10 m in LAND),
-ground contact (a landed vehicle on the deck rides with it). Not modelled: attitude dynamics, motors, battery, RC.
+What it models and how (README of firmware_sim), each 10 ms step:
+- the flight mode gives AC_PosControl its targets as ArduCopter's modes do (mode_guided.cpp: take-off through
+  _AutoTakeoff::run, position targets through input_pos_NED_m, position+velocity(+acceleration) through
+  input_pos_vel_accel_NE_m/_D_m, velocity(+acceleration) through input_vel_accel_NE_m/_D_m, acceleration through
+  input_accel_NE_m/_D_m; GUID_TIMEOUT zeroes the velocity and acceleration targets; LAND, RTL and the pilot modes
+  without a pilot likewise), and the controllers (P on position, PID on velocity, lean-angle limit) give an
+  acceleration target;
+- the airframe: the tilt follows the horizontal acceleration target through AC_AttitudeControl's command model
+  (attitude_command_model: ATC_INPUT_TC, ATC_ACCEL_R_MAX) and a short rate-loop lag (SIM_ATT_TC); the vertical
+  acceleration target goes through AC_PosControl's acceleration PID (PSC_ACCZ_P/I) to a throttle, and the thrust
+  follows it (SIM_THR_TC) on a thrust curve with SITL's hover throttle and expo; horizontally the drag of SITL's
+  copter frame acts: rotor momentum drag SIM_DRAG_MCOEF (wind - v) and body drag 0.5 rho |v| v / SIM_DRAG_BCOEF;
+- take-off as Copter's: motors spool up (MOT_SPOOL_TIME), the throttle slews up (TKOFF_SLEW_TIME) until the vehicle
+  lifts, then the climb is shaped to the take-off altitude (WPNAV_SPEED_UP, WPNAV_ACCEL_Z, PSC_JERK_Z);
+- ground contact (a landed vehicle on the deck rides with it).
+Not modelled: motors, battery, RC, the EKF's filtering (the controllers see the true state).
 """
 
 from __future__ import annotations
@@ -15,7 +27,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-G = 9.80665
+from firmware_sim.poscontrol import G, ZERO2, PosControl, shape_pos_vel_accel
 
 # Copter custom modes (ArduCopter's numbering).
 STABILIZE, ALT_HOLD, GUIDED, LOITER, RTL, LAND, BRAKE = 0, 2, 4, 5, 6, 9, 17
@@ -33,24 +45,46 @@ FORCE_SET = 0b001000000000
 IGNORE_YAW = 0b010000000000
 IGNORE_YAW_RATE = 0b100000000000
 
+DT_S = 0.01  # the physics and control step (server.PHYSICS_DT_S)
+ARMING_DELAY_S = 2.0  # ArduCopter's ARMING_DELAY_SEC: the motors start this long after arming
+
 DEFAULT_PARAMS: dict[str, float] = {
     "GUID_TIMEOUT": 3.0,       # s: a velocity/acceleration target is dropped to a stop after this
-    "WPNAV_SPEED": 1000.0,     # cm/s: horizontal speed limit for position targets
+    "WPNAV_SPEED": 1000.0,     # cm/s: horizontal speed limit of position targets (4.8: WPNAV_SPD, m/s)
     "WPNAV_SPEED_UP": 250.0,   # cm/s
     "WPNAV_SPEED_DN": 150.0,   # cm/s
-    "WPNAV_ACCEL": 250.0,      # cm/s^2: horizontal acceleration of position targets (x2 for velocity control)
-    "WPNAV_ACCEL_Z": 100.0,    # cm/s^2
-    "PSC_VEL_P": 1.6,          # 1/s: velocity-loop gain (90 % of a step in about 1.4 s)
-    "PSC_JERK_XY": 10.0,       # m/s^3
-    "ANGLE_MAX": 3000.0,       # centidegrees: the tilt limit
+    "WPNAV_ACCEL": 250.0,      # cm/s^2: horizontal acceleration of the shaped trajectory (4.8: WPNAV_ACC 2.5 m/s^2)
+    "WPNAV_ACCEL_Z": 100.0,    # cm/s^2: vertical acceleration of the shaped trajectory
+    "PSC_POSXY_P": 1.0,        # 1/s: horizontal position P (4.8: PSC_NE_POS_P)
+    "PSC_VELXY_P": 2.0,        # 1/s: horizontal velocity PID (4.8: PSC_NE_VEL_P/I/D/IMAX)
+    "PSC_VELXY_I": 1.0,
+    "PSC_VELXY_D": 0.25,
+    "PSC_VELXY_IMAX": 1000.0,  # cm/s^2
+    "PSC_POSZ_P": 1.0,         # 1/s: vertical position P (4.8: PSC_D_POS_P)
+    "PSC_VELZ_P": 5.0,         # 1/s: vertical velocity P (4.8: PSC_D_VEL_P)
+    "PSC_ACCZ_P": 0.5,         # the vertical acceleration loop, throttle per 10 m/s^2 (4.8: PSC_D_ACC_P 0.05)
+    "PSC_ACCZ_I": 1.0,         # (4.8: PSC_D_ACC_I 0.1)
+    "PSC_JERK_XY": 5.0,        # m/s^3: jerk of the horizontal shaping (4.8: PSC_JERK_NE)
+    "PSC_JERK_Z": 5.0,         # m/s^3: jerk of the vertical shaping (4.8: PSC_JERK_D)
+    "ANGLE_MAX": 3000.0,       # centidegrees: the lean-angle limit
+    "ATC_INPUT_TC": 0.15,      # s: the attitude command model's time constant
+    "ATC_ACCEL_R_MAX": 110000.0,  # centidegrees/s^2: the attitude command model's angular acceleration limit
+    "MOT_SPOOL_TIME": 0.5,     # s: motors from idle to flight at take-off
+    "TKOFF_SLEW_TIME": 2.0,    # s: throttle slew from 0 to 1 on the ground at take-off
+    "MOT_THST_HOVER": 0.39,    # the hover throttle (SITL's copter)
     "LAND_SPEED": 50.0,        # cm/s: final descent in LAND
     "LAND_ALT_LOW": 1000.0,    # cm: below it LAND descends at LAND_SPEED
     "RTL_ALT": 1500.0,         # cm
     "WP_YAW_BEHAVIOR": 2.0,    # 2: face the direction of travel when the setpoint ignores yaw
     "DISARM_DELAY": 2.0,       # s: automatic disarm after landing
-    "EK3_DRAG_MCOEF": 0.3,     # 1/s: EKF3's rotor momentum-drag coefficient, set as for this airframe (SIM_DRAG_MCOEF)
+    "EK3_DRAG_MCOEF": 0.0,     # 1/s: EKF3's drag coefficients, 0 (unset) as in a stock ArduCopter and SITL
+    "EK3_DRAG_BCOEF_X": 0.0,   # kg/m^2 (SITL suggests 0.209 and 17.2 for its airframe at start-up)
+    "EK3_DRAG_BCOEF_Y": 0.0,
     "SIM_SPEEDUP": 1.0,
-    "SIM_DRAG_MCOEF": 0.3,     # 1/s: the airframe's linear drag, 0.3 (wind - v); the velocity loop's I term holds it
+    "SIM_DRAG_MCOEF": 0.25,    # 1/s: the rotors' momentum drag, 0.25 (wind - v): SITL's copter's at hover thrust
+    "SIM_DRAG_BCOEF": 17.2,    # kg/m^2: the body drag's ballistic coefficient, 0.5 rho v^2 / B (SITL's copter's)
+    "SIM_ATT_TC": 0.02,        # s: the tilt's lag behind the attitude target (rate loop, motors)
+    "SIM_THR_TC": 0.05,        # s: the motors' thrust lag behind the throttle
     "SIM_WIND_SPD": 0.0,       # m/s
     "SIM_WIND_DIR": 0.0,       # deg, the direction the wind comes from
     "SIM_GPS_NOISE": 0.0,      # m, 1-sigma of the reported position's random walk
@@ -60,6 +94,21 @@ DEFAULT_PARAMS: dict[str, float] = {
     "SIM_SHIP_SYSID": 17.0,
     "SIM_SHIP_DSIZE": 10.0,    # m, deck size
 }
+
+# thrust slope at the hover throttle with SITL's MOT_THST_EXPO 0.65: d(thrust)/d(throttle) / thrust(hover), per g
+_EXPO = 0.65
+
+
+def _v3(a: np.ndarray) -> tuple[float, float, float]:
+    return float(a[0]), float(a[1]), float(a[2])
+
+
+def _lift_accel(throttle: float, hover: float) -> float:
+    """Upward acceleration (m/s^2, above gravity) at a throttle, for a thrust curve (1-e) t + e t^2 scaled so that
+    the hover throttle holds 1 g."""
+    def thrust(t: float) -> float:
+        return (1 - _EXPO) * t + _EXPO * t * t
+    return G * (thrust(throttle) / thrust(hover) - 1.0)
 
 
 @dataclass
@@ -100,8 +149,11 @@ class Copter:
         self.t_s = 0.0
         self.pos = np.zeros(3)
         self.vel = np.zeros(3)
-        self.acc = np.zeros(3)
-        self.vel_integral = np.zeros(3)
+        self.acc = np.zeros(3)          # the thrust's acceleration (tilt horizontally, thrust - g vertically)
+        self.att = [0.0, 0.0]           # actual tilt, rad, about the N and E axes (tan(att) g = acceleration)
+        self.att_target = [0.0, 0.0]    # the attitude controller's target tilt, its rate and acceleration
+        self.att_rate = [0.0, 0.0]
+        self.att_accel = [0.0, 0.0]
         self.yaw = 0.0
         self.yaw_rate = 0.0
         self.armed = False
@@ -109,13 +161,15 @@ class Copter:
         self.on_ground = True
         self.landed_state = LANDED_ON_GROUND
         self.target = Target()
-        self.guided_braking = False
-        self.track_down = 0.0
-        self.takeoff_alt_m: float | None = None
-        self.hold_pos = np.zeros(3)
+        self.submode = "velaccel"       # GUIDED: takeoff, pos, posvelaccel, velaccel, accel
+        self.takeoff_alt_m: float | None = None   # the take-off altitude while a take-off is in progress
+        self.takeoff_phase = ""         # spool, ground, climb
+        self.takeoff_phase_s = 0.0
+        self.throttle = 0.0
+        self.armed_s = 0.0
         self.landed_since_s: float | None = None
         self.rtl_phase = ""
-        self.deck_vel = np.zeros(3)
+        self.psc = PosControl(self.params, DT_S)
         self.events: list[str] = []  # STATUSTEXTs to send
 
     # ---- commands -------------------------------------------------------------------------------------------
@@ -124,17 +178,18 @@ class Copter:
             return False
         if mode != self.mode:
             self.mode = mode
-            self.hold_pos = self.pos.copy()
             self.target = Target(pos=self.pos.copy(), received_s=self.t_s)
             self.takeoff_alt_m = None
-            self.guided_braking = False
             self.rtl_phase = "climb" if mode == RTL else ""
+            self._start_controllers()
+            self.submode = "velaccel"   # ModeGuided::init: velaccel with zero targets (hold)
         return True
 
     def arm(self) -> None:
         self.armed = True
-        self.hold_pos = self.pos.copy()
+        self.armed_s = self.t_s
         self.target = Target(pos=self.pos.copy(), received_s=self.t_s)
+        self.submode = "velaccel"
         self.landed_since_s = None
 
     def disarm(self) -> None:
@@ -142,155 +197,261 @@ class Copter:
         self.takeoff_alt_m = None
 
     def takeoff(self, alt_m: float) -> None:
+        """NAV_TAKEOFF in GUIDED (ModeGuided::do_user_takeoff_start_m, then _AutoTakeoff::run each loop)."""
         self.takeoff_alt_m = alt_m
         self.target = Target(pos=np.array([self.pos[0], self.pos[1], -alt_m]), received_s=self.t_s)
-        self.guided_braking = False
+        self.submode = "takeoff"
+        self.takeoff_phase = "spool"
+        self.takeoff_phase_s = self.t_s
+        self.throttle = 0.0
         self.landed_state = LANDED_TAKEOFF
-        self.on_ground = False
+        self._start_controllers()
 
     def set_target(self, target: Target) -> None:
-        if not (target.uses_vel and self.target.uses_vel and not self.guided_braking):
-            self.track_down = self.pos[2]  # a new velocity leg starts from where the vehicle is
+        """A SET_POSITION_TARGET_LOCAL_NED in GUIDED (GCS_MAVLINK_Copter::handle_message_set_position_target_...):
+        position+velocity(+acceleration), velocity(+acceleration), acceleration or position; a new kind of target
+        restarts the controllers from the vehicle's state (ModeGuided::pva_control_start)."""
+        if target.uses_pos and target.uses_vel:
+            submode = "posvelaccel"
+        elif target.uses_vel:
+            submode = "velaccel"
+        elif target.uses_acc:
+            submode = "accel"
+        else:
+            submode = "pos"
+        if submode != self.submode:
+            self._start_controllers()
+        self.submode = submode
         self.target = target
         self.takeoff_alt_m = None
-        self.guided_braking = False
 
     # ---- control ---------------------------------------------------------------------------------------------
-    def _limits(self) -> tuple[float, float, float, float]:
+    def _start_controllers(self) -> None:
+        """ModeGuided::pva_control_start: limits from WPNAV_*, both controllers from the current state."""
+        p, psc = self.params, self.psc
+        speed, accel = p["WPNAV_SPEED"] / 100.0, p["WPNAV_ACCEL"] / 100.0
+        dn, up, accel_z = p["WPNAV_SPEED_DN"] / 100.0, p["WPNAV_SPEED_UP"] / 100.0, p["WPNAV_ACCEL_Z"] / 100.0
+        psc.NE_set_max_speed_accel(speed, accel)
+        psc.NE_set_correction_speed_accel(speed, accel)
+        psc.D_set_max_speed_accel(dn, up, accel_z)
+        psc.D_set_correction_speed_accel(dn, up, accel_z)
+        psc.update_estimates(_v3(self.pos), _v3(self.vel), _v3(self.acc))
+        psc.D_init_controller()
+        psc.NE_init_controller()
+
+    def _hold(self) -> None:
+        """Zero velocity and acceleration targets: brake with the shaping's limits and hold where that stops."""
+        self.psc.input_vel_accel_NE(ZERO2, ZERO2, False)
+        self.psc.input_vel_accel_D(0.0, 0.0, False)
+
+    def _land_descent(self, over: tuple[float, float] | None = None) -> None:
+        """Mode LAND's controllers: hold horizontally (or go to `over`), descend at WPNAV_SPEED_DN above
+        LAND_ALT_LOW, LAND_SPEED below."""
         p = self.params
-        tilt_accel = G * math.tan(math.radians(p["ANGLE_MAX"] / 100.0))
-        accel_xy = min(2.0 * p["WPNAV_ACCEL"] / 100.0, tilt_accel)
-        return accel_xy, p["WPNAV_SPEED_UP"] / 100.0, p["WPNAV_SPEED_DN"] / 100.0, p["WPNAV_SPEED"] / 100.0
+        if over is None:
+            self.psc.input_vel_accel_NE(ZERO2, ZERO2, False)
+        else:
+            self.psc.input_pos_NE(over)
+        low = -self.pos[2] < p["LAND_ALT_LOW"] / 100.0
+        speed = p["LAND_SPEED"] / 100.0 if low else p["WPNAV_SPEED_DN"] / 100.0
+        self.psc.D_set_pos_target_from_climb_rate(-speed)
 
-    def _position_velocity(self, pos_target: np.ndarray, speed_xy: float, speed_up: float, speed_dn: float,
-                           accel_xy: float) -> np.ndarray:
-        """A square-root controller toward a position (ArduCopter's shape): v = sqrt(2 a e) far away, kp e near."""
-        err = pos_target - self.pos
-        v = np.zeros(3)
-        dist = math.hypot(err[0], err[1])
-        if dist > 1e-9:
-            kp = 1.0
-            linear = accel_xy / kp ** 2
-            speed = kp * dist if dist < linear else math.sqrt(2.0 * accel_xy * (dist - linear / 2))
-            v[:2] = err[:2] / dist * min(speed, speed_xy)
-        v[2] = float(np.clip(1.0 * err[2], -speed_up, speed_dn))
-        return v
-
-    def _desired(self, dt: float) -> tuple[np.ndarray, np.ndarray]:
-        """(velocity target, acceleration feed-forward) for the mode in force."""
-        accel_xy, up, dn, speed_xy = self._limits()
-        zero = np.zeros(3)
-        if not self.armed:
-            return zero, zero
-        if self.mode == LAND:
-            v = self._position_velocity(np.array([self.hold_pos[0], self.hold_pos[1], self.pos[2]]), speed_xy, up,
-                                        dn, accel_xy)
-            low = -self.pos[2] < self.params["LAND_ALT_LOW"] / 100.0
-            v[2] = self.params["LAND_SPEED"] / 100.0 if low else dn
-            return v, zero
-        if self.mode == RTL:
-            rtl_alt = self.params["RTL_ALT"] / 100.0
-            if self.rtl_phase == "climb":
-                if -self.pos[2] >= rtl_alt - 0.2:
-                    self.rtl_phase = "return"
-                return self._position_velocity(np.array([self.pos[0], self.pos[1], min(self.pos[2], -rtl_alt)]),
-                                               speed_xy, up, dn, accel_xy), zero
-            if self.rtl_phase == "return":
-                if math.hypot(self.pos[0], self.pos[1]) < 1.0:
-                    self.rtl_phase = "land"
-                    self.hold_pos = np.array([0.0, 0.0, self.pos[2]])
-                return self._position_velocity(np.array([0.0, 0.0, min(self.pos[2], -rtl_alt)]), speed_xy, up, dn,
-                                               accel_xy), zero
-            v = self._position_velocity(np.array([0.0, 0.0, self.pos[2]]), speed_xy, up, dn, accel_xy)
-            low = -self.pos[2] < self.params["LAND_ALT_LOW"] / 100.0
-            v[2] = self.params["LAND_SPEED"] / 100.0 if low else dn
-            return v, zero
-        if self.mode == GUIDED:
-            t = self.target
-            if self.takeoff_alt_m is not None:
-                return self._position_velocity(t.pos, speed_xy, up, dn, accel_xy), zero
-            if self.guided_braking:
-                # After GUID_TIMEOUT: brake to a hover and hold where the vehicle stops (the echoed target).
-                v = self._brake_then_hold(accel_xy, speed_xy, up, dn)
-                t.pos = self.hold_pos.copy()
-                return v, zero
-            stale = (self.t_s - t.received_s) > self.params["GUID_TIMEOUT"]
-            if (t.uses_vel or t.uses_acc) and not t.uses_pos and stale:
-                # GUID_TIMEOUT: the velocity/acceleration target is dropped (silently, as Copter).
-                self.target = Target(pos=self.pos.copy(), received_s=self.t_s)
-                self.hold_pos = self.pos.copy()
-                self.guided_braking = True
-                return self._brake_then_hold(accel_xy, speed_xy, up, dn), zero
-            if t.uses_pos and (t.uses_vel or t.uses_acc) and stale:
-                # Copter's pos-vel-accel controller after GUID_TIMEOUT: velocity and acceleration zeroed, the
-                # position target held (mode_guided.cpp, posvelaccel_control_run).
+    def _guided(self) -> None:
+        t, psc = self.target, self.psc
+        timed_out = (self.t_s - t.received_s) > max(self.params["GUID_TIMEOUT"], 0.1)
+        if self.submode == "takeoff":
+            self._takeoff_climb()
+            return
+        if self.submode == "pos":
+            psc.input_pos_NED((float(t.pos[0]), float(t.pos[1]), float(t.pos[2])))
+            return
+        if self.submode == "accel":
+            if timed_out:
                 t.vel, t.acc = np.zeros(3), np.zeros(3)
-            v = np.zeros(3)
-            if t.uses_pos:
-                v = self._position_velocity(t.pos, speed_xy, up, dn, accel_xy)
-            if t.uses_vel and t.uses_pos:
-                v = v + t.vel
-            elif t.uses_vel:
-                # As Copter's position controller, a velocity target moves a position target along with it: the
-                # altitude is held (horizontally the velocity loop alone, so a step does not overshoot).
-                self.track_down += t.vel[2] * dt
-                v = t.vel.copy()
-                v[2] += float(np.clip(1.0 * (self.track_down - self.pos[2]), -1.0, 1.0))
-            a = t.acc.copy() if t.uses_acc else np.zeros(3)
-            if t.uses_acc and not t.uses_vel and not t.uses_pos:
-                v = self.vel.copy()  # acceleration only: no velocity error, the feed-forward acts alone
-            # As Copter between updates, the target moves on along its own velocity and acceleration
-            # (AC_PosControl::input_pos_vel_accel_xy/_z advance the guided targets they are given by reference).
-            if t.uses_pos and t.uses_vel:
-                t.pos = t.pos + t.vel * dt + 0.5 * a * dt * dt
-            if t.uses_vel:
-                t.vel = t.vel + a * dt
-            return v, a
-        # STABILIZE, ALT_HOLD, LOITER, BRAKE without a pilot: stop and hold where the mode began.
-        return self._brake_then_hold(accel_xy, speed_xy, up, dn), zero
+                self._hold()
+            else:
+                psc.input_accel_NE((float(t.acc[0]), float(t.acc[1])))
+                psc.input_accel_D(float(t.acc[2]))
+            return
+        if timed_out and (t.vel.any() or t.acc.any()):
+            # GUID_TIMEOUT: velocity and acceleration targets zeroed, silently (posvelaccel/velaccel_control_run)
+            t.vel, t.acc = np.zeros(3), np.zeros(3)
+        if self.submode == "posvelaccel":
+            # The targets are taken by reference and move on along their own velocity and acceleration.
+            (px, py), (vx, vy) = psc.input_pos_vel_accel_NE((float(t.pos[0]), float(t.pos[1])),
+                                                            (float(t.vel[0]), float(t.vel[1])),
+                                                            (float(t.acc[0]), float(t.acc[1])), False)
+            pz, vz = psc.input_pos_vel_accel_D(float(t.pos[2]), float(t.vel[2]), float(t.acc[2]), False)
+            t.pos = np.array([px, py, pz])
+            t.vel = np.array([vx, vy, vz])
+            return
+        # velaccel
+        vx, vy = psc.input_vel_accel_NE((float(t.vel[0]), float(t.vel[1])), (float(t.acc[0]), float(t.acc[1])),
+                                        False)
+        vz = psc.input_vel_accel_D(float(t.vel[2]), float(t.acc[2]), False)
+        t.vel = np.array([vx, vy, vz])
 
-    def _brake_then_hold(self, accel_xy: float, speed_xy: float, up: float, dn: float) -> np.ndarray:
-        if np.linalg.norm(self.vel[:2]) > 0.3:
-            self.hold_pos = self.pos.copy()
-            return np.zeros(3)
-        return self._position_velocity(self.hold_pos, speed_xy, up, dn, accel_xy)
+    def _takeoff_climb(self) -> None:
+        """_AutoTakeoff::run once airborne: hold horizontally, shape the climb to the take-off altitude."""
+        psc = self.psc
+        alt = -self.target.pos[2]
+        psc.input_vel_accel_NE(ZERO2, ZERO2)
+        psc.input_pos_vel_accel_D(-alt, 0.0, 0.0)
+        if self.takeoff_alt_m is not None:
+            up = psc.vel_max_up
+            stop = 0.5 * (0.1 * up) ** 2 / psc.accel_max_d
+            if -psc.pos_desired_d >= alt - stop and -psc.vel_desired_d < 0.1 * up:
+                self.takeoff_alt_m = None    # complete; the controller goes on holding the altitude
+
+    def _rtl(self) -> None:
+        psc = self.psc
+        rtl_alt = self.params["RTL_ALT"] / 100.0
+        if self.rtl_phase == "climb":
+            if -self.pos[2] >= rtl_alt - 0.2:
+                self.rtl_phase = "return"
+            psc.input_pos_NED((psc.pos_desired_ne[0], psc.pos_desired_ne[1], min(float(self.pos[2]), -rtl_alt)))
+        elif self.rtl_phase == "return":
+            if math.hypot(self.pos[0], self.pos[1]) < 1.0 and math.hypot(self.vel[0], self.vel[1]) < 0.5:
+                self.rtl_phase = "land"
+            psc.input_pos_NED((0.0, 0.0, psc.pos_desired_d if self.rtl_phase == "land" else -rtl_alt))
+        else:
+            self._land_descent(over=(0.0, 0.0))
+
+    def _run_mode(self) -> tuple[tuple[float, float], float]:
+        """The flight mode's targets, then the controllers: the acceleration target (NE, D)."""
+        if self.mode == GUIDED:
+            self._guided()
+        elif self.mode == LAND:
+            self._land_descent()
+        elif self.mode == RTL:
+            self._rtl()
+        else:
+            # STABILIZE, ALT_HOLD, LOITER, BRAKE without a pilot: stop and hold.
+            self._hold()
+        ne = self.psc.NE_update_controller()
+        d = self.psc.D_update_controller()
+        return ne, d
+
+    # ---- the airframe ---------------------------------------------------------------------------------------
+    def _tilt(self, accel_ne: tuple[float, float], dt: float) -> None:
+        """The attitude follows the acceleration target: AC_AttitudeControl::attitude_command_model (shaped by
+        ATC_INPUT_TC and ATC_ACCEL_R_MAX) to the attitude target, then the rate loop's lag SIM_ATT_TC."""
+        p = self.params
+        tc = max(p["ATC_INPUT_TC"], dt)
+        accel_max = math.radians(p["ATC_ACCEL_R_MAX"] / 100.0)
+        alpha = dt / (max(p["SIM_ATT_TC"], 0.0) + dt)
+        for i in range(2):
+            desired = math.atan2(accel_ne[i], G)
+            self.att_accel[i] = shape_pos_vel_accel(desired - self.att_target[i], 0.0, 0.0, 0.0, self.att_rate[i],
+                                                    self.att_accel[i], 0.0, 0.0, -accel_max, accel_max,
+                                                    accel_max / tc, dt, True)
+            self.att_rate[i] += self.att_accel[i] * dt
+            self.att_target[i] += self.att_rate[i] * dt
+            self.att[i] += (self.att_target[i] - self.att[i]) * alpha
+
+    def _level(self) -> None:
+        self.att = [0.0, 0.0]
+        self.att_target = [0.0, 0.0]
+        self.att_rate = [0.0, 0.0]
+        self.att_accel = [0.0, 0.0]
+
+    def _on_ground_step(self, dt: float, ground: np.ndarray, ground_d: float, thrust_up: float = 0.0) -> None:
+        """Motors idle or at rest, or spooling for a take-off: the vehicle moves with what it stands on and the
+        controllers start from there (make_safe_ground_handling)."""
+        self.vel = ground.copy()
+        self.acc = np.array([0.0, 0.0, -thrust_up])
+        self._level()
+        self.psc.throttle_in = self.throttle
+        self.pos = self.pos + self.vel * dt
+        self.pos[2] = ground_d
+        self.psc.update_estimates(_v3(self.pos), _v3(self.vel), (0.0, 0.0, -thrust_up))
+        self.psc.NE_relax_velocity_controller()
+        self.psc.D_init_controller()
+
+    def _takeoff_ground(self, dt: float, ground: np.ndarray, ground_d: float) -> None:
+        """NAV_TAKEOFF until the vehicle is flying: the motors start ARMING_DELAY_S after arming and spool up over
+        MOT_SPOOL_TIME, then _AutoTakeoff::run raises the throttle at 1/TKOFF_SLEW_TIME until the vehicle climbs at
+        a tenth of WPNAV_SPEED_UP (or the throttle reaches 0.9); above the hover throttle it already rises."""
+        p = self.params
+        if self.takeoff_phase == "spool":
+            start = max(self.takeoff_phase_s, self.armed_s + ARMING_DELAY_S)
+            if self.t_s - start >= p["MOT_SPOOL_TIME"]:
+                self.takeoff_phase = "ground"
+            self._on_ground_step(dt, ground, ground_d)
+            self._landed_logic(dt)
+            return
+        self.throttle = min(self.throttle + dt / max(p["TKOFF_SLEW_TIME"], dt), 1.0)
+        lift = _lift_accel(self.throttle, p["MOT_THST_HOVER"])
+        climb = self.vel[2] - lift * dt
+        if climb >= 0.0:  # not yet above the hover throttle
+            self._on_ground_step(dt, ground, ground_d, max(lift, 0.0))
+            self._landed_logic(dt)
+            return
+        self.on_ground = False
+        self.vel = np.array([ground[0], ground[1], climb])
+        self.pos = self.pos + self.vel * dt
+        self.acc = np.array([0.0, 0.0, -lift])
+        self.psc.throttle_in = self.throttle
+        self.psc.update_estimates(_v3(self.pos), _v3(self.vel), _v3(self.acc))
+        self.psc.NE_relax_velocity_controller()
+        self.psc.D_init_controller()
+        if -self.vel[2] >= 0.1 * self.psc.vel_max_up or self.throttle >= 0.9:
+            self.takeoff_phase = "climb"   # land_complete cleared: the position controller takes over
+        self._landed_logic(dt)
 
     def step(self, dt: float, wind_ned: np.ndarray, deck_vel_ned: np.ndarray | None, ground_d: float = 0.0) -> None:
         """Advances dt seconds. deck_vel_ned: the deck's velocity when the vehicle is over the deck, else None."""
         self.t_s += dt
-        accel_xy, up, dn, _ = self._limits()
-        v_des, a_ff = self._desired(dt)
-        v_des[2] = float(np.clip(v_des[2], -up, dn))
+        self.psc.start_loop()
         ground = deck_vel_ned if deck_vel_ned is not None else np.zeros(3)
+        taking_off = self.armed and self.mode == GUIDED and self.submode == "takeoff" and self.takeoff_alt_m is not None
 
-        if not self.armed or (self.on_ground and v_des[2] >= 0.0 and self.takeoff_alt_m is None):
-            # On the ground: motors idle or at rest; the vehicle moves with what it stands on.
-            self.vel = ground.copy()
-            self.acc = np.zeros(3)
-            self.vel_integral = np.zeros(3)
-            self.pos = self.pos + self.vel * dt
-            self.pos[2] = ground_d
+        if taking_off and self.takeoff_phase in ("spool", "ground"):
+            self._takeoff_ground(dt, ground, ground_d)
+            return
+        if not self.armed or (self.on_ground and not taking_off):
+            self.throttle = 0.0
+            self._on_ground_step(dt, ground, ground_d)
             self._landed_logic(dt)
             return
 
-        # Velocity loop: P + I (the I term absorbs wind) + feed-forward, then tilt, acceleration and jerk limits.
-        kp = self.params["PSC_VEL_P"]
-        err = v_des - self.vel
-        self.vel_integral = np.clip(self.vel_integral + err * dt * 0.5, -3.0, 3.0)
-        a_cmd = a_ff + kp * err + self.vel_integral
-        horizontal = math.hypot(a_cmd[0], a_cmd[1])
-        if horizontal > accel_xy:
-            a_cmd[:2] *= accel_xy / horizontal
-        a_cmd[2] = float(np.clip(a_cmd[2], -5.0, 5.0))
-        jerk = self.params["PSC_JERK_XY"]
-        da = np.clip(a_cmd - self.acc, -jerk * dt, jerk * dt)
-        da[2] = a_cmd[2] - self.acc[2]  # vertical thrust responds at once
-        self.acc = self.acc + da
-        drag = self.params["SIM_DRAG_MCOEF"] * (wind_ned - self.vel)  # the velocity loop's I term holds it off
-        drag[2] = 0.0
+        self.psc.update_estimates(_v3(self.pos), _v3(self.vel), _v3(self.acc))
+        (an, ae), _ = self._run_mode()
+        self._tilt((an, ae), dt)
+        # the throttle (the acceleration controller's) through the motors' lag to thrust; tilt and angle boost
+        # cancel, so the vertical acceleration is the thrust's above gravity
+        self.throttle += (self.psc.throttle_in - self.throttle) * dt / (max(self.params["SIM_THR_TC"], 0.0) + dt)
+        az = -_lift_accel(self.throttle, self.params["MOT_THST_HOVER"])
+        self.acc = np.array([G * math.tan(self.att[0]), G * math.tan(self.att[1]), az])
+        drag = self._drag(wind_ned)
         self.vel = self.vel + (self.acc + drag) * dt
         self.pos = self.pos + self.vel * dt
-        # Yaw: face the direction of travel (WP_YAW_BEHAVIOR 2) unless the target gives yaw or a yaw rate.
+        self._yaw(dt)
+
+        if self.pos[2] >= ground_d and self.vel[2] >= 0.0:  # ground contact
+            if not self.on_ground:
+                self.events.append(f"SIM Hit ground at {self.vel[2]:.1f} m/s")
+            self.pos[2] = ground_d
+            self.vel = ground.copy()
+            self.on_ground = True
+            self.acc = np.zeros(3)
+        elif self.pos[2] < ground_d - 0.05:
+            self.on_ground = False
+        self._landed_logic(dt)
+
+    def _drag(self, wind_ned: np.ndarray) -> np.ndarray:
+        """Horizontal drag, as SITL's multicopter frame has it: rotor momentum drag SIM_DRAG_MCOEF (1/s) times the
+        airspeed, and a body drag 0.5 rho v^2 / SIM_DRAG_BCOEF (the ballistic coefficient, kg/m^2; 0: none)."""
+        air = wind_ned - self.vel
+        air[2] = 0.0
+        drag = self.params["SIM_DRAG_MCOEF"] * air
+        bcoef = self.params["SIM_DRAG_BCOEF"]
+        if bcoef > 0:
+            drag += 0.5 * 1.225 / bcoef * math.hypot(air[0], air[1]) * air
+        return drag
+
+    def _yaw(self, dt: float) -> None:
+        """Face the direction of travel (WP_YAW_BEHAVIOR 2) unless the target gives yaw or a yaw rate."""
         t = self.target
         speed_xy = math.hypot(self.vel[0], self.vel[1])
         if self.mode == GUIDED and not (t.type_mask & IGNORE_YAW):
@@ -305,23 +466,9 @@ class Copter:
             self.yaw_rate = 0.0
         self.yaw = math.remainder(self.yaw + self.yaw_rate * dt, 2 * math.pi)
 
-        if self.pos[2] >= ground_d and self.vel[2] >= 0.0:  # ground contact
-            if not self.on_ground:
-                self.events.append(f"SIM Hit ground at {self.vel[2]:.1f} m/s")
-            self.pos[2] = ground_d
-            self.vel = ground.copy()
-            self.on_ground = True
-        elif self.pos[2] < ground_d - 0.05:
-            self.on_ground = False
-        if self.takeoff_alt_m is not None and -self.pos[2] >= self.takeoff_alt_m - 0.1:
-            self.hold_pos = np.array([self.pos[0], self.pos[1], -self.takeoff_alt_m])
-            self.target = Target(pos=self.hold_pos.copy(), received_s=self.t_s)
-            self.takeoff_alt_m = None
-        self._landed_logic(dt)
-
     def _landed_logic(self, dt: float) -> None:
         if self.on_ground:
-            self.landed_state = LANDED_ON_GROUND
+            self.landed_state = LANDED_TAKEOFF if self.takeoff_alt_m is not None and self.armed else LANDED_ON_GROUND
             if self.armed and self.mode in (LAND, RTL):
                 self.landed_since_s = self.t_s if self.landed_since_s is None else self.landed_since_s
                 if self.t_s - self.landed_since_s >= self.params["DISARM_DELAY"]:
