@@ -38,7 +38,7 @@ import threading
 import time
 from collections import deque
 from dataclasses import dataclass, field
-from typing import Any, Callable, Iterator
+from typing import Any, Callable
 
 os.environ.setdefault("MAVLINK20", "1")
 
@@ -495,7 +495,8 @@ class FirmwareSim:
         if not self.url:
             self.stop()
             raise FlightError("firmware_sim did not start:\n" + "\n".join(self.lines))
-        threading.Thread(target=self._drain, daemon=True).start()
+        self.drain = threading.Thread(target=self._drain, daemon=True)
+        self.drain.start()
 
     def _drain(self) -> None:
         assert self.proc.stdout is not None
@@ -510,6 +511,11 @@ class FirmwareSim:
             except subprocess.TimeoutExpired:
                 self.proc.kill()
                 self.proc.wait()
+        drain = getattr(self, "drain", None)
+        if drain is not None:
+            drain.join(timeout=5)
+        if self.proc.stdout is not None:
+            self.proc.stdout.close()
 
 
 def run_firmware_sim(speedup: float = 3.0, root: pathlib.Path = ROOT) -> dict[str, Any]:
