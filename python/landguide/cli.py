@@ -142,9 +142,10 @@ def _fly_args(p: argparse.ArgumentParser, demo: bool = False) -> None:
         p.add_argument("--target-turn-noise", type=_finite_float, default=1.0, metavar="Q",
                        help="the target estimator's turn-snap noise, rad/s^4 (default 1.0, a clean feed such as SITL's "
                             "ship or RTK; lower it, 0.3, for a noisy heading)")
-        p.add_argument("--drag-coef", type=_finite_float, metavar="PER_S",
-                       help="the airframe's linear drag, 1/s, fed forward in the setpoints (default: the autopilot's "
-                            "EK3_DRAG_MCOEF, 0 when unset)")
+        p.add_argument("--drag-coef", type=_finite_float, default=0.0, metavar="PER_S",
+                       help="a linear drag, 1/s, added to the setpoints' acceleration (default 0: ArduCopter takes "
+                            "that acceleration as its trajectory's and overspeeds; for an autopilot that adds it as "
+                            "thrust)")
         p.add_argument("--set-guid-timeout", type=_finite_float, metavar="S",
                        help="consent to set GUID_TIMEOUT to S seconds (checked and reported otherwise)")
         p.add_argument("--signing-key", metavar="HEX", help="MAVLink2 signing key, 64 hex digits")

@@ -49,7 +49,6 @@ GUIDED, LAND = MODES["GUIDED"], MODES["LAND"]
 # SET_POSITION_TARGET type_mask: bits 0-2 ignore position, 3-5 velocity, 6-8 acceleration, 10 yaw, 11 yaw rate.
 POS_VEL_ACCEL_MASK = 0b110000000000
 VEL_ACCEL_MASK = 0b110000000111
-AIR_DENSITY_KG_M3 = 1.225  # sea level: EKF3's drag model uses it the same way
 FORCE_DISARM = 21196  # MAV_CMD_COMPONENT_ARM_DISARM param2: disarm even in flight (used on the deck only)
 
 
@@ -111,13 +110,11 @@ class FlyOptions:
     # line by the integrated error between the line and the measured position, so a steady error the autopilot
     # leaves (linear drag its velocity loop's integrator must hold off, a turning deck) is flown out
     final_track_ki: float = 0.6
-    # the airframe's linear (rotor momentum) drag, 1/s, fed forward in every setpoint's acceleration; None: read
-    # the autopilot's EK3_DRAG_MCOEF (the same coefficient, set for EKF3's wind estimation; 0 when unset)
-    drag_ff_per_s: float | None = None
-    # the airframe's quadratic (body) drag as EKF3's ballistic coefficient, kg/m^2 (drag acceleration
-    # 0.5 rho v^2 / B); None: the autopilot's EK3_DRAG_BCOEF_X/_Y (their mean; 0 or unset: none). SITL prints the
-    # pair its airframe has at start-up ("Suggested EK3_DRAG_BCOEF_* = 17.209, EK3_DRAG_MCOEF = 0.209")
-    drag_bcoef_kg_m2: float | None = None
+    # a linear drag, 1/s, added to every setpoint's acceleration (off by default). ArduCopter takes a setpoint's
+    # acceleration as its trajectory's, not as thrust to add: on SITL, 1 m/s^2 more on a 5 m/s velocity setpoint
+    # flew 5.5 m/s, 3 m/s^2 ran away to 9.9 (firmware_sim's README), and its own velocity integrator holds the drag
+    # off. For an autopilot that does take it as thrust
+    drag_ff_per_s: float = 0.0
     # the final approach's proportional gain, 1/s, when the setpoints are velocity + acceleration (send_position
     # False): the line's velocity plus this times the distance to the line's point, so the autopilot's GUIDED mode is
     # never switched between its velocity and position sub-modes (a switch re-initialises ArduCopter's position
@@ -198,10 +195,8 @@ class FlyOptions:
                              f"{self.final_approach_speed_mps!r}")
         if not (math.isfinite(self.final_approach_shape) and self.final_approach_shape >= 1.0):
             raise ValueError(f"final_approach_shape must be a finite number >= 1, got {self.final_approach_shape!r}")
-        for name in ("final_track_ki", "final_track_kp", "drag_ff_per_s", "drag_bcoef_kg_m2"):
+        for name in ("final_track_ki", "final_track_kp", "drag_ff_per_s"):
             value = getattr(self, name)
-            if value is None and name in ("drag_ff_per_s", "drag_bcoef_kg_m2"):
-                continue
             if not (isinstance(value, (int, float)) and math.isfinite(value) and value >= 0.0):
                 raise ValueError(f"{name} must be a finite number >= 0, got {value!r}")
         if self.law_position not in ("measured", "reference"):
@@ -291,8 +286,6 @@ class Bridge:
         self.go_arounds = 0
         self.reseeds = 0
         self.not_sent = 0
-        self.drag_per_s = self.o.drag_ff_per_s or 0.0  # read_drag() settles it at setup
-        self.drag_quad_per_m = 0.0  # 0.5 rho / B: the quadratic drag's acceleration per (m/s)^2
         self.reach_xy_mps2 = self.reach_z_mps2 = math.inf  # read_reach() settles them at setup
         self.last_status_wall = -math.inf
         self.fence_centre = np.zeros(2)
@@ -417,10 +410,8 @@ class Bridge:
 
     def send(self, pos_ned: np.ndarray | None, vel_ned: np.ndarray, accel_ned: np.ndarray) -> bool:
         """One SET_POSITION_TARGET_LOCAL_NED; never a non-finite or out-of-envelope one (False: not sent).
-        The acceleration carries the airframe's linear drag at the commanded velocity (drag_ff_per_s), so the
-        autopilot's velocity-loop integrator is not left to hold it off as the velocity turns."""
-        drag_per_s = self.drag_per_s + self.drag_quad_per_m * math.hypot(vel_ned[0], vel_ned[1])
-        accel_ned = accel_ned + drag_per_s * np.array([vel_ned[0], vel_ned[1], 0.0])
+        The acceleration carries drag_ff_per_s x the commanded velocity (0 by default: see FlyOptions)."""
+        accel_ned = accel_ned + self.o.drag_ff_per_s * np.array([vel_ned[0], vel_ned[1], 0.0])
         why = self.refusal(pos_ned, vel_ned, accel_ned)
         if why:
             self.not_sent += 1
@@ -454,7 +445,6 @@ class Bridge:
         # A simulator's truth (SITL answers; a flight controller refuses, and nothing is lost): judges, never flies.
         self.command(ML.MAV_CMD_SET_MESSAGE_INTERVAL, ML.MAVLINK_MSG_ID_SIM_STATE, 1e6 / 50, timeout_s=1.0)
         self.check_guid_timeout()
-        self.read_drag()
         self.read_reach()
 
     def check_guid_timeout(self) -> None:
@@ -506,25 +496,6 @@ class Bridge:
         h, v = math.hypot(a[0], a[1]), abs(a[2])
         scale = min(1.0, self.reach_xy_mps2 / h if h > 0 else 1.0, self.reach_z_mps2 / v if v > 0 else 1.0)
         return np.asarray(u) * scale
-
-    def read_drag(self) -> None:
-        """The drag to feed forward: the user's coefficients, else the autopilot's EKF3 drag parameters
-        (EK3_DRAG_MCOEF, 1/s: acceleration per m/s; EK3_DRAG_BCOEF_X/_Y, kg/m^2: acceleration 0.5 rho v^2 / B)."""
-        o = self.o
-        if o.drag_ff_per_s is not None:
-            self.drag_per_s = o.drag_ff_per_s
-        else:
-            value = self.param("EK3_DRAG_MCOEF")
-            self.drag_per_s = value if value is not None and math.isfinite(value) and 0.0 <= value <= 1.0 else 0.0
-        if o.drag_bcoef_kg_m2 is not None:
-            bcoef = o.drag_bcoef_kg_m2
-        else:
-            values = [self.param(f"EK3_DRAG_BCOEF_{axis}") for axis in "XY"]
-            usable = [v for v in values if v is not None and math.isfinite(v) and v > 0.0]
-            bcoef = sum(usable) / len(usable) if usable else 0.0
-        self.drag_quad_per_m = 0.5 * AIR_DENSITY_KG_M3 / bcoef if bcoef > 0.0 else 0.0
-        self.record.event(0.0, "param", f"drag feed-forward {self.drag_per_s:g} /s (momentum) + "
-                                        f"{self.drag_quad_per_m:g} /m x speed (body, B {bcoef:g} kg/m^2)")
 
     def texts_since(self, n: int, prefixes: tuple[str, ...] = ("Arm", "PreArm")) -> str:
         """The autopilot's newest refusal text among those received after the n-th (e.g. 'Arm: Need Position
