@@ -3,17 +3,21 @@ as GUIDED setpoints, finish on the deck, and keep the aircraft safe whatever hap
 
 How the law meets the autopilot (the README's "Flying it" section says why):
 - The law reads the measured position and, as its velocity, the integrated setpoint (v_p, alpha_p, gamma) as in the
-  paper's Section VI. The setpoint's path (a reference position integrated with it) goes to the autopilot with the
-  velocity and the acceleration (acceleration_ned) as feed-forward in SET_POSITION_TARGET_LOCAL_NED, so ArduCopter's
-  position controller tracks the law's path without the steady lag a velocity-only stream leaves on a turning
-  vehicle (law_position="reference" lets the law fly its own path instead).
+  paper's Section VI; its rates are first scaled down to the accelerations ArduCopter gives its own corrections
+  (read_reach). The setpoint goes out as velocity + acceleration in SET_POSITION_TARGET_LOCAL_NED, one kind of
+  setpoint from engagement to disarm: a GUIDED sub-mode switch re-initialises ArduCopter's position controller, and
+  the UAV swung off the final approach's line at it on SITL (send_position=True sends the law's integrated path as
+  position + velocity + acceleration throughout instead).
+- Phase 1's xi is the bearing the touchdown will need when phase 2 begins (phase1_xi), so phase 2 swings little.
 - The reference is seeded from the measured position and velocity (at least engage_speed_mps along the line of
   sight) at engagement, and re-seeded when the measured position is more than reseed_m from it (a gust, a limit the
   autopilot enforced), after a hold, and after a link loss.
 - Touchdown, go-around and the approach angles are judged on the measured position and velocity.
 - The final approach (below final_approach_m): a deck-fixed straight line at (zeta_des, theta_des) with the deck's
-  motion fed forward and an integral loop on the tracking error in the deck's frame, since the autopilot's lag is
-  degrees at the touchdown box (the README's bridge section has the figures).
+  motion fed forward, a pull toward the line's point (final_track_kp) and an integral loop on the tracking error in
+  the deck's frame, since the autopilot's lag is degrees at the touchdown box (the README's bridge section).
+- Where the autopilot is a simulator (SITL answers SIM_STATE), the touchdown is judged a second time on its truth
+  (landguide.bridge.truth; summary 'true'). The truth only judges; nothing flies on it.
 
 Failsafes: a mode change by anyone else releases control at once and for good; stale UAV telemetry or a lost link
 stops the setpoints (the autopilot's GUID_TIMEOUT then stops the vehicle) and resumes when the link returns with the
@@ -86,9 +90,9 @@ class FlyOptions:
     engage_speed_mps: float = 1.0
     reseed_m: float = 2.0
     law_position: str = "measured"        # the law's UAV position: "measured" or "reference" (its own path)
-    # phase 1's LOS azimuth xi set each cycle to alpha_t + zeta_des (the estimated deck heading plus the chosen
-    # azimuth), so phase 1 already closes from the side the touchdown needs and phase 2 has a small swing left; off:
-    # the config's fixed xi (the paper's 0), which on SITL left phase 2 a swing of up to 140 deg inside 7.5 m
+    # phase 1's LOS azimuth xi set each cycle to the bearing the touchdown will need when phase 2 begins (Bridge.
+    # phase1_xi: the deck's predicted heading plus zeta_des), so phase 2 has a small swing left; off: the config's
+    # fixed xi (the paper's 0), which on SITL left phase 2 a swing of up to 140 deg inside 7.5 m
     xi_follows_target: bool = True
     # the law's accelerations kept within what ArduCopter's GUIDED mode gives its own corrections (its WP_ACC,
     # WP_ACC_Z and lean-angle limit, read at start-up; see Bridge.read_reach), the rates scaled down together
@@ -110,10 +114,10 @@ class FlyOptions:
     # line by the integrated error between the line and the measured position, so a steady error the autopilot
     # leaves (linear drag its velocity loop's integrator must hold off, a turning deck) is flown out
     final_track_ki: float = 0.6
-    # a linear drag, 1/s, added to every setpoint's acceleration (off by default). ArduCopter takes a setpoint's
-    # acceleration as its trajectory's, not as thrust to add: on SITL, 1 m/s^2 more on a 5 m/s velocity setpoint
-    # flew 5.5 m/s, 3 m/s^2 ran away to 9.9 (firmware_sim's README), and its own velocity integrator holds the drag
-    # off. For an autopilot that does take it as thrust
+    # a linear drag, 1/s, added to every setpoint's acceleration, for an autopilot that adds a setpoint's
+    # acceleration as thrust (off by default). ArduCopter takes it as its trajectory's acceleration instead: on SITL,
+    # 1 m/s^2 more on a 5 m/s velocity setpoint flew 5.5 m/s, 3 m/s^2 ran away to 9.9 (firmware_sim's README), and
+    # its own velocity integrator holds the drag off
     drag_ff_per_s: float = 0.0
     # the final approach's proportional gain, 1/s, when the setpoints are velocity + acceleration (send_position
     # False): the line's velocity plus this times the distance to the line's point, so the autopilot's GUIDED mode is
