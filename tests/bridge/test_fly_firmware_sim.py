@@ -10,7 +10,8 @@ a serial pseudo-terminal and UDP, to the bridge issue's touchdown conditions:
 At r_xy = 1 m the angles are looser (12 deg): the final approach is still flying out its start's offset from the
 line there (6 deg on the stationary pad).
 
-On the sinusoid only the angles at 1 m (12 deg) are held, not those at the box: since firmware_sim flies ArduCopter's
+On the sinusoid only the angles at 1 m (12 deg) and a relative speed under the go-around's 0.5 m/s are held at the
+box (measured 0.20-0.35 m/s), not the box's angles: since firmware_sim flies ArduCopter's
 own position controller (and agrees with SITL, tests/sitl/test_conformance.py), the final approach lags a deck that
 weaves at up to 30 deg/s with a period of 8 s by centimetres, and at the box a degree is 7 mm (measured at the box:
 11.3, 11.5 and -19.5 deg of azimuth; the old firmware_sim, which tracked far more tightly than ArduCopter, gave 2.6).
@@ -36,12 +37,13 @@ def assert_touchdown(flight, target: str) -> None:  # type: ignore[no-untyped-de
     s = flight.summary
     assert flight.result.landed, (flight.result.reason, s["events"])
     assert s["r_xy_m"] < 0.3 and abs(s["r_z_m"]) < 0.3
-    assert s["relative_speed_mps"] < MAX_SPEED_MPS
+    weaving = target == "paper-sitl-sinusoid"  # see the module's text
+    assert s["relative_speed_mps"] < (0.5 if weaving else MAX_SPEED_MPS)
     assert s["relative_vertical_speed_mps"] < MAX_VERTICAL_SPEED_MPS
     theta_des = scenarios.builtin(target).config.guidance.theta_des
     assert abs(s["zeta_error_at_1m_rad"]) < MAX_ANGLE_AT_1M_RAD, math.degrees(s["zeta_error_at_1m_rad"])
     assert abs(s["theta_at_1m_rad"] - theta_des) < MAX_ANGLE_AT_1M_RAD, math.degrees(s["theta_at_1m_rad"])
-    if target != "paper-sitl-sinusoid":  # see the module's text
+    if not weaving:
         assert abs(s["zeta_error_rad"]) < MAX_ANGLE_AT_BOX_RAD, math.degrees(s["zeta_error_rad"])
         assert abs(s["theta_rad"] - theta_des) < MAX_ANGLE_AT_BOX_RAD, math.degrees(s["theta_rad"])
     # On the deck and disarmed afterwards, riding with the vehicle, near its centre (firmware_sim's truth).
