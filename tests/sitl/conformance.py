@@ -504,13 +504,7 @@ class FirmwareSim:
             self.lines.append(line.rstrip())
 
     def stop(self) -> None:
-        if self.proc.poll() is None:
-            self.proc.terminate()
-            try:
-                self.proc.wait(timeout=5)
-            except subprocess.TimeoutExpired:
-                self.proc.kill()
-                self.proc.wait()
+        sitl_process.stop_process(self.proc)
         drain = getattr(self, "drain", None)
         if drain is not None:
             drain.join(timeout=5)

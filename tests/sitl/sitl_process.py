@@ -51,6 +51,17 @@ def port_free(port: int) -> bool:
     return True
 
 
+def stop_process(proc: subprocess.Popen, timeout_s: float = 5.0) -> None:  # type: ignore[type-arg]
+    """Ends a child process: SIGTERM, then SIGKILL if it is still there after timeout_s."""
+    if proc.poll() is None:
+        proc.terminate()
+        try:
+            proc.wait(timeout=timeout_s)
+        except subprocess.TimeoutExpired:
+            proc.kill()
+            proc.wait()
+
+
 class Sitl:
     """One SITL instance: `Sitl("arducopter", instance=0, speedup=4, params={...})`, then connect to `url`
     (SERIAL0, for which boot waits), `url_serial2` for a second client; `stop()` ends it and removes its folder."""
@@ -109,13 +120,7 @@ class Sitl:
         return (self.workdir / "sitl.out").read_text(errors="replace")[-4000:]
 
     def stop(self) -> None:
-        if self.proc.poll() is None:
-            self.proc.terminate()
-            try:
-                self.proc.wait(timeout=5)
-            except subprocess.TimeoutExpired:
-                self.proc.kill()
-                self.proc.wait()
+        stop_process(self.proc)
         self.log.close()
         shutil.rmtree(self.workdir, ignore_errors=True)
 

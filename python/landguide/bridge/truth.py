@@ -32,10 +32,6 @@ class Truth:
         self.deck: list[tuple[float, ...]] = []  # t_s, n, e, d, vn, ve, cos(heading), sin(heading)
         self.alt0_m: float | None = None         # the local origin's altitude (from the first UAV pair)
 
-    @property
-    def available(self) -> bool:
-        return len(self.uav) > 1 and len(self.deck) > 1
-
     def set_origin_alt(self, alt_amsl_m: float, down_m: float) -> None:
         if self.alt0_m is None:
             self.alt0_m = alt_amsl_m + down_m
