@@ -7,6 +7,7 @@ the flight ends on its time limit. benchmarks/stall_monitor.py runs beside both,
 the machine's own stalls, so that each missed cycle of the bridge's is told apart as the machine's or the loop's.
 
     python benchmarks/bench_bridge_loop.py --minutes 10 --out benchmarks/results/bridge_loop.json
+    python benchmarks/bench_bridge_loop.py --minutes 2 --load 2 --realtime-priority 10   # under contention, FIFO
 """
 
 from __future__ import annotations
@@ -34,6 +35,8 @@ def main() -> int:
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("--minutes", type=float, default=10.0)
     p.add_argument("--rate", type=float, default=60.0)
+    p.add_argument("--realtime-priority", type=int, default=0, help="FlyOptions.realtime_priority (0: normal)")
+    p.add_argument("--load", type=int, default=0, help="busy processes run beside the bridge (contention)")
     p.add_argument("--out", default=None, help="write the figures as JSON here")
     a = p.parse_args()
     handle, stalls_file = tempfile.mkstemp(suffix=".json")
@@ -43,6 +46,7 @@ def main() -> int:
     sim = subprocess.Popen([sys.executable, "-m", "firmware_sim", "--tcp", "127.0.0.1:0", "--ekf-delay-s", "2",
                             "--target", "paper-sitl-stationary", "--target-offset-m", "4000,0"],
                            cwd=ROOT, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+    load = [subprocess.Popen([sys.executable, "-c", "while True: pass"]) for _ in range(a.load)]
     try:
         assert sim.stdout is not None
         url = sim.stdout.readline().strip().split(": ", 1)[1]
@@ -50,13 +54,17 @@ def main() -> int:
             config = scenarios.builtin("paper-sitl-stationary").config.guidance
             config.theta_des = 0.005  # level with the far vehicle: the UAV stays low for the whole run
             o = FlyOptions(connect=url, takeoff_alt_m=20.0, rate_hz=a.rate, timeout_s=a.minutes * 60.0,
-                           fence_radius_m=10_000.0, config=config, record_dir=record, figures=False)
+                           fence_radius_m=10_000.0, config=config, record_dir=record, figures=False,
+                           realtime_priority=a.realtime_priority)
             bridge = Bridge(o)
             try:
                 result = bridge.fly()
             finally:
                 bridge.close()
     finally:
+        for busy in load:
+            busy.kill()
+            busy.wait()
         sim.terminate()
         sim.wait()
         if sim.stdout is not None:
@@ -70,7 +78,7 @@ def main() -> int:
     timing = result.summary["loop_timing"]
     out = {"date": time.strftime("%Y-%m-%d"), "machine": f"{platform.machine()} {platform.processor()} "
            f"{platform.system()} {platform.release()}, python {platform.python_version()}",
-           "minutes": a.minutes, "rate_hz": a.rate, "reason": result.reason, **timing,
+           "minutes": a.minutes, "rate_hz": a.rate, "load_processes": a.load, "reason": result.reason, **timing,
            "machine_floor": {"cycles": machine["cycles"],
                              "missed_cycles": sum(late > 1.0 / a.rate for _, late in stalls),
                              "late_max_ms": 1e3 * max((late for _, late in stalls), default=0.0)},

@@ -161,6 +161,9 @@ def _fly_args(p: argparse.ArgumentParser, demo: bool = False) -> None:
     p.add_argument("--fence-alt", type=_finite_float, default=100.0, help="geofence ceiling, m (default 100)")
     p.add_argument("--rate", type=_finite_float, default=60.0, help="guidance rate, Hz (default 60)")
     p.add_argument("--speedup", type=_finite_float, default=1.0, help="the simulator's speedup (firmware_sim, SITL)")
+    p.add_argument("--realtime-priority", type=int, default=0, metavar="N",
+                   help="run the guidance loop under Linux SCHED_FIFO at priority N, 1-99 (root or CAP_SYS_NICE; "
+                        "default 0: the normal scheduler)")
     p.add_argument("--record", metavar="DIR", default="demo" if demo else "flight",
                    help="the flight's record goes here")
     p.add_argument("--no-figures", action="store_true", help="no figures in the record")
@@ -286,6 +289,7 @@ def _fly_options(args: argparse.Namespace, connect: str) -> Any:
     if args.zeta_des is not None:
         config.zeta_des = args.zeta_des
     options = FlyOptions(connect=connect, config=config, rate_hz=args.rate, speedup=args.speedup,
+                         realtime_priority=args.realtime_priority,
                          finish=args.finish, retries=args.retries, hand_back_mode=args.hand_back,
                          fence_radius_m=args.fence_radius, fence_alt_max_m=args.fence_alt, record_dir=args.record,
                          figures=not args.no_figures, status=None if args.quiet else sys.stderr)

@@ -55,18 +55,19 @@ class LoopTiming:
 
     nominal_period_s: float
     periods_s: list[float] = field(default_factory=list)
+    starts_s: list[float] = field(default_factory=list)  # each cycle's start, time.monotonic
     late_s: list[float] = field(default_factory=list)
     telemetry_to_setpoint_s: list[float] = field(default_factory=list)
     missed: list[tuple[float, float]] = field(default_factory=list)  # (deadline on time.monotonic, late), wall s
+    scheduler: str = "normal"  # or "SCHED_FIFO N" (FlyOptions.realtime_priority)
     cpu_start_s: float = field(default_factory=time.process_time)
     wall_start_s: float = field(default_factory=time.monotonic)
-    last_wall_s: float | None = None  # the previous cycle's start
 
     def tick(self, wall_s: float, late_s: float) -> None:
         """One cycle began at wall_s (time.monotonic), late_s after its deadline."""
-        if self.last_wall_s is not None:
-            self.periods_s.append(wall_s - self.last_wall_s)
-        self.last_wall_s = wall_s
+        if self.starts_s:
+            self.periods_s.append(wall_s - self.starts_s[-1])
+        self.starts_s.append(wall_s)
         self.late_s.append(max(late_s, 0.0))
         if late_s > self.nominal_period_s:
             self.missed.append((wall_s - late_s, late_s))
@@ -77,6 +78,7 @@ class LoopTiming:
         late = np.asarray(self.late_s)
         return {
             "cycles": len(self.late_s),
+            "scheduler": self.scheduler,
             "nominal_period_ms": self.nominal_period_s * 1e3,
             "period_p50_ms": _ms(periods, 50),
             "period_p99_ms": _ms(periods, 99),
