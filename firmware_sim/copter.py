@@ -50,6 +50,8 @@ ARMING_DELAY_S = 2.0  # ArduCopter's ARMING_DELAY_SEC: the motors start this lon
 
 DEFAULT_PARAMS: dict[str, float] = {
     "GUID_TIMEOUT": 3.0,       # s: a velocity/acceleration target is dropped to a stop after this
+    "GUID_OPTIONS": 0.0,       # bit 4: no horizontal position correction of velocity and acceleration targets;
+                               # bit 5: no horizontal velocity correction either (mode_guided.cpp)
     "WPNAV_SPEED": 1000.0,     # cm/s: horizontal speed limit of position targets (4.8: WPNAV_SPD, m/s)
     "WPNAV_SPEED_UP": 250.0,   # cm/s
     "WPNAV_SPEED_DN": 150.0,   # cm/s
@@ -271,6 +273,7 @@ class Copter:
                 self._hold()
             else:
                 psc.input_accel_NE((float(t.acc[0]), float(t.acc[1])))
+                self._guid_options_stabilisation()
                 psc.input_accel_D(float(t.acc[2]))
             return
         if timed_out and (t.vel.any() or t.acc.any()):
@@ -286,10 +289,25 @@ class Copter:
             t.vel = np.array([vx, vy, vz])
             return
         # velaccel
+        if self._guid_option(5):  # DoNotStabilizeVelocityXY: the velocity sent is replaced by the desired one
+            t.vel[:2] = psc.vel_desired_ne
         vx, vy = psc.input_vel_accel_NE((float(t.vel[0]), float(t.vel[1])), (float(t.acc[0]), float(t.acc[1])),
                                         False)
+        self._guid_options_stabilisation()
         vz = psc.input_vel_accel_D(float(t.vel[2]), float(t.acc[2]), False)
         t.vel = np.array([vx, vy, vz])
+
+    def _guid_option(self, bit: int) -> bool:
+        """Whether GUID_OPTIONS has this bit set (4: DoNotStabilizePositionXY, 5: DoNotStabilizeVelocityXY)."""
+        return bool(int(self.params["GUID_OPTIONS"]) & (1 << bit))
+
+    def _guid_options_stabilisation(self) -> None:
+        """velaccel_control_run / accel_control_run after the input: GUID_OPTIONS bit 5 stops the horizontal
+        position and velocity corrections, bit 4 the position correction alone."""
+        if self._guid_option(5):
+            self.psc.NE_stop_vel_stabilisation()
+        elif self._guid_option(4):
+            self.psc.NE_stop_pos_stabilisation()
 
     def _takeoff_climb(self) -> None:
         """_AutoTakeoff::run once airborne: hold horizontally, shape the climb to the take-off altitude."""

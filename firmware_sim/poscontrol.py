@@ -552,6 +552,17 @@ class PosControl:
         self.vel_desired_ne = ZERO2
         self.accel_desired_ne = ZERO2
 
+    def NE_stop_pos_stabilisation(self) -> None:
+        """The position target moved to the current position: no position correction (GUID_OPTIONS bit 4)."""
+        self.pos_target_ne = self.pos_desired_ne = (self.pos_est[0], self.pos_est[1])
+
+    def NE_stop_vel_stabilisation(self) -> None:
+        """Position and velocity targets to the current state, the velocity I term reset (GUID_OPTIONS bit 5)."""
+        self.NE_stop_pos_stabilisation()
+        self.vel_target_ne = self.vel_desired_ne = (self.vel_est[0], self.vel_est[1])
+        self.pid_vel_ne.reset_filter = True
+        self.pid_vel_ne.reset_i()
+
     def NE_relax_velocity_controller(self) -> None:
         decay = 1.0 - self.dt / (self.dt + POSCONTROL_RELAX_TC)
         self.accel_target_ne = (self.accel_target_ne[0] * decay, self.accel_target_ne[1] * decay)

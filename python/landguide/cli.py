@@ -148,6 +148,9 @@ def _fly_args(p: argparse.ArgumentParser, demo: bool = False) -> None:
                             "thrust)")
         p.add_argument("--set-guid-timeout", type=_finite_float, metavar="S",
                        help="consent to set GUID_TIMEOUT to S seconds (checked and reported otherwise)")
+        p.add_argument("--set-guid-no-pos-xy", action="store_true",
+                       help="consent to set GUID_OPTIONS bit 4 (Do not stabilize PositionXY) for the flight, restored "
+                            "after: ArduCopter's own position loop then no longer stacks with the bridge's")
         p.add_argument("--signing-key", metavar="HEX", help="MAVLink2 signing key, 64 hex digits")
     p.add_argument("--theta-des", type=_finite_float, help="approach elevation, rad (default: the scenario's)")
     p.add_argument("--zeta-des", type=_finite_float, help="approach azimuth psi - alpha_t, rad (default: the "
@@ -311,6 +314,7 @@ def _fly_options(args: argparse.Namespace, connect: str) -> Any:
         options.target_turn_noise = args.target_turn_noise
         options.drag_ff_per_s = args.drag_coef
         options.set_guid_timeout_s = args.set_guid_timeout
+        options.set_guid_no_pos_xy = args.set_guid_no_pos_xy
         if args.signing_key is not None:
             try:
                 options.signing_key = bytes.fromhex(args.signing_key)

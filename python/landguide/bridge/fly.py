@@ -53,6 +53,7 @@ GUIDED, LAND = MODES["GUIDED"], MODES["LAND"]
 # SET_POSITION_TARGET type_mask: bits 0-2 ignore position, 3-5 velocity, 6-8 acceleration, 10 yaw, 11 yaw rate.
 POS_VEL_ACCEL_MASK = 0b110000000000
 VEL_ACCEL_MASK = 0b110000000111
+GUID_NO_POS_XY = 1 << 4  # GUID_OPTIONS: Do not stabilize PositionXY (ArduCopter mode_guided.cpp, stabilizing_pos_NE)
 FORCE_DISARM = 21196  # MAV_CMD_COMPONENT_ARM_DISARM param2: disarm even in flight (used on the deck only)
 
 
@@ -164,6 +165,11 @@ class FlyOptions:
     timeout_s: float = 300.0
     # link and record
     set_guid_timeout_s: float | None = None  # the user's consent to set GUID_TIMEOUT to this
+    # the user's consent to set GUID_OPTIONS bit 4 (Do not stabilize PositionXY) for the flight, restored after. With
+    # the bit clear, ArduCopter integrates the velocities sent into a position target of its own and pulls toward it
+    # too, a second position loop stacked on the bridge's (the law closed on the measured position, the final
+    # approach's kp and ki): on the SITL rover the box azimuth was 3-10 deg off (5 flights), within 4.5 deg with it set
+    set_guid_no_pos_xy: bool = False
     signing_key: bytes | None = None
     record_dir: str | None = None
     figures: bool = True
@@ -287,6 +293,7 @@ class Bridge:
         self.mode = -1
         self.armed = False
         self.params: dict[str, float] = {}
+        self.restore_params: dict[str, float] = {}  # set for the flight only (Bridge.restore)
         self.acks: dict[int, int] = {}
         self.texts: list[str] = []
         # The flight.
@@ -457,6 +464,7 @@ class Bridge:
         # A simulator's truth (SITL answers; a flight controller refuses, and nothing is lost): judges, never flies.
         self.command(ML.MAV_CMD_SET_MESSAGE_INTERVAL, ML.MAVLINK_MSG_ID_SIM_STATE, 1e6 / 50, timeout_s=1.0)
         self.check_guid_timeout()
+        self.check_guid_options()
         self.read_reach()
 
     def check_guid_timeout(self) -> None:
@@ -474,6 +482,43 @@ class Bridge:
         elif value > 1.0:
             self.record.event(0.0, "warning", f"GUID_TIMEOUT is {value:g} s: a lost stream keeps the last setpoint "
                                               "that long; --set-guid-timeout 0.5 suits a 60 Hz stream")
+
+    def check_guid_options(self) -> None:
+        """GUID_OPTIONS bit 4: whether ArduCopter adds a position loop of its own to the velocity setpoints (see
+        FlyOptions.set_guid_no_pos_xy); set for the flight only with the user's consent."""
+        value = self.param("GUID_OPTIONS")
+        if value is None:
+            if self.o.set_guid_no_pos_xy:
+                raise BridgeError("GUID_OPTIONS could not be read, so its bit 4 was not set (--set-guid-no-pos-xy)")
+            self.record.event(0.0, "warning", "GUID_OPTIONS could not be read")
+            return
+        bits = int(value)
+        if bits & GUID_NO_POS_XY:
+            self.record.event(0.0, "param", f"GUID_OPTIONS is {bits}: bit 4 set, the bridge's is the only position "
+                                            "loop")
+            return
+        if not self.o.set_guid_no_pos_xy:
+            self.record.event(0.0, "warning", f"GUID_OPTIONS is {bits}: bit 4 (Do not stabilize PositionXY) is clear, "
+                                              "so ArduCopter's own position loop stacks with the bridge's; "
+                                              "--set-guid-no-pos-xy sets it for the flight")
+            return
+        confirmed = self.param("GUID_OPTIONS", float(bits | GUID_NO_POS_XY))
+        if confirmed is None or int(confirmed) != bits | GUID_NO_POS_XY:
+            raise BridgeError(f"GUID_OPTIONS not confirmed at {bits | GUID_NO_POS_XY} (read back {confirmed})")
+        self.restore_params["GUID_OPTIONS"] = float(bits)
+        self.record.event(0.0, "param", f"GUID_OPTIONS set to {bits | GUID_NO_POS_XY} for the flight (bit 4: Do not "
+                                        f"stabilize PositionXY); {bits} is restored after")
+
+    def restore(self) -> None:
+        """The parameters set for the flight only, back to the values they had."""
+        t = self.now() - self.start_s if self.start_s else 0.0
+        for name, value in self.restore_params.items():
+            back = self.param(name, value)
+            if back is None or back != value:
+                self.record.event(t, "warning", f"{name} not restored to {value:g} (read back {back}): set it by hand")
+            else:
+                self.record.event(t, "param", f"{name} restored to {value:g}")
+        self.restore_params.clear()
 
     def read_reach(self) -> None:
         """The accelerations ArduCopter's GUIDED mode gives its own corrections, from its parameters (4.8's names,
@@ -622,6 +667,7 @@ class Bridge:
                 result = self.end(False, "internal error (see the traceback)")
             if normal_scheduler is not None:
                 os.sched_setscheduler(0, *normal_scheduler)
+            self.restore()
             summary = self.record.write(result.summary, self.o.config, figures=self.o.figures)
             result.summary = summary
             if self.o.status is not None:
