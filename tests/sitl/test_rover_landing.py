@@ -43,11 +43,12 @@ SPEEDUP = float(os.environ.get("LANDGUIDE_SITL_ROVER_SPEEDUP", "3"))
 ROVER_INSTANCE, COPTER_INSTANCE = 1, 2  # 0 and 3 are others' (the ship needs 0)
 MAX_SPEED_MPS = 0.3
 MAX_VERTICAL_SPEED_MPS = 0.3
-# Not yet the issue's 5 deg on the rover: its final approach lags the driving rover by 5-11 cm along and across the
-# track in the last metre (the final approach's line error), so the box angles came out within 8 deg (measured, seven
-# flights of the current bridge on the rectangle: azimuth -6.1 to +8.0 deg, elevation 38.2 to 51.6 deg; three of
-# seven within 5 deg). The test holds what is met every time; the issue stays open on this point.
-MAX_ANGLE_RAD = math.radians(10.0)
+# The issue's 5 deg. Measured on the rectangle, 2026-12-16: with ArduCopter's own position loop stacked on the
+# bridge's (GUID_OPTIONS 0), azimuth -6.5 to +10.0 deg in five flights; with it off (set_guid_no_pos_xy), +-5.3 deg
+# in nine; with the final approach's feed-forward also led by final_lead_s 0.3 s (the UAV's acceleration lags the one
+# sent by 0.3-0.4 s, 18 cm off the line in a 10 deg/s turn without it), -2.7 to +1.3 deg azimuth and -1.7 to -0.7 deg
+# elevation in three (and within 3.3 deg in six).
+MAX_ANGLE_RAD = math.radians(5.0)
 MAX_OFFSET_M = 0.5
 
 
@@ -150,8 +151,9 @@ def write_truth(path: pathlib.Path, rover: Rover, copter: Truth, engage_wall: fl
 
 # The route of the issue: straight legs and 90 deg turns at 10 deg/s. The weave (6 s legs alternating +-10 deg/s,
 # rover.WEAVE) is not held to the touchdown figures yet: the deck frame's turn reversals every 6 s leave the final
-# approach degrees off (measured: azimuth -17 to +10 deg, elevation up to 6 deg, relative speed up to 0.33 m/s; it
-# lands, within 0.12 m of the rover's centre). `LANDGUIDE_SITL_ROVER_ROUTES=rectangle,weave` flies it too.
+# approach degrees off (measured before final_lead_s and set_guid_no_pos_xy: azimuth -17 to +10 deg, elevation up to
+# 6 deg; with them, two flights: azimuth -8.1 and -3.3 deg, elevation +5.8 and +1.8 deg, 0.18 m/s; it lands).
+# `LANDGUIDE_SITL_ROVER_ROUTES=rectangle,weave` flies it too.
 ROUTES = {name: {"rectangle": ROUNDED_RECTANGLE, "weave": WEAVE}[name]
           for name in os.environ.get("LANDGUIDE_SITL_ROVER_ROUTES", "rectangle").split(",")}
 

@@ -129,6 +129,11 @@ class FlyOptions:
     # never switched between its velocity and position sub-modes (a switch re-initialises ArduCopter's position
     # controller with its velocity integrator holding the whole acceleration, and the UAV swung 0.35 m off the line)
     final_track_kp: float = 1.0
+    # the final approach's feed-forward led by this (s; 0: none): the velocity and acceleration sent are the line's
+    # this far ahead, for the autopilot's lag from an acceleration setpoint to the UAV's acceleration (its attitude
+    # loop). On SITL the UAV's acceleration lagged the one sent by 0.3-0.4 s, so in the rover's 10 deg/s turn its
+    # velocity fell 0.2 m/s behind the turning setpoint and the UAV 18 cm off the line
+    final_lead_s: float = 0.3
     # the UAV's measured position brought to the cycle's time (+ velocity x telemetry age, the age from the message's
     # time_boot_ms), as the target's estimate is, so the relative position compares the two at one instant
     # (LOCAL_POSITION_NED at 50 Hz read by a 60 Hz loop: the age runs 0-37 ms, up to 11 cm at 3 m/s, degrees at the
@@ -209,6 +214,8 @@ class FlyOptions:
                              f"{self.final_approach_speed_mps!r}")
         if not (math.isfinite(self.final_approach_shape) and self.final_approach_shape >= 1.0):
             raise ValueError(f"final_approach_shape must be a finite number >= 1, got {self.final_approach_shape!r}")
+        if not (isinstance(self.final_lead_s, (int, float)) and 0.0 <= self.final_lead_s <= 1.0):
+            raise ValueError(f"final_lead_s must be within 0..1 s, got {self.final_lead_s!r}")
         for name in ("final_track_ki", "final_track_kp", "drag_ff_per_s"):
             value = getattr(self, name)
             if not (isinstance(value, (int, float)) and math.isfinite(value) and value >= 0.0):
@@ -1071,6 +1078,12 @@ class Bridge:
 
         p_h, v_h, a_h = _turning_frame_to_ned(rot, w, wd, q[:2], qd[:2], qdd[:2])
         pos, vel, acc = deck + [*p_h, q[2]], deck_vel + [*v_h, qd[2]], deck_acc + [*a_h, qdd[2]]
+        # The feed-forward led by final_lead_s: the velocity moved on by the acceleration, the horizontal acceleration
+        # turned on with the deck (in a steady turn it rotates at alpha_t_dot).
+        lead = self.o.final_lead_s
+        vel_ff = vel + lead * acc
+        c, s_ = math.cos(w * lead), math.sin(w * lead)
+        acc_ff = np.array([c * acc[0] - s_ * acc[1], s_ * acc[0] + c * acc[1], acc[2]])
         assert self.uav_pos is not None
         # The outer integral loop, in the deck's frame: the offset the autopilot leaves while it rides with the deck
         # (drag at the deck's speed, its velocity loop's lag) is steady there, not in NED where it turns with the deck.
@@ -1081,7 +1094,7 @@ class Bridge:
         z_ned = np.array([*(rot @ z[:2]), z[2]])
         z_dot = np.array([*(rot @ (ki * e_deck[:2] + w * _perp(z))), ki * e_deck[2]])
         z_acc = np.array([*(rot @ (wd * _perp(z) - w * w * z[:2])), 0.0])
-        return pos + z_ned, vel + z_dot, acc + z_acc
+        return pos + z_ned, vel_ff + z_dot, acc_ff + z_acc
 
     def phase1_xi(self, meas: lg.EngagementState, est: TargetEstimate, xi_prev: float | None, dt: float) -> float:
         """Phase 1's LOS azimuth: the bearing the touchdown needs, alpha_t + zeta_des, at the time phase 2 is predicted
