@@ -162,6 +162,31 @@ def test_guid_timeout_is_checked_and_set_only_with_consent(firmware_sim, tmp_pat
         bridge.close()
 
 
+def test_guid_options_bit4_is_set_only_with_consent_and_restored(firmware_sim, tmp_path) -> None:  # type: ignore
+    sim = firmware_sim("--no-ship")
+    bridge = Bridge(FlyOptions(connect=sim.url, speedup=3))
+    try:
+        bridge.setup()  # no consent: read, warned about, left as it is
+        texts = [(e["kind"], e["text"]) for e in bridge.record.events if "GUID_OPTIONS" in e["text"]]
+        assert len(texts) == 1 and texts[0][0] == "warning" and "--set-guid-no-pos-xy" in texts[0][1]
+        assert bridge.param("GUID_OPTIONS") == 0
+        bridge.m.mav.param_set_send(1, 1, b"GUID_OPTIONS", 1.0, 9)  # another bit of the user's own, to keep
+        assert bridge.param("GUID_OPTIONS", 1.0) == 1
+    finally:
+        bridge.close()
+    # With consent, for a whole flight (it ends without a target): bit 4 set, the user's bit kept, 1 put back after.
+    bridge = Bridge(FlyOptions(connect=sim.url, speedup=3, takeoff_alt_m=5.0, set_guid_no_pos_xy=True,
+                               record_dir=str(tmp_path / "f"), figures=False))
+    try:
+        result = bridge.fly()
+        assert not result.landed
+        texts = [e["text"] for e in bridge.record.events if "GUID_OPTIONS" in e["text"]]
+        assert texts[0].startswith("GUID_OPTIONS set to 17 for the flight") and texts[-1] == "GUID_OPTIONS restored to 1"
+        assert bridge.param("GUID_OPTIONS") == 1
+    finally:
+        bridge.close()
+
+
 def test_signed_link(fly, firmware_sim) -> None:  # type: ignore[no-untyped-def]
     key = bytes(range(32))
     flight = fly("paper-sitl-stationary", sim_args=("--signing-key", key.hex()), signing_key=key)

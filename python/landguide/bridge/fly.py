@@ -129,11 +129,13 @@ class FlyOptions:
     # never switched between its velocity and position sub-modes (a switch re-initialises ArduCopter's position
     # controller with its velocity integrator holding the whole acceleration, and the UAV swung 0.35 m off the line)
     final_track_kp: float = 1.0
-    # the final approach's feed-forward led by this (s; 0: none): the velocity and acceleration sent are the line's
-    # this far ahead, for the autopilot's lag from an acceleration setpoint to the UAV's acceleration (its attitude
-    # loop). On SITL the UAV's acceleration lagged the one sent by 0.3-0.4 s, so in the rover's 10 deg/s turn its
-    # velocity fell 0.2 m/s behind the turning setpoint and the UAV 18 cm off the line
-    final_lead_s: float = 0.3
+    # the final approach's feed-forward led by this (s; 0: none, the default), for the autopilot's lag from an
+    # acceleration setpoint to the UAV's acceleration (its attitude loop: 0.3-0.4 s on SITL). In a steady turn it
+    # helps: on the SITL rover's 10 deg/s turns the UAV fell 18 cm off the line without it, and with 0.3 s three
+    # flights landed within 2.7 deg. On a weaving deck it does harm: the demo's sinusoid on firmware_sim landed
+    # 36-66 deg off in three flights of five with 0.3 s, against within 19 deg in five without. Not yet understood,
+    # so not on by default
+    final_lead_s: float = 0.0
     # the UAV's measured position brought to the cycle's time (+ velocity x telemetry age, the age from the message's
     # time_boot_ms), as the target's estimate is, so the relative position compares the two at one instant
     # (LOCAL_POSITION_NED at 50 Hz read by a 60 Hz loop: the age runs 0-37 ms, up to 11 cm at 3 m/s, degrees at the
@@ -1045,39 +1047,13 @@ class Bridge:
 
     def final_step(self, final: dict[str, Any], est: TargetEstimate, dt: float
                    ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-        """One cycle of the final approach: the position, velocity and acceleration (NED) of a point that moves
-        along the line with s_dot = -v(s), v falling linearly from v0 at s0 to v_f at the box and v_f after it, the
-        offset from the line shrinking as A x^n + B x^(n+1), x = (s - s_box) / (s0 - s_box), to none at the box
-        (final_start chose A and B); in the deck's frame,
-        so the feed-forward carries the deck's velocity, acceleration and turn (Coriolis and centripetal terms)."""
-        u, s0, s_box, v0, v_f = (final[k] for k in ("u", "s0", "s_box", "v0", "v_f"))
-        k = (v0 - v_f) / (s0 - s_box)
-
-        def speed(s: float) -> tuple[float, float]:  # v(s) and dv/ds
-            return (v_f + k * (s - s_box), k) if s > s_box else (v_f, 0.0)
-
-        v, _ = speed(final["s"])
+        """One cycle of the final approach: the line's point (_line_point) moved on along the line by s_dot = -v(s),
+        plus the outer integral loop; the position, and the velocity and acceleration to send (NED)."""
+        v, _ = self._line_speed(final, final["s"])
         final["s"] = max(final["s"] - v * dt, 0.0)
-        s = final["s"]
-        v, dv = speed(s)
-        s_dot = -v if s > 0 else 0.0
-        s_ddot = -dv * s_dot
-        x = max(s - s_box, 0.0) / (s0 - s_box)
-        x_dot = s_dot / (s0 - s_box) if s > s_box else 0.0
-        x_ddot = s_ddot / (s0 - s_box) if s > s_box else 0.0
-        n = self.o.final_approach_shape
-        a_off, b_off = final["A"], final["B"]
-        off = a_off * x ** n + b_off * x ** (n + 1)
-        off1 = a_off * n * x ** (n - 1) + b_off * (n + 1) * x ** n
-        off2 = (a_off * n * (n - 1) * x ** (n - 2) if x > 0 else 0.0) + b_off * (n + 1) * n * x ** (n - 1)
-        q = s * u + off
-        qd = s_dot * u + off1 * x_dot
-        qdd = s_ddot * u + off2 * x_dot * x_dot + off1 * x_ddot
-        rot, deck, deck_vel, deck_acc = self._deck_frame(est)
+        pos, vel, acc = self._line_point(final, est, final["s"])
+        rot = self._deck_frame(est)[0]
         w, wd = est.alpha_t_dot, est.alpha_t_ddot
-
-        p_h, v_h, a_h = _turning_frame_to_ned(rot, w, wd, q[:2], qd[:2], qdd[:2])
-        pos, vel, acc = deck + [*p_h, q[2]], deck_vel + [*v_h, qd[2]], deck_acc + [*a_h, qdd[2]]
         # The feed-forward led by final_lead_s: the velocity moved on by the acceleration, the horizontal acceleration
         # turned on with the deck (in a steady turn it rotates at alpha_t_dot).
         lead = self.o.final_lead_s
@@ -1095,6 +1071,37 @@ class Bridge:
         z_dot = np.array([*(rot @ (ki * e_deck[:2] + w * _perp(z))), ki * e_deck[2]])
         z_acc = np.array([*(rot @ (wd * _perp(z) - w * w * z[:2])), 0.0])
         return pos + z_ned, vel_ff + z_dot, acc_ff + z_acc
+
+    @staticmethod
+    def _line_speed(final: dict[str, Any], s: float) -> tuple[float, float]:
+        """The final approach's closing speed v(s) and dv/ds: falling linearly from v0 at s0 to v_f at the box."""
+        s0, s_box, v0, v_f = (final[k] for k in ("s0", "s_box", "v0", "v_f"))
+        k = (v0 - v_f) / (s0 - s_box)
+        return (v_f + k * (s - s_box), k) if s > s_box else (v_f, 0.0)
+
+    def _line_point(self, final: dict[str, Any], est: TargetEstimate, s: float
+                    ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """The position, velocity and acceleration (NED) of the final approach's point at distance s along the line,
+        for the deck's state est: s*u plus the offset A x^n + B x^(n+1), x = (s - s_box) / (s0 - s_box), in the deck's
+        frame, carried into NED with the deck's velocity, acceleration and turn (Coriolis and centripetal terms)."""
+        u, s0, s_box = final["u"], final["s0"], final["s_box"]
+        v, dv = self._line_speed(final, s)
+        s_dot = -v if s > 0 else 0.0
+        s_ddot = -dv * s_dot
+        x = max(s - s_box, 0.0) / (s0 - s_box)
+        x_dot = s_dot / (s0 - s_box) if s > s_box else 0.0
+        x_ddot = s_ddot / (s0 - s_box) if s > s_box else 0.0
+        n = self.o.final_approach_shape
+        a_off, b_off = final["A"], final["B"]
+        off = a_off * x ** n + b_off * x ** (n + 1)
+        off1 = a_off * n * x ** (n - 1) + b_off * (n + 1) * x ** n
+        off2 = (a_off * n * (n - 1) * x ** (n - 2) if x > 0 else 0.0) + b_off * (n + 1) * n * x ** (n - 1)
+        q = s * u + off
+        qd = s_dot * u + off1 * x_dot
+        qdd = s_ddot * u + off2 * x_dot * x_dot + off1 * x_ddot
+        rot, deck, deck_vel, deck_acc = self._deck_frame(est)
+        p_h, v_h, a_h = _turning_frame_to_ned(rot, est.alpha_t_dot, est.alpha_t_ddot, q[:2], qd[:2], qdd[:2])
+        return deck + [*p_h, q[2]], deck_vel + [*v_h, qd[2]], deck_acc + [*a_h, qdd[2]]
 
     def phase1_xi(self, meas: lg.EngagementState, est: TargetEstimate, xi_prev: float | None, dt: float) -> float:
         """Phase 1's LOS azimuth: the bearing the touchdown needs, alpha_t + zeta_des, at the time phase 2 is predicted
