@@ -129,13 +129,13 @@ class FlyOptions:
     # never switched between its velocity and position sub-modes (a switch re-initialises ArduCopter's position
     # controller with its velocity integrator holding the whole acceleration, and the UAV swung 0.35 m off the line)
     final_track_kp: float = 1.0
-    # the final approach's feed-forward led by this (s; 0: none, the default), for the autopilot's lag from an
-    # acceleration setpoint to the UAV's acceleration (its attitude loop: 0.3-0.4 s on SITL). In a steady turn it
-    # helps: on the SITL rover's 10 deg/s turns the UAV fell 18 cm off the line without it, and with 0.3 s three
-    # flights landed within 2.7 deg. On a weaving deck it does harm: the demo's sinusoid on firmware_sim landed
-    # 36-66 deg off in three flights of five with 0.3 s, against within 19 deg in five without. Not yet understood,
-    # so not on by default
-    final_lead_s: float = 0.0
+    # the final approach's feed-forward led by this (s; 0: none), for the autopilot's lag from an acceleration
+    # setpoint to the UAV's acceleration (its attitude loop: 0.3-0.4 s on SITL): on the SITL rover's 10 deg/s turns
+    # the UAV fell 18 cm off the line without it. The lead assumes the deck's turn steady over it, so it fades out
+    # as |alpha_t_ddot| grows to final_lead_fade_rads2: ungated, the demo's sinusoid on firmware_sim (|alpha_t_ddot|
+    # 20-28 deg/s^2 in the final approach) landed 36-66 deg off in three flights of five
+    final_lead_s: float = 0.3
+    final_lead_fade_rads2: float = math.radians(10.0)
     # the UAV's measured position brought to the cycle's time (+ velocity x telemetry age, the age from the message's
     # time_boot_ms), as the target's estimate is, so the relative position compares the two at one instant
     # (LOCAL_POSITION_NED at 50 Hz read by a 60 Hz loop: the age runs 0-37 ms, up to 11 cm at 3 m/s, degrees at the
@@ -188,7 +188,7 @@ class FlyOptions:
         """Raises ValueError naming the first option that is out of range."""
         positive = ("rate_hz", "speedup", "engage_speed_mps", "reseed_m", "touchdown_r_xy_m", "touchdown_r_z_m",
                     "finish_descent_mps", "finish_timeout_s", "xi_min_closing_mps", "xi_tau_s", "xi_window_s",
-                    "phase2_max_r_xy_m",
+                    "phase2_max_r_xy_m", "final_lead_fade_rads2",
                     "max_touchdown_speed_mps", "go_around_angle_deg",
                     "go_around_height_m", "go_around_r_xy_m", "go_around_climb_m", "stale_uav_s", "link_lost_s",
                     "reconnect_timeout_s", "stale_target_s", "target_timeout_s", "fence_radius_m",
@@ -1055,8 +1055,8 @@ class Bridge:
         rot = self._deck_frame(est)[0]
         w, wd = est.alpha_t_dot, est.alpha_t_ddot
         # The feed-forward led by final_lead_s: the velocity moved on by the acceleration, the horizontal acceleration
-        # turned on with the deck (in a steady turn it rotates at alpha_t_dot).
-        lead = self.o.final_lead_s
+        # turned on with the deck (in a steady turn it rotates at alpha_t_dot); faded out on a changing turn.
+        lead = self.o.final_lead_s * max(0.0, 1.0 - abs(wd) / self.o.final_lead_fade_rads2)
         vel_ff = vel + lead * acc
         c, s_ = math.cos(w * lead), math.sin(w * lead)
         acc_ff = np.array([c * acc[0] - s_ * acc[1], s_ * acc[0] + c * acc[1], acc[2]])
