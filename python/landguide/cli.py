@@ -297,7 +297,6 @@ def _fly_options(args: argparse.Namespace, connect: str) -> Any:
                          fence_radius_m=args.fence_radius, fence_alt_max_m=args.fence_alt, record_dir=args.record,
                          figures=not args.no_figures, status=None if args.quiet else sys.stderr)
     options.takeoff_alt_m = 20.0  # the demo: the paper's software-in-the-loop start, 20 m up
-    options.set_guid_no_pos_xy = True  # the demo: our own firmware_sim, set up as the README advises
     if hasattr(args, "target"):
         if args.takeoff is None and not args.engage:
             raise ValueError("give --takeoff ALT_M or --engage")

@@ -166,9 +166,9 @@ def test_guid_options_bit4_is_set_only_with_consent_and_restored(firmware_sim, t
     sim = firmware_sim("--no-ship")
     bridge = Bridge(FlyOptions(connect=sim.url, speedup=3))
     try:
-        bridge.setup()  # no consent: read, warned about, left as it is
+        bridge.setup()  # no consent: read, reported, left as it is
         texts = [(e["kind"], e["text"]) for e in bridge.record.events if "GUID_OPTIONS" in e["text"]]
-        assert len(texts) == 1 and texts[0][0] == "warning" and "--set-guid-no-pos-xy" in texts[0][1]
+        assert len(texts) == 1 and texts[0][0] == "param" and "--set-guid-no-pos-xy" in texts[0][1]
         assert bridge.param("GUID_OPTIONS") == 0
         bridge.m.mav.param_set_send(1, 1, b"GUID_OPTIONS", 1.0, 9)  # another bit of the user's own, to keep
         assert bridge.param("GUID_OPTIONS", 1.0) == 1

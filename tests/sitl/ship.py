@@ -89,7 +89,7 @@ def fly_ship(record: pathlib.Path, psize_m: float = 200.0, speed_mps: float = 3.
         starter.start()
         config = lg.GuidanceConfig(zeta_des=zeta_des, theta_des=theta_des)
         o = FlyOptions(connect=sitl.url, speedup=speedup, takeoff_alt_m=20.0, config=config,
-                       set_guid_timeout_s=0.5, set_guid_no_pos_xy=True, record_dir=str(record), figures=False,
+                       set_guid_timeout_s=0.5, record_dir=str(record), figures=False,
                        hand_back_mode="BRAKE")  # SITL has no RC: LOITER at zero throttle would descend
         for key, value in options.items():
             setattr(o, key, value)

@@ -45,9 +45,8 @@ MAX_SPEED_MPS = 0.3
 MAX_VERTICAL_SPEED_MPS = 0.3
 # Not yet the 5 deg every time. Measured on the rectangle, 2026-12-16: with ArduCopter's own position loop
 # stacked on the bridge's (GUID_OPTIONS 0), azimuth -6.5 to +10.0 deg in five flights; with it off
-# (set_guid_no_pos_xy, as here), -3.3 to +5.3 deg in nine; with FlyOptions.final_lead_s 0.3 s as well, -2.7 to +1.3
-# in three, and with that lead faded on a changing turn (the default now) +1.0, +2.1 and +5.7 in three: the turn's
-# exit still leaves the final approach 5-15 cm off the line. The test holds what is met every time.
+# (set_guid_no_pos_xy, as here), -3.3 to +5.3 deg in nine. FlyOptions.final_lead_s 0.3 s (off by default: it widened
+# the ship's spread) brought three more within -2.7..+1.3 deg. The test holds what is met every time.
 MAX_ANGLE_RAD = math.radians(7.0)
 MAX_OFFSET_M = 0.5
 

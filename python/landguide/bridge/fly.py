@@ -129,12 +129,13 @@ class FlyOptions:
     # never switched between its velocity and position sub-modes (a switch re-initialises ArduCopter's position
     # controller with its velocity integrator holding the whole acceleration, and the UAV swung 0.35 m off the line)
     final_track_kp: float = 1.0
-    # the final approach's feed-forward led by this (s; 0: none), for the autopilot's lag from an acceleration
-    # setpoint to the UAV's acceleration (its attitude loop: 0.3-0.4 s on SITL): on the SITL rover's 10 deg/s turns
-    # the UAV fell 18 cm off the line without it. The lead assumes the deck's turn steady over it, so it fades out
-    # as |alpha_t_ddot| grows to final_lead_fade_rads2: ungated, the demo's sinusoid on firmware_sim (|alpha_t_ddot|
-    # 20-28 deg/s^2 in the final approach) landed 36-66 deg off in three flights of five
-    final_lead_s: float = 0.3
+    # the final approach's feed-forward led by this (s; 0: none, the default), for the autopilot's lag from an
+    # acceleration setpoint to the UAV's acceleration (its attitude loop: 0.3-0.4 s on SITL): on the SITL rover's
+    # 10 deg/s turns the UAV fell 18 cm off the line without it, and 0.3 s brought three flights within 2.7 deg. The
+    # lead assumes the deck's turn steady over it, so it fades out as |alpha_t_ddot| grows to final_lead_fade_rads2
+    # (ungated, the demo's sinusoid on firmware_sim, 20-28 deg/s^2, landed 36-66 deg off in three flights of five).
+    # Off by default: on SITL's 200 m ship circle it widened the box azimuth to -5.3..+2.6 deg in five flights
+    final_lead_s: float = 0.0
     final_lead_fade_rads2: float = math.radians(10.0)
     # the UAV's measured position brought to the cycle's time (+ velocity x telemetry age, the age from the message's
     # time_boot_ms), as the target's estimate is, so the relative position compares the two at one instant
@@ -175,7 +176,9 @@ class FlyOptions:
     # the user's consent to set GUID_OPTIONS bit 4 (Do not stabilize PositionXY) for the flight, restored after. With
     # the bit clear, ArduCopter integrates the velocities sent into a position target of its own and pulls toward it
     # too, a second position loop stacked on the bridge's (the law closed on the measured position, the final
-    # approach's kp and ki): on the SITL rover the box azimuth was 3-10 deg off (5 flights), within 4.5 deg with it set
+    # approach's kp and ki). Measured on SITL, it depends on the deck: on the rover's turns the box azimuth was
+    # -6.5..+10 deg with the bit clear and -3.3..+5.3 with it set; on the ship's steady 200 m circle -0.8..+4.2
+    # clear and -2.8..-6.7 set (ArduCopter's own loop holds the drag off better there)
     set_guid_no_pos_xy: bool = False
     signing_key: bytes | None = None
     record_dir: str | None = None
@@ -507,9 +510,9 @@ class Bridge:
                                             "loop")
             return
         if not self.o.set_guid_no_pos_xy:
-            self.record.event(0.0, "warning", f"GUID_OPTIONS is {bits}: bit 4 (Do not stabilize PositionXY) is clear, "
-                                              "so ArduCopter's own position loop stacks with the bridge's; "
-                                              "--set-guid-no-pos-xy sets it for the flight")
+            self.record.event(0.0, "param", f"GUID_OPTIONS is {bits}: bit 4 (Do not stabilize PositionXY) is clear, "
+                                            "so ArduCopter's own position loop stacks with the bridge's; "
+                                            "--set-guid-no-pos-xy sets it for the flight (better on a turning deck)")
             return
         confirmed = self.param("GUID_OPTIONS", float(bits | GUID_NO_POS_XY))
         if confirmed is None or int(confirmed) != bits | GUID_NO_POS_XY:
