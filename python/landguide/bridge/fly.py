@@ -177,8 +177,8 @@ class FlyOptions:
     # the bit clear, ArduCopter integrates the velocities sent into a position target of its own and pulls toward it
     # too, a second position loop stacked on the bridge's (the law closed on the measured position, the final
     # approach's kp and ki). Measured on SITL, it depends on the deck: on the rover's turns the box azimuth was
-    # -6.5..+10 deg with the bit clear and -3.3..+5.3 with it set; on the ship's steady 200 m circle -0.8..+4.2
-    # clear and -2.8..-6.7 set (ArduCopter's own loop holds the drag off better there)
+    # -6.5..+10 deg with the bit clear and -3.3..+5.3 with it set; on the ship's steady 200 m circle -4.2..+3.2
+    # clear and -2.8..-6.7 set (ArduCopter's own loop holds the drag off better there; BENCHMARKS.md)
     set_guid_no_pos_xy: bool = False
     signing_key: bytes | None = None
     record_dir: str | None = None
