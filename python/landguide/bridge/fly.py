@@ -86,7 +86,7 @@ class FlyOptions:
     rate_hz: float = 60.0
     # the guidance loop's thread under Linux's SCHED_FIFO at this priority, 1..99, for the flight (0: the normal
     # scheduler). On this 2-core machine with two busy processes beside the bridge, the loop's p99 period error was
-    # 4.0 ms under the normal scheduler and 0.11 ms under SCHED_FIFO 10. Needs root or CAP_SYS_NICE
+    # 3.9-4.0 ms under the normal scheduler and 0.11-0.18 ms under SCHED_FIFO 10. Needs root or CAP_SYS_NICE
     realtime_priority: int = 0
     speedup: float = 1.0                  # firmware_sim or SITL faster than real time
     takeoff_alt_m: float | None = None    # GUIDED, arm, take off to this height first
