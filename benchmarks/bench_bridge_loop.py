@@ -25,6 +25,7 @@ import time
 
 from landguide import scenarios
 from landguide.bridge.fly import Bridge, FlyOptions
+from landguide.cli import stop_process
 
 ROOT = pathlib.Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT / "benchmarks"))
@@ -65,8 +66,7 @@ def main() -> int:
         for busy in load:
             busy.kill()
             busy.wait()
-        sim.terminate()
-        sim.wait()
+        stop_process(sim)
         if sim.stdout is not None:
             sim.stdout.close()
         monitor.send_signal(signal.SIGTERM)

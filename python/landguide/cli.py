@@ -13,6 +13,7 @@ from __future__ import annotations
 import argparse
 import json
 import math
+import subprocess
 import sys
 from typing import Any, Sequence
 
@@ -360,9 +361,20 @@ def _fly(args: argparse.Namespace) -> int:
     return _run_flight(options)
 
 
+def stop_process(proc: subprocess.Popen, timeout_s: float = 5.0) -> None:  # type: ignore[type-arg]
+    """Ends a child process (the demo's firmware_sim, a test's simulator): SIGTERM, then SIGKILL if it is still
+    there after timeout_s."""
+    if proc.poll() is None:
+        proc.terminate()
+        try:
+            proc.wait(timeout=timeout_s)
+        except subprocess.TimeoutExpired:
+            proc.kill()
+            proc.wait()
+
+
 def _demo(args: argparse.Namespace) -> int:
     import shlex
-    import subprocess
 
     sim_cmd = [sys.executable, "-m", "firmware_sim", "--tcp", "127.0.0.1:0", "--speedup", str(args.speedup),
                "--ekf-delay-s", "2", "--target", args.scenario, "--target-offset-m", "20,0",
@@ -383,12 +395,7 @@ def _demo(args: argparse.Namespace) -> int:
             return 2
         return _run_flight(options)
     finally:
-        sim.terminate()
-        try:
-            sim.wait(timeout=5)
-        except subprocess.TimeoutExpired:
-            sim.kill()
-            sim.wait()
+        stop_process(sim)
         if sim.stdout is not None:
             sim.stdout.close()
 

@@ -25,6 +25,7 @@ from pymavlink import mavutil  # noqa: E402
 
 from landguide import scenarios  # noqa: E402
 from landguide.bridge.fly import Bridge, FlightResult, FlyOptions  # noqa: E402
+from landguide.cli import stop_process  # noqa: E402
 
 ROOT = pathlib.Path(__file__).resolve().parents[2]
 SPEEDUP = 3.0
@@ -102,12 +103,7 @@ class FirmwareSim:
         if getattr(self, "ctl", None) is not None:
             self.ctl_file.close()
             self.ctl.close()
-        self.proc.terminate()
-        try:
-            self.proc.wait(timeout=5)
-        except subprocess.TimeoutExpired:
-            self.proc.kill()
-            self.proc.wait()
+        stop_process(self.proc)
         if self.proc.stdout is not None:
             self.proc.stdout.close()
 

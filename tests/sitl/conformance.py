@@ -45,6 +45,8 @@ os.environ.setdefault("MAVLINK20", "1")
 import numpy as np  # noqa: E402
 from pymavlink import mavutil  # noqa: E402
 
+from landguide.cli import stop_process  # noqa: E402
+
 HERE = pathlib.Path(__file__).resolve().parent
 ROOT = HERE.parents[1]
 if str(HERE) not in sys.path:
@@ -504,7 +506,7 @@ class FirmwareSim:
             self.lines.append(line.rstrip())
 
     def stop(self) -> None:
-        sitl_process.stop_process(self.proc)
+        stop_process(self.proc)
         drain = getattr(self, "drain", None)
         if drain is not None:
             drain.join(timeout=5)

@@ -18,6 +18,8 @@ import tempfile
 import time
 from typing import Mapping
 
+from landguide.cli import stop_process
+
 ROOT = pathlib.Path(__file__).resolve().parents[2]
 SITL_DIR_ENV = "LANDGUIDE_SITL_DIR"
 HOME = "12.97,80.04,0,0"  # lat, lon, alt (m), heading (deg): the ship and the rover share it
@@ -49,17 +51,6 @@ def port_free(port: int) -> bool:
         except OSError:
             return False
     return True
-
-
-def stop_process(proc: subprocess.Popen, timeout_s: float = 5.0) -> None:  # type: ignore[type-arg]
-    """Ends a child process: SIGTERM, then SIGKILL if it is still there after timeout_s."""
-    if proc.poll() is None:
-        proc.terminate()
-        try:
-            proc.wait(timeout=timeout_s)
-        except subprocess.TimeoutExpired:
-            proc.kill()
-            proc.wait()
 
 
 class Sitl:
