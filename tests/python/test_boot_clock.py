@@ -49,3 +49,30 @@ def test_a_stamp_that_does_not_advance_gives_the_reception_time() -> None:
     assert clock.local(0.0, 5.0) == 5.0
     assert clock.local(0.0, 5.2) == 5.2  # a sender that always stamps 0: its fixes still move on in time
     assert clock.local(0.0, 5.4) == 5.4
+
+
+def _stamp_errors(rate_hz: float, rate_error: float, seed: int, duration_s: float = 60.0) -> np.ndarray:
+    """A system whose clock runs rate_error ahead of the bridge's, sending at rate_hz over a 0-4 ms link, read at the
+    next 60 Hz cycle: the stamps' errors against the true send times, after the first 10 s."""
+    rng = np.random.default_rng(seed)
+    clock = BootClock()
+    errors = []
+    for k in range(int(duration_s * rate_hz)):
+        sent = k / rate_hz
+        true_local = 100.0 + sent * (1.0 - rate_error)
+        read = (np.floor((true_local + rng.uniform(0.0, 0.004)) * 60.0) + 1.0) / 60.0
+        stamped = clock.local(sent * 1000.0, read)
+        assert stamped <= read
+        errors.append(stamped - true_local)
+    return np.array(errors[int(10 * rate_hz):])
+
+
+def test_a_clock_running_fast_or_slow_is_stamped_within_a_few_ms() -> None:
+    # SITL at 5x ran 3.5e-3 ahead of its nominal speed; a loaded machine runs it behind. The least delay alone followed
+    # neither: the ship's 5 Hz fixes were stamped 9 ms late (p95 17 ms) on a clock running ahead, and 100 ms early on
+    # one running behind (its allowance for drift is 1e-4). The fitted envelope holds both within a few ms, at 50 Hz
+    # (the UAV's LOCAL_POSITION_NED) and at 5 Hz (the ship's reports) alike, so the two stamps agree.
+    for rate_error in (3.5e-3, -3.5e-3, 2e-2):
+        for rate_hz, seed in ((50.0, 1), (5.0, 2)):
+            errors = _stamp_errors(rate_hz, rate_error, seed)
+            assert np.percentile(np.abs(errors), 95) < 0.005, (rate_error, rate_hz, np.percentile(errors, [5, 50, 95]))

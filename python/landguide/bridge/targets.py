@@ -60,30 +60,70 @@ class BootClock:
     """One MAVLink system's clock (time_boot_ms) on the bridge's: sample times, not reception times.
 
     The bridge takes its messages once a cycle, so a reception time is late by up to a period (16.7 ms: 5 cm at
-    3 m/s). The offset between the two clocks is the least (received - sent) seen: the link's shortest delay, which
-    stays in the result (microseconds on UDP, about a millisecond on a serial link; target_latency_s adds what is
-    known beyond it). It may creep up by drift_per_s (clock drift between the two) and starts again when the
-    system's clock goes back (a reboot); a stamp that does not advance gives the reception time."""
+    3 m/s). The delay seen, received - sent, is the link's delay plus that wait; its lower envelope is the link's
+    shortest delay, which stays in the result (microseconds on UDP, about a millisecond on a serial link;
+    target_latency_s adds what is known beyond it). The envelope is a line, not a constant: the two clocks run at
+    rates that differ (crystals by 1e-5-1e-4; SITL by up to a few 1e-3 from its nominal speedup, 3.5e-3 measured at
+    5x), and a constant least delay tracks a clock that runs ahead only by the samples that happen to set a new least
+    one: the ship's 5 Hz fixes were then stamped with 5 ms of jitter, 11 ms against the UAV's own clock (6 cm at
+    5 m/s). So the least delay of each bin_s of the system's time is kept for window_s, and the line fitted through
+    those minima and lowered until none lies below it gives the stamp (refitted as each bin fills; a sample that came
+    in sooner than the line says keeps its reception time). Until three bins are full: the least delay seen, allowed
+    to creep up by drift_per_s. The clock starts again when
+    the system's goes back (a reboot); a stamp that does not advance gives the reception time."""
 
-    def __init__(self, drift_per_s: float = 1e-4) -> None:
+    def __init__(self, drift_per_s: float = 1e-4, bin_s: float = 1.0, window_s: float = 20.0,
+                 max_rate_error: float = 0.05) -> None:
         self.drift_per_s = drift_per_s
+        self.bin_s, self.window_s, self.max_rate_error = bin_s, window_s, max_rate_error
         self.offset_s: float | None = None
-        self.offset_at_s = 0.0  # the system's time when the offset was last lowered
+        self.offset_at_s = 0.0  # the system's time of the line's reference point
+        self.rate = 0.0         # d(offset)/d(sent): the line's slope (0 until fitted: the creep allowance is used)
+        self.fitted = False
         self.last_s = -math.inf
+        self._bins: list[list[float]] = []  # [bin index, least delay seen, its sent time], oldest first
+
+    def _restart(self) -> None:
+        self.offset_s, self.rate, self.fitted, self._bins = None, 0.0, False, []
+
+    def _offset(self, sent_s: float) -> float:
+        assert self.offset_s is not None
+        if self.fitted:
+            return self.offset_s + self.rate * (sent_s - self.offset_at_s)
+        return self.offset_s + self.drift_per_s * (sent_s - self.offset_at_s)
+
+    def _fit(self) -> None:
+        """The line through the full bins' minima, lowered onto the lowest of them (once a bin is full)."""
+        full = np.array([(b[2], b[1]) for b in self._bins[:-1]])
+        if len(full) < 3:
+            return
+        t, d = full[:, 0], full[:, 1]
+        rate = float(np.polyfit(t - t[-1], d, 1)[0])
+        rate = min(max(rate, -self.max_rate_error), self.max_rate_error)
+        ref = float(t[-1])
+        self.offset_s = float(np.min(d - rate * (t - ref)))
+        self.offset_at_s, self.rate, self.fitted = ref, rate, True
 
     def local(self, boot_ms: float, received_s: float) -> float:
         """The bridge-clock time of a sample the system stamped boot_ms (never later than its reception)."""
         sent_s = boot_ms / 1000.0
         if sent_s < self.last_s - 1.0:  # the system rebooted
-            self.offset_s = None
+            self._restart()
         elif sent_s <= self.last_s:  # a stamp that does not advance (a sender without a clock) says nothing
             return received_s
         self.last_s = sent_s
         seen = received_s - sent_s
-        if self.offset_s is None or seen < self.offset_s + self.drift_per_s * (sent_s - self.offset_at_s):
-            self.offset_s, self.offset_at_s = seen, sent_s
-        offset = self.offset_s + self.drift_per_s * (sent_s - self.offset_at_s)
-        return min(sent_s + offset, received_s)
+        index = math.floor(sent_s / self.bin_s)
+        if not self._bins or self._bins[-1][0] != index:
+            self._bins.append([index, seen, sent_s])
+            while self._bins and self._bins[0][0] * self.bin_s < sent_s - self.window_s:
+                self._bins.pop(0)
+            self._fit()
+        elif seen < self._bins[-1][1]:
+            self._bins[-1][1:] = [seen, sent_s]
+        if self.offset_s is None or (not self.fitted and seen < self._offset(sent_s)):
+            self.offset_s, self.offset_at_s = seen, sent_s  # a new least delay (until the line is fitted)
+        return min(sent_s + self._offset(sent_s), received_s)
 
 
 @dataclass(frozen=True)
