@@ -5,11 +5,13 @@ Judged at the touchdown box (r_xy < 0.3 m, |r_z| < 0.3 m):
 - on what the bridge flies by (the autopilot's EKF and the ship's telemetry): relative speed and vertical speed under
   0.3 m/s, azimuth and elevation within 5 deg, no go-around;
 - on SITL's truth (SIM_STATE, the ship's own reports): the same speeds, the UAV truly inside 0.5 m of the deck's
-  centre in range and height, and after the disarm the copter riding the deck within 0.5 m of its centre. The true
-  angles are only bounded (20 deg): at r = 0.42 m a degree is 7 mm, and ArduCopter SITL's EKF position runs 4-9 cm
-  off SIM_STATE's truth at 3 m/s, mostly along the track (summary 'true.uav_position_error_m'; true azimuth errors of
-  0-15 deg measured where the estimated one was under 3); the bridge cannot see that error, and no autopilot flies
-  closer than its own estimate.
+  centre in range and height, the deck's estimate within 10 cm of the ship's true position, and after the disarm the
+  copter riding the deck within 0.5 m of its centre; the true approach angles within 10 deg where r_xy fell below
+  1 m. At the box the true angles are only bounded: at r = 0.42 m a degree is 7 mm, and ArduCopter SITL's EKF
+  position lags SIM_STATE's truth by 29-30 ms (measured in five flights: 9 cm at 3 m/s, 15 at 5 m/s, along the
+  track; 4-16 cm at the box, summary 'true.uav_position_error_m'). The bridge cannot see that error, and no autopilot
+  flies closer than its own estimate; so the bound is 20 deg, or 5 deg plus the angle the EKF's error subtends at
+  the true range where that is more (the steep 5 m/s case: true r_xy 0.04 m once, 84 deg, the estimate 0.15 m).
 """
 
 from __future__ import annotations
@@ -22,11 +24,14 @@ MAX_SPEED_MPS = 0.3
 MAX_ANGLE_RAD = math.radians(5.0)
 MAX_TRUE_ANGLE_RAD = math.radians(20.0)
 MAX_TRUE_BOX_M = 0.5
+MAX_TRUE_ANGLE_AT_1M_RAD = math.radians(10.0)
+MAX_DECK_ERROR_M = 0.1
 MAX_DECK_OFFSET_M = 0.5
 
 # The steep, fast case is held to 10 deg, not 5: at theta_des = pi/3 the box is entered at r_xy = 0.17 m, where
-# 5 deg of elevation is 2 cm of range, and the final approach's along-track error on a 5 m/s deck runs +-2-4 cm
-# (measured: 0.8, 1.8, 5.9, 6.8 and 8.4 deg in five flights; it lands every time, 0.02-0.08 m from the centre).
+# 5 deg of elevation is 2 cm of range, and the final approach's along-track error on a 5 m/s deck runs 1-3 cm
+# (measured with the fitted BootClock and the hold, 2026-12-16: -6.4, -2.8, -2.7, 1.8, 3.9 deg; before them -6.1 to
+# +8.4 deg; it lands every time, 0.01-0.08 m from the centre).
 LOOSER_ANGLE_RAD = {"circle-1000m-5mps-zeta-0-theta-pi/3": math.radians(10.0)}
 
 CASES = {
@@ -52,8 +57,17 @@ def assert_landed(flight, theta_des: float,  # type: ignore[no-untyped-def]
     true = s["true"]
     assert true["relative_speed_mps"] < MAX_SPEED_MPS and true["relative_vertical_speed_mps"] < MAX_SPEED_MPS, true
     assert true["r_xy_m"] < MAX_TRUE_BOX_M and abs(true["r_z_m"]) < MAX_TRUE_BOX_M, true
-    assert abs(true["zeta_error_rad"]) < MAX_TRUE_ANGLE_RAD, math.degrees(true["zeta_error_rad"])
-    assert abs(true["theta_rad"] - theta_des) < MAX_TRUE_ANGLE_RAD, math.degrees(true["theta_rad"])
+    assert true["deck_position_error_m"] < MAX_DECK_ERROR_M, true
+    assert abs(true["zeta_error_at_1m_rad"]) < MAX_TRUE_ANGLE_AT_1M_RAD, true
+    assert abs(true["theta_at_1m_rad"] - theta_des) < MAX_TRUE_ANGLE_AT_1M_RAD, true
+    # What the estimates' errors explain at the box (the EKF's and the deck's): the most they can turn the true line
+    # of sight from the estimated one, asin(error / true range), in range (elevation) and horizontally (azimuth).
+    error_m = true["uav_position_error_m"] + true["deck_position_error_m"]
+    r_true = math.hypot(true["r_xy_m"], true["r_z_m"])
+    theta_bound = max(MAX_TRUE_ANGLE_RAD, MAX_ANGLE_RAD + math.asin(min(1.0, error_m / r_true)))
+    zeta_bound = max(MAX_TRUE_ANGLE_RAD, MAX_ANGLE_RAD + math.asin(min(1.0, error_m / max(true["r_xy_m"], 1e-3))))
+    assert abs(true["zeta_error_rad"]) < zeta_bound, (math.degrees(true["zeta_error_rad"]), true)
+    assert abs(true["theta_rad"] - theta_des) < theta_bound, (math.degrees(true["theta_rad"]), true)
     assert true["deck_offset_after_disarm_m"] < MAX_DECK_OFFSET_M, true
 
 

@@ -137,6 +137,15 @@ class FlyOptions:
     # Off by default: on SITL's 200 m ship circle it widened the box azimuth to -5.3..+2.6 deg in five flights
     final_lead_s: float = 0.0
     final_lead_fade_rads2: float = math.radians(10.0)
+    # the final approach waits for the UAV on its line before the box: within final_hold_m of the box (along the
+    # line) the line's point stops closing while the UAV is more than final_hold_err_m off it across the line (the
+    # error along the line changes only when the box is reached, not its angles), and goes on once it is within
+    # two thirds of that; the closing speed is eased out and in over final_hold_ease_s. At r = 0.42 m, 2.5 cm across
+    # is 3.4 deg. A hold lasts final_hold_max_s at most in all (then the approach goes on, and says so). 0 m: no hold
+    final_hold_m: float = 0.5
+    final_hold_err_m: float = 0.025
+    final_hold_ease_s: float = 0.5
+    final_hold_max_s: float = 8.0
     # the UAV's measured position brought to the cycle's time (+ velocity x telemetry age, the age from the message's
     # time_boot_ms), as the target's estimate is, so the relative position compares the two at one instant
     # (LOCAL_POSITION_NED at 50 Hz read by a 60 Hz loop: the age runs 0-37 ms, up to 11 cm at 3 m/s, degrees at the
@@ -221,6 +230,11 @@ class FlyOptions:
             raise ValueError(f"final_approach_shape must be a finite number >= 1, got {self.final_approach_shape!r}")
         if not (isinstance(self.final_lead_s, (int, float)) and 0.0 <= self.final_lead_s <= 1.0):
             raise ValueError(f"final_lead_s must be within 0..1 s, got {self.final_lead_s!r}")
+        for name, low in (("final_hold_m", 0.0), ("final_hold_err_m", 1e-3), ("final_hold_ease_s", 1e-3),
+                          ("final_hold_max_s", 0.0)):
+            value = getattr(self, name)
+            if not (isinstance(value, (int, float)) and math.isfinite(value) and value >= low):
+                raise ValueError(f"{name} must be a finite number >= {low:g}, got {value!r}")
         for name in ("final_track_ki", "final_track_kp", "drag_ff_per_s"):
             value = getattr(self, name)
             if not (isinstance(value, (int, float)) and math.isfinite(value) and value >= 0.0):
@@ -299,6 +313,9 @@ class Bridge:
         self.sim_state: tuple[Any, float] | None = None  # a SIM_STATE waiting for the LOCAL_POSITION_NED's stamp
         self.box_time_s: float | None = None  # when the touchdown box was entered (the bridge's clock)
         self.box_uav_pos = np.zeros(3)
+        self.box_deck_pos = np.zeros(3)       # the deck's estimate then
+        self.at_1m_time_s: float | None = None  # when r_xy fell below 1 m (the approach angles' last look)
+        self.at_1m_uav_pos = np.zeros(3)
         self.heading_history: list[tuple[float, float]] = []  # (t, unwrapped alpha_t) for phase 1's xi
         self.heartbeat_time = -math.inf
         self.frame: LocalFrame | None = None
@@ -711,7 +728,12 @@ class Bridge:
             rest = self.truth.on_deck(self.now() - 0.3)
         if self.box_time_s is not None:
             true.update(self.truth.touchdown(self.box_time_s, self.o.config.zeta_des, self.box_uav_pos,
-                                             rest[1] if rest else None) or {})
+                                             rest[1] if rest else None, self.box_deck_pos) or {})
+        if self.at_1m and self.at_1m_time_s is not None:
+            # The approach angles at 1 m on the truth too: there the autopilot's position error is degrees, not tens.
+            at_1m = self.truth.touchdown(self.at_1m_time_s, self.o.config.zeta_des, self.at_1m_uav_pos) or {}
+            true.update({f"{k}_at_1m{unit}": at_1m[k + unit] for k, unit in
+                         (("zeta_error", "_rad"), ("theta", "_rad"), ("uav_position_error", "_m")) if k + unit in at_1m})
         if rest is not None:
             true["deck_offset_after_disarm_m"] = rest[0]
         result.summary["true"] = true
@@ -900,6 +922,7 @@ class Bridge:
                 # The approach angles where they still mean a direction: at 0.3 m a 3 cm offset is 6 deg.
                 self.at_1m = {"zeta_error_at_1m_rad": lg.wrap_angle(meas.psi - meas.alpha_t - o.config.zeta_des),
                               "theta_at_1m_rad": math.atan2(-meas.r_z, meas.r_xy)}
+                self.at_1m_time_s, self.at_1m_uav_pos = t, self.uav_pos_c.copy()
                 off = max(abs(self.at_1m["zeta_error_at_1m_rad"]),
                           abs(self.at_1m["theta_at_1m_rad"] - o.config.theta_des))
                 if off > math.radians(o.go_around_angle_deg):
@@ -908,7 +931,7 @@ class Bridge:
                     continue
             if meas.r_xy < o.touchdown_r_xy_m and abs(meas.r_z) < o.touchdown_r_z_m:
                 self.summary = self.touchdown_summary(meas, deck_vel, elapsed, phase_switch_s, stage_switch_s, peaks)
-                self.box_time_s, self.box_uav_pos = t, self.uav_pos_c.copy()
+                self.box_time_s, self.box_uav_pos, self.box_deck_pos = t, self.uav_pos_c.copy(), target_ned.copy()
                 raw = lg.engagement_from_ned(self.uav_pos, measured_sp, target_ned, est.v_t, est.alpha_t, rates)
                 self.summary.update(raw_zeta_error_rad=lg.wrap_angle(raw.psi - raw.alpha_t - o.config.zeta_des),
                                     raw_theta_rad=math.atan2(-raw.r_z, raw.r_xy), raw_r_xy_m=raw.r_xy,
@@ -1046,15 +1069,16 @@ class Bridge:
             d0 *= cap / float(np.linalg.norm(d0))
         b = d0 - n * e0
         return {"u": u, "s": s0, "s0": s0_line, "e0": e0, "A": e0 - b, "B": b, "s_box": s_box, "v0": v0,
-                "v_f": v_f, "z": np.zeros(3)}
+                "v_f": v_f, "z": np.zeros(3), "closing": 1.0, "holding": False, "held_s": 0.0}
 
     def final_step(self, final: dict[str, Any], est: TargetEstimate, dt: float
                    ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """One cycle of the final approach: the line's point (_line_point) moved on along the line by s_dot = -v(s),
         plus the outer integral loop; the position, and the velocity and acceleration to send (NED)."""
+        self._hold_gate(final, dt)
         v, _ = self._line_speed(final, final["s"])
-        final["s"] = max(final["s"] - v * dt, 0.0)
-        pos, vel, acc = self._line_point(final, est, final["s"])
+        final["s"] = max(final["s"] - final["closing"] * v * dt, 0.0)
+        pos, vel, acc = self._line_point(final, est, final["s"], final["closing"])
         rot = self._deck_frame(est)[0]
         w, wd = est.alpha_t_dot, est.alpha_t_ddot
         # The feed-forward led by final_lead_s: the velocity moved on by the acceleration, the horizontal acceleration
@@ -1075,6 +1099,33 @@ class Bridge:
         z_acc = np.array([*(rot @ (wd * _perp(z) - w * w * z[:2])), 0.0])
         return pos + z_ned, vel_ff + z_dot, acc_ff + z_acc
 
+    def _hold_gate(self, final: dict[str, Any], dt: float) -> None:
+        """FlyOptions.final_hold_*: the line's closing factor (1 closing, 0 held), from last cycle's error across
+        the line, eased at 1/final_hold_ease_s."""
+        o = self.o
+        err = final.get("err")
+        if err is not None and o.final_hold_m > 0 and final["s"] - final["s_box"] < o.final_hold_m:
+            across = float(np.linalg.norm(err - (err @ final["u"]) * final["u"]))
+            if final["held_s"] >= o.final_hold_max_s:
+                final["holding"] = False
+            elif final["holding"] and across < 2.0 / 3.0 * o.final_hold_err_m:
+                final["holding"] = False
+                self.record.event(self.now() - self.start_s, "final_hold",
+                                  f"on the line ({100 * across:.1f} cm across it): closing again")
+            elif not final["holding"] and across > o.final_hold_err_m:
+                final["holding"] = True
+                self.record.event(self.now() - self.start_s, "final_hold",
+                                  f"{100 * across:.1f} cm across the line {final['s'] - final['s_box']:.2f} m "
+                                  "before the box: holding")
+            if final["holding"]:
+                final["held_s"] += dt
+                if final["held_s"] >= o.final_hold_max_s:
+                    self.record.event(self.now() - self.start_s, "final_hold",
+                                      f"held {final['held_s']:.1f} s, the most allowed: closing again")
+        target = 0.0 if final["holding"] else 1.0
+        step = dt / o.final_hold_ease_s
+        final["closing"] = min(max(target, final["closing"] - step), final["closing"] + step)
+
     @staticmethod
     def _line_speed(final: dict[str, Any], s: float) -> tuple[float, float]:
         """The final approach's closing speed v(s) and dv/ds: falling linearly from v0 at s0 to v_f at the box."""
@@ -1082,15 +1133,15 @@ class Bridge:
         k = (v0 - v_f) / (s0 - s_box)
         return (v_f + k * (s - s_box), k) if s > s_box else (v_f, 0.0)
 
-    def _line_point(self, final: dict[str, Any], est: TargetEstimate, s: float
+    def _line_point(self, final: dict[str, Any], est: TargetEstimate, s: float, closing: float = 1.0
                     ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """The position, velocity and acceleration (NED) of the final approach's point at distance s along the line,
         for the deck's state est: s*u plus the offset A x^n + B x^(n+1), x = (s - s_box) / (s0 - s_box), in the deck's
         frame, carried into NED with the deck's velocity, acceleration and turn (Coriolis and centripetal terms)."""
         u, s0, s_box = final["u"], final["s0"], final["s_box"]
         v, dv = self._line_speed(final, s)
-        s_dot = -v if s > 0 else 0.0
-        s_ddot = -dv * s_dot
+        s_dot = -closing * v if s > 0 else 0.0  # closing: FlyOptions.final_hold_* (its easing's rate is left out)
+        s_ddot = -dv * s_dot * closing
         x = max(s - s_box, 0.0) / (s0 - s_box)
         x_dot = s_dot / (s0 - s_box) if s > s_box else 0.0
         x_ddot = s_ddot / (s0 - s_box) if s > s_box else 0.0

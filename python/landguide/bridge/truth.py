@@ -67,9 +67,10 @@ class Truth:
         return uav[:3], uav[3:], deck[:3], np.array([deck[3], deck[4], 0.0]), math.atan2(deck[6], deck[5])
 
     def touchdown(self, t_s: float, zeta_des: float, est_uav_pos: np.ndarray,
-                  deck_down_m: float | None = None) -> dict[str, float] | None:
+                  deck_down_m: float | None = None, est_deck_pos: np.ndarray | None = None) -> dict[str, float] | None:
         """The touchdown figures at t_s on the truth (the same names as the estimated ones, under 'true');
-        deck_down_m: the deck's true height (NED down) when known better than its report (see the module's text)."""
+        deck_down_m: the deck's true height (NED down) when known better than its report (see the module's text);
+        est_uav_pos, est_deck_pos: what the bridge had, for the estimates' errors (the deck's horizontal)."""
         state = self.at(t_s)
         if state is None:
             return None
@@ -80,7 +81,10 @@ class Truth:
         r_xy = math.hypot(dp[0] - p[0], dp[1] - p[1])
         psi = math.atan2(dp[1] - p[1], dp[0] - p[0])  # the LOS bearing, UAV to deck
         r_z = float(p[2] - dp[2])                      # the deck's height minus the UAV's (negative above it)
+        deck_error = {} if est_deck_pos is None else {
+            "deck_position_error_m": float(math.hypot(est_deck_pos[0] - dp[0], est_deck_pos[1] - dp[1]))}
         return {
+            **deck_error,
             "r_xy_m": r_xy, "r_z_m": r_z,
             "relative_speed_mps": float(np.linalg.norm(rel_v)), "relative_vertical_speed_mps": float(abs(rel_v[2])),
             "zeta_error_rad": math.remainder(psi - alpha_t - zeta_des, 2 * math.pi),
