@@ -27,3 +27,64 @@ def test_turning_frame_velocity_and_acceleration_are_the_positions_derivatives()
         np.testing.assert_allclose(pos, ned(0.0), atol=1e-12)
         np.testing.assert_allclose(vel, (ned(h) - ned(-h)) / (2 * h), atol=1e-7)
         np.testing.assert_allclose(acc, (ned(h) - 2 * ned(0.0) + ned(-h)) / (h * h), atol=1e-5)
+
+
+class _Events:
+    def __init__(self) -> None:
+        self.events: list[str] = []
+
+    def event(self, t_s: float, kind: str, text: str) -> None:
+        self.events.append(text)
+
+
+class _GateHost:
+    """What Bridge._hold_gate reads of the bridge: its options, its record and its clock."""
+
+    def __init__(self) -> None:
+        from landguide.bridge.fly import FlyOptions
+        self.o = FlyOptions()
+        self.record = _Events()
+        self.start_s = 0.0
+
+    def now(self) -> float:
+        return 1.0
+
+
+def _final(err: np.ndarray, s_past_box_m: float) -> dict:  # type: ignore[type-arg]
+    u = np.array([-math.cos(math.pi / 4), 0.0, -math.sin(math.pi / 4)])  # from behind, 45 deg up
+    return {"u": u, "s": 0.42 + s_past_box_m, "s_box": 0.42, "err": err, "closing": 1.0, "holding": False,
+            "held_s": 0.0}
+
+
+def test_final_hold_waits_for_the_uav_on_its_line_and_only_there() -> None:
+    from landguide.bridge.fly import Bridge
+    host, dt = _GateHost(), 1.0 / 60.0
+    across = np.array([0.0, 0.04, 0.0])   # 4 cm to the side of the line
+    # Far from the box, or off only along the line (which changes when the box is reached, not its angles): no hold.
+    for final in (_final(across, 1.0), _final(0.04 * _final(across, 0.2)["u"], 0.2)):
+        for _ in range(60):
+            Bridge._hold_gate(host, final, dt)  # type: ignore[arg-type]
+        assert final["closing"] == 1.0 and not final["holding"]
+    # Near the box and 4 cm across: the closing eases out over final_hold_ease_s and stays out.
+    final = _final(across, 0.2)
+    steps = int(round(host.o.final_hold_ease_s / dt))
+    for _ in range(steps // 2):
+        Bridge._hold_gate(host, final, dt)  # type: ignore[arg-type]
+    assert final["holding"] and 0.4 < final["closing"] < 0.6
+    for _ in range(steps):
+        Bridge._hold_gate(host, final, dt)  # type: ignore[arg-type]
+    assert final["closing"] == 0.0
+    # 2 cm across: still over two thirds of final_hold_err_m (hysteresis), so still held; 1 cm: closing again.
+    final["err"] = np.array([0.0, 0.02, 0.0])
+    Bridge._hold_gate(host, final, dt)  # type: ignore[arg-type]
+    assert final["holding"]
+    final["err"] = np.array([0.0, 0.01, 0.0])
+    for _ in range(2 * steps):
+        Bridge._hold_gate(host, final, dt)  # type: ignore[arg-type]
+    assert not final["holding"] and final["closing"] == 1.0
+    # A UAV that never comes onto the line is held final_hold_max_s in all, then the approach goes on and says so.
+    final["err"] = across
+    for _ in range(int((host.o.final_hold_max_s + 2 * host.o.final_hold_ease_s) / dt) + 2):
+        Bridge._hold_gate(host, final, dt)  # type: ignore[arg-type]
+    assert final["closing"] == 1.0 and final["held_s"] >= host.o.final_hold_max_s
+    assert any("the most allowed" in e for e in host.record.events), host.record.events
