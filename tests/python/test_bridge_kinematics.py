@@ -60,8 +60,9 @@ def test_final_hold_waits_for_the_uav_on_its_line_and_only_there() -> None:
     from landguide.bridge.fly import Bridge
     host, dt = _GateHost(), 1.0 / 60.0
     across = np.array([0.0, 0.04, 0.0])   # 4 cm to the side of the line
-    # Far from the box, or off only along the line (which changes when the box is reached, not its angles): no hold.
-    for final in (_final(across, 1.0), _final(0.04 * _final(across, 0.2)["u"], 0.2)):
+    # Far from the box, in its last final_hold_min_m, or off only along the line (which changes when the box is
+    # reached, not its angles): no hold.
+    for final in (_final(across, 1.0), _final(across, 0.1), _final(0.04 * _final(across, 0.2)["u"], 0.2)):
         for _ in range(60):
             Bridge._hold_gate(host, final, dt)  # type: ignore[arg-type]
         assert final["closing"] == 1.0 and not final["holding"]
@@ -88,3 +89,11 @@ def test_final_hold_waits_for_the_uav_on_its_line_and_only_there() -> None:
         Bridge._hold_gate(host, final, dt)  # type: ignore[arg-type]
     assert final["closing"] == 1.0 and final["held_s"] >= host.o.final_hold_max_s
     assert any("the most allowed" in e for e in host.record.events), host.record.events
+    # A hold that eases past final_hold_min_m is let go: the approach never stops for good inside it.
+    final = _final(across, 0.16)
+    Bridge._hold_gate(host, final, dt)  # type: ignore[arg-type]
+    assert final["holding"]
+    final["s"] = final["s_box"] + 0.14
+    for _ in range(2 * steps):
+        Bridge._hold_gate(host, final, dt)  # type: ignore[arg-type]
+    assert not final["holding"] and final["closing"] == 1.0

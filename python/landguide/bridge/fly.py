@@ -137,12 +137,15 @@ class FlyOptions:
     # Off by default: on SITL's 200 m ship circle it widened the box azimuth to -5.3..+2.6 deg in five flights
     final_lead_s: float = 0.0
     final_lead_fade_rads2: float = math.radians(10.0)
-    # the final approach waits for the UAV on its line before the box: within final_hold_m of the box (along the
-    # line) the line's point stops closing while the UAV is more than final_hold_err_m off it across the line (the
-    # error along the line changes only when the box is reached, not its angles), and goes on once it is within
-    # two thirds of that; the closing speed is eased out and in over final_hold_ease_s. At r = 0.42 m, 2.5 cm across
-    # is 3.4 deg. A hold lasts final_hold_max_s at most in all (then the approach goes on, and says so). 0 m: no hold
+    # the final approach waits for the UAV on its line before the box: from final_hold_m to final_hold_min_m before
+    # the box (along the line) the line's point stops closing while the UAV is more than final_hold_err_m off it
+    # across the line (the error along the line changes only when the box is reached, not its angles), and goes on
+    # once it is within two thirds of that; the closing speed is eased out and in over final_hold_ease_s. At
+    # r = 0.42 m, 2.5 cm across is 3.4 deg. Not in the last final_hold_min_m: holds begun there (0.02-0.18 m) were
+    # still easing out at the box and on the steep 5 m/s corner left it 6-7 deg off. A hold lasts final_hold_max_s
+    # at most in all (then the approach goes on, and says so). final_hold_m 0: no hold
     final_hold_m: float = 0.5
+    final_hold_min_m: float = 0.15
     final_hold_err_m: float = 0.025
     final_hold_ease_s: float = 0.5
     final_hold_max_s: float = 8.0
@@ -230,7 +233,8 @@ class FlyOptions:
             raise ValueError(f"final_approach_shape must be a finite number >= 1, got {self.final_approach_shape!r}")
         if not (isinstance(self.final_lead_s, (int, float)) and 0.0 <= self.final_lead_s <= 1.0):
             raise ValueError(f"final_lead_s must be within 0..1 s, got {self.final_lead_s!r}")
-        for name, low in (("final_hold_m", 0.0), ("final_hold_err_m", 1e-3), ("final_hold_ease_s", 1e-3),
+        for name, low in (("final_hold_m", 0.0), ("final_hold_min_m", 0.0), ("final_hold_err_m", 1e-3),
+                          ("final_hold_ease_s", 1e-3),
                           ("final_hold_max_s", 0.0)):
             value = getattr(self, name)
             if not (isinstance(value, (int, float)) and math.isfinite(value) and value >= low):
@@ -1104,7 +1108,8 @@ class Bridge:
         the line, eased at 1/final_hold_ease_s."""
         o = self.o
         err = final.get("err")
-        if err is not None and o.final_hold_m > 0 and final["s"] - final["s_box"] < o.final_hold_m:
+        to_box_m = final["s"] - final["s_box"]
+        if err is not None and o.final_hold_min_m < to_box_m < o.final_hold_m:
             across = float(np.linalg.norm(err - (err @ final["u"]) * final["u"]))
             if final["held_s"] >= o.final_hold_max_s:
                 final["holding"] = False
@@ -1115,13 +1120,16 @@ class Bridge:
             elif not final["holding"] and across > o.final_hold_err_m:
                 final["holding"] = True
                 self.record.event(self.now() - self.start_s, "final_hold",
-                                  f"{100 * across:.1f} cm across the line {final['s'] - final['s_box']:.2f} m "
-                                  "before the box: holding")
+                                  f"{100 * across:.1f} cm across the line {to_box_m:.2f} m before the box: holding")
             if final["holding"]:
                 final["held_s"] += dt
                 if final["held_s"] >= o.final_hold_max_s:
                     self.record.event(self.now() - self.start_s, "final_hold",
                                       f"held {final['held_s']:.1f} s, the most allowed: closing again")
+        elif final["holding"]:  # eased past final_hold_min_m while stopping: the box is close enough to go on to
+            final["holding"] = False
+            self.record.event(self.now() - self.start_s, "final_hold",
+                              f"{to_box_m:.2f} m before the box, inside final_hold_min_m: closing again")
         target = 0.0 if final["holding"] else 1.0
         step = dt / o.final_hold_ease_s
         final["closing"] = min(max(target, final["closing"] - step), final["closing"] + step)
