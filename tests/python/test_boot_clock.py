@@ -76,3 +76,22 @@ def test_a_clock_running_fast_or_slow_is_stamped_within_a_few_ms() -> None:
         for rate_hz, seed in ((50.0, 1), (5.0, 2)):
             errors = _stamp_errors(rate_hz, rate_error, seed)
             assert np.percentile(np.abs(errors), 95) < 0.005, (rate_error, rate_hz, np.percentile(errors, [5, 50, 95]))
+
+
+def test_one_burst_of_early_messages_does_not_move_the_stamps() -> None:
+    # SITL at a speedup runs in bursts: for a moment its messages came 15 ms sooner than the envelope says. Lowered
+    # onto that one bin, the line moved the UAV's stamps 15 ms for the 20 s window (7 cm at 5 m/s against a deck
+    # whose 5 Hz fixes missed the burst); moved max_step_s a refit, they move 2 ms.
+    rng = np.random.default_rng(3)
+    clock = BootClock()
+    errors = []
+    for k in range(50 * 60):
+        sent = k / 50.0
+        true_local = 100.0 + sent
+        early = 0.015 if 30.0 <= sent < 30.1 else 0.0
+        read = (np.floor((true_local - early + rng.uniform(0.0, 0.004)) * 60.0) + 1.0) / 60.0
+        errors.append((sent, clock.local(sent * 1000.0, read) - true_local))
+    e = np.array(errors)
+    before = e[(e[:, 0] > 20.0) & (e[:, 0] < 30.0), 1]
+    after = e[(e[:, 0] > 31.5) & (e[:, 0] < 50.0), 1]
+    assert abs(np.median(after) - np.median(before)) < 0.0025, (np.median(before), np.median(after))

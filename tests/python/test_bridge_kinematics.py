@@ -42,7 +42,7 @@ class _GateHost:
 
     def __init__(self) -> None:
         from landguide.bridge.fly import FlyOptions
-        self.o = FlyOptions()
+        self.o = FlyOptions(final_hold_m=0.6)  # off by default; its window is final_hold_m .. final_hold_min_m
         self.record = _Events()
         self.start_s = 0.0
 
@@ -62,12 +62,12 @@ def test_final_hold_waits_for_the_uav_on_its_line_and_only_there() -> None:
     across = np.array([0.0, 0.04, 0.0])   # 4 cm to the side of the line
     # Far from the box, in its last final_hold_min_m, or off only along the line (which changes when the box is
     # reached, not its angles): no hold.
-    for final in (_final(across, 1.0), _final(across, 0.1), _final(0.04 * _final(across, 0.2)["u"], 0.2)):
+    for final in (_final(across, 1.0), _final(across, 0.1), _final(0.04 * _final(across, 0.45)["u"], 0.45)):
         for _ in range(60):
             Bridge._hold_gate(host, final, dt)  # type: ignore[arg-type]
         assert final["closing"] == 1.0 and not final["holding"]
     # Near the box and 4 cm across: the closing eases out over final_hold_ease_s and stays out.
-    final = _final(across, 0.2)
+    final = _final(across, 0.45)
     steps = int(round(host.o.final_hold_ease_s / dt))
     for _ in range(steps // 2):
         Bridge._hold_gate(host, final, dt)  # type: ignore[arg-type]
@@ -90,10 +90,10 @@ def test_final_hold_waits_for_the_uav_on_its_line_and_only_there() -> None:
     assert final["closing"] == 1.0 and final["held_s"] >= host.o.final_hold_max_s
     assert any("the most allowed" in e for e in host.record.events), host.record.events
     # A hold that eases past final_hold_min_m is let go: the approach never stops for good inside it.
-    final = _final(across, 0.16)
+    final = _final(across, 0.31)
     Bridge._hold_gate(host, final, dt)  # type: ignore[arg-type]
     assert final["holding"]
-    final["s"] = final["s_box"] + 0.14
+    final["s"] = final["s_box"] + 0.29
     for _ in range(2 * steps):
         Bridge._hold_gate(host, final, dt)  # type: ignore[arg-type]
     assert not final["holding"] and final["closing"] == 1.0

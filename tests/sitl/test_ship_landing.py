@@ -28,11 +28,9 @@ MAX_TRUE_ANGLE_AT_1M_RAD = math.radians(10.0)
 MAX_DECK_ERROR_M = 0.1
 MAX_DECK_OFFSET_M = 0.5
 
-# The steep, fast case is held to 10 deg, not 5: at theta_des = pi/3 the box is entered at r_xy = 0.17 m, where
-# 5 deg of elevation is 2 cm of range, and the final approach's along-track error on a 5 m/s deck runs 1-3 cm
-# (measured with the fitted BootClock and the hold, 2026-12-16: -6.4, -2.8, -2.7, 1.8, 3.9 deg; before them -6.1 to
-# +8.4 deg; it lands every time, 0.01-0.08 m from the centre).
-LOOSER_ANGLE_RAD = {"circle-1000m-5mps-zeta-0-theta-pi/3": math.radians(10.0)}
+# The steep, fast case (theta_des = pi/3, 5 m/s) enters the box at r_xy = 0.17 m, where 5 deg of elevation is 2 cm
+# of range. It was held to 10 deg until the fitted BootClock (its box elevation -6.1 to +8.4 deg before; with it and
+# the outlier bins left out, 2026-12-16: -0.1, 1.1, 1.9, 2.2, 3.4 deg in five flights). Now 5 deg, as every case.
 
 CASES = {
     # name: (SIM_SHIP_PSIZE m, SIM_SHIP_SPEED m/s, zeta_des, theta_des)
@@ -45,15 +43,14 @@ CASES = {
 }
 
 
-def assert_landed(flight, theta_des: float,  # type: ignore[no-untyped-def]
-                  max_angle_rad: float = MAX_ANGLE_RAD) -> None:
+def assert_landed(flight, theta_des: float) -> None:  # type: ignore[no-untyped-def]
     s = flight.summary
     events = [(e["t_s"], e["kind"], e["text"]) for e in s["events"] if e["kind"] not in ("note", "param")]
     assert flight.result.landed, (flight.result.reason, events)
     assert s["go_arounds"] == 0, events
     assert s["relative_speed_mps"] < MAX_SPEED_MPS and s["relative_vertical_speed_mps"] < MAX_SPEED_MPS, s
-    assert abs(s["zeta_error_rad"]) < max_angle_rad, math.degrees(s["zeta_error_rad"])
-    assert abs(s["theta_rad"] - theta_des) < max_angle_rad, math.degrees(s["theta_rad"])
+    assert abs(s["zeta_error_rad"]) < MAX_ANGLE_RAD, math.degrees(s["zeta_error_rad"])
+    assert abs(s["theta_rad"] - theta_des) < MAX_ANGLE_RAD, math.degrees(s["theta_rad"])
     true = s["true"]
     assert true["relative_speed_mps"] < MAX_SPEED_MPS and true["relative_vertical_speed_mps"] < MAX_SPEED_MPS, true
     assert true["r_xy_m"] < MAX_TRUE_BOX_M and abs(true["r_z_m"]) < MAX_TRUE_BOX_M, true
@@ -75,4 +72,4 @@ def assert_landed(flight, theta_des: float,  # type: ignore[no-untyped-def]
 def test_lands_on_the_sitl_ship(ship_flight, case: str) -> None:  # type: ignore[no-untyped-def]
     psize, speed, zeta, theta = CASES[case]
     flight = ship_flight(psize_m=psize, speed_mps=speed, zeta_des=zeta, theta_des=theta)
-    assert_landed(flight, theta, LOOSER_ANGLE_RAD.get(case, MAX_ANGLE_RAD))
+    assert_landed(flight, theta)

@@ -141,11 +141,15 @@ class FlyOptions:
     # the box (along the line) the line's point stops closing while the UAV is more than final_hold_err_m off it
     # across the line (the error along the line changes only when the box is reached, not its angles), and goes on
     # once it is within two thirds of that; the closing speed is eased out and in over final_hold_ease_s. At
-    # r = 0.42 m, 2.5 cm across is 3.4 deg. Not in the last final_hold_min_m: holds begun there (0.02-0.18 m) were
-    # still easing out at the box and on the steep 5 m/s corner left it 6-7 deg off. A hold lasts final_hold_max_s
-    # at most in all (then the approach goes on, and says so). final_hold_m 0: no hold
-    final_hold_m: float = 0.5
-    final_hold_min_m: float = 0.15
+    # r = 0.42 m, 2.5 cm across is 3.4 deg. Not in the last final_hold_min_m, so the closing is steady again over
+    # its last 1.5 s: holds begun at 0.02-0.18 m were still easing out at the box (the steep 5 m/s corner 6-7 deg
+    # off), and ones let go at 0.15 m reached it at 0.26-0.31 m/s. A hold lasts final_hold_max_s at most in all
+    # (then the approach goes on, and says so). Off by default (final_hold_m 0): on the SITL rover's rectangle it
+    # brought the box azimuth within -0.4..+4.0 deg (without: +2.1..+5.2), but each release leaves the UAV behind
+    # its moving point again (ArduCopter's horizontal lag, 7 cm at 0.2 m/s, until the integral loop re-learns it):
+    # the touchdown speed rose from 0.19 to 0.23-0.31 m/s and the elevation fell to -5.8 deg. 0.6 m to try it
+    final_hold_m: float = 0.0
+    final_hold_min_m: float = 0.3
     final_hold_err_m: float = 0.025
     final_hold_ease_s: float = 0.5
     final_hold_max_s: float = 8.0

@@ -67,9 +67,10 @@ class BootClock:
     5x), and a constant least delay tracks a clock that runs ahead only by the samples that happen to set a new least
     one: the ship's 5 Hz fixes were then stamped with 5 ms of jitter, 11 ms against the UAV's own clock (6 cm at
     5 m/s). So the least delay of each bin_s of the system's time is kept for window_s, and the line fitted through
-    those minima and lowered until none lies below it gives the stamp (refitted as each bin fills; a sample that came
-    in sooner than the line says keeps its reception time). Until three bins are full: the least delay seen, allowed
-    to creep up by drift_per_s. The clock starts again when
+    those minima and lowered until none lies below it gives the stamp. It is refitted as each bin fills, leaving out
+    a bin far below the rest (on SITL one such bin, a burst of its lumpy speedup, once moved the UAV's stamps 15 ms
+    and not the deck's: 7 cm at 5 m/s); a sample that came in sooner than the line says keeps its reception time.
+    Until three bins are full: the least delay seen, allowed to creep up by drift_per_s. The clock starts again when
     the system's goes back (a reboot); a stamp that does not advance gives the reception time."""
 
     def __init__(self, drift_per_s: float = 1e-4, bin_s: float = 1.0, window_s: float = 20.0,
@@ -93,16 +94,21 @@ class BootClock:
         return self.offset_s + self.drift_per_s * (sent_s - self.offset_at_s)
 
     def _fit(self) -> None:
-        """The line through the full bins' minima, lowered onto the lowest of them (once a bin is full)."""
+        """The line through the full bins' minima, lowered onto the lowest of them (once a bin is full). A bin far
+        below the others (median - 4 MAD - 1 ms) is left out: one burst is not the envelope."""
         full = np.array([(b[2], b[1]) for b in self._bins[:-1]])
         if len(full) < 3:
             return
-        t, d = full[:, 0], full[:, 1]
-        rate = float(np.polyfit(t - t[-1], d, 1)[0])
-        rate = min(max(rate, -self.max_rate_error), self.max_rate_error)
-        ref = float(t[-1])
-        self.offset_s = float(np.min(d - rate * (t - ref)))
-        self.offset_at_s, self.rate, self.fitted = ref, rate, True
+        t, d = full[:, 0] - full[-1, 0], full[:, 1]
+        keep = np.ones(len(t), dtype=bool)
+        for _ in range(2):
+            rate = float(np.polyfit(t[keep], d[keep], 1)[0])
+            res = d - rate * t
+            mid = float(np.median(res[keep]))
+            keep = res >= mid - 4.0 * float(np.median(np.abs(res[keep] - mid))) - 1e-3
+        self.rate = min(max(rate, -self.max_rate_error), self.max_rate_error)
+        self.offset_s = float(np.min((d - self.rate * t)[keep]))
+        self.offset_at_s, self.fitted = float(full[-1, 0]), True
 
     def local(self, boot_ms: float, received_s: float) -> float:
         """The bridge-clock time of a sample the system stamped boot_ms (never later than its reception)."""
