@@ -45,8 +45,9 @@ MAX_SPEED_MPS = 0.3
 MAX_VERTICAL_SPEED_MPS = 0.3
 # Not yet the 5 deg every time. Measured on the rectangle, 2026-12-16: with ArduCopter's own position loop
 # stacked on the bridge's (GUID_OPTIONS 0), azimuth -6.5 to +10.0 deg in five flights; with it off
-# (set_guid_no_pos_xy, as here), -3.3 to +5.3 deg in nine. FlyOptions.final_lead_s 0.3 s (off by default: it widened
-# the ship's spread) brought three more within -2.7..+1.3 deg. The test holds what is met every time.
+# (set_guid_no_pos_xy, as here), -3.3 to +5.3 deg in nine; with the fitted BootClock +2.1 to +5.2 in five (elevation
+# -2.1 to -1.4). FlyOptions.final_lead_s 0.3 s brought three within -2.7..+1.3 deg, final_hold_m 0.6 nine within
+# -0.4..+4.0, each at a cost elsewhere (both off by default; README). The test holds what is met every time.
 MAX_ANGLE_RAD = math.radians(7.0)
 MAX_OFFSET_M = 0.5
 
