@@ -238,8 +238,7 @@ class FlyOptions:
         if not (isinstance(self.final_lead_s, (int, float)) and 0.0 <= self.final_lead_s <= 1.0):
             raise ValueError(f"final_lead_s must be within 0..1 s, got {self.final_lead_s!r}")
         for name, low in (("final_hold_m", 0.0), ("final_hold_min_m", 0.0), ("final_hold_err_m", 1e-3),
-                          ("final_hold_ease_s", 1e-3),
-                          ("final_hold_max_s", 0.0)):
+                          ("final_hold_ease_s", 1e-3), ("final_hold_max_s", 0.0)):
             value = getattr(self, name)
             if not (isinstance(value, (int, float)) and math.isfinite(value) and value >= low):
                 raise ValueError(f"{name} must be a finite number >= {low:g}, got {value!r}")
@@ -740,8 +739,9 @@ class Bridge:
         if self.at_1m and self.at_1m_time_s is not None:
             # The approach angles at 1 m on the truth too: there the autopilot's position error is degrees, not tens.
             at_1m = self.truth.touchdown(self.at_1m_time_s, self.o.config.zeta_des, self.at_1m_uav_pos) or {}
-            true.update({f"{k}_at_1m{unit}": at_1m[k + unit] for k, unit in
-                         (("zeta_error", "_rad"), ("theta", "_rad"), ("uav_position_error", "_m")) if k + unit in at_1m})
+            names = {"zeta_error_rad": "zeta_error_at_1m_rad", "theta_rad": "theta_at_1m_rad",
+                     "uav_position_error_m": "uav_position_error_at_1m_m"}
+            true.update({name: at_1m[key] for key, name in names.items() if key in at_1m})
         if rest is not None:
             true["deck_offset_after_disarm_m"] = rest[0]
         result.summary["true"] = true
@@ -1086,8 +1086,9 @@ class Bridge:
         self._hold_gate(final, dt)
         v, _ = self._line_speed(final, final["s"])
         final["s"] = max(final["s"] - final["closing"] * v * dt, 0.0)
-        pos, vel, acc = self._line_point(final, est, final["s"], final["closing"])
-        rot = self._deck_frame(est)[0]
+        frame = self._deck_frame(est)
+        pos, vel, acc = self._line_point(final, est, frame, final["s"], final["closing"])
+        rot = frame[0]
         w, wd = est.alpha_t_dot, est.alpha_t_ddot
         # The feed-forward led by final_lead_s: the velocity moved on by the acceleration, the horizontal acceleration
         # turned on with the deck (in a steady turn it rotates at alpha_t_dot); faded out on a changing turn.
@@ -1145,10 +1146,11 @@ class Bridge:
         k = (v0 - v_f) / (s0 - s_box)
         return (v_f + k * (s - s_box), k) if s > s_box else (v_f, 0.0)
 
-    def _line_point(self, final: dict[str, Any], est: TargetEstimate, s: float, closing: float = 1.0
+    def _line_point(self, final: dict[str, Any], est: TargetEstimate,
+                    frame: tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray], s: float, closing: float = 1.0
                     ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """The position, velocity and acceleration (NED) of the final approach's point at distance s along the line,
-        for the deck's state est: s*u plus the offset A x^n + B x^(n+1), x = (s - s_box) / (s0 - s_box), in the deck's
+        for the deck's state est (frame: its _deck_frame): s*u plus the offset A x^n + B x^(n+1), x = (s - s_box) / (s0 - s_box), in the deck's
         frame, carried into NED with the deck's velocity, acceleration and turn (Coriolis and centripetal terms)."""
         u, s0, s_box = final["u"], final["s0"], final["s_box"]
         v, dv = self._line_speed(final, s)
@@ -1165,7 +1167,7 @@ class Bridge:
         q = s * u + off
         qd = s_dot * u + off1 * x_dot
         qdd = s_ddot * u + off2 * x_dot * x_dot + off1 * x_ddot
-        rot, deck, deck_vel, deck_acc = self._deck_frame(est)
+        rot, deck, deck_vel, deck_acc = frame
         p_h, v_h, a_h = _turning_frame_to_ned(rot, est.alpha_t_dot, est.alpha_t_ddot, q[:2], qd[:2], qdd[:2])
         return deck + [*p_h, q[2]], deck_vel + [*v_h, qd[2]], deck_acc + [*a_h, qdd[2]]
 
