@@ -97,3 +97,39 @@ def test_final_hold_waits_for_the_uav_on_its_line_and_only_there() -> None:
     for _ in range(2 * steps):
         Bridge._hold_gate(host, final, dt)  # type: ignore[arg-type]
     assert not final["holding"] and final["closing"] == 1.0
+
+
+class _FinalHost(_GateHost):
+    """What Bridge.final_start and final_step read of the bridge: the UAV's measured state besides the gate's."""
+    from landguide.bridge.fly import Bridge as _B
+    final_start, final_step, _line_point, _hold_gate = _B.final_start, _B.final_step, _B._line_point, _B._hold_gate
+    _deck_frame, _line_speed = _B.__dict__["_deck_frame"], _B.__dict__["_line_speed"]
+
+    def __init__(self, kd: float) -> None:
+        from landguide.bridge.fly import FlyOptions
+        super().__init__()
+        self.o = FlyOptions(final_track_kd=kd)
+        self.uav_pos = self.uav_pos_c = np.array([-2.0, -1.0, -2.2])
+        self.uav_vel = np.array([3.0, 0.4, 0.2])
+
+
+def test_final_track_kd_opposes_the_uavs_velocity_off_its_line() -> None:
+    from landguide.bridge.estimator import TargetEstimate
+    est = TargetEstimate(t_s=0.0, north_m=0.0, east_m=0.0, v_t=3.0, alpha_t=0.3, v_t_dot=0.0,
+                         alpha_t_dot=-0.17, alpha_t_ddot=0.0, age_s=0.0)
+    import copy
+    sent = {}
+    for kd in (0.0, 0.5):
+        host = _FinalHost(kd)
+        final = host.final_start(est)  # type: ignore[arg-type]
+        again = copy.deepcopy(final)
+        pos, vel, acc = host.final_step(final, est, 1.0 / 60.0)  # type: ignore[arg-type]
+        host.uav_vel = host.uav_vel + np.array([0.2, -0.1, 0.05])  # the same cycle, the UAV faster than before
+        pos2, vel2, acc2 = host.final_step(again, est, 1.0 / 60.0)  # type: ignore[arg-type]
+        sent[kd] = vel, vel2
+        np.testing.assert_allclose(pos, pos2, atol=1e-12)
+        np.testing.assert_allclose(acc, acc2, atol=1e-12)
+    # Without damping the velocity sent does not depend on the UAV's velocity within a cycle; with it, kd times the
+    # change is taken off.
+    np.testing.assert_allclose(sent[0.0][1] - sent[0.0][0], 0.0, atol=1e-12)
+    np.testing.assert_allclose(sent[0.5][1] - sent[0.5][0], -0.5 * np.array([0.2, -0.1, 0.05]), atol=1e-12)

@@ -177,7 +177,8 @@ def test_lands_on_a_driving_ardurover(tmp_path: pathlib.Path, route: str) -> Non
         config.zeta_des, config.theta_des = math.pi / 2, math.pi / 4
         options = FlyOptions(connect=copter.url, target=f"mavlink:{rover.target_url}", target_sysid=rover.sysid,
                              takeoff_alt_m=20.0, speedup=SPEEDUP, set_guid_timeout_s=0.5, set_guid_no_pos_xy=True,
-                             config=config, record_dir=str(record), figures=False, timeout_s=240.0)
+                             config=config, record_dir=str(record), figures=False, timeout_s=240.0,
+                             **json.loads(os.environ.get("LANDGUIDE_SITL_FLY_OPTIONS", "{}")))
         bridge = Bridge(options)  # its link boots the copter (SITL waits for SERIAL0)
         copter_truth = Truth(copter.url_serial2, sysid=1, speedup=SPEEDUP, name="copter")
         result = bridge.fly()

@@ -118,7 +118,7 @@ class FlyOptions:
     # the final approach's outer integral loop on the tracking error (1/s; 0: off): the position target leads the
     # line by the integrated error between the line and the measured position, so a steady error the autopilot
     # leaves (linear drag its velocity loop's integrator must hold off, a turning deck) is flown out
-    final_track_ki: float = 0.6
+    final_track_ki: float = 1.2
     # a linear drag, 1/s, added to every setpoint's acceleration, for an autopilot that adds a setpoint's
     # acceleration as thrust (off by default). ArduCopter takes it as its trajectory's acceleration instead: on SITL,
     # 1 m/s^2 more on a 5 m/s velocity setpoint flew 5.5 m/s, 3 m/s^2 ran away to 9.9 (firmware_sim's README), and
@@ -129,6 +129,9 @@ class FlyOptions:
     # never switched between its velocity and position sub-modes (a switch re-initialises ArduCopter's position
     # controller with its velocity integrator holding the whole acceleration, and the UAV swung 0.35 m off the line)
     final_track_kp: float = 1.0
+    # the final approach's damping, 1/s: this times the line's velocity less the UAV's measured one, added to the
+    # velocity sent (0: none)
+    final_track_kd: float = 0.5
     # the final approach's feed-forward led by this (s; 0: none, the default), for the autopilot's lag from an
     # acceleration setpoint to the UAV's acceleration (its attitude loop: 0.3-0.4 s on SITL): on the SITL rover's
     # 10 deg/s turns the UAV fell 18 cm off the line without it, and 0.3 s brought three flights within 2.7 deg. The
@@ -242,7 +245,7 @@ class FlyOptions:
             value = getattr(self, name)
             if not (isinstance(value, (int, float)) and math.isfinite(value) and value >= low):
                 raise ValueError(f"{name} must be a finite number >= {low:g}, got {value!r}")
-        for name in ("final_track_ki", "final_track_kp", "drag_ff_per_s"):
+        for name in ("final_track_ki", "final_track_kp", "final_track_kd", "drag_ff_per_s"):
             value = getattr(self, name)
             if not (isinstance(value, (int, float)) and math.isfinite(value) and value >= 0.0):
                 raise ValueError(f"{name} must be a finite number >= 0, got {value!r}")
@@ -1106,7 +1109,8 @@ class Bridge:
         z_ned = np.array([*(rot @ z[:2]), z[2]])
         z_dot = np.array([*(rot @ (ki * e_deck[:2] + w * _perp(z))), ki * e_deck[2]])
         z_acc = np.array([*(rot @ (wd * _perp(z) - w * w * z[:2])), 0.0])
-        return pos + z_ned, vel_ff + z_dot, acc_ff + z_acc
+        damping = self.o.final_track_kd * (vel + z_dot - self.uav_vel)
+        return pos + z_ned, vel_ff + z_dot + damping, acc_ff + z_acc
 
     def _hold_gate(self, final: dict[str, Any], dt: float) -> None:
         """FlyOptions.final_hold_*: the line's closing factor (1 closing, 0 held), from last cycle's error across
