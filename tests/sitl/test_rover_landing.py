@@ -10,7 +10,8 @@ its ground within 0.5 m of where the rover's centre was at that moment (the copt
 it does not ride on, it slides to a stop and the rover drives away, so the distance after the disarm says nothing).
 
 Both SITLs and the 60 Hz bridge share the machine: LANDGUIDE_SITL_ROVER_SPEEDUP (default 3) sets the speedup;
-LANDGUIDE_SITL_RECORD a folder to keep the flight's record in (summary.json, cycles.csv, session.tlog, rover.json).
+LANDGUIDE_SITL_RECORD a folder to keep the flight's record in (summary.json, cycles.csv, session.tlog, rover.json);
+LANDGUIDE_SITL_FLY_OPTIONS a JSON object of FlyOptions fields to try (`{"final_track_kd": 0}`).
 """
 
 from __future__ import annotations
@@ -43,12 +44,12 @@ SPEEDUP = float(os.environ.get("LANDGUIDE_SITL_ROVER_SPEEDUP", "3"))
 ROVER_INSTANCE, COPTER_INSTANCE = 1, 2  # 0 and 3 are others' (the ship needs 0)
 MAX_SPEED_MPS = 0.3
 MAX_VERTICAL_SPEED_MPS = 0.3
-# Not yet the issue's 5 deg every time. Measured on the rectangle, 2026-12-16: with ArduCopter's own position loop
-# stacked on the bridge's (GUID_OPTIONS 0), azimuth -6.5 to +10.0 deg in five flights; with it off
-# (set_guid_no_pos_xy, as here), -3.3 to +5.3 deg in nine; with the fitted BootClock +2.1 to +5.2 in five (elevation
-# -2.1 to -1.4). FlyOptions.final_lead_s 0.3 s brought three within -2.7..+1.3 deg, final_hold_m 0.6 nine within
-# -0.4..+4.0, each at a cost elsewhere (both off by default; README). The test holds what is met every time.
-MAX_ANGLE_RAD = math.radians(7.0)
+# The issue's 5 deg. Measured on the rectangle (azimuth at the box, deg): with ArduCopter's own position loop stacked
+# on the bridge's (GUID_OPTIONS 0), -6.5 to +10.0 in five flights; with it off (set_guid_no_pos_xy, as here), -3.3
+# to +5.3 in nine; with the fitted BootClock +2.1 to +5.2 in five, -0.3 to +3.3 in seven (2026-12-17), the integral
+# loop still unwinding the last turn's offset at the box and ringing with the autopilot's lag. With final_track_kd
+# 0.5/s and final_track_ki 1.2/s (2026-12-17): -1.8 to +2.9 in ten, elevation -1.7 to -0.4.
+MAX_ANGLE_RAD = math.radians(5.0)
 MAX_OFFSET_M = 0.5
 
 

@@ -130,7 +130,8 @@ class FlyOptions:
     # controller with its velocity integrator holding the whole acceleration, and the UAV swung 0.35 m off the line)
     final_track_kp: float = 1.0
     # the final approach's damping, 1/s: this times the line's velocity less the UAV's measured one, added to the
-    # velocity sent (0: none)
+    # velocity sent (0: none). Without it the pull and the integral loop rang with the autopilot's lag (about 0.8 s
+    # from the velocity sent to the UAV's) after a turn's end; with it the integral runs at 1.2/s (README)
     final_track_kd: float = 0.5
     # the final approach's feed-forward led by this (s; 0: none, the default), for the autopilot's lag from an
     # acceleration setpoint to the UAV's acceleration (its attitude loop: 0.3-0.4 s on SITL): on the SITL rover's
