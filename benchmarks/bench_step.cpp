@@ -154,7 +154,7 @@ std::vector<EngagementState> track_states(int n_engagements, int len, std::uint6
 
 // ---------------------------------------------------------------------------------------------------------------
 // Statistics.
-struct Summary {
+struct Stats {
   double median = 0, p99 = 0, p01 = 0, min = 0, max = 0, mean = 0;
   std::size_t count = 0;
 };
@@ -168,8 +168,8 @@ double quantile_sorted(const std::vector<double>& v, double q) {
   return v[lo] * (1.0 - w) + v[hi] * w;
 }
 
-Summary summarize(std::vector<double> v) {
-  Summary s;
+Stats summarize(std::vector<double> v) {
+  Stats s;
   if (v.empty()) return s;
   std::sort(v.begin(), v.end());
   s.count = v.size();
@@ -200,8 +200,8 @@ struct Options {
 struct CaseResult {
   std::string name;
   std::string description;
-  Summary batch;     // ns per call, from batch means
-  Summary call_raw;  // ns per call, individually timed, clock overhead included
+  Stats batch;     // ns per call, from batch means
+  Stats call_raw;  // ns per call, individually timed, clock overhead included
   double ok_fraction = 0, stage_switch_fraction = 0, phase2_fraction = 0;
 };
 
@@ -294,7 +294,7 @@ void census(const std::vector<EngagementState>& states, int reset_every, Guidanc
   g.reset();
 }
 
-void print_summary_json(std::FILE* f, const char* key, const Summary& s, double subtract = 0.0) {
+void print_summary_json(std::FILE* f, const char* key, const Stats& s, double subtract = 0.0) {
   std::fprintf(f,
                "\"%s\":{\"median_ns\":%.2f,\"p99_ns\":%.2f,\"p01_ns\":%.2f,\"min_ns\":%.2f,\"max_ns\":%.1f,"
                "\"mean_ns\":%.2f,\"count\":%zu}",
@@ -302,7 +302,7 @@ void print_summary_json(std::FILE* f, const char* key, const Summary& s, double 
                s.mean - subtract, s.count);
 }
 
-void write_json(std::FILE* f, const Options& o, const Summary& overhead, const std::vector<CaseResult>& cases) {
+void write_json(std::FILE* f, const Options& o, const Stats& overhead, const std::vector<CaseResult>& cases) {
   std::fprintf(f, "{\"bench\":\"bench_step\",\"landguide_version\":\"%s\",\"compiler\":\"%s\",\"build_type\":\"%s\","
                "\"cxx_flags\":\"%s\",\"states\":%d,\"batch\":%d,\"samples\":%d,\"calls\":%d,\"seed\":%llu,"
                "\"pin_cpu\":%d,",
@@ -486,7 +486,7 @@ int main(int argc, char** argv) {
     empty->calls(count, overhead_ns);
     for (std::size_t c = 0; c < timed.size(); ++c) timed[c]->calls(count, call_ns[c]);
   }
-  const Summary overhead = summarize(std::move(overhead_ns));
+  const Stats overhead = summarize(std::move(overhead_ns));
   for (std::size_t c = 0; c < timed.size(); ++c) {
     cases[c].batch = summarize(std::move(batch_ns[c]));
     cases[c].call_raw = summarize(std::move(call_ns[c]));
