@@ -88,6 +88,9 @@ def main() -> int:
     if a.out:
         pathlib.Path(a.out).parent.mkdir(parents=True, exist_ok=True)
         pathlib.Path(a.out).write_text(json.dumps(out, indent=2) + "\n")
+    if not result.reason.startswith("time limit"):  # the loop must have run the whole time (it measures that)
+        print(f"bench_bridge_loop: the flight ended before its time limit: {result.reason}", file=sys.stderr)
+        return 1
     return 0
 
 

@@ -265,7 +265,13 @@ def main(argv=None) -> int:
     ap.add_argument("--no-ref-batch", action="store_true", help="skip (e) the vectorized reference")
     ap.add_argument("--pin", type=int, default=None, help="pin this process (and bench_step) to one CPU")
     ap.add_argument("--seed", type=int, default=20240601)
+    ap.add_argument("--smoke", action="store_true",
+                    help="a check that it runs, for CI: tiny sizes, one repeat, and exit 1 unless the core's commands "
+                         "agree with the reference to 1e-9 (nothing timed is judged)")
     args = ap.parse_args(argv)
+    if args.smoke:
+        args.n_batch, args.batch_repeats, args.ref_batch_repeats = 20_000, 1, 1
+        args.repeats, args.min_time = 1, 1e-3
 
     if args.pin is not None and hasattr(os, "sched_setaffinity"):
         os.sched_setaffinity(0, {args.pin})
@@ -357,11 +363,13 @@ def main(argv=None) -> int:
     print(f"timing (d), (e) interleaved, N = {n} ...", file=sys.stderr)
     py.update(interleaved_throughput(batch_fns, n, reps))
     core_batch = lg.evaluate_law_batch(big, params)
+    ref_batch_scale = 1.0
     ok = core_batch["status"] == 0
     py["batch_ok_fraction"] = float(np.mean(ok))
     if not args.no_ref_batch:
         ref_big = ref.law(cols, G1, "one_phase", th, ze, xi, 3, 5, LIMITS)
         py["reference_batch_vs_core_max_abs_du"] = float(np.max(np.abs(ref_big["u"][ok] - core_batch["u"][ok])))
+        ref_batch_scale = float(np.max(np.abs(ref_big["u"][ok])))
         del ref_big
     del big, cols, core_batch
 
@@ -403,6 +411,15 @@ def main(argv=None) -> int:
         out.parent.mkdir(parents=True, exist_ok=True)
         out.write_text(json.dumps(results, indent=2) + "\n")
         print(f"wrote {out}", file=sys.stderr)
+    if args.smoke:
+        # What was timed computed the law: the core against the reference, one state and the whole batch.
+        worst = max(py["reference_law_vs_core_max_abs_du"] / max(1.0, float(np.max(np.abs(ref_out["u"])))),
+                    py.get("reference_batch_vs_core_max_abs_du", 0.0) / max(1.0, ref_batch_scale))
+        if not (py["batch_ok_fraction"] > 0.99 and worst <= 1e-9):
+            print(f"bench_python --smoke: the core disagrees with the reference (relative {worst:.3g}, batch Ok "
+                  f"fraction {py['batch_ok_fraction']:.3f})", file=sys.stderr)
+            return 1
+        print(f"bench_python --smoke: the core agrees with the reference (relative {worst:.3g})", file=sys.stderr)
     return 0
 
 

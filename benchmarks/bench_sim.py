@@ -16,6 +16,7 @@ import os
 import platform
 import statistics
 import subprocess
+import sys
 import time
 
 import landguide as lg
@@ -34,18 +35,18 @@ def one_engagement(name: str, record: bool, repeats: int = 7) -> dict:
             "wall_s": wall, "sim_s_per_wall_s": run.summary.time_s / wall, "us_per_step": 1e6 * wall / run.summary.steps}
 
 
-def thousand_two_phase(jobs: int | None) -> dict:
+def thousand_two_phase(jobs: int | None, each: int = 250, repeats: int = 3) -> dict:
     walls, landed = [], 0
     names = [f"paper-2phase-{k}" for k in ("stationary", "straight", "circle", "sinusoid")]
-    for _ in range(3):
+    for _ in range(repeats):
         start = time.perf_counter()
         landed = 0
         for i, name in enumerate(names):
-            campaign = montecarlo.run_campaign(scenarios.builtin(name), runs=250, seed=100 + i, jobs=jobs,
+            campaign = montecarlo.run_campaign(scenarios.builtin(name), runs=each, seed=100 + i, jobs=jobs,
                                                progress=False)
             landed += sum(1 for s in campaign.summaries if s["landed"])
         walls.append(time.perf_counter() - start)
-    return {"runs": 1000, "wall_s_median": statistics.median(walls), "wall_s_all": walls, "landed": landed,
+    return {"runs": each * len(names), "wall_s_median": statistics.median(walls), "wall_s_all": walls, "landed": landed,
             "jobs": jobs or os.cpu_count()}
 
 
@@ -68,20 +69,27 @@ def sitl_campaigns(runs: int) -> list[dict]:
     return out
 
 
-def main() -> None:
+def main() -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--json", help="write the figures here")
     parser.add_argument("--jobs", type=int, default=None, help="threads (default: all cores)")
     parser.add_argument("--campaign-runs", type=int, default=1000)
+    parser.add_argument("--smoke", action="store_true",
+                        help="a check that it runs, for CI: 10 runs a campaign, one repeat; exit 1 if under 80 %% of "
+                             "the two-phase engagements or 90 %% of a SITL case's land")
     args = parser.parse_args()
+    each, repeats = (10, 1) if args.smoke else (250, 3)
+    if args.smoke:
+        args.campaign_runs = 10
     results = {
         "date": time.strftime("%Y-%m-%d %H:%M:%S %Z"),
         "machine": {"nproc": os.cpu_count(), "python": platform.python_version(), "landguide": lg.__version__,
                     "cpu": subprocess.run(["sh", "-c", "lscpu | sed -n 's/^Model name: *//p'"], capture_output=True,
                                           text=True).stdout.strip()},
-        "one_engagement": [one_engagement("paper-2phase-circle", False), one_engagement("paper-2phase-circle", True),
-                           one_engagement("paper-sitl-circle", False)],
-        "thousand_two_phase": thousand_two_phase(args.jobs),
+        "one_engagement": [one_engagement("paper-2phase-circle", False, repeats),
+                           one_engagement("paper-2phase-circle", True, repeats),
+                           one_engagement("paper-sitl-circle", False, repeats)],
+        "thousand_two_phase": thousand_two_phase(args.jobs, each, repeats),
         "sitl_campaigns": sitl_campaigns(args.campaign_runs),
     }
     print("| measurement | figure |\n|---|---|")
@@ -90,7 +98,7 @@ def main() -> None:
               f"{e['sim_s_per_wall_s']:,.0f} simulated s per wall s ({e['steps']} steps, {e['us_per_step']:.2f} us "
               f"per step) |")
     k = results["thousand_two_phase"]
-    print(f"| 1,000 two-phase engagements (paper's Table 2 kind, default envelope), {k['jobs']} threads | "
+    print(f"| {k['runs']:,} two-phase engagements (paper's Table 2 kind, default envelope), {k['jobs']} threads | "
           f"{k['wall_s_median']:.2f} s wall (median of 3; {k['landed']} landed) |")
     print("\n| campaign (seed 1) | runs | success | touchdown | rel. speed p50 / p95 (m/s) | azimuth / elevation "
           "error p95 (deg) | peak speed p95 (m/s) | wall (s) |\n|---|---|---|---|---|---|---|---|")
@@ -101,7 +109,14 @@ def main() -> None:
     if args.json:
         with open(args.json, "w") as f:
             json.dump(results, f, indent=2)
+    if args.smoke:  # it ran; and what it ran still lands (the full run: 919 of 1,000, every SITL case 100 %)
+        failed = [c["scenario"] for c in results["sitl_campaigns"] if c["success_rate"] < 0.9]
+        if k["landed"] < 0.8 * k["runs"] or failed:
+            print(f"bench_sim --smoke: {k['landed']} of {k['runs']} two-phase engagements landed; campaigns under "
+                  f"90 %: {failed}", file=sys.stderr)
+            return 1
+    return 0
 
 
 if __name__ == "__main__":
-    main()
+    sys.exit(main())

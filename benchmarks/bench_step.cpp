@@ -38,6 +38,8 @@
 #include <sched.h>
 #endif
 
+#include <Eigen/LU>
+
 #include "landguide/landguide.hpp"
 
 #ifndef LANDGUIDE_BENCH_BUILD_TYPE
@@ -195,6 +197,7 @@ struct Options {
   int pin_cpu = -1;
   std::string json_path;
   std::string only;
+  std::string check_path;  // --check: every case's outputs, one pass over its states, for benchmarks/check_bench.py
 };
 
 struct CaseResult {
@@ -324,10 +327,32 @@ void write_json(std::FILE* f, const Options& o, const Stats& overhead, const std
   std::fprintf(f, "},\"sink\":%.6g}\n", static_cast<double>(g_sink));
 }
 
+// --check: one untimed pass of a case over its states, each row the state (STATE_FIELDS order) then the outputs.
+void check_state(std::FILE* f, const EngagementState& s) {
+  std::fprintf(f, "[%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g", s.r_xy, s.r_z, s.psi, s.v_p,
+               s.alpha_p, s.gamma, s.v_t, s.alpha_t, s.v_t_dot, s.alpha_t_dot, s.alpha_t_ddot);
+}
+
+void check_guidance(std::FILE* f, const char* name, const GuidanceConfig& config,
+                    const std::vector<EngagementState>& states, int reset_every, bool first) {
+  Guidance g{config};
+  Command cmd;
+  std::fprintf(f, "%s\"%s\":{\"reset_every\":%d,\"rows\":[", first ? "" : ",", name, reset_every);
+  for (std::size_t i = 0; i < states.size(); ++i) {
+    if (reset_every > 0 && i % static_cast<std::size_t>(reset_every) == 0) g.reset();
+    g.step(states[i], cmd);
+    std::fprintf(f, "%s", i ? "," : "");
+    check_state(f, states[i]);
+    std::fprintf(f, ",%d,%.17g,%.17g,%.17g,%d,%d]", static_cast<int>(cmd.status), cmd.v_p_dot, cmd.alpha_p_dot,
+                 cmd.gamma_dot, cmd.phase, cmd.stage);
+  }
+  std::fprintf(f, "]}");
+}
+
 [[noreturn]] void usage(const char* argv0) {
   std::fprintf(stderr,
                "usage: %s [--states N] [--batch N] [--samples N] [--calls N] [--seed S] [--pin CPU] [--json PATH]\n"
-               "          [--only CASE]\n",
+               "          [--only CASE] [--smoke] [--check PATH]\n",
                argv0);
   std::exit(2);
 }
@@ -342,9 +367,12 @@ Options parse(int argc, char** argv) {
     };
     if (!std::strcmp(a, "--help") || !std::strcmp(a, "-h")) {
       std::printf("usage: %s [--states N] [--batch N] [--samples N] [--calls N] [--seed S] [--pin CPU] [--json PATH]"
-                  " [--only CASE]\n  defaults: --states 4096 --batch 256 --samples 4000 --calls 200000\n"
+                  " [--only CASE] [--smoke] [--check PATH]\n"
+                  "  defaults: --states 4096 --batch 256 --samples 4000 --calls 200000\n"
+                  "  --smoke: --states 512 --batch 64 --samples 3 --calls 1000 (a check that it runs, for CI)\n"
+                  "  --check PATH: every case's outputs over its states as JSON (benchmarks/check_bench.py)\n"
                   "  cases: step_default_random step_default_track step_fixed_random step_fixed_track\n"
-                  "         evaluate_law_random select_gains_random\n", argv[0]);
+                  "         evaluate_law_random select_gains_random floor_solve3 floor_lu3 floor_trig\n", argv[0]);
       std::exit(0);
     }
     if (!std::strcmp(a, "--states")) o.states = std::atoi(value());
@@ -355,6 +383,14 @@ Options parse(int argc, char** argv) {
     else if (!std::strcmp(a, "--pin")) o.pin_cpu = std::atoi(value());
     else if (!std::strcmp(a, "--json")) o.json_path = value();
     else if (!std::strcmp(a, "--only")) o.only = value();
+    else if (!std::strcmp(a, "--check")) o.check_path = value();
+    else if (!std::strcmp(a, "--smoke")) {
+      o.states = 512;
+      o.batch = 64;
+      o.samples = 3;
+      o.calls = 1000;
+      o.warmup_batches = 2;
+    }
     else usage(argv[0]);
   }
   if (o.states < 1 || o.batch < 2 || o.samples < 1 || o.calls < 1 || o.states % o.batch != 0) {
@@ -464,8 +500,88 @@ int main(int argc, char** argv) {
       acc += gg.k_1 + gg.k_2 + gg.k_3;
     }));
   }
+  // Floors: what one law evaluation cannot do without, timed alone on the same states.
+  //   floor_solve3  the 3x3 solve the law does (solve_command: cofactor inverse, rcond, A^-1 B), on each state's
+  //                 A and B (Eqs. matrixformA-B, computed before timing);
+  //   floor_lu3     Eigen's PartialPivLU solve of the same systems, for comparison (the textbook 3x3 solve);
+  //   floor_trig    the transcendental functions a law evaluation computes: sin and cos of alpha_p - psi,
+  //                 alpha_t - psi and gamma, atan2 and hypot for theta and R, and the three odd powers
+  //                 |S_i|^(n/m) of Eq. (matrixformB) (std::pow on |S_i| of magnitudes like the law's).
+  std::vector<Eigen::Matrix3d> sys_a(rnd.size());
+  std::vector<Eigen::Vector3d> sys_b(rnd.size());
+  for (std::size_t i = 0; i < rnd.size(); ++i) {
+    const Kinematics kin = kinematics(rnd[i]);
+    matrices(rnd[i], kin, law_params, sliding_variables(rnd[i], kin, law_params), sys_a[i], sys_b[i]);
+  }
+  const double rcond_min = law_params.guards.rcond_min;
+  auto floor_case = [&](const char* name, const char* desc, auto body) {
+    if (!want(name)) return;
+    CaseResult r;
+    r.name = name;
+    r.description = desc;
+    r.ok_fraction = 1.0;
+    cases.push_back(r);
+    timed.push_back(make_case(n, body));
+  };
+  floor_case("floor_solve3", "the law's 3x3 solve alone (solve_command on each state's A, B)",
+             [&sys_a, &sys_b, rcond_min, &acc](int i) {
+               Eigen::Vector3d u;
+               const auto k = static_cast<std::size_t>(i);
+               solve_command(sys_a[k], sys_b[k], rcond_min, u);
+               escape(u);
+               acc += u(0) + u(1) + u(2);
+             });
+  floor_case("floor_lu3", "Eigen PartialPivLU 3x3 solve of the same systems (comparison)",
+             [&sys_a, &sys_b, &acc](int i) {
+               const auto k = static_cast<std::size_t>(i);
+               Eigen::Vector3d u = sys_a[k].partialPivLu().solve(sys_b[k]);
+               escape(u);
+               acc += u(0) + u(1) + u(2);
+             });
+  const EngagementState* rnd_states = rnd.data();
+  floor_case("floor_trig", "the law's transcendental calls alone: 3 sin+cos, atan2, hypot, 3 pow",
+             [rnd_states, &acc](int i) {
+               const EngagementState& s = rnd_states[i];
+               const double a = s.alpha_p - s.psi, b = s.alpha_t - s.psi;
+               double sum = std::cos(a) + std::sin(a) + std::cos(b) + std::sin(b) + std::cos(s.gamma) +
+                            std::sin(s.gamma);
+               sum += std::atan2(-s.r_z, s.r_xy) + std::hypot(s.r_xy, s.r_z);
+               sum += std::pow(s.r_xy, 0.6) + std::pow(-s.r_z, 0.6) + std::pow(s.v_p, 0.6);
+               escape(sum);
+               acc += sum;
+             });
+
   // The clock's own cost: the same pair of reads around nothing.
   std::unique_ptr<TimedCase> empty = make_case(n, [](int) {});
+
+  if (!o.check_path.empty()) {
+    std::FILE* f = std::fopen(o.check_path.c_str(), "w");
+    if (!f) {
+      std::perror(o.check_path.c_str());
+      return 1;
+    }
+    std::fprintf(f, "{\"cases\":{");
+    check_guidance(f, "step_default_random", GuidanceConfig{}, rnd, 0, true);
+    check_guidance(f, "step_default_track", GuidanceConfig{}, trk, len, false);
+    check_guidance(f, "step_fixed_random", fixed_config(), rnd, 0, false);
+    check_guidance(f, "step_fixed_track", fixed_config(), trk, len, false);
+    std::fprintf(f, ",\"evaluate_law_random\":{\"rows\":[");
+    for (std::size_t i = 0; i < rnd.size(); ++i) {
+      const Result r = evaluate_law(rnd[i], law_params, law_out);
+      std::fprintf(f, "%s", i ? "," : "");
+      check_state(f, rnd[i]);
+      std::fprintf(f, ",%d,%.17g,%.17g,%.17g]", static_cast<int>(r), law_out.u(0), law_out.u(1), law_out.u(2));
+    }
+    std::fprintf(f, "]},\"select_gains_random\":{\"rows\":[");
+    for (std::size_t i = 0; i < rnd.size(); ++i) {
+      const Gains gg = select_gains(rnd[i], p1, factors, 3.0);
+      std::fprintf(f, "%s", i ? "," : "");
+      check_state(f, rnd[i]);
+      std::fprintf(f, ",%.17g,%.17g,%.17g,%.17g,%.17g,%.17g]", gg.k_a, gg.k_b, gg.k_c, gg.k_1, gg.k_2, gg.k_3);
+    }
+    std::fprintf(f, "]}}}\n");
+    std::fclose(f);
+  }
 
   // Warm-up, then the batches in rounds.
   for (auto& t : timed) t->warm(o.warmup_batches * o.batch);

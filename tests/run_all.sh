@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Sets up and runs every test of landguide from a fresh clone: the GoogleTest suite (strict build, then ASan+UBSan),
 # the core built with -fno-exceptions -fno-rtti, the install check, pytest against the installed package, and
-# firmware_sim's conformance suite (which flies the stock guided_flight.py against it in real time).
+# firmware_sim's conformance suite (which flies the stock guided_flight.py against it in real time), and every
+# benchmark run small, its results checked against the reference (benchmarks/check_bench.py).
 # Installs what it needs: Debian's libgtest-dev and libeigen3-dev (apt-get, as root or with sudo), and a fresh
 # virtual environment .venv-test with the package and its test extras from PyPI.
 set -euo pipefail
@@ -31,7 +32,8 @@ python -m pip install -q cmake ninja
 python -m pip install -q ".[test]"
 
 step "C++: strict build (-Wall -Wextra -Wpedantic -Wconversion -Wshadow -Werror) and GoogleTest"
-cmake -S . -B build/test -G Ninja -DLANDGUIDE_BUILD_TESTS=ON -DLANDGUIDE_STRICT=ON -DCMAKE_BUILD_TYPE=Release
+cmake -S . -B build/test -G Ninja -DLANDGUIDE_BUILD_TESTS=ON -DLANDGUIDE_BUILD_BENCHMARKS=ON -DLANDGUIDE_STRICT=ON \
+  -DCMAKE_BUILD_TYPE=Release
 cmake --build build/test -j "$jobs"
 ctest --test-dir build/test --output-on-failure -j "$jobs"
 
@@ -47,3 +49,15 @@ cmake --build build/embedded -j "$jobs"
 
 step "Python: pytest against the installed package, and firmware_sim's conformance suite"
 python -m pytest tests/python tests/firmware_sim tests/bridge tests/sitl -q
+
+step "benchmarks: each run small (built above in the strict build); what they compute checked, no time judged"
+build/test/benchmarks/bench_step --smoke --check build/test/bench_check.json >/dev/null
+python benchmarks/check_bench.py build/test/bench_check.json
+python benchmarks/bench_python.py --smoke --cpp-bench build/test/benchmarks/bench_step --cpp-args=--smoke >/dev/null
+python benchmarks/bench_sim.py --smoke >/dev/null
+python benchmarks/bench_bridge_loop.py --minutes 0.1 >/dev/null
+if python -c "import sys; sys.path.insert(0, 'tests/sitl'); import sitl_process; sys.exit(bool(sitl_process.missing('arducopter')))"; then
+  python benchmarks/sitl_landings.py --case stationary-zeta-pi/2 --out build/test/sitl_landings.json >/dev/null
+else
+  echo "sitl_landings.py not run: no ArduCopter SITL (LANDGUIDE_SITL_DIR)"
+fi

@@ -546,6 +546,9 @@ PYBIND11_MODULE(_core, m) {
             return out;
           },
           py::arg("state"), "One step; errors are values: see Command.status (the command is then zero).")
+      .def(
+          "_call_floor", [](Guidance&, const EngagementState&) { return Command{}; }, py::arg("state"),
+          "step's call with its argument and result and no step: the binding's own cost (benchmarks/bench_python.py).")
       .def("reset", &Guidance::reset, "Start a new engagement.")
       .def(
           "set_xi",

@@ -1104,6 +1104,10 @@ class Guidance:
         """
     def __repr__(self) -> str:
         ...
+    def _call_floor(self, state: EngagementState) -> Command:
+        """
+        step's call with its argument and result and no step: the binding's own cost (benchmarks/bench_python.py).
+        """
     def reset(self) -> None:
         """
         Start a new engagement.
