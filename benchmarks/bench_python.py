@@ -57,10 +57,10 @@ _CORE_LIMITS = lg.Limits()
 LIMITS = {k: getattr(_CORE_LIMITS, k) for k in ref.LIMIT_FIELDS}
 
 # Targets (BENCHMARKS.md). Reported as met / not met; never asserted.
-TARGET_CPP_STEP_NS = 250.0
-TARGET_PY_STEP_NS = 1500.0
-TARGET_BATCH_STATES_PER_S = 3.0e6
-TARGET_REF_OVER_CPP = 100.0
+TARGET_CPP_STEP_NS = {"step_default_track": 120.0, "step_default_random": 200.0}
+TARGET_PY_STEP_NS = 400.0
+TARGET_BATCH_STATES_PER_S = 8.0e6
+TARGET_REF_LAW_NS = 30_000.0
 
 
 # ---------------------------------------------------------------------------------------------------------------
@@ -330,6 +330,7 @@ def main(argv=None) -> int:
     small = np.ascontiguousarray(states)
 
     calls = {
+        "call_floor": lambda: g_default._call_floor(state),  # the binding alone: step's call, no step
         "step_default": lambda: g_default.step(state),
         "step_fixed": lambda: g_fixed.step(state),
         "step_fixed_loop_random": step_loop,
@@ -428,11 +429,16 @@ def _met(ok: bool) -> str:
 
 
 def markdown(res: dict) -> str:
+    """The table: each figure with its floor (what it cannot do without, timed in the same run) and the ratio."""
     py, cpp, r = res["python"], res["cpp"], res["ratios"]
     rows = []
+    law_floor = None
     if cpp is not None:
         c = cpp["cases"]
         oh = cpp["clock_overhead"]["median_ns"]
+        if "floor_trig" in c and "floor_solve3" in c:
+            trig, solve = c["floor_trig"]["batch"]["median_ns"], c["floor_solve3"]["batch"]["median_ns"]
+            law_floor = trig + solve
         for key, label in (("step_default_track", "C++ `Guidance::step`, default config, approach tracks"),
                            ("step_default_random", "C++ `Guidance::step`, default config, random states"),
                            ("step_fixed_random", "C++ `Guidance::step`, fixed gains, random states"),
@@ -442,58 +448,67 @@ def markdown(res: dict) -> str:
             if key not in c:
                 continue
             b, k = c[key]["batch"], c[key]["call_net"]
-            is_step = key.startswith("step_default")
-            target = f"<= {TARGET_CPP_STEP_NS:.0f} ns" if is_step else "-"
-            met = _met(b["median_ns"] <= TARGET_CPP_STEP_NS) if is_step else "-"
+            target = TARGET_CPP_STEP_NS.get(key)
+            floor = "-"
+            if law_floor is not None and key != "select_gains_random":
+                floor = f"{law_floor:.0f} ns ({b['median_ns'] / law_floor:.2f}x)"
             rows.append((label, f"{b['median_ns']:.0f} ns (p99 {b['p99_ns']:.0f}; per call {k['median_ns']:.0f}, "
-                                f"p99 {k['p99_ns']:.0f})", target, met))
-        rows.append(("steady_clock::now() pair (subtracted from per-call)", f"{oh:.0f} ns", "-", "-"))
+                                f"p99 {k['p99_ns']:.0f})", floor, f"<= {target:.0f} ns" if target else "-",
+                         _met(b["median_ns"] <= target) if target else "-"))
+        for key, label in (("floor_trig", "floor: the law's transcendental calls (3 sin+cos, atan2, hypot, 3 pow)"),
+                           ("floor_solve3", "floor: the law's 3x3 solve (cofactor inverse, rcond, A^-1 B)"),
+                           ("floor_lu3", "for comparison: Eigen PartialPivLU 3x3 solve")):
+            if key in c:
+                rows.append((label, f"{c[key]['batch']['median_ns']:.0f} ns", "-", "-", "-"))
+        rows.append(("steady_clock::now() pair (subtracted from per-call)", f"{oh:.0f} ns", "-", "-", "-"))
         after = res.get("cpp_after")
         if after:
             a = after["cases"]
             parts = [f"{label} {a[key]['batch']['median_ns']:.0f} ns"
                      for key, label in (("step_default_track", "tracks"), ("step_default_random", "random"),
                                         ("evaluate_law_random", "evaluate_law")) if key in a]
-            rows.append(("C++ rerun after the Python part (drift check)", ", ".join(parts), "-", "-"))
+            rows.append(("C++ rerun after the Python part (drift check)", ", ".join(parts), "-", "-", "-"))
+    call_floor = py["call_floor"]["median_ns"] if "call_floor" in py else None
+    cpp_track = r.get("cpp_median_ns_used", {}).get("step_default_track")
+    rows.append(("Python `Guidance._call_floor(state)`: the binding alone (step's call, no step)",
+                 f"{call_floor:.0f} ns" if call_floor else "-", "-", "-", "-"))
     for key, label in (("step_default", "Python `Guidance.step(state)`, default config"),
                        ("step_fixed", "Python `Guidance.step(state)`, fixed gains")):
         v = py[key]["median_ns"]
-        rows.append((label, f"{v:.0f} ns (min {py[key]['min_ns']:.0f})", f"<= {TARGET_PY_STEP_NS:.0f} ns",
+        floor = "-"
+        if call_floor and law_floor:
+            f = call_floor + law_floor
+            floor = f"{f:.0f} ns = binding + law floor ({v / f:.2f}x)"
+        rows.append((label, f"{v:.0f} ns (min {py[key]['min_ns']:.0f})", floor, f"<= {TARGET_PY_STEP_NS:.0f} ns",
                      _met(v <= TARGET_PY_STEP_NS)))
     v = py["step_fixed_loop_random"]["median_ns"]
-    rows.append(("Python loop `for s in 4096 states: g.step(s)`, fixed gains", f"{v:.0f} ns per step", "-", "-"))
-    rows.append(("Python `evaluate_law(state, params)`", f"{py['evaluate_law']['median_ns']:.0f} ns", "-", "-"))
+    rows.append(("Python loop `for s in 4096 states: g.step(s)`, fixed gains", f"{v:.0f} ns per step", "-", "-", "-"))
+    rows.append(("Python `evaluate_law(state, params)`", f"{py['evaluate_law']['median_ns']:.0f} ns", "-", "-", "-"))
     b = py["batch"]
+    floor = "-"
+    if law_floor:
+        floor = f"{1e3 / law_floor:.2f} M states/s = 1 / law floor ({b['states_per_s'] * law_floor / 1e9:.2f}x)"
     rows.append((f"`evaluate_law_batch`, N = {b['n']:,}", f"{b['states_per_s'] / 1e6:.2f} M states/s "
-                 f"({b['median_s'] * 1e3:.0f} ms; cpu/wall {b['cpu_over_wall']:.2f})",
+                 f"({b['median_s'] * 1e3:.0f} ms; cpu/wall {b['cpu_over_wall']:.2f})", floor,
                  f">= {TARGET_BATCH_STATES_PER_S / 1e6:.0f} M states/s",
                  _met(b["states_per_s"] >= TARGET_BATCH_STATES_PER_S)))
     b4 = py["batch_4096"]
     rows.append((f"`evaluate_law_batch`, N = {b4['n']:,} (outputs stay in cache)",
-                 f"{b4['states_per_s'] / 1e6:.2f} M states/s", "-", "-"))
-    rows.append(("reference `law` on one scalar state", f"{py['reference_law']['median_ns'] / 1e3:.0f} us", "-", "-"))
+                 f"{b4['states_per_s'] / 1e6:.2f} M states/s", "-", "-", "-"))
+    v = py["reference_law"]["median_ns"]
+    rows.append(("reference `law` on one scalar state", f"{v / 1e3:.0f} us",
+                 f"C++ step x{v / cpp_track:,.0f}" if cpp_track else "-", f"<= {TARGET_REF_LAW_NS / 1e3:.0f} us",
+                 _met(v <= TARGET_REF_LAW_NS)))
     rows.append(("reference `ReferenceGuidance.step`, default config",
-                 f"{py['reference_guidance_step_default']['median_ns'] / 1e3:.0f} us", "-", "-"))
+                 f"{py['reference_guidance_step_default']['median_ns'] / 1e3:.0f} us", "-", "-", "-"))
     if "reference_batch" in py:
         rb = py["reference_batch"]
         rows.append((f"reference `law` vectorized, N = {rb['n']:,}", f"{rb['states_per_s'] / 1e6:.2f} M states/s", "-",
-                     "-"))
-    if any(k.startswith("reference_") and k.endswith(("_track", "_random", "_law")) for k in r):
-        for key, label in (("reference_law_over_cpp_step_default_track",
-                            "reference `law` / C++ step (default config, tracks)"),
-                           ("reference_law_over_cpp_step_default_random",
-                            "reference `law` / C++ step (default config, random)"),
-                           ("reference_law_over_cpp_evaluate_law", "reference `law` / C++ `evaluate_law`"),
-                           ("reference_guidance_over_cpp_step_default_track",
-                            "`ReferenceGuidance.step` / C++ step (default, tracks)")):
-            if key not in r:
-                continue
-            rows.append((label, f"{r[key]:,.0f}x", f">= {TARGET_REF_OVER_CPP:.0f}x",
-                         _met(r[key] >= TARGET_REF_OVER_CPP)))
+                     "-", "-"))
     if "batch_over_reference_batch" in r:
-        rows.append(("batch / vectorized reference", f"{r['batch_over_reference_batch']:.1f}x", "-", "-"))
-    out = ["| measurement | median | target | met |", "|---|---|---|---|"]
-    out += [f"| {a} | {b} | {c} | {d} |" for a, b, c, d in rows]
+        rows.append(("batch / vectorized reference", f"{r['batch_over_reference_batch']:.1f}x", "-", "-", "-"))
+    out = ["| measurement | median | floor (ratio) | target | met |", "|---|---|---|---|---|"]
+    out += [f"| {a} | {b} | {c} | {d} | {e} |" for a, b, c, d, e in rows]
     load = res["environment"].get("load", {})
     if "busy_fraction" in load:
         out.append("")

@@ -35,14 +35,18 @@ double k_equal_time(double k1, double s1_0, double si_0, int n, int m) noexcept 
 
 Gains select_gains(const EngagementState& state0, const LawParams& params, const GainFactors& factors,
                    double r_xy_floor_m) noexcept {
+  return select_gains(state0, params, factors, r_xy_floor_m, kinematics(state0), std::tan(params.theta_des));
+}
+
+Gains select_gains(const EngagementState& state0, const LawParams& params, const GainFactors& factors,
+                   double r_xy_floor_m, const Kinematics& kin, double tan_theta_des) noexcept {
   Gains g;
   g.k_a = factors.c / std::max(state0.r_xy, r_xy_floor_m);
   g.k_b = factors.kb_over_ka * g.k_a;
   g.k_c = factors.kc_over_ka * g.k_a;
   LawParams p = params;
   p.gains = g;  // S does not depend on k_1..k_3
-  const Kinematics kin = kinematics(state0);
-  const Eigen::Vector3d s0 = sliding_variables(state0, kin, p);
+  const Eigen::Vector3d s0 = sliding_variables(state0, kin, p, tan_theta_des);
   // Same reaching time for all three (equal convergence), no later than t_R1 (sufficient condition on k_1);
   // written per component so that S10 = 0 divides nothing.
   const double t_r1 = range_time_lower_bound(state0.r_xy, kin.r_xy_dot, g.k_a);

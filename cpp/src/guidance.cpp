@@ -154,6 +154,7 @@ Guidance::Guidance(const GuidanceConfig& config) noexcept : config_(config), che
     p.limits = config_.limits;
     p.guards = config_.guards;
   }
+  tan_theta_des_ = std::tan(config_.theta_des);
   reset();
 }
 
@@ -179,8 +180,12 @@ Result Guidance::step(const EngagementState& state, Command& out) noexcept {
   out.stage = stage_;
   out.gains = gains_;
   if (!ok()) return out.status = Result::ErrorInvalidConfig;
-  // evaluate_law checks the state; nothing below is committed unless it succeeds, so an invalid state (for which
-  // the tentative phase, stage and gains are meaningless) changes nothing.
+  // The state is checked first, and nothing below is committed unless the law succeeds, so an invalid state (for
+  // which the tentative phase, stage and gains are meaningless) changes nothing. Its trigonometry and kinematics
+  // (the basis) serve a new stage's gain selection and the law alike.
+  LawBasis basis;
+  const Result checked = law_basis(state, config_.guards, basis);
+  if (checked != Result::Ok) return out.status = checked;
 
   // Phase (one-way): two-phase leaves phase 1 at the first r_xy <= R_switch.
   int phase = phase_;
@@ -211,7 +216,7 @@ Result Guidance::step(const EngagementState& state, Command& out) noexcept {
         factors.kb_over_ka = rule.final_kb_over_ka;
         factors.kc_over_ka = rule.final_kc_over_ka;
       }
-      params.gains = select_gains(state, params, factors, rule.r_xy_floor_m);
+      params.gains = select_gains(state, params, factors, rule.r_xy_floor_m, basis.kin, tan_theta_des_);
       stage_r0 = r;
       stage_switched = started_;
       ++stage;
@@ -221,7 +226,7 @@ Result Guidance::step(const EngagementState& state, Command& out) noexcept {
   }
 
   LawOutput law;
-  const Result result = evaluate_law(state, params, law);
+  const Result result = evaluate_law(state, params, tan_theta_des_, basis, law);
   out.u_raw = law.u_raw;
   out.sliding = law.sliding;
   out.kin = law.kin;

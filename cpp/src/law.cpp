@@ -18,18 +18,20 @@ bool all_finite(const EngagementState& s) noexcept {
 // 1-norm: largest absolute column sum.
 double norm1(const Eigen::Matrix3d& a) noexcept { return a.cwiseAbs().colwise().sum().maxCoeff(); }
 
-// Sines and cosines the law uses, computed once per evaluation.
-struct Trig {
-  double ca, sa;  // cos, sin of (alpha_p - psi)
-  double ct, st;  // cos, sin of (alpha_t - psi)
-  double cg, sg;  // cos, sin of gamma
-};
+// Sines and cosines the law uses, computed once per evaluation (LawBasis; its kin is filled by kinematics_of).
+using Trig = LawBasis;
 
 Trig trig_of(const EngagementState& s) noexcept {
   const double heading_p = s.alpha_p - s.psi;
   const double heading_t = s.alpha_t - s.psi;
-  return {std::cos(heading_p), std::sin(heading_p), std::cos(heading_t),
-          std::sin(heading_t), std::cos(s.gamma),   std::sin(s.gamma)};
+  Trig t;
+  t.ca = std::cos(heading_p);
+  t.sa = std::sin(heading_p);
+  t.ct = std::cos(heading_t);
+  t.st = std::sin(heading_t);
+  t.cg = std::cos(s.gamma);
+  t.sg = std::sin(s.gamma);
+  return t;
 }
 
 // check_state without the cos(gamma) guard, which evaluate_law checks on the cosine it computes anyway.
@@ -47,7 +49,8 @@ void algorithm1_of(const EngagementState& s, const Trig& t, const Limits& limits
 Eigen::Vector3d sliding_of(const EngagementState& s, const Kinematics& k, const LawParams& p, double tan_td) noexcept;
 void matrices_of(const EngagementState& s, const Trig& t, const Kinematics& k, const LawParams& p, double tan_td,
                  const Eigen::Vector3d& sv, Eigen::Matrix3d& a, Eigen::Vector3d& b) noexcept;
-Result evaluate_law_into(const EngagementState& s, const LawParams& p, LawOutput& out) noexcept;
+Result evaluate_law_into(const EngagementState& s, const LawParams& p, double tan_td, const LawBasis& basis,
+                         LawOutput& out) noexcept;
 
 }  // namespace
 
@@ -74,6 +77,22 @@ Kinematics kinematics(const EngagementState& s) noexcept { return kinematics_of(
 
 Eigen::Vector3d sliding_variables(const EngagementState& s, const Kinematics& k, const LawParams& p) noexcept {
   return sliding_of(s, k, p, std::tan(p.theta_des));
+}
+
+Eigen::Vector3d sliding_variables(const EngagementState& s, const Kinematics& k, const LawParams& p,
+                                  double tan_theta_des) noexcept {
+  return sliding_of(s, k, p, tan_theta_des);
+}
+
+Result law_basis(const EngagementState& s, const SingularityGuards& guards, LawBasis& basis) noexcept {
+  basis = LawBasis{};
+  const Result checked = check_domain(s, guards);
+  if (checked != Result::Ok) return checked;
+  const Trig t = trig_of(s);
+  if (t.cg < guards.cos_gamma_min) return Result::ErrorFlightPathVertical;
+  basis = t;
+  basis.kin = kinematics_of(s, t);
+  return Result::Ok;
 }
 
 void matrices(const EngagementState& s, const Kinematics& k, const LawParams& p, const Eigen::Vector3d& sv,
@@ -106,8 +125,18 @@ void apply_algorithm1(const EngagementState& s, const Limits& limits, Eigen::Vec
 }
 
 Result evaluate_law(const EngagementState& s, const LawParams& p, LawOutput& out) noexcept {
-  out.status = evaluate_law_into(s, p, out);
-  return out.status;
+  LawBasis basis;
+  const Result checked = law_basis(s, p.guards, basis);
+  if (checked != Result::Ok) {
+    out = LawOutput{};
+    return out.status = checked;
+  }
+  return out.status = evaluate_law_into(s, p, std::tan(p.theta_des), basis, out);
+}
+
+Result evaluate_law(const EngagementState& s, const LawParams& p, double tan_theta_des, const LawBasis& basis,
+                    LawOutput& out) noexcept {
+  return out.status = evaluate_law_into(s, p, tan_theta_des, basis, out);
 }
 
 namespace {
@@ -191,19 +220,13 @@ void algorithm1_of(const EngagementState& s, const Trig& t, const Limits& limits
   }
 }
 
-Result evaluate_law_into(const EngagementState& s, const LawParams& p, LawOutput& out) noexcept {
+Result evaluate_law_into(const EngagementState& s, const LawParams& p, double tan_td, const LawBasis& basis,
+                         LawOutput& out) noexcept {
   out.u.setZero();
   out.u_raw.setZero();
-  out.sliding.setZero();
-  out.kin = Kinematics{};
   out.flags = 0;
-  const Result checked = check_domain(s, p.guards);
-  if (checked != Result::Ok) return checked;
-  const Trig t = trig_of(s);
-  if (t.cg < p.guards.cos_gamma_min) return Result::ErrorFlightPathVertical;
-
-  const double tan_td = std::tan(p.theta_des);
-  out.kin = kinematics_of(s, t);
+  const Trig& t = basis;
+  out.kin = basis.kin;
   out.sliding = sliding_of(s, out.kin, p, tan_td);
   Eigen::Matrix3d a;
   Eigen::Vector3d b;

@@ -414,7 +414,10 @@ PYBIND11_MODULE(_core, m) {
         return "GainFactors(c=" + fmt(f.c) + ", kb_over_ka=" + fmt(f.kb_over_ka) + ", kc_over_ka=" +
                fmt(f.kc_over_ka) + ", k1_margin=" + fmt(f.k1_margin) + ", k_min=" + fmt(f.k_min) + ")";
       });
-  m.def("select_gains", &select_gains, py::arg("state0"), py::arg("params"), py::arg("factors") = GainFactors{},
+  m.def("select_gains",
+        static_cast<Gains (*)(const EngagementState&, const LawParams&, const GainFactors&, double) noexcept>(
+            &select_gains),
+        py::arg("state0"), py::arg("params"), py::arg("factors") = GainFactors{},
         py::arg("r_xy_floor_m") = 0.0, "Gains selected at a stage's start state by Section III-D.");
 
   py::class_<MultiStageRule>(m, "MultiStageRule", "Section VI's multi-stage re-tuning plus our finish.")

@@ -36,4 +36,8 @@ struct GainFactors {
 Gains select_gains(const EngagementState& state0, const LawParams& params, const GainFactors& factors,
                    double r_xy_floor_m) noexcept;
 
+//! select_gains with the state's kinematics and tan(params.theta_des) given (Guidance::step has them already).
+Gains select_gains(const EngagementState& state0, const LawParams& params, const GainFactors& factors,
+                   double r_xy_floor_m, const Kinematics& kin0, double tan_theta_des) noexcept;
+
 }  // namespace landguide

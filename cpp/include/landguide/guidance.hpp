@@ -124,6 +124,7 @@ class Guidance {
   GuidanceConfig config_;
   ConfigCheck check_;
   LawParams params_[3];  // the law's parameters in phase 0, 1 and 2 (gains filled per step)
+  double tan_theta_des_ = 1.0;  // tan(config_.theta_des), once (Eqs. Sdefn, matrixformB use it every step)
   int phase_ = 0;
   int stage_ = 0;
   bool started_ = false;

@@ -152,4 +152,24 @@ void apply_algorithm1(const EngagementState& state, const Limits& limits, Eigen:
 //! On error, out.u and out.u_raw are zero (the safe command) and the other fields hold what was computed.
 Result evaluate_law(const EngagementState& state, const LawParams& params, LawOutput& out) noexcept;
 
+//! What a step computes of the state before it needs the gains: the sines and cosines the law uses and the
+//! kinematics. Guidance::step computes it once and gives it to a new stage's select_gains and to the law.
+struct LawBasis {
+  double ca = 1.0, sa = 0.0;  //!< cos, sin of (alpha_p - psi)
+  double ct = 1.0, st = 0.0;  //!< cos, sin of (alpha_t - psi)
+  double cg = 1.0, sg = 0.0;  //!< cos, sin of gamma
+  Kinematics kin;             //!< Eqs. (Rxydot), (Rzdot), (psidot), theta and R
+};
+
+//! The basis of a state, after the checks of check_state (its result; basis is zeroed unless Ok).
+Result law_basis(const EngagementState& state, const SingularityGuards& guards, LawBasis& basis) noexcept;
+
+//! S for the surface in force (as sliding_variables) with tan(theta_des) given.
+Eigen::Vector3d sliding_variables(const EngagementState& state, const Kinematics& kin, const LawParams& params,
+                                  double tan_theta_des) noexcept;
+
+//! evaluate_law from a state's basis (law_basis returned Ok) and tan(params.theta_des), computed by the caller.
+Result evaluate_law(const EngagementState& state, const LawParams& params, double tan_theta_des,
+                    const LawBasis& basis, LawOutput& out) noexcept;
+
 }  // namespace landguide
