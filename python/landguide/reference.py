@@ -89,7 +89,15 @@ _TWO_PI = 2.0 * np.pi
 
 
 def _f64(x):
-    return np.asarray(x, dtype=np.float64)
+    """float64: a numpy scalar for a scalar (numpy's arithmetic on one is far cheaper than on a 0-d array), else
+    an array."""
+    a = np.asarray(x, dtype=np.float64)
+    return a[()] if a.ndim == 0 else a
+
+
+def _shaped(x, shape):
+    """x broadcast to shape, as a new array, or a numpy scalar when shape is ()."""
+    return np.float64(x) if shape == () else np.broadcast_to(x, shape).copy()
 
 
 def _state_arrays(state: Mapping, needed) -> dict:
@@ -102,8 +110,10 @@ def _state_arrays(state: Mapping, needed) -> dict:
     if missing:
         raise KeyError(f"state is missing field(s) {missing}")
     names = [f for f in FIELDS if f in state]
-    arrays = np.broadcast_arrays(*[_f64(state[f]) for f in names])
-    return dict(zip(names, arrays))
+    values = [_f64(state[f]) for f in names]
+    if all(np.ndim(v) == 0 for v in values):
+        return dict(zip(names, values))
+    return dict(zip(names, np.broadcast_arrays(*values)))
 
 
 def _gain_arrays(gains: Mapping, needed) -> dict:
@@ -119,6 +129,8 @@ def _check_surface(surface: str) -> None:
 
 
 def _stack(parts, axis=-1):
+    if all(np.ndim(p) == 0 for p in parts):
+        return np.array(parts, dtype=np.float64)
     return np.stack(np.broadcast_arrays(*parts), axis=axis)
 
 
@@ -136,7 +148,7 @@ def wrap_angle(x):
     y = np.pi - np.mod(np.pi - x, _TWO_PI)
     # np.mod may round up to exactly 2*pi for arguments just below a multiple of 2*pi, which
     # would give -pi: fold that back onto +pi.
-    return np.where(y <= -np.pi, y + _TWO_PI, y)
+    return _f64(np.where(y <= -np.pi, y + _TWO_PI, y))
 
 
 def odd_power(s, n, m):
@@ -166,13 +178,13 @@ def kinematics(state: Mapping) -> dict:
     psi_dot = (v_t * np.sin(alpha_t - psi) - v_p * np.cos(gamma) * np.sin(alpha_p - psi)) / r_xy  # Eq. (psidot)
     theta = np.arctan2(-r_z, r_xy)  # theta = atan(-R_z / R_xy)
     r = np.hypot(r_xy, r_z)  # R = sqrt(R_xy^2 + R_z^2)
-    shape = r_xy.shape
+    shape = np.shape(r_xy)
     return {
-        "r_xy_dot": np.broadcast_to(r_xy_dot, shape).copy(),
-        "r_z_dot": np.broadcast_to(r_z_dot, shape).copy(),
-        "psi_dot": np.broadcast_to(psi_dot, shape).copy(),
-        "theta": np.broadcast_to(theta, shape).copy(),
-        "r": np.broadcast_to(r, shape).copy(),
+        "r_xy_dot": _shaped(r_xy_dot, shape),
+        "r_z_dot": _shaped(r_z_dot, shape),
+        "psi_dot": _shaped(psi_dot, shape),
+        "theta": _shaped(theta, shape),
+        "r": _shaped(r, shape),
     }
 
 
@@ -293,7 +305,7 @@ def _assemble(state, gains, surface, theta_des, zeta_des, xi, n, m):
     a = np.broadcast_to(a, shape + (3, 3)).copy()
     b = np.broadcast_to(b, shape + (3,)).copy()
     s = np.broadcast_to(s, shape + (3,)).copy()
-    kin = {k: np.broadcast_to(v, shape).copy() for k, v in kin.items()}
+    kin = {k: _shaped(v, shape) for k, v in kin.items()}
     return s, a, b, kin
 
 
