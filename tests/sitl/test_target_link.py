@@ -12,6 +12,7 @@ import sys
 import time
 from typing import Any
 
+import numpy as np
 import pytest
 
 os.environ.setdefault("MAVLINK20", "1")
@@ -156,8 +157,13 @@ def test_rover_link_from_boot_reaches_the_rate() -> None:
         assert reached is not None, (target.rate_seen_hz, target.rate_requests, target.rate_ack)
         assert target.rate_ack == 0
         late = [f for f in fixes if f.time_s > reached + 1]
-        gaps = [b.time_s - a.time_s for a, b in zip(late, late[1:])]
-        assert max(gaps) < 0.15 and min(gaps) > 0.05, (min(gaps), max(gaps))
+        gaps = np.diff([f.time_s for f in late])
+        # 10 Hz from then on, on the rover's own clock: the median gap 0.1 s, 95 % of them within 0.05-0.15 s, none
+        # missing for half a second. Not every gap: on this 2-core machine at speedup 3, SITL's loop now and then
+        # sends one fix 80 ms late (0.18 s after the one before; once in a CI run of 2026-12-17).
+        assert abs(float(np.median(gaps)) - 0.1) < 0.01, float(np.median(gaps))
+        assert np.mean((gaps > 0.05) & (gaps < 0.15)) >= 0.95, sorted(gaps.tolist())[-5:]
+        assert gaps.max() < 0.5, gaps.max()
         # at rest: the heading is the vehicle's yaw (home heading 90 deg), the velocity about nothing
         assert all(f.heading_rad is not None and abs(math.degrees(f.heading_rad) - 90) < 3 for f in late)
         assert all(f.vel_ne_mps is not None and math.hypot(*f.vel_ne_mps) < 0.1 for f in late)
