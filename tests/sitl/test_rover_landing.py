@@ -48,7 +48,8 @@ MAX_VERTICAL_SPEED_MPS = 0.3
 # on the bridge's (GUID_OPTIONS 0), -6.5 to +10.0 in five flights; with it off (set_guid_no_pos_xy, as here), -3.3
 # to +5.3 in nine; with the fitted BootClock +2.1 to +5.2 in five, -0.3 to +3.3 in seven (2026-12-17), the integral
 # loop still unwinding the last turn's offset at the box and ringing with the autopilot's lag. With final_track_kd
-# 0.5/s and final_track_ki 1.2/s (2026-12-17): -1.8 to +2.9 in ten, elevation -1.7 to -0.4.
+# 0.5/s (the default since 2026-12-17): +1.1 to +2.9 in four, elevation -3.0 to -1.4; with final_track_ki 1.2/s too,
+# -1.8 to +2.9 in ten, but that integral ran away on firmware_sim's demo weave (README), so it stays at 0.6/s.
 MAX_ANGLE_RAD = math.radians(5.0)
 MAX_OFFSET_M = 0.5
 

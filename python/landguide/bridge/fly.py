@@ -118,7 +118,7 @@ class FlyOptions:
     # the final approach's outer integral loop on the tracking error (1/s; 0: off): the position target leads the
     # line by the integrated error between the line and the measured position, so a steady error the autopilot
     # leaves (linear drag its velocity loop's integrator must hold off, a turning deck) is flown out
-    final_track_ki: float = 1.2
+    final_track_ki: float = 0.6
     # a linear drag, 1/s, added to every setpoint's acceleration, for an autopilot that adds a setpoint's
     # acceleration as thrust (off by default). ArduCopter takes it as its trajectory's acceleration instead: on SITL,
     # 1 m/s^2 more on a 5 m/s velocity setpoint flew 5.5 m/s, 3 m/s^2 ran away to 9.9 (firmware_sim's README), and
@@ -131,7 +131,7 @@ class FlyOptions:
     final_track_kp: float = 1.0
     # the final approach's damping, 1/s: this times the line's velocity less the UAV's measured one, added to the
     # velocity sent (0: none). Without it the pull and the integral loop rang with the autopilot's lag (about 0.8 s
-    # from the velocity sent to the UAV's) after a turn's end; with it the integral runs at 1.2/s (README)
+    # from the velocity sent to the UAV's) after a turn's end (README)
     final_track_kd: float = 0.5
     # the final approach's feed-forward led by this (s; 0: none, the default), for the autopilot's lag from an
     # acceleration setpoint to the UAV's acceleration (its attitude loop: 0.3-0.4 s on SITL): on the SITL rover's
