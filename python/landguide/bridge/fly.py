@@ -14,8 +14,9 @@ How the law meets the autopilot (the README's "Flying it" section says why):
   autopilot enforced), after a hold, and after a link loss.
 - Touchdown, go-around and the approach angles are judged on the measured position and velocity.
 - The final approach (below final_approach_m): a deck-fixed straight line at (zeta_des, theta_des) with the deck's
-  motion fed forward, a pull toward the line's point (final_track_kp) and an integral loop on the tracking error in
-  the deck's frame, since the autopilot's lag is degrees at the touchdown box (the README's bridge section).
+  motion fed forward, a pull toward the line's point (final_track_kp), a damping on the velocity error
+  (final_track_kd) and an integral loop on the tracking error in the deck's frame (final_track_ki), since the
+  autopilot's lag is degrees at the touchdown box (the README's bridge section).
 - Where the autopilot is a simulator (SITL answers SIM_STATE), the touchdown is judged a second time on its truth
   (landguide.bridge.truth; summary 'true'). The truth only judges; nothing flies on it.
 
