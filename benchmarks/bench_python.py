@@ -48,13 +48,12 @@ import numpy as np  # noqa: E402
 import landguide as lg  # noqa: E402
 from landguide import reference as ref  # noqa: E402
 
-# The paper's Table 1 (phase 1 / one-phase) and Table 2 (phase 2) gains, and Algorithm 1's constants (Section IV).
-G1 = {"k_a": 0.015, "k_b": 0.045, "k_c": 0.03, "k_1": 0.0914, "k_2": 0.1297, "k_3": 0.0169}
-G2 = {"k_a": 0.2, "k_b": 0.6, "k_c": 0.4, "k_1": 0.3542, "k_2": 0.1231, "k_3": 0.2828}
-# Algorithm 1's constants for the reference: the core's defaults (the paper's Section IV values), field by field,
-# so that the reference and the core run with the same limits whatever fields Limits gains.
-_CORE_LIMITS = lg.Limits()
-LIMITS = {k: getattr(_CORE_LIMITS, k) for k in ref.LIMIT_FIELDS}
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+# The paper's Table 1 and 2 gains, and the reference guidance for the core's default or fixed-gain config.
+from check_bench import G1, G2, limits_dict, mirror  # noqa: E402
+
+# Algorithm 1's constants for the reference: the core's defaults (the paper's Section IV values), field by field.
+LIMITS = limits_dict(lg.Limits())
 
 # Targets (BENCHMARKS.md). Reported as met / not met; never asserted.
 TARGET_CPP_STEP_NS = {"step_default_track": 120.0, "step_default_random": 200.0}
@@ -88,15 +87,6 @@ def random_states(n: int, seed: int) -> np.ndarray:
 
 def fixed_config() -> "lg.GuidanceConfig":
     return lg.GuidanceConfig(tuning=lg.Tuning.Fixed, gains=lg.Gains(**G1), gains_phase2=lg.Gains(**G2))
-
-
-def reference_guidance(multistage: bool) -> "ref.ReferenceGuidance":
-    common = dict(two_phase=True, theta_des=np.pi / 4, zeta_des=0.0, xi=0.0, r_switch=7.5, n=3, m=5, limits=LIMITS)
-    if multistage:
-        return ref.ReferenceGuidance(multistage=True, c=1.5, kb_over_ka=3.0, kc_over_ka=2.0, k1_margin=1.0,
-                                     k_min=0.01, stage_shrink_ratio=0.5, stage_regrow_m=5.0, r_xy_floor=3.0,
-                                     final_kb_over_ka=3.0, final_kc_over_ka=2.0, **common)
-    return ref.ReferenceGuidance(multistage=False, gains=G1, gains_phase2=G2, **common)
 
 
 # ---------------------------------------------------------------------------------------------------------------
@@ -320,8 +310,8 @@ def main(argv=None) -> int:
             loop_step(x)
 
     # (c) the reference on one scalar state, and its guidance mirror.
-    rg_fixed = reference_guidance(multistage=False)
-    rg_default = reference_guidance(multistage=True)
+    rg_fixed = mirror(fixed=True)
+    rg_default = mirror(fixed=False)
     ref_out = ref.law(state_dict, G1, "one_phase", th, ze, xi, 3, 5, LIMITS)
     core_out = lg.evaluate_law(state, params)
     py["reference_law_vs_core_max_abs_du"] = float(np.max(np.abs(np.asarray(ref_out["u"]) - np.asarray(core_out.u))))

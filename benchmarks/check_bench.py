@@ -28,7 +28,7 @@ G2 = {"k_a": 0.2, "k_b": 0.6, "k_c": 0.4, "k_1": 0.3542, "k_2": 0.1231, "k_3": 0
 N_STATE = len(lg.STATE_FIELDS)
 
 
-def _limits(limits: lg.Limits) -> dict[str, float]:
+def limits_dict(limits: lg.Limits) -> dict[str, float]:
     return {k: getattr(limits, k) for k in ref.LIMIT_FIELDS}
 
 
@@ -38,7 +38,7 @@ def mirror(fixed: bool) -> ref.ReferenceGuidance:
     rule = c.multistage
     return ref.ReferenceGuidance(
         two_phase=c.scheme == lg.Scheme.TwoPhase, multistage=not fixed, theta_des=c.theta_des,
-        zeta_des=c.zeta_des, xi=c.xi, r_switch=c.r_switch_m, n=c.n, m=c.m, limits=_limits(c.limits),
+        zeta_des=c.zeta_des, xi=c.xi, r_switch=c.r_switch_m, n=c.n, m=c.m, limits=limits_dict(c.limits),
         gains=G1, gains_phase2=G2, c=rule.factors.c, kb_over_ka=rule.factors.kb_over_ka,
         kc_over_ka=rule.factors.kc_over_ka, k1_margin=rule.factors.k1_margin, k_min=rule.factors.k_min,
         stage_shrink_ratio=rule.stage_shrink_ratio, stage_regrow_m=rule.stage_regrow_m,
@@ -72,7 +72,7 @@ def check_law(case: dict) -> list[str]:
     p = lg.LawParams()
     rows = np.array(case["rows"])
     states = {k: rows[:, i] for i, k in enumerate(lg.STATE_FIELDS)}
-    want = ref.law(states, G1, "one_phase", p.theta_des, p.zeta_des, p.xi, p.n, p.m, _limits(p.limits))["u"]
+    want = ref.law(states, G1, "one_phase", p.theta_des, p.zeta_des, p.xi, p.n, p.m, limits_dict(p.limits))["u"]
     for i, row in enumerate(rows):
         if int(row[N_STATE]) != int(lg.Result.Ok):
             return [f"evaluate_law_random[{i}]: status {int(row[N_STATE])}"]
