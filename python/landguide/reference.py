@@ -15,12 +15,15 @@ Conventions (NOTES, "Conventions that the paper leaves open"):
 
 Every function is vectorized: the state fields, gains and angles may be scalars or numpy arrays of
 any broadcastable shape; vectors come back with a trailing axis of 3, matrices with trailing 3x3.
-All arithmetic is float64. No parameter has a default value: the constants live in the core's
-configuration and the caller always passes them.
+All arithmetic is float64. The law is written once, against an array namespace ``xp``: numpy for arrays, and
+for a single state (every input a number) the same functions from ``math`` on Python floats, which is ten times
+faster than numpy on scalars and gives the same results to the last digit or two. No parameter has a default
+value: the constants live in the core's configuration and the caller always passes them.
 """
 
 from __future__ import annotations
 
+import math
 from typing import Mapping
 
 import numpy as np
@@ -84,8 +87,42 @@ _TWO_PI = 2.0 * np.pi
 
 
 # ---------------------------------------------------------------------------------------------
-# Helpers
+# Helpers: one law for scalars and arrays
 # ---------------------------------------------------------------------------------------------
+#
+# The law is written once against an array namespace ``xp`` (cos, sin, where, ...). On arrays it is numpy. On a
+# single state it is _ScalarMath, the same functions on Python floats from ``math``: a numpy ufunc on a scalar costs
+# about 1 us of dispatch, and the law makes about a hundred of them. Only the 3x3 solve stays numpy's (LAPACK).
+
+
+def _scalar_sign(x):
+    return 1.0 if x > 0.0 else (-1.0 if x < 0.0 else x)  # sign(0) = 0, sign(nan) = nan, as np.sign
+
+
+def _scalar_maximum(a, b):
+    return a if (a >= b or a != a) else b  # nan propagates, as np.maximum
+
+
+def _scalar_clip(x, lo, hi):
+    return lo if x < lo else (hi if x > hi else x)  # nan propagates, as np.clip
+
+
+class _ScalarMath:
+    """The numpy functions the law uses, for Python floats."""
+
+    cos = staticmethod(math.cos)
+    sin = staticmethod(math.sin)
+    tan = staticmethod(math.tan)
+    arctan2 = staticmethod(math.atan2)
+    hypot = staticmethod(math.hypot)
+    abs = staticmethod(abs)
+    sign = staticmethod(_scalar_sign)
+    maximum = staticmethod(_scalar_maximum)
+    clip = staticmethod(_scalar_clip)
+
+    @staticmethod
+    def where(cond, a, b):
+        return a if cond else b
 
 
 def _f64(x):
@@ -95,32 +132,47 @@ def _f64(x):
     return a[()] if a.ndim == 0 else a
 
 
-def _shaped(x, shape):
-    """x broadcast to shape, as a new array, or a numpy scalar when shape is ()."""
-    return np.float64(x) if shape == () else np.broadcast_to(x, shape).copy()
+def _to(xp, x):
+    """x as the namespace's number: a Python float for _ScalarMath, a float64 array (or numpy scalar) for numpy."""
+    return float(x) if xp is _ScalarMath else _f64(x)
 
 
-def _state_arrays(state: Mapping, needed) -> dict:
-    """Float64 arrays of the state fields, broadcast against each other.
+_PYTHON_NUMBERS = frozenset((float, int, bool))
+_SCALAR_TYPES = _PYTHON_NUMBERS | {np.float64, np.float32, np.int64, np.int32, np.bool_}
 
-    All FIELDS present in ``state`` take part in the broadcast; the fields in ``needed`` must be
-    present. Keys that are not FIELDS are ignored.
+
+def _namespace(*groups):
+    """_ScalarMath when every value in the given mappings and sequences is a number (not an array, not even 0-d),
+    else numpy."""
+    types = set()
+    for group in groups:
+        types.update(map(type, group.values() if isinstance(group, Mapping) else group))
+    return _ScalarMath if types <= _SCALAR_TYPES else np
+
+
+def _state(state: Mapping, needed, xp) -> dict:
+    """The state fields in the namespace's numbers; with numpy, broadcast against each other.
+
+    All FIELDS present in ``state`` take part; the fields in ``needed`` must be present. Keys that are not FIELDS
+    are ignored.
     """
     missing = [f for f in needed if f not in state]
     if missing:
         raise KeyError(f"state is missing field(s) {missing}")
     names = [f for f in FIELDS if f in state]
+    if xp is _ScalarMath:
+        return {f: float(state[f]) for f in names}
     values = [_f64(state[f]) for f in names]
     if all(np.ndim(v) == 0 for v in values):
         return dict(zip(names, values))
     return dict(zip(names, np.broadcast_arrays(*values)))
 
 
-def _gain_arrays(gains: Mapping, needed) -> dict:
+def _gains(gains: Mapping, needed, xp) -> dict:
     missing = [g for g in needed if g not in gains]
     if missing:
         raise KeyError(f"gains are missing field(s) {missing}")
-    return {g: _f64(gains[g]) for g in needed}
+    return {g: _to(xp, gains[g]) for g in needed}
 
 
 def _check_surface(surface: str) -> None:
@@ -128,10 +180,19 @@ def _check_surface(surface: str) -> None:
         raise ValueError(f"surface must be one of {SURFACES}, got {surface!r}")
 
 
-def _stack(parts, axis=-1):
+def _vector(parts):
+    """[..., 3] from three same-batch parts (numbers or arrays)."""
     if all(np.ndim(p) == 0 for p in parts):
         return np.array(parts, dtype=np.float64)
-    return np.stack(np.broadcast_arrays(*parts), axis=axis)
+    return np.stack(np.broadcast_arrays(*parts), axis=-1)
+
+
+def _matrix(rows):
+    """[..., 3, 3] from three rows of three parts."""
+    parts = [p for row in rows for p in row]
+    if all(np.ndim(p) == 0 for p in parts):
+        return np.array(rows, dtype=np.float64)
+    return np.stack(np.broadcast_arrays(*parts), axis=-1).reshape(np.broadcast_shapes(*map(np.shape, parts)) + (3, 3))
 
 
 # ---------------------------------------------------------------------------------------------
@@ -139,22 +200,57 @@ def _stack(parts, axis=-1):
 # ---------------------------------------------------------------------------------------------
 
 
+def _wrap(xp, x):
+    y = np.pi - (np.pi - x) % _TWO_PI  # % is np.mod on arrays and the same floored modulo on floats
+    # The modulo may round up to exactly 2*pi for arguments just below a multiple of 2*pi, which would give -pi:
+    # fold that back onto +pi.
+    return xp.where(y <= -np.pi, y + _TWO_PI, y)
+
+
 def wrap_angle(x):
     """Wrap an angle to (-pi, pi] (Section II-A: "the (-pi, pi] rad convention of angles").
 
     +pi stays +pi and -pi maps to +pi.
     """
-    x = _f64(x)
-    y = np.pi - np.mod(np.pi - x, _TWO_PI)
-    # np.mod may round up to exactly 2*pi for arguments just below a multiple of 2*pi, which
-    # would give -pi: fold that back onto +pi.
-    return _f64(np.where(y <= -np.pi, y + _TWO_PI, y))
+    xp = _namespace((x,))
+    return _f64(_wrap(xp, _to(xp, x)))
+
+
+def _odd_power(xp, s, n, m):
+    return xp.sign(s) * xp.abs(s) ** (n / m)
 
 
 def odd_power(s, n, m):
     """Real odd root ``(S)^{n/m} = sign(S) |S|^{n/m}`` of Eq. Sdotdefn (n, m odd, 0 < n < m)."""
-    s = _f64(s)
-    return np.sign(s) * np.abs(s) ** (_f64(n) / _f64(m))
+    xp = _namespace((s, n, m))
+    return _f64(_odd_power(xp, _to(xp, s), _to(xp, n), _to(xp, m)))
+
+
+def _kinematics(xp, st) -> dict:
+    r_xy, r_z, psi = st["r_xy"], st["r_z"], st["psi"]
+    v_p, alpha_p, gamma = st["v_p"], st["alpha_p"], st["gamma"]
+    v_t, alpha_t = st["v_t"], st["alpha_t"]
+    return {
+        # Eq. (Rxydot)
+        "r_xy_dot": v_t * xp.cos(alpha_t - psi) - v_p * xp.cos(gamma) * xp.cos(alpha_p - psi),
+        # Eq. (Rzdot)
+        "r_z_dot": -v_p * xp.sin(gamma),
+        # Eq. (psidot)
+        "psi_dot": (v_t * xp.sin(alpha_t - psi) - v_p * xp.cos(gamma) * xp.sin(alpha_p - psi)) / r_xy,
+        "theta": xp.arctan2(-r_z, r_xy),  # theta = atan(-R_z / R_xy)
+        "r": xp.hypot(r_xy, r_z),  # R = sqrt(R_xy^2 + R_z^2)
+    }
+
+
+def _batch_shape(xp, *groups):
+    if xp is _ScalarMath:
+        return ()
+    return np.broadcast_shapes(*(np.shape(v) for group in groups for v in group))
+
+
+def _shaped(x, shape):
+    """x broadcast to shape, as a new array, or a numpy scalar when shape is ()."""
+    return np.float64(x) if shape == () else np.broadcast_to(x, shape).copy()
 
 
 def kinematics(state: Mapping) -> dict:
@@ -168,24 +264,11 @@ def kinematics(state: Mapping) -> dict:
     * ``theta``    -- Section II-B: theta = atan(-R_z / R_xy), computed as atan2(-r_z, r_xy)
     * ``r``        -- Section II-B: R = sqrt(R_xy^2 + R_z^2)
     """
-    st = _state_arrays(state, ("r_xy", "r_z", "psi", "v_p", "alpha_p", "gamma", "v_t", "alpha_t"))
-    r_xy, r_z, psi = st["r_xy"], st["r_z"], st["psi"]
-    v_p, alpha_p, gamma = st["v_p"], st["alpha_p"], st["gamma"]
-    v_t, alpha_t = st["v_t"], st["alpha_t"]
-
-    r_xy_dot = v_t * np.cos(alpha_t - psi) - v_p * np.cos(gamma) * np.cos(alpha_p - psi)  # Eq. (Rxydot)
-    r_z_dot = -v_p * np.sin(gamma)  # Eq. (Rzdot)
-    psi_dot = (v_t * np.sin(alpha_t - psi) - v_p * np.cos(gamma) * np.sin(alpha_p - psi)) / r_xy  # Eq. (psidot)
-    theta = np.arctan2(-r_z, r_xy)  # theta = atan(-R_z / R_xy)
-    r = np.hypot(r_xy, r_z)  # R = sqrt(R_xy^2 + R_z^2)
-    shape = np.shape(r_xy)
-    return {
-        "r_xy_dot": _shaped(r_xy_dot, shape),
-        "r_z_dot": _shaped(r_z_dot, shape),
-        "psi_dot": _shaped(psi_dot, shape),
-        "theta": _shaped(theta, shape),
-        "r": _shaped(r, shape),
-    }
+    needed = ("r_xy", "r_z", "psi", "v_p", "alpha_p", "gamma", "v_t", "alpha_t")
+    xp = _namespace([state[f] for f in FIELDS if f in state])
+    st = _state(state, needed, xp)
+    shape = _batch_shape(xp, st.values())
+    return {k: _shaped(v, shape) for k, v in _kinematics(xp, st).items()}
 
 
 # ---------------------------------------------------------------------------------------------
@@ -193,22 +276,19 @@ def kinematics(state: Mapping) -> dict:
 # ---------------------------------------------------------------------------------------------
 
 
-def _sliding_parts(st, kin, g, surface, theta_des, zeta_des, xi):
-    """S1, S2, S3 as separate arrays (Eqs. Sdefn, Sdefn2i, Sdefn2ii)."""
-    tan_td = np.tan(_f64(theta_des))
+def _sliding_parts(xp, st, kin, g, surface, tan_td, zeta_des, xi):
+    """S1, S2, S3 (Eqs. Sdefn, Sdefn2i, Sdefn2ii)."""
     # S1 = R_xy_dot + k_a R_xy
     s1 = kin["r_xy_dot"] + g["k_a"] * st["r_xy"]
     # S2 = R_z_dot + tan(theta_des) R_xy_dot + k_b (R_z + tan(theta_des) R_xy)
     s2 = kin["r_z_dot"] + tan_td * kin["r_xy_dot"] + g["k_b"] * (st["r_z"] + tan_td * st["r_xy"])
     if surface == "phase1":
         # Eq. (Sdefn2i): S3 = psi_dot + k_c (psi - xi), angle error wrapped
-        s3 = kin["psi_dot"] + g["k_c"] * wrap_angle(st["psi"] - _f64(xi))
+        s3 = kin["psi_dot"] + g["k_c"] * _wrap(xp, st["psi"] - xi)
     else:
         # Eq. (Sdefn) / Eq. (Sdefn2ii): S3 = (psi_dot - alpha_t_dot) + k_c (psi - (alpha_t + zeta_des)),
         # angle error wrapped
-        s3 = (kin["psi_dot"] - st["alpha_t_dot"]) + g["k_c"] * wrap_angle(
-            st["psi"] - st["alpha_t"] - _f64(zeta_des)
-        )
+        s3 = (kin["psi_dot"] - st["alpha_t_dot"]) + g["k_c"] * _wrap(xp, st["psi"] - st["alpha_t"] - zeta_des)
     return s1, s2, s3
 
 
@@ -222,54 +302,41 @@ def sliding_variables(state: Mapping, gains: Mapping, surface: str, theta_des, z
     needed = ["r_xy", "r_z", "psi", "v_p", "alpha_p", "gamma", "v_t", "alpha_t"]
     if surface != "phase1":
         needed.append("alpha_t_dot")
-    st = _state_arrays(state, needed)
-    kin = kinematics(st)
-    g = _gain_arrays(gains, ("k_a", "k_b", "k_c"))
-    return _stack(_sliding_parts(st, kin, g, surface, theta_des, zeta_des, xi))
+    names = ("k_a", "k_b", "k_c")
+    xp = _namespace([state[f] for f in FIELDS if f in state], [gains[k] for k in names if k in gains],
+                    (theta_des, zeta_des, xi))
+    st = _state(state, needed, xp)
+    g = _gains(gains, names, xp)
+    tan_td = xp.tan(_to(xp, theta_des))
+    return _vector(_sliding_parts(xp, st, _kinematics(xp, st), g, surface, tan_td, _to(xp, zeta_des), _to(xp, xi)))
 
 
-def _assemble(state, gains, surface, theta_des, zeta_des, xi, n, m):
-    """Common work of matrices() and law(): kinematics, S, A, B."""
-    _check_surface(surface)
-    st = _state_arrays(state, FIELDS)
-    g = _gain_arrays(gains, GAIN_FIELDS)
-    kin = kinematics(st)
-    s1, s2, s3 = _sliding_parts(st, kin, g, surface, theta_des, zeta_des, xi)
+def _assemble(xp, st, g, surface, theta_des, zeta_des, xi, n, m):
+    """Common work of matrices() and law(): kinematics, S, A, B (in the namespace's numbers)."""
+    kin = _kinematics(xp, st)
+    tan_td = xp.tan(theta_des)
+    s1, s2, s3 = _sliding_parts(xp, st, kin, g, surface, tan_td, zeta_des, xi)
 
     r_xy = st["r_xy"]
     psi, v_p, alpha_p, gamma = st["psi"], st["v_p"], st["alpha_p"], st["gamma"]
     v_t, alpha_t = st["v_t"], st["alpha_t"]
     v_t_dot, alpha_t_dot, alpha_t_ddot = st["v_t_dot"], st["alpha_t_dot"], st["alpha_t_ddot"]
     r_xy_dot, psi_dot = kin["r_xy_dot"], kin["psi_dot"]
-    tan_td = np.tan(_f64(theta_des))
 
-    cg, sg = np.cos(gamma), np.sin(gamma)
-    cp, sp = np.cos(alpha_p - psi), np.sin(alpha_p - psi)  # pursuer heading relative to LOS
-    ct, stt = np.cos(alpha_t - psi), np.sin(alpha_t - psi)  # target heading relative to LOS
+    cg, sg = xp.cos(gamma), xp.sin(gamma)
+    cp, sp = xp.cos(alpha_p - psi), xp.sin(alpha_p - psi)  # pursuer heading relative to LOS
+    ct, stt = xp.cos(alpha_t - psi), xp.sin(alpha_t - psi)  # target heading relative to LOS
 
     # Eq. (matrixformAp)
-    a_p = _stack(
-        [
-            _stack([-cp * cg, v_p * sp * cg, v_p * cp * sg]),
-            _stack([-sg, np.zeros_like(sg), -v_p * cg]),
-            _stack([-sp * cg, -v_p * cp * cg, v_p * sp * sg]),
-        ],
-        axis=-2,
-    )
-    # Eq. (matrixformA): A = L A_p with L unit lower-triangular
-    one, zero = np.ones_like(tan_td), np.zeros_like(tan_td)
-    lower = _stack(
-        [
-            _stack([one, zero, zero]),
-            _stack([tan_td, one, zero]),
-            _stack([zero, zero, one]),
-        ],
-        axis=-2,
-    )
-    a = np.matmul(lower, a_p)
+    ap1 = (-cp * cg, v_p * sp * cg, v_p * cp * sg)
+    ap2 = (-sg, 0.0 * sg, -v_p * cg)
+    ap3 = (-sp * cg, -v_p * cp * cg, v_p * sp * sg)
+    # Eq. (matrixformA): A = L A_p, L unit lower-triangular with tan(theta_des) at (2, 1): row 2 of A is row 2 of
+    # A_p plus tan(theta_des) times row 1
+    a = (ap1, (ap2[0] + tan_td * ap1[0], ap2[1] + tan_td * ap1[1], ap2[2] + tan_td * ap1[2]), ap3)
 
     # Eq. (Sdotdefn): S_dot = -diag(k_1, k_2, k_3) (S)^{n/m}
-    q1, q2, q3 = odd_power(s1, n, m), odd_power(s2, n, m), odd_power(s3, n, m)
+    q1, q2, q3 = _odd_power(xp, s1, n, m), _odd_power(xp, s2, n, m), _odd_power(xp, s3, n, m)
 
     # Eq. (matrixformB), row 1: the part of R_xy_ddot that does not contain U, moved to the right
     common = v_p * sp * cg * psi_dot - v_t_dot * ct + v_t * stt * (alpha_t_dot - psi_dot)
@@ -298,15 +365,58 @@ def _assemble(state, gains, surface, theta_des, zeta_des, xi, n, m):
             + alpha_t_ddot * r_xy
             + b3_kin
         )
-    b = _stack([b1, b2, b3])
-    s = _stack([s1, s2, s3])
-    # Bring S, A and B to one common batch shape.
-    shape = np.broadcast_shapes(a.shape[:-2], b.shape[:-1], s.shape[:-1])
-    a = np.broadcast_to(a, shape + (3, 3)).copy()
-    b = np.broadcast_to(b, shape + (3,)).copy()
-    s = np.broadcast_to(s, shape + (3,)).copy()
-    kin = {k: _shaped(v, shape) for k, v in kin.items()}
-    return s, a, b, kin
+    return (s1, s2, s3), a, (b1, b2, b3), kin
+
+
+def _require(mapping: Mapping, keys, what: str) -> None:
+    missing = [k for k in keys if k not in mapping]
+    if missing:
+        raise KeyError(f"{what} missing field(s) {missing}")
+
+
+_NAME_SETS = {names: frozenset(names) for names in (FIELDS, GAIN_FIELDS, LIMIT_FIELDS)}
+
+
+def _numbers(mapping: Mapping, names: tuple, what: str):
+    """(mapping, True) when the named values are all Python numbers (the law reads them in place); a dict of
+    floats and True when they are numpy scalars; (None, False) when any is an array."""
+    if not mapping.keys() >= _NAME_SETS[names]:
+        _require(mapping, names, what)
+    types = set(map(type, map(mapping.__getitem__, names)))
+    if types <= _PYTHON_NUMBERS:
+        return mapping, True
+    if types <= _SCALAR_TYPES:
+        return {k: float(mapping[k]) for k in names}, True
+    return None, False
+
+
+def _law_inputs(state, gains, surface, theta_des, zeta_des, xi, n, m, limits=None):
+    """The namespace and the law's inputs in its numbers: state, gains, limits (N1, N2, N3, M1, M2 and
+    turn_around; empty without ``limits``) and (theta_des, zeta_des, xi, n, m)."""
+    _check_surface(surface)
+    st, scalar_state = _numbers(state, FIELDS, "state is")
+    g, scalar_gains = _numbers(gains, GAIN_FIELDS, "gains are")
+    lim, scalar_limits = _numbers(limits, LIMIT_FIELDS, "limits are") if limits is not None else ({}, True)
+    numbers = (theta_des, zeta_des, xi, n, m)
+    if scalar_state and scalar_gains and scalar_limits and set(map(type, numbers)) <= _PYTHON_NUMBERS:
+        return _ScalarMath, st, g, lim, numbers
+    if scalar_state and scalar_gains and scalar_limits and set(map(type, numbers)) <= _SCALAR_TYPES:
+        return _ScalarMath, st, g, lim, tuple(map(float, numbers))
+    lim = {} if limits is None else {k: (bool(limits[k]) if k == "turn_around" else _f64(limits[k]))
+                                     for k in LIMIT_FIELDS}
+    return np, _state(state, FIELDS, np), _gains(gains, GAIN_FIELDS, np), lim, tuple(map(_f64, numbers))
+
+
+def _as_arrays(xp, s, a, b, kin):
+    """S [..., 3], A [..., 3, 3], B [..., 3] and the kinematics brought to one common batch shape, as numpy."""
+    if xp is _ScalarMath:  # one array cut into S, B and A (one numpy call, not three); the kinematics stay floats
+        v = np.array((*s, *b, *a[0], *a[1], *a[2]), dtype=np.float64)
+        return v[0:3], v[6:15].reshape(3, 3), v[3:6], kin
+    shape = _batch_shape(xp, s, b, [x for row in a for x in row], kin.values())
+    s = np.broadcast_to(_vector(s), shape + (3,)).copy()
+    a = np.broadcast_to(_matrix(a), shape + (3, 3)).copy()
+    b = np.broadcast_to(_vector(b), shape + (3,)).copy()
+    return s, a, b, {k: _shaped(v, shape) for k, v in kin.items()}
 
 
 def matrices(state: Mapping, gains: Mapping, surface: str, theta_des, zeta_des, xi, n, m):
@@ -315,7 +425,8 @@ def matrices(state: Mapping, gains: Mapping, surface: str, theta_des, zeta_des, 
     Row 3 is the S3 equation multiplied through by R_xy (NOTES). For ``phase1`` the S3 of
     Eq. (Sdefn2i) is used, which removes the target-heading terms from B3 (NOTES).
     """
-    _, a, b, _ = _assemble(state, gains, surface, theta_des, zeta_des, xi, n, m)
+    xp, st, g, _, args = _law_inputs(state, gains, surface, theta_des, zeta_des, xi, n, m)
+    _, a, b, _ = _as_arrays(xp, *_assemble(xp, st, g, surface, *args))
     return a, b
 
 
@@ -329,6 +440,43 @@ def solve(A, B):
 # ---------------------------------------------------------------------------------------------
 # Algorithm 1
 # ---------------------------------------------------------------------------------------------
+
+
+def _algorithm1(xp, u, v_p, gamma, lim, heading_err):
+    """Algorithm 1 on the three components u = (V_p_dot', alpha_p_dot', gamma_dot'); returns (u, flags)."""
+    n1, n2, n3, m1, m2 = lim["v_p_dot_max"], lim["alpha_p_dot_max"], lim["gamma_dot_max"], lim["v_p_min"], \
+        lim["cos_gamma_min"]
+    u0, u1, u2 = u
+
+    # turn-around: V_p <= M1, V_p_dot' < 0, heading away from the LOS -> alpha_p_dot = +-N2 toward the LOS
+    turn = bool(lim["turn_around"]) & (v_p <= m1) & (u0 < 0.0) & (xp.cos(heading_err) < 0.0)
+    toward = xp.where(_wrap(xp, -heading_err) >= 0.0, n2, -n2)
+    u1 = xp.where(turn, toward, u1)
+    flags = xp.where(turn, TURN_AROUND, 0)
+
+    # if V_p < M1 and V_p_dot' < 0: V_p_dot' = 0
+    guard_speed = (v_p < m1) & (u0 < 0.0)
+    u0 = xp.where(guard_speed, 0.0, u0)
+    flags = flags | xp.where(guard_speed, GUARD_SPEED, 0)
+
+    # if cos(gamma) < M2 and gamma_dot' gamma > 0: gamma_dot' = 0
+    guard_fp = (xp.cos(gamma) < m2) & (u2 * gamma > 0.0)
+    u2 = xp.where(guard_fp, 0.0, u2)
+    flags = flags | xp.where(guard_fp, GUARD_FLIGHT_PATH, 0)
+
+    # symmetric clamps u_i in [-N_i, N_i]; flagged when |u_i| > N_i strictly
+    flags = (flags | xp.where(xp.abs(u0) > n1, CLAMP_V_P_DOT, 0) | xp.where(xp.abs(u1) > n2, CLAMP_ALPHA_P_DOT, 0)
+             | xp.where(xp.abs(u2) > n3, CLAMP_GAMMA_DOT, 0))
+    return (xp.clip(u0, -n1, n1), xp.clip(u1, -n2, n2), xp.clip(u2, -n3, n3)), flags
+
+
+def _limits(limits: Mapping, xp) -> dict:
+    missing = [k for k in LIMIT_FIELDS if k not in limits]
+    if missing:
+        raise KeyError(f"limits are missing key(s) {missing}")
+    out = {k: _to(xp, limits[k]) for k in LIMIT_FIELDS[:5]}
+    out["turn_around"] = bool(limits["turn_around"])
+    return out
 
 
 def algorithm1(u_raw, v_p, gamma, limits: Mapping, alpha_p_minus_psi):
@@ -347,61 +495,33 @@ def algorithm1(u_raw, v_p, gamma, limits: Mapping, alpha_p_minus_psi):
     The printed ``max([N_i, x])`` is read as the symmetric clamp to [-N_i, N_i], and the printed
     ``alpha_p`` in the second clamp as alpha_p_dot' (NOTES, "What does not hold as printed").
     """
-    missing = [k for k in LIMIT_FIELDS if k not in limits]
-    if missing:
-        raise KeyError(f"limits are missing key(s) {missing}")
+    lim = _limits(limits, np)
     u_raw = _f64(u_raw)
-    heading_err = _f64(alpha_p_minus_psi)
     if u_raw.shape[-1:] != (3,):
         raise ValueError("u_raw must have a trailing axis of length 3")
-    v_p = _f64(v_p)
-    gamma = _f64(gamma)
-    n1, n2, n3 = (_f64(limits[k]) for k in ("v_p_dot_max", "alpha_p_dot_max", "gamma_dot_max"))
-    m1, m2 = _f64(limits["v_p_min"]), _f64(limits["cos_gamma_min"])
-
+    v_p, gamma, heading_err = _f64(v_p), _f64(gamma), _f64(alpha_p_minus_psi)
     shape = np.broadcast_shapes(u_raw.shape[:-1], v_p.shape, gamma.shape, heading_err.shape,
-                                n1.shape, n2.shape, n3.shape, m1.shape, m2.shape)
-    u = np.broadcast_to(u_raw, shape + (3,)).copy()
-    v_p = np.broadcast_to(v_p, shape)
-    gamma = np.broadcast_to(gamma, shape)
-    heading_err = np.broadcast_to(heading_err, shape)
-    flags = np.zeros(shape, dtype=np.int64)
-
-    # turn-around: V_p <= M1, V_p_dot' < 0, heading away from the LOS -> alpha_p_dot = +-N2 toward the LOS
-    turn = bool(limits["turn_around"]) & (v_p <= m1) & (u[..., 0] < 0.0) & (np.cos(heading_err) < 0.0)
-    toward = np.where(wrap_angle(-heading_err) >= 0.0, n2, -n2)
-    u[..., 1] = np.where(turn, toward, u[..., 1])
-    flags |= np.where(turn, TURN_AROUND, 0)
-
-    # if V_p < M1 and V_p_dot' < 0: V_p_dot' = 0
-    guard_speed = (v_p < m1) & (u[..., 0] < 0.0)
-    u[..., 0] = np.where(guard_speed, 0.0, u[..., 0])
-    flags |= np.where(guard_speed, GUARD_SPEED, 0)
-
-    # if cos(gamma) < M2 and gamma_dot' gamma > 0: gamma_dot' = 0
-    guard_fp = (np.cos(gamma) < m2) & (u[..., 2] * gamma > 0.0)
-    u[..., 2] = np.where(guard_fp, 0.0, u[..., 2])
-    flags |= np.where(guard_fp, GUARD_FLIGHT_PATH, 0)
-
-    # symmetric clamps u_i in [-N_i, N_i]; flagged when |u_i| > N_i strictly
-    for i, (n_i, bit) in enumerate(((n1, CLAMP_V_P_DOT), (n2, CLAMP_ALPHA_P_DOT), (n3, CLAMP_GAMMA_DOT))):
-        clipped = np.abs(u[..., i]) > n_i
-        u[..., i] = np.clip(u[..., i], -n_i, n_i)
-        flags |= np.where(clipped, bit, 0)
-    return u, flags
+                                *(np.shape(lim[k]) for k in LIMIT_FIELDS[:5]))
+    u_raw = np.broadcast_to(u_raw, shape + (3,))
+    u, flags = _algorithm1(np, (u_raw[..., 0], u_raw[..., 1], u_raw[..., 2]), v_p, gamma, lim, heading_err)
+    return np.broadcast_to(_vector(u), shape + (3,)).copy(), np.broadcast_to(np.asarray(flags, np.int64), shape).copy()
 
 
 def law(state: Mapping, gains: Mapping, surface: str, theta_des, zeta_des, xi, n, m, limits: Mapping) -> dict:
     """The guidance law: S (Eq. Sdefn / Sdefn2i / Sdefn2ii), A U = B (Eqs. matrixformA-B),
     U = A^{-1} B (Eq. input), then Algorithm 1.
 
-    Returns a dict with keys ``u_raw``, ``u``, ``flags``, ``sliding``, ``A``, ``B`` and the keys of
-    :func:`kinematics`.
+    Returns a dict with keys ``u_raw``, ``u``, ``flags``, ``sliding``, ``A``, ``B`` (numpy arrays; ``flags`` an
+    integer array, or np.int64 for one state) and the keys of :func:`kinematics` (arrays, or floats for one state).
     """
-    s, a, b, kin = _assemble(state, gains, surface, theta_des, zeta_des, xi, n, m)
-    u_raw = solve(a, b)
-    st = _state_arrays(state, FIELDS)
-    u, flags = algorithm1(u_raw, st["v_p"], st["gamma"], limits, st["alpha_p"] - st["psi"])
+    xp, st, g, lim, args = _law_inputs(state, gains, surface, theta_des, zeta_des, xi, n, m, limits)
+    s, a, b, kin = _as_arrays(xp, *_assemble(xp, st, g, surface, *args))
+    u_raw = solve(a, b) if xp is np else np.linalg.solve(a, b)  # Eq. (input)
+    if xp is _ScalarMath:
+        u_parts, flags = _algorithm1(xp, u_raw.tolist(), st["v_p"], st["gamma"], lim, st["alpha_p"] - st["psi"])
+        u, flags = np.array(u_parts), np.int64(flags)
+    else:
+        u, flags = algorithm1(u_raw, st["v_p"], st["gamma"], limits, st["alpha_p"] - st["psi"])
     out = {"u_raw": u_raw, "u": u, "flags": flags, "sliding": s, "A": a, "B": b}
     out.update(kin)
     return out
@@ -425,19 +545,26 @@ def select_gains(state: Mapping, surface: str, theta_des, zeta_des, xi, n, m, c,
     * k_i = max(k_i, k_min) for i = 1, 2, 3
     """
     _check_surface(surface)
-    st = _state_arrays(state, ("r_xy", "r_z", "psi", "v_p", "alpha_p", "gamma", "v_t", "alpha_t"))
+    xp = _namespace([state[f] for f in FIELDS if f in state],
+                    (theta_des, zeta_des, xi, n, m, c, kb_over_ka, kc_over_ka, k1_margin, k_min, r_xy_floor))
+    needed = ["r_xy", "r_z", "psi", "v_p", "alpha_p", "gamma", "v_t", "alpha_t"]
+    if surface != "phase1":
+        needed.append("alpha_t_dot")
+    st = _state(state, needed, xp)
+    n, m, c, k1_margin, k_min, r_xy_floor = (_to(xp, v) for v in (n, m, c, k1_margin, k_min, r_xy_floor))
     r_xy0 = st["r_xy"]
-    n = _f64(n)
-    m = _f64(m)
-    k_a = _f64(c) / np.maximum(r_xy0, _f64(r_xy_floor))
-    k_b = _f64(kb_over_ka) * k_a
-    k_c = _f64(kc_over_ka) * k_a
-    s0 = sliding_variables(st, {"k_a": k_a, "k_b": k_b, "k_c": k_c}, surface, theta_des, zeta_des, xi)
-    r_xy_dot0 = kinematics(st)["r_xy_dot"]
-    t_r1 = r_xy0 / (np.abs(r_xy_dot0) + k_a * r_xy0)  # Eq. (tR1)
+    k_a = c / xp.maximum(r_xy0, r_xy_floor)
+    k_b = _to(xp, kb_over_ka) * k_a
+    k_c = _to(xp, kc_over_ka) * k_a
+    kin = _kinematics(xp, st)
+    s0 = _sliding_parts(xp, st, kin, {"k_a": k_a, "k_b": k_b, "k_c": k_c}, surface, xp.tan(_to(xp, theta_des)),
+                        _to(xp, zeta_des), _to(xp, xi))
+    t_r1 = r_xy0 / (xp.abs(kin["r_xy_dot"]) + k_a * r_xy0)  # Eq. (tR1)
     expo = (m - n) / m
-    factor = _f64(k1_margin) * m / (m - n) / t_r1
-    ks = [np.maximum(factor * np.abs(s0[..., i]) ** expo, _f64(k_min)) for i in range(3)]
+    factor = k1_margin * m / (m - n) / t_r1
+    ks = [xp.maximum(factor * xp.abs(s0_i) ** expo, k_min) for s0_i in s0]
+    if xp is _ScalarMath:
+        return {name: np.float64(v) for name, v in zip(GAIN_FIELDS, (k_a, k_b, k_c, *ks))}
     out = np.broadcast_arrays(k_a, k_b, k_c, *ks)
     return {name: arr.copy() for name, arr in zip(GAIN_FIELDS, out)}
 
@@ -557,9 +684,9 @@ class ReferenceGuidance:
         # 4. The law
         out = law(st, gains, surface, self.theta_des, self.zeta_des, self.xi, self.n, self.m, self.limits)
         return {
-            "u": np.array(out["u"], dtype=np.float64),
-            "u_raw": np.array(out["u_raw"], dtype=np.float64),
-            "sliding": np.array(out["sliding"], dtype=np.float64),
+            "u": out["u"],
+            "u_raw": out["u_raw"],
+            "sliding": out["sliding"],
             "flags": int(out["flags"]),
             "phase": int(self.phase),
             "stage": int(self.stage),
