@@ -3,7 +3,9 @@
 
 Measures
 
-  (a) one ``Guidance.step(state)`` call through the bindings (default config and fixed gains), ns per call;
+  (a) one ``Guidance.step(state)`` call through the bindings (default config and fixed gains), and
+      ``Guidance.step(state, cmd)`` writing the caller's Command, ns per call (timed as statements, as ``python -m
+      timeit`` does, with no lambda around the call);
   (b) one ``landguide.evaluate_law(state, params)`` call, ns per call;
   (c) one reference step: ``reference.law(...)`` on one scalar state (and ``ReferenceGuidance.step``), ns per call;
   (d) batch throughput of ``landguide.evaluate_law_batch(states (N, 11), params)``, states/s on one core;
@@ -103,11 +105,11 @@ def _calibrate(timer: timeit.Timer, min_time_s: float) -> int:
         number = max(number * 2, int(number * min_time_s / max(t, 1e-9) * 1.1))
 
 
-def interleaved_per_call(fns: dict, repeats: int, min_time_s: float) -> dict:
-    """ns per call of each fn(): `repeats` rounds, each timing `number` calls of every fn in turn (timeit, garbage
-    collector off while timing), so a burst of load on the machine hits every fn alike. Median and min over the
-    rounds."""
-    timers = {k: timeit.Timer(f) for k, f in fns.items()}
+def interleaved_per_call(fns: dict, repeats: int, min_time_s: float, namespace: dict | None = None) -> dict:
+    """ns per call of each fn(), or of each statement (a string, run in `namespace`, so no lambda's call is timed
+    with it): `repeats` rounds, each timing `number` calls of every fn in turn (timeit, garbage collector off while
+    timing), so a burst of load on the machine hits every fn alike. Median and min over the rounds."""
+    timers = {k: timeit.Timer(f, globals=namespace) for k, f in fns.items()}
     numbers = {k: _calibrate(t, min_time_s) for k, t in timers.items()}
     runs: dict = {k: [] for k in fns}
     for _ in range(repeats):
@@ -319,21 +321,29 @@ def main(argv=None) -> int:
     # (d') evaluate_law_batch on 4096 states (480 KB of outputs, reused memory), beside (d) below.
     small = np.ascontiguousarray(states)
 
+    # Statements, timed as `python -m timeit` would (no lambda around the call).
+    cmd = lg.Command()  # the caller's Command that step(state, out) writes into
+    namespace = dict(g_default=g_default, g_fixed=g_fixed, state=state, cmd=cmd, lg=lg, params=params, small=small,
+                     step_loop=step_loop, ref=ref, state_dict=state_dict, G1=G1, th=th, ze=ze, xi=xi, LIMITS=LIMITS,
+                     rg_fixed=rg_fixed, rg_default=rg_default)
     calls = {
-        "call_floor": lambda: g_default._call_floor(state),  # the binding alone: step's call, no step
-        "step_default": lambda: g_default.step(state),
-        "step_fixed": lambda: g_fixed.step(state),
-        "step_fixed_loop_random": step_loop,
-        "evaluate_law": lambda: lg.evaluate_law(state, params),
-        "batch_4096": lambda: lg.evaluate_law_batch(small, params),
-        "reference_law": lambda: ref.law(state_dict, G1, "one_phase", th, ze, xi, 3, 5, LIMITS),
-        "reference_guidance_step_fixed": lambda: rg_fixed.step(state_dict),
-        "reference_guidance_step_default": lambda: rg_default.step(state_dict),
+        "call_floor": "g_default._call_floor(state)",  # the binding alone: step's call, no step
+        "call_floor_out": "g_default._call_floor(state, cmd)",
+        "step_default": "g_default.step(state)",
+        "step_default_out": "g_default.step(state, cmd)",
+        "step_fixed": "g_fixed.step(state)",
+        "step_fixed_out": "g_fixed.step(state, cmd)",
+        "step_fixed_loop_random": "step_loop()",
+        "evaluate_law": "lg.evaluate_law(state, params)",
+        "batch_4096": "lg.evaluate_law_batch(small, params)",
+        "reference_law": "ref.law(state_dict, G1, 'one_phase', th, ze, xi, 3, 5, LIMITS)",
+        "reference_guidance_step_fixed": "rg_fixed.step(state_dict)",
+        "reference_guidance_step_default": "rg_default.step(state_dict)",
     }
-    for fn in calls.values():  # first calls: the stateful objects take their first stage here
-        fn()
+    for stmt in calls.values():  # first calls: the stateful objects take their first stage here
+        exec(stmt, namespace)
     print(f"timing (a), (b), (c) interleaved: {', '.join(calls)} ...", file=sys.stderr)
-    py.update(interleaved_per_call(calls, args.repeats, args.min_time))
+    py.update(interleaved_per_call(calls, args.repeats, args.min_time, namespace))
     for key in ("median_ns", "min_ns", "max_ns"):
         py["step_fixed_loop_random"][key] /= len(state_objs)
     py["step_fixed_loop_random"]["runs_ns"] = [v / len(state_objs) for v in py["step_fixed_loop_random"]["runs_ns"]]
@@ -458,16 +468,23 @@ def markdown(res: dict) -> str:
                      for key, label in (("step_default_track", "tracks"), ("step_default_random", "random"),
                                         ("evaluate_law_random", "evaluate_law")) if key in a]
             rows.append(("C++ rerun after the Python part (drift check)", ", ".join(parts), "-", "-", "-"))
-    call_floor = py["call_floor"]["median_ns"] if "call_floor" in py else None
     cpp_track = r.get("cpp_median_ns_used", {}).get("step_default_track")
-    rows.append(("Python `Guidance._call_floor(state)`: the binding alone (step's call, no step)",
-                 f"{call_floor:.0f} ns" if call_floor else "-", "-", "-", "-"))
-    for key, label in (("step_default", "Python `Guidance.step(state)`, default config"),
-                       ("step_fixed", "Python `Guidance.step(state)`, fixed gains")):
+    for floor_key, floor_label in (("call_floor", "`Guidance._call_floor(state)`"),
+                                   ("call_floor_out", "`Guidance._call_floor(state, cmd)`")):
+        if floor_key in py:
+            rows.append((f"Python {floor_label}: the binding alone (step's call, no step)",
+                         f"{py[floor_key]['median_ns']:.0f} ns", "-", "-", "-"))
+    for key, floor_key, label in (
+            ("step_default", "call_floor", "Python `Guidance.step(state)`, default config"),
+            ("step_default_out", "call_floor_out", "Python `Guidance.step(state, cmd)` (writes the caller's `Command`), default config"),
+            ("step_fixed", "call_floor", "Python `Guidance.step(state)`, fixed gains"),
+            ("step_fixed_out", "call_floor_out", "Python `Guidance.step(state, cmd)`, fixed gains")):
+        if key not in py:
+            continue
         v = py[key]["median_ns"]
         floor = "-"
-        if call_floor and law_floor:
-            f = call_floor + law_floor
+        if floor_key in py and law_floor:
+            f = py[floor_key]["median_ns"] + law_floor
             floor = f"{f:.0f} ns = binding + law floor ({v / f:.2f}x)"
         rows.append((label, f"{v:.0f} ns (min {py[key]['min_ns']:.0f})", floor, f"<= {TARGET_PY_STEP_NS:.0f} ns",
                      _met(v <= TARGET_PY_STEP_NS)))

@@ -498,6 +498,7 @@ PYBIND11_MODULE(_core, m) {
   m.def("validate_config", &validate_config, py::arg("config"), "Validates a config; names the first bad field.");
 
   py::class_<Command>(m, "Command", "The command of one guidance step.")
+      .def(py::init<>(), "A zero command with stage 0 (no step has written it): a buffer for Guidance.step's out.")
       .def_readonly("v_p_dot", &Command::v_p_dot, "commanded speed rate, m/s^2")
       .def_readonly("alpha_p_dot", &Command::alpha_p_dot, "commanded heading rate, rad/s")
       .def_readonly("gamma_dot", &Command::gamma_dot, "commanded flight-path-angle rate, rad/s")
@@ -549,9 +550,24 @@ PYBIND11_MODULE(_core, m) {
             return out;
           },
           py::arg("state"), "One step; errors are values: see Command.status (the command is then zero).")
+      // The caller's Command is written and returned (pybind11 finds its existing Python object): no new object.
+      .def(
+          "step",
+          [](Guidance& g, const EngagementState& s, Command& out) -> Command& {
+            g.step(s, out);
+            return out;
+          },
+          py::arg("state"), py::arg("out"), py::return_value_policy::reference,
+          "The same step written into out (a Command), which is returned: no new object per step, for a loop at a "
+          "high rate.")
       .def(
           "_call_floor", [](Guidance&, const EngagementState&) { return Command{}; }, py::arg("state"),
-          "step's call with its argument and result and no step: the binding's own cost (benchmarks/bench_python.py).")
+          "step(state)'s call with its argument and result and no step: the binding's own cost "
+          "(benchmarks/bench_python.py).")
+      .def(
+          "_call_floor", [](Guidance&, const EngagementState&, Command& out) -> Command& { return out; },
+          py::arg("state"), py::arg("out"), py::return_value_policy::reference,
+          "step(state, out)'s call with its arguments and result and no step.")
       .def("reset", &Guidance::reset, "Start a new engagement.")
       .def(
           "set_xi",

@@ -995,6 +995,10 @@ class Command:
     """
     The command of one guidance step.
     """
+    def __init__(self) -> None:
+        """
+        A zero command with stage 0 (no step has written it): a buffer for Guidance.step's out.
+        """
     def __repr__(self) -> str:
         ...
     @property
@@ -1104,9 +1108,15 @@ class Guidance:
         """
     def __repr__(self) -> str:
         ...
+    @typing.overload
     def _call_floor(self, state: EngagementState) -> Command:
         """
-        step's call with its argument and result and no step: the binding's own cost (benchmarks/bench_python.py).
+        step(state)'s call with its argument and result and no step: the binding's own cost (benchmarks/bench_python.py).
+        """
+    @typing.overload
+    def _call_floor(self, state: EngagementState, out: Command) -> Command:
+        """
+        step(state, out)'s call with its arguments and result and no step.
         """
     def reset(self) -> None:
         """
@@ -1116,9 +1126,15 @@ class Guidance:
         """
         Sets the phase-1 LOS azimuth xi, rad, for the steps that follow (e.g. alpha_t + zeta_des). Raises ValueError on a non-finite value.
         """
+    @typing.overload
     def step(self, state: EngagementState) -> Command:
         """
         One step; errors are values: see Command.status (the command is then zero).
+        """
+    @typing.overload
+    def step(self, state: EngagementState, out: Command) -> Command:
+        """
+        The same step written into out (a Command), which is returned: no new object per step, for a loop at a high rate.
         """
     @property
     def config(self) -> GuidanceConfig:

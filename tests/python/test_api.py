@@ -84,6 +84,33 @@ def test_errors_are_values_from_step() -> None:
         assert lg.result_message(cmd.status)
 
 
+def _command_fields(cmd: lg.Command) -> tuple:
+    k = cmd.kinematics
+    return (cmd.v_p_dot, cmd.alpha_p_dot, cmd.gamma_dot, *cmd.u_raw, *cmd.sliding, k.r_xy_dot, k.r_z_dot, k.psi_dot,
+            k.theta, k.r, cmd.phase, cmd.stage, repr(cmd.gains), cmd.status, cmd.flags)
+
+
+def test_step_into_out_writes_every_field_and_returns_it() -> None:
+    """step(state, out) is step(state) written into the caller's Command: the same object back, every field
+    overwritten (an error after a good step leaves nothing of the good command), no aliasing between calls."""
+    by_value, into = lg.Guidance(), lg.Guidance()
+    out = lg.Command()
+    assert (out.stage, out.v_p_dot, out.status) == (0, 0.0, lg.Result.Ok)  # a fresh buffer: stage 0, no step yet
+    states = [PAPER_START, dict(PAPER_START, r_xy=60.0), dict(PAPER_START, v_p=math.nan),
+              dict(PAPER_START, r_xy=8.0, r_z=-8.0), dict(PAPER_START, gamma=math.pi / 2)]
+    for fields in states:
+        state = lg.EngagementState(**fields)
+        want = by_value.step(state)
+        got = into.step(state, out)
+        assert got is out
+        assert _command_fields(out) == _command_fields(want), fields
+    assert into.step(lg.EngagementState(**PAPER_START), out=out) is out
+    with pytest.raises(TypeError):
+        into.step(lg.EngagementState(**PAPER_START), 3.0)
+    with pytest.raises(TypeError):
+        into.step(lg.EngagementState(**PAPER_START), None)
+
+
 def test_result_codes_are_stable() -> None:
     assert {r.name: int(r) for r in lg.Result.__members__.values()} == {
         "Ok": 0, "ErrorNonFiniteInput": -1, "ErrorInvalidState": -2, "ErrorRangeTooSmall": -3,
