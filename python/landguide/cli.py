@@ -134,7 +134,8 @@ def _fly_args(p: argparse.ArgumentParser, demo: bool = False) -> None:
         group.add_argument("--engage", action="store_true", help="engage a vehicle already flying in GUIDED")
         p.add_argument("--target", default="mavlink",
                        help="the ground vehicle: mavlink (a MAVLink system on this link, default), mavlink:URL (on a "
-                            "second link), scenario:NAME (simulated in-process), udp:[HOST:]PORT (JSON datagrams)")
+                            "second link), scenario:NAME (simulated in-process), udp:[HOST:]PORT[@SENDER] (JSON "
+                            "datagrams, on 127.0.0.1 unless HOST is given, from SENDER or the first good sender)")
         p.add_argument("--target-sysid", type=int, default=17, help="its MAVLink system (default 17, SITL's ship)")
         p.add_argument("--target-offset", default="20,0", metavar="N,E",
                        help="scenario target: its start from the local origin, m (default 20,0)")

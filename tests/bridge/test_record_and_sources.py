@@ -54,13 +54,21 @@ def test_lands_on_an_in_process_scenario_vehicle(fly) -> None:  # type: ignore[n
     assert flight.summary["relative_speed_mps"] < 0.5
 
 
-def test_lands_on_a_udp_json_feed(fly) -> None:  # type: ignore[no-untyped-def]
+def test_lands_on_a_udp_json_feed_through_hostile_datagrams(fly) -> None:  # type: ignore[no-untyped-def]
+    """The ship's truth as a rover's computer would send it, and among its fixes (issue 11, rows 1 and 11) a fix
+    300 m away, one at 1e308 m, integers too long for a float or for Python, JSON nested too deep, and a second
+    sender's fixes 15 m off: the landing goes on; each is rejected, counted and the second sender named."""
     source = UdpJsonTarget("127.0.0.1", 0)
     stop = threading.Event()
     holder: dict = {}
+    hostile = [b'{"north_m": 1' + b"0" * 400 + b', "east_m": 0}', b'{"north_m": 1' + b"0" * 5000 + b', "east_m": 0}',
+               b"[" * 30000, b"\xff\xfe junk"]
 
-    def feed() -> None:  # the ship's truth from firmware_sim, at 5 Hz simulated, as a rover's computer would send
-        with socket.socket(socket.AF_INET, socket.SOCK_DGRAM) as out:
+    def feed() -> None:  # the ship's truth from firmware_sim, at 5 Hz simulated
+        with socket.socket(socket.AF_INET, socket.SOCK_DGRAM) as out, \
+                socket.socket(socket.AF_INET, socket.SOCK_DGRAM) as spoof:
+            spoof.bind(("127.0.0.2", 0))
+            k = 0
             while not stop.is_set():
                 sim_ = holder.get("sim")
                 if sim_ is not None:
@@ -70,9 +78,17 @@ def test_lands_on_a_udp_json_feed(fly) -> None:  # type: ignore[no-untyped-def]
                         return
                     n, e, _ = st["ship_pos_ned"]
                     vn, ve, _ = st["ship_vel_ned"]
-                    out.sendto(json.dumps({"north_m": n, "east_m": e, "vel_north_mps": vn, "vel_east_mps": ve,
-                                           "heading_rad": st["ship_heading_rad"]}).encode(),
-                               ("127.0.0.1", source.port))
+                    fix = {"north_m": n, "east_m": e, "vel_north_mps": vn, "vel_east_mps": ve,
+                           "heading_rad": st["ship_heading_rad"]}
+                    k += 1
+                    if k > 25 and k % 25 == 0:  # every 5 s once the feed is the sender: one bad fix or datagram
+                        bad = [dict(fix, north_m=n + 300.0), dict(fix, north_m=1e308)][(k // 25) % 2]
+                        out.sendto(json.dumps(bad).encode(), ("127.0.0.1", source.port))
+                        out.sendto(hostile[(k // 25) % len(hostile)], ("127.0.0.1", source.port))
+                    elif k > 25 and k % 7 == 0:
+                        spoof.sendto(json.dumps(dict(fix, north_m=n + 15.0)).encode(), ("127.0.0.1", source.port))
+                    else:
+                        out.sendto(json.dumps(fix).encode(), ("127.0.0.1", source.port))
                 time.sleep(0.2 / 3.0)
 
     # firmware_sim's local frame is home-centred like the feed; the bridge listens for no MAVLink ship (sysid 250).
@@ -84,7 +100,13 @@ def test_lands_on_a_udp_json_feed(fly) -> None:  # type: ignore[no-untyped-def]
         stop.set()
         thread.join(timeout=2)
     assert flight.result.landed, flight.result.reason
-    assert flight.summary["target_source"].startswith("udp json")
+    s = flight.summary
+    assert s["target_source"].startswith("udp json")
+    assert s["target_gated"] >= 2, s  # the 300 m and 1e308 m fixes, not flown
+    assert s["target_estimator_resets"] == 0, s
+    assert s["target_foreign_senders"] == ["127.0.0.2"], s
+    assert s["target_rejected"] >= s["target_gated"] + 4, s
+    assert s["relative_speed_mps"] < 0.5, s
 
 
 def test_udp_json_fixes_name_the_bad_field() -> None:
@@ -98,14 +120,73 @@ def test_udp_json_fixes_name_the_bad_field() -> None:
                             (b'{"north_m": 1}', "east_m"), (b'{"north_m": "x", "east_m": 0}', "north_m"),
                             (b'{"north_m": NaN, "east_m": 0}', "north_m"),
                             (b'{"north_m": 0, "east_m": 0, "vel_north_mps": 1}', "vel_east_mps"),
-                            (b'{"lat_deg": 95, "lon_deg": 0}', "lat_deg"), (b'{"speed": 3}', "north_m/east_m"),
+                            (b'{"lat_deg": 95, "lon_deg": 0}', "lat_deg"), (b'{"speed": 3}', "speed"), (b"{}", "north_m/east_m"),
                             (b'{"north_m": 0, "east_m": 0, "age_s": -1}', "age_s")]:
             assert source.parse(data, 0.0, frame) is None
             assert field in source.last_error, (data, source.last_error)
         assert source.parse(b'{"lat_deg": -35, "lon_deg": 149}', 0.0, None) is None  # no frame yet
-        assert source.rejected == 10
+        assert source.rejected == 11
     finally:
         source.close()
+
+
+def test_udp_json_hostile_datagrams_are_rejected_and_counted() -> None:
+    """Issue 11, row 1: a datagram Python's json cannot hold as numbers (a 400-digit integer overflows a float, a
+    5,000-digit one passes the interpreter's digit limit, 30,000 nested arrays its recursion limit) is one rejected
+    datagram, not an exception out of the flight's loop; a key that is not a field is named."""
+    source = UdpJsonTarget("127.0.0.1", 0)
+    try:
+        hostile = [(b'{"north_m": 1' + b"0" * 400 + b', "east_m": 0}', "north_m"),
+                   (b'{"north_m": 1' + b"0" * 5000 + b', "east_m": 0}', "not JSON"),
+                   (b'{"north_m": ' + b"[" * 30000 + b"]" * 30000 + b', "east_m": 0}', "not JSON"),
+                   (b"[" * 30000, "not JSON"),
+                   (b'{"north_m": 1e400, "east_m": 0}', "north_m"),
+                   (b'{"north_m": -' + b"-" * 100000 + b'1, "east_m": 0}', "not JSON"),
+                   (bytes(range(256)) * 4, "not JSON"),
+                   (b'{"north_m": 1, "east_m": 2, "nort_m": 3}', "nort_m"),
+                   (b'{"north_m": 1, "east_m": 2, "heading_rad": {"a": 1}}', "heading_rad")]
+        for data, field in hostile:
+            assert source.parse(data, 0.0, None) is None
+            assert field in source.last_error, (data[:40], source.last_error)
+        assert source.rejected == len(hostile)
+        assert source.parse(b'{"north_m": 1e308, "east_m": 0}', 0.0, None) is not None  # finite: the estimator's gate
+    finally:
+        source.close()
+
+
+def test_udp_json_listens_on_localhost_and_takes_one_sender() -> None:
+    """Issue 11, row 11: the feed binds 127.0.0.1 unless told otherwise, and feeds the estimator from one sender
+    only (the one given, else the first whose fix parses): a second stream's datagrams are rejected and counted."""
+    good = json.dumps({"north_m": 1.0, "east_m": 2.0}).encode()
+    source = target_source("udp:0")
+    assert isinstance(source, UdpJsonTarget)
+    try:
+        assert source.sock.getsockname()[0] == "127.0.0.1"
+        with socket.socket(socket.AF_INET, socket.SOCK_DGRAM) as first, \
+                socket.socket(socket.AF_INET, socket.SOCK_DGRAM) as second:
+            first.bind(("127.0.0.1", 0))
+            second.bind(("127.0.0.2", 0))  # another address on the loopback (Linux routes all of 127/8 there)
+            first.sendto(b"junk", ("127.0.0.1", source.port))  # a bad datagram does not make its sender the one
+            second.sendto(good, ("127.0.0.1", source.port))
+            first.sendto(good, ("127.0.0.1", source.port))
+            second.sendto(good, ("127.0.0.1", source.port))
+            time.sleep(0.05)
+            fixes = source.poll(0.0, None)
+        assert len(fixes) == 2 and source.sender == "127.0.0.2"
+        assert source.foreign == 1 and source.foreign_senders == {"127.0.0.1"}
+        assert "not the sender 127.0.0.2" in source.last_error
+    finally:
+        source.close()
+    pinned = target_source("udp:127.0.0.1:0@10.0.0.9")
+    try:
+        assert isinstance(pinned, UdpJsonTarget) and pinned.sender == "10.0.0.9"
+        assert pinned.accept(good, "127.0.0.1", 0.0, None) is None and pinned.foreign == 1
+        assert pinned.accept(good, "10.0.0.9", 0.0, None) is not None
+    finally:
+        pinned.close()
+    for bad in ("udp:0@", "udp:0@not-an-address", "udp:99999", "udp:203.0.113.1:0"):
+        with pytest.raises(ValueError, match="--target udp"):
+            target_source(bad).close()
 
 
 def test_scenario_target_follows_the_core_motion_model() -> None:

@@ -46,6 +46,7 @@ def fly(estimator, samples, truth: np.ndarray, latency_s: float, warmup_s: float
         if t < warmup_s or i == 0:
             continue
         est = estimator.at(t)
+        assert getattr(estimator, "gated", 0) == 0, "a fix of the true motion failed the innovation gate"
         errors["alpha_t_dot"].append(est.alpha_t_dot - alpha_dot)
         errors["alpha_t_ddot"].append(est.alpha_t_ddot - alpha_ddot)
         errors["position"].append(math.hypot(est.north_m - n, est.east_m - e))
@@ -117,3 +118,35 @@ def test_bad_measurements_are_rejected_without_corrupting_the_state() -> None:
         TargetEstimator().at(0.0)
     with pytest.raises(ValueError, match="latency_s"):
         TargetEstimator(latency_s=-1.0)
+
+
+def test_innovation_gate_rejects_a_jump_and_restarts_after_a_lasting_one() -> None:
+    """Issue 11, row 11: one fix 300 m away, one at 1e308 m, one whose velocity is 1e308 m/s and one GPS-glitch jump
+    of 30 m are rejected and counted, and the estimate goes on as if they had not come; a jump that lasts
+    (reset_after_s of gated fixes) restarts the filter at the vehicle's new place instead of leaving it blind."""
+    straight = lg.TargetMotion(kind=lg.MotionKind.Straight, speed_mps=3.0, heading_rad=0.4)
+    samples, truth = telemetry(straight, 30.0, 5.0, np.random.default_rng(4), 0.05, 0.02, math.radians(0.5))
+    est = TargetEstimator()
+    clean = TargetEstimator()
+    bad = {40: (300.0, 0.0, None), 45: (1e308, 0.0, None), 50: (0.0, 0.0, (1e308, 0.0)), 55: (30.0, 0.0, None)}
+    for k, (t, n, e, vn, ve, hd) in enumerate(samples[:100]):
+        clean.update(t, n, e, (vn, ve), hd)
+        if k in bad:
+            dn, de, vel = bad[k]
+            assert not est.update(t, n + dn, e + de, vel or (vn, ve), hd), k
+        else:
+            assert est.update(t, n, e, (vn, ve), hd), k
+    assert est.gated == 4 and est.rejected == 4 and est.resets == 0
+    got, want = est.at(20.0), clean.at(20.0)
+    assert math.hypot(got.north_m - want.north_m, got.east_m - want.east_m) < 0.05
+    assert abs(got.v_t - want.v_t) < 0.02
+    # The vehicle (or the feed's frame) moves 50 m for good: 2 s of gated fixes, then a restart there.
+    moved = [(t, n + 50.0, e, vn, ve, hd) for t, n, e, vn, ve, hd in samples[100:]]
+    accepted = [est.update(t, n, e, (vn, ve), hd) for t, n, e, vn, ve, hd in moved]
+    assert est.resets == 1 and accepted.index(True) == 10  # 2 s at 5 Hz
+    assert all(accepted[10:])
+    t_end, n_end, e_end = truth[-1][:3]
+    final = est.at(t_end)
+    assert math.hypot(final.north_m - n_end - 50.0, final.east_m - e_end) < 0.1  # 50 m on from the truth
+    with pytest.raises(ValueError, match="gate_pos_m"):
+        TargetEstimator(gate_pos_m=-1.0)

@@ -71,21 +71,41 @@ def _jacobian(x: np.ndarray) -> np.ndarray:
     return j
 
 
+# Innovation gate: chi-square quantiles at a false-rejection probability of 1e-6 (2 degrees of freedom: -2 ln p; one:
+# the square of the normal quantile), for the position pair, the velocity pair and the heading.
+GATE_CHI2 = {2: -2.0 * math.log(1e-6), 1: 4.8916 ** 2}
+
+
 class TargetEstimator:
     """An EKF of the constant-turn-jerk model above.
 
     latency_s: how late measurements arrive (their age at reception); accel_noise, turn_snap_noise: the white
     noises' spectral densities (m/s^3, rad/s^4), the model's only tuning; pos_sigma_m, vel_sigma_mps,
     heading_sigma_rad: the measurements' 1-sigma noise.
+
+    A fix whose innovation fails the gate is rejected (``gated`` counts them): its position, its velocity or its
+    heading both beyond the chi-square quantile of 1e-6 (``GATE_CHI2``) and beyond a floor (gate_pos_m, gate_vel_mps,
+    gate_heading_rad: what no manoeuvre between two fixes explains). A glitch is not flown. When the fixes stay
+    gated for reset_after_s, the vehicle is elsewhere than the filter thinks (or the feed moved it for good): the
+    filter starts again from the newest fix (``resets`` counts it) rather than stay blind.
     """
 
     def __init__(self, *, latency_s: float = 0.0, accel_noise: float = 0.5, turn_snap_noise: float = 1.0,
-                 pos_sigma_m: float = 0.1, vel_sigma_mps: float = 0.1, heading_sigma_rad: float = 0.02) -> None:
+                 pos_sigma_m: float = 0.1, vel_sigma_mps: float = 0.1, heading_sigma_rad: float = 0.02,
+                 gate_pos_m: float = 3.0, gate_vel_mps: float = 3.0, gate_heading_rad: float = 0.8,
+                 reset_after_s: float = 2.0) -> None:
         for name, value in (("latency_s", latency_s), ("accel_noise", accel_noise),
                             ("turn_snap_noise", turn_snap_noise), ("pos_sigma_m", pos_sigma_m),
-                            ("vel_sigma_mps", vel_sigma_mps), ("heading_sigma_rad", heading_sigma_rad)):
+                            ("vel_sigma_mps", vel_sigma_mps), ("heading_sigma_rad", heading_sigma_rad),
+                            ("gate_pos_m", gate_pos_m), ("gate_vel_mps", gate_vel_mps),
+                            ("gate_heading_rad", gate_heading_rad), ("reset_after_s", reset_after_s)):
             if not (math.isfinite(value) and value >= 0.0):
                 raise ValueError(f"{name} must be finite and >= 0, got {value}")
+        self.gate_floor = (gate_pos_m, gate_vel_mps, gate_heading_rad)
+        self.reset_after_s = reset_after_s
+        self.gated = 0  # fixes rejected by the innovation gate
+        self.resets = 0  # restarts after reset_after_s of gated fixes
+        self.gated_since_s: float | None = None  # when the current run of gated fixes began (taken time)
         self.latency_s = latency_s
         self.q = np.array([accel_noise, turn_snap_noise]) ** 2
         self.sigma = (max(pos_sigma_m, 1e-3), max(vel_sigma_mps, 1e-3), max(heading_sigma_rad, 1e-4))
@@ -124,6 +144,16 @@ class TargetEstimator:
         if not math.isfinite(taken) or taken < self.t_s:
             self.rejected += 1
             return False
+        if self.x is not None and self._gated(taken, north_m, east_m, vel_ne_mps, heading_rad):
+            if self.gated_since_s is None:
+                self.gated_since_s = taken
+            if taken - self.gated_since_s < self.reset_after_s:
+                self.gated += 1
+                self.rejected += 1
+                return False
+            self.resets += 1  # gated for reset_after_s: start again from this fix
+            self.x = None
+        self.gated_since_s = None
         if self.x is None:
             speed, heading = 0.0, heading_rad if heading_rad is not None else 0.0
             if vel_ne_mps is not None:
@@ -163,6 +193,36 @@ class TargetEstimator:
         self.x[3] = math.remainder(self.x[3], 2 * math.pi)  # v may go negative: a vehicle backing up
         self.last_measurement_s = taken
         return True
+
+    def _gated(self, taken: float, north_m: float, east_m: float, vel_ne_mps: tuple[float, float] | None,
+               heading_rad: float | None) -> bool:
+        """Whether the fix fails the innovation gate against the state predicted to its time (nothing is changed)."""
+        assert self.x is not None
+        dt = max(taken - self.t_s, 0.0)
+        x = _propagate(self.x, dt)
+        f = np.eye(N_STATE) + _jacobian(self.x) * dt
+        p = f @ self.p @ f.T
+        for index, density in ((5, self.q[0]), (7, self.q[1])):
+            p[index, index] += density * dt
+        v, a = x[2], x[3]
+        blocks = [(np.array([north_m - x[0], east_m - x[1]]), np.eye(2, N_STATE), self.sigma[0], self.gate_floor[0])]
+        if vel_ne_mps is not None:
+            h = np.zeros((2, N_STATE))
+            h[0, 2], h[0, 3] = math.cos(a), -v * math.sin(a)
+            h[1, 2], h[1, 3] = math.sin(a), v * math.cos(a)
+            blocks.append((np.array([vel_ne_mps[0] - v * math.cos(a), vel_ne_mps[1] - v * math.sin(a)]), h,
+                           self.sigma[1], self.gate_floor[1]))
+        if heading_rad is not None:
+            h = np.zeros((1, N_STATE))
+            h[0, 3] = 1.0
+            blocks.append((np.array([math.remainder(heading_rad - a, 2 * math.pi)]), h, self.sigma[2],
+                           self.gate_floor[2]))
+        for residual, h, sigma, floor in blocks:
+            s = h @ p @ h.T + sigma ** 2 * np.eye(len(residual))
+            nis = float(residual @ np.linalg.solve(s, residual))
+            if nis > GATE_CHI2[len(residual)] and float(np.max(np.abs(residual))) > floor:
+                return True
+        return False
 
     def at(self, t_s: float) -> TargetEstimate:
         """The state predicted to t_s (the moment the guidance runs). Raises RuntimeError before any measurement."""

@@ -346,6 +346,8 @@ class Bridge:
         self.go_arounds = 0
         self.reseeds = 0
         self.not_sent = 0
+        self.foreign_reported = 0  # foreign senders on the target's feed, noted so far
+        self.resets_reported = 0  # target estimator restarts, noted so far
         self.reach_xy_mps2 = self.reach_z_mps2 = math.inf  # read_reach() settles them at setup
         self.last_status_wall = -math.inf
         self.fence_centre = np.zeros(2)
@@ -373,6 +375,15 @@ class Bridge:
         for fix in self.target.poll(now, self.frame):
             self.estimator.update(fix.time_s, fix.north_m, fix.east_m, fix.vel_ne_mps, fix.heading_rad,
                                   fix.age_s)
+        if self.estimator.resets > self.resets_reported:  # the fixes stayed gated: the estimate starts again
+            self.note(f"target estimator restarted: its fixes failed the innovation gate for "
+                      f"{self.estimator.reset_after_s:.1f} s (the vehicle, or its feed, moved)")
+            self.resets_reported = self.estimator.resets
+        foreign = getattr(self.target, "foreign_senders", ())
+        if len(foreign) > self.foreign_reported:  # a second stream on the target's feed: recorded and said once each
+            self.note(f"target datagrams from {', '.join(sorted(foreign))} rejected: not the sender of "
+                      f"{self.target.name} (a second stream?)")
+            self.foreign_reported = len(foreign)
 
     def handle(self, msg: Any, now: float) -> None:
         kind = msg.get_type()
@@ -1272,6 +1283,9 @@ class Bridge:
                **(summary or {}), "steps": len(self.record.rows), "go_arounds": self.go_arounds,
                "reseeds": self.reseeds, "setpoints_not_sent": self.not_sent,
                "target_source": self.target.name, "target_rejected": self.target.rejected + self.estimator.rejected,
+               "target_last_error": self.target.last_error, "target_gated": self.estimator.gated,
+               "target_estimator_resets": self.estimator.resets,
+               "target_foreign_senders": sorted(getattr(self.target, "foreign_senders", ())),
                "autopilot_texts": self.texts[-20:]}
         return FlightResult(landed=landed, reason=reason, time_s=elapsed, summary=out)
 

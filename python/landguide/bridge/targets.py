@@ -319,26 +319,52 @@ class ScenarioTarget(TargetSource):
         return fixes
 
 
-class UdpJsonTarget(TargetSource):
-    """JSON fixes over UDP, one object per datagram (see the module's text for the fields)."""
+UDP_FIELDS = frozenset(("north_m", "east_m", "lat_deg", "lon_deg", "vel_north_mps", "vel_east_mps", "heading_rad",
+                        "age_s"))
 
-    def __init__(self, host: str = "0.0.0.0", port: int = 14600) -> None:
+
+class UdpJsonTarget(TargetSource):
+    """JSON fixes over UDP, one object per datagram (see the module's text for the fields).
+
+    Listens on 127.0.0.1 unless given another host (0.0.0.0 for every interface). Only one sender feeds the
+    estimator: ``sender`` (an IP address) when given, else the first whose datagram parsed; datagrams from any other
+    address are rejected and counted (``foreign``), so a second stream cannot interleave its fixes with the first.
+    A datagram with a key that is not a field is rejected with the key named (a misspelt field is not ignored)."""
+
+    def __init__(self, host: str = "127.0.0.1", port: int = 14600, sender: str | None = None) -> None:
         super().__init__()
+        if sender is not None:
+            try:
+                socket.inet_aton(sender)
+            except OSError:
+                raise ValueError(f"--target udp: sender must be an IPv4 address, got {sender!r}") from None
         self.sock = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
-        self.sock.bind((host, port))
+        try:
+            self.sock.bind((host, port))
+        except (OSError, OverflowError) as err:
+            self.sock.close()
+            raise ValueError(f"--target udp: cannot listen on {host}:{port}: {err}") from None
         self.sock.setblocking(False)
         self.port = int(self.sock.getsockname()[1])
-        self.name = f"udp json {host}:{self.port}"
+        self.sender = sender
+        self.locked = sender is not None
+        self.foreign = 0  # datagrams from an address other than the sender's
+        self.foreign_senders: set[str] = set()
+        self.name = f"udp json {host}:{self.port}" + (f" from {sender}" if sender else "")
 
     def parse(self, data: bytes, now_s: float, frame: LocalFrame | None) -> TargetFix | None:
         """One datagram to a fix, or None with last_error naming the field."""
         try:
             obj = json.loads(data)
-        except (UnicodeDecodeError, json.JSONDecodeError) as err:
-            self._reject(f"not JSON: {err}")
+        except (ValueError, RecursionError) as err:  # bad UTF-8 or JSON, an integer past Python's digit limit, nesting
+            self._reject(f"not JSON: {type(err).__name__}: {str(err)[:80]}")
             return None
         if not isinstance(obj, dict):
             self._reject("not a JSON object")
+            return None
+        unknown = sorted(str(k)[:40] for k in obj if k not in UDP_FIELDS)
+        if unknown:
+            self._reject(f"unknown field(s) {unknown}")
             return None
 
         def number(key: str, required: bool) -> float | None:
@@ -347,9 +373,15 @@ class UdpJsonTarget(TargetSource):
                     raise KeyError(key)
                 return None
             value = obj[key]
-            if isinstance(value, bool) or not isinstance(value, (int, float)) or not math.isfinite(value):
+            if isinstance(value, bool) or not isinstance(value, (int, float)):
+                raise ValueError(f"{key} must be a finite number, got {str(value)[:40]!r}")
+            try:
+                number = float(value)  # an integer of 400 digits overflows here
+            except OverflowError:
+                raise ValueError(f"{key} must be a finite number, got an integer of {len(str(value))} digits") from None
+            if not math.isfinite(number):
                 raise ValueError(f"{key} must be a finite number, got {value!r}")
-            return float(value)
+            return number
 
         try:
             if "north_m" in obj or "east_m" in obj:
@@ -381,14 +413,30 @@ class UdpJsonTarget(TargetSource):
         assert n is not None and e is not None
         return TargetFix(now_s, n, e, None if vn is None or ve is None else (vn, ve), heading, age)
 
+    def accept(self, data: bytes, address: str, now_s: float, frame: LocalFrame | None) -> TargetFix | None:
+        """A datagram from address: parsed if it is the sender's (the first sender whose datagram parses is taken as
+        the sender when none was given), else rejected as foreign."""
+        if self.locked and address != self.sender:
+            self.foreign += 1
+            self.foreign_senders.add(address)
+            self._reject(f"a datagram from {address}, not the sender {self.sender} (a second stream?)")
+            return None
+        fix = self.parse(data, now_s, frame)
+        if fix is not None and not self.locked:
+            self.sender, self.locked = address, True
+        return fix
+
     def poll(self, now_s: float, frame: LocalFrame | None) -> list[TargetFix]:
         fixes: list[TargetFix] = []
         while True:
             try:
-                data = self.sock.recv(65536)
+                data, (address, _port) = self.sock.recvfrom(65536)
             except BlockingIOError:
                 return fixes
-            fix = self.parse(data, now_s, frame)
+            except OSError as err:  # e.g. ICMP port unreachable reported on the socket: not a datagram
+                self._reject(f"receive failed: {err}")
+                return fixes
+            fix = self.accept(data, address, now_s, frame)
             if fix is not None:
                 fixes.append(fix)
 
@@ -399,18 +447,21 @@ class UdpJsonTarget(TargetSource):
 def target_source(spec: str, *, sysid: int = 17, offset_ne_m: tuple[float, float] = (20.0, 0.0),
                   rate_hz: float = 10.0) -> TargetSource:
     """From the CLI's --target: 'mavlink' (on the autopilot's link), 'mavlink:URL' (a second link),
-    'scenario:NAME' (built-in name or TOML file), 'udp:[HOST:]PORT'."""
+    'scenario:NAME' (built-in name or TOML file), 'udp:[HOST:]PORT[@SENDER]' (HOST 127.0.0.1 unless given; SENDER the
+    one address accepted, else the first that sends a good fix)."""
     kind, _, rest = spec.partition(":")
     if kind == "mavlink":
         return MavlinkTarget(sysid, rest or None, rate_hz=rate_hz)
     if kind == "scenario" and rest:
         return ScenarioTarget.from_scenario(rest, offset_ne_m, rate_hz)
     if kind == "udp" and rest:
-        host, _, port = rest.rpartition(":")
-        if not port.isdigit():
-            raise ValueError(f"--target udp: expected udp:[HOST:]PORT, got {spec!r}")
-        return UdpJsonTarget(host or "0.0.0.0", int(port))
-    raise ValueError(f"--target: expected mavlink, mavlink:URL, scenario:NAME or udp:[HOST:]PORT, got {spec!r}")
+        address, at, sender = rest.partition("@")
+        host, _, port = address.rpartition(":")
+        if not port.isdigit() or not 0 <= int(port) <= 65535 or (at and not sender):
+            raise ValueError(f"--target udp: expected udp:[HOST:]PORT[@SENDER], got {spec!r}")
+        return UdpJsonTarget(host or "127.0.0.1", int(port), sender or None)
+    raise ValueError(f"--target: expected mavlink, mavlink:URL, scenario:NAME or udp:[HOST:]PORT[@SENDER], "
+                     f"got {spec!r}")
 
 
 def deck_velocity_ned(v_t: float, alpha_t: float) -> np.ndarray:
