@@ -218,9 +218,12 @@ class TargetEstimator:
             blocks.append((np.array([math.remainder(heading_rad - a, 2 * math.pi)]), h, self.sigma[2],
                            self.gate_floor[2]))
         for residual, h, sigma, floor in blocks:
+            if not float(np.max(np.abs(residual))) > floor:
+                continue
             s = h @ p @ h.T + sigma ** 2 * np.eye(len(residual))
-            nis = float(residual @ np.linalg.solve(s, residual))
-            if nis > GATE_CHI2[len(residual)] and float(np.max(np.abs(residual))) > floor:
+            with np.errstate(all="ignore"):  # a residual of 1e308 overflows: an inf (or nan) NIS is gated too
+                nis = float(residual @ np.linalg.solve(s, residual))
+            if not nis <= GATE_CHI2[len(residual)]:
                 return True
         return False
 
