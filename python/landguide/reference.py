@@ -226,17 +226,20 @@ def odd_power(s, n, m):
     return _f64(_odd_power(xp, _to(xp, s), _to(xp, n), _to(xp, m)))
 
 
-def _kinematics(xp, st) -> dict:
-    r_xy, r_z, psi = st["r_xy"], st["r_z"], st["psi"]
-    v_p, alpha_p, gamma = st["v_p"], st["alpha_p"], st["gamma"]
-    v_t, alpha_t = st["v_t"], st["alpha_t"]
+def _trig(xp, st) -> tuple:
+    """cos and sin of gamma, of alpha_p - psi (the UAV's heading from the LOS) and of alpha_t - psi (the vehicle's)."""
+    gamma, ap, at = st["gamma"], st["alpha_p"] - st["psi"], st["alpha_t"] - st["psi"]
+    return xp.cos(gamma), xp.sin(gamma), xp.cos(ap), xp.sin(ap), xp.cos(at), xp.sin(at)
+
+
+def _kinematics(xp, st, trig) -> dict:
+    cg, sg, cp, sp, ct, stt = trig
+    r_xy, r_z, v_p, v_t = st["r_xy"], st["r_z"], st["v_p"], st["v_t"]
     return {
-        # Eq. (Rxydot)
-        "r_xy_dot": v_t * xp.cos(alpha_t - psi) - v_p * xp.cos(gamma) * xp.cos(alpha_p - psi),
-        # Eq. (Rzdot)
-        "r_z_dot": -v_p * xp.sin(gamma),
-        # Eq. (psidot)
-        "psi_dot": (v_t * xp.sin(alpha_t - psi) - v_p * xp.cos(gamma) * xp.sin(alpha_p - psi)) / r_xy,
+        "r_xy_dot": v_t * ct - v_p * cg * cp,  # Eq. (Rxydot): V_t cos(alpha_t - psi) - V_p cos(gamma) cos(alpha_p - psi)
+        "r_z_dot": -v_p * sg,  # Eq. (Rzdot): -V_p sin(gamma)
+        # Eq. (psidot): (V_t sin(alpha_t - psi) - V_p cos(gamma) sin(alpha_p - psi)) / R_xy
+        "psi_dot": (v_t * stt - v_p * cg * sp) / r_xy,
         "theta": xp.arctan2(-r_z, r_xy),  # theta = atan(-R_z / R_xy)
         "r": xp.hypot(r_xy, r_z),  # R = sqrt(R_xy^2 + R_z^2)
     }
@@ -268,7 +271,7 @@ def kinematics(state: Mapping) -> dict:
     xp = _namespace([state[f] for f in FIELDS if f in state])
     st = _state(state, needed, xp)
     shape = _batch_shape(xp, st.values())
-    return {k: _shaped(v, shape) for k, v in _kinematics(xp, st).items()}
+    return {k: _shaped(v, shape) for k, v in _kinematics(xp, st, _trig(xp, st)).items()}
 
 
 # ---------------------------------------------------------------------------------------------
@@ -308,24 +311,23 @@ def sliding_variables(state: Mapping, gains: Mapping, surface: str, theta_des, z
     st = _state(state, needed, xp)
     g = _gains(gains, names, xp)
     tan_td = xp.tan(_to(xp, theta_des))
-    return _vector(_sliding_parts(xp, st, _kinematics(xp, st), g, surface, tan_td, _to(xp, zeta_des), _to(xp, xi)))
+    kin = _kinematics(xp, st, _trig(xp, st))
+    return _vector(_sliding_parts(xp, st, kin, g, surface, tan_td, _to(xp, zeta_des), _to(xp, xi)))
 
 
 def _assemble(xp, st, g, surface, theta_des, zeta_des, xi, n, m):
     """Common work of matrices() and law(): kinematics, S, A, B (in the namespace's numbers)."""
-    kin = _kinematics(xp, st)
+    trig = _trig(xp, st)
+    kin = _kinematics(xp, st, trig)
     tan_td = xp.tan(theta_des)
     s1, s2, s3 = _sliding_parts(xp, st, kin, g, surface, tan_td, zeta_des, xi)
 
-    r_xy = st["r_xy"]
-    psi, v_p, alpha_p, gamma = st["psi"], st["v_p"], st["alpha_p"], st["gamma"]
-    v_t, alpha_t = st["v_t"], st["alpha_t"]
+    r_xy, v_p, v_t = st["r_xy"], st["v_p"], st["v_t"]
     v_t_dot, alpha_t_dot, alpha_t_ddot = st["v_t_dot"], st["alpha_t_dot"], st["alpha_t_ddot"]
     r_xy_dot, psi_dot = kin["r_xy_dot"], kin["psi_dot"]
 
-    cg, sg = xp.cos(gamma), xp.sin(gamma)
-    cp, sp = xp.cos(alpha_p - psi), xp.sin(alpha_p - psi)  # pursuer heading relative to LOS
-    ct, stt = xp.cos(alpha_t - psi), xp.sin(alpha_t - psi)  # target heading relative to LOS
+    # cos, sin of gamma; of alpha_p - psi (pursuer heading relative to LOS); of alpha_t - psi (target heading)
+    cg, sg, cp, sp, ct, stt = trig
 
     # Eq. (matrixformAp)
     ap1 = (-cp * cg, v_p * sp * cg, v_p * cp * sg)
@@ -556,7 +558,7 @@ def select_gains(state: Mapping, surface: str, theta_des, zeta_des, xi, n, m, c,
     k_a = c / xp.maximum(r_xy0, r_xy_floor)
     k_b = _to(xp, kb_over_ka) * k_a
     k_c = _to(xp, kc_over_ka) * k_a
-    kin = _kinematics(xp, st)
+    kin = _kinematics(xp, st, _trig(xp, st))
     s0 = _sliding_parts(xp, st, kin, {"k_a": k_a, "k_b": k_b, "k_c": k_c}, surface, xp.tan(_to(xp, theta_des)),
                         _to(xp, zeta_des), _to(xp, xi))
     t_r1 = r_xy0 / (xp.abs(kin["r_xy_dot"]) + k_a * r_xy0)  # Eq. (tR1)
