@@ -376,34 +376,26 @@ def _require(mapping: Mapping, keys, what: str) -> None:
         raise KeyError(f"{what} missing field(s) {missing}")
 
 
-_NAME_SETS = {names: frozenset(names) for names in (FIELDS, GAIN_FIELDS, LIMIT_FIELDS)}
-
-
-def _numbers(mapping: Mapping, names: tuple, what: str):
-    """(mapping, True) when the named values are all Python numbers (the law reads them in place); a dict of
-    floats and True when they are numpy scalars; (None, False) when any is an array."""
-    if not mapping.keys() >= _NAME_SETS[names]:
-        _require(mapping, names, what)
-    types = set(map(type, map(mapping.__getitem__, names)))
-    if types <= _PYTHON_NUMBERS:
-        return mapping, True
-    if types <= _SCALAR_TYPES:
-        return {k: float(mapping[k]) for k in names}, True
-    return None, False
-
-
 def _law_inputs(state, gains, surface, theta_des, zeta_des, xi, n, m, limits=None):
     """The namespace and the law's inputs in its numbers: state, gains, limits (N1, N2, N3, M1, M2 and
-    turn_around; empty without ``limits``) and (theta_des, zeta_des, xi, n, m)."""
+    turn_around; empty without ``limits``) and (theta_des, zeta_des, xi, n, m). Python numbers are read in place."""
     _check_surface(surface)
-    st, scalar_state = _numbers(state, FIELDS, "state is")
-    g, scalar_gains = _numbers(gains, GAIN_FIELDS, "gains are")
-    lim, scalar_limits = _numbers(limits, LIMIT_FIELDS, "limits are") if limits is not None else ({}, True)
     numbers = (theta_des, zeta_des, xi, n, m)
-    if scalar_state and scalar_gains and scalar_limits and set(map(type, numbers)) <= _PYTHON_NUMBERS:
-        return _ScalarMath, st, g, lim, numbers
-    if scalar_state and scalar_gains and scalar_limits and set(map(type, numbers)) <= _SCALAR_TYPES:
-        return _ScalarMath, st, g, lim, tuple(map(float, numbers))
+    limit_values = map(limits.__getitem__, LIMIT_FIELDS) if limits is not None else ()
+    try:
+        types = set(map(type, (*map(state.__getitem__, FIELDS), *map(gains.__getitem__, GAIN_FIELDS), *numbers,
+                               *limit_values)))
+    except KeyError:
+        _require(state, FIELDS, "state is")
+        _require(gains, GAIN_FIELDS, "gains are")
+        _require(limits or {}, LIMIT_FIELDS if limits is not None else (), "limits are")
+        raise
+    if types <= _PYTHON_NUMBERS:
+        return _ScalarMath, state, gains, limits if limits is not None else {}, numbers
+    if types <= _SCALAR_TYPES:  # numpy scalars: Python floats
+        lim = {} if limits is None else {k: float(limits[k]) for k in LIMIT_FIELDS}
+        return (_ScalarMath, {k: float(state[k]) for k in FIELDS}, {k: float(gains[k]) for k in GAIN_FIELDS}, lim,
+                tuple(map(float, numbers)))
     lim = {} if limits is None else {k: (bool(limits[k]) if k == "turn_around" else _f64(limits[k]))
                                      for k in LIMIT_FIELDS}
     return np, _state(state, FIELDS, np), _gains(gains, GAIN_FIELDS, np), lim, tuple(map(_f64, numbers))
