@@ -15,7 +15,8 @@ def first_command() -> float:
     guidance = lg.Guidance(config)
     state = lg.EngagementState(r_xy=20.0, r_z=-20.0, psi=0.0, v_p=5.0, alpha_p=math.pi, v_t=3.0)
     command: lg.Command = guidance.step(state)
-    if command.status != lg.Result.Ok:
+    reused: lg.Command = guidance.step(state, lg.Command())
+    if command.status != lg.Result.Ok or reused.status != lg.Result.Ok:
         raise RuntimeError(lg.result_message(command.status))
     setpoint = lg.integrate_rates(lg.VelocitySetpoint(v_p=5.0, alpha_p=math.pi), command.u, 1.0 / 60.0)
     velocity: np.ndarray = lg.velocity_ned(setpoint)
