@@ -32,7 +32,32 @@ PREARM_BIT = 0x10000000  # MAV_SYS_STATUS_PREARM_CHECK
 MAV_RESULT_ACCEPTED, MAV_RESULT_DENIED, MAV_RESULT_FAILED, MAV_RESULT_UNSUPPORTED = 0, 2, 4, 3
 
 
+
+# A float parameter read as an integer the way ArduPilot's C++ does on x86-64 with gcc (as the SITL binaries run):
+# (uint32_t)x truncates through 64 bits, so NaN, the infinities and |x| >= 2^63 give 0 and a negative x wraps;
+# (int32_t)x gives INT32_MIN for NaN, the infinities and anything out of range. Measured on ArduCopter SITL
+# (2026-12-17): REQUEST_MESSAGE and SET_MESSAGE_INTERVAL with a NaN message id are ACCEPTED (id 0, HEARTBEAT),
+# DO_SET_MODE with a NaN mode ACCEPTED (mode 0, STABILIZE), ARM_DISARM with a NaN param1 and
+# PREFLIGHT_REBOOT_SHUTDOWN with a NaN param1 UNSUPPORTED, and SITL goes on.
+def c_uint32(x: float) -> int:
+    if not math.isfinite(x) or abs(x) >= 2.0 ** 63:
+        return 0
+    return int(x) & 0xFFFFFFFF
+
+
+def c_int32(x: float) -> int:
+    if not math.isfinite(x) or not -2.0 ** 31 <= x < 2.0 ** 31:
+        return -(2 ** 31)
+    return int(x)
+
+
+# NAV_TAKEOFF to a non-finite altitude, or beyond this one, FAILS (ours: SITL was measured only disarmed, where it
+# FAILS anyway).
+TAKEOFF_ALT_MAX_M = 10000.0
+
+
 @dataclass
+
 class Faults:
     """Faults on demand (flags at start, or the control channel while running)."""
 
@@ -308,8 +333,10 @@ class Server:
     def command(self, peer: Peer, command: int, p: list[float]) -> int:
         c = self.copter
         if command == mavlink2.MAV_CMD_DO_SET_MODE:
-            return MAV_RESULT_ACCEPTED if c.set_mode(int(p[1])) else MAV_RESULT_DENIED
+            return MAV_RESULT_ACCEPTED if c.set_mode(c_uint32(p[1])) else MAV_RESULT_DENIED
         if command == mavlink2.MAV_CMD_COMPONENT_ARM_DISARM:
+            if p[0] not in (0.0, 1.0):  # NaN too: Copter arms on exactly 1 and disarms on exactly 0
+                return MAV_RESULT_UNSUPPORTED
             if p[0] == 1:
                 if c.armed:
                     return MAV_RESULT_ACCEPTED
@@ -324,7 +351,7 @@ class Server:
                 return MAV_RESULT_ACCEPTED
             return MAV_RESULT_FAILED
         if command == mavlink2.MAV_CMD_NAV_TAKEOFF:
-            if c.mode != GUIDED or not c.armed or not c.on_ground or not (p[6] > 0):
+            if c.mode != GUIDED or not c.armed or not c.on_ground or not (0 < p[6] <= TAKEOFF_ALT_MAX_M):
                 return MAV_RESULT_FAILED
             c.takeoff(float(p[6]))
             return MAV_RESULT_ACCEPTED
@@ -332,7 +359,7 @@ class Server:
             c.set_mode(LAND)
             return MAV_RESULT_ACCEPTED
         if command == mavlink2.MAV_CMD_SET_MESSAGE_INTERVAL:
-            msg_id, interval_us = int(p[0]), p[1]
+            msg_id, interval_us = c_uint32(p[0]), c_int32(p[1])
             if interval_us < 0:
                 peer.intervals.pop(msg_id, None)
             elif interval_us == 0:
@@ -341,8 +368,8 @@ class Server:
                 peer.intervals[msg_id] = [interval_us / 1e6, self.t_s]
             return MAV_RESULT_ACCEPTED
         if command == mavlink2.MAV_CMD_REQUEST_MESSAGE:
-            return MAV_RESULT_ACCEPTED if self.send_message(peer, int(p[0])) else MAV_RESULT_FAILED
-        if command == mavlink2.MAV_CMD_PREFLIGHT_REBOOT_SHUTDOWN and int(p[0]) == 1:
+            return MAV_RESULT_ACCEPTED if self.send_message(peer, c_uint32(p[0])) else MAV_RESULT_FAILED
+        if command == mavlink2.MAV_CMD_PREFLIGHT_REBOOT_SHUTDOWN and p[0] == 1:
             if c.armed:
                 return MAV_RESULT_DENIED
             self.reboot()

@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import math
+
 import pytest
 
 
@@ -66,3 +68,21 @@ def test_set_mode_message_unknown_mode_ignored(sim, consts):
 def test_unknown_command_unsupported(sim, consts, cmd):
     r = sim.command(cmd, 1, 2, 3)
     assert r == consts.UNSUPPORTED, f"command {cmd} -> {r}"
+
+
+def test_non_finite_integer_parameters_answered_as_sitl_does(sim, ml, consts):
+    """Issue 11, row 5: a NaN or an infinity where Copter reads an integer ended firmware_sim. Each is answered as
+    ArduCopter SITL answered it (measured 2026-12-17; firmware_sim/server.py, c_uint32), and the simulator goes on."""
+    nan, inf = math.nan, math.inf
+    assert sim.set_mode(consts.GUIDED)
+    for cmd, params, want in [
+            (ml.MAV_CMD_REQUEST_MESSAGE, (nan,), consts.ACCEPTED),             # message id 0: a HEARTBEAT
+            (ml.MAV_CMD_SET_MESSAGE_INTERVAL, (nan, 100000), consts.ACCEPTED),
+            (ml.MAV_CMD_SET_MESSAGE_INTERVAL, (33, inf), consts.ACCEPTED),      # INT32_MIN us: the stream stops
+            (ml.MAV_CMD_PREFLIGHT_REBOOT_SHUTDOWN, (nan,), consts.UNSUPPORTED),
+            (ml.MAV_CMD_COMPONENT_ARM_DISARM, (nan,), consts.UNSUPPORTED),
+            (ml.MAV_CMD_NAV_TAKEOFF, (0, 0, 0, 0, 0, 0, inf), consts.FAILED),
+            (ml.MAV_CMD_DO_SET_MODE, (ml.MAV_MODE_FLAG_CUSTOM_MODE_ENABLED, nan), consts.ACCEPTED)]:  # mode 0
+        assert sim.command(cmd, *params) == want, (cmd, params)
+    assert sim.wait("HEARTBEAT", 3, cond=lambda h: h.custom_mode == consts.STABILIZE) is not None
+    assert sim.state()["ok"]
