@@ -32,7 +32,6 @@ PREARM_BIT = 0x10000000  # MAV_SYS_STATUS_PREARM_CHECK
 MAV_RESULT_ACCEPTED, MAV_RESULT_DENIED, MAV_RESULT_FAILED, MAV_RESULT_UNSUPPORTED = 0, 2, 4, 3
 
 
-
 # A float parameter read as an integer the way ArduPilot's C++ does on x86-64 with gcc (as the SITL binaries run):
 # (uint32_t)x truncates through 64 bits, so NaN, the infinities and |x| >= 2^63 give 0 and a negative x wraps;
 # (int32_t)x gives INT32_MIN for NaN, the infinities and anything out of range. Measured on ArduCopter SITL
