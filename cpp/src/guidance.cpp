@@ -76,7 +76,59 @@ constexpr const char* kGainNames[6] = {"gains.k_a", "gains.k_b", "gains.k_c",
 constexpr const char* kGainPhase2Names[6] = {"gains_phase2.k_a", "gains_phase2.k_b", "gains_phase2.k_c",
                                              "gains_phase2.k_1", "gains_phase2.k_2", "gains_phase2.k_3"};
 
+// What a GuidanceConfig and a LawParams share: the exponents, the approach angles, Algorithm 1's limits and the
+// refusal guards.
+void check_law_constants(Checker& v, int n, int m, double theta_des, double zeta_des, double xi, const Limits& limits,
+                         const SingularityGuards& guards) {
+  const bool n_ok = n > 0 && n % 2 == 1;
+  const bool m_ok = m > n && m % 2 == 1;
+  if (!n_ok || !m_ok || gcd(m, n) != 1) {
+    v.fail(n_ok ? "m" : "n", "m and n must be odd and co-prime with 0 < n < m, got n=%d, m=%d", n, m);
+  }
+  v.open_interval("theta_des", theta_des, 0.0, kPi / 2, "(0, pi/2) rad");
+  v.finite("zeta_des", zeta_des);
+  v.finite("xi", xi);
+  v.positive("limits.v_p_dot_max", limits.v_p_dot_max);
+  v.positive("limits.alpha_p_dot_max", limits.alpha_p_dot_max);
+  v.positive("limits.gamma_dot_max", limits.gamma_dot_max);
+  v.positive("limits.v_p_min", limits.v_p_min);
+  v.open_interval("limits.cos_gamma_min", limits.cos_gamma_min, 0.0, 1.0, "(0, 1)");
+  v.positive("guards.r_xy_min_m", guards.r_xy_min_m);
+  v.positive("guards.v_p_min_mps", guards.v_p_min_mps);
+  v.open_interval("guards.cos_gamma_min", guards.cos_gamma_min, 0.0, 1.0, "(0, 1)");
+  v.open_interval("guards.rcond_min", guards.rcond_min, 0.0, 1.0, "(0, 1)");
+  if (!v.failed() && !(guards.v_p_min_mps < limits.v_p_min)) {
+    v.fail("guards.v_p_min_mps",
+           "guards.v_p_min_mps must be below limits.v_p_min (M1) so Algorithm 1's guard acts first, got %g >= %g",
+           guards.v_p_min_mps, limits.v_p_min);
+  }
+  if (!v.failed() && !(guards.cos_gamma_min < limits.cos_gamma_min)) {
+    v.fail("guards.cos_gamma_min",
+           "guards.cos_gamma_min must be below limits.cos_gamma_min (M2) so Algorithm 1's guard acts first, "
+           "got %g >= %g",
+           guards.cos_gamma_min, limits.cos_gamma_min);
+  }
+}
+
 }  // namespace
+
+ConfigCheck validate_law_params(const LawParams& p) noexcept {
+  ConfigCheck check;
+  Checker v(check);
+  if (p.surface != Surface::OnePhase && p.surface != Surface::Phase1 && p.surface != Surface::Phase2) {
+    v.fail("surface", "surface must be OnePhase (0), Phase1 (1) or Phase2 (2), got %d", static_cast<int>(p.surface));
+  }
+  // One evaluation of the law is defined for any positive gains; Section III-D's k_b > k_a and k_c > k_a are
+  // criteria of convergence, checked on a GuidanceConfig.
+  v.positive("gains.k_a", p.gains.k_a);
+  v.positive("gains.k_b", p.gains.k_b);
+  v.positive("gains.k_c", p.gains.k_c);
+  v.positive("gains.k_1", p.gains.k_1);
+  v.positive("gains.k_2", p.gains.k_2);
+  v.positive("gains.k_3", p.gains.k_3);
+  check_law_constants(v, p.n, p.m, p.theta_des, p.zeta_des, p.xi, p.limits, p.guards);
+  return check;
+}
 
 ConfigCheck validate_config(const GuidanceConfig& c) noexcept {
   ConfigCheck check;
@@ -88,14 +140,7 @@ ConfigCheck validate_config(const GuidanceConfig& c) noexcept {
   if (c.tuning != Tuning::Fixed && c.tuning != Tuning::MultiStage) {
     v.fail("tuning", "tuning must be Fixed (0) or MultiStage (1), got %d", static_cast<int>(c.tuning));
   }
-  const bool n_ok = c.n > 0 && c.n % 2 == 1;
-  const bool m_ok = c.m > c.n && c.m % 2 == 1;
-  if (!n_ok || !m_ok || gcd(c.m, c.n) != 1) {
-    v.fail(n_ok ? "m" : "n", "m and n must be odd and co-prime with 0 < n < m, got n=%d, m=%d", c.n, c.m);
-  }
-  v.open_interval("theta_des", c.theta_des, 0.0, kPi / 2, "(0, pi/2) rad");
-  v.finite("zeta_des", c.zeta_des);
-  v.finite("xi", c.xi);
+  check_law_constants(v, c.n, c.m, c.theta_des, c.zeta_des, c.xi, c.limits, c.guards);
   if (c.scheme == Scheme::TwoPhase) v.positive("r_switch_m", c.r_switch_m);
 
   if (c.tuning == Tuning::Fixed) {
@@ -117,27 +162,6 @@ ConfigCheck validate_config(const GuidanceConfig& c) noexcept {
     v.above_one("multistage.final_kc_over_ka", r.final_kc_over_ka);
   }
 
-  v.positive("limits.v_p_dot_max", c.limits.v_p_dot_max);
-  v.positive("limits.alpha_p_dot_max", c.limits.alpha_p_dot_max);
-  v.positive("limits.gamma_dot_max", c.limits.gamma_dot_max);
-  v.positive("limits.v_p_min", c.limits.v_p_min);
-  v.open_interval("limits.cos_gamma_min", c.limits.cos_gamma_min, 0.0, 1.0, "(0, 1)");
-
-  v.positive("guards.r_xy_min_m", c.guards.r_xy_min_m);
-  v.positive("guards.v_p_min_mps", c.guards.v_p_min_mps);
-  v.open_interval("guards.cos_gamma_min", c.guards.cos_gamma_min, 0.0, 1.0, "(0, 1)");
-  v.open_interval("guards.rcond_min", c.guards.rcond_min, 0.0, 1.0, "(0, 1)");
-  if (!v.failed() && !(c.guards.v_p_min_mps < c.limits.v_p_min)) {
-    v.fail("guards.v_p_min_mps",
-           "guards.v_p_min_mps must be below limits.v_p_min (M1) so Algorithm 1's guard acts first, got %g >= %g",
-           c.guards.v_p_min_mps, c.limits.v_p_min);
-  }
-  if (!v.failed() && !(c.guards.cos_gamma_min < c.limits.cos_gamma_min)) {
-    v.fail("guards.cos_gamma_min",
-           "guards.cos_gamma_min must be below limits.cos_gamma_min (M2) so Algorithm 1's guard acts first, "
-           "got %g >= %g",
-           c.guards.cos_gamma_min, c.limits.cos_gamma_min);
-  }
   return check;
 }
 

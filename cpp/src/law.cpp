@@ -1,5 +1,7 @@
 #include "landguide/law.hpp"
 
+#include "landguide/guidance.hpp"
+
 #include <Eigen/LU>
 #include <cmath>
 
@@ -125,6 +127,10 @@ void apply_algorithm1(const EngagementState& s, const Limits& limits, Eigen::Vec
 }
 
 Result evaluate_law(const EngagementState& s, const LawParams& p, LawOutput& out) noexcept {
+  if (validate_law_params(p).code != Result::Ok) {  // the field: validate_law_params
+    out = LawOutput{};
+    return out.status = Result::ErrorInvalidConfig;
+  }
   LawBasis basis;
   const Result checked = law_basis(s, p.guards, basis);
   if (checked != Result::Ok) {

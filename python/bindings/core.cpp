@@ -6,6 +6,7 @@
 #include <pybind11/stl.h>
 
 #include <array>
+#include <cmath>
 #include <memory>
 #include <vector>
 #include <cstdint>
@@ -53,10 +54,22 @@ void require_valid(const GuidanceConfig& c) {
   if (check.code != Result::Ok) raise_config_error(check);
 }
 
-// Batch evaluation of the law: states is (N, 11) in kStateFields order.
-py::dict evaluate_law_batch(py::array_t<double, py::array::c_style | py::array::forcecast> states,
-                            const LawParams& params) {
-  if (states.ndim() != 2 || states.shape(1) != 11) {
+void require_valid(const LawParams& p) {
+  const ConfigCheck check = validate_law_params(p);
+  if (check.code != Result::Ok) raise_config_error(check);
+}
+
+// Batch evaluation of the law: states is (N, 11) in kStateFields order, real numbers (a complex array is refused,
+// not cast with a warning); params are validated once, then each state goes through the checked law.
+py::dict evaluate_law_batch(const py::array& states_in, const LawParams& params) {
+  const char kind = states_in.dtype().kind();
+  if (kind != 'f' && kind != 'i' && kind != 'u') {
+    throw py::type_error("states must be an array of real numbers, got dtype " +
+                         std::string(py::str(states_in.dtype())));
+  }
+  require_valid(params);
+  const auto states = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(states_in);
+  if (!states || states.ndim() != 2 || states.shape(1) != 11) {
     throw py::value_error("states must have shape (N, 11) with columns " + std::string("r_xy, r_z, psi, v_p, "
                           "alpha_p, gamma, v_t, alpha_t, v_t_dot, alpha_t_dot, alpha_t_ddot"));
   }
@@ -79,9 +92,17 @@ py::dict evaluate_law_batch(py::array_t<double, py::array::c_style | py::array::
     EngagementState s;
     const std::array<double*, 11> members = state_members(s);
     LawOutput out;
+    LawBasis basis;
+    const double tan_theta_des = std::tan(params.theta_des);
     for (py::ssize_t i = 0; i < n; ++i) {
       for (std::size_t j = 0; j < 11; ++j) *members[j] = in[i * 11 + static_cast<py::ssize_t>(j)];
-      evaluate_law(s, params, out);
+      const Result checked = law_basis(s, params.guards, basis);  // evaluate_law without its params check
+      if (checked != Result::Ok) {
+        out = LawOutput{};
+        out.status = checked;
+      } else {
+        evaluate_law(s, params, tan_theta_des, basis, out);
+      }
       for (int j = 0; j < 3; ++j) {
         pu[i * 3 + j] = out.u(j);
         pr[i * 3 + j] = out.u_raw(j);
@@ -377,13 +398,17 @@ PYBIND11_MODULE(_core, m) {
         "Result of checking a state against its domain and the singularity guards.");
   m.def("evaluate_law",
         [](const EngagementState& s, const LawParams& p) {
+          require_valid(p);
           LawOutput out;
           evaluate_law(s, p, out);
           return out;
         },
-        py::arg("state"), py::arg("params"), "One evaluation of the law (check, S, A, B, solve, Algorithm 1).");
+        py::arg("state"), py::arg("params"),
+        "One evaluation of the law (check, S, A, B, solve, Algorithm 1). Raises ConfigError (with .code and .field) "
+        "on invalid params; a bad state is a status.");
   m.def("evaluate_law_batch", &evaluate_law_batch, py::arg("states"), py::arg("params"),
-        "Evaluates the law at N states, an (N, 11) array in STATE_FIELDS order, without the GIL. Returns a dict of "
+        "Evaluates the law at N states, an (N, 11) array of reals in STATE_FIELDS order, without the GIL (ConfigError on "
+        "invalid params). Returns a dict of "
         "arrays: u, u_raw, sliding (N, 3), kinematics (N, 5: r_xy_dot, r_z_dot, psi_dot, theta, r), "
         "status (N,) int32 Result codes, flags (N,) uint32.");
 
@@ -496,6 +521,10 @@ PYBIND11_MODULE(_core, m) {
                c.message + "')";
       });
   m.def("validate_config", &validate_config, py::arg("config"), "Validates a config; names the first bad field.");
+  m.def(
+      "validate_law_params",
+      [](const LawParams& p) { return validate_law_params(p); }, py::arg("params"),
+      "Validates the parameters of a law evaluation; names the first bad field.");
 
   py::class_<Command>(m, "Command", "The command of one guidance step.")
       .def(py::init<>(), "A zero command with stage 0 (no step has written it): a buffer for Guidance.step's out.")

@@ -6,7 +6,7 @@ import collections.abc
 import numpy
 import numpy.typing
 import typing
-__all__: list[str] = ['Command', 'CommandFlag', 'ConfigCheck', 'EngagementState', 'GainFactors', 'Gains', 'Guidance', 'GuidanceConfig', 'Kinematics', 'LawOutput', 'LawParams', 'Limits', 'MotionKind', 'MotionSegment', 'MultiStageRule', 'Result', 'STATE_FIELDS', 'Scheme', 'SimConfig', 'Simulator', 'SingularityGuards', 'StopReason', 'Summary', 'Surface', 'TargetMotion', 'TargetRates', 'TargetState', 'Tuning', 'VelocitySetpoint', 'acceleration_ned', 'advance_target', 'check_state', 'engagement_from_ned', 'evaluate_law', 'evaluate_law_batch', 'integrate_rates', 'k1_sufficient', 'k_equal_time', 'kinematics', 'matrices', 'odd_power', 'polar_from_velocity_ned', 'range_time_lower_bound', 'reaching_gain', 'reaching_time', 'result_message', 'select_gains', 'sliding_variables', 'target_initial', 'target_rates', 'validate_config', 'validate_motion', 'validate_sim_config', 'velocity_ned', 'wrap_angle']
+__all__: list[str] = ['Command', 'CommandFlag', 'ConfigCheck', 'EngagementState', 'GainFactors', 'Gains', 'Guidance', 'GuidanceConfig', 'Kinematics', 'LawOutput', 'LawParams', 'Limits', 'MotionKind', 'MotionSegment', 'MultiStageRule', 'Result', 'STATE_FIELDS', 'Scheme', 'SimConfig', 'Simulator', 'SingularityGuards', 'StopReason', 'Summary', 'Surface', 'TargetMotion', 'TargetRates', 'TargetState', 'Tuning', 'VelocitySetpoint', 'acceleration_ned', 'advance_target', 'check_state', 'engagement_from_ned', 'evaluate_law', 'evaluate_law_batch', 'integrate_rates', 'k1_sufficient', 'k_equal_time', 'kinematics', 'matrices', 'odd_power', 'polar_from_velocity_ned', 'range_time_lower_bound', 'reaching_gain', 'reaching_time', 'result_message', 'select_gains', 'sliding_variables', 'target_initial', 'target_rates', 'validate_config', 'validate_law_params', 'validate_motion', 'validate_sim_config', 'velocity_ned', 'wrap_angle']
 class Result:
     """
     Result codes: 0 is success, negative values are errors.
@@ -1700,11 +1700,11 @@ def engagement_from_ned(uav_pos_ned_m: typing.Annotated[numpy.typing.ArrayLike, 
     """
 def evaluate_law(state: EngagementState, params: LawParams) -> LawOutput:
     """
-    One evaluation of the law (check, S, A, B, solve, Algorithm 1).
+    One evaluation of the law (check, S, A, B, solve, Algorithm 1). Raises ConfigError (with .code and .field) on invalid params; a bad state is a status.
     """
-def evaluate_law_batch(states: typing.Annotated[numpy.typing.ArrayLike, numpy.float64], params: LawParams) -> dict:
+def evaluate_law_batch(states: numpy.ndarray, params: LawParams) -> dict:
     """
-    Evaluates the law at N states, an (N, 11) array in STATE_FIELDS order, without the GIL. Returns a dict of arrays: u, u_raw, sliding (N, 3), kinematics (N, 5: r_xy_dot, r_z_dot, psi_dot, theta, r), status (N,) int32 Result codes, flags (N,) uint32.
+    Evaluates the law at N states, an (N, 11) array of reals in STATE_FIELDS order, without the GIL (ConfigError on invalid params). Returns a dict of arrays: u, u_raw, sliding (N, 3), kinematics (N, 5: r_xy_dot, r_z_dot, psi_dot, theta, r), status (N,) int32 Result codes, flags (N,) uint32.
     """
 def integrate_rates(setpoint: VelocitySetpoint, u: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"], dt_s: typing.SupportsFloat | typing.SupportsIndex, limits: Limits = ...) -> VelocitySetpoint:
     """
@@ -1769,6 +1769,10 @@ def target_rates(motion: TargetMotion, t_s: typing.SupportsFloat | typing.Suppor
 def validate_config(config: GuidanceConfig) -> ConfigCheck:
     """
     Validates a config; names the first bad field.
+    """
+def validate_law_params(params: LawParams) -> ConfigCheck:
+    """
+    Validates the parameters of a law evaluation; names the first bad field.
     """
 def validate_motion(motion: TargetMotion) -> tuple[str, str]:
     """

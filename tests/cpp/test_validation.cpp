@@ -174,3 +174,53 @@ TEST(ValidateConfig, NamesTheFirstBadField) {
   c.limits.v_p_dot_max = -1.0;
   EXPECT_STREQ(lg::validate_config(c).field, "theta_des");
 }
+
+// Issue 11, row 6: LawParams are validated as a GuidanceConfig is, and evaluate_law refuses bad ones (before, NaN
+// limits gave Ok and a NaN command, inf limits Ok with alpha_p_dot = inf, negative limits an inverted clamp).
+TEST(ValidateLawParams, EachBadFieldIsNamedAndEvaluateLawRefusesIt) {
+  const lg::LawParams good = [] {
+    lg::LawParams p;
+    p.gains = lg::Gains{0.015, 0.045, 0.03, 0.0914, 0.1297, 0.0169};
+    return p;
+  }();
+  ASSERT_EQ(lg::validate_law_params(good).code, Result::Ok);
+  const lg::EngagementState s{30.0, -20.0, 0.3, 0.05, 3.0, 0.1, 3.0, 0.5, 0.1, 0.01, 0.001};  // slow, turned away
+  lg::LawOutput ok_out;
+  ASSERT_EQ(lg::evaluate_law(s, good, ok_out), Result::Ok);
+
+  struct Case {
+    const char* field;
+    std::function<void(lg::LawParams&)> spoil;
+  };
+  const std::vector<Case> cases = {
+      {"surface", [](lg::LawParams& p) { p.surface = static_cast<lg::Surface>(7); }},
+      {"gains.k_a", [](lg::LawParams& p) { p.gains.k_a = kNaN; }},
+      {"gains.k_3", [](lg::LawParams& p) { p.gains.k_3 = -1.0; }},
+      {"n", [](lg::LawParams& p) { p.n = 2; }},
+      {"m", [](lg::LawParams& p) { p.m = 3; p.n = 5; }},
+      {"theta_des", [](lg::LawParams& p) { p.theta_des = kPi; }},
+      {"zeta_des", [](lg::LawParams& p) { p.zeta_des = kInf; }},
+      {"xi", [](lg::LawParams& p) { p.xi = kNaN; }},
+      {"limits.v_p_dot_max", [](lg::LawParams& p) { p.limits.v_p_dot_max = kNaN; }},
+      {"limits.alpha_p_dot_max", [](lg::LawParams& p) { p.limits.alpha_p_dot_max = kInf; }},
+      {"limits.gamma_dot_max", [](lg::LawParams& p) { p.limits.gamma_dot_max = -0.5; }},
+      {"limits.v_p_min", [](lg::LawParams& p) { p.limits.v_p_min = 0.0; }},
+      {"limits.cos_gamma_min", [](lg::LawParams& p) { p.limits.cos_gamma_min = 1.5; }},
+      {"guards.r_xy_min_m", [](lg::LawParams& p) { p.guards.r_xy_min_m = kNaN; }},
+      {"guards.rcond_min", [](lg::LawParams& p) { p.guards.rcond_min = 0.0; }},
+      {"guards.v_p_min_mps", [](lg::LawParams& p) { p.guards.v_p_min_mps = 2.0 * p.limits.v_p_min; }},
+  };
+  for (const Case& c : cases) {
+    lg::LawParams p = good;
+    c.spoil(p);
+    const lg::ConfigCheck check = lg::validate_law_params(p);
+    EXPECT_EQ(check.code, Result::ErrorInvalidConfig) << c.field;
+    EXPECT_STREQ(check.field, c.field);
+    EXPECT_NE(std::strstr(check.message, c.field), nullptr) << check.message;
+    lg::LawOutput out;
+    out.u = Eigen::Vector3d::Constant(7.0);
+    EXPECT_EQ(lg::evaluate_law(s, p, out), Result::ErrorInvalidConfig) << c.field;
+    EXPECT_EQ(out.status, Result::ErrorInvalidConfig);
+    EXPECT_TRUE(out.u.isZero() && out.u_raw.isZero()) << c.field;
+  }
+}

@@ -9,6 +9,7 @@ from __future__ import annotations
 import math
 
 import numpy as np
+import pytest
 
 import landguide as lg
 
@@ -79,3 +80,34 @@ def test_guidance_step_survives_extreme_inputs(robustness_cases: int, seed: int)
             assert np.all(np.isfinite(gains)), f"non-finite gains in force at case {i}"
         check_outputs(u, status, guidance.config.limits)
         assert np.any(status == int(lg.Result.Ok))
+
+
+def test_law_params_are_validated_with_the_field_named() -> None:
+    """Issue 11, row 6: NaN limits gave Ok and a NaN command, inf limits Ok and alpha_p_dot = inf (the turn-around
+    branch), negative limits an inverted clamp. Now evaluate_law and evaluate_law_batch refuse such params with a
+    ConfigError naming the field, and the batch refuses a complex array instead of dropping its imaginary part."""
+    good = lg.LawParams(gains=lg.Gains(k_a=0.015, k_b=0.045, k_c=0.03, k_1=0.0914, k_2=0.1297, k_3=0.0169))
+    state = lg.EngagementState(r_xy=30.0, r_z=-20.0, psi=0.3, v_p=0.05, alpha_p=3.0, gamma=0.1, v_t=3.0)
+    assert lg.evaluate_law(state, good).status == lg.Result.Ok
+    states = np.tile([30.0, -20.0, 0.3, 0.05, 3.0, 0.1, 3.0, 0.0, 0.0, 0.0, 0.0], (4, 1))
+    for field, value in [("limits.v_p_dot_max", math.nan), ("limits.alpha_p_dot_max", math.inf),
+                         ("limits.gamma_dot_max", -0.5), ("limits.v_p_min", -1.0), ("limits.cos_gamma_min", 2.0),
+                         ("gains.k_1", math.nan), ("theta_des", 0.0), ("zeta_des", math.inf), ("n", 4),
+                         ("guards.rcond_min", math.nan)]:
+        params = lg.LawParams(gains=good.gains)
+        owner, _, name = field.rpartition(".")
+        target = getattr(params, owner) if owner else params
+        setattr(target, name, value)
+        if owner:
+            setattr(params, owner, target)
+        check = lg.validate_law_params(params)
+        assert (check.code, check.field) == (lg.Result.ErrorInvalidConfig, field), (field, check)
+        for call in (lambda: lg.evaluate_law(state, params), lambda: lg.evaluate_law_batch(states, params)):
+            with pytest.raises(lg.ConfigError) as info:
+                call()
+            assert info.value.field == field and field in str(info.value)
+    with pytest.raises(TypeError, match="real numbers"):
+        lg.evaluate_law_batch(states.astype(complex), good)
+    with pytest.raises(TypeError, match="real numbers"):
+        lg.evaluate_law_batch(np.full((2, 11), "x", dtype=object), good)
+    assert np.all(lg.evaluate_law_batch(states.astype(np.float32), good)["status"] == int(lg.Result.Ok))

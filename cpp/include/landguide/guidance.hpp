@@ -70,6 +70,10 @@ struct ConfigCheck {
 //! Validates a config; names the first offending field.
 ConfigCheck validate_config(const GuidanceConfig& config) noexcept;
 
+//! Validates the parameters of one law evaluation (as validate_config: surface, positive gains, n and m, the
+//! angles, Algorithm 1's limits, the guards); evaluate_law refuses invalid ones with ErrorInvalidConfig.
+ConfigCheck validate_law_params(const LawParams& params) noexcept;
+
 //! The command of one guidance step.
 struct Command {
   double v_p_dot = 0.0;                               //!< commanded speed rate, m/s^2

@@ -150,6 +150,7 @@ void apply_algorithm1(const EngagementState& state, const Limits& limits, Eigen:
 
 //! One evaluation of the law: check, kinematics, S, A and B, solve, Algorithm 1.
 //! On error, out.u and out.u_raw are zero (the safe command) and the other fields hold what was computed.
+//! Parameters that fail validate_law_params give ErrorInvalidConfig and an all-zero output.
 Result evaluate_law(const EngagementState& state, const LawParams& params, LawOutput& out) noexcept;
 
 //! What a step computes of the state before it needs the gains: the sines and cosines the law uses and the
