@@ -12,6 +12,8 @@ VelocitySetpoint integrate_rates(const VelocitySetpoint& sp, const Eigen::Vector
     return sp;
   }
   const VelocitySetpoint next{sp.v_p + u(0) * dt_s, sp.alpha_p + u(1) * dt_s, sp.gamma + u(2) * dt_s};
+  // A dt_s so large that a rate times it overflows (1e308 s) would give inf, and wrapping it NaN.
+  if (!(std::isfinite(next.v_p) && std::isfinite(next.alpha_p) && std::isfinite(next.gamma))) return sp;
   return hold_guards(sp, next, limits);
 }
 

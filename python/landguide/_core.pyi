@@ -1708,7 +1708,7 @@ def evaluate_law_batch(states: numpy.ndarray, params: LawParams) -> dict:
     """
 def integrate_rates(setpoint: VelocitySetpoint, u: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"], dt_s: typing.SupportsFloat | typing.SupportsIndex, limits: Limits = ...) -> VelocitySetpoint:
     """
-    Integrates commanded rates over dt_s (Euler, Section VI), holding Algorithm 1's guards within the period.
+    Integrates commanded rates over dt_s (Euler, Section VI), holding Algorithm 1's guards within the period. Raises ValueError on a non-finite or negative dt_s, a non-finite u or setpoint, or a dt_s that overflows.
     """
 def k1_sufficient(s1_0: typing.SupportsFloat | typing.SupportsIndex, r_xy0_m: typing.SupportsFloat | typing.SupportsIndex, r_xy_dot0_mps: typing.SupportsFloat | typing.SupportsIndex, k_a: typing.SupportsFloat | typing.SupportsIndex, n: typing.SupportsInt | typing.SupportsIndex, m: typing.SupportsInt | typing.SupportsIndex) -> float:
     """

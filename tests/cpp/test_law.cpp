@@ -81,6 +81,19 @@ TEST(IntegrateRates, EulerStepWrapsHeadingAndHoldsTheGuards) {
                    -std::acos(limits.cos_gamma_min));
 }
 
+// Issue 11, row 14: a dt_s so large that a rate times it overflows gave an infinite speed and a NaN heading.
+TEST(IntegrateRates, AnOverflowingPeriodLeavesTheSetpoint) {
+  const lg::VelocitySetpoint sp{3.0, 1.0, 0.2};
+  for (const Eigen::Vector3d& u : {Eigen::Vector3d(10.0, 0, 0), Eigen::Vector3d(0, 10.0, 0), Eigen::Vector3d(0, 0, -10.0)}) {
+    const lg::VelocitySetpoint next = lg::integrate_rates(sp, u, 1e308, lg::Limits{});
+    EXPECT_EQ(next.v_p, sp.v_p);
+    EXPECT_EQ(next.alpha_p, sp.alpha_p);
+    EXPECT_EQ(next.gamma, sp.gamma);
+  }
+  const lg::VelocitySetpoint far = lg::integrate_rates(sp, Eigen::Vector3d(0.5, 0, 0), 1e6, lg::Limits{});
+  EXPECT_DOUBLE_EQ(far.v_p, 3.0 + 0.5e6);  // large but finite: integrated as asked
+}
+
 TEST(IntegrateRates, NonFiniteInputLeavesTheSetpoint) {
   const lg::VelocitySetpoint sp{3.0, 1.0, 0.2};
   for (double bad : {std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::infinity()}) {

@@ -159,6 +159,16 @@ def test_integrate_rates_holds_the_guards_within_the_period() -> None:
     assert v == pytest.approx([0.0, 2.0 * math.cos(math.pi / 6), -1.0], abs=1e-15)
 
 
+def test_integrate_rates_refuses_what_it_cannot_integrate() -> None:
+    """Issue 11, row 14: a huge dt returned inf and NaN; now each bad argument is a ValueError that names it."""
+    sp, u = lg.VelocitySetpoint(v_p=3.0, alpha_p=1.0), np.array([10.0, 1.0, 0.0])
+    for args, field in [((sp, u, 1e308), "dt_s too large"), ((sp, u, math.inf), "dt_s"), ((sp, u, -0.1), "dt_s"),
+                        ((sp, np.array([math.nan, 0.0, 0.0]), 0.1), "u must be finite"),
+                        ((lg.VelocitySetpoint(v_p=math.inf), u, 0.1), "setpoint")]:
+        with pytest.raises(ValueError, match=field):
+            lg.integrate_rates(*args)
+
+
 def test_acceleration_ned_is_the_derivative_of_velocity_ned() -> None:
     sp = lg.VelocitySetpoint(v_p=4.0, alpha_p=0.7, gamma=-0.3)
     u = np.array([0.5, -0.2, 0.1])

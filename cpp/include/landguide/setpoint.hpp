@@ -17,7 +17,8 @@ struct VelocitySetpoint {
 
 //! Integrates the commanded rates u = (v_p_dot, alpha_p_dot, gamma_dot) over dt_s (explicit Euler, as the paper
 //! integrates its commands), keeping Algorithm 1's guards within the period: integration does not take v_p below
-//! min(v_p, M1) nor |gamma| past max(|gamma|, acos(M2)); alpha_p is wrapped. Non-finite input leaves sp unchanged.
+//! min(v_p, M1) nor |gamma| past max(|gamma|, acos(M2)); alpha_p is wrapped. Non-finite input, or a dt_s so large
+//! that the result would not be finite, leaves sp unchanged.
 VelocitySetpoint integrate_rates(const VelocitySetpoint& sp, const Eigen::Vector3d& u, double dt_s,
                                  const Limits& limits) noexcept;
 
