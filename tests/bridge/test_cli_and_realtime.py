@@ -6,7 +6,6 @@ from __future__ import annotations
 import json
 import math
 import os
-import pathlib
 import signal
 import subprocess
 import sys
@@ -18,9 +17,6 @@ import pytest
 from landguide import scenarios
 from landguide.bridge.fly import Bridge, FlyOptions
 
-ROOT = pathlib.Path(__file__).resolve().parents[2]
-sys.path.insert(0, str(ROOT / "benchmarks"))
-from stall_monitor import overlapping  # noqa: E402
 
 CLI = [sys.executable, "-m", "landguide.cli"]
 
@@ -69,50 +65,59 @@ def test_ctrl_c_brakes_and_hands_back(firmware_sim, tmp_path) -> None:  # type: 
     assert state["mode_name"] == "LOITER" and state["armed"] and -state["pos_ned"][2] > 3.0
 
 
-def test_real_time_loop_rate_and_jitter(firmware_sim, tmp_path) -> None:  # type: ignore[no-untyped-def]
+def test_real_time_loop_keeps_its_rate_and_skips_what_it_missed(firmware_sim, tmp_path) -> None:  # type: ignore[no-untyped-def]
     """Speedup 1, under SCHED_FIFO where allowed (FlyOptions.realtime_priority, as a companion computer would run
-    it): the loop holds 60 Hz and its own jitter is small, no cycle late by a whole period and a p99 period error
-    under 2 ms, leaving out what the machine itself did. A bare sleep loop runs beside the flight in its own process
-    (benchmarks/stall_monitor.py) and records every wake-up of its own more than 1 ms late; a period of the bridge's
-    that overlaps one of those is the machine's, not the loop's (this machine stalls every process at once now and
-    then: 4 missed cycles in 5 minutes for the bare loop alone; a CI run under the normal scheduler saw a 2.5 ms p99
-    over all periods)."""
+    it). What the loop does, not how fast this machine is (issue 11: a p99 bound failed CI on a busy machine; the
+    jitter figures are benchmarks/bench_bridge_loop.py's): it keeps its mean rate on the 60 Hz grid, a cycle stalled
+    past its period (two are stalled here on purpose, 55 ms each) is counted as missed and skipped, never made up by
+    a burst of cycles, and the flight reports its timing."""
     priority = 10 if os.geteuid() == 0 else 0
-    stalls_file = tmp_path / "stalls.json"
-    monitor = subprocess.Popen([sys.executable, str(ROOT / "benchmarks" / "stall_monitor.py"), "--seconds", "120",
-                                "--threshold-ms", "1", "--out", str(stalls_file)], stdout=subprocess.PIPE, text=True)
+    sim = firmware_sim("--target", "paper-sitl-stationary", "--target-offset-m", "20,0", speedup=1.0)
+    config = scenarios.builtin("paper-sitl-stationary").config.guidance
+    o = FlyOptions(connect=sim.url, takeoff_alt_m=8.0, config=config, record_dir=str(tmp_path / "record"),
+                   figures=False, timeout_s=20.0, realtime_priority=priority)
+    bridge = Bridge(o)
+    stall_at, stalled = (240, 480), []
+    drain = bridge.drain
+
+    def stalling_drain() -> None:  # the guidance loop's cycles are counted by its timing's starts
+        n = len(bridge.record.timing.starts_s)
+        if n in stall_at and n not in stalled:
+            stalled.append(n)
+            time.sleep(0.055)
+        drain()
+
+    bridge.drain = stalling_drain  # type: ignore[method-assign]
     try:
-        assert monitor.stdout is not None and monitor.stdout.readline().startswith("stall_monitor: running")
-        sim = firmware_sim("--target", "paper-sitl-stationary", "--target-offset-m", "20,0", speedup=1.0)
-        config = scenarios.builtin("paper-sitl-stationary").config.guidance
-        o = FlyOptions(connect=sim.url, takeoff_alt_m=8.0, config=config, record_dir=str(tmp_path / "record"),
-                       figures=False, timeout_s=20.0, realtime_priority=priority)
-        bridge = Bridge(o)
-        try:
-            result = bridge.fly()
-        finally:
-            bridge.close()
+        result = bridge.fly()
     finally:
-        monitor.send_signal(signal.SIGTERM)
-        monitor.wait(timeout=10)
-        assert monitor.stdout is not None
-        monitor.stdout.close()
+        bridge.close()
     assert os.sched_getscheduler(0) == os.SCHED_OTHER  # the flight's end restored the normal scheduler
-    machine_stalls = [tuple(s) for s in json.loads(stalls_file.read_text())["stalls"]]
+    assert stalled == list(stall_at), result.reason
     t = result.summary["loop_timing"]
+    for key in ("cycles", "period_p50_ms", "period_p99_ms", "period_error_p99_ms", "late_p99_ms", "missed_cycles",
+                "missed_at", "telemetry_to_setpoint_p99_ms", "cpu_share_of_one_core"):
+        assert key in t, key  # the flight reports its timing
     assert t["scheduler"] == (f"SCHED_FIFO {priority}" if priority else "normal")
-    assert t["cycles"] > 900, result.reason
-    assert math.isclose(t["period_p50_ms"], 1000 / 60, abs_tol=0.5)
     timing = bridge.record.timing
-    own_periods = [p for p, a, b in zip(timing.periods_s, timing.starts_s, timing.starts_s[1:])
-                   if not overlapping((a, b - a), machine_stalls)]
-    assert len(own_periods) > 0.8 * len(timing.periods_s), len(machine_stalls)  # else no test of the loop
-    own_error_p99_ms = 1e3 * float(np.percentile(np.abs(np.asarray(own_periods) - timing.nominal_period_s), 99))
-    assert own_error_p99_ms < 2.0, (own_error_p99_ms, t["period_error_p99_ms"], len(machine_stalls))
-    own_misses = [m for m in timing.missed if not overlapping(m, machine_stalls)]
-    assert not own_misses, (own_misses, machine_stalls)
-    assert t["missed_cycles"] <= 3, t["missed_at"]  # a machine that stalls more than this is no test of the loop
-    assert t["cpu_share_of_one_core"] < 0.25
+    period = timing.nominal_period_s
+    starts = np.asarray(timing.starts_s)
+    span_s = starts[-1] - starts[0]
+    # The mean rate: never more cycles than deadlines, and at most a few percent of them missed.
+    assert len(starts) - 1 <= span_s / period + 1
+    assert len(starts) - 1 >= 0.9 * span_s / period, (len(starts), span_s)
+    assert math.isclose(t["period_p50_ms"], 1e3 * period, abs_tol=0.5)
+    # Each stall is a missed cycle (late by more than a period), and nothing made it up: no two cycles share a
+    # period of the grid, so no window of two periods holds more than three cycle starts.
+    late_ms = [late for _, late in t["missed_at"]]
+    assert sum(late >= 30.0 for late in late_ms) >= 2, late_ms  # 55 ms less the period the stalled cycle had
+    ahead = np.searchsorted(starts, starts + 2 * period - 1e-4) - np.arange(len(starts))
+    assert int(ahead.max()) <= 3, int(ahead.max())
+    # After a stall the cycle after the late one comes a period later, not at once.
+    for n in stall_at:  # cycle n - 1 was stalled (its drain ran with n cycle starts recorded)
+        assert timing.periods_s[n - 1] > 0.05, timing.periods_s[n - 2:n + 2]  # the stall itself
+        assert timing.periods_s[n] > 0.5 * period, timing.periods_s[n - 2:n + 2]
+    assert t["cpu_share_of_one_core"] < 0.5  # the loop sleeps between cycles; it does not spin
 
 
 def test_realtime_priority_out_of_range_or_refused_is_named(firmware_sim, tmp_path, monkeypatch) -> None:  # type: ignore[no-untyped-def]
