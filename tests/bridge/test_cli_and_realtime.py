@@ -65,6 +65,38 @@ def test_ctrl_c_brakes_and_hands_back(firmware_sim, tmp_path) -> None:  # type: 
     assert state["mode_name"] == "LOITER" and state["armed"] and -state["pos_ned"][2] > 3.0
 
 
+@pytest.mark.parametrize("at_height_m", [0.05, 4.0])
+def test_ctrl_c_during_the_take_off_hands_back_and_says_so(firmware_sim, tmp_path, at_height_m) -> None:  # type: ignore[no-untyped-def]
+    """Issue 11, row 3: Ctrl-C while the bridge's take-off climbs. The bridge armed the vehicle, so it hands it
+    back (LOITER, confirmed on the HEARTBEAT), and the reason says what the vehicle is in. Just off the ground the
+    bridge used to send a disarm, which the autopilot refuses once the take-off has begun, and to report "disarmed
+    on the ground" while the vehicle climbed on in GUIDED."""
+    sim = firmware_sim("--target", "paper-sitl-straight", "--target-offset-m", "20,0")
+    fly = subprocess.Popen([*CLI, "fly", "--connect", sim.url, "--takeoff", "20", "--speedup", "3",
+                            "--scenario", "paper-sitl-straight", "--record", str(tmp_path / "f"), "--quiet",
+                            "--no-figures"], stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+    try:
+        deadline = time.monotonic() + 120
+        while time.monotonic() < deadline and -sim.state()["pos_ned"][2] < at_height_m:  # climbing, short of 20 m
+            time.sleep(0.01)
+        state = sim.state()
+        assert state["mode_name"] == "GUIDED" and -state["pos_ned"][2] < 15.0, state
+        fly.send_signal(signal.SIGINT)
+        output, _ = fly.communicate(timeout=30)
+    finally:
+        if fly.poll() is None:
+            fly.kill()
+            fly.wait()
+    assert fly.returncode == 1, output
+    s = json.loads((tmp_path / "f" / "summary.json").read_text())
+    assert s["reason"] == "interrupted (Ctrl-C): braked and handed back in LOITER", s["reason"]
+    state = sim.state()
+    assert state["mode_name"] == "LOITER" and state["armed"], state
+    climb = state["vel_ned"][2]
+    time.sleep(1.0)
+    assert sim.state()["mode_name"] == "LOITER" and abs(climb) < 3.0
+
+
 def test_real_time_loop_keeps_its_rate_and_skips_what_it_missed(firmware_sim, tmp_path) -> None:  # type: ignore[no-untyped-def]
     """Speedup 1, under SCHED_FIFO where allowed (FlyOptions.realtime_priority, as a companion computer would run
     it). What the loop does, not how fast this machine is (issue 11: a p99 bound failed CI on a busy machine; the

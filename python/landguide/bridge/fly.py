@@ -681,9 +681,8 @@ class Bridge:
             self.took_vehicle = False
             raise BridgeError(f"{why}: {'disarmed' if not self.armed else 'disarm NOT confirmed'} on the ground")
         self.in_control = True
-        self.hand_back(why)
-        self.took_vehicle = False
-        raise BridgeError(f"{why}: handed back in {self.o.hand_back_mode}")
+        confirmed = self.hand_back(why)
+        raise BridgeError(f"{why}: {self.handed_back(confirmed)}")
 
     def note(self, text: str) -> None:
         """A line for the live status stream and the record's events."""
@@ -764,23 +763,49 @@ class Bridge:
 
     def interrupted(self) -> FlightResult:
         """Ctrl-C: whenever the bridge has the vehicle (its take-off or the guidance), disarm it on the ground or
-        brake and hand it back; the reason says which was done."""
-        if not (self.in_control or self.took_vehicle) or self.mode != GUIDED or self.uav_pos is None:
+        brake and hand it back; the reason says which was done, and whether the autopilot confirmed it."""
+        if not (self.in_control or self.took_vehicle) or self.uav_pos is None:
             return self.end(False, "interrupted (Ctrl-C): the bridge did not have the vehicle")
+        if self.mode != GUIDED:
+            self.in_control = self.took_vehicle = False
+            return self.end(False, "interrupted (Ctrl-C): the vehicle was already in "
+                                   f"{MODE_NAMES.get(self.mode, self.mode)}, not the bridge's")
         if not self.in_control and self.armed and -self.uav_pos[2] < 1.0:
             self.command(ML.MAV_CMD_COMPONENT_ARM_DISARM, 0)
-            return self.end(False, "interrupted (Ctrl-C): disarmed on the ground")
+            if self.wait_until(lambda: not self.armed, 2.0):
+                self.took_vehicle = False
+                return self.end(False, "interrupted (Ctrl-C): disarmed on the ground")
+            self.note("Ctrl-C: the autopilot refused to disarm (taking off): braking and handing back instead")
         self.in_control = True
         for _ in range(3):
             self.hold(self.uav_pos)
-        self.hand_back("interrupted (Ctrl-C)")
-        return self.end(False, "interrupted (Ctrl-C): braked and handed back in " + self.o.hand_back_mode)
+        confirmed = self.hand_back("interrupted (Ctrl-C)")
+        return self.end(False, f"interrupted (Ctrl-C): braked and {self.handed_back(confirmed)}")
 
-    def hand_back(self, why: str) -> None:
-        if self.in_control or self.took_vehicle:
+    def hand_back(self, why: str, confirm_s: float = 3.0) -> bool:
+        """Gives the vehicle to hand_back_mode whenever the bridge has it (its take-off or the guidance): SET_MODE,
+        sent again each second until the HEARTBEAT shows the mode or confirm_s (simulated) pass. True when the mode
+        shows, or when the bridge had nothing to hand back; the record's event says which."""
+        if not (self.in_control or self.took_vehicle):
+            return True
+        want = MODES[self.o.hand_back_mode]
+        deadline = self.now() + confirm_s
+        while True:
             self.set_mode(self.o.hand_back_mode)
-            self.record.event(self.now() - self.start_s, "hand_back", f"{why}: {self.o.hand_back_mode}")
+            if self.wait_until(lambda: self.mode == want, 1.0) or self.now() >= deadline:
+                break
+        confirmed = self.mode == want
+        self.record.event(self.now() - self.start_s, "hand_back",
+                          f"{why}: {self.handed_back(confirmed)}")
         self.in_control = self.took_vehicle = False
+        return confirmed
+
+    def handed_back(self, confirmed: bool) -> str:
+        """What a hand-back did, in words that tell the truth."""
+        if confirmed:
+            return f"handed back in {self.o.hand_back_mode}"
+        return (f"hand-back to {self.o.hand_back_mode} NOT confirmed (the vehicle reports "
+                f"{MODE_NAMES.get(self.mode, self.mode)}{'' if self.armed else ', disarmed'})")
 
     def seed(self) -> _Reference:
         """The reference from the measured state (see the module's text)."""
@@ -880,14 +905,14 @@ class Bridge:
             assert self.uav_pos is not None
             self.uav_pos_c = self.uav_pos + self.uav_vel * (t - self.uav_time) if o.uav_lead else self.uav_pos
             if elapsed > o.timeout_s:
-                self.hand_back("time limit")
-                return self.end(False, f"time limit {o.timeout_s:g} s: handed back")
+                confirmed = self.hand_back("time limit")
+                return self.end(False, f"time limit {o.timeout_s:g} s: {self.handed_back(confirmed)}")
 
             # -- the geofence
             if not self.inside_fence(self.uav_pos):
                 self.hold(self.uav_pos)
-                self.hand_back("geofence")
-                return self.end(False, "geofence: braked and handed back")
+                confirmed = self.hand_back("geofence")
+                return self.end(False, f"geofence: braked and {self.handed_back(confirmed)}")
 
             # -- the target: hold while its data is stale, resume when it is back, hand back if it stays away
             target_age = t - self.estimator.last_measurement_s
@@ -897,8 +922,9 @@ class Bridge:
                     hold_pos[2] = min(hold_pos[2], -o.go_around_height_m)  # never hold below the low limit
                     self.record.event(elapsed, "stale_target", f"no target data for {target_age:.2f} s: holding")
                 if t - hold_since > o.target_timeout_s:
-                    self.hand_back("stale target")
-                    return self.end(False, f"stale target data for {o.target_timeout_s:g} s: handed back")
+                    confirmed = self.hand_back("stale target")
+                    return self.end(False, f"stale target data for {o.target_timeout_s:g} s: "
+                                           f"{self.handed_back(confirmed)}")
                 self.hold(hold_pos)
                 self.status(t, "hold (stale target)", None)
                 continue
@@ -926,8 +952,9 @@ class Bridge:
             if stage == "go_around":
                 if -meas.r_z >= climb_target_d:
                     if self.go_arounds > o.retries:
-                        self.hand_back("go-around")
-                        return self.end(False, f"go-around {self.go_arounds}: retries used up, handed back")
+                        confirmed = self.hand_back("go-around")
+                        return self.end(False, f"go-around {self.go_arounds}: retries used up, "
+                                               f"{self.handed_back(confirmed)}")
                     guidance, ref, final = self.reengage(elapsed, "retry", "guidance re-engaged after the go-around")
                     stage = "approach"
                 else:
@@ -1030,8 +1057,8 @@ class Bridge:
                     self.record.event(elapsed, "refused", f"{why}: braking")
                 self.hold(self.uav_pos)
                 if t - refused_since > 1.0:
-                    self.hand_back(why)
-                    return self.end(False, f"{why} for 1 s: braked and handed back")
+                    confirmed = self.hand_back(why)
+                    return self.end(False, f"{why} for 1 s: braked and {self.handed_back(confirmed)}")
             kin = cmd.kinematics
             row = [elapsed, self.mode, *self.uav_pos, *self.uav_vel, *ref.pos_ned, est.north_m, est.east_m,
                    target_age, *[getattr(state, n) for n in lg.STATE_FIELDS],
