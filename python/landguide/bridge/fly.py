@@ -52,6 +52,7 @@ MODES = {"STABILIZE": 0, "ALT_HOLD": 2, "GUIDED": 4, "LOITER": 5, "RTL": 6, "LAN
 MODE_NAMES = {v: k for k, v in MODES.items()}
 GUIDED, LAND = MODES["GUIDED"], MODES["LAND"]
 # SET_POSITION_TARGET type_mask: bits 0-2 ignore position, 3-5 velocity, 6-8 acceleration, 10 yaw, 11 yaw rate.
+LAND_CONFIRM_S = 3.0  # --finish land: how long the HEARTBEAT may take to show LAND (SET_MODE re-sent each second)
 POS_VEL_ACCEL_MASK = 0b110000000000
 VEL_ACCEL_MASK = 0b110000000111
 GUID_NO_POS_XY = 1 << 4  # GUID_OPTIONS: Do not stabilize PositionXY (ArduCopter mode_guided.cpp, stabilizing_pos_NE)
@@ -869,7 +870,20 @@ class Bridge:
                 # LAND is our own mode change: wait for the autopilot's touchdown and disarm, commanding nothing.
                 if not self.armed:
                     return self.end(True, "touchdown in LAND mode: disarmed", self.summary)
-                if self.mode != LAND:
+                if self.mode == GUIDED and not finish.get("land_shown"):
+                    # The HEARTBEAT (1 Hz) has not shown LAND yet: the mode change is ours, still on its way.
+                    if t - finish["since"] > LAND_CONFIRM_S:
+                        self.in_control = True  # GUIDED still: ours to hand back
+                        confirmed = self.hand_back("LAND not confirmed")
+                        return self.end(False, f"LAND not shown on the HEARTBEAT within {LAND_CONFIRM_S:g} s: "
+                                               f"{self.handed_back(confirmed)}")
+                    if t - finish["land_sent"] >= 1.0:
+                        self.set_mode("LAND")
+                        finish["land_sent"] = t
+                    continue
+                if self.mode == LAND:
+                    finish["land_shown"] = True
+                else:
                     return self.end(False, f"LAND left for {MODE_NAMES.get(self.mode, self.mode)} by another system")
                 if t - finish["since"] > 120.0:
                     return self.end(False, "LAND did not touch down within 120 s")
@@ -997,6 +1011,7 @@ class Bridge:
                 if o.finish == "land":
                     self.set_mode("LAND")
                     self.in_control = False
+                    finish["land_sent"] = t
                 finish["since"] = t
                 continue
             if guidance.phase == 2 and final is None and meas.r_xy > o.phase2_max_r_xy_m:
