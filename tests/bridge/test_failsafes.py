@@ -106,6 +106,42 @@ def test_geofence_brakes_and_hands_back(fly) -> None:  # type: ignore[no-untyped
     assert np.linalg.norm(np.array(flight.final_state["pos_ned"][:2]) - home) < 8.0 + 6.0
 
 
+@pytest.mark.parametrize("jump_m", [30.0, 6.0])
+def test_a_gps_glitch_brakes_and_hands_back_at_once(fly, jump_m: float) -> None:  # type: ignore[no-untyped-def]
+    """Issue 11, row 2: a 30 m GPS jump during the approach gave 101 re-seeds, 478 refused setpoints and a UAV that
+    ran about 970 m to the fence; 5 m gave 273 re-seeds and two go-arounds. A jump in the reported position beyond
+    what the UAV can move between two reports (position_jump_m, 5 m) is caught on the report itself: brake, hand
+    back, and say why, within a cycle or two."""
+    flight = fly("paper-sitl-straight", faults=((FAULT_T_S, {"cmd": "gps_glitch", "north_m": jump_m,
+                                                             "east_m": 0.0}),))
+    assert not flight.result.landed and "position jumped" in flight.result.reason, flight.result.reason
+    assert "handed back in LOITER" in flight.result.reason
+    assert_handed_back_hovering(flight)
+    assert flight.summary["reseeds"] <= 2 and flight.summary["setpoints_not_sent"] <= 2, flight.summary
+    hand_back = flight.events("hand_back")[-1]["t_s"]
+    assert hand_back < FAULT_T_S - 13.0, flight.summary["events"][-5:]  # engaged ~14 s after boot: within ~1 s
+    s = flight.final_state
+    assert math.hypot(s["pos_ned"][0], s["pos_ned"][1]) < 60.0, s  # not run off toward the fence
+
+
+def test_runaway_detectors_name_a_reseed_storm_and_a_growing_range() -> None:
+    """The two runaway checks a glitch that the jump test misses would meet: re-seeds in a burst, and the range
+    grown past range_growth_m above its least in the approach."""
+    bridge = Bridge.__new__(Bridge)  # the checks alone: no link
+    bridge.o = FlyOptions()
+    bridge.position_jump = None
+    import collections
+    bridge.reseed_times = collections.deque([10.0 + 0.1 * k for k in range(10)])
+    bridge.least_r_xy, bridge.last_r_xy = 5.0, 6.0
+    assert "10 re-seeds within 2 s" in bridge.runaway(11.0)
+    bridge.reseed_times = collections.deque([10.0, 10.5])
+    assert bridge.runaway(11.0) == ""
+    bridge.last_r_xy = 5.0 + bridge.o.range_growth_m + 0.1
+    assert "the range grew" in bridge.runaway(11.0)
+    bridge.position_jump = (11.0, 30.0)
+    assert "jumped 30.0 m" in bridge.runaway(11.0)
+
+
 def test_low_and_wide_goes_around_then_hands_back(fly) -> None:  # type: ignore[no-untyped-def]
     # "Low" set above the whole flight (25 m) while the UAV is 20 m from the deck, well off a 45-degree line: go
     # around, retry once, hand back. (A shallow theta_des is not low and wide: the rule's range scales with

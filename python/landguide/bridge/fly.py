@@ -29,6 +29,7 @@ brakes and hands back.
 
 from __future__ import annotations
 
+import collections
 import math
 import os
 import time
@@ -179,6 +180,13 @@ class FlyOptions:
     go_around_climb_m: float = 5.0        # climb this high above the deck, then retry
     retries: int = 1                      # go-arounds that retry; after them, hand back
     phase2_max_r_xy_m: float = 20.0       # the range growing past this after the phase switch: go around
+    # runaway: the measured position jumping farther than the UAV can move between two reports (a GPS glitch or an
+    # EKF reset), reseed_storm re-seeds within reseed_storm_s, or the range grown range_growth_m past the least it
+    # has been since the engagement: brake and hand back (the law would chase a position that is not the UAV's)
+    position_jump_m: float = 5.0
+    reseed_storm: int = 10
+    reseed_storm_s: float = 2.0
+    range_growth_m: float = 25.0
     # failsafes
     stale_uav_s: float = 0.5              # no LOCAL_POSITION_NED for this long: stop commanding
     link_lost_s: float = 3.0              # no HEARTBEAT for this long: the link is lost
@@ -213,7 +221,8 @@ class FlyOptions:
         """Raises ValueError naming the first option that is out of range."""
         positive = ("rate_hz", "speedup", "engage_speed_mps", "reseed_m", "touchdown_r_xy_m", "touchdown_r_z_m",
                     "finish_descent_mps", "finish_timeout_s", "xi_min_closing_mps", "xi_tau_s", "xi_window_s",
-                    "phase2_max_r_xy_m", "final_lead_fade_rads2",
+                    "phase2_max_r_xy_m", "final_lead_fade_rads2", "position_jump_m", "reseed_storm_s",
+                    "range_growth_m",
                     "max_touchdown_speed_mps", "go_around_angle_deg",
                     "go_around_height_m", "go_around_r_xy_m", "go_around_climb_m", "stale_uav_s", "link_lost_s",
                     "reconnect_timeout_s", "stale_target_s", "target_timeout_s", "fence_radius_m",
@@ -348,6 +357,7 @@ class Bridge:
         self.reseeds = 0
         self.not_sent = 0
         self.foreign_reported = 0  # foreign senders on the target's feed, noted so far
+        self.position_jump: tuple[float, float] | None = None  # (time, m): the UAV's reported position jumped
         self.resets_reported = 0  # target estimator restarts, noted so far
         self.reach_xy_mps2 = self.reach_z_mps2 = math.inf  # read_reach() settles them at setup
         self.last_status_wall = -math.inf
@@ -405,9 +415,15 @@ class Bridge:
         elif kind == "LOCAL_POSITION_NED":
             values = (msg.x, msg.y, msg.z, msg.vx, msg.vy, msg.vz)
             if all(math.isfinite(v) for v in values):
-                self.uav_pos = np.array(values[:3])
+                pos, when = np.array(values[:3]), self.uav_clock.local(msg.time_boot_ms, now)
+                if self.uav_pos is not None and self.position_jump is None:
+                    # Where the last report and its velocity put the UAV now, against where this report puts it.
+                    step = float(np.linalg.norm(pos - (self.uav_pos + self.uav_vel * max(when - self.uav_time, 0.0))))
+                    if step > self.o.position_jump_m:
+                        self.position_jump = (now, step)
+                self.uav_pos = pos
                 self.uav_vel = np.array(values[3:])
-                self.uav_time = self.uav_clock.local(msg.time_boot_ms, now)
+                self.uav_time = when
                 self.uav_wall = self.t0 + self.uav_time / self.o.speedup
             if self.sim_state is not None:  # SITL sends SIM_STATE just before the LOCAL_POSITION_NED of its loop
                 self.truth.offer_sim_state(self.sim_state[0], self.uav_clock.local(msg.time_boot_ms, now), self.frame)
@@ -819,6 +835,24 @@ class Bridge:
         sp.gamma = float(np.clip(sp.gamma, -math.pi / 6, math.pi / 6))
         return _Reference(sp, self.uav_pos.copy())
 
+    def runaway(self, t: float) -> str:
+        """Why the approach is running away ('' when it is not): the UAV's reported position jumped (FlyOptions.
+        position_jump_m), the reference was re-seeded reseed_storm times within reseed_storm_s, or the range grew
+        range_growth_m past the least it has been in the approach."""
+        o = self.o
+        if self.position_jump is not None:
+            return (f"the UAV's reported position jumped {self.position_jump[1]:.1f} m between two reports "
+                    "(a GPS glitch or an EKF reset?)")
+        while self.reseed_times and t - self.reseed_times[0] > o.reseed_storm_s:
+            self.reseed_times.popleft()
+        if len(self.reseed_times) >= o.reseed_storm:
+            return (f"{len(self.reseed_times)} re-seeds within {o.reseed_storm_s:g} s: the UAV does not follow its "
+                    "setpoints")
+        if self.last_r_xy - self.least_r_xy > o.range_growth_m:
+            return (f"the range grew to {self.last_r_xy:.1f} m from {self.least_r_xy:.1f} m in the approach: "
+                    "the UAV is not closing")
+        return ""
+
     def inside_fence(self, pos_ned: np.ndarray) -> bool:
         return (math.hypot(pos_ned[0] - self.fence_centre[0], pos_ned[1] - self.fence_centre[1])
                 <= self.o.fence_radius_m and -pos_ned[2] <= self.o.fence_alt_max_m)
@@ -831,6 +865,9 @@ class Bridge:
         guidance = lg.Guidance(o.config)
         ref = self.seed()
         self.in_control, self.took_vehicle = True, False  # the guidance holds the vehicle from here
+        self.position_jump = None  # only what happens under the guidance counts
+        self.reseed_times: collections.deque[float] = collections.deque()
+        self.least_r_xy = self.last_r_xy = math.inf
         self.start_s = t_prev = self.now()
         next_cycle, next_hb = self.start_s, self.start_s
         phase_switch_s: float | None = None
@@ -922,6 +959,13 @@ class Bridge:
                 confirmed = self.hand_back("time limit")
                 return self.end(False, f"time limit {o.timeout_s:g} s: {self.handed_back(confirmed)}")
 
+            # -- runaway: a position jump, a re-seed storm or a range that keeps growing
+            runaway = self.runaway(t)
+            if runaway:
+                self.hold(self.uav_pos)
+                confirmed = self.hand_back(runaway)
+                return self.end(False, f"{runaway}: braked and {self.handed_back(confirmed)}")
+
             # -- the geofence
             if not self.inside_fence(self.uav_pos):
                 self.hold(self.uav_pos)
@@ -983,6 +1027,10 @@ class Bridge:
                                                      "from the measured position: re-seeded")
                 ref = self.seed()
                 self.reseeds += 1
+                self.reseed_times.append(t)
+            if stage == "approach":
+                self.least_r_xy = min(self.least_r_xy, meas.r_xy)
+                self.last_r_xy = meas.r_xy
             if meas.r_xy < 1.0 and not self.at_1m:
                 # The approach angles where they still mean a direction: at 0.3 m a 3 cm offset is 6 deg.
                 self.at_1m = {"zeta_error_at_1m_rad": lg.wrap_angle(meas.psi - meas.alpha_t - o.config.zeta_des),
@@ -1263,6 +1311,7 @@ class Bridge:
         self.record.event(elapsed, kind, why)
         self.at_1m = {}
         self.reseeds += 1
+        self.least_r_xy = self.last_r_xy = math.inf  # a new approach, from wherever the vehicle is now
         return lg.Guidance(self.o.config), self.seed(), None
 
     def go_around(self, elapsed: float, why: str) -> tuple[str, float]:
