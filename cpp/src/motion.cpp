@@ -105,14 +105,24 @@ const char* validate_motion(const TargetMotion& m, char* message, int message_si
   if (m.kind == MotionKind::Schedule && m.segment_count == 0) {
     return fail("segments", "must hold at least one segment for a schedule", 0.0);
   }
+  // A segment's message names its index, segments[i].field; the field returned stays the static name.
+  const auto fail_segment = [&](int i, const char* field, const char* name, const char* what, double value) {
+    if (message != nullptr && message_size > 0) {
+      std::snprintf(message, static_cast<std::size_t>(message_size), "segments[%d].%s %s, got %g", i, name, what,
+                    value);
+    }
+    return field;
+  };
   for (int i = 0; i < m.segment_count; ++i) {
     const MotionSegment& seg = m.segments[static_cast<std::size_t>(i)];
     if (!(std::isfinite(seg.duration_s) && seg.duration_s > 0.0)) {
-      return fail("segments.duration_s", "must be positive and finite", seg.duration_s);
+      return fail_segment(i, "segments.duration_s", "duration_s", "must be positive and finite", seg.duration_s);
     }
-    if (!std::isfinite(seg.accel_mps2)) return fail("segments.accel_mps2", "must be finite", seg.accel_mps2);
+    if (!std::isfinite(seg.accel_mps2)) {
+      return fail_segment(i, "segments.accel_mps2", "accel_mps2", "must be finite", seg.accel_mps2);
+    }
     if (!std::isfinite(seg.turn_rate_rads)) {
-      return fail("segments.turn_rate_rads", "must be finite", seg.turn_rate_rads);
+      return fail_segment(i, "segments.turn_rate_rads", "turn_rate_rads", "must be finite", seg.turn_rate_rads);
     }
   }
   if (message != nullptr && message_size > 0) message[0] = '\0';

@@ -81,6 +81,7 @@ _CORE_FIELD_TO_KEY: dict[str, str] = {
 _BINARY = {ast.Add: operator.add, ast.Sub: operator.sub, ast.Mult: operator.mul, ast.Div: operator.truediv,
            ast.Pow: operator.pow}
 _NAMES = {"pi": math.pi}
+MAX_EXPRESSION_CHARS = 200  # an expression is a number written out ("-pi/3", "sqrt(2)/2"), not a program
 _FUNCTIONS: dict[str, Callable[[float], float]] = {"sqrt": math.sqrt}
 
 
@@ -95,7 +96,10 @@ def _evaluate(node: ast.AST) -> float:
         value = _evaluate(node.operand)
         return -value if isinstance(node.op, ast.USub) else value
     if isinstance(node, ast.BinOp) and type(node.op) in _BINARY:
-        return float(_BINARY[type(node.op)](_evaluate(node.left), _evaluate(node.right)))
+        result = _BINARY[type(node.op)](_evaluate(node.left), _evaluate(node.right))
+        if isinstance(result, complex):  # a negative number to a fractional power, e.g. (-8)**(1/3)
+            raise ValueError("the result is not a real number")
+        return float(result)
     if (isinstance(node, ast.Call) and isinstance(node.func, ast.Name) and node.func.id in _FUNCTIONS
             and len(node.args) == 1 and not node.keywords):
         return _FUNCTIONS[node.func.id](_evaluate(node.args[0]))
@@ -107,12 +111,20 @@ def number(value: Any, key: str, source: str = "") -> float:
     if isinstance(value, bool):
         raise ScenarioError(f"expected a number, got {value!r}", key, source)
     if isinstance(value, (int, float)):
-        result = float(value)
+        try:
+            result = float(value)
+        except OverflowError:  # an integer of hundreds of digits
+            raise ScenarioError(f"must be finite, got an integer of {len(str(value))} digits", key, source) from None
     elif isinstance(value, str):
+        if len(value) > MAX_EXPRESSION_CHARS:
+            raise ScenarioError(f"an expression of {len(value)} characters; at most {MAX_EXPRESSION_CHARS}", key,
+                                source)
         try:
             result = _evaluate(ast.parse(value, mode="eval"))
-        except (SyntaxError, ValueError, ZeroDivisionError, OverflowError) as err:
-            raise ScenarioError(f"cannot read {value!r} as a number ({err})", key, source) from None
+        except (SyntaxError, ValueError, ZeroDivisionError, OverflowError, RecursionError, MemoryError) as err:
+            shown = value if len(value) <= 60 else value[:60] + "..."
+            raise ScenarioError(f"cannot read {shown!r} as a number ({type(err).__name__}: {str(err)[:80]})", key,
+                                source) from None
     else:
         raise ScenarioError(f"expected a number, got {type(value).__name__} {value!r}", key, source)
     if not math.isfinite(result):
@@ -122,7 +134,9 @@ def number(value: Any, key: str, source: str = "") -> float:
 
 def _integer(value: Any, key: str, source: str) -> int:
     if isinstance(value, bool) or not isinstance(value, int):
-        raise ScenarioError(f"expected an integer, got {value!r}", key, source)
+        raise ScenarioError(f"expected an integer, got {str(value)[:60]!r}", key, source)
+    if not -2 ** 31 <= value < 2 ** 31:  # the core's int
+        raise ScenarioError(f"out of range: an integer of {len(str(abs(value)))} digits", key, source)
     return value
 
 
@@ -138,8 +152,9 @@ def _table(data: Mapping[str, Any], key: str, allowed: tuple[str, ...], source: 
 
 
 def _choice(value: Any, key: str, options: Mapping[str, Any], source: str) -> Any:
-    if value not in options:
-        raise ScenarioError(f"expected one of {', '.join(repr(o) for o in options)}, got {value!r}", key, source)
+    if not isinstance(value, str) or value not in options:
+        raise ScenarioError(f"expected one of {', '.join(repr(o) for o in options)}, got {str(value)[:60]!r}", key,
+                            source)
     return options[value]
 
 
@@ -251,9 +266,15 @@ def load(path: str | pathlib.Path) -> Scenario:
     """Loads and validates a scenario file."""
     path = pathlib.Path(path)
     try:
-        data = tomllib.loads(path.read_text())
-    except tomllib.TOMLDecodeError as err:
-        raise ScenarioError(f"not valid TOML ({err})", "file", str(path)) from None
+        text = path.read_text(encoding="utf-8")
+    except UnicodeDecodeError as err:
+        raise ScenarioError(f"not a text file (UTF-8: {err.reason} at byte {err.start})", "file", str(path)) from None
+    except OSError as err:
+        raise ScenarioError(f"cannot read it ({err.strerror or err})", "file", str(path)) from None
+    try:
+        data = tomllib.loads(text)
+    except (tomllib.TOMLDecodeError, RecursionError) as err:
+        raise ScenarioError(f"not valid TOML ({type(err).__name__}: {str(err)[:120]})", "file", str(path)) from None
     return from_dict(data, source=str(path))
 
 

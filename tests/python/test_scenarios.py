@@ -53,7 +53,20 @@ def test_round_trip_through_to_toml(tmp_path: pathlib.Path) -> None:
     ('[simulation]\ncontrol_period_s = 0', "simulation.control_period_s"),
     ('[simulation]\nsubsteps = 2.5', "simulation.substeps"),
     ('[target]\nkind = "schedule"', "target.segments"),
-    ('[target]\nkind = "schedule"\nsegments = [{duration_s = -1}]', "target.segments.duration_s"),
+    ('[target]\nkind = "schedule"\nsegments = [{duration_s = -1}]', "target.segments[0].duration_s"),
+    ('[target]\nkind = "schedule"\nsegments = [{duration_s = 1}, {duration_s = 2, accel_mps2 = "1e400"}]',
+     "target.segments[1].accel_mps2"),
+    # Issue 11, row 8: each of these gave a traceback
+    ('[target]\nkind = [1]', "target.kind"),
+    ('[target]\nkind = {a = 1}', "target.kind"),
+    ('[guidance]\nscheme = ["two-phase"]', "guidance.scheme"),
+    ('[guidance]\ntheta_des = "(-8)**(1/3)"', "guidance.theta_des"),                    # complex
+    ('[guidance]\ntheta_des = ' + "1" * 400, "guidance.theta_des"),                      # 400 digits
+    ('[simulation]\nsubsteps = ' + "9" * 30, "simulation.substeps"),                     # past a C++ int
+    ('[guidance]\nn = ' + "3" * 25, "guidance.n"),
+    ('[guidance]\ntheta_des = "' + "+".join(["1"] * 200000) + '"', "guidance.theta_des"),  # RecursionError
+    ('[guidance]\ntheta_des = "' + "-" * 100000 + '1"', "guidance.theta_des"),            # MemoryError
+    ('[guidance]\ntheta_des = "' + "(" * 150 + "0.5" + ")" * 150 + '"', "guidance.theta_des"),
     ('[target]\nsegments = [{duration_s = 1, speed = 2}]', "target.segments[0].speed"),
     ('[initial]\npsi0_rad = "import os"', "initial.psi0_rad"),                           # not an expression
     ('[initial]\npsi0_rad = true', "initial.psi0_rad"),
@@ -74,6 +87,17 @@ def test_not_toml_at_all(tmp_path: pathlib.Path) -> None:
     path.write_text("[initial\n")
     with pytest.raises(ScenarioError, match="not valid TOML"):
         scenarios.load(path)
+    path.write_bytes(bytes(range(256)) * 8)  # a binary file (issue 11, row 8)
+    with pytest.raises(ScenarioError, match="not a text file") as info:
+        scenarios.load(path)
+    assert info.value.field == "file"
+    path.write_text("a = " + "[" * 100000 + "]" * 100000 + "\n")  # nested past the TOML parser's recursion
+    with pytest.raises(ScenarioError, match="not valid TOML"):
+        scenarios.load(path)
+    with pytest.raises(ScenarioError, match="cannot read it"):
+        scenarios.load(tmp_path)  # a directory
+    with pytest.raises(ScenarioError, match="cannot read it"):
+        scenarios.load(tmp_path / "missing.toml")
 
 
 def test_cli_lists_and_shows_the_builtins(capsys: pytest.CaptureFixture[str]) -> None:
