@@ -13,9 +13,11 @@ from __future__ import annotations
 import argparse
 import json
 import math
+import os
+import pathlib
 import subprocess
 import sys
-from typing import Any, Sequence
+from typing import Any, Callable, Sequence
 
 import landguide as lg
 
@@ -43,6 +45,45 @@ def _finite_float(text: str) -> float:
     if not math.isfinite(value):
         raise argparse.ArgumentTypeError(f"expected a finite number, got {text!r}")
     return value
+
+
+MAX_RUNS = 10_000_000  # a campaign past this is a typo, not a study (run it in parts, each with its own seed)
+
+
+def _int_in(lo: int, hi: int | None) -> Callable[[str], int]:
+    """An argparse type: an integer within [lo, hi]."""
+    def parse(text: str) -> int:
+        try:
+            value = int(text)
+        except ValueError:
+            raise argparse.ArgumentTypeError(f"expected an integer, got {text!r}") from None
+        if value < lo or (hi is not None and value > hi):
+            raise argparse.ArgumentTypeError(f"must be {lo} or more{'' if hi is None else f' and at most {hi:,}'}, "
+                                             f"got {value}")
+        return value
+    return parse
+
+
+class OutputError(Exception):
+    """An output path that cannot be written: named before anything runs, so no partial result is left behind."""
+
+
+def _writable(path: str | None, is_dir: bool, what: str) -> None:
+    """Creates the folder an output goes into (or the output folder itself) and checks that it can be written."""
+    if path is None:
+        return
+    target = pathlib.Path(path)
+    folder = target if is_dir else target.parent
+    try:
+        if is_dir and target.exists() and not target.is_dir():
+            raise OutputError(f"{what} {path}: exists and is not a folder")
+        if not is_dir and target.is_dir():
+            raise OutputError(f"{what} {path}: is a folder, not a file")
+        folder.mkdir(parents=True, exist_ok=True)
+    except OSError as err:
+        raise OutputError(f"{what} {path}: cannot create {folder} ({err.strerror or err})") from None
+    if not os.access(folder, os.W_OK | os.X_OK) or (not is_dir and target.exists() and not os.access(target, os.W_OK)):
+        raise OutputError(f"{what} {path}: not writable")
 
 
 def _parser() -> argparse.ArgumentParser:
@@ -87,11 +128,12 @@ def _parser() -> argparse.ArgumentParser:
                                     "in parallel and reports success rate, touchdown errors, peak commands and "
                                     "failures (each written as a scenario file that replays exactly).")
     _scenario_args(mc)
-    mc.add_argument("--runs", type=int, default=1000, help="number of runs (default 1000)")
-    mc.add_argument("--seed", type=int, default=1, help="campaign seed (default 1)")
+    mc.add_argument("--runs", type=_int_in(1, MAX_RUNS), default=1000,
+                    help=f"number of runs (default 1000; 1 to {MAX_RUNS:,})")
+    mc.add_argument("--seed", type=_int_in(0, None), default=1, help="campaign seed, >= 0 (default 1)")
     mc.add_argument("--envelope", metavar="FILE", help="TOML envelope of the randomized keys")
     mc.add_argument("--out", metavar="DIR", default="montecarlo", help="output folder (default ./montecarlo)")
-    mc.add_argument("--jobs", type=int, default=None, help="parallel runs (default: all cores)")
+    mc.add_argument("--jobs", type=_int_in(1, 4096), default=None, help="parallel runs, >= 1 (default: all cores)")
     mc.add_argument("--backend", choices=("threads", "dask"), default="threads",
                     help="threads on this machine (default), or a Dask cluster")
     mc.add_argument("--dask-address", metavar="URL", help="scheduler address for --backend dask (default: local)")
@@ -201,7 +243,11 @@ def _scenarios(args: argparse.Namespace) -> int:
 def _simulate(args: argparse.Namespace) -> int:
     from landguide import sim
 
-    run = sim.simulate(_load_scenario(args), record=bool(args.csv or args.plot))
+    scenario = _load_scenario(args)
+    _writable(args.json, False, "--json")
+    _writable(args.csv, False, "--csv")
+    _writable(args.plot, True, "--plot")
+    run = sim.simulate(scenario, record=bool(args.csv or args.plot))
     summary = sim.summary_dict(run)
     if args.json:
         sim.write_json(run, args.json)
@@ -227,6 +273,7 @@ def _montecarlo(args: argparse.Namespace) -> int:
 
     base = _load_scenario(args)
     envelope = montecarlo.load_envelope(args.envelope) if args.envelope else None
+    _writable(args.out, True, "--out")
     campaign = montecarlo.run_campaign(base, args.runs, args.seed, envelope, jobs=args.jobs, backend=args.backend,
                                        dask_address=args.dask_address, progress=not args.no_progress,
                                        max_speed_mps=args.max_speed, max_angle_rad=math.radians(args.max_angle_deg))
@@ -288,6 +335,7 @@ def _fly_options(args: argparse.Namespace, connect: str) -> Any:
     from landguide.bridge.fly import FlyOptions
 
     scenario = scenarios.builtin_or_file(args.scenario)
+    _writable(args.record, True, "--record")
     config = scenario.config.guidance
     if args.theta_des is not None:
         config.theta_des = args.theta_des
@@ -409,7 +457,7 @@ def main(argv: Sequence[str] | None = None) -> int:
              "fly": _fly, "demo": _demo}
     try:
         return verbs[args.verb](args)
-    except (ScenarioError, lg.ConfigError) as err:
+    except (ScenarioError, lg.ConfigError, OutputError) as err:
         print(f"landguide: {err}", file=sys.stderr)
         return 2
 

@@ -75,7 +75,14 @@ def default_envelope(base: scenarios.Scenario) -> Envelope:
 def load_envelope(path: str | pathlib.Path) -> Envelope:
     """Reads an envelope file; errors name the key."""
     source = str(path)
-    data = scenarios.tomllib.loads(pathlib.Path(path).read_text())
+    try:
+        text = pathlib.Path(path).read_text(encoding="utf-8")
+    except (OSError, UnicodeDecodeError) as err:
+        raise ScenarioError(f"cannot read it ({getattr(err, 'strerror', None) or err})", "file", source) from None
+    try:
+        data = scenarios.tomllib.loads(text)
+    except (scenarios.tomllib.TOMLDecodeError, RecursionError) as err:
+        raise ScenarioError(f"not valid TOML ({str(err)[:120]})", "file", source) from None
     unknown = sorted(set(data) - {"initial", "target"})
     if unknown:
         raise ScenarioError("unknown table; an envelope has [initial] and [target]", unknown[0], source)

@@ -123,3 +123,33 @@ def test_simulate_writes_json_csv_and_figures_for_every_builtin(tmp_path: pathli
     assert (tmp_path / "t.csv").stat().st_size > 1000
     for figure in ("trajectory", "ranges", "commands", "uav_state", "sliding", "gains"):
         assert (tmp_path / "fig" / f"{figure}.png").stat().st_size > 10_000, figure
+
+
+@pytest.mark.parametrize("argv, text", [
+    (["simulate", "--scenario", "paper-sitl-circle", "--json", "/proc/nope/x.json"], "--json /proc/nope/x.json"),
+    (["simulate", "--scenario", "paper-sitl-circle", "--csv", "/proc/nope/x.csv"], "--csv /proc/nope/x.csv"),
+    (["simulate", "--scenario", "paper-sitl-circle", "--plot", "/proc/nope"], "--plot /proc/nope"),
+    (["simulate", "--scenario-file", "/nonexistent/s.toml"], "cannot read it"),
+    (["montecarlo", "--scenario", "paper-sitl-circle", "--runs", "2", "--out", "/proc/nope"], "--out /proc/nope"),
+    (["montecarlo", "--scenario", "paper-sitl-circle", "--runs", "2", "--envelope", "/nonexistent.toml"],
+     "cannot read it"),
+    (["fly", "--connect", "tcp:127.0.0.1:1", "--takeoff", "5", "--record", "/proc/nope"], "--record /proc/nope"),
+    (["fly", "--connect", "tcp:127.0.0.1:1", "--takeoff", "5", "--scenario", "/nonexistent.toml"], "cannot read it"),
+    (["fly", "--connect", "tcp:127.0.0.1:1", "--takeoff", "5", "--target", "udp:203.0.113.5:0"], "cannot listen"),
+])
+def test_cli_names_a_bad_path_in_one_line(argv: list[str], text: str, tmp_path: pathlib.Path,
+                                          capsys: pytest.CaptureFixture[str]) -> None:
+    """Issue 11, row 9: each of these was a traceback; now one line naming the problem, exit 2, nothing written."""
+    assert cli.main(argv) == 2
+    err = capsys.readouterr().err
+    assert text in err and "Traceback" not in err and len(err.strip().splitlines()) == 1, err
+
+
+@pytest.mark.parametrize("flag, value", [("--runs", "0"), ("--runs", "-5"), ("--runs", "1000000000000"),
+                                         ("--jobs", "-1"), ("--jobs", "0"), ("--seed", "-1")])
+def test_montecarlo_counts_are_checked(flag: str, value: str, capsys: pytest.CaptureFixture[str]) -> None:
+    """Issue 11, rows 9 and 10: a count out of range is refused by name (an absurd --runs drew every scenario up
+    front and grew toward out-of-memory)."""
+    with pytest.raises(SystemExit) as info:
+        cli.main(["montecarlo", "--scenario", "paper-sitl-circle", flag, value])
+    assert info.value.code == 2 and flag in capsys.readouterr().err
