@@ -71,8 +71,9 @@ def test_link_loss_stops_then_resumes_on_reconnection(fly) -> None:  # type: ign
 
 def test_long_link_loss_ends_the_flight_and_the_autopilot_stops_the_vehicle(fly) -> None:  # type: ignore
     flight = fly("paper-sitl-straight", faults=((FAULT_T_S, {"cmd": "link_outage", "duration_s": 60}),),
-                 reconnect_timeout_s=8.0)
+                 reconnect_timeout_s=8.0, hand_back_window_s=5.0)
     assert not flight.result.landed and "link lost" in flight.result.reason
+    assert "did not come back within 5 s" in flight.result.reason
     # Copter's pos-vel-accel controller moves its target on along the last velocity and acceleration for GUID_TIMEOUT
     # (3 s), then zeroes them and holds the position it reached: the vehicle comes to a stop there, in GUIDED.
     deadline = time.monotonic() + 10.0  # wall seconds: 30 simulated at the tests' speedup
@@ -80,6 +81,20 @@ def test_long_link_loss_ends_the_flight_and_the_autopilot_stops_the_vehicle(fly)
         time.sleep(0.1)
     assert s["mode_name"] == "GUIDED" and s["armed"]
     assert np.linalg.norm(s["vel_ned"]) < 0.2 and -s["pos_ned"][2] > 3.0
+
+
+def test_a_link_back_after_the_guidance_ended_gets_the_vehicle_handed_back(fly) -> None:  # type: ignore
+    """Issue 11, row 13: after a link loss longer than reconnect_timeout_s the bridge exited and the vehicle was left
+    armed in GUIDED with no commander. It now waits hand_back_window_s for the link and hands back when it returns."""
+    flight = fly("paper-sitl-straight", faults=((FAULT_T_S, {"cmd": "link_outage", "duration_s": 25}),),
+                 reconnect_timeout_s=8.0, hand_back_window_s=60.0)
+    assert not flight.result.landed
+    assert "the link came back, handed back in LOITER" in flight.result.reason, flight.result.reason
+    assert_handed_back_hovering(flight)
+    messages = flight.tlog()
+    last_setpoint = max(i for i, m in enumerate(messages) if m.get_type() == "SET_POSITION_TARGET_LOCAL_NED")
+    first_hand_back = min(i for i, m in enumerate(messages) if m.get_type() == "SET_MODE" and m.custom_mode == LOITER)
+    assert last_setpoint < first_hand_back  # nothing flown after the outage: the guidance had ended
 
 
 def test_a_pilot_mode_change_releases_control_at_once_and_for_good(fly) -> None:  # type: ignore[no-untyped-def]

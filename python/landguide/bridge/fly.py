@@ -190,7 +190,8 @@ class FlyOptions:
     # failsafes
     stale_uav_s: float = 0.5              # no LOCAL_POSITION_NED for this long: stop commanding
     link_lost_s: float = 3.0              # no HEARTBEAT for this long: the link is lost
-    reconnect_timeout_s: float = 15.0     # no UAV data back within this: end the flight
+    reconnect_timeout_s: float = 15.0     # no UAV data back within this: end the guidance ...
+    hand_back_window_s: float = 120.0     # ... and hand back if the link comes back within this
     stale_target_s: float = 1.0           # no target fix for this long: hold position ...
     target_timeout_s: float = 5.0         # ... and hand back when it goes on this long
     fence_radius_m: float = 1000.0        # horizontal, around where the guidance engaged
@@ -225,7 +226,7 @@ class FlyOptions:
                     "range_growth_m",
                     "max_touchdown_speed_mps", "go_around_angle_deg",
                     "go_around_height_m", "go_around_r_xy_m", "go_around_climb_m", "stale_uav_s", "link_lost_s",
-                    "reconnect_timeout_s", "stale_target_s", "target_timeout_s", "fence_radius_m",
+                    "reconnect_timeout_s", "hand_back_window_s", "stale_target_s", "target_timeout_s", "fence_radius_m",
                     "fence_alt_max_m", "max_speed_mps", "max_vertical_mps", "max_accel_mps2", "timeout_s",
                     "arm_timeout_s",
                     "target_rate_hz")
@@ -945,9 +946,26 @@ class Bridge:
                         "stale UAV telemetry (no LOCAL_POSITION_NED)"
                     self.record.event(elapsed, "stale_uav", f"{what}: setpoints stopped")
                 if t - lost_since > o.reconnect_timeout_s:
+                    # The guidance is over; the vehicle is still ours in GUIDED (braked by GUID_TIMEOUT). Wait for
+                    # the link, and hand back the moment a HEARTBEAT says it is back.
+                    self.record.event(elapsed, "link_lost", f"no link for {o.reconnect_timeout_s:g} s: guidance "
+                                                            f"ended; handing back if the link returns within "
+                                                            f"{o.hand_back_window_s:g} s")
+                    heard = self.heartbeat_time
+                    if self.wait_until(lambda: self.heartbeat_time > heard, o.hand_back_window_s):
+                        if self.mode == GUIDED and self.armed:
+                            confirmed = self.hand_back("link back after the guidance ended")
+                            return self.end(False, f"link lost for {o.reconnect_timeout_s:g} s: guidance ended; "
+                                                   f"the link came back, {self.handed_back(confirmed)}")
+                        self.in_control = False
+                        return self.end(False, f"link lost for {o.reconnect_timeout_s:g} s: guidance ended; the "
+                                               f"link came back with the vehicle in "
+                                               f"{MODE_NAMES.get(self.mode, self.mode)}"
+                                               f"{'' if self.armed else ' (disarmed)'}: nothing to hand back")
                     self.in_control = False
                     return self.end(False, f"link lost for {o.reconnect_timeout_s:g} s: setpoints stopped, the "
-                                           "autopilot's GUID_TIMEOUT brakes the vehicle")
+                                           "autopilot's GUID_TIMEOUT brakes the vehicle; the link did not come back "
+                                           f"within {o.hand_back_window_s:g} s to hand it back")
                 continue
             if lost_since is not None:
                 guidance, ref, final = self.reengage(elapsed, "resume",
