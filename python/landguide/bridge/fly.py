@@ -53,6 +53,7 @@ MODES = {"STABILIZE": 0, "ALT_HOLD": 2, "GUIDED": 4, "LOITER": 5, "RTL": 6, "LAN
 MODE_NAMES = {v: k for k, v in MODES.items()}
 GUIDED, LAND = MODES["GUIDED"], MODES["LAND"]
 # SET_POSITION_TARGET type_mask: bits 0-2 ignore position, 3-5 velocity, 6-8 acceleration, 10 yaw, 11 yaw rate.
+JUMP_GAP_MAX_S = 0.5  # position jumps are judged between reports at most this far apart (LOCAL_POSITION_NED at 50 Hz)
 LAND_CONFIRM_S = 3.0  # --finish land: how long the HEARTBEAT may take to show LAND (SET_MODE re-sent each second)
 POS_VEL_ACCEL_MASK = 0b110000000000
 VEL_ACCEL_MASK = 0b110000000111
@@ -417,9 +418,11 @@ class Bridge:
             values = (msg.x, msg.y, msg.z, msg.vx, msg.vy, msg.vz)
             if all(math.isfinite(v) for v in values):
                 pos, when = np.array(values[:3]), self.uav_clock.local(msg.time_boot_ms, now)
-                if self.uav_pos is not None and self.position_jump is None:
-                    # Where the last report and its velocity put the UAV now, against where this report puts it.
-                    step = float(np.linalg.norm(pos - (self.uav_pos + self.uav_vel * max(when - self.uav_time, 0.0))))
+                gap = when - self.uav_time
+                if self.uav_pos is not None and self.position_jump is None and 0.0 <= gap <= JUMP_GAP_MAX_S:
+                    # Where the last report and its velocity put the UAV now, against where this report puts it
+                    # (not across an outage: a vehicle that braked meanwhile is not where its old velocity says).
+                    step = float(np.linalg.norm(pos - (self.uav_pos + self.uav_vel * gap)))
                     if step > self.o.position_jump_m:
                         self.position_jump = (now, step)
                 self.uav_pos = pos
