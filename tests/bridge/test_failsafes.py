@@ -140,10 +140,10 @@ def test_a_gps_glitch_brakes_and_hands_back_at_once(fly, jump_m: float) -> None:
 
 
 def test_runaway_detectors_name_a_reseed_storm_and_a_growing_range() -> None:
-    """The two runaway checks a glitch that the jump test misses would meet: re-seeds in a burst, and the range
-    grown past range_growth_m above its least in the approach."""
+    """The two runaway checks a glitch that the jump test misses would meet: re-seeds in a burst (when asked for:
+    FlyOptions.reseed_storm), and the range grown past range_growth_m above its least in the approach."""
     bridge = Bridge.__new__(Bridge)  # the checks alone: no link
-    bridge.o = FlyOptions()
+    bridge.o = FlyOptions(reseed_storm=10)  # off by default (a UDP landing re-seeded 10 times in 2 s and landed)
     bridge.position_jump = None
     import collections
     bridge.reseed_times = collections.deque([10.0 + 0.1 * k for k in range(10)])

@@ -182,10 +182,11 @@ class FlyOptions:
     retries: int = 1                      # go-arounds that retry; after them, hand back
     phase2_max_r_xy_m: float = 20.0       # the range growing past this after the phase switch: go around
     # runaway: the measured position jumping farther than the UAV can move between two reports (a GPS glitch or an
-    # EKF reset), reseed_storm re-seeds within reseed_storm_s, or the range grown range_growth_m past the least it
-    # has been since the engagement: brake and hand back (the law would chase a position that is not the UAV's)
+    # EKF reset), reseed_storm re-seeds within reseed_storm_s (0: off; a landing over a UDP link at speedup 3
+    # re-seeded 10 times within 2 s and landed), or the range grown range_growth_m past the least it has been since
+    # the engagement: brake and hand back (the law would chase a position that is not the UAV's)
     position_jump_m: float = 5.0
-    reseed_storm: int = 10
+    reseed_storm: int = 0
     reseed_storm_s: float = 2.0
     range_growth_m: float = 25.0
     # failsafes
@@ -275,6 +276,8 @@ class FlyOptions:
             raise ValueError("realtime_priority needs Linux's SCHED_FIFO, which this system does not have")
         if self.retries < 0:
             raise ValueError(f"retries must be >= 0, got {self.retries}")
+        if isinstance(self.reseed_storm, bool) or not isinstance(self.reseed_storm, int) or self.reseed_storm < 0:
+            raise ValueError(f"reseed_storm must be an integer >= 0 (0: off), got {self.reseed_storm!r}")
         if self.set_guid_timeout_s is not None and not (0.1 <= self.set_guid_timeout_s <= 5.0):
             raise ValueError(f"set_guid_timeout_s must be within 0.1..5 s, got {self.set_guid_timeout_s}")
         if self.signing_key is not None and len(self.signing_key) != 32:
@@ -849,7 +852,7 @@ class Bridge:
                     "(a GPS glitch or an EKF reset?)")
         while self.reseed_times and t - self.reseed_times[0] > o.reseed_storm_s:
             self.reseed_times.popleft()
-        if len(self.reseed_times) >= o.reseed_storm:
+        if o.reseed_storm and len(self.reseed_times) >= o.reseed_storm:
             return (f"{len(self.reseed_times)} re-seeds within {o.reseed_storm_s:g} s: the UAV does not follow its "
                     "setpoints")
         if self.last_r_xy - self.least_r_xy > o.range_growth_m:
