@@ -119,17 +119,36 @@ class TargetEstimator:
     def initialized(self) -> bool:
         return self.x is not None
 
-    def _predict(self, dt: float) -> None:
+    def _predicted(self, dt: float) -> tuple[np.ndarray, np.ndarray]:
+        """The state and its covariance predicted dt ahead (nothing is changed)."""
         assert self.x is not None
         if dt <= 0:
-            return
+            return self.x, self.p
         f = np.eye(N_STATE) + _jacobian(self.x) * dt
-        self.x = _propagate(self.x, dt)
-        q = np.zeros((N_STATE, N_STATE))
+        p = f @ self.p @ f.T
         # White noise on a' and omega_ddot': the integrated (discrete) noise of random walks on a and omega_ddot.
         for index, density in ((5, self.q[0]), (7, self.q[1])):
-            q[index, index] += density * dt
-        self.p = f @ self.p @ f.T + q
+            p[index, index] += density * dt
+        return _propagate(self.x, dt), p
+
+    def _measurement(self, x: np.ndarray, north_m: float, east_m: float, vel_ne_mps: tuple[float, float] | None,
+                     heading_rad: float | None) -> list[tuple[np.ndarray, np.ndarray, float, float]]:
+        """The fix against the state x, as blocks (residual, H, 1-sigma noise, gate floor): position, then velocity
+        and heading where the fix has them."""
+        v, a = x[2], x[3]
+        blocks = [(np.array([north_m - x[0], east_m - x[1]]), np.eye(2, N_STATE), self.sigma[0], self.gate_floor[0])]
+        if vel_ne_mps is not None:
+            h = np.zeros((2, N_STATE))
+            h[0, 2], h[0, 3] = math.cos(a), -v * math.sin(a)
+            h[1, 2], h[1, 3] = math.sin(a), v * math.cos(a)
+            blocks.append((np.array([vel_ne_mps[0] - v * math.cos(a), vel_ne_mps[1] - v * math.sin(a)]), h,
+                           self.sigma[1], self.gate_floor[1]))
+        if heading_rad is not None:
+            h = np.zeros((1, N_STATE))
+            h[0, 3] = 1.0
+            blocks.append((np.array([math.remainder(heading_rad - a, 2 * math.pi)]), h, self.sigma[2],
+                           self.gate_floor[2]))
+        return blocks
 
     def update(self, received_s: float, north_m: float, east_m: float, vel_ne_mps: tuple[float, float] | None = None,
                heading_rad: float | None = None, age_s: float | None = None) -> bool:
@@ -164,27 +183,13 @@ class TargetEstimator:
             self.p = np.diag([self.sigma[0] ** 2, self.sigma[0] ** 2, 1.0, 0.5, 0.1, 0.5, 0.05, 0.1])
             self.t_s = self.last_measurement_s = taken
             return True
-        self._predict(taken - self.t_s)
+        self.x, self.p = self._predicted(taken - self.t_s)
         self.t_s = taken
         x = self.x
-        rows: list[tuple[str, float, list[float], float]] = []
-        z, h, r = [], [], []
-        rows.append(("n", north_m - x[0], [1, 0, 0, 0, 0, 0, 0, 0], self.sigma[0]))
-        rows.append(("e", east_m - x[1], [0, 1, 0, 0, 0, 0, 0, 0], self.sigma[0]))
-        if vel_ne_mps is not None:
-            v, a = x[2], x[3]
-            rows.append(("vn", vel_ne_mps[0] - v * math.cos(a), [0, 0, math.cos(a), -v * math.sin(a), 0, 0, 0, 0],
-                         self.sigma[1]))
-            rows.append(("ve", vel_ne_mps[1] - v * math.sin(a), [0, 0, math.sin(a), v * math.cos(a), 0, 0, 0, 0],
-                         self.sigma[1]))
-        if heading_rad is not None:
-            rows.append(("heading", math.remainder(heading_rad - x[3], 2 * math.pi), [0, 0, 0, 1, 0, 0, 0, 0],
-                         self.sigma[2]))
-        for _, residual, row, sigma in rows:
-            z.append(residual)
-            h.append(row)
-            r.append(sigma ** 2)
-        hm, innovation, rm = np.array(h), np.array(z), np.diag(r)
+        blocks = self._measurement(x, north_m, east_m, vel_ne_mps, heading_rad)
+        innovation = np.concatenate([residual for residual, _, _, _ in blocks])
+        hm = np.vstack([h for _, h, _, _ in blocks])
+        rm = np.diag(np.concatenate([np.full(len(residual), sigma ** 2) for residual, _, sigma, _ in blocks]))
         s = hm @ self.p @ hm.T + rm
         gain = self.p @ hm.T @ np.linalg.inv(s)
         self.x = x + gain @ innovation
@@ -197,26 +202,8 @@ class TargetEstimator:
     def _gated(self, taken: float, north_m: float, east_m: float, vel_ne_mps: tuple[float, float] | None,
                heading_rad: float | None) -> bool:
         """Whether the fix fails the innovation gate against the state predicted to its time (nothing is changed)."""
-        assert self.x is not None
-        dt = max(taken - self.t_s, 0.0)
-        x = _propagate(self.x, dt)
-        f = np.eye(N_STATE) + _jacobian(self.x) * dt
-        p = f @ self.p @ f.T
-        for index, density in ((5, self.q[0]), (7, self.q[1])):
-            p[index, index] += density * dt
-        v, a = x[2], x[3]
-        blocks = [(np.array([north_m - x[0], east_m - x[1]]), np.eye(2, N_STATE), self.sigma[0], self.gate_floor[0])]
-        if vel_ne_mps is not None:
-            h = np.zeros((2, N_STATE))
-            h[0, 2], h[0, 3] = math.cos(a), -v * math.sin(a)
-            h[1, 2], h[1, 3] = math.sin(a), v * math.cos(a)
-            blocks.append((np.array([vel_ne_mps[0] - v * math.cos(a), vel_ne_mps[1] - v * math.sin(a)]), h,
-                           self.sigma[1], self.gate_floor[1]))
-        if heading_rad is not None:
-            h = np.zeros((1, N_STATE))
-            h[0, 3] = 1.0
-            blocks.append((np.array([math.remainder(heading_rad - a, 2 * math.pi)]), h, self.sigma[2],
-                           self.gate_floor[2]))
+        x, p = self._predicted(taken - self.t_s)
+        blocks = self._measurement(x, north_m, east_m, vel_ne_mps, heading_rad)
         for residual, h, sigma, floor in blocks:
             if not float(np.max(np.abs(residual))) > floor:
                 continue
