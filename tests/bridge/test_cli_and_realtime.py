@@ -41,16 +41,19 @@ def test_fly_needs_takeoff_or_engage_and_names_bad_flags() -> None:
         assert out.returncode == 2 and text in out.stderr, (args, out.stderr)
 
 
-def test_ctrl_c_brakes_and_hands_back(firmware_sim, tmp_path) -> None:  # type: ignore[no-untyped-def]
+def _fly_and_interrupt(firmware_sim, tmp_path, ready, poll_s: float):  # type: ignore[no-untyped-def]
+    """`landguide fly` with a take-off to 20 m over firmware_sim, SIGINT once ready(sim state) holds (or after
+    120 s); returns the simulator, the fly process's output and the flight's summary.json."""
     sim = firmware_sim("--target", "paper-sitl-straight", "--target-offset-m", "20,0")
     fly = subprocess.Popen([*CLI, "fly", "--connect", sim.url, "--takeoff", "20", "--speedup", "3",
                             "--scenario", "paper-sitl-straight", "--record", str(tmp_path / "f"), "--quiet",
                             "--no-figures"], stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
     try:
         deadline = time.monotonic() + 120
-        while time.monotonic() < deadline and sim.state()["t_s"] < 25.0:  # take-off done, guidance flying
-            time.sleep(0.1)
-        assert sim.state()["mode_name"] == "GUIDED"
+        while time.monotonic() < deadline and not ready(sim.state()):
+            time.sleep(poll_s)
+        state = sim.state()
+        assert state["mode_name"] == "GUIDED", state
         fly.send_signal(signal.SIGINT)
         output, _ = fly.communicate(timeout=30)
     finally:
@@ -58,7 +61,11 @@ def test_ctrl_c_brakes_and_hands_back(firmware_sim, tmp_path) -> None:  # type: 
             fly.kill()
             fly.wait()
     assert fly.returncode == 1, output
-    s = json.loads((tmp_path / "f" / "summary.json").read_text())
+    return sim, state, json.loads((tmp_path / "f" / "summary.json").read_text())
+
+
+def test_ctrl_c_brakes_and_hands_back(firmware_sim, tmp_path) -> None:  # type: ignore[no-untyped-def]
+    sim, _, s = _fly_and_interrupt(firmware_sim, tmp_path, lambda st: st["t_s"] >= 25.0, 0.1)  # guidance flying
     assert "interrupted" in s["reason"] and s["events"][-1]["kind"] == "hand_back"
     time.sleep(0.5)
     state = sim.state()
@@ -71,24 +78,9 @@ def test_ctrl_c_during_the_take_off_hands_back_and_says_so(firmware_sim, tmp_pat
     back (LOITER, confirmed on the HEARTBEAT), and the reason says what the vehicle is in. Just off the ground the
     bridge used to send a disarm, which the autopilot refuses once the take-off has begun, and to report "disarmed
     on the ground" while the vehicle climbed on in GUIDED."""
-    sim = firmware_sim("--target", "paper-sitl-straight", "--target-offset-m", "20,0")
-    fly = subprocess.Popen([*CLI, "fly", "--connect", sim.url, "--takeoff", "20", "--speedup", "3",
-                            "--scenario", "paper-sitl-straight", "--record", str(tmp_path / "f"), "--quiet",
-                            "--no-figures"], stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
-    try:
-        deadline = time.monotonic() + 120
-        while time.monotonic() < deadline and -sim.state()["pos_ned"][2] < at_height_m:  # climbing, short of 20 m
-            time.sleep(0.01)
-        state = sim.state()
-        assert state["mode_name"] == "GUIDED" and -state["pos_ned"][2] < 15.0, state
-        fly.send_signal(signal.SIGINT)
-        output, _ = fly.communicate(timeout=30)
-    finally:
-        if fly.poll() is None:
-            fly.kill()
-            fly.wait()
-    assert fly.returncode == 1, output
-    s = json.loads((tmp_path / "f" / "summary.json").read_text())
+    sim, at_sigint, s = _fly_and_interrupt(firmware_sim, tmp_path,
+                                           lambda st: -st["pos_ned"][2] >= at_height_m, 0.01)  # short of 20 m
+    assert -at_sigint["pos_ned"][2] < 15.0, at_sigint
     assert s["reason"] == "interrupted (Ctrl-C): braked and handed back in LOITER", s["reason"]
     state = sim.state()
     assert state["mode_name"] == "LOITER" and state["armed"], state
