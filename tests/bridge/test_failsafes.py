@@ -4,6 +4,7 @@ firmware_sim's control channel), what was sent (from the session's tlog) and the
 from __future__ import annotations
 
 import math
+import threading
 import time
 
 import numpy as np
@@ -166,6 +167,49 @@ def test_low_and_wide_goes_around_then_hands_back(fly) -> None:  # type: ignore[
     assert not flight.result.landed and "retries used up" in flight.result.reason
     assert len(flight.events("go_around")) == 2 and flight.events("retry")
     assert_handed_back_hovering(flight, min_alt_m=4.0)
+
+
+def _glitch_in_the_final_approach(sim, east_m: float = 2.0, within_m: float = 3.0) -> None:  # type: ignore
+    """Once the UAV is within_m of the deck horizontally (the final approach begins at 4 m): the reported position
+    jumps east_m east for 1 simulated second, then back (a jump under position_jump_m, so no runaway)."""
+    def watch() -> None:
+        deadline = time.monotonic() + 300
+        while time.monotonic() < deadline and sim.proc.poll() is None:
+            try:
+                s = sim.state()
+                if s["armed"] and math.dist(s["pos_ned"][:2], s["ship_pos_ned"][:2]) < within_m:
+                    sim.control(cmd="gps_glitch", east_m=east_m)
+                    until = s["t_s"] + 1.0
+                    while sim.state()["t_s"] < until:
+                        time.sleep(0.02)
+                    sim.control(cmd="gps_glitch", east_m=0.0)
+                    return
+            except (OSError, ValueError, AssertionError):
+                return
+            time.sleep(0.02)
+    threading.Thread(target=watch, daemon=True).start()
+
+
+def test_a_final_approach_that_loses_its_line_goes_around_and_the_retry_lands(fly) -> None:  # type: ignore
+    """The final approach gives up once the UAV is final_lost_m from its line's point (here a 2 m jump of the
+    reported position) and goes around; the go-around flies back out along the approach's line to its retry point
+    (go_around_back_m out, riding with the moving deck), and the retry lands, its angles judged at 1 m again. (The
+    go-around used to climb straight up: the retry began above the deck, inside the 1 m at which the angles are
+    judged, was 62.7 deg off there and went around again: retries used up, handed back.)"""
+    flight = fly("paper-sitl-straight", on_start=_glitch_in_the_final_approach)
+    assert flight.result.landed, (flight.result.reason, [e for e in flight.summary["events"] if e["kind"] != "param"])
+    go_arounds = flight.events("go_around")
+    assert len(go_arounds) == 1 and "the final approach lost its line" in go_arounds[0]["text"], go_arounds
+    assert len(flight.events("retry")) == 1
+    retry_s, go_around_s = flight.events("retry")[0]["t_s"], flight.events("go_around")[0]["t_s"]
+    assert retry_s - go_around_s < 20.0
+    # The retry began at its point, out on the line, and was judged at 1 m and at the box as a first approach is.
+    s = flight.summary
+    assert abs(s["zeta_error_at_1m_rad"]) < math.radians(12.0), math.degrees(s["zeta_error_at_1m_rad"])
+    assert s["r_xy_m"] < 0.3 and abs(s["r_z_m"]) < 0.3 and s["relative_speed_mps"] < 0.3
+    state = flight.final_state
+    assert not state["armed"] and state["on_ground"]
+    assert math.dist(state["pos_ned"][:2], state["ship_pos_ned"][:2]) < 0.3
 
 
 def test_non_finite_or_out_of_envelope_setpoints_are_never_sent(firmware_sim, tmp_path) -> None:  # type: ignore

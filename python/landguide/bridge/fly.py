@@ -123,6 +123,13 @@ class FlyOptions:
     # line by the integrated error between the line and the measured position, so a steady error the autopilot
     # leaves (linear drag its velocity loop's integrator must hold off, a turning deck) is flown out
     final_track_ki: float = 0.6
+    # the integral held within final_track_int_max_m (the steady error it flies out was at most 0.43 m in 26 landings
+    # on firmware_sim's sinusoid), and the final approach given up for a go-around when the UAV is more than
+    # final_lost_m from the line's point (at most 0.53 m in those landings, 1.0 on a retry entering at 0.8 m/s; one
+    # whose autopilot fell behind on the weave swung 8.8 m off with its integral wound up to 4.3 m, and was braked
+    # and handed back asking 24 m/s)
+    final_track_int_max_m: float = 0.75
+    final_lost_m: float = 1.5
     # a linear drag, 1/s, added to every setpoint's acceleration, for an autopilot that adds a setpoint's
     # acceleration as thrust (off by default). ArduCopter takes it as its trajectory's acceleration instead: on SITL,
     # 1 m/s^2 more on a 5 m/s velocity setpoint flew 5.5 m/s, 3 m/s^2 ran away to 9.9 (firmware_sim's README), and
@@ -178,7 +185,15 @@ class FlyOptions:
     go_around_height_m: float = 1.0       # lower than this above the deck ...
     go_around_r_xy_m: float = 1.5         # ... while farther than this from it (scaled by 1/tan(theta_des) for an
                                           # approach shallower than 45 deg, whose line is that far out): go around
-    go_around_climb_m: float = 5.0        # climb this high above the deck, then retry
+    # a go-around flies back out to a point on the approach's line and retries from there: go_around_back_m of
+    # horizontal range along zeta_des, at r * tan(theta_des) above the deck but at least go_around_climb_m, moving
+    # with the deck, at up to go_around_speed_mps relative (less below 2 m, where it climbs first); the retry begins
+    # within 1 m of it, and a go-around that has not reached it within go_around_timeout_s hands back. (Climbing
+    # straight up left the retry above the deck, inside the 1 m at which the angles are judged: it went around again)
+    go_around_climb_m: float = 5.0
+    go_around_back_m: float = 6.0
+    go_around_speed_mps: float = 3.0
+    go_around_timeout_s: float = 30.0
     retries: int = 1                      # go-arounds that retry; after them, hand back
     phase2_max_r_xy_m: float = 20.0       # the range growing past this after the phase switch: go around
     # runaway: the measured position jumping farther than the UAV can move between two reports (a GPS glitch or an
@@ -227,7 +242,8 @@ class FlyOptions:
                     "phase2_max_r_xy_m", "final_lead_fade_rads2", "position_jump_m", "reseed_storm_s",
                     "range_growth_m",
                     "max_touchdown_speed_mps", "go_around_angle_deg",
-                    "go_around_height_m", "go_around_r_xy_m", "go_around_climb_m", "stale_uav_s", "link_lost_s",
+                    "go_around_height_m", "go_around_r_xy_m", "go_around_climb_m", "go_around_back_m",
+                    "go_around_speed_mps", "go_around_timeout_s", "final_track_int_max_m", "final_lost_m", "stale_uav_s", "link_lost_s",
                     "reconnect_timeout_s", "hand_back_window_s", "stale_target_s", "target_timeout_s", "fence_radius_m",
                     "fence_alt_max_m", "max_speed_mps", "max_vertical_mps", "max_accel_mps2", "timeout_s",
                     "arm_timeout_s",
@@ -359,6 +375,7 @@ class Bridge:
         self.summary: dict[str, Any] = {}
         self.at_1m: dict[str, float] = {}
         self.go_arounds = 0
+        self.go_around_start_s = 0.0
         self.reseeds = 0
         self.not_sent = 0
         self.foreign_reported = 0  # foreign senders on the target's feed, noted so far
@@ -887,7 +904,6 @@ class Bridge:
         refused_since: float | None = None
         finish: dict[str, Any] = {}
         final: dict[str, Any] | None = None  # the final approach's state, once it has begun
-        climb_target_d = 0.0
         low_and_wide_r_xy_m = o.go_around_r_xy_m * max(1.0, 1.0 / math.tan(o.config.theta_des))
         xi_rad: float | None = None  # phase 1's LOS azimuth (FlyOptions.xi_follows_target)
         self.record.event(0.0, "engage", f"guidance engaged on {self.target.name}")
@@ -1028,20 +1044,25 @@ class Bridge:
                 if result is not None:
                     return result
                 if t - finish["since"] > o.finish_timeout_s:
-                    stage, climb_target_d = self.go_around(elapsed, "no contact within the finish's time")
+                    stage = self.go_around(elapsed, "no contact within the finish's time")
                 self.status(t, "finish", meas)
                 continue
             if stage == "go_around":
-                if -meas.r_z >= climb_target_d:
-                    if self.go_arounds > o.retries:
+                if self.go_arounds > o.retries:  # no retry left: climb, then hand back
+                    if -meas.r_z >= o.go_around_climb_m:
                         confirmed = self.hand_back("go-around")
                         return self.end(False, f"go-around {self.go_arounds}: retries used up, "
                                                f"{self.handed_back(confirmed)}")
-                    guidance, ref, final = self.reengage(elapsed, "retry", "guidance re-engaged after the go-around")
+                    self.send(None, deck_vel + np.array([0.0, 0.0, -1.5]), np.zeros(3))
+                elif self.go_around_step(est):
+                    guidance, ref, final = self.reengage(elapsed, "retry", "guidance re-engaged after the go-around "
+                                                                           "on the approach's line")
                     stage = "approach"
-                else:
-                    climb = deck_vel + np.array([0.0, 0.0, -1.5])
-                    self.send(None, climb, np.zeros(3))
+                elif elapsed - self.go_around_start_s > o.go_around_timeout_s:
+                    confirmed = self.hand_back("go-around")
+                    return self.end(False, f"go-around {self.go_arounds}: the retry point not reached within "
+                                           f"{o.go_around_timeout_s:g} s, {self.handed_back(confirmed)}")
+                if stage == "go_around":
                     self.status(t, "go-around", meas)
                     continue
 
@@ -1063,7 +1084,7 @@ class Bridge:
                 off = max(abs(self.at_1m["zeta_error_at_1m_rad"]),
                           abs(self.at_1m["theta_at_1m_rad"] - o.config.theta_des))
                 if off > math.radians(o.go_around_angle_deg):
-                    stage, climb_target_d = self.go_around(elapsed, f"approach angles {math.degrees(off):.1f} deg "
+                    stage = self.go_around(elapsed, f"approach angles {math.degrees(off):.1f} deg "
                                                                     "off at 1 m")
                     continue
             if meas.r_xy < o.touchdown_r_xy_m and abs(meas.r_z) < o.touchdown_r_z_m:
@@ -1074,7 +1095,7 @@ class Bridge:
                                     raw_theta_rad=math.atan2(-raw.r_z, raw.r_xy), raw_r_xy_m=raw.r_xy,
                                     raw_r_z_m=raw.r_z, uav_age_s=t - self.uav_time)
                 if self.summary["relative_speed_mps"] > o.max_touchdown_speed_mps:
-                    stage, climb_target_d = self.go_around(
+                    stage = self.go_around(
                         elapsed, f"relative speed {self.summary['relative_speed_mps']:.2f} m/s at the deck")
                     continue
                 self.record.event(elapsed, "touchdown", "touchdown conditions met: finish "
@@ -1087,11 +1108,11 @@ class Bridge:
                 finish["since"] = t
                 continue
             if guidance.phase == 2 and final is None and meas.r_xy > o.phase2_max_r_xy_m:
-                stage, climb_target_d = self.go_around(elapsed, f"the range grew to {meas.r_xy:.1f} m after the "
+                stage = self.go_around(elapsed, f"the range grew to {meas.r_xy:.1f} m after the "
                                                                 "phase switch")
                 continue
             if -meas.r_z < o.go_around_height_m and meas.r_xy > low_and_wide_r_xy_m:
-                stage, climb_target_d = self.go_around(elapsed, f"{-meas.r_z:.2f} m above the deck "
+                stage = self.go_around(elapsed, f"{-meas.r_z:.2f} m above the deck "
                                                                 f"{meas.r_xy:.2f} m from it")
                 continue
 
@@ -1111,6 +1132,10 @@ class Bridge:
             if final is not None:
                 # The law's command is recorded, not flown: the line to the deck is (see final_step).
                 next_pos, vel, accel = self.final_step(final, est, dt)
+                lost_m = float(np.linalg.norm(final["err"]))
+                if lost_m > o.final_lost_m:
+                    stage = self.go_around(elapsed, f"the final approach lost its line: {lost_m:.2f} m from its point")
+                    continue
                 if o.send_position:
                     sent = self.send(next_pos, vel, accel)
                 else:  # velocity + acceleration, as in the approach: the line's velocity and a pull toward its point
@@ -1232,9 +1257,14 @@ class Bridge:
         err = pos - self.uav_pos_c
         ki = self.o.final_track_ki
         e_deck = final["err"] = np.array([*(rot.T @ err[:2]), err[2]])
-        z = final["z"] = final["z"] + ki * e_deck * dt
+        z = final["z"] + ki * e_deck * dt
+        z_norm = float(np.linalg.norm(z))
+        if z_norm > self.o.final_track_int_max_m:  # held: no wind-up while the autopilot cannot follow
+            z *= self.o.final_track_int_max_m / z_norm
+        z_rate = (z - final["z"]) / dt if dt > 0 else np.zeros(3)
+        final["z"] = z
         z_ned = np.array([*(rot @ z[:2]), z[2]])
-        z_dot = np.array([*(rot @ (ki * e_deck[:2] + w * _perp(z))), ki * e_deck[2]])
+        z_dot = np.array([*(rot @ (z_rate[:2] + w * _perp(z))), z_rate[2]])
         z_acc = np.array([*(rot @ (wd * _perp(z) - w * w * z[:2])), 0.0])
         damping = self.o.final_track_kd * (vel + z_dot - self.uav_vel)
         return pos + z_ned, vel_ff + z_dot + damping, acc_ff + z_acc
@@ -1338,10 +1368,35 @@ class Bridge:
         self.least_r_xy = self.last_r_xy = math.inf  # a new approach, from wherever the vehicle is now
         return lg.Guidance(self.o.config), self.seed(), None
 
-    def go_around(self, elapsed: float, why: str) -> tuple[str, float]:
+    def go_around(self, elapsed: float, why: str) -> str:
         self.go_arounds += 1
+        self.go_around_start_s = elapsed
         self.record.event(elapsed, "go_around", why)
-        return "go_around", self.o.go_around_climb_m
+        return "go_around"
+
+    def go_around_step(self, est: TargetEstimate) -> bool:
+        """One cycle of a go-around's flight back out to its retry point (FlyOptions.go_around_back_m), which rides
+        with the deck on the approach's line; True once the UAV is within 1 m of it."""
+        assert self.uav_pos is not None
+        o, cfg = self.o, self.o.config
+        rot, deck, deck_vel, _ = self._deck_frame(est)
+        bearing = cfg.zeta_des + math.pi  # the UAV's bearing from the deck, in the deck's frame (as final_start)
+        rel_h = rot @ (o.go_around_back_m * np.array([math.cos(bearing), math.sin(bearing)]))
+        height = max(o.go_around_climb_m, o.go_around_back_m * math.tan(min(cfg.theta_des, math.radians(80.0))))
+        err = deck + np.array([*rel_h, -height]) - self.uav_pos_c
+        if np.linalg.norm(err) < 1.0:
+            return True
+        # Horizontal: toward the point at 0.5/s, within go_around_speed_mps, slowed while low over the deck (it
+        # climbs first); the point's own velocity (the deck's, and its turn carrying rel_h) fed forward.
+        above_m = float(-self.uav_pos_c[2])
+        v_h = 0.5 * err[:2]
+        v_max = o.go_around_speed_mps * min(max(above_m / 2.0, 0.1), 1.0)
+        if np.linalg.norm(v_h) > v_max:
+            v_h *= v_max / float(np.linalg.norm(v_h))
+        v_h = v_h + deck_vel[:2] + est.alpha_t_dot * _perp(rel_h)
+        v_d = min(max(0.5 * err[2], -1.5), 1.0)  # climbing at up to 1.5 m/s, down at up to 1
+        self.send(None, np.array([*v_h, v_d]), np.zeros(3))
+        return False
 
     def finish_step(self, t: float, dt: float, est: TargetEstimate, finish: dict[str, Any]) -> FlightResult | None:
         """Match the deck and go down to its centre: the offset from the centre (in the deck's frame) shrinks with the
