@@ -31,12 +31,19 @@ ConfigCheck validate_sim_config(const SimConfig& c) noexcept {
   if (!(std::isfinite(c.gamma0_rad) && std::abs(c.gamma0_rad) < kPi / 2)) {
     return fail("gamma0_rad", "must be in (-pi/2, pi/2) rad", c.gamma0_rad);
   }
-  if (!(std::isfinite(c.control_period_s) && c.control_period_s > 0.0 && c.control_period_s <= 1.0)) {
-    return fail("control_period_s", "must be in (0, 1] s", c.control_period_s);
+  if (!(std::isfinite(c.control_period_s) && c.control_period_s >= 1e-4 && c.control_period_s <= 1.0)) {
+    return fail("control_period_s", "must be in [1e-4, 1] s", c.control_period_s);
   }
   if (c.substeps < 1 || c.substeps > 1000) return fail("substeps", "must be between 1 and 1000", c.substeps);
   if (!(std::isfinite(c.t_max_s) && c.t_max_s > 0.0 && c.t_max_s <= 1e5)) {
     return fail("t_max_s", "must be in (0, 1e5] s", c.t_max_s);
+  }
+  const double steps = std::ceil(c.t_max_s / c.control_period_s);
+  if (steps > kMaxSteps) {
+    return fail("t_max_s", "/ control_period_s must be at most 1e8 control periods", steps);
+  }
+  if (c.record && steps > kMaxRecordedSteps) {
+    return fail("t_max_s", "/ control_period_s must be at most 1e6 control periods when recording (320 MB)", steps);
   }
   if (!(std::isfinite(c.touchdown_r_xy_m) && c.touchdown_r_xy_m > 0.0)) {
     return fail("touchdown_r_xy_m", "must be positive and finite", c.touchdown_r_xy_m);

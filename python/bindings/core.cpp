@@ -800,7 +800,22 @@ PYBIND11_MODULE(_core, m) {
            }),
            py::arg("config"), "Raises ConfigError (with .field) on an invalid config.")
       .def("step", &Simulator::step, "One control period; returns the StopReason (Running while it goes on).")
-      .def("run", &Simulator::run, py::call_guard<py::gil_scoped_release>(), "Runs to a stop (without the GIL).")
+      .def(
+          "run",
+          [](Simulator& sim) {
+            // Without the GIL, in chunks: Ctrl-C (or another signal's handler raising) stops a long run between them.
+            constexpr int kChunk = 20000;
+            StopReason reason = StopReason::Running;
+            while (reason == StopReason::Running) {
+              {
+                py::gil_scoped_release release;
+                for (int i = 0; i < kChunk && reason == StopReason::Running; ++i) reason = sim.step();
+              }
+              if (reason == StopReason::Running && PyErr_CheckSignals() != 0) throw py::error_already_set();
+            }
+            return reason;
+          },
+          "Runs to a stop (without the GIL; a KeyboardInterrupt between chunks of 20,000 control periods).")
       .def_property_readonly("summary", &Simulator::summary, "the summary so far")
       .def_property_readonly("time_s", &Simulator::time_s, "current time, s")
       .def_property_readonly("config", &Simulator::config, "the config")

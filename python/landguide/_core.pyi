@@ -1661,7 +1661,7 @@ class Simulator:
         """
     def run(self) -> StopReason:
         """
-        Runs to a stop (without the GIL).
+        Runs to a stop (without the GIL; a KeyboardInterrupt between chunks of 20,000 control periods).
         """
     def step(self) -> StopReason:
         """

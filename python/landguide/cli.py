@@ -247,7 +247,14 @@ def _simulate(args: argparse.Namespace) -> int:
     _writable(args.json, False, "--json")
     _writable(args.csv, False, "--csv")
     _writable(args.plot, True, "--plot")
-    run = sim.simulate(scenario, record=bool(args.csv or args.plot))
+    record = bool(args.csv or args.plot)
+    if record:  # the recording's own bound, named before the run
+        config = scenario.config
+        config.record = True
+        check = lg.validate_sim_config(config)
+        if check.code != lg.Result.Ok:
+            raise OutputError(f"--csv/--plot record every control period: simulation.{check.field}: {check.message}")
+    run = sim.simulate(scenario, record=record)
     summary = sim.summary_dict(run)
     if args.json:
         sim.write_json(run, args.json)
@@ -460,6 +467,9 @@ def main(argv: Sequence[str] | None = None) -> int:
     except (ScenarioError, lg.ConfigError, OutputError) as err:
         print(f"landguide: {err}", file=sys.stderr)
         return 2
+    except KeyboardInterrupt:  # fly handles its own (it hands the vehicle back); the others have nothing to undo
+        print(f"landguide {args.verb}: interrupted (Ctrl-C)", file=sys.stderr)
+        return 130
 
 
 if __name__ == "__main__":

@@ -250,6 +250,7 @@ def from_dict(data: Mapping[str, Any], source: str = "") -> Scenario:
         raise ScenarioError("at most 32 segments", "target.segments", source)
     config.target = lg.TargetMotion(kind=kind, segments=segments, **motion_args)
 
+    config.record = False  # what is recorded is the run's choice (sim.simulate), checked by the simulator then
     check = lg.validate_sim_config(config)
     if check.code != lg.Result.Ok:
         raise ScenarioError(check.message, _scenario_key(check.field, check.message), source)

@@ -78,6 +78,29 @@ TEST(Simulator, InvalidConfigsNameTheField) {
   EXPECT_EQ(refused.summary().guidance_status, lg::Result::ErrorInvalidConfig);
 }
 
+// Issue 11, row 7: a control period of 1e-300 s passed and the run never ended; 1e-4 s over 1e5 s with a record
+// reserved 1e9 samples (320 GB) up front and failed with bad_alloc.
+TEST(Simulator, RunsAndRecordsAreBoundedWithTheFieldNamed) {
+  lg::SimConfig c;
+  c.record = false;
+  c.control_period_s = 1e-300;
+  EXPECT_STREQ(lg::validate_sim_config(c).field, "control_period_s");
+  c.control_period_s = 1e-4;
+  EXPECT_EQ(lg::validate_sim_config(c).code, lg::Result::Ok);  // 300 s: 3e6 periods
+  c.t_max_s = 1e5;                                              // 1e9 periods
+  lg::ConfigCheck check = lg::validate_sim_config(c);
+  EXPECT_STREQ(check.field, "t_max_s");
+  EXPECT_NE(std::strstr(check.message, "at most 1e8 control periods"), nullptr) << check.message;
+  c.t_max_s = 1e4;  // 1e8 periods: allowed, not recorded ...
+  EXPECT_EQ(lg::validate_sim_config(c).code, lg::Result::Ok);
+  c.record = true;  // ... and refused recorded
+  check = lg::validate_sim_config(c);
+  EXPECT_STREQ(check.field, "t_max_s");
+  EXPECT_NE(std::strstr(check.message, "when recording"), nullptr) << check.message;
+  c.t_max_s = 100.0;  // 1e6 periods recorded: the most
+  EXPECT_EQ(lg::validate_sim_config(c).code, lg::Result::Ok);
+}
+
 TEST(Motion, ConstantTurnIsACircle) {
   lg::TargetMotion m;
   m.kind = lg::MotionKind::ConstantTurn;

@@ -6,6 +6,10 @@ from __future__ import annotations
 import json
 import math
 import pathlib
+import signal
+import subprocess
+import sys
+import time
 
 import pytest
 
@@ -51,6 +55,8 @@ def test_round_trip_through_to_toml(tmp_path: pathlib.Path) -> None:
     ('[guidance]\nscheme = "three-phase"', "guidance.scheme"),
     ('[guidance]\ntuning = "fixed"', "guidance.gains.k_a"),                            # fixed without gains
     ('[simulation]\ncontrol_period_s = 0', "simulation.control_period_s"),
+    ('[simulation]\ncontrol_period_s = 1e-300', "simulation.control_period_s"),       # issue 11, row 7: ran forever
+    ('[simulation]\ncontrol_period_s = 1e-4\nt_max_s = 1e5', "simulation.t_max_s"),  # 1e9 control periods
     ('[simulation]\nsubsteps = 2.5', "simulation.substeps"),
     ('[target]\nkind = "schedule"', "target.segments"),
     ('[target]\nkind = "schedule"\nsegments = [{duration_s = -1}]', "target.segments[0].duration_s"),
@@ -112,6 +118,38 @@ def test_cli_reports_a_bad_file_by_key(tmp_path: pathlib.Path, capsys: pytest.Ca
     path.write_text("[guidance]\ntheta_des_deg = 45\n")
     assert cli.main(["simulate", "--scenario-file", str(path)]) == 2
     assert "guidance.theta_des_deg" in capsys.readouterr().err
+
+
+def test_a_record_too_long_to_keep_is_refused_before_the_run(tmp_path: pathlib.Path,
+                                                                 capsys: pytest.CaptureFixture[str]) -> None:
+    """Issue 11, row 7: --csv on 1e-4 s periods over 1e5 s reserved every sample up front (bad_alloc traceback).
+    Unrecorded, 1e7 periods run; recorded, at most 1e6, refused in one line before anything runs or is written."""
+    path = tmp_path / "long.toml"
+    path.write_text("[simulation]\ncontrol_period_s = 1e-4\nt_max_s = 1e3\n")
+    assert scenarios.load(path).config.t_max_s == 1e3
+    csv = tmp_path / "out" / "t.csv"
+    assert cli.main(["simulate", "--scenario-file", str(path), "--csv", str(csv)]) == 2
+    err = capsys.readouterr().err
+    assert "simulation.t_max_s" in err and "--csv/--plot" in err and "1e6 control periods" in err, err
+    assert not csv.exists()
+
+
+def test_ctrl_c_stops_a_long_simulation(tmp_path: pathlib.Path) -> None:
+    """Issue 11, row 7: the run (in C++, without the GIL) ignored Ctrl-C; it now stops within a chunk of 20,000
+    control periods, exit 130 and a one-line message. 1e5 m at 1e-4 s periods: minutes of work."""
+    path = tmp_path / "far.toml"
+    path.write_text("[initial]\nr_xy0_m = 1e5\nr_z0_m = -1e5\n[simulation]\ncontrol_period_s = 1e-4\n"
+                    "t_max_s = 1e4\n")
+    proc = subprocess.Popen([sys.executable, "-m", "landguide", "simulate", "--scenario-file", str(path)],
+                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    time.sleep(3.0)  # the interpreter started and the run under way
+    assert proc.poll() is None, proc.communicate()
+    started = time.monotonic()
+    proc.send_signal(signal.SIGINT)
+    out, err = proc.communicate(timeout=30)
+    assert proc.returncode == 130, (out, err)
+    assert "interrupted (Ctrl-C)" in err and "Traceback" not in err, err
+    assert time.monotonic() - started < 10.0
 
 
 @pytest.mark.parametrize("name", scenarios.builtin_names())

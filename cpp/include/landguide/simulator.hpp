@@ -6,6 +6,8 @@
 // Positions are integrated in NED; r_xy, r_z and psi come from positions (engagement_from_ned), so nothing is
 // singular as r_xy -> 0. Algorithm 1's guards hold within the period as in integrate_rates.
 //
+// Bounds: control_period_s in [1e-4, 1] s and at most kMaxSteps control periods (t_max_s / control_period_s), so a
+// run ends; recording, at most kMaxRecordedSteps (a Sample is 320 bytes: 320 MB at most).
 // Memory: the constructor reserves the whole record (t_max_s / control_period_s samples) when recording; step()
 // then allocates nothing.
 #pragma once
@@ -17,6 +19,10 @@
 #include "landguide/motion.hpp"
 
 namespace landguide {
+
+//! The most control periods a run may take (t_max_s / control_period_s), and the most it may record.
+constexpr double kMaxSteps = 1e8;
+constexpr double kMaxRecordedSteps = 1e6;
 
 //! Why a simulation stopped (or that it runs on).
 enum class StopReason : int {

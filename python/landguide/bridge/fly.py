@@ -1377,7 +1377,7 @@ class Bridge:
     def go_around_step(self, est: TargetEstimate) -> bool:
         """One cycle of a go-around's flight back out to its retry point (FlyOptions.go_around_back_m), which rides
         with the deck on the approach's line; True once the UAV is within 1 m of it."""
-        assert self.uav_pos is not None
+        assert self.uav_pos_c is not None
         o, cfg = self.o, self.o.config
         rot, deck, deck_vel, _ = self._deck_frame(est)
         bearing = cfg.zeta_des + math.pi  # the UAV's bearing from the deck, in the deck's frame (as final_start)
