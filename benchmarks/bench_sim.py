@@ -44,7 +44,7 @@ def thousand_two_phase(jobs: int | None, each: int = 250, repeats: int = 3) -> d
         for i, name in enumerate(names):
             campaign = montecarlo.run_campaign(scenarios.builtin(name), runs=each, seed=100 + i, jobs=jobs,
                                                progress=False)
-            landed += sum(1 for s in campaign.summaries if s["landed"])
+            landed += int(campaign.landed.sum())
         walls.append(time.perf_counter() - start)
     return {"runs": each * len(names), "wall_s_median": statistics.median(walls), "wall_s_all": walls, "landed": landed,
             "jobs": jobs or os.cpu_count()}

@@ -281,9 +281,13 @@ def _montecarlo(args: argparse.Namespace) -> int:
     base = _load_scenario(args)
     envelope = montecarlo.load_envelope(args.envelope) if args.envelope else None
     _writable(args.out, True, "--out")
+    if args.runs > 1_000_000:
+        print(f"landguide montecarlo: {args.runs} runs keep 88 bytes each in memory "
+              f"({88 * args.runs / 1e6:.0f} MB); their summaries stream to {args.out}/runs.jsonl", file=sys.stderr)
     campaign = montecarlo.run_campaign(base, args.runs, args.seed, envelope, jobs=args.jobs, backend=args.backend,
                                        dask_address=args.dask_address, progress=not args.no_progress,
-                                       max_speed_mps=args.max_speed, max_angle_rad=math.radians(args.max_angle_deg))
+                                       max_speed_mps=args.max_speed, max_angle_rad=math.radians(args.max_angle_deg),
+                                       runs_path=pathlib.Path(args.out) / "runs.jsonl")
     report = montecarlo.write_outputs(campaign, args.out)
     td = report["touchdown"]["relative_speed_mps"]
     print(f"{report['scenario']}: {report['runs']} runs, seed {report['seed']}: success "
@@ -292,8 +296,8 @@ def _montecarlo(args: argparse.Namespace) -> int:
         print(f"  touchdown relative speed p50 {td['p50']:.3f} / p95 {td['p95']:.3f} / max {td['max']:.3f} m/s")
     for failure in report["failures"][:10]:
         print(f"  run {failure['run']}: {failure['reason']}, replay: {failure['replay']}")
-    if len(report["failures"]) > 10:
-        print(f"  ... {len(report['failures']) - 10} more in {args.out}/report.json")
+    if report["failure_count"] > 10:
+        print(f"  ... {report['failure_count'] - 10} more in {args.out}/report.json")
     print(f"  report, runs and histograms in {args.out}/")
     return 0
 

@@ -26,7 +26,7 @@ import os
 import pathlib
 import sys
 from dataclasses import dataclass, field
-from typing import Any, Callable, Iterable, Mapping
+from typing import Any, Callable, Mapping
 
 import numpy as np
 
@@ -133,54 +133,89 @@ def run_one(data: Mapping[str, Any]) -> dict[str, Any]:
     return summary_dict(simulate(scenarios.from_dict(data), record=False))
 
 
+def run_drawn(base: Mapping[str, Any], envelope: Envelope, seed: int, run: int) -> dict[str, Any]:
+    """Draws run `run` of campaign `seed` and runs it: the worker's whole job, so nothing is drawn up front."""
+    return run_one(draw(base, envelope, seed, run))
+
+
+# The per-run figures a report and its histograms are made of, kept as one float64 column each (88 bytes a run with
+# the landed flag and the reason); the touchdown's and the peaks'.
+_TOUCHDOWN_KEYS = ("relative_speed_mps", "r_xy_dot_mps", "r_z_dot_mps", "zeta_error_rad", "theta_error_rad",
+                   "alpha_error_rad", "time_s")
+_PEAK_KEYS = ("v_p_max_mps", "v_p_dot_abs_max_mps2", "alpha_p_dot_abs_max_rads", "gamma_dot_abs_max_rads")
+MAX_FAILURE_FILES = 1000  # failures/run_NNNNN.toml written for the first this many failures (the report counts all)
+
+
 @dataclass
 class Campaign:
-    """What a campaign came to: one summary per run, in run order, and the drawn scenario data."""
+    """What a campaign came to: each run's figures in columns (run order), and its summaries unless they were
+    streamed to a file (run_campaign's runs_path). A run's scenario is drawn again on demand (scenario_data)."""
 
     base_name: str
+    base_data: dict[str, Any]
+    envelope: Envelope
     seed: int
-    summaries: list[dict[str, Any]]
-    drawn: list[dict[str, Any]]
+    runs: int
     max_speed_mps: float
     max_angle_rad: float
+    columns: dict[str, np.ndarray] = field(default_factory=dict)
+    landed: np.ndarray = field(default_factory=lambda: np.zeros(0, dtype=bool))
+    reason_codes: np.ndarray = field(default_factory=lambda: np.zeros(0, dtype=np.int8))
+    reason_names: list[str] = field(default_factory=list)
+    summaries: list[dict[str, Any]] | None = None
 
-    def succeeded(self, s: Mapping[str, Any]) -> bool:
-        """Touchdown with relative speed and both approach-angle errors inside the tolerances."""
-        return bool(s["landed"] and s["relative_speed_mps"] <= self.max_speed_mps
-                    and abs(s["zeta_error_rad"]) <= self.max_angle_rad
-                    and abs(s["theta_error_rad"]) <= self.max_angle_rad)
+    def __post_init__(self) -> None:
+        if not self.columns:
+            self.columns = {key: np.full(self.runs, math.nan) for key in _TOUCHDOWN_KEYS + _PEAK_KEYS}
+            self.landed = np.zeros(self.runs, dtype=bool)
+            self.reason_codes = np.full(self.runs, -1, dtype=np.int8)
+
+    def add(self, run: int, s: Mapping[str, Any]) -> None:
+        for key, column in self.columns.items():
+            column[run] = s[key]
+        self.landed[run] = bool(s["landed"])
+        if s["reason"] not in self.reason_names:
+            self.reason_names.append(s["reason"])
+        self.reason_codes[run] = self.reason_names.index(s["reason"])
+
+    def scenario_data(self, run: int) -> dict[str, Any]:
+        return draw(self.base_data, self.envelope, self.seed, run)
+
+    def succeeded(self) -> np.ndarray:
+        """Per run: touchdown with relative speed and both approach-angle errors inside the tolerances."""
+        c = self.columns
+        return (self.landed & (c["relative_speed_mps"] <= self.max_speed_mps)
+                & (np.abs(c["zeta_error_rad"]) <= self.max_angle_rad)
+                & (np.abs(c["theta_error_rad"]) <= self.max_angle_rad))
 
     def failures(self) -> list[int]:
-        return [i for i, s in enumerate(self.summaries) if not self.succeeded(s)]
+        return [int(i) for i in np.flatnonzero(~self.succeeded())]
 
     def report(self) -> dict[str, Any]:
-        runs = len(self.summaries)
-        landed = [s for s in self.summaries if s["landed"]]
+        runs = self.runs
 
-        def stats(values: Iterable[float]) -> dict[str, float] | None:
-            v = np.abs(np.asarray(list(values), dtype=float))
+        def stats(values: np.ndarray) -> dict[str, float] | None:
+            v = np.abs(values)
             if v.size == 0:
                 return None
             return {"p50": float(np.percentile(v, 50)), "p95": float(np.percentile(v, 95)), "max": float(v.max())}
 
-        reasons: dict[str, int] = {}
-        for s in self.summaries:
-            reasons[s["reason"]] = reasons.get(s["reason"], 0) + 1
+        counts = np.bincount(self.reason_codes[self.reason_codes >= 0], minlength=len(self.reason_names))
+        failures = self.failures()
         return {
             "scenario": self.base_name,
             "seed": self.seed,
             "runs": runs,
-            "success_rate": (runs - len(self.failures())) / runs if runs else 0.0,
-            "touchdown_rate": len(landed) / runs if runs else 0.0,
+            "success_rate": (runs - len(failures)) / runs if runs else 0.0,
+            "touchdown_rate": float(self.landed.sum()) / runs if runs else 0.0,
             "tolerances": {"relative_speed_mps": self.max_speed_mps, "angle_rad": self.max_angle_rad},
-            "reasons": reasons,
-            "touchdown": {key: stats(s[key] for s in landed) for key in (
-                "relative_speed_mps", "r_xy_dot_mps", "r_z_dot_mps", "zeta_error_rad", "theta_error_rad",
-                "alpha_error_rad", "time_s")},
-            "peaks": {key: stats(s[key] for s in self.summaries) for key in (
-                "v_p_max_mps", "v_p_dot_abs_max_mps2", "alpha_p_dot_abs_max_rads", "gamma_dot_abs_max_rads")},
-            "failures": [{"run": i, "seed": self.seed, "reason": self.summaries[i]["reason"],
-                          "relative_speed_mps": self.summaries[i]["relative_speed_mps"]} for i in self.failures()],
+            "reasons": {name: int(n) for name, n in zip(self.reason_names, counts)},
+            "touchdown": {key: stats(self.columns[key][self.landed]) for key in _TOUCHDOWN_KEYS},
+            "peaks": {key: stats(self.columns[key]) for key in _PEAK_KEYS},
+            "failure_count": len(failures),
+            "failures": [{"run": i, "seed": self.seed, "reason": self.reason_names[self.reason_codes[i]],
+                          "relative_speed_mps": float(self.columns["relative_speed_mps"][i])}
+                         for i in failures[:MAX_FAILURE_FILES]],
         }
 
 
@@ -195,19 +230,31 @@ def _progress(total: int, enabled: bool) -> Any:
 def run_campaign(base: scenarios.Scenario, runs: int, seed: int, envelope: Envelope | None = None, *,
                  jobs: int | None = None, backend: str = "threads", dask_address: str | None = None,
                  progress: bool = True, max_speed_mps: float = 0.5, max_angle_rad: float = math.radians(5.0),
-                 on_result: Callable[[int, dict[str, Any]], None] | None = None) -> Campaign:
-    """Runs `runs` randomized engagements around `base`; backends: "threads" (all cores) or "dask"."""
+                 on_result: Callable[[int, dict[str, Any]], None] | None = None,
+                 runs_path: str | pathlib.Path | None = None) -> Campaign:
+    """Runs `runs` randomized engagements around `base`; backends: "threads" (all cores) or "dask".
+
+    Runs stream: each is drawn by its worker, at most 4 per worker are in flight, and each summary goes to
+    runs_path as a JSON line ({"run": i, ...}, in the order they finish) when given, else into Campaign.summaries;
+    what stays in memory per run is its columns (88 bytes)."""
     if runs < 1:
         raise ValueError(f"runs must be at least 1, got {runs}")
     envelope = envelope or default_envelope(base)
-    drawn = [draw(base.data, envelope, seed, i) for i in range(runs)]
-    for data in drawn[:1]:
-        scenarios.from_dict(data)  # a bad envelope fails here, with its key, not in a worker
-    summaries: list[dict[str, Any] | None] = [None] * runs
+    scenarios.from_dict(draw(base.data, envelope, seed, 0))  # a bad envelope fails here, with its key, not in a worker
+    campaign = Campaign(base_name=base.name, base_data=dict(base.data), envelope=envelope, seed=seed, runs=runs,
+                        max_speed_mps=max_speed_mps, max_angle_rad=max_angle_rad,
+                        summaries=None if runs_path is not None else [{} for _ in range(runs)])
+    workers = jobs or os.cpu_count() or 1
+    window = 4 * workers
     bar = _progress(runs, progress)
+    runs_file = open(runs_path, "w", encoding="utf-8") if runs_path is not None else None
 
     def done(i: int, summary: dict[str, Any]) -> None:
-        summaries[i] = summary
+        campaign.add(i, summary)
+        if runs_file is not None:
+            runs_file.write(json.dumps({"run": i, **summary}) + "\n")
+        elif campaign.summaries is not None:
+            campaign.summaries[i] = summary
         if on_result is not None:
             on_result(i, summary)
         if bar is not None:
@@ -215,22 +262,38 @@ def run_campaign(base: scenarios.Scenario, runs: int, seed: int, envelope: Envel
 
     try:
         if backend == "threads":
-            with concurrent.futures.ThreadPoolExecutor(max_workers=jobs or os.cpu_count() or 1) as pool:
-                futures = {pool.submit(run_one, data): i for i, data in enumerate(drawn)}
-                for future in concurrent.futures.as_completed(futures):
-                    done(futures[future], future.result())
+            with concurrent.futures.ThreadPoolExecutor(max_workers=workers) as pool:
+                pending: dict[concurrent.futures.Future[dict[str, Any]], int] = {}
+                next_run = 0
+                while pending or next_run < runs:
+                    while next_run < runs and len(pending) < window:
+                        pending[pool.submit(run_drawn, campaign.base_data, envelope, seed, next_run)] = next_run
+                        next_run += 1
+                    finished, _ = concurrent.futures.wait(pending, return_when=concurrent.futures.FIRST_COMPLETED)
+                    for future in finished:
+                        done(pending.pop(future), future.result())
         elif backend == "dask":
             try:
                 from dask.distributed import Client, as_completed
             except ImportError as err:
                 raise RuntimeError('the dask backend needs dask.distributed: pip install "dask[distributed]"') from err
             client = Client(dask_address) if dask_address else Client(processes=False, n_workers=1,
-                                                                       threads_per_worker=jobs or os.cpu_count() or 1)
+                                                                       threads_per_worker=workers)
             try:
-                futures = client.map(run_one, drawn, pure=False)
-                index = {f.key: i for i, f in enumerate(futures)}
-                for future in as_completed(futures):
-                    done(index[future.key], future.result())
+                index: dict[str, int] = {}
+
+                def submit(i: int) -> Any:
+                    future = client.submit(run_drawn, campaign.base_data, envelope, seed, i, pure=False)
+                    index[future.key] = i
+                    return future
+
+                next_run = min(window, runs)
+                queue = as_completed([submit(i) for i in range(next_run)])
+                for future in queue:
+                    done(index.pop(future.key), future.result())
+                    if next_run < runs:
+                        queue.add(submit(next_run))
+                        next_run += 1
             finally:
                 client.close()
         else:
@@ -238,21 +301,26 @@ def run_campaign(base: scenarios.Scenario, runs: int, seed: int, envelope: Envel
     finally:
         if bar is not None:
             bar.close()
-    return Campaign(base_name=base.name, seed=seed, summaries=[s for s in summaries if s is not None],
-                    drawn=drawn, max_speed_mps=max_speed_mps, max_angle_rad=max_angle_rad)
+        if runs_file is not None:
+            runs_file.close()
+    return campaign
 
 
 def write_outputs(campaign: Campaign, out_dir: str | pathlib.Path) -> dict[str, Any]:
-    """Writes report.json, runs.json, histograms.png and failures/run_NNNNN.toml; returns the report."""
+    """Writes report.json, histograms.png, failures/run_NNNNN.toml (the first MAX_FAILURE_FILES) and, unless the
+    campaign streamed them there already, runs.jsonl; returns the report."""
     out = pathlib.Path(out_dir)
     (out / "failures").mkdir(parents=True, exist_ok=True)
     report = campaign.report()
     for failure in report["failures"]:
         path = out / "failures" / f"run_{failure['run']:05d}.toml"
-        path.write_text(scenarios.to_toml(campaign.drawn[failure["run"]]))
+        path.write_text(scenarios.to_toml(campaign.scenario_data(failure["run"])))
         failure["replay"] = f"landguide simulate --scenario-file {path}"
     (out / "report.json").write_text(json.dumps(report, indent=2) + "\n")
-    (out / "runs.json").write_text(json.dumps(campaign.summaries) + "\n")
+    if campaign.summaries is not None:
+        with open(out / "runs.jsonl", "w", encoding="utf-8") as f:
+            for i, summary in enumerate(campaign.summaries):
+                f.write(json.dumps({"run": i, **summary}) + "\n")
     plot_histograms(campaign, out / "histograms.png")
     return report
 
@@ -263,7 +331,6 @@ def plot_histograms(campaign: Campaign, path: str | pathlib.Path) -> None:
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    landed = [s for s in campaign.summaries if s["landed"]]
     panels = [
         ("relative_speed_mps", 1.0, "touchdown relative speed (m/s)"),
         ("r_z_dot_mps", 1.0, "touchdown vertical rate (m/s)"),
@@ -274,8 +341,8 @@ def plot_histograms(campaign: Campaign, path: str | pathlib.Path) -> None:
     ]
     fig, axes = plt.subplots(2, 3, figsize=(12, 6.5))
     for ax, (key, scale, label) in zip(axes.flat, panels):
-        source = campaign.summaries if key == "v_p_max_mps" else landed
-        values = np.asarray([s[key] for s in source], dtype=float) * scale
+        column = campaign.columns[key]
+        values = (column if key == "v_p_max_mps" else column[campaign.landed]) * scale
         ax.hist(values, bins=30, color="tab:blue", alpha=0.8)
         ax.set_xlabel(label)
         ax.set_ylabel("runs")

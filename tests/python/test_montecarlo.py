@@ -63,3 +63,40 @@ def test_cli_montecarlo(tmp_path: pathlib.Path, capsys: pytest.CaptureFixture[st
                      str(tmp_path), "--no-progress"]) == 0
     out = capsys.readouterr().out
     assert "16 runs, seed 2" in out and (tmp_path / "report.json").is_file()
+
+
+def test_runs_stream_drawn_by_their_workers(tmp_path: pathlib.Path, monkeypatch: pytest.MonkeyPatch) -> None:
+    """Issue 11, row 10: --runs 10^12 drew every scenario up front, printed nothing and grew toward out-of-memory.
+    Now each run is drawn by its worker, at most 4 a worker are in flight, the summaries stream to runs.jsonl, and
+    the streamed campaign reports what the kept one does."""
+    base = scenarios.builtin("paper-sitl-straight")
+    draws: list[int] = []
+    real_draw = montecarlo.draw
+
+    def counting_draw(*args, **kwargs):  # type: ignore[no-untyped-def]
+        draws.append(1)
+        return real_draw(*args, **kwargs)
+
+    monkeypatch.setattr(montecarlo, "draw", counting_draw)
+    in_flight: list[int] = []
+    results = [0]
+
+    def on_result(i: int, summary: dict) -> None:  # type: ignore[type-arg]
+        results[0] += 1
+        in_flight.append(len(draws) - 1 - results[0])  # drawn (less the envelope's check) and not yet finished
+
+    runs_path = tmp_path / "runs.jsonl"
+    streamed = montecarlo.run_campaign(base, runs=60, seed=3, jobs=2, progress=False, on_result=on_result,
+                                       runs_path=runs_path)
+    assert max(in_flight) <= 4 * 2, in_flight
+    assert streamed.summaries is None
+    lines = [json.loads(line) for line in runs_path.read_text().splitlines()]
+    assert sorted(line["run"] for line in lines) == list(range(60))
+    kept = montecarlo.run_campaign(base, runs=60, seed=3, jobs=2, progress=False)
+    assert kept.summaries is not None
+    assert {line["run"]: {k: v for k, v in line.items() if k != "run"} for line in lines} == dict(
+        enumerate(kept.summaries))
+    assert streamed.report() == kept.report()
+    report = montecarlo.write_outputs(streamed, tmp_path)
+    assert report["failure_count"] == len(report["failures"]) == len(streamed.failures())
+    assert len(runs_path.read_text().splitlines()) == 60  # write_outputs did not write it again
