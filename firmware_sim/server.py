@@ -317,8 +317,10 @@ class Server:
             if msg.param_id in self.params and math.isfinite(msg.param_value):
                 self.params[msg.param_id] = float(msg.param_value)
                 names = sorted(self.params)
-                peer.vehicle.param_value_send(msg.param_id.encode(), self.params[msg.param_id],
-                                              mavlink2.MAV_PARAM_TYPE_REAL32, len(names), names.index(msg.param_id))
+                for each in self.peers:  # broadcast, as ArduPilot does: every link learns of the change
+                    each.vehicle.param_value_send(msg.param_id.encode(), self.params[msg.param_id],
+                                                  mavlink2.MAV_PARAM_TYPE_REAL32, len(names),
+                                                  names.index(msg.param_id))
         elif kind == "REQUEST_DATA_STREAM":
             streams = {1: [24], 2: [1, 24, 193], 3: [], 6: [32, 33], 10: [30], 11: [74], 12: [245, 2]}
             ids = sorted({i for v in streams.values() for i in v}) if msg.req_stream_id == 0 else \

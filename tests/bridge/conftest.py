@@ -44,7 +44,7 @@ class FirmwareSim:
         found: dict[str, str] = {}
         deadline = time.monotonic() + 20
         assert self.proc.stdout is not None
-        while len(found) < 2 and time.monotonic() < deadline:
+        while "control" not in found and time.monotonic() < deadline:  # the links are printed before it
             line = self.proc.stdout.readline()
             if not line:
                 break
@@ -57,6 +57,7 @@ class FirmwareSim:
             raise RuntimeError("firmware_sim did not start:\n" + "\n".join(self.lines))
         self._drain = threading.Thread(target=self._read, daemon=True)
         self._drain.start()
+        self.links = found
         host, _, port = found["control"].rpartition(":")
         self.ctl = socket.create_connection((host, int(port)), timeout=10)
         self.ctl_file = self.ctl.makefile("r")

@@ -212,6 +212,39 @@ def test_a_final_approach_that_loses_its_line_goes_around_and_the_retry_lands(fl
     assert math.dist(state["pos_ned"][:2], state["ship_pos_ned"][:2]) < 0.3
 
 
+def test_another_system_rewriting_guid_timeout_in_flight_is_another_commander(fly) -> None:  # type: ignore
+    """Issue 11, row 13: two bridges on one autopilot did not notice each other (the second rewrote GUID_TIMEOUT
+    while the first flew). The autopilot tells every link of a parameter set (PARAM_VALUE, as ArduPilot does), so a
+    change of GUID_TIMEOUT or GUID_OPTIONS the bridge did not make stops it: braked and handed back, and said why.
+    Here a second MAVLink connection (UDP) sets GUID_TIMEOUT to 0.5 s mid-approach."""
+    from pymavlink import mavutil
+
+    ml = mavutil.mavlink
+
+    def second_commander(sim) -> None:  # type: ignore[no-untyped-def]
+        def rewrite() -> None:
+            other = mavutil.mavlink_connection("udpout:" + sim.links["udp"], source_system=200, source_component=191)
+            try:
+                for _ in range(5):
+                    other.mav.heartbeat_send(ml.MAV_TYPE_ONBOARD_CONTROLLER, ml.MAV_AUTOPILOT_INVALID, 0, 0, 0)
+                    other.mav.param_set_send(1, 1, b"GUID_TIMEOUT", 0.5, ml.MAV_PARAM_TYPE_REAL32)
+                    time.sleep(0.1)
+            finally:
+                other.close()
+        sim.at(FAULT_T_S, rewrite)
+
+    flight = fly("paper-sitl-straight", sim_args=("--udp", "127.0.0.1:0"), on_start=second_commander)
+    assert not flight.result.landed
+    assert flight.result.reason.startswith("GUID_TIMEOUT changed from 3 to 0.5 by another system while the bridge "
+                                           "flew (another commander?): handed back in LOITER"), flight.result.reason
+    assert flight.events("foreign_commander")
+    assert_handed_back_hovering(flight)
+    messages = flight.tlog()
+    last_setpoint = max(i for i, m in enumerate(messages) if m.get_type() == "SET_POSITION_TARGET_LOCAL_NED")
+    hand_back = max(i for i, m in enumerate(messages) if m.get_type() == "SET_MODE")
+    assert last_setpoint < hand_back
+
+
 def test_non_finite_or_out_of_envelope_setpoints_are_never_sent(firmware_sim, tmp_path) -> None:  # type: ignore
     sim = firmware_sim("--no-ship")
     bridge = Bridge(FlyOptions(connect=sim.url, speedup=3, record_dir=str(tmp_path)))
@@ -293,4 +326,18 @@ def test_signed_link(fly, firmware_sim) -> None:  # type: ignore[no-untyped-def]
         result = bridge.fly()
     finally:
         bridge.close()
-    assert not result.landed and "GUIDED" in result.reason
+    # Issue 11, row 12: that said "GUID_TIMEOUT not confirmed" (or that GUIDED was refused); a wrong key said "no
+    # heartbeat within 30 s" while heartbeats arrived. Each now says what is wrong, and the flight does not start.
+    assert not result.landed and result.reason == (
+        "the autopilot requires signing: its messages are signed and it answers no unsigned command (give its "
+        "--signing-key)"), result.reason
+    assert not sim.state()["armed"]
+    bridge = Bridge(FlyOptions(connect=sim.url, speedup=3, takeoff_alt_m=10.0, signing_key=bytes(32)))
+    started = time.monotonic()
+    try:
+        result = bridge.fly()
+    finally:
+        bridge.close()
+    assert not result.landed and "heartbeats arrive" in result.reason and "fail the signature check" in \
+        result.reason and "--signing-key is not the autopilot's" in result.reason, result.reason
+    assert time.monotonic() - started < 40.0 and not sim.state()["armed"]

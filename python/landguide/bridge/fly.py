@@ -366,6 +366,11 @@ class Bridge:
         self.armed = False
         self.params: dict[str, float] = {}
         self.restore_params: dict[str, float] = {}  # set for the flight only (Bridge.restore)
+        # GUID_TIMEOUT and GUID_OPTIONS as read (or set) at start-up: ArduPilot sends every link a PARAM_VALUE when
+        # a parameter is set, so one changed by another system shows here (another commander: Bridge.foreign_param)
+        self.watched_params: dict[str, float] = {}
+        self.setting_param: str | None = None
+        self.foreign_param = ""
         self.acks: dict[int, int] = {}
         self.texts: list[str] = []
         # The flight.
@@ -460,7 +465,12 @@ class Bridge:
         elif kind == "COMMAND_ACK":
             self.acks[int(msg.command)] = int(msg.result)
         elif kind == "PARAM_VALUE":
-            self.params[msg.param_id.rstrip("\x00")] = float(msg.param_value)
+            name, value = msg.param_id.rstrip("\x00"), float(msg.param_value)
+            self.params[name] = value
+            known = self.watched_params.get(name)
+            if known is not None and name != self.setting_param and not self.foreign_param and \
+                    not abs(value - known) <= 1e-6 * max(1.0, abs(known)):
+                self.foreign_param = f"{name} changed from {known:g} to {value:g} by another system"
         elif kind == "STATUSTEXT":
             self.texts.append(msg.text)
 
@@ -495,12 +505,14 @@ class Bridge:
     def param(self, name: str, value: float | None = None, timeout_s: float = 3.0) -> float | None:
         """Reads (or sets, then reads back) a parameter; None when the autopilot does not answer."""
         self.params.pop(name, None)
+        self.setting_param = name if value is not None else None
         if value is None:
             self.m.mav.param_request_read_send(self.m.target_system, self.m.target_component, name.encode(), -1)
         else:
             self.m.mav.param_set_send(self.m.target_system, self.m.target_component, name.encode(), value,
                                       ML.MAV_PARAM_TYPE_REAL32)
         self.wait_until(lambda: name in self.params, timeout_s)
+        self.setting_param = None
         return self.params.get(name)
 
     def refusal(self, pos_ned: np.ndarray | None, vel_ned: np.ndarray, accel_ned: np.ndarray) -> str:
@@ -547,17 +559,29 @@ class Bridge:
             if self.m.wait_heartbeat(timeout=1.0) is not None and self.m.target_system != 0:
                 break
         else:
+            signing = self.m.mav.signing
+            if signing.badsig_count > 0:
+                raise BridgeError(f"heartbeats arrive on {self.o.connect} but fail the signature check "
+                                  f"({signing.badsig_count} messages rejected): --signing-key is not the autopilot's")
             raise BridgeError(f"no heartbeat on {self.o.connect} within 30 s")
         self.heartbeat_time = self.now()
         self.heartbeat()  # ArduPilot routes other systems' messages only to links that have sent something
+        # MAVLink2 signing: without a key the bridge still reads signed messages, but an autopilot that signs
+        # ignores unsigned commands; the first one unanswered says so
+        autopilot_signs = self.o.signing_key is None and self.m.mav.signing.sig_count > 0
         for msg_id, hz in ((ML.MAVLINK_MSG_ID_LOCAL_POSITION_NED, 50), (ML.MAVLINK_MSG_ID_GLOBAL_POSITION_INT, 10)):
             result = self.command(ML.MAV_CMD_SET_MESSAGE_INTERVAL, msg_id, 1e6 / hz)
+            if result is None and autopilot_signs:
+                raise BridgeError("the autopilot requires signing: its messages are signed and it answers no unsigned "
+                                  "command (give its --signing-key)")
             if result != ML.MAV_RESULT_ACCEPTED:
                 self.record.event(0.0, "warning", f"SET_MESSAGE_INTERVAL {msg_id} at {hz} Hz: result {result}")
         # A simulator's truth (SITL answers; a flight controller refuses, and nothing is lost): judges, never flies.
         self.command(ML.MAV_CMD_SET_MESSAGE_INTERVAL, ML.MAVLINK_MSG_ID_SIM_STATE, 1e6 / 50, timeout_s=1.0)
         self.check_guid_timeout()
         self.check_guid_options()
+        self.watched_params = {name: self.params[name] for name in ("GUID_TIMEOUT", "GUID_OPTIONS")
+                               if name in self.params}
         self.read_reach()
 
     def check_guid_timeout(self) -> None:
@@ -959,6 +983,11 @@ class Bridge:
                 self.in_control = False
                 return self.end(stage == "finish", "disarmed" + (" on the deck" if stage == "finish" else ""),
                                 self.summary if stage == "finish" else {})
+            if self.foreign_param:  # another commander on this autopilot: two would fight over the vehicle
+                self.record.event(elapsed, "foreign_commander", self.foreign_param)
+                confirmed = self.hand_back("another commander")
+                return self.end(False, f"{self.foreign_param} while the bridge flew (another commander?): "
+                                       f"{self.handed_back(confirmed)}")
 
             # -- the link and the UAV's telemetry: stop commanding while they are stale; resume when back
             if t - self.heartbeat_time > o.link_lost_s or t - self.uav_time > o.stale_uav_s:
