@@ -30,11 +30,13 @@ SPEEDUP = float(os.environ.get("LANDGUIDE_SITL_SPEEDUP", "5"))
 
 
 class ShipStarter(threading.Thread):
-    """On SERIAL2: once the copter is above start_alt_m, sets SIM_SHIP_SPEED (the ship then ramps up at 3 m/s^2)."""
+    """On SERIAL2: once the copter is above start_alt_m, sets SIM_SHIP_SPEED (the ship then ramps up at 3 m/s^2);
+    then, with rewrite=(after_s, name, value), sets that parameter after_s (wall) later, as a second commander."""
 
-    def __init__(self, url: str, speed_mps: float, start_alt_m: float = 18.0) -> None:
+    def __init__(self, url: str, speed_mps: float, start_alt_m: float = 18.0,
+                 rewrite: tuple[float, str, float] | None = None) -> None:
         super().__init__(daemon=True)
-        self.url, self.speed_mps, self.start_alt_m = url, speed_mps, start_alt_m
+        self.url, self.speed_mps, self.start_alt_m, self.rewrite = url, speed_mps, start_alt_m, rewrite
         self.started_at: float | None = None
         self.stop_event = threading.Event()
         self.error = ""
@@ -55,6 +57,10 @@ class ShipStarter(threading.Thread):
                     if not asked:
                         m.mav.command_long_send(1, 1, ML.MAV_CMD_SET_MESSAGE_INTERVAL, 0,
                                                 ML.MAVLINK_MSG_ID_LOCAL_POSITION_NED, 2e5, 0, 0, 0, 0, 0)
+                if self.rewrite is not None and self.started_at is not None and \
+                        time.monotonic() > self.started_at + self.rewrite[0]:
+                    m.mav.param_set_send(1, 1, self.rewrite[1].encode(), self.rewrite[2], ML.MAV_PARAM_TYPE_REAL32)
+                    self.rewrite = None
                 msg = m.recv_match(type=["LOCAL_POSITION_NED", "COMMAND_ACK"], blocking=True, timeout=0.2)
                 if msg is None:
                     continue
@@ -80,11 +86,13 @@ class ShipFlight:
 
 
 def fly_ship(record: pathlib.Path, psize_m: float = 200.0, speed_mps: float = 3.0, zeta_des: float = math.pi / 2,
-             theta_des: float = math.pi / 4, speedup: float = SPEEDUP, **options: Any) -> ShipFlight:
-    """One SITL, one take-off to 20 m and one landing on its ship; the flight's record under record."""
+             theta_des: float = math.pi / 4, speedup: float = SPEEDUP,
+             rewrite: tuple[float, str, float] | None = None, **options: Any) -> ShipFlight:
+    """One SITL, one take-off to 20 m and one landing on its ship; the flight's record under record (rewrite: see
+    ShipStarter)."""
     sitl = Sitl("arducopter", instance=0, speedup=speedup,
                 params={"SIM_SHIP_ENABLE": 1, "SIM_SHIP_SPEED": 0, "SIM_SHIP_PSIZE": psize_m, "SIM_SHIP_OFS_X": 20})
-    starter = ShipStarter(sitl.url_serial2, speed_mps)
+    starter = ShipStarter(sitl.url_serial2, speed_mps, rewrite=rewrite)
     try:
         starter.start()
         config = lg.GuidanceConfig(zeta_des=zeta_des, theta_des=theta_des)

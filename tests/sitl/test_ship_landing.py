@@ -73,3 +73,13 @@ def test_lands_on_the_sitl_ship(ship_flight, case: str) -> None:  # type: ignore
     psize, speed, zeta, theta = CASES[case]
     flight = ship_flight(psize_m=psize, speed_mps=speed, zeta_des=zeta, theta_des=theta)
     assert_landed(flight, theta)
+
+
+def test_another_commander_rewriting_guid_timeout_stops_the_bridge(ship_flight) -> None:  # type: ignore
+    """Issue 11, row 13, on real ArduCopter: a second link (SERIAL2) sets GUID_TIMEOUT while the bridge flies.
+    ArduCopter tells every link (PARAM_VALUE); the bridge, which set it to 0.5 s, stops and hands back."""
+    flight = ship_flight(psize_m=200.0, speed_mps=3.0, rewrite=(2.0, "GUID_TIMEOUT", 1.0))
+    assert not flight.result.landed
+    assert flight.result.reason.startswith("GUID_TIMEOUT changed from 0.5 to 1 by another system while the bridge "
+                                           "flew (another commander?): handed back in BRAKE"), flight.result.reason
+    assert [e for e in flight.summary["events"] if e["kind"] == "foreign_commander"]
