@@ -53,6 +53,7 @@ def c_int32(x: float) -> int:
 # NAV_TAKEOFF to a non-finite altitude, or beyond this one, FAILS (ours: SITL was measured only disarmed, where it
 # FAILS anyway).
 TAKEOFF_ALT_MAX_M = 10000.0
+FLT_MAX_CM = 3.4028234663852886e38 / 100.0  # a setpoint's largest magnitude Copter's cm floats hold
 
 
 @dataclass
@@ -386,6 +387,11 @@ class Server:
         vel = np.array([msg.vx, msg.vy, msg.vz])
         acc = np.array([msg.afx, msg.afy, msg.afz])
         if not all(np.isfinite(v).all() for v in (pos, vel, acc)):
+            return
+        # Copter takes them in cm as floats (packet.vx * 100.0f): past FLT_MAX / 100 that is inf, and the setpoint
+        # is not followed (measured on SITL: a 3.4e38 m/s descent ignored, the copter held; a finite 30 m/s one
+        # flown down at up to 14.7 m/s, into the ground: GUIDED velocities are not held to WPNAV_SPEED_DN)
+        if any(float(np.max(np.abs(v))) > FLT_MAX_CM for v in (pos, vel, acc)):
             return
         if frame in (mavlink2.MAV_FRAME_BODY_NED, mavlink2.MAV_FRAME_BODY_OFFSET_NED):
             cy, sy = math.cos(c.yaw), math.sin(c.yaw)

@@ -249,3 +249,16 @@ def test_wind_is_rejected_in_hover(fsim, consts):
     assert math.dist(p0, p1) < 1.0, f"drifted {math.dist(p0, p1):.2f} m in 5 s of hover with 4 m/s wind"
     att = sim.must("ATTITUDE")
     assert abs(att.pitch) > math.radians(1.0), "a hover against a 4 m/s north wind needs some pitch"
+
+
+def test_a_setpoint_past_copters_cm_floats_is_not_followed_and_a_fast_one_is(hover, consts):
+    """Issue 11, row 14, measured on ArduCopter SITL (../shared, this build): a 3.4e38 m/s descent overflows the
+    cm float Copter converts it to and is not followed (the copter held; firmware_sim flew it at 15.5 m/s); a finite
+    30 m/s one is flown, down at up to 14.7 m/s (GUIDED's velocities are not held to WPNAV_SPEED_DN)."""
+    sim = hover
+    samples = step_response(sim, 1, consts.MASK_VEL, (0.0, 0.0, 3.4e38), 3.0)
+    assert max(abs(p.vz) for _, p in samples) < 0.3
+    samples = step_response(sim, 1, consts.MASK_VEL, (0.0, 0.0, 30.0), 2.4)
+    # SITL from the first setpoint: 0.56 m/s down at 0.7 s, 1.44 at 1.5, 3.5 at 2.3, 8.9 at 3.1, 14.7 at 5.5;
+    # firmware_sim 0.68 at 0.8, 1.52 at 1.6, 3.03 at 2.2, 3.93 at 2.4
+    assert 2.5 < max(p.vz for _, p in samples) < 6.0
