@@ -109,6 +109,58 @@ class FirmwareSim:
             self.proc.stdout.close()
 
 
+class ShipUdpFeed:
+    """firmware_sim's ship truth as a rover's computer would send it: UDP JSON fixes at 5 Hz simulated to a
+    UdpJsonTarget's port. With hostile_from_k (a fix count), from then on: every 25th fix a bad fix (300 m off, or at
+    1e308 m) and a hostile datagram (integers too long for a float or for Python, JSON nested too deep, junk), and
+    every 7th a second sender's fix 15 m off (from 127.0.0.2). attach(sim) starts it; stop() ends it."""
+
+    HOSTILE = [b'{"north_m": 1' + b"0" * 400 + b', "east_m": 0}', b'{"north_m": 1' + b"0" * 5000 + b', "east_m": 0}',
+               b"[" * 30000, b"\xff\xfe junk"]
+
+    def __init__(self, port: int, speedup: float = SPEEDUP, hostile_from_k: int | None = 25) -> None:
+        self.port, self.speedup, self.hostile_from_k = port, speedup, hostile_from_k
+        self.sim: FirmwareSim | None = None
+        self.stopping = threading.Event()
+        self.thread = threading.Thread(target=self._run, daemon=True)
+
+    def attach(self, sim: FirmwareSim) -> None:
+        self.sim = sim
+        self.thread.start()
+
+    def stop(self) -> None:
+        self.stopping.set()
+        if self.thread.is_alive():
+            self.thread.join(timeout=2)
+
+    def _run(self) -> None:
+        assert self.sim is not None
+        with socket.socket(socket.AF_INET, socket.SOCK_DGRAM) as out, \
+                socket.socket(socket.AF_INET, socket.SOCK_DGRAM) as spoof:
+            spoof.bind(("127.0.0.2", 0))
+            k = 0
+            while not self.stopping.is_set():
+                try:
+                    st = self.sim.state()
+                except Exception:  # noqa: BLE001 - firmware_sim gone at the end
+                    return
+                n, e, _ = st["ship_pos_ned"]
+                vn, ve, _ = st["ship_vel_ned"]
+                fix = {"north_m": n, "east_m": e, "vel_north_mps": vn, "vel_east_mps": ve,
+                       "heading_rad": st["ship_heading_rad"]}
+                k += 1
+                hostile = self.hostile_from_k is not None and k > self.hostile_from_k
+                if hostile and k % 25 == 0:
+                    bad = [dict(fix, north_m=n + 300.0), dict(fix, north_m=1e308)][(k // 25) % 2]
+                    out.sendto(json.dumps(bad).encode(), ("127.0.0.1", self.port))
+                    out.sendto(self.HOSTILE[(k // 25) % len(self.HOSTILE)], ("127.0.0.1", self.port))
+                elif hostile and k % 7 == 0:
+                    spoof.sendto(json.dumps(dict(fix, north_m=n + 15.0)).encode(), ("127.0.0.1", self.port))
+                else:
+                    out.sendto(json.dumps(fix).encode(), ("127.0.0.1", self.port))
+                time.sleep(0.2 / self.speedup)
+
+
 @dataclass
 class Flight:
     result: FlightResult
@@ -131,6 +183,21 @@ class Flight:
             messages.append(msg)
         log.close()
         return messages
+
+
+@pytest.fixture
+def ship_udp_feed() -> Iterator[Callable[..., ShipUdpFeed]]:
+    """ship_udp_feed(port, hostile_from_k=25): a ShipUdpFeed to that port (attach it to a firmware_sim: on_start);
+    stopped at the end of the test."""
+    feeds: list[ShipUdpFeed] = []
+
+    def make(port: int, hostile_from_k: int | None = 25) -> ShipUdpFeed:
+        feeds.append(ShipUdpFeed(port, SPEEDUP, hostile_from_k))
+        return feeds[-1]
+
+    yield make
+    for feed in feeds:
+        feed.stop()
 
 
 @pytest.fixture

@@ -1,6 +1,8 @@
 """The fault campaign (issue 11): short landings against firmware_sim, each with a fault schedule drawn from its seed
 (link loss, latency, loss and corruption of the autopilot's messages, a target outage, a GPS glitch, a position
-outage, a reboot, a pilot's mode change), and the bridge's invariants asserted on every flight's record:
+outage, a reboot, a pilot's mode change, hostile UDP datagrams: the flight then takes the ship from a UDP JSON feed
+that carries bad fixes, junk datagrams and a second sender from that time on), and the bridge's invariants asserted
+on every flight's record:
 
 - every setpoint sent is finite, within the envelope (max_speed_mps) and inside the fence;
 - none is sent after a hand-back, nor after the autopilot reports a mode other than GUIDED (another commander);
@@ -23,6 +25,8 @@ from typing import Any
 
 import pytest
 
+from landguide.bridge.targets import UdpJsonTarget
+
 FLIGHTS = int(os.environ.get("LANDGUIDE_FAULT_FLIGHTS", "4"))
 SEEDS = [int(os.environ["LANDGUIDE_FAULT_SEED"])] if "LANDGUIDE_FAULT_SEED" in os.environ else list(range(FLIGHTS))
 GUIDED = 4
@@ -37,7 +41,7 @@ def schedule(seed: int) -> tuple[str, list[tuple[float, dict[str, Any]]]]:
     for _ in range(rng.randint(1, 3)):
         t = ENGAGED_T_S + rng.uniform(0.0, 20.0)
         kind = rng.choice(["link_outage", "target_outage", "position_outage", "gps_glitch", "loss", "latency",
-                           "corrupt", "pilot_mode", "reboot"])
+                           "corrupt", "pilot_mode", "reboot", "hostile_udp"])
         if kind == "link_outage":
             faults.append((t, {"cmd": "link_outage", "duration_s": round(rng.uniform(0.5, 25.0), 2)}))
         elif kind == "target_outage":
@@ -55,6 +59,8 @@ def schedule(seed: int) -> tuple[str, list[tuple[float, dict[str, Any]]]]:
             faults.append((t, {"cmd": "fault", "name": "corrupt", "value": round(rng.uniform(0.0, 0.05), 3)}))
         elif kind == "pilot_mode":
             faults.append((t, {"cmd": "pilot_mode", "mode": rng.choice(["LOITER", "BRAKE", "RTL", "LAND"])}))
+        elif kind == "hostile_udp":
+            faults.append((t, {"cmd": "hostile_udp"}))  # not firmware_sim's: the feed's (test_fault_campaign_flight)
         else:
             faults.append((t, {"cmd": "reboot"}))
     return rng.choice(TARGETS), sorted(faults, key=lambda f: f[0])
@@ -94,9 +100,15 @@ def check_invariants(flight: Any, fence_radius_m: float, max_speed_mps: float) -
 
 
 @pytest.mark.parametrize("seed", SEEDS)
-def test_fault_campaign_flight(fly, seed: int) -> None:  # type: ignore[no-untyped-def]
+def test_fault_campaign_flight(fly, ship_udp_feed, seed: int) -> None:  # type: ignore[no-untyped-def]
     target, faults = schedule(seed)
-    flight = fly(target, faults=tuple(faults), hand_back_window_s=40.0, timeout_s=120.0)
+    hostile = [t for t, f in faults if f["cmd"] == "hostile_udp"]
+    options: dict[str, Any] = {}
+    if hostile:  # the ship from a UDP JSON feed, hostile from the first such fault on (5 fixes a simulated second)
+        source = UdpJsonTarget("127.0.0.1", 0)
+        options = {"source": source, "on_start": ship_udp_feed(source.port, hostile_from_k=int(5 * hostile[0])).attach}
+    flight = fly(target, faults=tuple(f for f in faults if f[1]["cmd"] != "hostile_udp"), hand_back_window_s=40.0,
+                 timeout_s=120.0, **options)
     o_fence, o_speed = 1000.0, 15.0  # FlyOptions' defaults, which the campaign flies with
     broken = check_invariants(flight, o_fence, o_speed)
     assert not broken, (f"seed {seed} ({target}, faults {faults}): {flight.result.reason}", broken)

@@ -54,51 +54,14 @@ def test_lands_on_an_in_process_scenario_vehicle(fly) -> None:  # type: ignore[n
     assert flight.summary["relative_speed_mps"] < 0.5
 
 
-def test_lands_on_a_udp_json_feed_through_hostile_datagrams(fly) -> None:  # type: ignore[no-untyped-def]
+def test_lands_on_a_udp_json_feed_through_hostile_datagrams(fly, ship_udp_feed) -> None:  # type: ignore
     """The ship's truth as a rover's computer would send it, and among its fixes (issue 11, rows 1 and 11) a fix
     300 m away, one at 1e308 m, integers too long for a float or for Python, JSON nested too deep, and a second
     sender's fixes 15 m off: the landing goes on; each is rejected, counted and the second sender named."""
     source = UdpJsonTarget("127.0.0.1", 0)
-    stop = threading.Event()
-    holder: dict = {}
-    hostile = [b'{"north_m": 1' + b"0" * 400 + b', "east_m": 0}', b'{"north_m": 1' + b"0" * 5000 + b', "east_m": 0}',
-               b"[" * 30000, b"\xff\xfe junk"]
-
-    def feed() -> None:  # the ship's truth from firmware_sim, at 5 Hz simulated
-        with socket.socket(socket.AF_INET, socket.SOCK_DGRAM) as out, \
-                socket.socket(socket.AF_INET, socket.SOCK_DGRAM) as spoof:
-            spoof.bind(("127.0.0.2", 0))
-            k = 0
-            while not stop.is_set():
-                sim_ = holder.get("sim")
-                if sim_ is not None:
-                    try:
-                        st = sim_.state()
-                    except Exception:  # noqa: BLE001 - firmware_sim gone at the end
-                        return
-                    n, e, _ = st["ship_pos_ned"]
-                    vn, ve, _ = st["ship_vel_ned"]
-                    fix = {"north_m": n, "east_m": e, "vel_north_mps": vn, "vel_east_mps": ve,
-                           "heading_rad": st["ship_heading_rad"]}
-                    k += 1
-                    if k > 25 and k % 25 == 0:  # every 5 s once the feed is the sender: one bad fix or datagram
-                        bad = [dict(fix, north_m=n + 300.0), dict(fix, north_m=1e308)][(k // 25) % 2]
-                        out.sendto(json.dumps(bad).encode(), ("127.0.0.1", source.port))
-                        out.sendto(hostile[(k // 25) % len(hostile)], ("127.0.0.1", source.port))
-                    elif k > 25 and k % 7 == 0:
-                        spoof.sendto(json.dumps(dict(fix, north_m=n + 15.0)).encode(), ("127.0.0.1", source.port))
-                    else:
-                        out.sendto(json.dumps(fix).encode(), ("127.0.0.1", source.port))
-                time.sleep(0.2 / 3.0)
-
-    # firmware_sim's local frame is home-centred like the feed; the bridge listens for no MAVLink ship (sysid 250).
-    thread = threading.Thread(target=feed, daemon=True)
-    thread.start()
-    try:
-        flight = fly("paper-sitl-circle", source=source, on_start=lambda s: holder.update(sim=s))
-    finally:
-        stop.set()
-        thread.join(timeout=2)
+    feed = ship_udp_feed(source.port)  # firmware_sim's local frame is home-centred like the feed
+    flight = fly("paper-sitl-circle", source=source, on_start=feed.attach)
+    feed.stop()
     assert flight.result.landed, flight.result.reason
     s = flight.summary
     assert s["target_source"].startswith("udp json")
