@@ -11,14 +11,31 @@ STREAMS = {"LOCAL_POSITION_NED", "GLOBAL_POSITION_INT", "ATTITUDE", "VFR_HUD", "
            "EXTENDED_SYS_STATE", "HOME_POSITION", "SYSTEM_TIME", "POSITION_TARGET_LOCAL_NED"}
 
 
+def sent_counts(got, t0, t1):
+    """The vehicle's messages of `got` per type that firmware_sim sent within [t0, t1) simulated s: each stamped with
+    the time_boot_ms last seen before it on the link (which keeps their order), not with when the reader got it
+    (beside another build the reader fell 2.3 simulated s behind, and a window closed by its clock counted 77 % of
+    every rate)."""
+    counts: dict[str, int] = {}
+    sent_s = None
+    for _, m in got:
+        if m.get_srcSystem() != 1:
+            continue
+        if getattr(m, "time_boot_ms", None) is not None:
+            sent_s = m.time_boot_ms / 1000.0
+        if sent_s is not None and t0 <= sent_s < t1:
+            counts[m.get_type()] = counts.get(m.get_type(), 0) + 1
+    return counts
+
+
 def rate(sim, msg_type, window, settle=0.5, tick=None):
-    """Messages of msg_type from the vehicle per simulated second, over `window` s after `settle` s."""
+    """Messages of msg_type from the vehicle per simulated second sent over `window` s after `settle` s (collected
+    3 s longer, for the reader to catch up)."""
     sim.sleep(settle)
     t0 = sim.t()
-    got = sim.collect(window, tick=tick, tick_s=1.0)
-    t1 = sim.t()
-    n = sum(1 for _, m in got if m.get_type() == msg_type and m.get_srcSystem() == 1)
-    return n / (t1 - t0), n
+    got = sim.collect(window + 3.0, tick=tick, tick_s=1.0)
+    n = sent_counts(got, t0, t0 + window).get(msg_type, 0)
+    return n / window, n
 
 
 def test_nothing_but_heartbeat_by_default(fsim):
@@ -42,17 +59,16 @@ RATES = [(32, "LOCAL_POSITION_NED", 30.0), (33, "GLOBAL_POSITION_INT", 10.0), (3
 
 
 def test_set_message_interval_rates_met(sim):
+    """Counted by when firmware_sim sent them (sent_counts)."""
     sim.wait_ekf()
     for msgid, _, hz in RATES:
         sim.request(msgid, hz)
     sim.sleep(1.0)
-    t0 = sim.t()
-    got = sim.collect(10.0)
-    span = sim.t() - t0
+    t0, span = sim.t(), 10.0
+    counts = sent_counts(sim.collect(span + 3.0), t0, t0 + span)  # 3 s more for the reader to catch up
     bad = {}
     for _, name, hz in RATES:
-        n = sum(1 for _, m in got if m.get_type() == name and m.get_srcSystem() == 1)
-        expect = hz * span
+        n, expect = counts.get(name, 0), hz * span
         if abs(n - expect) > max(0.1 * expect, 2):
             bad[name] = f"{n / span:.2f} Hz (asked {hz})"
     assert not bad, f"rates not met over {span:.1f} simulated s: {bad}"
