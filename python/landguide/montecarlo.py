@@ -138,7 +138,7 @@ def run_drawn(base: Mapping[str, Any], envelope: Envelope, seed: int, run: int) 
     return run_one(draw(base, envelope, seed, run))
 
 
-# The per-run figures a report and its histograms are made of, kept as one float64 column each (88 bytes a run with
+# The per-run figures a report and its histograms are made of, kept as one float64 column each (90 bytes a run with
 # the landed flag and the reason); the touchdown's and the peaks'.
 _TOUCHDOWN_KEYS = ("relative_speed_mps", "r_xy_dot_mps", "r_z_dot_mps", "zeta_error_rad", "theta_error_rad",
                    "alpha_error_rad", "time_s")
@@ -236,7 +236,7 @@ def run_campaign(base: scenarios.Scenario, runs: int, seed: int, envelope: Envel
 
     Runs stream: each is drawn by its worker, at most 4 per worker are in flight, and each summary goes to
     runs_path as a JSON line ({"run": i, ...}, in the order they finish) when given, else into Campaign.summaries;
-    what stays in memory per run is its columns (88 bytes)."""
+    what stays in memory per run is its columns (90 bytes)."""
     if runs < 1:
         raise ValueError(f"runs must be at least 1, got {runs}")
     envelope = envelope or default_envelope(base)
