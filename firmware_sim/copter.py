@@ -227,6 +227,22 @@ class Copter:
         self.target = target
         self.takeoff_alt_m = None
 
+    def reported_target(self) -> tuple[int, np.ndarray, np.ndarray, np.ndarray] | None:
+        """POSITION_TARGET_LOCAL_NED's type_mask, position, velocity and acceleration, as ArduCopter reports its
+        target (GCS_MAVLINK_Copter::send_position_target_local_ned): only in GUIDED; a type_mask per sub-mode, not
+        the one sent; zero for what the sub-mode does not use, and a take-off's position zero (measured on SITL)."""
+        if self.mode != GUIDED:
+            return None
+        t, zero = self.target, np.zeros(3)
+        if self.submode == "posvelaccel":
+            return IGNORE_YAW | IGNORE_YAW_RATE, t.pos.copy(), t.vel.copy(), t.acc.copy()
+        if self.submode == "velaccel":
+            return IGNORE_POS | IGNORE_YAW | IGNORE_YAW_RATE, zero, t.vel.copy(), t.acc.copy()
+        if self.submode == "accel":
+            return IGNORE_POS | IGNORE_VEL | IGNORE_YAW | IGNORE_YAW_RATE, zero, zero, t.acc.copy()
+        only_pos = IGNORE_VEL | IGNORE_ACC | IGNORE_YAW | IGNORE_YAW_RATE
+        return only_pos, (zero if self.submode == "takeoff" else t.pos.copy()), zero, zero
+
     # ---- control ---------------------------------------------------------------------------------------------
     def _start_controllers(self) -> None:
         """ModeGuided::pva_control_start: limits from WPNAV_*, both controllers from the current state."""

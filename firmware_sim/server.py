@@ -253,9 +253,12 @@ class Server:
         elif msg_id == mavlink2.MAVLINK_MSG_ID_SYSTEM_TIME:
             mav.system_time_send(int(time.time() * 1e6), self.boot_ms)
         elif msg_id == mavlink2.MAVLINK_MSG_ID_POSITION_TARGET_LOCAL_NED:
-            t = c.target
-            mav.position_target_local_ned_send(self.boot_ms, 1, t.type_mask, *t.pos, *t.vel, *t.acc, t.yaw,
-                                               t.yaw_rate)
+            reported = c.reported_target()
+            if reported is None:
+                return False
+            mask, t_pos, t_vel, t_acc = reported
+            mav.position_target_local_ned_send(self.boot_ms, mavlink2.MAV_FRAME_LOCAL_NED, mask, *t_pos, *t_vel,
+                                               *t_acc, 0.0, 0.0)
         elif msg_id == mavlink2.MAVLINK_MSG_ID_EKF_STATUS_REPORT:
             flags = 0x1F | 0x200 if self.ekf_ready else 0
             mav.ekf_status_report_send(flags, 0.1, 0.1, 0.1, 0.1, 0.1)

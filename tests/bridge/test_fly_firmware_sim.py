@@ -46,6 +46,9 @@ def assert_touchdown(flight, target: str) -> None:  # type: ignore[no-untyped-de
     if not weaving:
         assert abs(s["zeta_error_rad"]) < MAX_ANGLE_AT_BOX_RAD, math.degrees(s["zeta_error_rad"])
         assert abs(s["theta_rad"] - theta_des) < MAX_ANGLE_AT_BOX_RAD, math.degrees(s["theta_rad"])
+    # The autopilot reported flying the bridge's setpoints, and never anyone else's (bridge/echo.py).
+    echo = s["setpoint_echo"]
+    assert echo["matched"] > 10 * s["time_s"] * 0.5 and echo["mismatches"] == 0, echo
     # On the deck and disarmed afterwards, riding with the vehicle, near its centre (firmware_sim's truth).
     state = flight.final_state
     assert not state["armed"] and state["on_ground"]

@@ -42,6 +42,7 @@ os.environ.setdefault("MAVLINK20", "1")
 from pymavlink import mavutil  # noqa: E402
 
 import landguide as lg  # noqa: E402
+from landguide.bridge.echo import SetpointEcho  # noqa: E402
 from landguide.bridge.estimator import TargetEstimate, TargetEstimator  # noqa: E402
 from landguide.bridge.record import CYCLE_COLUMNS, FlightRecord  # noqa: E402
 from landguide.bridge.targets import (BootClock, LocalFrame, TargetSource, deck_velocity_ned,  # noqa: E402
@@ -54,6 +55,7 @@ MODE_NAMES = {v: k for k, v in MODES.items()}
 GUIDED, LAND = MODES["GUIDED"], MODES["LAND"]
 # SET_POSITION_TARGET type_mask: bits 0-2 ignore position, 3-5 velocity, 6-8 acceleration, 10 yaw, 11 yaw rate.
 JUMP_GAP_MAX_S = 0.5  # position jumps are judged between reports at most this far apart (LOCAL_POSITION_NED at 50 Hz)
+ENGAGE_WATCH_S = 1.0  # a vehicle the bridge did not take off: its GUIDED target watched this long before engaging
 LAND_CONFIRM_S = 3.0  # --finish land: how long the HEARTBEAT may take to show LAND (SET_MODE re-sent each second)
 POS_VEL_ACCEL_MASK = 0b110000000000
 VEL_ACCEL_MASK = 0b110000000111
@@ -372,6 +374,8 @@ class Bridge:
         self.watched_params: dict[str, float] = {}
         self.setting_param: str | None = None
         self.foreign_param = ""
+        # Another component's GUIDED setpoints, seen in what the autopilot reports it flies (POSITION_TARGET_LOCAL_NED)
+        self.echo = SetpointEcho(guid_timeout_s=3.0)  # ArduCopter's default GUID_TIMEOUT until read at setup
         self.acks: dict[int, int] = {}
         self.texts: list[str] = []
         # The flight.
@@ -463,6 +467,8 @@ class Bridge:
             self.truth.set_origin_alt(msg.alt / 1000.0, float(self.uav_pos[2]))
         elif kind == "SIM_STATE":
             self.sim_state = (msg, now)
+        elif kind == "POSITION_TARGET_LOCAL_NED":
+            self.echo.offer(now, self.uav_clock.stamp(msg.time_boot_ms, now), msg)
         elif kind == "COMMAND_ACK":
             self.acks[int(msg.command)] = int(msg.result)
         elif kind == "PARAM_VALUE":
@@ -501,6 +507,7 @@ class Bridge:
         return self.acks.pop(command, None)
 
     def set_mode(self, name: str) -> None:
+        self.echo.restart(self.now())  # the autopilot's target starts again with the mode
         self.m.mav.set_mode_send(self.m.target_system, ML.MAV_MODE_FLAG_CUSTOM_MODE_ENABLED, MODES[name])
 
     def param(self, name: str, value: float | None = None, timeout_s: float = 3.0) -> float | None:
@@ -544,9 +551,11 @@ class Bridge:
             return False
         mask = POS_VEL_ACCEL_MASK if pos_ned is not None else VEL_ACCEL_MASK
         pos = pos_ned if pos_ned is not None else np.zeros(3)
+        now = self.now()
         self.m.mav.set_position_target_local_ned_send(
-            int(self.now() * 1000) & 0xFFFFFFFF, self.m.target_system, self.m.target_component,
+            int(now * 1000) & 0xFFFFFFFF, self.m.target_system, self.m.target_component,
             ML.MAV_FRAME_LOCAL_NED, mask, *pos, *vel_ned, *accel_ned, 0, 0)
+        self.echo.sent(now, mask, pos, vel_ned, accel_ned)
         return True
 
     def hold(self, pos_ned: np.ndarray) -> bool:
@@ -570,7 +579,8 @@ class Bridge:
         # MAVLink2 signing: without a key the bridge still reads signed messages, but an autopilot that signs
         # ignores unsigned commands; the first one unanswered says so
         autopilot_signs = self.o.signing_key is None and self.m.mav.signing.sig_count > 0
-        for msg_id, hz in ((ML.MAVLINK_MSG_ID_LOCAL_POSITION_NED, 50), (ML.MAVLINK_MSG_ID_GLOBAL_POSITION_INT, 10)):
+        for msg_id, hz in ((ML.MAVLINK_MSG_ID_LOCAL_POSITION_NED, 50), (ML.MAVLINK_MSG_ID_GLOBAL_POSITION_INT, 10),
+                           (ML.MAVLINK_MSG_ID_POSITION_TARGET_LOCAL_NED, 10)):
             result = self.command(ML.MAV_CMD_SET_MESSAGE_INTERVAL, msg_id, 1e6 / hz)
             if result is None and autopilot_signs:
                 raise BridgeError("the autopilot requires signing: its messages are signed and it answers no unsigned "
@@ -581,6 +591,8 @@ class Bridge:
         self.command(ML.MAV_CMD_SET_MESSAGE_INTERVAL, ML.MAVLINK_MSG_ID_SIM_STATE, 1e6 / 50, timeout_s=1.0)
         self.check_guid_timeout()
         self.check_guid_options()
+        if self.params.get("GUID_TIMEOUT") is not None:
+            self.echo = SetpointEcho(guid_timeout_s=self.params["GUID_TIMEOUT"])
         self.watched_params = {name: self.params[name] for name in ("GUID_TIMEOUT", "GUID_OPTIONS")
                                if name in self.params}
         self.read_reach()
@@ -719,6 +731,7 @@ class Bridge:
             n = len(self.texts)
             if self.mode != GUIDED and not self.ensure_guided():
                 self.abort_take_off(f"mode changed to {MODE_NAMES.get(self.mode, self.mode)} before the take-off")
+            self.echo.restart(self.now())  # Copter's take-off target replaces the one in force
             result = self.command(ML.MAV_CMD_NAV_TAKEOFF, 0, 0, 0, 0, 0, 0, alt_m)
             if result == ML.MAV_RESULT_ACCEPTED:
                 break
@@ -772,6 +785,7 @@ class Bridge:
             if not self.wait_until(lambda: self.estimator.initialized and self.uav_pos is not None, 20):
                 raise BridgeError(f"no target ({self.target.name}: {self.target.last_error or 'nothing'}) or UAV "
                                   "telemetry within 20 s")
+            self.refuse_a_commanded_vehicle()
             result = self.guide()
             self.judge_on_truth(result)
         except KeyboardInterrupt:
@@ -790,6 +804,20 @@ class Bridge:
             if self.o.status is not None:
                 print(f"\nlandguide fly: {result.reason}", file=self.o.status)
         return result
+
+    def refuse_a_commanded_vehicle(self) -> None:
+        """Engage no vehicle another component is streaming setpoints to (Bridge.echo): one the bridge did not take
+        off is watched for ENGAGE_WATCH_S first, and left alone; one it took off is handed back."""
+        if not self.took_vehicle:
+            self.wait_until(lambda: bool(self.echo.foreign), ENGAGE_WATCH_S)
+        if not self.echo.foreign:
+            return
+        self.record.event(0.0, "foreign_commander", self.echo.foreign)
+        if self.took_vehicle:
+            self.in_control = True
+            confirmed = self.hand_back("another commander")
+            raise BridgeError(f"{self.echo.foreign}: not engaged; {self.handed_back(confirmed)}")
+        raise BridgeError(f"{self.echo.foreign}: not engaged, the vehicle left as it was")
 
     def enter_realtime(self) -> tuple[int, Any] | None:
         """FlyOptions.realtime_priority: this thread under SCHED_FIFO; returns the scheduler to restore, or None."""
@@ -931,6 +959,7 @@ class Bridge:
         final: dict[str, Any] | None = None  # the final approach's state, once it has begun
         low_and_wide_r_xy_m = o.go_around_r_xy_m * max(1.0, 1.0 / math.tan(o.config.theta_des))
         xi_rad: float | None = None  # phase 1's LOS azimuth (FlyOptions.xi_follows_target)
+        echo_missing_noted = False
         self.record.event(0.0, "engage", f"guidance engaged on {self.target.name}")
         while True:
             # Deadline scheduling on the monotonic clock (simulated seconds at a speedup).
@@ -989,6 +1018,14 @@ class Bridge:
                 confirmed = self.hand_back("another commander")
                 return self.end(False, f"{self.foreign_param} while the bridge flew (another commander?): "
                                        f"{self.handed_back(confirmed)}")
+            if self.echo.foreign:
+                self.record.event(elapsed, "foreign_commander", self.echo.foreign)
+                confirmed = self.hand_back("another commander")
+                return self.end(False, f"{self.echo.foreign}: {self.handed_back(confirmed)}")
+            if not self.echo.reports and elapsed > 3.0 and not echo_missing_noted:
+                self.note("no POSITION_TARGET_LOCAL_NED from the autopilot: another component's setpoints cannot be "
+                          "seen")
+                echo_missing_noted = True
 
             # -- the link and the UAV's telemetry: stop commanding while they are stale; resume when back
             if t - self.heartbeat_time > o.link_lost_s or t - self.uav_time > o.stale_uav_s:
@@ -1486,6 +1523,7 @@ class Bridge:
                "target_last_error": self.target.last_error, "target_gated": self.estimator.gated,
                "target_estimator_resets": self.estimator.resets,
                "target_foreign_senders": sorted(getattr(self.target, "foreign_senders", ())),
+               "setpoint_echo": self.echo.stats(),
                "autopilot_texts": self.texts[-20:]}
         return FlightResult(landed=landed, reason=reason, time_s=elapsed, summary=out)
 

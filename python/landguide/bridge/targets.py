@@ -131,6 +131,13 @@ class BootClock:
             self.offset_s, self.offset_at_s = seen, sent_s  # a new least delay (until the line is fitted)
         return min(sent_s + self._offset(sent_s), received_s)
 
+    def stamp(self, boot_ms: float, received_s: float) -> float:
+        """As local, for another message of the same system, without teaching the clock anything."""
+        if self.offset_s is None:
+            return received_s
+        sent_s = boot_ms / 1000.0
+        return min(sent_s + self._offset(sent_s), received_s)
+
 
 @dataclass(frozen=True)
 class TargetFix:

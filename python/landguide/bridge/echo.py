@@ -1,0 +1,204 @@
+"""Whose setpoints is the autopilot flying? Another component streaming GUIDED setpoints would fight the bridge for
+the vehicle, and no parameter changes to show it: ArduCopter's POSITION_TARGET_LOCAL_NED does.
+
+ArduCopter reports the GUIDED target in force (GCS_MAVLINK_Copter::send_position_target_local_ned), in NED, with a
+type_mask per sub-mode rather than the one sent: VelAccel (0x0C07) velocity and acceleration, PosVelAccel (0x0C00)
+all three, Pos and TakeOff (0x0DF8) the position only (zero during a take-off). Between setpoints the targets move on
+by themselves (AC_PosControl::input_vel_accel_NE and input_pos_vel_accel_NE take them by reference): the acceleration
+stays what was sent, the velocity gains acceleration x time, the position velocity x time. After GUID_TIMEOUT
+without a setpoint the velocity and acceleration are zeroed (ModeGuided::velaccel_control_run).
+
+So, once the bridge streams, every report must be one of its recent setpoints moved on for at most the time since it
+was sent: the same acceleration (exactly: measured on SITL, 0 in 461 reports), the velocity within |a| (tau + 0.15 s)
+(tau: the time since it was sent; SITL's reports were 12 ms on at the median, 100 ms at most) and the position within
+|v| tau + |a| tau^2 / 2 of it. A report none of them explains, and that is not the timeout's zero (which needs
+GUID_TIMEOUT without a setpoint of ours arriving), is someone else's setpoint.
+
+Before the bridge sends, the reports must be one target moving on by itself: a change no time explains (a new
+acceleration, a velocity that jumped, a position target that moved), or a velocity target that outlives
+GUID_TIMEOUT, is someone's stream. The bridge's own mode changes and take-off begin the watch again (Copter
+re-initialises the target for them).
+
+Limits: an autopilot that does not send POSITION_TARGET_LOCAL_NED (PX4 sends it from its own trajectory) gives
+nothing to judge, and the bridge says so; ArduCopter's fence or proximity avoidance (AC_Avoid::adjust_velocity) trims
+the velocity target near a fence, which this would take for another commander.
+"""
+
+from __future__ import annotations
+
+import collections
+import math
+from dataclasses import dataclass
+from typing import Any
+
+import numpy as np
+
+# ArduCopter's type_mask per GUIDED sub-mode, as it reports it (bits: 0-2 position, 3-5 velocity, 6-8 acceleration
+# ignored, 10 yaw, 11 yaw rate)
+POS_VEL_ACCEL_ECHO = 0x0C00
+VEL_ACCEL_ECHO = 0x0C07
+POS_ECHO = 0x0DF8
+ACCEL_ECHO = 0x0C3F
+VEL_SLACK_S = 0.15      # time beyond tau the velocity may have moved on (SITL's largest: 0.10 s)
+VEL_TOL_MPS = 0.02      # float32 and cm/s rounding, with room
+POS_TOL_M = 0.05
+ACC_TOL_MPS2 = 1e-3     # float32 through Copter's cm/s^2 and back (measured: exact)
+ARRIVAL_S = 0.25        # a report sent this soon after our first setpoint may still show the target before it
+MISMATCHES = 2          # reports none of our setpoints explains, within MISMATCH_WINDOW_S: another commander
+MISMATCH_WINDOW_S = 3.0
+
+
+@dataclass
+class _Sent:
+    t_s: float
+    echo_mask: int
+    pos: np.ndarray
+    vel: np.ndarray
+    acc: np.ndarray
+
+
+def _f32(v: Any) -> np.ndarray:
+    return np.asarray(v, dtype=np.float32).astype(float)
+
+
+def echo_mask(sent_mask: int) -> int:
+    """The type_mask ArduCopter reports for a setpoint sent with sent_mask (its GUIDED sub-mode's)."""
+    uses_pos = (sent_mask & 0b111) != 0b111
+    uses_vel = (sent_mask & 0b111000) != 0b111000
+    uses_acc = (sent_mask & 0b111000000) != 0b111000000
+    if uses_pos and uses_vel:
+        return POS_VEL_ACCEL_ECHO
+    if uses_vel:
+        return VEL_ACCEL_ECHO
+    if uses_acc:
+        return ACCEL_ECHO
+    return POS_ECHO
+
+
+class SetpointEcho:
+    """Judges each POSITION_TARGET_LOCAL_NED against the setpoints the bridge sent (see the module's text); foreign
+    says why another commander is flying the vehicle ('' while none is seen). Times are the bridge's clock (s). A
+    report is judged against the setpoints sent before it was received, tau counted to its reception: that can only
+    allow more than the truth (its time_boot_ms on BootClock was up to 19 ms before the send of the setpoint it
+    showed, on SITL at 5x: too rough to order them)."""
+
+    def __init__(self, guid_timeout_s: float, window_s: float = 3.0) -> None:
+        self.guid_timeout_s = guid_timeout_s
+        self.window_s = max(window_s, guid_timeout_s + 0.5)
+        self.sent_setpoints: collections.deque[_Sent] = collections.deque()
+        self.first_sent_s = math.inf
+        self.restart_s = -math.inf
+        self.last_matched_s = -math.inf  # when the newest setpoint a report showed was sent
+        self.mismatch_times: collections.deque[float] = collections.deque()
+        self.previous: tuple[float, Any] | None = None  # before our first setpoint: the last report (its time, it)
+        self.same_since: float | None = None  # before our first setpoint: a velocity target unchanged since
+        self.foreign = ""
+        self.reports = self.matched = self.timeouts = self.mismatches = 0
+        self.worst_vel_excess_mps = -math.inf  # the velocity's largest use of its allowance (< 0: inside it)
+
+    def restart(self, t_s: float) -> None:
+        """The bridge changes the mode or takes off at t_s: the autopilot's target starts again (reports sent before
+        ARRIVAL_S after it are not judged: the command may not have arrived)."""
+        self.previous, self.same_since = None, None
+        self.restart_s = t_s
+
+    def sent(self, t_s: float, mask: int, pos: np.ndarray, vel: np.ndarray, acc: np.ndarray) -> None:
+        self.first_sent_s = min(self.first_sent_s, t_s)
+        self.sent_setpoints.append(_Sent(t_s, echo_mask(mask), _f32(pos), _f32(vel), _f32(acc)))
+        while self.sent_setpoints and t_s - self.sent_setpoints[0].t_s > self.window_s:
+            self.sent_setpoints.popleft()
+
+    def offer(self, t_s: float, sent_s: float, msg: Any) -> None:
+        """One POSITION_TARGET_LOCAL_NED from the autopilot, received at t_s, sent at sent_s (BootClock)."""
+        if self.foreign:
+            return
+        values = (msg.x, msg.y, msg.z, msg.vx, msg.vy, msg.vz, msg.afx, msg.afy, msg.afz)
+        if not all(math.isfinite(v) for v in values):
+            self._mismatch(t_s, "a non-finite target")
+            return
+        self.reports += 1
+        mask = int(msg.type_mask)
+        pos, vel, acc = np.array(values[:3]), np.array(values[3:6]), np.array(values[6:])
+        if t_s < self.first_sent_s:
+            self._before_ours(t_s, sent_s, msg, mask, pos, vel, acc)
+            return
+        if self._explained(t_s, mask, pos, vel, acc):
+            self.matched += 1
+            return
+        if sent_s < self.first_sent_s + ARRIVAL_S:  # our first setpoint may not have arrived yet
+            self._before_ours(t_s, sent_s, msg, mask, pos, vel, acc)
+            return
+        if mask in (VEL_ACCEL_ECHO, POS_VEL_ACCEL_ECHO) and not vel.any() and not acc.any() and \
+                t_s - self.last_matched_s >= self.guid_timeout_s - 0.05:
+            self.timeouts += 1  # GUID_TIMEOUT: none of our setpoints arrived for that long (the link, not a rival)
+            return
+        self._mismatch(t_s, f"the autopilot flies a target none of the bridge's setpoints explains (type_mask "
+                            f"0x{mask:04X}, velocity {np.round(vel, 2).tolist()} m/s, acceleration "
+                            f"{np.round(acc, 2).tolist()} m/s^2)")
+
+    def _explained(self, t_s: float, mask: int, pos: np.ndarray, vel: np.ndarray, acc: np.ndarray) -> bool:
+        for s in reversed(self.sent_setpoints):
+            if s.t_s > t_s:
+                continue
+            if s.echo_mask != mask or float(np.max(np.abs(s.acc - acc))) > ACC_TOL_MPS2 * max(1.0, float(
+                    np.max(np.abs(acc)))):
+                continue
+            tau = max(t_s - s.t_s, 0.0)
+            a = float(np.linalg.norm(s.acc))
+            excess = float(np.linalg.norm(vel - s.vel)) - (a * (tau + VEL_SLACK_S) + VEL_TOL_MPS)
+            if excess > 0:
+                continue
+            if mask == POS_VEL_ACCEL_ECHO:
+                t = tau + VEL_SLACK_S
+                if float(np.linalg.norm(pos - s.pos)) > float(np.linalg.norm(s.vel)) * t + 0.5 * a * t * t + POS_TOL_M:
+                    continue
+            self.worst_vel_excess_mps = max(self.worst_vel_excess_mps, excess)
+            self.last_matched_s = max(self.last_matched_s, s.t_s)
+            return True
+        return False
+
+    def _before_ours(self, t_s: float, sent_s: float, msg: Any, mask: int, pos: np.ndarray, vel: np.ndarray,
+                     acc: np.ndarray) -> None:
+        """Before the bridge's first setpoint: one target moving on by itself, or someone is streaming."""
+        previous, self.previous = self.previous, (t_s, msg)
+        if sent_s < self.restart_s + ARRIVAL_S:
+            previous = None  # the bridge's own mode change or take-off may be arriving
+        moving = mask in (VEL_ACCEL_ECHO, POS_VEL_ACCEL_ECHO, ACCEL_ECHO) and (vel.any() or acc.any())
+        if not moving:
+            self.same_since = None
+        elif self.same_since is None:
+            self.same_since = t_s
+        if previous is None:
+            return
+        p = previous[1]
+        dt = max((int(msg.time_boot_ms) - int(p.time_boot_ms)) / 1000.0, 0.0)
+        p_pos, p_vel, p_acc = np.array([p.x, p.y, p.z]), np.array([p.vx, p.vy, p.vz]), np.array([p.afx, p.afy, p.afz])
+        timed_out = not vel.any() and not acc.any()  # GUID_TIMEOUT zeroes a velocity target: no one's setpoint
+        why = ""
+        if int(p.type_mask) != mask:
+            why = f"its type_mask changed from 0x{int(p.type_mask):04X} to 0x{mask:04X}"
+        elif mask == POS_ECHO and float(np.linalg.norm(pos - p_pos)) > POS_TOL_M:
+            why = "its position target moved"
+        elif mask != POS_ECHO and not timed_out:
+            if float(np.max(np.abs(acc - p_acc))) > ACC_TOL_MPS2 * max(1.0, float(np.max(np.abs(acc)))):
+                why = "its acceleration target changed"
+            elif float(np.linalg.norm(vel - p_vel - p_acc * dt)) > VEL_TOL_MPS + float(np.linalg.norm(p_acc)) * 0.05:
+                why = "its velocity target jumped"
+        if not why and self.same_since is not None and t_s - self.same_since > self.guid_timeout_s + 1.0:
+            why = f"a velocity target kept beyond GUID_TIMEOUT ({self.guid_timeout_s:g} s)"
+        if why:
+            self._mismatch(t_s, f"the GUIDED target changed before the bridge sent a setpoint: {why}")
+
+    def _mismatch(self, t_s: float, why: str) -> None:
+        self.mismatches += 1
+        self.mismatch_times.append(t_s)
+        while self.mismatch_times and t_s - self.mismatch_times[0] > MISMATCH_WINDOW_S:
+            self.mismatch_times.popleft()
+        if len(self.mismatch_times) >= MISMATCHES:
+            self.foreign = f"another component is sending GUIDED setpoints: {why}"
+
+    def stats(self) -> dict[str, Any]:
+        return {"reports": self.reports, "matched": self.matched, "timeouts": self.timeouts,
+                "mismatches": self.mismatches,
+                "worst_vel_excess_mps": None if self.worst_vel_excess_mps == -math.inf
+                else round(self.worst_vel_excess_mps, 4)}
