@@ -35,6 +35,7 @@ class FirmwareSim:
     """python -m firmware_sim on free ports: its link URL for the bridge, and the control channel."""
 
     def __init__(self, args: list[str], transport: str = "tcp", speedup: float = SPEEDUP) -> None:
+        self.speedup = speedup
         link = {"tcp": ["--tcp", "127.0.0.1:0"], "udp": ["--udp", "127.0.0.1:0"],
                 "serial": ["--serial", "pty", "--baud", "921600"]}[transport]
         self.cmd = [sys.executable, "-m", "firmware_sim", *link, "--control", "127.0.0.1:0", "--speedup",

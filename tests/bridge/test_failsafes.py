@@ -245,6 +245,132 @@ def test_another_system_rewriting_guid_timeout_in_flight_is_another_commander(fl
     assert last_setpoint < hand_back
 
 
+class Rival:
+    """Another GUIDED commander on firmware_sim's UDP link (system 200): it can take the vehicle off and stream
+    velocity-only setpoints (type_mask 0x0DC7) at 10 Hz of simulated time, as a second companion computer would."""
+
+    def __init__(self, sim) -> None:  # type: ignore[no-untyped-def]
+        from pymavlink import mavutil
+
+        self.ml = mavutil.mavlink
+        self.sim = sim
+        self.m = mavutil.mavlink_connection("udpout:" + sim.links["udp"], source_system=200, source_component=191)
+        self.stop = threading.Event()
+        self.thread: threading.Thread | None = None
+        self.first_setpoint_wall = math.inf  # time.time(), as the tlog stamps
+
+    def hello(self) -> None:
+        self.m.mav.heartbeat_send(self.ml.MAV_TYPE_ONBOARD_CONTROLLER, self.ml.MAV_AUTOPILOT_INVALID, 0, 0, 0)
+
+    def take_off(self, alt_m: float = 15.0, timeout_s: float = 60.0) -> None:
+        """GUIDED, armed, NAV_TAKEOFF to alt_m; returns once up there (firmware_sim's truth)."""
+        deadline = time.monotonic() + timeout_s
+        while time.monotonic() < deadline:
+            self.hello()
+            state = self.sim.state()
+            if state["mode"] != GUIDED:
+                self.m.mav.set_mode_send(1, self.ml.MAV_MODE_FLAG_CUSTOM_MODE_ENABLED, GUIDED)
+            elif not state["armed"]:
+                self.m.mav.command_long_send(1, 1, self.ml.MAV_CMD_COMPONENT_ARM_DISARM, 0, 1, 0, 0, 0, 0, 0, 0)
+            elif -state["pos_ned"][2] < 1.0 and not state.get("landed_state") == 3:
+                self.m.mav.command_long_send(1, 1, self.ml.MAV_CMD_NAV_TAKEOFF, 0, 0, 0, 0, 0, 0, 0, alt_m)
+            elif -state["pos_ned"][2] > alt_m - 0.5:
+                return
+            time.sleep(0.2)
+        raise AssertionError(f"the rival did not take off: {self.sim.state()}")
+
+    def stream(self, vel_ned: tuple[float, float, float], duration_s: float, speedup: float) -> None:
+        """Velocity setpoints at 10 Hz (simulated) for duration_s (simulated), in a thread."""
+        def run() -> None:
+            end = time.monotonic() + duration_s / speedup
+            self.first_setpoint_wall = time.time()
+            while not self.stop.is_set() and time.monotonic() < end:
+                self.hello()
+                self.m.mav.set_position_target_local_ned_send(0, 1, 1, self.ml.MAV_FRAME_LOCAL_NED, 0x0DC7, 0, 0, 0,
+                                                              *vel_ned, 0, 0, 0, 0, 0)
+                time.sleep(0.1 / speedup)
+        self.thread = threading.Thread(target=run, daemon=True)
+        self.thread.start()
+
+    def close(self) -> None:
+        self.stop.set()
+        if self.thread is not None:
+            self.thread.join(timeout=5)
+        self.m.close()
+
+
+def test_another_component_streaming_setpoints_in_flight_is_another_commander(fly) -> None:  # type: ignore
+    """Issue 11, row 13: another component sending GUIDED setpoints (without touching a parameter) while the bridge
+    flies. ArduCopter reports the target it flies (POSITION_TARGET_LOCAL_NED): a report that is none of the bridge's
+    setpoints moved on by itself is someone else's (bridge/echo.py). Here a second companion computer streams 1 m/s
+    east at 10 Hz mid-approach: the bridge hands back and says why, within seconds."""
+    rivals: list[Rival] = []
+
+    def start(sim) -> None:  # type: ignore[no-untyped-def]
+        rival = Rival(sim)
+        rivals.append(rival)
+        sim.at(FAULT_T_S, lambda: rival.stream((0.0, 1.0, 0.0), 10.0, sim.speedup))
+
+    try:
+        flight = fly("paper-sitl-straight", sim_args=("--udp", "127.0.0.1:0"), on_start=start)
+    finally:
+        for rival in rivals:
+            rival.close()
+    assert not flight.result.landed
+    assert flight.result.reason.startswith("another component is sending GUIDED setpoints: the autopilot flies a "
+                                           "target none of the bridge's setpoints explains"), flight.result.reason
+    assert flight.result.reason.endswith("handed back in LOITER"), flight.result.reason
+    assert len(flight.events("foreign_commander")) == 1
+    echo = flight.summary["setpoint_echo"]
+    assert echo["mismatches"] >= 2 and echo["matched"] > 50, echo
+    assert_handed_back_hovering(flight)
+    messages = flight.tlog()
+    last_setpoint = max(i for i, m in enumerate(messages) if m.get_type() == "SET_POSITION_TARGET_LOCAL_NED")
+    hand_back = min(i for i, m in enumerate(messages) if m.get_type() == "SET_MODE" and i > last_setpoint)
+    # Seen within 6 simulated seconds of the rival's first setpoint. Measured in six flights: 0.3-1.9 s. A report
+    # shows the rival's setpoint only in the 1/60 s until the bridge's next one replaces it: at 13 Hz about two
+    # reports a second do, and two are needed (P(slower than 6 s) ~ 3e-5).
+    detected_s = (messages[hand_back]._timestamp - rivals[0].first_setpoint_wall) * flight.sim.speedup
+    assert 0 < detected_s < 6.0, detected_s
+
+
+@pytest.mark.parametrize("rival_streams", [True, False], ids=["rival-streaming", "rival-gone-quiet"])
+def test_engage_refuses_a_vehicle_another_component_streams_to(fly, rival_streams: bool) -> None:  # type: ignore
+    """Issue 11, row 13, before the first setpoint: --engage on a vehicle another component flies in GUIDED. While
+    that component streams a velocity, the reports show a velocity target that outlives GUID_TIMEOUT (3 s): the
+    bridge refuses to engage and leaves the vehicle alone (no setpoint, no mode change). Once it has gone quiet,
+    GUID_TIMEOUT zeroes the target and the bridge engages and lands."""
+    rivals: list[Rival] = []
+
+    def start(sim) -> None:  # type: ignore[no-untyped-def]
+        rival = Rival(sim)
+        rivals.append(rival)
+        rival.take_off(20.0)
+        if rival_streams:
+            rival.stream((0.5, 0.0, 0.0), 60.0, sim.speedup)
+
+    try:
+        flight = fly("paper-sitl-straight", sim_args=("--udp", "127.0.0.1:0"), on_start=start, takeoff_alt_m=None,
+                     engage=True)
+    finally:
+        for rival in rivals:
+            rival.close()
+    messages = flight.tlog()
+    if rival_streams:
+        assert not flight.result.landed
+        assert flight.result.reason == ("another component is sending GUIDED setpoints: the GUIDED target changed "
+                                        "before the bridge sent a setpoint: a velocity target kept beyond "
+                                        "GUID_TIMEOUT (3 s): not engaged, the vehicle left as it was"), \
+            flight.result.reason
+        assert not setpoints(messages)
+        assert not [m for m in messages if m.get_type() == "SET_MODE"]
+        assert flight.final_state["mode"] == GUIDED and flight.final_state["armed"]
+    else:
+        assert flight.result.landed, (flight.result.reason, flight.summary["events"])
+        echo = flight.summary["setpoint_echo"]
+        assert echo["mismatches"] == 0 and echo["matched"] > 50, echo
+
+
 def test_non_finite_or_out_of_envelope_setpoints_are_never_sent(firmware_sim, tmp_path) -> None:  # type: ignore
     sim = firmware_sim("--no-ship")
     bridge = Bridge(FlyOptions(connect=sim.url, speedup=3, record_dir=str(tmp_path)))

@@ -31,12 +31,17 @@ SPEEDUP = float(os.environ.get("LANDGUIDE_SITL_SPEEDUP", "5"))
 
 class ShipStarter(threading.Thread):
     """On SERIAL2: once the copter is above start_alt_m, sets SIM_SHIP_SPEED (the ship then ramps up at 3 m/s^2);
-    then, with rewrite=(after_s, name, value), sets that parameter after_s (wall) later, as a second commander."""
+    then, as a second commander, with rewrite=(after_s, name, value) sets that parameter after_s (wall) later, with
+    stream=(after_s, (vn, ve, vd)) streams velocity-only setpoints (type_mask 0x0DC7) at 10 Hz of vehicle time from
+    after_s (wall) on."""
 
     def __init__(self, url: str, speed_mps: float, start_alt_m: float = 18.0,
-                 rewrite: tuple[float, str, float] | None = None) -> None:
+                 rewrite: tuple[float, str, float] | None = None,
+                 stream: tuple[float, tuple[float, float, float]] | None = None) -> None:
         super().__init__(daemon=True)
         self.url, self.speed_mps, self.start_alt_m, self.rewrite = url, speed_mps, start_alt_m, rewrite
+        self.stream = stream
+        self.streamed_from: float | None = None  # time.time() of the first streamed setpoint (the tlog's clock)
         self.started_at: float | None = None
         self.stop_event = threading.Event()
         self.error = ""
@@ -48,7 +53,7 @@ class ShipStarter(threading.Thread):
             self.error = str(e)
             return
         try:
-            next_hb = 0.0
+            next_hb = next_setpoint = 0.0
             asked = False
             while not self.stop_event.is_set():
                 if time.monotonic() >= next_hb:  # ArduPilot talks to a link only after it has heard from it
@@ -61,7 +66,15 @@ class ShipStarter(threading.Thread):
                         time.monotonic() > self.started_at + self.rewrite[0]:
                     m.mav.param_set_send(1, 1, self.rewrite[1].encode(), self.rewrite[2], ML.MAV_PARAM_TYPE_REAL32)
                     self.rewrite = None
-                msg = m.recv_match(type=["LOCAL_POSITION_NED", "COMMAND_ACK"], blocking=True, timeout=0.2)
+                if self.stream is not None and self.started_at is not None and \
+                        time.monotonic() > self.started_at + self.stream[0] and time.monotonic() >= next_setpoint:
+                    if self.streamed_from is None:
+                        self.streamed_from = time.time()
+                    m.mav.set_position_target_local_ned_send(0, 1, 1, ML.MAV_FRAME_LOCAL_NED, 0x0DC7, 0, 0, 0,
+                                                             *self.stream[1], 0, 0, 0, 0, 0)
+                    next_setpoint = time.monotonic() + 0.1 / SPEEDUP
+                wait_s = 0.2 if self.stream is None else 0.02 / SPEEDUP
+                msg = m.recv_match(type=["LOCAL_POSITION_NED", "COMMAND_ACK"], blocking=True, timeout=wait_s)
                 if msg is None:
                     continue
                 if msg.get_type() == "COMMAND_ACK":
@@ -79,6 +92,8 @@ class ShipFlight:
     result: FlightResult
     record: pathlib.Path
     config: lg.GuidanceConfig
+    speedup: float = SPEEDUP
+    streamed_from: float | None = None  # ShipStarter.streamed_from
 
     @property
     def summary(self) -> dict[str, Any]:
@@ -87,12 +102,13 @@ class ShipFlight:
 
 def fly_ship(record: pathlib.Path, psize_m: float = 200.0, speed_mps: float = 3.0, zeta_des: float = math.pi / 2,
              theta_des: float = math.pi / 4, speedup: float = SPEEDUP,
-             rewrite: tuple[float, str, float] | None = None, **options: Any) -> ShipFlight:
-    """One SITL, one take-off to 20 m and one landing on its ship; the flight's record under record (rewrite: see
-    ShipStarter)."""
+             rewrite: tuple[float, str, float] | None = None,
+             stream: tuple[float, tuple[float, float, float]] | None = None, **options: Any) -> ShipFlight:
+    """One SITL, one take-off to 20 m and one landing on its ship; the flight's record under record (rewrite,
+    stream: see ShipStarter)."""
     sitl = Sitl("arducopter", instance=0, speedup=speedup,
                 params={"SIM_SHIP_ENABLE": 1, "SIM_SHIP_SPEED": 0, "SIM_SHIP_PSIZE": psize_m, "SIM_SHIP_OFS_X": 20})
-    starter = ShipStarter(sitl.url_serial2, speed_mps, rewrite=rewrite)
+    starter = ShipStarter(sitl.url_serial2, speed_mps, rewrite=rewrite, stream=stream)
     try:
         starter.start()
         config = lg.GuidanceConfig(zeta_des=zeta_des, theta_des=theta_des)
@@ -106,7 +122,7 @@ def fly_ship(record: pathlib.Path, psize_m: float = 200.0, speed_mps: float = 3.
             result = bridge.fly()
         finally:
             bridge.close()
-        return ShipFlight(result, record, config)
+        return ShipFlight(result, record, config, speedup, starter.streamed_from)
     finally:
         starter.stop_event.set()
         starter.join(timeout=5)

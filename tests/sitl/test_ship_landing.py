@@ -19,6 +19,7 @@ from __future__ import annotations
 import math
 
 import pytest
+from pymavlink import mavutil
 
 MAX_SPEED_MPS = 0.3
 MAX_ANGLE_RAD = math.radians(5.0)
@@ -66,6 +67,9 @@ def assert_landed(flight, theta_des: float) -> None:  # type: ignore[no-untyped-
     assert abs(true["zeta_error_rad"]) < zeta_bound, (math.degrees(true["zeta_error_rad"]), true)
     assert abs(true["theta_rad"] - theta_des) < theta_bound, (math.degrees(true["theta_rad"]), true)
     assert true["deck_offset_after_disarm_m"] < MAX_DECK_OFFSET_M, true
+    # ArduCopter reported flying the bridge's setpoints (13 Hz), and no report was anyone else's (bridge/echo.py)
+    echo = s["setpoint_echo"]
+    assert echo["matched"] > 13 * s["time_s"] * 0.5 and echo["mismatches"] == 0, echo
 
 
 @pytest.mark.parametrize("case", list(CASES))
@@ -83,3 +87,30 @@ def test_another_commander_rewriting_guid_timeout_stops_the_bridge(ship_flight) 
     assert flight.result.reason.startswith("GUID_TIMEOUT changed from 0.5 to 1 by another system while the bridge "
                                            "flew (another commander?): handed back in BRAKE"), flight.result.reason
     assert [e for e in flight.summary["events"] if e["kind"] == "foreign_commander"]
+
+
+def test_another_commander_streaming_setpoints_stops_the_bridge(ship_flight) -> None:  # type: ignore
+    """Issue 11, row 13, on real ArduCopter: a second link (SERIAL2) streams velocity setpoints at 10 Hz while the
+    bridge flies, touching no parameter. ArduCopter's POSITION_TARGET_LOCAL_NED shows a target none of the bridge's
+    setpoints explains: the bridge stops and hands back, within seconds."""
+    flight = ship_flight(psize_m=200.0, speed_mps=3.0, stream=(2.0, (0.0, 1.0, 0.0)))
+    assert not flight.result.landed
+    assert flight.result.reason.startswith("another component is sending GUIDED setpoints: the autopilot flies a "
+                                           "target none of the bridge's setpoints explains (type_mask 0x0C07"), \
+        flight.result.reason
+    assert flight.result.reason.endswith("handed back in BRAKE"), flight.result.reason
+    echo = flight.summary["setpoint_echo"]
+    assert echo["matched"] > 20, echo
+    assert len([e for e in flight.summary["events"] if e["kind"] == "foreign_commander"]) == 1
+    # Seen within 6 simulated seconds of the rival's first setpoint: the bridge's first SET_MODE after it (the tlog's
+    # clock is the wall's, as ShipStarter.streamed_from).
+    log = mavutil.mavlink_connection(str(flight.record / "session.tlog"))
+    first_mode = None
+    while (msg := log.recv_match(type="SET_MODE")) is not None:
+        if flight.streamed_from is not None and msg._timestamp > flight.streamed_from:
+            first_mode = msg._timestamp
+            break
+    log.close()
+    assert flight.streamed_from is not None and first_mode is not None
+    detected_s = (first_mode - flight.streamed_from) * flight.speedup
+    assert 0 < detected_s < 6.0, detected_s

@@ -91,7 +91,7 @@ class SetpointEcho:
         self.last_matched_s = -math.inf  # when the newest setpoint a report showed was sent
         self.mismatch_times: collections.deque[float] = collections.deque()
         self.previous: tuple[float, Any] | None = None  # before our first setpoint: the last report (its time, it)
-        self.same_since: float | None = None  # before our first setpoint: a velocity target unchanged since
+        self.moving_since: float | None = None  # before our first setpoint: a velocity target in force since
         self.foreign = ""
         self.reports = self.matched = self.timeouts = self.mismatches = 0
         self.worst_vel_excess_mps = -math.inf  # the velocity's largest use of its allowance (< 0: inside it)
@@ -99,7 +99,7 @@ class SetpointEcho:
     def restart(self, t_s: float) -> None:
         """The bridge changes the mode or takes off at t_s: the autopilot's target starts again (reports sent before
         ARRIVAL_S after it are not judged: the command may not have arrived)."""
-        self.previous, self.same_since = None, None
+        self.previous, self.moving_since = None, None
         self.restart_s = t_s
 
     def sent(self, t_s: float, mask: int, pos: np.ndarray, vel: np.ndarray, acc: np.ndarray) -> None:
@@ -165,9 +165,9 @@ class SetpointEcho:
             previous = None  # the bridge's own mode change or take-off may be arriving
         moving = mask in (VEL_ACCEL_ECHO, POS_VEL_ACCEL_ECHO, ACCEL_ECHO) and (vel.any() or acc.any())
         if not moving:
-            self.same_since = None
-        elif self.same_since is None:
-            self.same_since = t_s
+            self.moving_since = None
+        elif self.moving_since is None:
+            self.moving_since = t_s
         if previous is None:
             return
         p = previous[1]
@@ -184,7 +184,7 @@ class SetpointEcho:
                 why = "its acceleration target changed"
             elif float(np.linalg.norm(vel - p_vel - p_acc * dt)) > VEL_TOL_MPS + float(np.linalg.norm(p_acc)) * 0.05:
                 why = "its velocity target jumped"
-        if not why and self.same_since is not None and t_s - self.same_since > self.guid_timeout_s + 1.0:
+        if not why and self.moving_since is not None and t_s - self.moving_since > self.guid_timeout_s + 1.0:
             why = f"a velocity target kept beyond GUID_TIMEOUT ({self.guid_timeout_s:g} s)"
         if why:
             self._mismatch(t_s, f"the GUIDED target changed before the bridge sent a setpoint: {why}")

@@ -55,6 +55,9 @@ MODE_NAMES = {v: k for k, v in MODES.items()}
 GUIDED, LAND = MODES["GUIDED"], MODES["LAND"]
 # SET_POSITION_TARGET type_mask: bits 0-2 ignore position, 3-5 velocity, 6-8 acceleration, 10 yaw, 11 yaw rate.
 JUMP_GAP_MAX_S = 0.5  # position jumps are judged between reports at most this far apart (LOCAL_POSITION_NED at 50 Hz)
+# POSITION_TARGET_LOCAL_NED's rate (bridge/echo.py): 13 Hz beats against the 10, 20 and 50 Hz another commander would
+# likely stream at; at 10 Hz a 10 Hz stream's setpoints were seen by every report or by none, as their phases fell
+ECHO_HZ = 13
 ENGAGE_WATCH_S = 1.0  # a vehicle the bridge did not take off: its GUIDED target watched this long before engaging
 LAND_CONFIRM_S = 3.0  # --finish land: how long the HEARTBEAT may take to show LAND (SET_MODE re-sent each second)
 POS_VEL_ACCEL_MASK = 0b110000000000
@@ -580,7 +583,7 @@ class Bridge:
         # ignores unsigned commands; the first one unanswered says so
         autopilot_signs = self.o.signing_key is None and self.m.mav.signing.sig_count > 0
         for msg_id, hz in ((ML.MAVLINK_MSG_ID_LOCAL_POSITION_NED, 50), (ML.MAVLINK_MSG_ID_GLOBAL_POSITION_INT, 10),
-                           (ML.MAVLINK_MSG_ID_POSITION_TARGET_LOCAL_NED, 10)):
+                           (ML.MAVLINK_MSG_ID_POSITION_TARGET_LOCAL_NED, ECHO_HZ)):
             result = self.command(ML.MAV_CMD_SET_MESSAGE_INTERVAL, msg_id, 1e6 / hz)
             if result is None and autopilot_signs:
                 raise BridgeError("the autopilot requires signing: its messages are signed and it answers no unsigned "
@@ -807,9 +810,13 @@ class Bridge:
 
     def refuse_a_commanded_vehicle(self) -> None:
         """Engage no vehicle another component is streaming setpoints to (Bridge.echo): one the bridge did not take
-        off is watched for ENGAGE_WATCH_S first, and left alone; one it took off is handed back."""
+        off is watched for ENGAGE_WATCH_S first (and while it flies a velocity target, until GUID_TIMEOUT would have
+        ended it), and left alone; one it took off is handed back."""
         if not self.took_vehicle:
             self.wait_until(lambda: bool(self.echo.foreign), ENGAGE_WATCH_S)
+            if self.echo.moving_since is not None:  # a velocity target in force: stale (GUID_TIMEOUT ends it) or fed?
+                self.wait_until(lambda: bool(self.echo.foreign) or self.echo.moving_since is None,
+                                self.echo.guid_timeout_s + 1.5)
         if not self.echo.foreign:
             return
         self.record.event(0.0, "foreign_commander", self.echo.foreign)
