@@ -248,13 +248,12 @@ def _simulate(args: argparse.Namespace) -> int:
     _writable(args.csv, False, "--csv")
     _writable(args.plot, True, "--plot")
     record = bool(args.csv or args.plot)
-    if record:  # the recording's own bound, named before the run
-        config = scenario.config
-        config.record = True
-        check = lg.validate_sim_config(config)
-        if check.code != lg.Result.Ok:
-            raise OutputError(f"--csv/--plot record every control period: simulation.{check.field}: {check.message}")
-    run = sim.simulate(scenario, record=record)
+    try:
+        run = sim.simulate(scenario, record=record)  # the Simulator checks the recording's bound before it runs
+    except lg.ConfigError as err:
+        if record:
+            raise OutputError(f"--csv/--plot record every control period: simulation.{err.field}: {err}") from None
+        raise
     summary = sim.summary_dict(run)
     if args.json:
         sim.write_json(run, args.json)

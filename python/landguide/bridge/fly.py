@@ -1271,6 +1271,13 @@ class Bridge:
                         est.v_t_dot * s + est.v_t * est.alpha_t_dot * c, 0.0])
         return rot, pos, vel, acc
 
+    @staticmethod
+    def _approach_bearing(cfg: lg.GuidanceConfig) -> np.ndarray:
+        """The horizontal unit vector from the deck toward the UAV on the approach's line, in the deck's frame (x
+        forward, y right): the UAV sits at psi + pi from the deck, psi = alpha_t + zeta_des."""
+        bearing = cfg.zeta_des + math.pi
+        return np.array([math.cos(bearing), math.sin(bearing)])
+
     def final_start(self, est: TargetEstimate) -> dict[str, Any]:
         """The final approach's line, in the deck's frame (x forward, y right, z down, origin at the deck centre):
         the unit vector u from the deck toward the UAV at the desired approach angles, the distance s along it, the
@@ -1279,10 +1286,8 @@ class Bridge:
         cfg = self.o.config
         rot, deck, deck_vel, _ = self._deck_frame(est)
         w = est.alpha_t_dot
-        # The UAV sits at psi + pi from the deck, psi = alpha_t + zeta_des, and theta_des above the horizon.
-        bearing = cfg.zeta_des + math.pi
-        u = np.array([math.cos(cfg.theta_des) * math.cos(bearing), math.cos(cfg.theta_des) * math.sin(bearing),
-                      -math.sin(cfg.theta_des)])
+        # On the approach's bearing from the deck, theta_des above the horizon.
+        u = np.array([*(math.cos(cfg.theta_des) * self._approach_bearing(cfg)), -math.sin(cfg.theta_des)])
         rel = self.uav_pos_c - deck
         q = np.array([*(rot.T @ rel[:2]), rel[2]])
         rel_v = self.uav_vel - deck_vel
@@ -1454,8 +1459,7 @@ class Bridge:
         assert self.uav_pos_c is not None
         o, cfg = self.o, self.o.config
         rot, deck, deck_vel, _ = self._deck_frame(est)
-        bearing = cfg.zeta_des + math.pi  # the UAV's bearing from the deck, in the deck's frame (as final_start)
-        rel_h = rot @ (o.go_around_back_m * np.array([math.cos(bearing), math.sin(bearing)]))
+        rel_h = rot @ (o.go_around_back_m * self._approach_bearing(cfg))
         height = max(o.go_around_climb_m, o.go_around_back_m * math.tan(min(cfg.theta_des, math.radians(80.0))))
         err = deck + np.array([*rel_h, -height]) - self.uav_pos_c
         if np.linalg.norm(err) < 1.0:
