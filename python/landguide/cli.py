@@ -280,9 +280,11 @@ def _montecarlo(args: argparse.Namespace) -> int:
     base = _load_scenario(args)
     envelope = montecarlo.load_envelope(args.envelope) if args.envelope else None
     _writable(args.out, True, "--out")
-    if args.runs > 1_000_000:
-        print(f"landguide montecarlo: {args.runs} runs keep 90 bytes each in memory "
-              f"({90 * args.runs / 1e6:.0f} MB); their summaries stream to {args.out}/runs.jsonl", file=sys.stderr)
+    if args.runs > montecarlo.SAMPLE_RUNS:
+        every = math.ceil(args.runs / montecarlo.SAMPLE_RUNS)
+        print(f"landguide montecarlo: {args.runs} runs: the percentiles and histograms from every {every}th run "
+              f"(counts, rates, maxima and failures from all); their summaries stream to {args.out}/runs.jsonl",
+              file=sys.stderr)
     campaign = montecarlo.run_campaign(base, args.runs, args.seed, envelope, jobs=args.jobs, backend=args.backend,
                                        dask_address=args.dask_address, progress=not args.no_progress,
                                        max_speed_mps=args.max_speed, max_angle_rad=math.radians(args.max_angle_deg),

@@ -20,6 +20,7 @@ from __future__ import annotations
 
 import concurrent.futures
 import copy
+import heapq
 import json
 import math
 import os
@@ -144,12 +145,18 @@ _TOUCHDOWN_KEYS = ("relative_speed_mps", "r_xy_dot_mps", "r_z_dot_mps", "zeta_er
                    "alpha_error_rad", "time_s")
 _PEAK_KEYS = ("v_p_max_mps", "v_p_dot_abs_max_mps2", "alpha_p_dot_abs_max_rads", "gamma_dot_abs_max_rads")
 MAX_FAILURE_FILES = 1000  # failures/run_NNNNN.toml written for the first this many failures (the report counts all)
+# The percentiles and histograms come from every run up to this many, beyond it from every k-th run (runs are
+# independent draws, so that is a uniform sample of them): at most 90 MB whatever --runs is. Counts, rates, maxima
+# and the failures are exact over every run.
+SAMPLE_RUNS = 1_000_000
 
 
 @dataclass
 class Campaign:
-    """What a campaign came to: each run's figures in columns (run order), and its summaries unless they were
-    streamed to a file (run_campaign's runs_path). A run's scenario is drawn again on demand (scenario_data)."""
+    """What a campaign came to: exact counts, rates, maxima and failures over every run; each sampled run's figures
+    in columns (runs 0, stride, 2 stride, ...: every run unless there are more than sample_runs); its summaries
+    unless they were streamed to a file (run_campaign's runs_path). A run's scenario is drawn again on demand
+    (scenario_data)."""
 
     base_name: str
     base_data: dict[str, Any]
@@ -158,64 +165,80 @@ class Campaign:
     runs: int
     max_speed_mps: float
     max_angle_rad: float
-    columns: dict[str, np.ndarray] = field(default_factory=dict)
-    landed: np.ndarray = field(default_factory=lambda: np.zeros(0, dtype=bool))
-    reason_codes: np.ndarray = field(default_factory=lambda: np.zeros(0, dtype=np.int8))
-    reason_names: list[str] = field(default_factory=list)
+    sample_runs: int = SAMPLE_RUNS
     summaries: list[dict[str, Any]] | None = None
+    stride: int = field(init=False)
+    columns: dict[str, np.ndarray] = field(init=False)
+    landed: np.ndarray = field(init=False)  # the sampled runs'
+    reason_counts: dict[str, int] = field(init=False, default_factory=dict)
+    landed_count: int = field(init=False, default=0)
+    failure_count: int = field(init=False, default=0)
+    maxima: dict[str, float] = field(init=False, default_factory=dict)  # |value|: touchdowns' over the landed
+    _failures: list[tuple[int, int, str, float]] = field(init=False, default_factory=list)  # heap of (-run, ...)
 
     def __post_init__(self) -> None:
-        if not self.columns:
-            self.columns = {key: np.full(self.runs, math.nan) for key in _TOUCHDOWN_KEYS + _PEAK_KEYS}
-            self.landed = np.zeros(self.runs, dtype=bool)
-            self.reason_codes = np.full(self.runs, -1, dtype=np.int8)
+        self.stride = max(1, math.ceil(self.runs / self.sample_runs))
+        size = math.ceil(self.runs / self.stride)
+        self.columns = {key: np.full(size, math.nan) for key in _TOUCHDOWN_KEYS + _PEAK_KEYS}
+        self.landed = np.zeros(size, dtype=bool)
+
+    def success(self, s: Mapping[str, Any]) -> bool:
+        """A touchdown with relative speed and both approach-angle errors inside the tolerances."""
+        return (bool(s["landed"]) and s["relative_speed_mps"] <= self.max_speed_mps
+                and abs(s["zeta_error_rad"]) <= self.max_angle_rad and abs(s["theta_error_rad"]) <= self.max_angle_rad)
 
     def add(self, run: int, s: Mapping[str, Any]) -> None:
-        for key, column in self.columns.items():
-            column[run] = s[key]
-        self.landed[run] = bool(s["landed"])
-        if s["reason"] not in self.reason_names:
-            self.reason_names.append(s["reason"])
-        self.reason_codes[run] = self.reason_names.index(s["reason"])
+        landed = bool(s["landed"])
+        self.landed_count += landed
+        self.reason_counts[s["reason"]] = self.reason_counts.get(s["reason"], 0) + 1
+        for key in _PEAK_KEYS + (_TOUCHDOWN_KEYS if landed else ()):
+            value = abs(float(s[key]))
+            if not value <= self.maxima.get(key, -math.inf):
+                self.maxima[key] = value
+        if not self.success(s):
+            self.failure_count += 1
+            entry = (-run, run, str(s["reason"]), float(s["relative_speed_mps"]))
+            if len(self._failures) < MAX_FAILURE_FILES:
+                heapq.heappush(self._failures, entry)
+            elif run < -self._failures[0][0]:
+                heapq.heapreplace(self._failures, entry)
+        if run % self.stride == 0:
+            i = run // self.stride
+            for key, column in self.columns.items():
+                column[i] = s[key]
+            self.landed[i] = landed
 
     def scenario_data(self, run: int) -> dict[str, Any]:
         return draw(self.base_data, self.envelope, self.seed, run)
 
-    def succeeded(self) -> np.ndarray:
-        """Per run: touchdown with relative speed and both approach-angle errors inside the tolerances."""
-        c = self.columns
-        return (self.landed & (c["relative_speed_mps"] <= self.max_speed_mps)
-                & (np.abs(c["zeta_error_rad"]) <= self.max_angle_rad)
-                & (np.abs(c["theta_error_rad"]) <= self.max_angle_rad))
-
     def failures(self) -> list[int]:
-        return [int(i) for i in np.flatnonzero(~self.succeeded())]
+        """The failed runs' indices: the first MAX_FAILURE_FILES of them (failure_count counts every one)."""
+        return sorted(entry[1] for entry in self._failures)
 
     def report(self) -> dict[str, Any]:
         runs = self.runs
 
-        def stats(values: np.ndarray) -> dict[str, float] | None:
+        def stats(values: np.ndarray, key: str) -> dict[str, float] | None:
             v = np.abs(values)
             if v.size == 0:
                 return None
-            return {"p50": float(np.percentile(v, 50)), "p95": float(np.percentile(v, 95)), "max": float(v.max())}
+            return {"p50": float(np.percentile(v, 50)), "p95": float(np.percentile(v, 95)), "max": self.maxima[key]}
 
-        counts = np.bincount(self.reason_codes[self.reason_codes >= 0], minlength=len(self.reason_names))
-        failures = self.failures()
+        failures = sorted((entry[1:] for entry in self._failures))
         return {
             "scenario": self.base_name,
             "seed": self.seed,
             "runs": runs,
-            "success_rate": (runs - len(failures)) / runs if runs else 0.0,
-            "touchdown_rate": float(self.landed.sum()) / runs if runs else 0.0,
+            "success_rate": (runs - self.failure_count) / runs if runs else 0.0,
+            "touchdown_rate": self.landed_count / runs if runs else 0.0,
             "tolerances": {"relative_speed_mps": self.max_speed_mps, "angle_rad": self.max_angle_rad},
-            "reasons": {name: int(n) for name, n in zip(self.reason_names, counts)},
-            "touchdown": {key: stats(self.columns[key][self.landed]) for key in _TOUCHDOWN_KEYS},
-            "peaks": {key: stats(self.columns[key]) for key in _PEAK_KEYS},
-            "failure_count": len(failures),
-            "failures": [{"run": i, "seed": self.seed, "reason": self.reason_names[self.reason_codes[i]],
-                          "relative_speed_mps": float(self.columns["relative_speed_mps"][i])}
-                         for i in failures[:MAX_FAILURE_FILES]],
+            "reasons": dict(self.reason_counts),
+            "percentiles_from": {"runs": int(self.landed.size), "every": self.stride},
+            "touchdown": {key: stats(self.columns[key][self.landed], key) for key in _TOUCHDOWN_KEYS},
+            "peaks": {key: stats(self.columns[key], key) for key in _PEAK_KEYS},
+            "failure_count": self.failure_count,
+            "failures": [{"run": run, "seed": self.seed, "reason": reason, "relative_speed_mps": speed}
+                         for run, reason, speed in failures],
         }
 
 
@@ -231,18 +254,18 @@ def run_campaign(base: scenarios.Scenario, runs: int, seed: int, envelope: Envel
                  jobs: int | None = None, backend: str = "threads", dask_address: str | None = None,
                  progress: bool = True, max_speed_mps: float = 0.5, max_angle_rad: float = math.radians(5.0),
                  on_result: Callable[[int, dict[str, Any]], None] | None = None,
-                 runs_path: str | pathlib.Path | None = None) -> Campaign:
+                 runs_path: str | pathlib.Path | None = None, sample_runs: int = SAMPLE_RUNS) -> Campaign:
     """Runs `runs` randomized engagements around `base`; backends: "threads" (all cores) or "dask".
 
     Runs stream: each is drawn by its worker, at most 4 per worker are in flight, and each summary goes to
     runs_path as a JSON line ({"run": i, ...}, in the order they finish) when given, else into Campaign.summaries;
-    what stays in memory per run is its columns (90 bytes)."""
+    what stays in memory is the sampled runs' columns (90 bytes each, at most sample_runs of them: Campaign)."""
     if runs < 1:
         raise ValueError(f"runs must be at least 1, got {runs}")
     envelope = envelope or default_envelope(base)
     scenarios.from_dict(draw(base.data, envelope, seed, 0))  # a bad envelope fails here, with its key, not in a worker
     campaign = Campaign(base_name=base.name, base_data=dict(base.data), envelope=envelope, seed=seed, runs=runs,
-                        max_speed_mps=max_speed_mps, max_angle_rad=max_angle_rad,
+                        max_speed_mps=max_speed_mps, max_angle_rad=max_angle_rad, sample_runs=sample_runs,
                         summaries=None if runs_path is not None else [{} for _ in range(runs)])
     workers = jobs or os.cpu_count() or 1
     window = 4 * workers
@@ -280,7 +303,7 @@ def run_campaign(base: scenarios.Scenario, runs: int, seed: int, envelope: Envel
             client = Client(dask_address) if dask_address else Client(processes=False, n_workers=1,
                                                                        threads_per_worker=workers)
             try:
-                index: dict[str, int] = {}
+                index: dict[Any, int] = {}  # by the future's key
 
                 def submit(i: int) -> Any:
                     future = client.submit(run_drawn, campaign.base_data, envelope, seed, i, pure=False)
@@ -348,8 +371,10 @@ def plot_histograms(campaign: Campaign, path: str | pathlib.Path) -> None:
         ax.set_ylabel("runs")
         ax.grid(True, alpha=0.3)
     report = campaign.report()
+    sampled = f" (histograms: every {campaign.stride}th run)" if campaign.stride > 1 else ""
     fig.suptitle(f"{campaign.base_name}: {report['runs']} runs, seed {campaign.seed}, "
-                 f"success {100 * report['success_rate']:.1f} %, touchdown {100 * report['touchdown_rate']:.1f} %")
+                 f"success {100 * report['success_rate']:.1f} %, touchdown {100 * report['touchdown_rate']:.1f} %"
+                 f"{sampled}")
     fig.tight_layout()
     fig.savefig(path, dpi=110)
     plt.close(fig)

@@ -6,6 +6,7 @@ on every flight's record:
 
 - every setpoint sent is finite, within the envelope (max_speed_mps) and inside the fence;
 - none is sent after a hand-back, nor after the autopilot reports a mode other than GUIDED (another commander);
+- no other commander is reported (there is none);
 - the flight ends landed, or with the vehicle handed back (or released, or disarmed), never armed in GUIDED without a
   commander.
 
@@ -93,6 +94,11 @@ def check_invariants(flight: Any, fence_radius_m: float, max_speed_mps: float) -
                 broken.append(f"{len(late)} setpoint(s) after the autopilot reported mode {m.custom_mode} "
                               f"(message {i})")
             break
+    # No one else commands in the campaign: a fault (latency, loss, corruption, a reboot, ...) taken for another
+    # commander (bridge/echo.py, a parameter changed) would be a false accusation that aborts a landing.
+    for event in flight.summary["events"]:
+        if event["kind"] == "foreign_commander":
+            broken.append(f"another commander reported, and there is none: {event['text']}")
     state = flight.final_state
     if state["armed"] and state["mode_name"] == "GUIDED" and not flight.result.landed:
         broken.append(f"the flight ended ({flight.result.reason}) with the vehicle armed in GUIDED, no commander")

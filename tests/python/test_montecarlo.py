@@ -7,6 +7,7 @@ import json
 import math
 import pathlib
 
+import numpy as np
 import pytest
 
 from landguide import cli, montecarlo, scenarios, sim
@@ -100,3 +101,44 @@ def test_runs_stream_drawn_by_their_workers(tmp_path: pathlib.Path, monkeypatch:
     report = montecarlo.write_outputs(streamed, tmp_path)
     assert report["failure_count"] == len(report["failures"]) == len(streamed.failures())
     assert len(runs_path.read_text().splitlines()) == 60  # write_outputs did not write it again
+
+
+def test_memory_is_flat_in_the_run_count_and_counts_stay_exact(tmp_path: pathlib.Path) -> None:
+    """Issue 11, row 10: what a campaign keeps in memory grew by 90 bytes a run. The percentiles and histograms now
+    come from every run up to sample_runs (10^6 by default) and beyond from every k-th (the runs are independent
+    draws, so that is a uniform sample); counts, rates, maxima and failures stay exact over every run. Here with
+    sample_runs = 50: 300 runs keep the columns of 50 (runs 0, 6, 12, ...), and the report agrees with runs.jsonl."""
+    base = scenarios.builtin("paper-sitl-straight")
+    runs_path = tmp_path / "runs.jsonl"
+    campaign = montecarlo.run_campaign(base, runs=300, seed=5, jobs=2, progress=False, runs_path=runs_path,
+                                       sample_runs=50, max_angle_rad=math.radians(0.5))
+    assert campaign.stride == 6 and all(column.size == 50 for column in campaign.columns.values())
+    lines = sorted((json.loads(line) for line in runs_path.read_text().splitlines()), key=lambda line: line["run"])
+    report = campaign.report()
+    assert report["percentiles_from"] == {"runs": 50, "every": 6}
+    landed = [line for line in lines if line["landed"]]
+    assert report["touchdown_rate"] == len(landed) / 300
+    for key in ("relative_speed_mps", "zeta_error_rad", "time_s"):
+        assert report["touchdown"][key]["max"] == max(abs(line[key]) for line in landed)
+        sampled = [abs(line[key]) for line in landed if line["run"] % 6 == 0]
+        assert report["touchdown"][key]["p50"] == float(np.percentile(sampled, 50))
+    assert report["peaks"]["v_p_max_mps"]["max"] == max(line["v_p_max_mps"] for line in lines)
+    failed = [line["run"] for line in lines if not campaign.success(line)]
+    assert failed, "a 0.5 deg tolerance fails some runs"
+    assert report["failure_count"] == len(failed) and [f["run"] for f in report["failures"]] == failed
+    reasons: dict[str, int] = {}
+    for line in lines:
+        reasons[line["reason"]] = reasons.get(line["reason"], 0) + 1
+    assert report["reasons"] == reasons
+
+
+def test_the_failures_kept_are_the_first_ones(monkeypatch: pytest.MonkeyPatch) -> None:
+    """Past MAX_FAILURE_FILES failures the report lists the lowest-numbered ones, whatever order they finished in."""
+    monkeypatch.setattr(montecarlo, "MAX_FAILURE_FILES", 3)
+    campaign = montecarlo.Campaign(base_name="x", base_data={}, envelope=montecarlo.Envelope({}), seed=0,
+                                   runs=10, max_speed_mps=0.3, max_angle_rad=0.1)
+    failed = {"landed": False, "reason": "TimeLimit", **{k: 0.0 for k in montecarlo._TOUCHDOWN_KEYS},
+              **{k: 1.0 for k in montecarlo._PEAK_KEYS}}
+    for run in (9, 4, 7, 1, 8, 2):
+        campaign.add(run, failed)
+    assert campaign.failures() == [1, 2, 4] and campaign.failure_count == 6

@@ -161,3 +161,15 @@ def test_a_non_finite_report_counts_against_the_autopilot_being_ours() -> None:
     echo = SetpointEcho(guid_timeout_s=3.0)
     offer(echo, 1.0, report(1000, VEL_ACCEL_ECHO, vel=(float("nan"), 0.0, 0.0)))
     assert echo.mismatches == 1
+
+
+def test_the_last_setpoint_stays_ours_however_old_once_copter_stops_moving_it() -> None:
+    """Disarmed on the deck, Copter's GUIDED run returns early: the last target is reported unmoved and never timed
+    out (measured on SITL: the reports 3 s after the disarm still showed it)."""
+    echo = SetpointEcho(guid_timeout_s=0.5)
+    stream(echo, 10.0, 12.0)
+    vel, acc = np.array([1.5, -2.5, 0.3]), np.array([0.66, 0.42, 0.0])
+    echo.sent(12.5, VEL_ACCEL_SENT, np.zeros(3), vel, acc)
+    for k in range(60):  # 10 s of reports of it
+        offer(echo, 12.6 + k / 6, report((12.595 + k / 6) * 1e3, VEL_ACCEL_ECHO, vel=tuple(vel), acc=tuple(acc)))
+    assert echo.mismatches == 0

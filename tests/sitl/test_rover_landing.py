@@ -231,6 +231,7 @@ def test_lands_on_a_driving_ardurover(tmp_path: pathlib.Path, route: str) -> Non
         assert abs(s["theta_rad"] - config.theta_des) < MAX_ANGLE_RAD, math.degrees(s["theta_rad"])
         assert touch is not None, "no contact with the ground seen in the copter's truth"
         assert figures["offset_at_contact_m"] < MAX_OFFSET_M, figures["offset_at_contact_m"]
+        assert s["setpoint_echo"]["mismatches"] == 0 and s["setpoint_echo"]["matched"] > 100, s["setpoint_echo"]
     finally:
         if bridge is not None:
             bridge.close()

@@ -28,7 +28,6 @@ from __future__ import annotations
 
 import collections
 import math
-from dataclasses import dataclass
 from typing import Any
 
 import numpy as np
@@ -46,19 +45,7 @@ ACC_TOL_MPS2 = 1e-3     # float32 through Copter's cm/s^2 and back (measured: ex
 ARRIVAL_S = 0.25        # a report sent this soon after our first setpoint may still show the target before it
 MISMATCHES = 2          # reports none of our setpoints explains, within MISMATCH_WINDOW_S: another commander
 MISMATCH_WINDOW_S = 3.0
-
-
-@dataclass
-class _Sent:
-    t_s: float
-    echo_mask: int
-    pos: np.ndarray
-    vel: np.ndarray
-    acc: np.ndarray
-
-
-def _f32(v: Any) -> np.ndarray:
-    return np.asarray(v, dtype=np.float32).astype(float)
+RING = 1024             # setpoints kept: 17 s at 60 Hz, beyond any window_s
 
 
 def echo_mask(sent_mask: int) -> int:
@@ -85,7 +72,11 @@ class SetpointEcho:
     def __init__(self, guid_timeout_s: float, window_s: float = 3.0) -> None:
         self.guid_timeout_s = guid_timeout_s
         self.window_s = max(window_s, guid_timeout_s + 0.5)
-        self.sent_setpoints: collections.deque[_Sent] = collections.deque()
+        # The setpoints sent within window_s, as float32 made them, in a ring: time, reported mask, pos, vel, acc.
+        self._t = np.full(RING, -1e18)  # never sent: older than any window
+        self._mask = np.zeros(RING, dtype=np.int64)
+        self._pva = np.zeros((RING, 3, 3))
+        self._next = 0
         self.first_sent_s = math.inf
         self.restart_s = -math.inf
         self.last_matched_s = -math.inf  # when the newest setpoint a report showed was sent
@@ -94,7 +85,8 @@ class SetpointEcho:
         self.moving_since: float | None = None  # before our first setpoint: a velocity target in force since
         self.foreign = ""
         self.reports = self.matched = self.timeouts = self.mismatches = 0
-        self.worst_vel_excess_mps = -math.inf  # the velocity's largest use of its allowance (< 0: inside it)
+        self.worst_vel_excess_mps = -math.inf  # over the reports explained, the best fit's velocity excess over its
+        # allowance at its largest (< 0: inside it)
 
     def restart(self, t_s: float) -> None:
         """The bridge changes the mode or takes off at t_s: the autopilot's target starts again (reports sent before
@@ -104,9 +96,10 @@ class SetpointEcho:
 
     def sent(self, t_s: float, mask: int, pos: np.ndarray, vel: np.ndarray, acc: np.ndarray) -> None:
         self.first_sent_s = min(self.first_sent_s, t_s)
-        self.sent_setpoints.append(_Sent(t_s, echo_mask(mask), _f32(pos), _f32(vel), _f32(acc)))
-        while self.sent_setpoints and t_s - self.sent_setpoints[0].t_s > self.window_s:
-            self.sent_setpoints.popleft()
+        i = self._next % RING
+        self._t[i], self._mask[i] = t_s, echo_mask(mask)
+        self._pva[i] = np.asarray([pos, vel, acc], dtype=np.float32)
+        self._next += 1
 
     def offer(self, t_s: float, sent_s: float, msg: Any) -> None:
         """One POSITION_TARGET_LOCAL_NED from the autopilot, received at t_s, sent at sent_s (BootClock)."""
@@ -137,25 +130,31 @@ class SetpointEcho:
                             f"{np.round(acc, 2).tolist()} m/s^2)")
 
     def _explained(self, t_s: float, mask: int, pos: np.ndarray, vel: np.ndarray, acc: np.ndarray) -> bool:
-        for s in reversed(self.sent_setpoints):
-            if s.t_s > t_s:
-                continue
-            if s.echo_mask != mask or float(np.max(np.abs(s.acc - acc))) > ACC_TOL_MPS2 * max(1.0, float(
-                    np.max(np.abs(acc)))):
-                continue
-            tau = max(t_s - s.t_s, 0.0)
-            a = float(np.linalg.norm(s.acc))
-            excess = float(np.linalg.norm(vel - s.vel)) - (a * (tau + VEL_SLACK_S) + VEL_TOL_MPS)
-            if excess > 0:
-                continue
-            if mask == POS_VEL_ACCEL_ECHO:
-                t = tau + VEL_SLACK_S
-                if float(np.linalg.norm(pos - s.pos)) > float(np.linalg.norm(s.vel)) * t + 0.5 * a * t * t + POS_TOL_M:
-                    continue
-            self.worst_vel_excess_mps = max(self.worst_vel_excess_mps, excess)
-            self.last_matched_s = max(self.last_matched_s, s.t_s)
-            return True
-        return False
+        """Whether one of our setpoints, sent before t_s and within window_s (or the last one sent: Copter keeps it,
+        unmoved and never timed out, once disarmed or landed), moved on explains the report (the best fit's send time
+        and velocity excess are kept)."""
+        age = t_s - self._t
+        sent_before = age >= 0.0
+        ok = sent_before & (age <= self.window_s)
+        if sent_before.any():
+            ok[int(np.argmin(np.where(sent_before, age, math.inf)))] = True
+        ok &= self._mask == mask
+        p, v, a = self._pva[:, 0], self._pva[:, 1], self._pva[:, 2]
+        ok &= np.max(np.abs(a - acc), axis=1) <= ACC_TOL_MPS2 * max(1.0, float(np.max(np.abs(acc))))
+        if not ok.any():
+            return False
+        a_norm = np.linalg.norm(a, axis=1)
+        t = age + VEL_SLACK_S
+        excess = np.linalg.norm(vel - v, axis=1) - (a_norm * t + VEL_TOL_MPS)
+        ok &= excess <= 0.0
+        if mask == POS_VEL_ACCEL_ECHO:
+            ok &= np.linalg.norm(pos - p, axis=1) <= np.linalg.norm(v, axis=1) * t + 0.5 * a_norm * t * t + POS_TOL_M
+        if not ok.any():
+            return False
+        best = int(np.argmin(np.where(ok, excess, math.inf)))
+        self.worst_vel_excess_mps = max(self.worst_vel_excess_mps, float(excess[best]))
+        self.last_matched_s = max(self.last_matched_s, float(self._t[best]))
+        return True
 
     def _before_ours(self, t_s: float, sent_s: float, msg: Any, mask: int, pos: np.ndarray, vel: np.ndarray,
                      acc: np.ndarray) -> None:
