@@ -104,6 +104,7 @@ class _FinalHost(_GateHost):
     from landguide.bridge.fly import Bridge as _B
     final_start, final_step, _line_point, _hold_gate = _B.final_start, _B.final_step, _B._line_point, _B._hold_gate
     _deck_frame, _line_speed = _B.__dict__["_deck_frame"], _B.__dict__["_line_speed"]
+    _approach_bearing = _B.__dict__["_approach_bearing"]
 
     def __init__(self, kd: float) -> None:
         from landguide.bridge.fly import FlyOptions

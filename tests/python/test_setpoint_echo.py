@@ -173,3 +173,18 @@ def test_the_last_setpoint_stays_ours_however_old_once_copter_stops_moving_it() 
     for k in range(60):  # 10 s of reports of it
         offer(echo, 12.6 + k / 6, report((12.595 + k / 6) * 1e3, VEL_ACCEL_ECHO, vel=tuple(vel), acc=tuple(acc)))
     assert echo.mismatches == 0
+
+
+def test_the_bridges_command_clears_what_a_disarmed_copter_showed_before_it() -> None:
+    """Disarmed after an earlier GUIDED flight, Copter reports that flight's last velocity target unmoved and never
+    timed out: before the bridge's own mode change or take-off it looks fed by someone. Once the bridge commands,
+    only what follows counts."""
+    echo = SetpointEcho(guid_timeout_s=3.0)
+    for k in range(60):
+        offer(echo, 1.0 + 0.077 * k, report((1.0 + 0.077 * k) * 1e3, VEL_ACCEL_ECHO, vel=(0.4, 0.1, 0.0),
+                                            acc=(0.2, 0.0, 0.0)))
+    assert echo.foreign  # unmoved while its acceleration says it should move on: as a rival would look
+    echo.restart(6.0)  # the bridge's GUIDED and take-off
+    for k in range(20):
+        offer(echo, 6.3 + 0.077 * k, report((6.3 + 0.077 * k) * 1e3, POS_ECHO))
+    assert echo.foreign == "" and echo.mismatches >= 2

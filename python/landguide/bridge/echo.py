@@ -88,11 +88,21 @@ class SetpointEcho:
         self.worst_vel_excess_mps = -math.inf  # over the reports explained, the best fit's velocity excess over its
         # allowance at its largest (< 0: inside it)
 
+    def set_guid_timeout(self, guid_timeout_s: float) -> None:
+        """GUID_TIMEOUT as read (or set) at start-up."""
+        self.guid_timeout_s = guid_timeout_s
+        self.window_s = max(self.window_s, guid_timeout_s + 0.5)
+
     def restart(self, t_s: float) -> None:
         """The bridge changes the mode or takes off at t_s: the autopilot's target starts again (reports sent before
-        ARRIVAL_S after it are not judged: the command may not have arrived)."""
+        ARRIVAL_S after it are not judged: the command may not have arrived). Before our first setpoint, what was
+        seen until then no longer counts: a disarmed or landed Copter reports an old target unmoved and never timed
+        out (its GUIDED run returns early), and a rival still streaming shows again against the new target."""
         self.previous, self.moving_since = None, None
         self.restart_s = t_s
+        if self.first_sent_s == math.inf:
+            self.foreign = ""
+            self.mismatch_times.clear()
 
     def sent(self, t_s: float, mask: int, pos: np.ndarray, vel: np.ndarray, acc: np.ndarray) -> None:
         self.first_sent_s = min(self.first_sent_s, t_s)

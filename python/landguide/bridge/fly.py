@@ -595,7 +595,7 @@ class Bridge:
         self.check_guid_timeout()
         self.check_guid_options()
         if self.params.get("GUID_TIMEOUT") is not None:
-            self.echo = SetpointEcho(guid_timeout_s=self.params["GUID_TIMEOUT"])
+            self.echo.set_guid_timeout(self.params["GUID_TIMEOUT"])
         self.watched_params = {name: self.params[name] for name in ("GUID_TIMEOUT", "GUID_OPTIONS")
                                if name in self.params}
         self.read_reach()
