@@ -41,13 +41,20 @@ def test_fly_needs_takeoff_or_engage_and_names_bad_flags() -> None:
         assert out.returncode == 2 and text in out.stderr, (args, out.stderr)
 
 
+def _default_sigint() -> None:
+    """In the child: SIGINT's default disposition, whatever the test runner's (a job started in the background
+    by a non-interactive shell has SIGINT ignored, and Python then installs no KeyboardInterrupt handler)."""
+    signal.signal(signal.SIGINT, signal.SIG_DFL)
+
+
 def _fly_and_interrupt(firmware_sim, tmp_path, ready, poll_s: float):  # type: ignore[no-untyped-def]
     """`landguide fly` with a take-off to 20 m over firmware_sim, SIGINT once ready(sim state) holds (or after
     120 s); returns the simulator, the fly process's output and the flight's summary.json."""
     sim = firmware_sim("--target", "paper-sitl-straight", "--target-offset-m", "20,0")
     fly = subprocess.Popen([*CLI, "fly", "--connect", sim.url, "--takeoff", "20", "--speedup", "3",
                             "--scenario", "paper-sitl-straight", "--record", str(tmp_path / "f"), "--quiet",
-                            "--no-figures"], stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+                            "--no-figures"], stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True,
+                           preexec_fn=_default_sigint)
     try:
         deadline = time.monotonic() + 120
         while time.monotonic() < deadline and not ready(sim.state()):

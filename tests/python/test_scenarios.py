@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import json
 import math
+import os
 import pathlib
 import signal
 import subprocess
@@ -134,19 +135,38 @@ def test_a_record_too_long_to_keep_is_refused_before_the_run(tmp_path: pathlib.P
     assert not csv.exists()
 
 
+def _cpu_s(pid: int) -> float:
+    """A process's user + system CPU time so far (Linux /proc; 0 when it has gone)."""
+    try:
+        fields = pathlib.Path(f"/proc/{pid}/stat").read_text().rsplit(")", 1)[1].split()
+    except OSError:
+        return 0.0
+    return (int(fields[11]) + int(fields[12])) / os.sysconf("SC_CLK_TCK")
+
+
 def test_ctrl_c_stops_a_long_simulation(tmp_path: pathlib.Path) -> None:
     """Issue 11, row 7: the run (in C++, without the GIL) ignored Ctrl-C; it now stops within a chunk of 20,000
     control periods, exit 130 and a one-line message. 1e5 m at 1e-4 s periods: minutes of work."""
     path = tmp_path / "far.toml"
     path.write_text("[initial]\nr_xy0_m = 1e5\nr_z0_m = -1e5\n[simulation]\ncontrol_period_s = 1e-4\n"
                     "t_max_s = 1e4\n")
+    # SIGINT's default disposition in the child, whatever the runner's: a job started in the background by a
+    # non-interactive shell has it ignored, and Python then installs no KeyboardInterrupt handler.
     proc = subprocess.Popen([sys.executable, "-m", "landguide", "simulate", "--scenario-file", str(path)],
-                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
-    time.sleep(3.0)  # the interpreter started and the run under way
+                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
+                            preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_DFL))
+    # The run under way: the child has spent 2 s of CPU (its imports take about 0.6 s), however loaded the machine.
+    deadline = time.monotonic() + 120.0
+    while _cpu_s(proc.pid) < 2.0 and proc.poll() is None and time.monotonic() < deadline:
+        time.sleep(0.05)
     assert proc.poll() is None, proc.communicate()
     started = time.monotonic()
     proc.send_signal(signal.SIGINT)
-    out, err = proc.communicate(timeout=30)
+    try:
+        out, err = proc.communicate(timeout=30)
+    except subprocess.TimeoutExpired:
+        proc.kill()
+        raise AssertionError(f"still running 30 s after SIGINT: {proc.communicate()}") from None
     assert proc.returncode == 130, (out, err)
     assert "interrupted (Ctrl-C)" in err and "Traceback" not in err, err
     assert time.monotonic() - started < 10.0
