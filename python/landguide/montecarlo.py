@@ -232,7 +232,7 @@ class Campaign:
             "success_rate": (runs - self.failure_count) / runs if runs else 0.0,
             "touchdown_rate": self.landed_count / runs if runs else 0.0,
             "tolerances": {"relative_speed_mps": self.max_speed_mps, "angle_rad": self.max_angle_rad},
-            "reasons": dict(self.reason_counts),
+            "reasons": dict(sorted(self.reason_counts.items())),
             "percentiles_from": {"runs": int(self.landed.size), "every": self.stride},
             "touchdown": {key: stats(self.columns[key][self.landed], key) for key in _TOUCHDOWN_KEYS},
             "peaks": {key: stats(self.columns[key], key) for key in _PEAK_KEYS},
