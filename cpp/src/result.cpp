@@ -13,6 +13,8 @@ const char* result_name(Result result) noexcept {
     case Result::ErrorIllConditioned: return "ErrorIllConditioned";
     case Result::ErrorNonFiniteCommand: return "ErrorNonFiniteCommand";
     case Result::ErrorInvalidConfig: return "ErrorInvalidConfig";
+    case Result::ErrorNoMeasurement: return "ErrorNoMeasurement";
+    case Result::ErrorStaleEstimate: return "ErrorStaleEstimate";
   }
   return "ErrorUnknown";
 }
@@ -30,6 +32,8 @@ const char* result_message(Result result) noexcept {
     case Result::ErrorIllConditioned: return "the reciprocal condition number of A is below guards.rcond_min";
     case Result::ErrorNonFiniteCommand: return "the solve overflowed: the inputs are too large for a finite command";
     case Result::ErrorInvalidConfig: return "the config failed validation";
+    case Result::ErrorNoMeasurement: return "the target estimator has had no fix yet";
+    case Result::ErrorStaleEstimate: return "the newest fix is older than the estimator's max_prediction_s";
   }
   return "unknown result code";
 }

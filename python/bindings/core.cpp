@@ -8,6 +8,8 @@
 #include <array>
 #include <cmath>
 #include <memory>
+#include <optional>
+#include <stdexcept>
 #include <vector>
 #include <cstdint>
 #include <sstream>
@@ -218,7 +220,9 @@ PYBIND11_MODULE(_core, m) {
       .value("ErrorFlightPathVertical", Result::ErrorFlightPathVertical)
       .value("ErrorIllConditioned", Result::ErrorIllConditioned)
       .value("ErrorNonFiniteCommand", Result::ErrorNonFiniteCommand)
-      .value("ErrorInvalidConfig", Result::ErrorInvalidConfig);
+      .value("ErrorInvalidConfig", Result::ErrorInvalidConfig)
+      .value("ErrorNoMeasurement", Result::ErrorNoMeasurement)
+      .value("ErrorStaleEstimate", Result::ErrorStaleEstimate);
   m.def("result_message", &result_message, py::arg("result"), "One-sentence description of a result code.");
 
   py::enum_<Surface>(m, "Surface", "Which sliding surface is in force.")
@@ -717,6 +721,152 @@ PYBIND11_MODULE(_core, m) {
         const char* field = validate_motion(t, message, static_cast<int>(sizeof(message)));
         return py::make_tuple(std::string(field), std::string(message));
       }, py::arg("motion"), "(field, message) of the first problem, or ('', '') when valid.");
+
+  // ---- the target estimator (target_estimator.hpp) ----
+  py::class_<TargetEstimatorConfig>(m, "TargetEstimatorConfig", "The target estimator's tuning and measurement model.")
+      .def(py::init([](double latency_s, double accel_noise, double turn_snap_noise, double pos_sigma_m,
+                       double vel_sigma_mps, double heading_sigma_rad, double gate_pos_m, double gate_vel_mps,
+                       double gate_heading_rad, double reset_after_s, double max_prediction_s) {
+             return TargetEstimatorConfig{latency_s,  accel_noise,  turn_snap_noise,  pos_sigma_m,
+                                          vel_sigma_mps, heading_sigma_rad, gate_pos_m, gate_vel_mps,
+                                          gate_heading_rad, reset_after_s, max_prediction_s};
+           }),
+           py::kw_only(), py::arg("latency_s") = TargetEstimatorConfig{}.latency_s,
+           py::arg("accel_noise") = TargetEstimatorConfig{}.accel_noise,
+           py::arg("turn_snap_noise") = TargetEstimatorConfig{}.turn_snap_noise,
+           py::arg("pos_sigma_m") = TargetEstimatorConfig{}.pos_sigma_m,
+           py::arg("vel_sigma_mps") = TargetEstimatorConfig{}.vel_sigma_mps,
+           py::arg("heading_sigma_rad") = TargetEstimatorConfig{}.heading_sigma_rad,
+           py::arg("gate_pos_m") = TargetEstimatorConfig{}.gate_pos_m,
+           py::arg("gate_vel_mps") = TargetEstimatorConfig{}.gate_vel_mps,
+           py::arg("gate_heading_rad") = TargetEstimatorConfig{}.gate_heading_rad,
+           py::arg("reset_after_s") = TargetEstimatorConfig{}.reset_after_s,
+           py::arg("max_prediction_s") = TargetEstimatorConfig{}.max_prediction_s)
+      .def_readwrite("latency_s", &TargetEstimatorConfig::latency_s, "a fix's age at reception when it gives none, s")
+      .def_readwrite("accel_noise", &TargetEstimatorConfig::accel_noise, "w_a's spectral density, m/s^3/sqrt(Hz)")
+      .def_readwrite("turn_snap_noise", &TargetEstimatorConfig::turn_snap_noise,
+                     "w_w's spectral density, rad/s^4/sqrt(Hz)")
+      .def_readwrite("pos_sigma_m", &TargetEstimatorConfig::pos_sigma_m, "position fix 1-sigma, m")
+      .def_readwrite("vel_sigma_mps", &TargetEstimatorConfig::vel_sigma_mps, "velocity fix 1-sigma, m/s")
+      .def_readwrite("heading_sigma_rad", &TargetEstimatorConfig::heading_sigma_rad, "heading fix 1-sigma, rad")
+      .def_readwrite("gate_pos_m", &TargetEstimatorConfig::gate_pos_m, "position residual never gated, m")
+      .def_readwrite("gate_vel_mps", &TargetEstimatorConfig::gate_vel_mps, "velocity residual never gated, m/s")
+      .def_readwrite("gate_heading_rad", &TargetEstimatorConfig::gate_heading_rad, "heading residual never gated, rad")
+      .def_readwrite("reset_after_s", &TargetEstimatorConfig::reset_after_s, "gated this long: restart, s")
+      .def_readwrite("max_prediction_s", &TargetEstimatorConfig::max_prediction_s,
+                     "the longest the model predicts across, s")
+      .def("__repr__", [](const TargetEstimatorConfig& c) {
+        return "TargetEstimatorConfig(latency_s=" + fmt(c.latency_s) + ", accel_noise=" + fmt(c.accel_noise) +
+               ", turn_snap_noise=" + fmt(c.turn_snap_noise) + ", pos_sigma_m=" + fmt(c.pos_sigma_m) +
+               ", vel_sigma_mps=" + fmt(c.vel_sigma_mps) + ", heading_sigma_rad=" + fmt(c.heading_sigma_rad) +
+               ", gate_pos_m=" + fmt(c.gate_pos_m) + ", gate_vel_mps=" + fmt(c.gate_vel_mps) +
+               ", gate_heading_rad=" + fmt(c.gate_heading_rad) + ", reset_after_s=" + fmt(c.reset_after_s) +
+               ", max_prediction_s=" + fmt(c.max_prediction_s) + ")";
+      });
+  m.def("validate_target_estimator_config", &validate_target_estimator_config, py::arg("config"),
+        "Validates a TargetEstimatorConfig; names the first bad field.");
+  py::enum_<FixVerdict>(m, "FixVerdict", "What the target estimator did with a fix (negative: not used).")
+      .value("Used", FixVerdict::Used)
+      .value("Started", FixVerdict::Started)
+      .value("Restarted", FixVerdict::Restarted)
+      .value("Gated", FixVerdict::Gated)
+      .value("NonFinite", FixVerdict::NonFinite)
+      .value("OutOfOrder", FixVerdict::OutOfOrder)
+      .value("InvalidConfig", FixVerdict::InvalidConfig)
+      .def_property_readonly("used", [](FixVerdict v) { return static_cast<int>(v) >= 0; }, "the fix was used");
+  py::class_<TargetEstimate>(m, "TargetEstimate", "The vehicle's state at one time, in the law's variables.")
+      .def(py::init([](double t_s, double north_m, double east_m, double v_t, double alpha_t, double v_t_dot,
+                       double alpha_t_dot, double alpha_t_ddot, double age_s) {
+             return TargetEstimate{t_s, north_m, east_m, v_t, alpha_t, v_t_dot, alpha_t_dot, alpha_t_ddot, age_s};
+           }),
+           py::kw_only(), py::arg("t_s") = 0.0, py::arg("north_m") = 0.0, py::arg("east_m") = 0.0,
+           py::arg("v_t") = 0.0, py::arg("alpha_t") = 0.0, py::arg("v_t_dot") = 0.0, py::arg("alpha_t_dot") = 0.0,
+           py::arg("alpha_t_ddot") = 0.0, py::arg("age_s") = 0.0)
+      .def_readonly("t_s", &TargetEstimate::t_s, "the time it is predicted to, s")
+      .def_readonly("north_m", &TargetEstimate::north_m, "position North, m")
+      .def_readonly("east_m", &TargetEstimate::east_m, "position East, m")
+      .def_readonly("v_t", &TargetEstimate::v_t, "speed along the direction of motion, m/s")
+      .def_readonly("alpha_t", &TargetEstimate::alpha_t, "heading of the motion, rad")
+      .def_readonly("v_t_dot", &TargetEstimate::v_t_dot, "speed rate, m/s^2")
+      .def_readonly("alpha_t_dot", &TargetEstimate::alpha_t_dot, "heading rate, rad/s")
+      .def_readonly("alpha_t_ddot", &TargetEstimate::alpha_t_ddot, "heading acceleration, rad/s^2")
+      .def_readonly("age_s", &TargetEstimate::age_s, "time since the newest fix used was taken, s")
+      .def("__repr__", [](const TargetEstimate& e) {
+        return "TargetEstimate(t_s=" + fmt(e.t_s) + ", north_m=" + fmt(e.north_m) + ", east_m=" + fmt(e.east_m) +
+               ", v_t=" + fmt(e.v_t) + ", alpha_t=" + fmt(e.alpha_t) + ", v_t_dot=" + fmt(e.v_t_dot) +
+               ", alpha_t_dot=" + fmt(e.alpha_t_dot) + ", alpha_t_ddot=" + fmt(e.alpha_t_ddot) + ", age_s=" +
+               fmt(e.age_s) + ")";
+      });
+  py::class_<TargetEstimator>(m, "TargetEstimator",
+                              "The ground vehicle's EKF (constant acceleration, constant turn jerk): fixes in, the "
+                              "law's target variables out, predicted to the guidance's time.")
+      .def(py::init([](const TargetEstimatorConfig& c) {
+             const ConfigCheck check = validate_target_estimator_config(c);
+             if (check.code != Result::Ok) raise_config_error(check);
+             return TargetEstimator(c);
+           }),
+           py::arg("config") = TargetEstimatorConfig{}, "Raises ConfigError (with .code and .field) on a bad config.")
+      .def(
+          "update",
+          [](TargetEstimator& e, double received_s, double north_m, double east_m,
+             std::optional<std::array<double, 2>> vel_ne_mps, std::optional<double> heading_rad,
+             std::optional<double> age_s) {
+            TargetFix f;
+            f.received_s = received_s;
+            f.north_m = north_m;
+            f.east_m = east_m;
+            if (vel_ne_mps) {
+              f.has_velocity = true;
+              f.vel_north_mps = (*vel_ne_mps)[0];
+              f.vel_east_mps = (*vel_ne_mps)[1];
+            }
+            if (heading_rad) {
+              f.has_heading = true;
+              f.heading_rad = *heading_rad;
+            }
+            if (age_s) {
+              f.has_age = true;
+              f.age_s = *age_s;
+            }
+            return e.update(f);
+          },
+          py::arg("received_s"), py::arg("north_m"), py::arg("east_m"), py::arg("vel_ne_mps") = py::none(),
+          py::arg("heading_rad") = py::none(), py::arg("age_s") = py::none(),
+          "One fix, received at received_s and taken age_s earlier (default: config.latency_s). The verdict's "
+          ".used says whether it was used; a bad fix is refused, never raised.")
+      .def(
+          "at",
+          [](const TargetEstimator& e, double t_s) {
+            TargetEstimate out;
+            const Result r = e.at(t_s, out);
+            if (r == Result::ErrorNonFiniteInput) throw py::value_error("t_s must be finite, got " + fmt(t_s));
+            if (r != Result::Ok) throw std::runtime_error(std::string(result_message(r)));
+            return out;
+          },
+          py::arg("t_s"),
+          "The state predicted to t_s. Raises RuntimeError before the first fix or past max_prediction_s, "
+          "ValueError for a non-finite t_s.")
+      .def("reset", &TargetEstimator::reset, "Forget every fix (the counters too).")
+      .def_property_readonly("config", &TargetEstimator::config, "the config")
+      .def_property_readonly("initialized", &TargetEstimator::initialized, "a fix has been used")
+      .def_property_readonly("t_s", &TargetEstimator::t_s, "the time the state is at, s (-inf before a fix)")
+      .def_property_readonly("last_measurement_s", &TargetEstimator::last_measurement_s,
+                             "when the newest fix used was taken, s (-inf before one)")
+      .def_property_readonly("latency_s", [](const TargetEstimator& e) { return e.config().latency_s; },
+                             "config.latency_s")
+      .def_property_readonly("reset_after_s", [](const TargetEstimator& e) { return e.config().reset_after_s; },
+                             "config.reset_after_s")
+      .def_property_readonly(
+          "state", [](const TargetEstimator& e) { return Eigen::Matrix<double, 8, 1>(e.state()); },
+          "the state (n, e, v, alpha, omega, a, omega_dot, omega_ddot) at t_s, a copy")
+      .def_property_readonly(
+          "covariance", [](const TargetEstimator& e) { return Eigen::Matrix<double, 8, 8>(e.covariance()); },
+          "its covariance, a copy")
+      .def_property_readonly("gated", &TargetEstimator::gated, "fixes refused by the innovation gate")
+      .def_property_readonly("resets", &TargetEstimator::resets, "restarts after reset_after_s of gated fixes")
+      .def_property_readonly("gap_restarts", &TargetEstimator::gap_restarts,
+                             "restarts after a gap past max_prediction_s")
+      .def_property_readonly("rejected", &TargetEstimator::rejected, "fixes not used, for any reason");
 
   // ---- frames (engagement.hpp) ----
   m.def("engagement_from_ned", &engagement_from_ned, py::arg("uav_pos_ned_m"), py::arg("uav_velocity"),

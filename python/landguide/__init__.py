@@ -7,11 +7,11 @@ pure-numpy reference of the same law is ``landguide.reference`` (the parity orac
 from __future__ import annotations
 
 from landguide._core import (
-    STATE_FIELDS,
     Command,
     CommandFlag,
     ConfigCheck,
     EngagementState,
+    FixVerdict,
     GainFactors,
     Gains,
     Guidance,
@@ -24,6 +24,7 @@ from landguide._core import (
     MotionSegment,
     MultiStageRule,
     Result,
+    STATE_FIELDS,
     Scheme,
     SimConfig,
     Simulator,
@@ -31,6 +32,9 @@ from landguide._core import (
     StopReason,
     Summary,
     Surface,
+    TargetEstimate,
+    TargetEstimator,
+    TargetEstimatorConfig,
     TargetMotion,
     TargetRates,
     TargetState,
@@ -62,18 +66,19 @@ from landguide._core import (
     validate_law_params,
     validate_motion,
     validate_sim_config,
+    validate_target_estimator_config,
     velocity_ned,
     wrap_angle,
 )
 from landguide._errors import ConfigError, LandguideError
 
 __all__ = [
-    "STATE_FIELDS",
     "Command",
     "CommandFlag",
     "ConfigCheck",
     "ConfigError",
     "EngagementState",
+    "FixVerdict",
     "GainFactors",
     "Gains",
     "Guidance",
@@ -87,6 +92,7 @@ __all__ = [
     "MotionSegment",
     "MultiStageRule",
     "Result",
+    "STATE_FIELDS",
     "Scheme",
     "SimConfig",
     "Simulator",
@@ -94,6 +100,9 @@ __all__ = [
     "StopReason",
     "Summary",
     "Surface",
+    "TargetEstimate",
+    "TargetEstimator",
+    "TargetEstimatorConfig",
     "TargetMotion",
     "TargetRates",
     "TargetState",
@@ -125,6 +134,7 @@ __all__ = [
     "validate_law_params",
     "validate_motion",
     "validate_sim_config",
+    "validate_target_estimator_config",
     "velocity_ned",
     "wrap_angle",
 ]

@@ -6,7 +6,7 @@ import collections.abc
 import numpy
 import numpy.typing
 import typing
-__all__: list[str] = ['Command', 'CommandFlag', 'ConfigCheck', 'EngagementState', 'GainFactors', 'Gains', 'Guidance', 'GuidanceConfig', 'Kinematics', 'LawOutput', 'LawParams', 'Limits', 'MotionKind', 'MotionSegment', 'MultiStageRule', 'Result', 'STATE_FIELDS', 'Scheme', 'SimConfig', 'Simulator', 'SingularityGuards', 'StopReason', 'Summary', 'Surface', 'TargetMotion', 'TargetRates', 'TargetState', 'Tuning', 'VelocitySetpoint', 'acceleration_ned', 'advance_target', 'check_state', 'engagement_from_ned', 'evaluate_law', 'evaluate_law_batch', 'integrate_rates', 'k1_sufficient', 'k_equal_time', 'kinematics', 'matrices', 'odd_power', 'polar_from_velocity_ned', 'range_time_lower_bound', 'reaching_gain', 'reaching_time', 'result_message', 'select_gains', 'sliding_variables', 'target_initial', 'target_rates', 'validate_config', 'validate_law_params', 'validate_motion', 'validate_sim_config', 'velocity_ned', 'wrap_angle']
+__all__: list[str] = ['Command', 'CommandFlag', 'ConfigCheck', 'EngagementState', 'FixVerdict', 'GainFactors', 'Gains', 'Guidance', 'GuidanceConfig', 'Kinematics', 'LawOutput', 'LawParams', 'Limits', 'MotionKind', 'MotionSegment', 'MultiStageRule', 'Result', 'STATE_FIELDS', 'Scheme', 'SimConfig', 'Simulator', 'SingularityGuards', 'StopReason', 'Summary', 'Surface', 'TargetEstimate', 'TargetEstimator', 'TargetEstimatorConfig', 'TargetMotion', 'TargetRates', 'TargetState', 'Tuning', 'VelocitySetpoint', 'acceleration_ned', 'advance_target', 'check_state', 'engagement_from_ned', 'evaluate_law', 'evaluate_law_batch', 'integrate_rates', 'k1_sufficient', 'k_equal_time', 'kinematics', 'matrices', 'odd_power', 'polar_from_velocity_ned', 'range_time_lower_bound', 'reaching_gain', 'reaching_time', 'result_message', 'select_gains', 'sliding_variables', 'target_initial', 'target_rates', 'validate_config', 'validate_law_params', 'validate_motion', 'validate_sim_config', 'validate_target_estimator_config', 'velocity_ned', 'wrap_angle']
 class Result:
     """
     Result codes: 0 is success, negative values are errors.
@@ -30,15 +30,21 @@ class Result:
       ErrorNonFiniteCommand
     
       ErrorInvalidConfig
+    
+      ErrorNoMeasurement
+    
+      ErrorStaleEstimate
     """
     ErrorFlightPathVertical: typing.ClassVar[Result]
     ErrorIllConditioned: typing.ClassVar[Result]
     ErrorInvalidConfig: typing.ClassVar[Result]
     ErrorInvalidState: typing.ClassVar[Result]
+    ErrorNoMeasurement: typing.ClassVar[Result]
     ErrorNonFiniteCommand: typing.ClassVar[Result]
     ErrorNonFiniteInput: typing.ClassVar[Result]
     ErrorRangeTooSmall: typing.ClassVar[Result]
     ErrorSpeedTooSmall: typing.ClassVar[Result]
+    ErrorStaleEstimate: typing.ClassVar[Result]
     Ok: typing.ClassVar[Result]
     __members__: typing.ClassVar[dict[str, Result]]
     @typing.overload
@@ -1399,6 +1405,302 @@ class TargetState:
     @speed_mps.setter
     def speed_mps(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
+class TargetEstimatorConfig:
+    """
+    The target estimator's tuning and measurement model.
+    """
+    def __init__(self, *, latency_s: typing.SupportsFloat | typing.SupportsIndex = 0.0, accel_noise: typing.SupportsFloat | typing.SupportsIndex = 0.5, turn_snap_noise: typing.SupportsFloat | typing.SupportsIndex = 1.0, pos_sigma_m: typing.SupportsFloat | typing.SupportsIndex = 0.1, vel_sigma_mps: typing.SupportsFloat | typing.SupportsIndex = 0.1, heading_sigma_rad: typing.SupportsFloat | typing.SupportsIndex = 0.02, gate_pos_m: typing.SupportsFloat | typing.SupportsIndex = 3.0, gate_vel_mps: typing.SupportsFloat | typing.SupportsIndex = 3.0, gate_heading_rad: typing.SupportsFloat | typing.SupportsIndex = 0.8, reset_after_s: typing.SupportsFloat | typing.SupportsIndex = 2.0, max_prediction_s: typing.SupportsFloat | typing.SupportsIndex = 10.0) -> None:
+        ...
+    def __repr__(self) -> str:
+        ...
+    @property
+    def accel_noise(self) -> float:
+        """
+        w_a's spectral density, m/s^3/sqrt(Hz)
+        """
+    @accel_noise.setter
+    def accel_noise(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def gate_heading_rad(self) -> float:
+        """
+        heading residual never gated, rad
+        """
+    @gate_heading_rad.setter
+    def gate_heading_rad(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def gate_pos_m(self) -> float:
+        """
+        position residual never gated, m
+        """
+    @gate_pos_m.setter
+    def gate_pos_m(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def gate_vel_mps(self) -> float:
+        """
+        velocity residual never gated, m/s
+        """
+    @gate_vel_mps.setter
+    def gate_vel_mps(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def heading_sigma_rad(self) -> float:
+        """
+        heading fix 1-sigma, rad
+        """
+    @heading_sigma_rad.setter
+    def heading_sigma_rad(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def latency_s(self) -> float:
+        """
+        a fix's age at reception when it gives none, s
+        """
+    @latency_s.setter
+    def latency_s(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def max_prediction_s(self) -> float:
+        """
+        the longest the model predicts across, s
+        """
+    @max_prediction_s.setter
+    def max_prediction_s(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def pos_sigma_m(self) -> float:
+        """
+        position fix 1-sigma, m
+        """
+    @pos_sigma_m.setter
+    def pos_sigma_m(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def reset_after_s(self) -> float:
+        """
+        gated this long: restart, s
+        """
+    @reset_after_s.setter
+    def reset_after_s(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def turn_snap_noise(self) -> float:
+        """
+        w_w's spectral density, rad/s^4/sqrt(Hz)
+        """
+    @turn_snap_noise.setter
+    def turn_snap_noise(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def vel_sigma_mps(self) -> float:
+        """
+        velocity fix 1-sigma, m/s
+        """
+    @vel_sigma_mps.setter
+    def vel_sigma_mps(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+class FixVerdict:
+    """
+    What the target estimator did with a fix (negative: not used).
+    
+    Members:
+    
+      Used
+    
+      Started
+    
+      Restarted
+    
+      Gated
+    
+      NonFinite
+    
+      OutOfOrder
+    
+      InvalidConfig
+    """
+    Gated: typing.ClassVar[FixVerdict]
+    InvalidConfig: typing.ClassVar[FixVerdict]
+    NonFinite: typing.ClassVar[FixVerdict]
+    OutOfOrder: typing.ClassVar[FixVerdict]
+    Restarted: typing.ClassVar[FixVerdict]
+    Started: typing.ClassVar[FixVerdict]
+    Used: typing.ClassVar[FixVerdict]
+    __members__: typing.ClassVar[dict[str, FixVerdict]]
+    @typing.overload
+    def __eq__(self, other: FixVerdict) -> bool:
+        ...
+    @typing.overload
+    def __eq__(self, other: typing.Any) -> bool:
+        ...
+    def __getstate__(self) -> int:
+        ...
+    def __hash__(self) -> int:
+        ...
+    def __index__(self) -> int:
+        ...
+    def __init__(self, value: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __int__(self) -> int:
+        ...
+    @typing.overload
+    def __ne__(self, other: FixVerdict) -> bool:
+        ...
+    @typing.overload
+    def __ne__(self, other: typing.Any) -> bool:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, state: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __str__(self) -> str:
+        ...
+    @property
+    def name(self) -> str:
+        ...
+    @property
+    def used(self) -> bool:
+        """
+        the fix was used
+        """
+    @property
+    def value(self) -> int:
+        ...
+class TargetEstimate:
+    """
+    The vehicle's state at one time, in the law's variables.
+    """
+    def __init__(self, *, t_s: typing.SupportsFloat | typing.SupportsIndex = 0.0, north_m: typing.SupportsFloat | typing.SupportsIndex = 0.0, east_m: typing.SupportsFloat | typing.SupportsIndex = 0.0, v_t: typing.SupportsFloat | typing.SupportsIndex = 0.0, alpha_t: typing.SupportsFloat | typing.SupportsIndex = 0.0, v_t_dot: typing.SupportsFloat | typing.SupportsIndex = 0.0, alpha_t_dot: typing.SupportsFloat | typing.SupportsIndex = 0.0, alpha_t_ddot: typing.SupportsFloat | typing.SupportsIndex = 0.0, age_s: typing.SupportsFloat | typing.SupportsIndex = 0.0) -> None:
+        ...
+    def __repr__(self) -> str:
+        ...
+    @property
+    def age_s(self) -> float:
+        """
+        time since the newest fix used was taken, s
+        """
+    @property
+    def alpha_t(self) -> float:
+        """
+        heading of the motion, rad
+        """
+    @property
+    def alpha_t_ddot(self) -> float:
+        """
+        heading acceleration, rad/s^2
+        """
+    @property
+    def alpha_t_dot(self) -> float:
+        """
+        heading rate, rad/s
+        """
+    @property
+    def east_m(self) -> float:
+        """
+        position East, m
+        """
+    @property
+    def north_m(self) -> float:
+        """
+        position North, m
+        """
+    @property
+    def t_s(self) -> float:
+        """
+        the time it is predicted to, s
+        """
+    @property
+    def v_t(self) -> float:
+        """
+        speed along the direction of motion, m/s
+        """
+    @property
+    def v_t_dot(self) -> float:
+        """
+        speed rate, m/s^2
+        """
+class TargetEstimator:
+    """
+    The ground vehicle's EKF (constant acceleration, constant turn jerk): fixes in, the law's target variables out, predicted to the guidance's time.
+    """
+    def __init__(self, config: TargetEstimatorConfig = ...) -> None:
+        """
+        Raises ConfigError (with .code and .field) on a bad config.
+        """
+    def at(self, t_s: typing.SupportsFloat | typing.SupportsIndex) -> TargetEstimate:
+        """
+        The state predicted to t_s. Raises RuntimeError before the first fix or past max_prediction_s, ValueError for a non-finite t_s.
+        """
+    def reset(self) -> None:
+        """
+        Forget every fix (the counters too).
+        """
+    def update(self, received_s: typing.SupportsFloat | typing.SupportsIndex, north_m: typing.SupportsFloat | typing.SupportsIndex, east_m: typing.SupportsFloat | typing.SupportsIndex, vel_ne_mps: typing.Annotated[collections.abc.Sequence[typing.SupportsFloat | typing.SupportsIndex], "FixedSize(2)"] | None = None, heading_rad: typing.SupportsFloat | typing.SupportsIndex | None = None, age_s: typing.SupportsFloat | typing.SupportsIndex | None = None) -> FixVerdict:
+        """
+        One fix, received at received_s and taken age_s earlier (default: config.latency_s). The verdict's .used says whether it was used; a bad fix is refused, never raised.
+        """
+    @property
+    def config(self) -> TargetEstimatorConfig:
+        """
+        the config
+        """
+    @property
+    def covariance(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[8, 8]"]:
+        """
+        its covariance, a copy
+        """
+    @property
+    def gap_restarts(self) -> int:
+        """
+        restarts after a gap past max_prediction_s
+        """
+    @property
+    def gated(self) -> int:
+        """
+        fixes refused by the innovation gate
+        """
+    @property
+    def initialized(self) -> bool:
+        """
+        a fix has been used
+        """
+    @property
+    def last_measurement_s(self) -> float:
+        """
+        when the newest fix used was taken, s (-inf before one)
+        """
+    @property
+    def latency_s(self) -> float:
+        """
+        config.latency_s
+        """
+    @property
+    def rejected(self) -> int:
+        """
+        fixes not used, for any reason
+        """
+    @property
+    def reset_after_s(self) -> float:
+        """
+        config.reset_after_s
+        """
+    @property
+    def resets(self) -> int:
+        """
+        restarts after reset_after_s of gated fixes
+        """
+    @property
+    def state(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[8, 1]"]:
+        """
+        the state (n, e, v, alpha, omega, a, omega_dot, omega_ddot) at t_s, a copy
+        """
+    @property
+    def t_s(self) -> float:
+        """
+        the time the state is at, s (-inf before a fix)
+        """
 class StopReason:
     """
     Why a simulation stopped.
@@ -1781,6 +2083,10 @@ def validate_motion(motion: TargetMotion) -> tuple[str, str]:
 def validate_sim_config(config: SimConfig) -> ConfigCheck:
     """
     Validates a SimConfig; names the field.
+    """
+def validate_target_estimator_config(config: TargetEstimatorConfig) -> ConfigCheck:
+    """
+    Validates a TargetEstimatorConfig; names the first bad field.
     """
 def velocity_ned(setpoint: VelocitySetpoint) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
     """

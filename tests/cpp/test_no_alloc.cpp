@@ -257,3 +257,41 @@ TEST(NoAlloc, SimulatorStepAllocatesNothingAfterConstruction) {
   EXPECT_GE(sim.summary().stage_switch_times_s.size(), 2u);
   EXPECT_GT(sim.samples().size(), 100u);
 }
+
+TEST(NoAlloc, TargetEstimatorAllocatesNothing) {
+  // Fixes of every kind, prepared before the measured region: full, position only, late, glitched, non-finite,
+  // out of order, after a gap; and the estimate between them.
+  std::vector<lg::TargetFix> fixes;
+  for (int k = 0; k < 2000; ++k) {
+    lg::TargetFix f;
+    f.received_s = 0.2 * k + (k > 1500 ? 30.0 : 0.0);
+    const double heading = 0.01 * k;  // a circle: 3 m/s, 0.05 rad/s, radius 60 m
+    f.north_m = 60.0 * std::sin(heading) + (k % 97 == 5 ? 40.0 : 0.0);
+    f.east_m = 60.0 * (1.0 - std::cos(heading));
+    f.has_velocity = k % 3 != 0;
+    f.vel_north_mps = 3.0 * std::cos(heading);
+    f.vel_east_mps = 3.0 * std::sin(heading);
+    f.has_heading = k % 2 == 0;
+    f.heading_rad = heading;
+    f.has_age = k % 5 == 0;
+    f.age_s = 0.1;
+    if (k % 211 == 7) f.north_m = std::numeric_limits<double>::quiet_NaN();
+    if (k % 173 == 9) f.received_s -= 5.0;
+    fixes.push_back(f);
+  }
+  lg::TargetEstimator estimator;
+  lg::TargetEstimate estimate;
+  const long news = g_news.load(), c_allocations = g_c_allocations.load();
+  Eigen::internal::set_is_malloc_allowed(false);
+  int used = 0;
+  for (const lg::TargetFix& f : fixes) {
+    used += static_cast<int>(estimator.update(f)) >= 0 ? 1 : 0;
+    if (estimator.at(f.received_s + 0.05, estimate) == lg::Result::Ok) g_sink = &estimate;
+  }
+  Eigen::internal::set_is_malloc_allowed(true);
+  EXPECT_EQ(g_news.load(), news);
+  EXPECT_EQ(g_c_allocations.load(), c_allocations);
+  EXPECT_GT(used, 1900);
+  EXPECT_EQ(estimator.gap_restarts(), 1);
+  EXPECT_GT(estimator.gated(), 10);
+}

@@ -115,7 +115,8 @@ def test_result_codes_are_stable() -> None:
     assert {r.name: int(r) for r in lg.Result.__members__.values()} == {
         "Ok": 0, "ErrorNonFiniteInput": -1, "ErrorInvalidState": -2, "ErrorRangeTooSmall": -3,
         "ErrorSpeedTooSmall": -4, "ErrorFlightPathVertical": -5, "ErrorIllConditioned": -6,
-        "ErrorNonFiniteCommand": -7, "ErrorInvalidConfig": -10}
+        "ErrorNonFiniteCommand": -7, "ErrorInvalidConfig": -10, "ErrorNoMeasurement": -11,
+        "ErrorStaleEstimate": -12}
     messages = [lg.result_message(r) for r in lg.Result.__members__.values()]
     assert len(set(messages)) == len(messages)
 

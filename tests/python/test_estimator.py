@@ -1,5 +1,7 @@
-"""The bridge's target estimator against the paper's finite differences, on telemetry like the SITL ship's
-(position, velocity and heading at 5 Hz, late by a latency), with the vehicle's true motion from the core's models."""
+"""The target estimator: the core's (``lg.TargetEstimator``, which the bridge flies) against its numpy twin
+(``landguide.reference_estimator``) to 1e-9 on random fix streams, and both against the paper's finite differences
+on telemetry like the SITL ship's (position, velocity and heading at 5 Hz, late by a latency), with the vehicle's
+true motion from the core's models. The model's Jacobians are checked against finite differences of the model."""
 
 from __future__ import annotations
 
@@ -9,7 +11,21 @@ import numpy as np
 import pytest
 
 import landguide as lg
-from landguide.bridge import FiniteDifferenceEstimator, TargetEstimator
+from landguide import reference_estimator as ref
+from landguide.bridge import FiniteDifferenceEstimator
+
+
+def core(**fields):
+    return lg.TargetEstimator(lg.TargetEstimatorConfig(**fields))
+
+
+def used(verdict) -> bool:
+    """A verdict of either twin: the core's FixVerdict or the reference's name of one."""
+    return verdict in ("Used", "Started", "Restarted") if isinstance(verdict, str) else verdict.used
+
+
+TWINS = pytest.mark.parametrize("make", [core, ref.ReferenceTargetEstimator], ids=["core", "reference"])
+FIELDS = ("t_s", "north_m", "east_m", "v_t", "alpha_t", "v_t_dot", "alpha_t_dot", "alpha_t_ddot", "age_s")
 
 
 def telemetry(motion: lg.TargetMotion, duration_s: float, rate_hz: float, rng: np.random.Generator,
@@ -57,12 +73,13 @@ SINUSOID = lg.TargetMotion(kind=lg.MotionKind.SinusoidalTurn, speed_mps=3.0, amp
                            omega_rads=math.pi / 4)  # the paper's manoeuvre, Tables 1-3
 
 
-def test_filter_beats_the_papers_finite_differences_on_the_sinusoid() -> None:
+@TWINS
+def test_filter_beats_the_papers_finite_differences_on_the_sinusoid(make) -> None:
     samples, truth = telemetry(SINUSOID, 60.0, 5.0, np.random.default_rng(1), 0.1, 0.05, math.radians(1.0))
     latency = 0.2
     # A heading this noisy (1 deg at 5 Hz) wants less process noise than the default (1.0, for a clean feed such as
     # SITL's ship or an RTK receiver): at 1.0 alpha_t_dot's RMS error is 0.17 rad/s here, at 0.3 it is 0.094.
-    ekf = fly(TargetEstimator(latency_s=latency, pos_sigma_m=0.1, vel_sigma_mps=0.05,
+    ekf = fly(make(latency_s=latency, pos_sigma_m=0.1, vel_sigma_mps=0.05,
                               heading_sigma_rad=math.radians(1.0), turn_snap_noise=0.3), samples, truth, latency)
     fd = fly(FiniteDifferenceEstimator(), samples, truth, latency)
     # What we get (seed 1): alpha_t_dot RMS 0.094 vs 0.172 rad/s, alpha_t_ddot 0.19 vs 1.12 rad/s^2, position 0.05
@@ -74,31 +91,34 @@ def test_filter_beats_the_papers_finite_differences_on_the_sinusoid() -> None:
     assert ekf["alpha_t_dot"] < 0.12 and ekf["alpha_t_ddot"] < 0.25  # rad/s, rad/s^2 (the manoeuvre: 0.52, 0.41)
 
 
-def test_turn_jerk_state_follows_a_weaving_vehicle_on_a_clean_feed() -> None:
+@TWINS
+def test_turn_jerk_state_follows_a_weaving_vehicle_on_a_clean_feed(make) -> None:
     """A clean 5 Hz feed (SITL's ship, firmware_sim, RTK): what the final approach's feed-forward rests on. The
     constant-turn-acceleration model this replaced (omega_dot a random walk) got alpha_t_dot 0.042 rad/s,
     alpha_t_ddot 0.158 rad/s^2 and 11 mm here (seed 1); this one 0.013, 0.068 and 3 mm."""
     samples, truth = telemetry(SINUSOID, 60.0, 5.0, np.random.default_rng(1), 0.0, 0.0, 0.0)
-    ekf = fly(TargetEstimator(), samples, truth, 0.0)
+    ekf = fly(make(), samples, truth, 0.0)
     assert ekf["alpha_t_dot"] < 0.02 and ekf["alpha_t_ddot"] < 0.09 and ekf["position"] < 0.005, ekf
 
 
-def test_latency_is_compensated() -> None:
+@TWINS
+def test_latency_is_compensated(make) -> None:
     circle = lg.TargetMotion(kind=lg.MotionKind.ConstantTurn, speed_mps=3.0, turn_rate_rads=0.1)
     samples, truth = telemetry(circle, 40.0, 5.0, np.random.default_rng(2), 0.0, 0.0, 0.0)
     latency = 0.3
-    ekf = fly(TargetEstimator(latency_s=latency), samples, truth, latency)
+    ekf = fly(make(latency_s=latency), samples, truth, latency)
     fd = fly(FiniteDifferenceEstimator(), samples, truth, latency)
     assert ekf["position"] < 0.05        # predicted to the guidance's time
     assert fd["position"] > 0.7          # about v (latency + half a sample period) behind
     assert ekf["alpha_t_dot"] < 1e-3
 
 
-def test_stationary_pad_takes_its_heading_from_telemetry() -> None:
+@TWINS
+def test_stationary_pad_takes_its_heading_from_telemetry(make) -> None:
     still = lg.TargetMotion(kind=lg.MotionKind.Stationary, heading_rad=1.2)
     rng = np.random.default_rng(3)
     samples, truth = telemetry(still, 20.0, 5.0, rng, 0.05, 0.02, math.radians(0.5))
-    est = TargetEstimator(pos_sigma_m=0.05, vel_sigma_mps=0.02, heading_sigma_rad=math.radians(0.5))
+    est = make(pos_sigma_m=0.05, vel_sigma_mps=0.02, heading_sigma_rad=math.radians(0.5))
     for t, n, e, vn, ve, hd in samples:
         est.update(t, n, e, (vn, ve), hd)
     final = est.at(20.0)
@@ -106,47 +126,208 @@ def test_stationary_pad_takes_its_heading_from_telemetry() -> None:
     assert math.hypot(final.north_m, final.east_m) < 0.05
 
 
-def test_bad_measurements_are_rejected_without_corrupting_the_state() -> None:
-    est = TargetEstimator()
-    assert est.update(1.0, 10.0, 5.0, (3.0, 0.0), 0.0)
+@TWINS
+def test_bad_measurements_are_rejected_without_corrupting_the_state(make) -> None:
+    est = make()
+    assert used(est.update(1.0, 10.0, 5.0, (3.0, 0.0), 0.0))
     before = est.at(1.0)
-    assert not est.update(1.2, math.nan, 5.0, (3.0, 0.0), 0.0)
-    assert not est.update(1.3, 10.0, 5.0, (math.inf, 0.0), 0.0)
-    assert not est.update(0.5, 10.0, 5.0, (3.0, 0.0), 0.0)  # older than what was used
-    assert est.rejected == 3 and est.at(1.0) == before
+    assert not used(est.update(1.2, math.nan, 5.0, (3.0, 0.0), 0.0))
+    assert not used(est.update(1.3, 10.0, 5.0, (math.inf, 0.0), 0.0))
+    assert not used(est.update(0.5, 10.0, 5.0, (3.0, 0.0), 0.0))  # older than what was used
+    assert est.rejected == 3 and [getattr(est.at(1.0), f) for f in FIELDS] == [getattr(before, f) for f in FIELDS]
     with pytest.raises(RuntimeError):
-        TargetEstimator().at(0.0)
+        make().at(0.0)
     with pytest.raises(ValueError, match="latency_s"):
-        TargetEstimator(latency_s=-1.0)
+        make(latency_s=-1.0)
 
 
-def test_innovation_gate_rejects_a_jump_and_restarts_after_a_lasting_one() -> None:
+@TWINS
+def test_innovation_gate_rejects_a_jump_and_restarts_after_a_lasting_one(make) -> None:
     """Issue 11, row 11: one fix 300 m away, one at 1e308 m, one whose velocity is 1e308 m/s and one GPS-glitch jump
     of 30 m are rejected and counted, and the estimate goes on as if they had not come; a jump that lasts
     (reset_after_s of gated fixes) restarts the filter at the vehicle's new place instead of leaving it blind."""
     straight = lg.TargetMotion(kind=lg.MotionKind.Straight, speed_mps=3.0, heading_rad=0.4)
     samples, truth = telemetry(straight, 30.0, 5.0, np.random.default_rng(4), 0.05, 0.02, math.radians(0.5))
-    est = TargetEstimator()
-    clean = TargetEstimator()
+    est = make()
+    clean = make()
     bad = {40: (300.0, 0.0, None), 45: (1e308, 0.0, None), 50: (0.0, 0.0, (1e308, 0.0)), 55: (30.0, 0.0, None)}
     for k, (t, n, e, vn, ve, hd) in enumerate(samples[:100]):
         clean.update(t, n, e, (vn, ve), hd)
         if k in bad:
             dn, de, vel = bad[k]
-            assert not est.update(t, n + dn, e + de, vel or (vn, ve), hd), k
+            assert not used(est.update(t, n + dn, e + de, vel or (vn, ve), hd)), k
         else:
-            assert est.update(t, n, e, (vn, ve), hd), k
+            assert used(est.update(t, n, e, (vn, ve), hd)), k
     assert est.gated == 4 and est.rejected == 4 and est.resets == 0
     got, want = est.at(20.0), clean.at(20.0)
     assert math.hypot(got.north_m - want.north_m, got.east_m - want.east_m) < 0.05
     assert abs(got.v_t - want.v_t) < 0.02
     # The vehicle (or the feed's frame) moves 50 m for good: 2 s of gated fixes, then a restart there.
     moved = [(t, n + 50.0, e, vn, ve, hd) for t, n, e, vn, ve, hd in samples[100:]]
-    accepted = [est.update(t, n, e, (vn, ve), hd) for t, n, e, vn, ve, hd in moved]
+    accepted = [used(est.update(t, n, e, (vn, ve), hd)) for t, n, e, vn, ve, hd in moved]
     assert est.resets == 1 and accepted.index(True) == 10  # 2 s at 5 Hz
     assert all(accepted[10:])
     t_end, n_end, e_end = truth[-1][:3]
     final = est.at(t_end)
     assert math.hypot(final.north_m - n_end - 50.0, final.east_m - e_end) < 0.1  # 50 m on from the truth
     with pytest.raises(ValueError, match="gate_pos_m"):
-        TargetEstimator(gate_pos_m=-1.0)
+        make(gate_pos_m=-1.0)
+
+
+def random_fixes(rng: np.random.Generator, count: int) -> list[tuple]:
+    """A vehicle weaving at random, its fixes at irregular times with every kind of defect: missing velocity or
+    heading, an age of their own, noise, glitches the gate must catch, a jump that lasts, NaNs, fixes out of order,
+    a gap past max_prediction_s. Each: (received_s, north_m, east_m, vel_ne_mps | None, heading_rad | None,
+    age_s | None)."""
+    fixes, t, n, e, v, heading, omega = [], 0.0, 0.0, 0.0, 3.0, 0.5, 0.0
+    offset_n = 0.0
+    for k in range(count):
+        dt = float(rng.uniform(0.05, 0.4))
+        if k == count // 2:
+            dt = 12.0  # a gap: the model is not trusted across it
+        omega = float(np.clip(omega + rng.normal(0, 0.05), -0.5, 0.5))
+        v = float(np.clip(v + rng.normal(0, 0.2), -1.0, 8.0))
+        t, heading = t + dt, heading + omega * dt
+        n, e = n + v * math.cos(heading) * dt, e + v * math.sin(heading) * dt
+        if k == count // 4:
+            offset_n = 40.0  # the feed's frame moves for good
+        glitch = 25.0 if rng.random() < 0.03 else 0.0
+        vel = (v * math.cos(heading) + rng.normal(0, 0.05), v * math.sin(heading) + rng.normal(0, 0.05)) \
+            if rng.random() < 0.7 else None
+        hd = heading + rng.normal(0, 0.02) if rng.random() < 0.6 else None
+        age = float(rng.uniform(0.0, 0.3)) if rng.random() < 0.3 else None
+        received = t + (age if age is not None else 0.1)
+        north = n + offset_n + glitch + rng.normal(0, 0.05)
+        if rng.random() < 0.02:
+            north = math.nan
+        if rng.random() < 0.02:
+            received -= 3.0  # out of order
+        fixes.append((received, north, e + rng.normal(0, 0.05), vel, hd, age))
+    return fixes
+
+
+def assert_estimates_match(a, b, tol: float, where) -> None:
+    for name in FIELDS:
+        x, y = getattr(a, name), getattr(b, name)
+        bound = tol * max(1.0, abs(y))
+        if name == "alpha_t":  # [-pi, pi]: the two ends are one heading
+            assert abs(math.remainder(x - y, 2 * math.pi)) <= bound, (where, name, x, y)
+        else:
+            assert abs(x - y) <= bound, (where, name, x, y)
+
+
+def run_twins(seed: int, resync: bool) -> tuple[float, set[str]]:
+    """Feeds one random stream to both twins; after each fix compares verdicts, counters, state, covariance and an
+    estimate up to 0.5 s ahead. With resync the reference then takes the core's state and covariance, so that each
+    comparison is of one update from the same (random) state; without, rounding accumulates over the stream.
+    Returns the largest state difference (relative to the state's size) and the verdicts seen."""
+    rng = np.random.default_rng(seed)
+    fields = dict(latency_s=0.1, accel_noise=float(rng.uniform(0.2, 1.0)), turn_snap_noise=float(rng.uniform(0.3, 2)),
+                  pos_sigma_m=0.05, vel_sigma_mps=0.05, heading_sigma_rad=0.02)
+    got, want = core(**fields), ref.ReferenceTargetEstimator(**fields)
+    verdicts, worst = set(), 0.0
+    for k, (received, north, east, vel, hd, age) in enumerate(random_fixes(rng, 400)):
+        v_core = got.update(received, north, east, vel, hd, age)
+        v_ref = want.update(received, north, east, vel, hd, age)
+        assert v_core.name == v_ref, (k, v_core, v_ref)
+        verdicts.add(v_ref)
+        assert (got.gated, got.resets, got.gap_restarts, got.rejected) == \
+            (want.gated, want.resets, want.gap_restarts, want.rejected), k
+        if want.x is None:
+            continue
+        assert (got.t_s, got.last_measurement_s) == (want.t_s, want.last_measurement_s)
+        scale = 1.0 + np.abs(want.x).max()
+        worst = max(worst, float(np.abs(got.state - want.x).max()) / scale)
+        if resync:
+            np.testing.assert_allclose(got.state, want.x, rtol=0, atol=1e-9 * scale)
+            np.testing.assert_allclose(got.covariance, want.p, rtol=0, atol=1e-9 * np.abs(want.p).max())
+        t_query = received + float(rng.uniform(0.0, 0.5))
+        if t_query - want.t_s > want.max_prediction_s:  # both refuse
+            for twin in (got, want):
+                with pytest.raises(RuntimeError, match="max_prediction_s"):
+                    twin.at(t_query)
+        else:
+            assert_estimates_match(got.at(t_query), want.at(t_query), 1e-9 if resync else 1e-6, k)
+        if resync:
+            want.x, want.p = np.array(got.state), np.array(got.covariance)
+    return worst, verdicts
+
+
+@pytest.mark.parametrize("seed", range(12))
+def test_core_matches_the_reference_fix_by_fix(seed: int) -> None:
+    """The core's EKF and its numpy twin, one update at a time from the same state (the reference resynced to the
+    core after each fix): the same verdict and counters, the state and covariance to 1e-9 of their size, and the
+    estimate up to 0.5 s ahead to 1e-9."""
+    worst, verdicts = run_twins(seed, resync=True)
+    # The stream reached every branch.
+    assert verdicts == {"Started", "Used", "Gated", "Restarted", "NonFinite", "OutOfOrder"}, verdicts
+    assert worst < 1e-9
+
+
+def test_core_and_reference_stay_together_over_whole_streams() -> None:
+    """Without resyncing, the twins' rounding (numpy's inv against Eigen's LU, the products' summation order)
+    accumulates through 400 fixes and the predictions across gated runs of up to 2 s: what we get is a state 1e-11 of
+    its size apart at worst over these seeds and estimates within 1e-6 (asserted); a wrong line would differ at once
+    by far more."""
+    worst = max(run_twins(seed, resync=False)[0] for seed in range(6))
+    assert worst < 1e-9, worst
+
+
+def test_model_jacobians_match_finite_differences() -> None:
+    """The EKF's linearisations (the reference's, which the core matches): d(model)/dx and the velocity
+    measurement's H, against central differences at random states."""
+    rng = np.random.default_rng(5)
+    for _ in range(20):
+        x = rng.normal(0, 2, ref.N_STATE)
+        h = 1e-6
+        numeric = np.column_stack([(ref._f(x + h * u) - ref._f(x - h * u)) / (2 * h) for u in np.eye(ref.N_STATE)])
+        np.testing.assert_allclose(ref._jacobian(x), numeric, atol=1e-8)
+        est = ref.ReferenceTargetEstimator()
+
+        def velocity_residual(state: np.ndarray) -> np.ndarray:
+            return est._measurement(state, 0.0, 0.0, (0.0, 0.0), None)[1][0]
+
+        numeric_h = -np.column_stack([(velocity_residual(x + h * u) - velocity_residual(x - h * u)) / (2 * h)
+                                      for u in np.eye(ref.N_STATE)])
+        np.testing.assert_allclose(est._measurement(x, 0.0, 0.0, (0.0, 0.0), None)[1][1], numeric_h, atol=1e-8)
+
+
+def test_rk4_prediction_converges_at_fourth_order() -> None:
+    """The prediction's RK4 (0.05 s steps) on a turning, accelerating state against a much finer integration:
+    halving the step cuts the error about sixteen times."""
+    x = np.array([0.0, 0.0, 3.0, 0.2, 0.4, 0.5, -0.3, 0.2])
+
+    def rk4(x: np.ndarray, dt: float, steps: int) -> np.ndarray:
+        h = dt / steps
+        for _ in range(steps):
+            k1 = ref._f(x)
+            k2 = ref._f(x + h / 2 * k1)
+            k3 = ref._f(x + h / 2 * k2)
+            k4 = ref._f(x + h * k3)
+            x = x + h / 6 * (k1 + 2 * k2 + 2 * k3 + k4)
+        return x
+
+    truth = rk4(x, 4.0, 20000)
+    coarse, fine = (np.abs(rk4(x, 4.0, n) - truth).max() for n in (40, 80))
+    assert 12 < coarse / fine < 20, (coarse, fine)
+    np.testing.assert_allclose(ref._propagate(x, 4.0), rk4(x, 4.0, 80), rtol=0, atol=1e-13)  # 80 steps of 0.05 s
+    got = core()
+    got.update(0.0, 0.0, 0.0, (3.0 * math.cos(0.2), 3.0 * math.sin(0.2)), 0.2)
+    assert abs(got.at(4.0).north_m - ref._propagate(np.array([0, 0, 3.0, 0.2, 0, 0, 0, 0.0]), 4.0)[0]) < 1e-12
+
+
+def test_core_refusals_are_errors_that_say_why() -> None:
+    est = core()
+    with pytest.raises(RuntimeError, match="no fix"):
+        est.at(0.0)
+    assert est.update(1.0, 0.0, 0.0) == lg.FixVerdict.Started
+    with pytest.raises(ValueError, match="t_s must be finite"):
+        est.at(math.nan)
+    with pytest.raises(RuntimeError, match="max_prediction_s"):
+        est.at(11.5)
+    with pytest.raises(lg.ConfigError, match="max_prediction_s") as info:
+        core(max_prediction_s=0.0)
+    assert info.value.field == "max_prediction_s"
+    check = lg.validate_target_estimator_config(lg.TargetEstimatorConfig(reset_after_s=math.nan))
+    assert (check.code, check.field) == (lg.Result.ErrorInvalidConfig, "reset_after_s")
+    assert est.update(1.2, math.nan, 0.0) == lg.FixVerdict.NonFinite and not lg.FixVerdict.NonFinite.used

@@ -1,5 +1,5 @@
 // landguide — umbrella header: the law, the gain selection, the stateful guidance, the setpoint integration, the
-// vehicle's motion models and the point-mass engagement simulator.
+// vehicle's motion models, the point-mass engagement simulator and the target estimator.
 #pragma once
 
 #include "landguide/engagement.hpp"
@@ -10,4 +10,5 @@
 #include "landguide/result.hpp"
 #include "landguide/setpoint.hpp"
 #include "landguide/simulator.hpp"
+#include "landguide/target_estimator.hpp"
 #include "landguide/version.hpp"

@@ -3,7 +3,7 @@
 
 namespace landguide {
 
-//! Result of a guidance call or a config check. 0 is success, negative values are errors.
+//! Result of a guidance call, an estimate or a config check. 0 is success, negative values are errors.
 //! On any error the command is the documented safe command (all three rates zero: hold the current velocity).
 enum class Result : int {
   Ok = 0,                       //!< command computed
@@ -15,6 +15,8 @@ enum class Result : int {
   ErrorIllConditioned = -6,     //!< reciprocal condition number of A below guards.rcond_min
   ErrorNonFiniteCommand = -7,   //!< the solve overflowed (inputs too large to give a finite command)
   ErrorInvalidConfig = -10,     //!< the config failed validation (see ConfigCheck for the field)
+  ErrorNoMeasurement = -11,     //!< the target estimator has had no fix yet
+  ErrorStaleEstimate = -12,     //!< asked to predict past the estimator's max_prediction_s from its newest fix
 };
 
 //! Short stable identifier of a result, e.g. "ErrorRangeTooSmall".

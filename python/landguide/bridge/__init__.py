@@ -1,5 +1,7 @@
-"""The MAVLink bridge (in progress): what flies the guidance on an autopilot. So far: the target estimator."""
+"""The MAVLink bridge: what flies the guidance on an autopilot (``landguide.bridge.fly``). Here: the target
+estimator it flies (the core's) and the paper's finite differences."""
 
-from landguide.bridge.estimator import FiniteDifferenceEstimator, TargetEstimate, TargetEstimator
+from landguide.bridge.estimator import (FiniteDifferenceEstimator, FixVerdict, TargetEstimate, TargetEstimator,
+                                        TargetEstimatorConfig)
 
-__all__ = ["FiniteDifferenceEstimator", "TargetEstimate", "TargetEstimator"]
+__all__ = ["FiniteDifferenceEstimator", "FixVerdict", "TargetEstimate", "TargetEstimator", "TargetEstimatorConfig"]

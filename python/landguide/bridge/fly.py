@@ -43,7 +43,7 @@ from pymavlink import mavutil  # noqa: E402
 
 import landguide as lg  # noqa: E402
 from landguide.bridge.echo import SetpointEcho  # noqa: E402
-from landguide.bridge.estimator import TargetEstimate, TargetEstimator  # noqa: E402
+from landguide.bridge.estimator import TargetEstimate, TargetEstimator, TargetEstimatorConfig  # noqa: E402
 from landguide.bridge.record import CYCLE_COLUMNS, FlightRecord  # noqa: E402
 from landguide.bridge.targets import (BootClock, LocalFrame, TargetSource, deck_velocity_ned,  # noqa: E402
                                       onboard_heartbeat)
@@ -345,7 +345,8 @@ class Bridge:
             # Sign what we send; accept unsigned only for RADIO_STATUS (as ArduPilot does).
             self.m.setup_signing(options.signing_key, sign_outgoing=True,
                                  allow_unsigned_callback=lambda _mav, msg_id: msg_id == ML.MAVLINK_MSG_ID_RADIO_STATUS)
-        self.estimator = TargetEstimator(latency_s=options.target_latency_s, turn_snap_noise=options.target_turn_noise)
+        self.estimator = TargetEstimator(TargetEstimatorConfig(latency_s=options.target_latency_s,
+                                                               turn_snap_noise=options.target_turn_noise))
         self.record = FlightRecord(options.record_dir, 1.0 / (options.rate_hz * options.speedup),
                                    name=f"flight ({target.name})")
         self.record.attach(self.m)

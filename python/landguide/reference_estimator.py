@@ -1,0 +1,255 @@
+"""Independent numpy reference of the target estimator (the parity oracle of ``landguide.TargetEstimator``, which
+the bridge flies; ``cpp/src/target_estimator.cpp``). It shares no code with the C++ core.
+
+The ground vehicle's state for the law, from what its telemetry gives: position, maybe velocity and heading, at
+10 Hz or less, late by a latency. The model it assumes (constant acceleration along the path, constant turn-rate
+jerk: the speed's rate and the turn rate's second derivative random walks): the vehicle moves on the ground plane
+with speed v and heading alpha,
+
+    n' = v cos(alpha),  e' = v sin(alpha),  v' = a,  alpha' = omega,  omega' = omega_dot,  omega_dot' = omega_ddot,
+    a' = w_a,  omega_ddot' = w_w           (w_a, w_w white noise)
+
+so it carries the law's v_t, alpha_t, v_t_dot = a, alpha_t_dot = omega and alpha_t_ddot = omega_dot, which the paper
+got from finite differences (its Section VI names that as the source of its tracking errors). The turn-jerk state
+is what lets alpha_t_ddot follow a weaving vehicle (the paper's sinusoid) at 5 Hz without lagging it: with
+omega_dot a random walk instead, the final approach's feed-forward on the sinusoid erred by twice as much (0.17 vs
+0.13 m/s^2 RMS, 1.4 m from the deck centre, noiseless fixes; 0.45 vs 0.25 m/s^2 with 5 cm of noise). An extended Kalman
+filter updates the state with each measurement at the time it was taken (receive time minus the latency), and
+``at(t)`` predicts it to the moment the guidance runs: the latency is compensated, not inherited.
+
+``update`` returns the name of the core's ``FixVerdict`` ("Used", "Started", "Restarted", "Gated", "NonFinite",
+"OutOfOrder"); ``at`` returns a ``TargetEstimate`` with the core's fields.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+N_STATE = 8  # n, e, v, alpha, omega, a, omega_dot, omega_ddot
+
+
+@dataclass(frozen=True)
+class TargetEstimate:
+    """The vehicle's state at one time, in the law's variables (NED position, m; m/s; rad; rad/s; rad/s^2): the
+    fields of the core's ``TargetEstimate``."""
+
+    t_s: float
+    north_m: float
+    east_m: float
+    v_t: float
+    alpha_t: float
+    v_t_dot: float
+    alpha_t_dot: float
+    alpha_t_ddot: float
+    age_s: float  # time since the newest measurement was taken
+
+
+def _f(x: np.ndarray) -> np.ndarray:
+    v, alpha = x[2], x[3]
+    return np.array([v * math.cos(alpha), v * math.sin(alpha), x[5], x[4], x[6], 0.0, x[7], 0.0])
+
+
+def _propagate(x: np.ndarray, dt: float) -> np.ndarray:
+    """RK4 over dt (split so that no step exceeds 0.05 s)."""
+    steps = max(1, int(math.ceil(abs(dt) / 0.05)))
+    h = dt / steps
+    for _ in range(steps):
+        k1 = _f(x)
+        k2 = _f(x + h / 2 * k1)
+        k3 = _f(x + h / 2 * k2)
+        k4 = _f(x + h * k3)
+        x = x + h / 6 * (k1 + 2 * k2 + 2 * k3 + k4)
+    return x
+
+
+def _jacobian(x: np.ndarray) -> np.ndarray:
+    v, alpha = x[2], x[3]
+    j = np.zeros((N_STATE, N_STATE))
+    j[0, 2], j[0, 3] = math.cos(alpha), -v * math.sin(alpha)
+    j[1, 2], j[1, 3] = math.sin(alpha), v * math.cos(alpha)
+    j[2, 5] = 1.0
+    j[3, 4] = 1.0
+    j[4, 6] = 1.0
+    j[6, 7] = 1.0
+    return j
+
+
+# Innovation gate: chi-square quantiles at a false-rejection probability of 1e-6 (2 degrees of freedom: -2 ln p; one:
+# the square of the normal quantile), for the position pair, the velocity pair and the heading.
+GATE_CHI2 = {2: -2.0 * math.log(1e-6), 1: 4.8916 ** 2}
+
+
+class ReferenceTargetEstimator:
+    """An EKF of the constant-turn-jerk model above.
+
+    latency_s: how late measurements arrive (their age at reception); accel_noise, turn_snap_noise: the white
+    noises' spectral densities (m/s^3, rad/s^4), the model's only tuning; pos_sigma_m, vel_sigma_mps,
+    heading_sigma_rad: the measurements' 1-sigma noise.
+
+    A fix whose innovation fails the gate is rejected (``gated`` counts them): its position, its velocity or its
+    heading both beyond the chi-square quantile of 1e-6 (``GATE_CHI2``) and beyond a floor (gate_pos_m, gate_vel_mps,
+    gate_heading_rad: what no manoeuvre between two fixes explains). A glitch is not flown. When the fixes stay
+    gated for reset_after_s, the vehicle is elsewhere than the filter thinks (or the feed moved it for good): the
+    filter starts again from the newest fix (``resets`` counts it) rather than stay blind. A fix taken more than
+    max_prediction_s after the state's time restarts it too (``gap_restarts``), and ``at`` refuses to predict
+    further than that: the model is not trusted across a longer gap.
+    """
+
+    def __init__(self, *, latency_s: float = 0.0, accel_noise: float = 0.5, turn_snap_noise: float = 1.0,
+                 pos_sigma_m: float = 0.1, vel_sigma_mps: float = 0.1, heading_sigma_rad: float = 0.02,
+                 gate_pos_m: float = 3.0, gate_vel_mps: float = 3.0, gate_heading_rad: float = 0.8,
+                 reset_after_s: float = 2.0, max_prediction_s: float = 10.0) -> None:
+        for name, value in (("latency_s", latency_s), ("accel_noise", accel_noise),
+                            ("turn_snap_noise", turn_snap_noise), ("pos_sigma_m", pos_sigma_m),
+                            ("vel_sigma_mps", vel_sigma_mps), ("heading_sigma_rad", heading_sigma_rad),
+                            ("gate_pos_m", gate_pos_m), ("gate_vel_mps", gate_vel_mps),
+                            ("gate_heading_rad", gate_heading_rad), ("reset_after_s", reset_after_s)):
+            if not (math.isfinite(value) and value >= 0.0):
+                raise ValueError(f"{name} must be finite and >= 0, got {value}")
+        if not (math.isfinite(max_prediction_s) and max_prediction_s > 0.0):
+            raise ValueError(f"max_prediction_s must be positive and finite, got {max_prediction_s}")
+        self.max_prediction_s = max_prediction_s
+        self.gap_restarts = 0  # restarts after a gap past max_prediction_s
+        self.gate_floor = (gate_pos_m, gate_vel_mps, gate_heading_rad)
+        self.reset_after_s = reset_after_s
+        self.gated = 0  # fixes rejected by the innovation gate
+        self.resets = 0  # restarts after reset_after_s of gated fixes
+        self.gated_since_s: float | None = None  # when the current run of gated fixes began (taken time)
+        self.latency_s = latency_s
+        self.q = np.array([accel_noise, turn_snap_noise]) ** 2
+        self.sigma = (max(pos_sigma_m, 1e-3), max(vel_sigma_mps, 1e-3), max(heading_sigma_rad, 1e-4))
+        self.x: np.ndarray | None = None
+        self.p = np.eye(N_STATE)
+        self.t_s = -math.inf
+        self.last_measurement_s = -math.inf
+        self.rejected = 0
+
+    @property
+    def initialized(self) -> bool:
+        return self.x is not None
+
+    def _predicted(self, dt: float) -> tuple[np.ndarray, np.ndarray]:
+        """The state and its covariance predicted dt ahead (nothing is changed)."""
+        assert self.x is not None
+        if dt <= 0:
+            return self.x, self.p
+        f = np.eye(N_STATE) + _jacobian(self.x) * dt
+        p = f @ self.p @ f.T
+        # White noise on a' and omega_ddot': the integrated (discrete) noise of random walks on a and omega_ddot.
+        for index, density in ((5, self.q[0]), (7, self.q[1])):
+            p[index, index] += density * dt
+        return _propagate(self.x, dt), p
+
+    def _measurement(self, x: np.ndarray, north_m: float, east_m: float, vel_ne_mps: tuple[float, float] | None,
+                     heading_rad: float | None) -> list[tuple[np.ndarray, np.ndarray, float, float]]:
+        """The fix against the state x, as blocks (residual, H, 1-sigma noise, gate floor): position, then velocity
+        and heading where the fix has them."""
+        v, a = x[2], x[3]
+        blocks = [(np.array([north_m - x[0], east_m - x[1]]), np.eye(2, N_STATE), self.sigma[0], self.gate_floor[0])]
+        if vel_ne_mps is not None:
+            h = np.zeros((2, N_STATE))
+            h[0, 2], h[0, 3] = math.cos(a), -v * math.sin(a)
+            h[1, 2], h[1, 3] = math.sin(a), v * math.cos(a)
+            blocks.append((np.array([vel_ne_mps[0] - v * math.cos(a), vel_ne_mps[1] - v * math.sin(a)]), h,
+                           self.sigma[1], self.gate_floor[1]))
+        if heading_rad is not None:
+            h = np.zeros((1, N_STATE))
+            h[0, 3] = 1.0
+            blocks.append((np.array([math.remainder(heading_rad - a, 2 * math.pi)]), h, self.sigma[2],
+                           self.gate_floor[2]))
+        return blocks
+
+    def update(self, received_s: float, north_m: float, east_m: float, vel_ne_mps: tuple[float, float] | None = None,
+               heading_rad: float | None = None, age_s: float | None = None) -> str:
+        """One measurement, received at received_s and taken age_s earlier (default: the latency_s given at
+        construction). The verdict's name: "Used", "Started" or "Restarted" when used; "NonFinite", "OutOfOrder"
+        (older than one already used) or "Gated" when rejected."""
+        values = [received_s, north_m, east_m] + (list(vel_ne_mps) if vel_ne_mps is not None else []) + \
+            ([heading_rad] if heading_rad is not None else [])
+        if not all(math.isfinite(v) for v in values):
+            self.rejected += 1
+            return "NonFinite"
+        taken = received_s - (self.latency_s if age_s is None else age_s)
+        if not math.isfinite(taken):
+            self.rejected += 1
+            return "NonFinite"
+        if taken < self.t_s:
+            self.rejected += 1
+            return "OutOfOrder"
+        verdict = "Used"
+        if self.x is not None and taken - self.t_s > self.max_prediction_s:
+            self.gap_restarts += 1  # the model is not trusted across the gap: start again from this fix
+            self.x = None
+            verdict = "Restarted"
+        if self.x is not None and self._gated(taken, north_m, east_m, vel_ne_mps, heading_rad):
+            if self.gated_since_s is None:
+                self.gated_since_s = taken
+            if taken - self.gated_since_s < self.reset_after_s:
+                self.gated += 1
+                self.rejected += 1
+                return "Gated"
+            self.resets += 1  # gated for reset_after_s: start again from this fix
+            self.x = None
+            verdict = "Restarted"
+        self.gated_since_s = None
+        if self.x is None:
+            speed, heading = 0.0, heading_rad if heading_rad is not None else 0.0
+            if vel_ne_mps is not None:
+                speed = math.hypot(*vel_ne_mps)
+                if speed > 0.2:
+                    heading = math.atan2(vel_ne_mps[1], vel_ne_mps[0])
+            self.x = np.array([north_m, east_m, speed, heading, 0.0, 0.0, 0.0, 0.0])
+            self.p = np.diag([self.sigma[0] ** 2, self.sigma[0] ** 2, 1.0, 0.5, 0.1, 0.5, 0.05, 0.1])
+            self.t_s = self.last_measurement_s = taken
+            return verdict if verdict == "Restarted" else "Started"
+        self.x, self.p = self._predicted(taken - self.t_s)
+        self.t_s = taken
+        x = self.x
+        blocks = self._measurement(x, north_m, east_m, vel_ne_mps, heading_rad)
+        innovation = np.concatenate([residual for residual, _, _, _ in blocks])
+        hm = np.vstack([h for _, h, _, _ in blocks])
+        rm = np.diag(np.concatenate([np.full(len(residual), sigma ** 2) for residual, _, sigma, _ in blocks]))
+        s = hm @ self.p @ hm.T + rm
+        gain = self.p @ hm.T @ np.linalg.inv(s)
+        self.x = x + gain @ innovation
+        self.p = (np.eye(N_STATE) - gain @ hm) @ self.p
+        self.p = 0.5 * (self.p + self.p.T)
+        self.x[3] = math.remainder(self.x[3], 2 * math.pi)  # v may go negative: a vehicle backing up
+        self.last_measurement_s = taken
+        return verdict
+
+    def _gated(self, taken: float, north_m: float, east_m: float, vel_ne_mps: tuple[float, float] | None,
+               heading_rad: float | None) -> bool:
+        """Whether the fix fails the innovation gate against the state predicted to its time (nothing is changed)."""
+        x, p = self._predicted(taken - self.t_s)
+        blocks = self._measurement(x, north_m, east_m, vel_ne_mps, heading_rad)
+        for residual, h, sigma, floor in blocks:
+            if not float(np.max(np.abs(residual))) > floor:
+                continue
+            s = h @ p @ h.T + sigma ** 2 * np.eye(len(residual))
+            with np.errstate(all="ignore"):  # a residual of 1e308 overflows: an inf (or nan) NIS is gated too
+                nis = float(residual @ np.linalg.solve(s, residual))
+            if not nis <= GATE_CHI2[len(residual)]:
+                return True
+        return False
+
+    def at(self, t_s: float) -> TargetEstimate:
+        """The state predicted to t_s (the moment the guidance runs). Raises RuntimeError before any measurement or
+        past max_prediction_s, ValueError for a non-finite t_s."""
+        if self.x is None:
+            raise RuntimeError("no measurement yet")
+        if not math.isfinite(t_s):
+            raise ValueError(f"t_s must be finite, got {t_s}")
+        if t_s - self.t_s > self.max_prediction_s:
+            raise RuntimeError(f"the newest fix is older than max_prediction_s ({self.max_prediction_s:g} s)")
+        x = _propagate(self.x, t_s - self.t_s) if t_s > self.t_s else self.x
+        v, alpha, v_dot = float(x[2]), float(x[3]), float(x[5])
+        if v < -0.05:  # clearly backing up: the law's v_t >= 0 along the direction of motion
+            v, alpha, v_dot = -v, alpha + math.pi, -v_dot
+        return TargetEstimate(t_s=t_s, north_m=float(x[0]), east_m=float(x[1]), v_t=max(v, 0.0),
+                              alpha_t=math.remainder(alpha, 2 * math.pi), v_t_dot=v_dot,
+                              alpha_t_dot=float(x[4]), alpha_t_ddot=float(x[6]),
+                              age_s=t_s - self.last_measurement_s)

@@ -1,0 +1,194 @@
+// The target estimator (target_estimator.hpp) on known trajectories, and every way a fix can be refused. Its
+// parity with the numpy twin (landguide.reference_estimator) is tests/python/test_estimator.py's.
+#include <gtest/gtest.h>
+
+#include <Eigen/Eigenvalues>
+
+#include <cmath>
+#include <limits>
+
+#include "landguide/landguide.hpp"
+
+namespace lg = landguide;
+
+namespace {
+
+// The vehicle on a circle: speed v, heading rate omega, from heading0 at the origin, at time t.
+struct Circle {
+  double v = 3.0, omega = 0.1, heading0 = 0.4;
+  double heading(double t) const { return heading0 + omega * t; }
+  double north(double t) const { return v / omega * (std::sin(heading(t)) - std::sin(heading0)); }
+  double east(double t) const { return v / omega * (std::cos(heading0) - std::cos(heading(t))); }
+  lg::TargetFix fix(double taken_s, double latency_s, bool velocity, bool heading_given) const {
+    lg::TargetFix f;
+    f.received_s = taken_s + latency_s;
+    f.north_m = north(taken_s);
+    f.east_m = east(taken_s);
+    f.has_velocity = velocity;
+    f.vel_north_mps = v * std::cos(heading(taken_s));
+    f.vel_east_mps = v * std::sin(heading(taken_s));
+    f.has_heading = heading_given;
+    f.heading_rad = heading(taken_s);
+    return f;
+  }
+};
+
+double wrapped(double a) { return std::remainder(a, 2.0 * lg::kPi); }
+
+}  // namespace
+
+TEST(TargetEstimator, FollowsACircleAndCompensatesTheLatency) {
+  const Circle circle;
+  lg::TargetEstimatorConfig config;
+  config.latency_s = 0.3;
+  lg::TargetEstimator estimator(config);
+  ASSERT_TRUE(estimator.ok());
+  lg::TargetEstimate e;
+  for (int k = 0; k <= 200; ++k) {  // 40 s at 5 Hz, received 0.3 s late
+    const double t = 0.2 * k;
+    EXPECT_GE(static_cast<int>(estimator.update(circle.fix(t, config.latency_s, true, true))), 0) << k;
+    const double now = t + config.latency_s + 0.1;  // the guidance runs between fixes
+    ASSERT_EQ(estimator.at(now, e), lg::Result::Ok);
+    if (t < 20.0) continue;
+    EXPECT_NEAR(e.north_m, circle.north(now), 0.02) << t;
+    EXPECT_NEAR(e.east_m, circle.east(now), 0.02) << t;
+    EXPECT_NEAR(e.v_t, circle.v, 2e-3) << t;
+    EXPECT_NEAR(wrapped(e.alpha_t - circle.heading(now)), 0.0, 1e-3) << t;
+    EXPECT_NEAR(e.alpha_t_dot, circle.omega, 1e-3) << t;
+    EXPECT_NEAR(e.alpha_t_ddot, 0.0, 2e-3) << t;
+    EXPECT_NEAR(e.v_t_dot, 0.0, 5e-3) << t;
+    EXPECT_NEAR(e.age_s, 0.4, 1e-12) << t;
+  }
+  EXPECT_EQ(estimator.rejected(), 0);
+  EXPECT_EQ(estimator.gated(), 0);
+}
+
+TEST(TargetEstimator, LearnsSpeedAndTurnFromPositionsAlone) {
+  const Circle circle{2.0, -0.05, -1.0};
+  lg::TargetEstimator estimator;
+  for (int k = 0; k <= 300; ++k) estimator.update(circle.fix(0.2 * k, 0.0, false, false));
+  lg::TargetEstimate e;
+  ASSERT_EQ(estimator.at(60.0, e), lg::Result::Ok);
+  EXPECT_NEAR(e.v_t, 2.0, 0.01);
+  EXPECT_NEAR(wrapped(e.alpha_t - circle.heading(60.0)), 0.0, 0.01);
+  EXPECT_NEAR(e.alpha_t_dot, -0.05, 0.005);
+}
+
+TEST(TargetEstimator, ABackingVehicleIsReportedAlongItsMotion) {
+  // Heading 0 given, but moving South at 1 m/s: v goes negative in the filter, the estimate turns it round.
+  lg::TargetEstimator estimator;
+  for (int k = 0; k <= 100; ++k) {
+    lg::TargetFix f;
+    f.received_s = 0.2 * k;
+    f.north_m = -0.2 * k;
+    f.has_heading = true;
+    f.heading_rad = 0.0;
+    estimator.update(f);
+  }
+  lg::TargetEstimate e;
+  ASSERT_EQ(estimator.at(20.0, e), lg::Result::Ok);
+  EXPECT_NEAR(e.v_t, 1.0, 0.02);
+  EXPECT_NEAR(std::abs(e.alpha_t), lg::kPi, 0.02);
+  EXPECT_LT(estimator.state()(2), 0.0);
+}
+
+TEST(TargetEstimator, RefusesBadFixesWithoutTouchingTheState) {
+  const Circle circle;
+  lg::TargetEstimator estimator;
+  lg::TargetEstimate e;
+  EXPECT_EQ(estimator.at(0.0, e), lg::Result::ErrorNoMeasurement);
+  EXPECT_EQ(estimator.update(circle.fix(1.0, 0.0, true, true)), lg::FixVerdict::Started);
+  const lg::TargetEstimator::StateVector x = estimator.state();
+  lg::TargetFix nan_fix = circle.fix(1.2, 0.0, true, true);
+  nan_fix.vel_east_mps = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_EQ(estimator.update(nan_fix), lg::FixVerdict::NonFinite);
+  lg::TargetFix inf_age = circle.fix(1.2, 0.0, true, true);
+  inf_age.has_age = true;
+  inf_age.age_s = std::numeric_limits<double>::infinity();
+  EXPECT_EQ(estimator.update(inf_age), lg::FixVerdict::NonFinite);
+  EXPECT_EQ(estimator.update(circle.fix(0.5, 0.0, true, true)), lg::FixVerdict::OutOfOrder);
+  lg::TargetFix unused_nan = circle.fix(1.4, 0.0, false, false);
+  unused_nan.vel_north_mps = std::numeric_limits<double>::quiet_NaN();  // not given: not read
+  EXPECT_EQ(estimator.update(unused_nan), lg::FixVerdict::Used);
+  EXPECT_EQ(estimator.rejected(), 3);
+  EXPECT_EQ(estimator.at(std::numeric_limits<double>::quiet_NaN(), e), lg::Result::ErrorNonFiniteInput);
+  EXPECT_EQ(estimator.at(1.4 + 10.5, e), lg::Result::ErrorStaleEstimate);
+  EXPECT_EQ(e.north_m, 0.0);
+  EXPECT_NE(estimator.state(), x);  // the one good fix moved it
+  estimator.reset();
+  EXPECT_FALSE(estimator.initialized());
+  EXPECT_EQ(estimator.rejected(), 0);
+}
+
+TEST(TargetEstimator, GatesAGlitchAndRestartsAfterALastingJump) {
+  const Circle circle;
+  lg::TargetEstimator estimator;
+  for (int k = 0; k < 50; ++k) ASSERT_GE(static_cast<int>(estimator.update(circle.fix(0.2 * k, 0.0, true, true))), 0);
+  lg::TargetFix glitch = circle.fix(10.0, 0.0, true, true);
+  glitch.north_m += 30.0;
+  EXPECT_EQ(estimator.update(glitch), lg::FixVerdict::Gated);
+  lg::TargetFix overflow = circle.fix(10.2, 0.0, true, true);
+  overflow.vel_north_mps = 1e308;
+  EXPECT_EQ(estimator.update(overflow), lg::FixVerdict::Gated);
+  lg::TargetFix wrong_heading = circle.fix(10.4, 0.0, false, true);
+  wrong_heading.heading_rad += 2.0;
+  EXPECT_EQ(estimator.update(wrong_heading), lg::FixVerdict::Gated);
+  EXPECT_EQ(estimator.update(circle.fix(10.6, 0.0, true, true)), lg::FixVerdict::Used);  // the run is over
+  EXPECT_EQ(estimator.gated(), 3);
+  // Moved 50 m for good: gated for reset_after_s (2 s at 5 Hz: ten fixes), then restarted at the new place.
+  int first_used = -1;
+  for (int k = 0; k < 20; ++k) {
+    lg::TargetFix moved = circle.fix(10.8 + 0.2 * k, 0.0, true, true);
+    moved.north_m += 50.0;
+    const lg::FixVerdict verdict = estimator.update(moved);
+    if (first_used < 0 && static_cast<int>(verdict) >= 0) {
+      first_used = k;
+      EXPECT_EQ(verdict, lg::FixVerdict::Restarted);
+    }
+  }
+  EXPECT_EQ(first_used, 10);
+  EXPECT_EQ(estimator.resets(), 1);
+  lg::TargetEstimate e;
+  ASSERT_EQ(estimator.at(14.6, e), lg::Result::Ok);
+  EXPECT_NEAR(e.north_m, circle.north(14.6) + 50.0, 0.1);
+  // A gap past max_prediction_s restarts without a gate.
+  EXPECT_EQ(estimator.update(circle.fix(30.0, 0.0, true, true)), lg::FixVerdict::Restarted);
+  EXPECT_EQ(estimator.gap_restarts(), 1);
+}
+
+TEST(TargetEstimator, CovarianceStaysSymmetricAndPositive) {
+  const Circle circle{4.0, 0.3, 0.0};
+  lg::TargetEstimator estimator;
+  for (int k = 0; k < 3000; ++k) estimator.update(circle.fix(0.1 * k, 0.0, k % 2 == 0, k % 3 == 0));
+  const lg::TargetEstimator::Covariance& p = estimator.covariance();
+  EXPECT_LT((p - p.transpose()).cwiseAbs().maxCoeff(), 1e-15);
+  const Eigen::SelfAdjointEigenSolver<lg::TargetEstimator::Covariance> eig(p);
+  EXPECT_GT(eig.eigenvalues().minCoeff(), 0.0);
+}
+
+TEST(TargetEstimator, ValidationNamesTheField) {
+  const char* fields[] = {"latency_s", "accel_noise", "turn_snap_noise", "pos_sigma_m", "vel_sigma_mps",
+                          "heading_sigma_rad", "gate_pos_m", "gate_vel_mps", "gate_heading_rad", "reset_after_s",
+                          "max_prediction_s"};
+  for (int i = 0; i < 11; ++i) {
+    for (const double bad : {-1.0, std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::infinity()}) {
+      lg::TargetEstimatorConfig c;
+      double* members[] = {&c.latency_s,     &c.accel_noise,  &c.turn_snap_noise,  &c.pos_sigma_m,
+                           &c.vel_sigma_mps, &c.heading_sigma_rad, &c.gate_pos_m, &c.gate_vel_mps,
+                           &c.gate_heading_rad, &c.reset_after_s, &c.max_prediction_s};
+      *members[i] = bad;
+      const lg::ConfigCheck check = lg::validate_target_estimator_config(c);
+      EXPECT_EQ(check.code, lg::Result::ErrorInvalidConfig) << fields[i];
+      EXPECT_STREQ(check.field, fields[i]);
+      lg::TargetEstimator estimator(c);
+      EXPECT_FALSE(estimator.ok());
+      EXPECT_EQ(estimator.update(lg::TargetFix{}), lg::FixVerdict::InvalidConfig);
+      lg::TargetEstimate e;
+      EXPECT_EQ(estimator.at(0.0, e), lg::Result::ErrorInvalidConfig);
+    }
+  }
+  lg::TargetEstimatorConfig zero_horizon;
+  zero_horizon.max_prediction_s = 0.0;
+  EXPECT_STREQ(lg::validate_target_estimator_config(zero_horizon).field, "max_prediction_s");
+  EXPECT_EQ(lg::validate_target_estimator_config(lg::TargetEstimatorConfig{}).code, lg::Result::Ok);
+}
