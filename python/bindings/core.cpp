@@ -868,6 +868,149 @@ PYBIND11_MODULE(_core, m) {
                              "restarts after a gap past max_prediction_s")
       .def_property_readonly("rejected", &TargetEstimator::rejected, "fixes not used, for any reason");
 
+  // ---- the final approach (final_approach.hpp) ----
+  py::class_<FinalApproachConfig>(m, "FinalApproachConfig", "The final approach's shape, speeds and loops.")
+      .def(py::init([](double theta_des, double zeta_des, double touchdown_r_xy_m, double touchdown_r_z_m,
+                       double speed_mps, double shape, double track_ki, double track_int_max_m, double track_kd,
+                       double lead_s, double lead_fade_rads2, double hold_m, double hold_min_m, double hold_err_m,
+                       double hold_ease_s, double hold_max_s) {
+             return FinalApproachConfig{theta_des,  zeta_des,      touchdown_r_xy_m, touchdown_r_z_m,
+                                        speed_mps,  shape,         track_ki,         track_int_max_m,
+                                        track_kd,   lead_s,        lead_fade_rads2,  hold_m,
+                                        hold_min_m, hold_err_m,    hold_ease_s,      hold_max_s};
+           }),
+           py::kw_only(), py::arg("theta_des") = FinalApproachConfig{}.theta_des, py::arg("zeta_des") = 0.0,
+           py::arg("touchdown_r_xy_m") = FinalApproachConfig{}.touchdown_r_xy_m,
+           py::arg("touchdown_r_z_m") = FinalApproachConfig{}.touchdown_r_z_m,
+           py::arg("speed_mps") = FinalApproachConfig{}.speed_mps, py::arg("shape") = FinalApproachConfig{}.shape,
+           py::arg("track_ki") = FinalApproachConfig{}.track_ki,
+           py::arg("track_int_max_m") = FinalApproachConfig{}.track_int_max_m,
+           py::arg("track_kd") = FinalApproachConfig{}.track_kd, py::arg("lead_s") = FinalApproachConfig{}.lead_s,
+           py::arg("lead_fade_rads2") = FinalApproachConfig{}.lead_fade_rads2,
+           py::arg("hold_m") = FinalApproachConfig{}.hold_m, py::arg("hold_min_m") = FinalApproachConfig{}.hold_min_m,
+           py::arg("hold_err_m") = FinalApproachConfig{}.hold_err_m,
+           py::arg("hold_ease_s") = FinalApproachConfig{}.hold_ease_s,
+           py::arg("hold_max_s") = FinalApproachConfig{}.hold_max_s)
+      .def_readwrite("theta_des", &FinalApproachConfig::theta_des, "desired LOS elevation, rad")
+      .def_readwrite("zeta_des", &FinalApproachConfig::zeta_des, "desired psi - alpha_t, rad")
+      .def_readwrite("touchdown_r_xy_m", &FinalApproachConfig::touchdown_r_xy_m, "the box's r_xy, m")
+      .def_readwrite("touchdown_r_z_m", &FinalApproachConfig::touchdown_r_z_m, "the box's |r_z|, m")
+      .def_readwrite("speed_mps", &FinalApproachConfig::speed_mps, "closing speed at the box, m/s")
+      .def_readwrite("shape", &FinalApproachConfig::shape, "the offset shrinks as (distance past the box)^shape")
+      .def_readwrite("track_ki", &FinalApproachConfig::track_ki, "integral loop gain, 1/s")
+      .def_readwrite("track_int_max_m", &FinalApproachConfig::track_int_max_m, "integral bound, m")
+      .def_readwrite("track_kd", &FinalApproachConfig::track_kd, "damping, 1/s")
+      .def_readwrite("lead_s", &FinalApproachConfig::lead_s, "feed-forward lead, s")
+      .def_readwrite("lead_fade_rads2", &FinalApproachConfig::lead_fade_rads2, "lead fade, rad/s^2")
+      .def_readwrite("hold_m", &FinalApproachConfig::hold_m, "hold window's far end before the box, m (0: off)")
+      .def_readwrite("hold_min_m", &FinalApproachConfig::hold_min_m, "hold window's near end, m")
+      .def_readwrite("hold_err_m", &FinalApproachConfig::hold_err_m, "hold when farther across the line, m")
+      .def_readwrite("hold_ease_s", &FinalApproachConfig::hold_ease_s, "closing eased over this, s")
+      .def_readwrite("hold_max_s", &FinalApproachConfig::hold_max_s, "holding in all at most, s")
+      .def("__repr__", [](const FinalApproachConfig& c) {
+        return "FinalApproachConfig(theta_des=" + fmt(c.theta_des) + ", zeta_des=" + fmt(c.zeta_des) +
+               ", touchdown_r_xy_m=" + fmt(c.touchdown_r_xy_m) + ", touchdown_r_z_m=" + fmt(c.touchdown_r_z_m) +
+               ", speed_mps=" + fmt(c.speed_mps) + ", shape=" + fmt(c.shape) + ", track_ki=" + fmt(c.track_ki) +
+               ", track_int_max_m=" + fmt(c.track_int_max_m) + ", track_kd=" + fmt(c.track_kd) + ", lead_s=" +
+               fmt(c.lead_s) + ", lead_fade_rads2=" + fmt(c.lead_fade_rads2) + ", hold_m=" + fmt(c.hold_m) +
+               ", hold_min_m=" + fmt(c.hold_min_m) + ", hold_err_m=" + fmt(c.hold_err_m) + ", hold_ease_s=" +
+               fmt(c.hold_ease_s) + ", hold_max_s=" + fmt(c.hold_max_s) + ")";
+      });
+  m.def("validate_final_approach_config", &validate_final_approach_config, py::arg("config"),
+        "Validates a FinalApproachConfig; names the first bad field.");
+  py::enum_<HoldEvent>(m, "HoldEvent", "What the final approach's hold gate did in a cycle.")
+      .value("Unchanged", HoldEvent::Unchanged)
+      .value("Holding", HoldEvent::Holding)
+      .value("OnLineAgain", HoldEvent::OnLineAgain)
+      .value("HeldTooLong", HoldEvent::HeldTooLong)
+      .value("InsideHoldMin", HoldEvent::InsideHoldMin);
+  py::class_<FinalHold>(m, "FinalHold", "The final approach's hold gate: its closing factor, eased.")
+      .def(py::init<>())
+      .def("update", &FinalHold::update, py::arg("config"), py::arg("has_err"), py::arg("across_m"),
+           py::arg("to_box_m"), py::arg("dt_s"), "One cycle; the event it gave.")
+      .def_property_readonly("closing", &FinalHold::closing, "1 closing, 0 held")
+      .def_property_readonly("holding", &FinalHold::holding, "holding now")
+      .def_property_readonly("held_s", &FinalHold::held_s, "held in all, s");
+  py::class_<LineSetpoint>(m, "LineSetpoint", "One cycle's setpoint of the final approach (NED) and its loop.")
+      .def(py::init<>())
+      .def_readonly("pos_ned", &LineSetpoint::pos_ned, "m")
+      .def_readonly("vel_ned", &LineSetpoint::vel_ned, "m/s")
+      .def_readonly("acc_ned", &LineSetpoint::acc_ned, "m/s^2")
+      .def_readonly("err_deck", &LineSetpoint::err_deck, "the line's point less the UAV, deck frame, m")
+      .def_readonly("integral_deck", &LineSetpoint::integral_deck, "the integral loop's state, deck frame, m")
+      .def_readonly("hold", &LineSetpoint::hold, "what the hold gate did")
+      .def_readonly("across_m", &LineSetpoint::across_m, "the error across the line the gate judged, m")
+      .def_readonly("to_box_m", &LineSetpoint::to_box_m, "the point's distance to the box, m");
+  py::class_<FinalApproach>(m, "FinalApproach", "The final approach: a line in the deck's frame to the box.")
+      .def(py::init([](const FinalApproachConfig& c) {
+             const ConfigCheck check = validate_final_approach_config(c);
+             if (check.code != Result::Ok) raise_config_error(check);
+             return FinalApproach(c);
+           }),
+           py::arg("config") = FinalApproachConfig{}, "Raises ConfigError (with .code and .field) on a bad config.")
+      .def(
+          "start",
+          [](FinalApproach& f, const TargetEstimate& deck, const Eigen::Vector3d& pos, const Eigen::Vector3d& vel) {
+            if (f.start(deck, pos, vel) != Result::Ok) throw py::value_error("start: non-finite input");
+          },
+          py::arg("deck"), py::arg("uav_pos_ned"), py::arg("uav_vel_ned"),
+          "The line from the UAV's measured position and velocity (NED, m, m/s) and the deck's estimate.")
+      .def(
+          "step",
+          [](FinalApproach& f, const TargetEstimate& deck, const Eigen::Vector3d& pos, const Eigen::Vector3d& vel,
+             double dt_s) {
+            LineSetpoint out;
+            const Result r = f.step(deck, pos, vel, dt_s, out);
+            if (r == Result::ErrorNoMeasurement) throw std::runtime_error("step before start");
+            if (r != Result::Ok) throw py::value_error("step: non-finite input or a negative dt_s");
+            return out;
+          },
+          py::arg("deck"), py::arg("uav_pos_ned"), py::arg("uav_vel_ned"), py::arg("dt_s"),
+          "One cycle: the setpoint to fly and the loop's state.")
+      .def(
+          "line_point",
+          [](const FinalApproach& f, const TargetEstimate& deck, double s, double closing) {
+            Eigen::Vector3d pos, vel, acc;
+            f.line_point(deck_frame(deck), deck.alpha_t_dot, deck.alpha_t_ddot, s, closing, pos, vel, acc);
+            return py::make_tuple(pos, vel, acc);
+          },
+          py::arg("deck"), py::arg("s"), py::arg("closing") = 1.0,
+          "(position, velocity, acceleration) NED of the line's point at distance s, for the deck's state.")
+      .def_property_readonly("config", &FinalApproach::config, "the config")
+      .def_property_readonly("started", &FinalApproach::started, "start() has been called")
+      .def_property_readonly("s", &FinalApproach::s, "the point's distance along the line, m")
+      .def_property_readonly("s0", &FinalApproach::s0, "where the speed profile begins, m")
+      .def_property_readonly("s_box", &FinalApproach::s_box, "the box's distance along the line, m")
+      .def_property_readonly("v0", &FinalApproach::v0, "the closing speed it began at, m/s")
+      .def_property_readonly("u", &FinalApproach::u, "the line's direction, deck frame")
+      .def_property_readonly("e0", &FinalApproach::e0, "the UAV's offset from the line at the start, m")
+      .def_property_readonly("integral_deck", &FinalApproach::integral_deck, "the integral loop's state, m")
+      .def_property_readonly("hold", &FinalApproach::hold, "the hold gate");
+  m.def("approach_bearing", &approach_bearing, py::arg("zeta_des_rad"),
+        "The horizontal unit vector from the deck toward the UAV on the approach's line, in the deck's frame.");
+  m.def(
+      "deck_frame",
+      [](const TargetEstimate& deck) {
+        const DeckFrame f = deck_frame(deck);
+        return py::make_tuple(Eigen::Matrix2d(f.rot), Eigen::Vector3d(f.pos_ned), Eigen::Vector3d(f.vel_ned),
+                              Eigen::Vector3d(f.acc_ned));
+      },
+      py::arg("deck"),
+      "The deck's frame from an estimate: (rotation deck -> NED (2x2), position, velocity, acceleration (NED)).");
+  m.def(
+      "turning_frame_to_ned",
+      [](double heading_rad, double w, double w_dot, const Eigen::Vector2d& q, const Eigen::Vector2d& q_dot,
+         const Eigen::Vector2d& q_ddot) {
+        Eigen::Matrix2d rot;
+        rot << std::cos(heading_rad), -std::sin(heading_rad), std::sin(heading_rad), std::cos(heading_rad);
+        Eigen::Vector2d p, v, a;
+        turning_frame_to_ned(rot, w, w_dot, q, q_dot, q_ddot, p, v, a);
+        return py::make_tuple(p, v, a);
+      },
+      py::arg("heading_rad"), py::arg("w"), py::arg("w_dot"), py::arg("q"), py::arg("q_dot"), py::arg("q_ddot"),
+      "A horizontal point (q, q', q'') in a frame at heading_rad turning at w (w' its rate), in NED relative to the "
+      "frame's origin: (position, velocity, acceleration).");
+
   // ---- frames (engagement.hpp) ----
   m.def("engagement_from_ned", &engagement_from_ned, py::arg("uav_pos_ned_m"), py::arg("uav_velocity"),
         py::arg("target_pos_ned_m"), py::arg("v_t_mps"), py::arg("alpha_t_rad"), py::arg("target_rates"),

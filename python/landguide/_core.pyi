@@ -6,7 +6,7 @@ import collections.abc
 import numpy
 import numpy.typing
 import typing
-__all__: list[str] = ['Command', 'CommandFlag', 'ConfigCheck', 'EngagementState', 'FixVerdict', 'GainFactors', 'Gains', 'Guidance', 'GuidanceConfig', 'Kinematics', 'LawOutput', 'LawParams', 'Limits', 'MotionKind', 'MotionSegment', 'MultiStageRule', 'Result', 'STATE_FIELDS', 'Scheme', 'SimConfig', 'Simulator', 'SingularityGuards', 'StopReason', 'Summary', 'Surface', 'TargetEstimate', 'TargetEstimator', 'TargetEstimatorConfig', 'TargetMotion', 'TargetRates', 'TargetState', 'Tuning', 'VelocitySetpoint', 'acceleration_ned', 'advance_target', 'check_state', 'engagement_from_ned', 'evaluate_law', 'evaluate_law_batch', 'integrate_rates', 'k1_sufficient', 'k_equal_time', 'kinematics', 'matrices', 'odd_power', 'polar_from_velocity_ned', 'range_time_lower_bound', 'reaching_gain', 'reaching_time', 'result_message', 'select_gains', 'sliding_variables', 'target_initial', 'target_rates', 'validate_config', 'validate_law_params', 'validate_motion', 'validate_sim_config', 'validate_target_estimator_config', 'velocity_ned', 'wrap_angle']
+__all__: list[str] = ['Command', 'CommandFlag', 'ConfigCheck', 'EngagementState', 'FinalApproach', 'FinalApproachConfig', 'FinalHold', 'FixVerdict', 'GainFactors', 'Gains', 'Guidance', 'GuidanceConfig', 'HoldEvent', 'Kinematics', 'LawOutput', 'LawParams', 'Limits', 'LineSetpoint', 'MotionKind', 'MotionSegment', 'MultiStageRule', 'Result', 'STATE_FIELDS', 'Scheme', 'SimConfig', 'Simulator', 'SingularityGuards', 'StopReason', 'Summary', 'Surface', 'TargetEstimate', 'TargetEstimator', 'TargetEstimatorConfig', 'TargetMotion', 'TargetRates', 'TargetState', 'Tuning', 'VelocitySetpoint', 'acceleration_ned', 'advance_target', 'approach_bearing', 'check_state', 'deck_frame', 'engagement_from_ned', 'evaluate_law', 'evaluate_law_batch', 'integrate_rates', 'k1_sufficient', 'k_equal_time', 'kinematics', 'matrices', 'odd_power', 'polar_from_velocity_ned', 'range_time_lower_bound', 'reaching_gain', 'reaching_time', 'result_message', 'select_gains', 'sliding_variables', 'target_initial', 'target_rates', 'turning_frame_to_ned', 'validate_config', 'validate_final_approach_config', 'validate_law_params', 'validate_motion', 'validate_sim_config', 'validate_target_estimator_config', 'velocity_ned', 'wrap_angle']
 class Result:
     """
     Result codes: 0 is success, negative values are errors.
@@ -1701,6 +1701,339 @@ class TargetEstimator:
         """
         the time the state is at, s (-inf before a fix)
         """
+class FinalApproachConfig:
+    """
+    The final approach's shape, speeds and loops.
+    """
+    def __init__(self, *, theta_des: typing.SupportsFloat | typing.SupportsIndex = 0.7853981633974483, zeta_des: typing.SupportsFloat | typing.SupportsIndex = 0.0, touchdown_r_xy_m: typing.SupportsFloat | typing.SupportsIndex = 0.3, touchdown_r_z_m: typing.SupportsFloat | typing.SupportsIndex = 0.3, speed_mps: typing.SupportsFloat | typing.SupportsIndex = 0.2, shape: typing.SupportsFloat | typing.SupportsIndex = 3.0, track_ki: typing.SupportsFloat | typing.SupportsIndex = 0.6, track_int_max_m: typing.SupportsFloat | typing.SupportsIndex = 0.75, track_kd: typing.SupportsFloat | typing.SupportsIndex = 0.5, lead_s: typing.SupportsFloat | typing.SupportsIndex = 0.0, lead_fade_rads2: typing.SupportsFloat | typing.SupportsIndex = 0.17453292519943295, hold_m: typing.SupportsFloat | typing.SupportsIndex = 0.0, hold_min_m: typing.SupportsFloat | typing.SupportsIndex = 0.3, hold_err_m: typing.SupportsFloat | typing.SupportsIndex = 0.025, hold_ease_s: typing.SupportsFloat | typing.SupportsIndex = 0.5, hold_max_s: typing.SupportsFloat | typing.SupportsIndex = 8.0) -> None:
+        ...
+    def __repr__(self) -> str:
+        ...
+    @property
+    def hold_ease_s(self) -> float:
+        """
+        closing eased over this, s
+        """
+    @hold_ease_s.setter
+    def hold_ease_s(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def hold_err_m(self) -> float:
+        """
+        hold when farther across the line, m
+        """
+    @hold_err_m.setter
+    def hold_err_m(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def hold_m(self) -> float:
+        """
+        hold window's far end before the box, m (0: off)
+        """
+    @hold_m.setter
+    def hold_m(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def hold_max_s(self) -> float:
+        """
+        holding in all at most, s
+        """
+    @hold_max_s.setter
+    def hold_max_s(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def hold_min_m(self) -> float:
+        """
+        hold window's near end, m
+        """
+    @hold_min_m.setter
+    def hold_min_m(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def lead_fade_rads2(self) -> float:
+        """
+        lead fade, rad/s^2
+        """
+    @lead_fade_rads2.setter
+    def lead_fade_rads2(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def lead_s(self) -> float:
+        """
+        feed-forward lead, s
+        """
+    @lead_s.setter
+    def lead_s(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def shape(self) -> float:
+        """
+        the offset shrinks as (distance past the box)^shape
+        """
+    @shape.setter
+    def shape(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def speed_mps(self) -> float:
+        """
+        closing speed at the box, m/s
+        """
+    @speed_mps.setter
+    def speed_mps(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def theta_des(self) -> float:
+        """
+        desired LOS elevation, rad
+        """
+    @theta_des.setter
+    def theta_des(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def touchdown_r_xy_m(self) -> float:
+        """
+        the box's r_xy, m
+        """
+    @touchdown_r_xy_m.setter
+    def touchdown_r_xy_m(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def touchdown_r_z_m(self) -> float:
+        """
+        the box's |r_z|, m
+        """
+    @touchdown_r_z_m.setter
+    def touchdown_r_z_m(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def track_int_max_m(self) -> float:
+        """
+        integral bound, m
+        """
+    @track_int_max_m.setter
+    def track_int_max_m(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def track_kd(self) -> float:
+        """
+        damping, 1/s
+        """
+    @track_kd.setter
+    def track_kd(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def track_ki(self) -> float:
+        """
+        integral loop gain, 1/s
+        """
+    @track_ki.setter
+    def track_ki(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def zeta_des(self) -> float:
+        """
+        desired psi - alpha_t, rad
+        """
+    @zeta_des.setter
+    def zeta_des(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+class HoldEvent:
+    """
+    What the final approach's hold gate did in a cycle.
+    
+    Members:
+    
+      Unchanged
+    
+      Holding
+    
+      OnLineAgain
+    
+      HeldTooLong
+    
+      InsideHoldMin
+    """
+    HeldTooLong: typing.ClassVar[HoldEvent]
+    Holding: typing.ClassVar[HoldEvent]
+    InsideHoldMin: typing.ClassVar[HoldEvent]
+    OnLineAgain: typing.ClassVar[HoldEvent]
+    Unchanged: typing.ClassVar[HoldEvent]
+    __members__: typing.ClassVar[dict[str, HoldEvent]]
+    @typing.overload
+    def __eq__(self, other: HoldEvent) -> bool:
+        ...
+    @typing.overload
+    def __eq__(self, other: typing.Any) -> bool:
+        ...
+    def __getstate__(self) -> int:
+        ...
+    def __hash__(self) -> int:
+        ...
+    def __index__(self) -> int:
+        ...
+    def __init__(self, value: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __int__(self) -> int:
+        ...
+    @typing.overload
+    def __ne__(self, other: HoldEvent) -> bool:
+        ...
+    @typing.overload
+    def __ne__(self, other: typing.Any) -> bool:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, state: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __str__(self) -> str:
+        ...
+    @property
+    def name(self) -> str:
+        ...
+    @property
+    def value(self) -> int:
+        ...
+class FinalHold:
+    """
+    The final approach's hold gate: its closing factor, eased.
+    """
+    def __init__(self) -> None:
+        ...
+    def update(self, config: FinalApproachConfig, has_err: bool, across_m: typing.SupportsFloat | typing.SupportsIndex, to_box_m: typing.SupportsFloat | typing.SupportsIndex, dt_s: typing.SupportsFloat | typing.SupportsIndex) -> HoldEvent:
+        """
+        One cycle; the event it gave.
+        """
+    @property
+    def closing(self) -> float:
+        """
+        1 closing, 0 held
+        """
+    @property
+    def held_s(self) -> float:
+        """
+        held in all, s
+        """
+    @property
+    def holding(self) -> bool:
+        """
+        holding now
+        """
+class LineSetpoint:
+    """
+    One cycle's setpoint of the final approach (NED) and its loop.
+    """
+    def __init__(self) -> None:
+        ...
+    @property
+    def acc_ned(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
+        """
+        m/s^2
+        """
+    @property
+    def across_m(self) -> float:
+        """
+        the error across the line the gate judged, m
+        """
+    @property
+    def err_deck(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
+        """
+        the line's point less the UAV, deck frame, m
+        """
+    @property
+    def hold(self) -> HoldEvent:
+        """
+        what the hold gate did
+        """
+    @property
+    def integral_deck(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
+        """
+        the integral loop's state, deck frame, m
+        """
+    @property
+    def pos_ned(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
+        """
+        m
+        """
+    @property
+    def to_box_m(self) -> float:
+        """
+        the point's distance to the box, m
+        """
+    @property
+    def vel_ned(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
+        """
+        m/s
+        """
+class FinalApproach:
+    """
+    The final approach: a line in the deck's frame to the box.
+    """
+    def __init__(self, config: FinalApproachConfig = ...) -> None:
+        """
+        Raises ConfigError (with .code and .field) on a bad config.
+        """
+    def line_point(self, deck: TargetEstimate, s: typing.SupportsFloat | typing.SupportsIndex, closing: typing.SupportsFloat | typing.SupportsIndex = 1.0) -> tuple[typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]]:
+        """
+        (position, velocity, acceleration) NED of the line's point at distance s, for the deck's state.
+        """
+    def start(self, deck: TargetEstimate, uav_pos_ned: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"], uav_vel_ned: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"]) -> None:
+        """
+        The line from the UAV's measured position and velocity (NED, m, m/s) and the deck's estimate.
+        """
+    def step(self, deck: TargetEstimate, uav_pos_ned: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"], uav_vel_ned: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"], dt_s: typing.SupportsFloat | typing.SupportsIndex) -> LineSetpoint:
+        """
+        One cycle: the setpoint to fly and the loop's state.
+        """
+    @property
+    def config(self) -> FinalApproachConfig:
+        """
+        the config
+        """
+    @property
+    def e0(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
+        """
+        the UAV's offset from the line at the start, m
+        """
+    @property
+    def hold(self) -> FinalHold:
+        """
+        the hold gate
+        """
+    @property
+    def integral_deck(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
+        """
+        the integral loop's state, m
+        """
+    @property
+    def s(self) -> float:
+        """
+        the point's distance along the line, m
+        """
+    @property
+    def s0(self) -> float:
+        """
+        where the speed profile begins, m
+        """
+    @property
+    def s_box(self) -> float:
+        """
+        the box's distance along the line, m
+        """
+    @property
+    def started(self) -> bool:
+        """
+        start() has been called
+        """
+    @property
+    def u(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
+        """
+        the line's direction, deck frame
+        """
+    @property
+    def v0(self) -> float:
+        """
+        the closing speed it began at, m/s
+        """
 class StopReason:
     """
     Why a simulation stopped.
@@ -1992,9 +2325,17 @@ def advance_target(motion: TargetMotion, state: TargetState, t_s: typing.Support
     """
     Advances the vehicle from t_s by dt_s (RK4).
     """
+def approach_bearing(zeta_des_rad: typing.SupportsFloat | typing.SupportsIndex) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
+    """
+    The horizontal unit vector from the deck toward the UAV on the approach's line, in the deck's frame.
+    """
 def check_state(state: EngagementState, guards: SingularityGuards = ...) -> Result:
     """
     Result of checking a state against its domain and the singularity guards.
+    """
+def deck_frame(deck: TargetEstimate) -> tuple[typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 2]"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]]:
+    """
+    The deck's frame from an estimate: (rotation deck -> NED (2x2), position, velocity, acceleration (NED)).
     """
 def engagement_from_ned(uav_pos_ned_m: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"], uav_velocity: VelocitySetpoint, target_pos_ned_m: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"], v_t_mps: typing.SupportsFloat | typing.SupportsIndex, alpha_t_rad: typing.SupportsFloat | typing.SupportsIndex, target_rates: TargetRates) -> EngagementState:
     """
@@ -2068,9 +2409,17 @@ def target_rates(motion: TargetMotion, t_s: typing.SupportsFloat | typing.Suppor
     """
     The vehicle's rates at time t_s and speed v_mps.
     """
+def turning_frame_to_ned(heading_rad: typing.SupportsFloat | typing.SupportsIndex, w: typing.SupportsFloat | typing.SupportsIndex, w_dot: typing.SupportsFloat | typing.SupportsIndex, q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"], q_dot: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"], q_ddot: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> tuple[typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]]:
+    """
+    A horizontal point (q, q', q'') in a frame at heading_rad turning at w (w' its rate), in NED relative to the frame's origin: (position, velocity, acceleration).
+    """
 def validate_config(config: GuidanceConfig) -> ConfigCheck:
     """
     Validates a config; names the first bad field.
+    """
+def validate_final_approach_config(config: FinalApproachConfig) -> ConfigCheck:
+    """
+    Validates a FinalApproachConfig; names the first bad field.
     """
 def validate_law_params(params: LawParams) -> ConfigCheck:
     """

@@ -295,3 +295,25 @@ TEST(NoAlloc, TargetEstimatorAllocatesNothing) {
   EXPECT_EQ(estimator.gap_restarts(), 1);
   EXPECT_GT(estimator.gated(), 10);
 }
+
+TEST(NoAlloc, FinalApproachAllocatesNothing) {
+  lg::FinalApproachConfig c;
+  c.hold_m = 0.6;  // the hold gate too
+  lg::FinalApproach final_approach(c);
+  lg::TargetEstimate deck;
+  deck.v_t = 3.0;
+  deck.alpha_t_dot = 0.1;
+  lg::LineSetpoint line;
+  const long news = g_news.load(), c_allocations = g_c_allocations.load();
+  Eigen::internal::set_is_malloc_allowed(false);
+  Eigen::Vector3d uav(-3.0, 0.5, -3.0), uav_vel(3.0, 0.0, 0.0);
+  ASSERT_EQ(final_approach.start(deck, uav, uav_vel), lg::Result::Ok);
+  for (int k = 0; k < 3000 && final_approach.s() > final_approach.s_box(); ++k) {
+    ASSERT_EQ(final_approach.step(deck, uav, uav_vel, 1.0 / 60.0, line), lg::Result::Ok);
+    uav = line.pos_ned + Eigen::Vector3d(0.0, 0.03, 0.0);  // off the line: the hold gate acts
+    g_sink = &line;
+  }
+  Eigen::internal::set_is_malloc_allowed(true);
+  EXPECT_EQ(g_news.load(), news);
+  EXPECT_EQ(g_c_allocations.load(), c_allocations);
+}

@@ -188,3 +188,35 @@ def test_the_bridges_command_clears_what_a_disarmed_copter_showed_before_it() ->
     for k in range(20):
         offer(echo, 6.3 + 0.077 * k, report((6.3 + 0.077 * k) * 1e3, POS_ECHO))
     assert echo.foreign == "" and echo.mismatches >= 2
+
+
+def test_the_bridge_stamps_each_message_when_it_reads_it() -> None:
+    """A fresh-clone run on a loaded machine: the loop was descheduled mid-drain for 0.27 s, and the reports that
+    came in meanwhile (the target moved on for 0.8 simulated s by its acceleration) were stamped with the time the
+    drain began, 17 ms after our last setpoint: judged against 17 ms, two were another commander's. Each message now
+    gets the time it is read."""
+    import time
+
+    from landguide.bridge.fly import Bridge
+
+    class SlowLink:  # three messages, each read 50 ms after the one before
+        left = 3
+
+        def recv_match(self, blocking: bool) -> object | None:
+            assert not blocking
+            if not self.left:
+                return None
+            self.left -= 1
+            time.sleep(0.05)
+            return object()
+
+    t0, stamps = time.monotonic(), []
+    host = SimpleNamespace(m=SlowLink(), now=lambda: time.monotonic() - t0,
+                           handle=lambda msg, now: stamps.append((now, time.monotonic() - t0)),
+                           target=SimpleNamespace(poll=lambda now, frame: []), frame=None,
+                           estimator=SimpleNamespace(resets=0), resets_reported=0, foreign_reported=0)
+    Bridge.drain(host)  # type: ignore[arg-type]
+    assert len(stamps) == 3
+    for stamp, handled in stamps:
+        assert handled - 0.005 <= stamp <= handled  # read just now, not when the drain began
+    assert stamps[2][0] - stamps[0][0] >= 0.09

@@ -1,8 +1,10 @@
 // landguide — umbrella header: the law, the gain selection, the stateful guidance, the setpoint integration, the
-// vehicle's motion models, the point-mass engagement simulator and the target estimator.
+// vehicle's motion models, the point-mass engagement simulator, the target estimator and the
+// final approach.
 #pragma once
 
 #include "landguide/engagement.hpp"
+#include "landguide/final_approach.hpp"
 #include "landguide/gain_selection.hpp"
 #include "landguide/guidance.hpp"
 #include "landguide/law.hpp"

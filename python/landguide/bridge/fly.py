@@ -70,19 +70,6 @@ class BridgeError(RuntimeError):
     """The flight cannot start or go on (no heartbeat, arming refused, a parameter not confirmed, ...)."""
 
 
-def _perp(a: np.ndarray) -> np.ndarray:
-    """J a: a vector's horizontal part turned 90 deg (w J a is w x a for a turn at rate w about the down axis)."""
-    return np.array([-a[1], a[0]])
-
-
-def _turning_frame_to_ned(rot: np.ndarray, w: float, w_dot: float, q: np.ndarray, q_dot: np.ndarray,
-                          q_ddot: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """A horizontal point's position, velocity and acceleration in a frame turning at w (rot: that frame to NED),
-    seen in NED relative to the frame's origin: R q, R (q' + w J q), R (q'' + 2 w J q' + w' J q - w^2 q)."""
-    return (rot @ q, rot @ (q_dot + w * _perp(q)),
-            rot @ (q_ddot + 2 * w * _perp(q_dot) + w_dot * _perp(q) - w * w * q))
-
-
 @dataclass
 class FlyOptions:
     connect: str = "tcp:127.0.0.1:5760"
@@ -273,16 +260,11 @@ class FlyOptions:
                 0 < self.final_approach_speed_mps < self.max_touchdown_speed_mps):
             raise ValueError("final_approach_speed_mps must be within 0..max_touchdown_speed_mps, got "
                              f"{self.final_approach_speed_mps!r}")
-        if not (math.isfinite(self.final_approach_shape) and self.final_approach_shape >= 1.0):
-            raise ValueError(f"final_approach_shape must be a finite number >= 1, got {self.final_approach_shape!r}")
-        if not (isinstance(self.final_lead_s, (int, float)) and 0.0 <= self.final_lead_s <= 1.0):
-            raise ValueError(f"final_lead_s must be within 0..1 s, got {self.final_lead_s!r}")
-        for name, low in (("final_hold_m", 0.0), ("final_hold_min_m", 0.0), ("final_hold_err_m", 1e-3),
-                          ("final_hold_ease_s", 1e-3), ("final_hold_max_s", 0.0)):
-            value = getattr(self, name)
-            if not (isinstance(value, (int, float)) and math.isfinite(value) and value >= low):
-                raise ValueError(f"{name} must be a finite number >= {low:g}, got {value!r}")
-        for name in ("final_track_ki", "final_track_kp", "final_track_kd", "drag_ff_per_s"):
+        for name in ("final_approach_shape", "final_lead_s", "final_track_ki", "final_track_kd", "final_hold_m",
+                     "final_hold_min_m", "final_hold_err_m", "final_hold_ease_s", "final_hold_max_s"):
+            if not isinstance(getattr(self, name), (int, float)):
+                raise ValueError(f"{name} must be a number, got {getattr(self, name)!r}")
+        for name in ("final_track_kp", "drag_ff_per_s"):
             value = getattr(self, name)
             if not (isinstance(value, (int, float)) and math.isfinite(value) and value >= 0.0):
                 raise ValueError(f"{name} must be a finite number >= 0, got {value!r}")
@@ -307,6 +289,23 @@ class FlyOptions:
         check = lg.validate_config(self.config)
         if check.field:
             raise ValueError(f"config.{check.field}: {check.message}")
+        try:  # the core's final approach names its field; ours is final_<it> (its shape: final_approach_shape)
+            self.final_approach_config()
+        except lg.ConfigError as e:
+            core_field = {"shape": "approach_shape", "speed_mps": "approach_speed_mps"}.get(e.field, e.field)
+            raise ValueError(f"final_{core_field}: {e}") from None
+
+    def final_approach_config(self) -> lg.FinalApproachConfig:
+        """The core's FinalApproachConfig from these options (validated: ConfigError names its field)."""
+        config = lg.FinalApproachConfig(
+            theta_des=self.config.theta_des, zeta_des=self.config.zeta_des, touchdown_r_xy_m=self.touchdown_r_xy_m,
+            touchdown_r_z_m=self.touchdown_r_z_m, speed_mps=self.final_approach_speed_mps,
+            shape=self.final_approach_shape, track_ki=self.final_track_ki, track_int_max_m=self.final_track_int_max_m,
+            track_kd=self.final_track_kd, lead_s=self.final_lead_s, lead_fade_rads2=self.final_lead_fade_rads2,
+            hold_m=self.final_hold_m, hold_min_m=self.final_hold_min_m, hold_err_m=self.final_hold_err_m,
+            hold_ease_s=self.final_hold_ease_s, hold_max_s=self.final_hold_max_s)
+        lg.FinalApproach(config)  # raises ConfigError naming the field
+        return config
 
 
 @dataclass
@@ -415,10 +414,13 @@ class Bridge:
 
     # ---- MAVLink -------------------------------------------------------------------------------------------------
     def drain(self) -> None:
-        """Takes every message waiting, without blocking (the loop never waits on a receive), and the target's."""
-        now = self.now()
+        """Takes every message waiting, without blocking (the loop never waits on a receive), and the target's. Each
+        message is stamped with the time it was read: one that arrived while the loop was descheduled mid-drain is
+        never stamped earlier than it came (the setpoint watch would judge a target moved on for 0.8 s against 17 ms,
+        as it did on a loaded machine)."""
         while (msg := self.m.recv_match(blocking=False)) is not None:
-            self.handle(msg, now)
+            self.handle(msg, self.now())
+        now = self.now()
         for fix in self.target.poll(now, self.frame):
             self.estimator.update(fix.time_s, fix.north_m, fix.east_m, fix.vel_ne_mps, fix.heading_rad,
                                   fix.age_s)
@@ -964,7 +966,7 @@ class Bridge:
         hold_pos = self.uav_pos.copy()
         refused_since: float | None = None
         finish: dict[str, Any] = {}
-        final: dict[str, Any] | None = None  # the final approach's state, once it has begun
+        final: lg.FinalApproach | None = None  # the final approach, once it has begun
         low_and_wide_r_xy_m = o.go_around_r_xy_m * max(1.0, 1.0 / math.tan(o.config.theta_des))
         xi_rad: float | None = None  # phase 1's LOS azimuth (FlyOptions.xi_follows_target)
         echo_missing_noted = False
@@ -1021,15 +1023,13 @@ class Bridge:
                 self.in_control = False
                 return self.end(stage == "finish", "disarmed" + (" on the deck" if stage == "finish" else ""),
                                 self.summary if stage == "finish" else {})
-            if self.foreign_param:  # another commander on this autopilot: two would fight over the vehicle
-                self.record.event(elapsed, "foreign_commander", self.foreign_param)
+            # -- another commander on this autopilot (a parameter it set, or setpoints not ours): two would fight
+            foreign = self.foreign_param or self.echo.foreign
+            if foreign:
+                self.record.event(elapsed, "foreign_commander", foreign)
                 confirmed = self.hand_back("another commander")
-                return self.end(False, f"{self.foreign_param} while the bridge flew (another commander?): "
-                                       f"{self.handed_back(confirmed)}")
-            if self.echo.foreign:
-                self.record.event(elapsed, "foreign_commander", self.echo.foreign)
-                confirmed = self.hand_back("another commander")
-                return self.end(False, f"{self.echo.foreign}: {self.handed_back(confirmed)}")
+                said = f"{foreign} while the bridge flew (another commander?)" if self.foreign_param else foreign
+                return self.end(False, f"{said}: {self.handed_back(confirmed)}")
             if not self.echo.reports and elapsed > 3.0 and not echo_missing_noted:
                 self.note("no POSITION_TARGET_LOCAL_NED from the autopilot: another component's setpoints cannot be "
                           "seen")
@@ -1202,12 +1202,15 @@ class Bridge:
             if final is None and o.final_approach_m > 0 and meas.r_xy < o.final_approach_m:
                 final = self.final_start(est)
                 self.record.event(elapsed, "final_approach",
-                                  f"final approach from {final['s']:.2f} m at {final['v0']:.2f} m/s "
-                                  f"(offset {np.linalg.norm(final['e0']):.2f} m from the line)")
+                                  f"final approach from {final.s:.2f} m at {final.v0:.2f} m/s "
+                                  f"(offset {np.linalg.norm(final.e0):.2f} m from the line)")
+            line: lg.LineSetpoint | None = None
             if final is not None:
-                # The law's command is recorded, not flown: the line to the deck is (see final_step).
-                next_pos, vel, accel = self.final_step(final, est, dt)
-                lost_m = float(np.linalg.norm(final["err"]))
+                # The law's command is recorded, not flown: the line to the deck is (the core's FinalApproach).
+                line = final.step(est, self.uav_pos_c, self.uav_vel, dt)
+                self.hold_event(elapsed, final, line)
+                next_pos, vel, accel = line.pos_ned, line.vel_ned, line.acc_ned
+                lost_m = float(np.linalg.norm(line.err_deck))
                 if lost_m > o.final_lost_m:
                     stage = self.go_around(elapsed, f"the final approach lost its line: {lost_m:.2f} m from its point")
                     continue
@@ -1255,162 +1258,29 @@ class Bridge:
                    cmd.phase, cmd.stage, int(cmd.status), int(cmd.flags), *vel, *accel, int(sent),
                    self.record.timing.periods_s[-1] if self.record.timing.periods_s else math.nan, max(late_s, 0.0),
                    time.monotonic() - self.uav_wall,
-                   *(final["err"] if final is not None and "err" in final else [math.nan] * 3),
-                   *(final["z"] if final is not None else [math.nan] * 3)]
+                   *(line.err_deck if line is not None else [math.nan] * 3),
+                   *(line.integral_deck if line is not None else [math.nan] * 3)]
             assert len(row) == len(CYCLE_COLUMNS)
             self.record.cycle(row)
             self.status(t, f"phase {cmd.phase} stage {cmd.stage}", meas)
 
-    @staticmethod
-    def _deck_frame(est: TargetEstimate) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
-        """The deck's rotation (deck frame -> NED, horizontal), its position, velocity and acceleration (NED)."""
-        c, s = math.cos(est.alpha_t), math.sin(est.alpha_t)
-        rot = np.array([[c, -s], [s, c]])
-        pos = np.array([est.north_m, est.east_m, 0.0])
-        vel = np.array([est.v_t * c, est.v_t * s, 0.0])
-        acc = np.array([est.v_t_dot * c - est.v_t * est.alpha_t_dot * s,
-                        est.v_t_dot * s + est.v_t * est.alpha_t_dot * c, 0.0])
-        return rot, pos, vel, acc
+    def final_start(self, est: TargetEstimate) -> lg.FinalApproach:
+        """The final approach's line (the core's FinalApproach) from the UAV's measured state and the deck's."""
+        assert self.uav_pos_c is not None
+        final = lg.FinalApproach(self.o.final_approach_config())
+        final.start(est, self.uav_pos_c, self.uav_vel)
+        return final
 
-    @staticmethod
-    def _approach_bearing(cfg: lg.GuidanceConfig) -> np.ndarray:
-        """The horizontal unit vector from the deck toward the UAV on the approach's line, in the deck's frame (x
-        forward, y right): the UAV sits at psi + pi from the deck, psi = alpha_t + zeta_des."""
-        bearing = cfg.zeta_des + math.pi
-        return np.array([math.cos(bearing), math.sin(bearing)])
-
-    def final_start(self, est: TargetEstimate) -> dict[str, Any]:
-        """The final approach's line, in the deck's frame (x forward, y right, z down, origin at the deck centre):
-        the unit vector u from the deck toward the UAV at the desired approach angles, the distance s along it, the
-        measured offset e0 from the line (flown out by the box) and the closing speed to start at (the measured)."""
-        assert self.uav_pos is not None
-        cfg = self.o.config
-        rot, deck, deck_vel, _ = self._deck_frame(est)
-        w = est.alpha_t_dot
-        # On the approach's bearing from the deck, theta_des above the horizon.
-        u = np.array([*(math.cos(cfg.theta_des) * self._approach_bearing(cfg)), -math.sin(cfg.theta_des)])
-        rel = self.uav_pos_c - deck
-        q = np.array([*(rot.T @ rel[:2]), rel[2]])
-        rel_v = self.uav_vel - deck_vel
-        qd = np.array([*(rot.T @ rel_v[:2]), rel_v[2]])
-        qd[:2] -= w * np.array([-q[1], q[0]])  # the velocity seen in the rotating deck frame
-        s0 = float(q @ u)
-        # The box's distance along the line: where the line enters r_xy < touchdown_r_xy_m and |r_z| < _r_z_m.
-        s_box = min(self.o.touchdown_r_xy_m / max(math.cos(cfg.theta_des), 1e-6),
-                    self.o.touchdown_r_z_m / max(math.sin(cfg.theta_des), 1e-6))
-        v_f = self.o.final_approach_speed_mps
-        v0 = max(v_f, float(-(qd @ u)))
-        s0_line = max(s0, s_box + 1e-3)
-        # The offset from the line starts with the UAV's own offset e0 and its rate across the line (so the plan
-        # begins at the measured relative position and velocity, not with a step in velocity):
-        # offset(x) = A x^n + B x^(n+1), offset(1) = e0, d offset/dx (1) = d0.
-        e0 = q - s0 * u
-        d0 = -(qd - (qd @ u) * u) * (s0_line - s_box) / v0
-        n = self.o.final_approach_shape
-        cap = (n + 1) * float(np.linalg.norm(e0))  # a slow closing speed: match no more than keeps the plan near e0
-        if np.linalg.norm(d0) > cap:
-            d0 *= cap / float(np.linalg.norm(d0))
-        b = d0 - n * e0
-        return {"u": u, "s": s0, "s0": s0_line, "e0": e0, "A": e0 - b, "B": b, "s_box": s_box, "v0": v0,
-                "v_f": v_f, "z": np.zeros(3), "closing": 1.0, "holding": False, "held_s": 0.0}
-
-    def final_step(self, final: dict[str, Any], est: TargetEstimate, dt: float
-                   ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-        """One cycle of the final approach: the line's point (_line_point) moved on along the line by s_dot = -v(s),
-        plus the outer integral loop; the position, and the velocity and acceleration to send (NED)."""
-        self._hold_gate(final, dt)
-        v, _ = self._line_speed(final, final["s"])
-        final["s"] = max(final["s"] - final["closing"] * v * dt, 0.0)
-        frame = self._deck_frame(est)
-        pos, vel, acc = self._line_point(final, est, frame, final["s"], final["closing"])
-        rot = frame[0]
-        w, wd = est.alpha_t_dot, est.alpha_t_ddot
-        # The feed-forward led by final_lead_s: the velocity moved on by the acceleration, the horizontal acceleration
-        # turned on with the deck (in a steady turn it rotates at alpha_t_dot); faded out on a changing turn.
-        lead = self.o.final_lead_s * max(0.0, 1.0 - abs(wd) / self.o.final_lead_fade_rads2)
-        vel_ff = vel + lead * acc
-        c, s_ = math.cos(w * lead), math.sin(w * lead)
-        acc_ff = np.array([c * acc[0] - s_ * acc[1], s_ * acc[0] + c * acc[1], acc[2]])
-        assert self.uav_pos is not None
-        # The outer integral loop, in the deck's frame: the offset the autopilot leaves while it rides with the deck
-        # (drag at the deck's speed, its velocity loop's lag) is steady there, not in NED where it turns with the deck.
-        err = pos - self.uav_pos_c
-        ki = self.o.final_track_ki
-        e_deck = final["err"] = np.array([*(rot.T @ err[:2]), err[2]])
-        z = final["z"] + ki * e_deck * dt
-        z_norm = float(np.linalg.norm(z))
-        if z_norm > self.o.final_track_int_max_m:  # held: no wind-up while the autopilot cannot follow
-            z *= self.o.final_track_int_max_m / z_norm
-        z_rate = (z - final["z"]) / dt if dt > 0 else np.zeros(3)
-        final["z"] = z
-        z_ned = np.array([*(rot @ z[:2]), z[2]])
-        z_dot = np.array([*(rot @ (z_rate[:2] + w * _perp(z))), z_rate[2]])
-        z_acc = np.array([*(rot @ (wd * _perp(z) - w * w * z[:2])), 0.0])
-        damping = self.o.final_track_kd * (vel + z_dot - self.uav_vel)
-        return pos + z_ned, vel_ff + z_dot + damping, acc_ff + z_acc
-
-    def _hold_gate(self, final: dict[str, Any], dt: float) -> None:
-        """FlyOptions.final_hold_*: the line's closing factor (1 closing, 0 held), from last cycle's error across
-        the line, eased at 1/final_hold_ease_s."""
-        o = self.o
-        err = final.get("err")
-        to_box_m = final["s"] - final["s_box"]
-        if err is not None and o.final_hold_min_m < to_box_m < o.final_hold_m:
-            across = float(np.linalg.norm(err - (err @ final["u"]) * final["u"]))
-            if final["held_s"] >= o.final_hold_max_s:
-                final["holding"] = False
-            elif final["holding"] and across < 2.0 / 3.0 * o.final_hold_err_m:
-                final["holding"] = False
-                self.record.event(self.now() - self.start_s, "final_hold",
-                                  f"on the line ({100 * across:.1f} cm across it): closing again")
-            elif not final["holding"] and across > o.final_hold_err_m:
-                final["holding"] = True
-                self.record.event(self.now() - self.start_s, "final_hold",
-                                  f"{100 * across:.1f} cm across the line {to_box_m:.2f} m before the box: holding")
-            if final["holding"]:
-                final["held_s"] += dt
-                if final["held_s"] >= o.final_hold_max_s:
-                    self.record.event(self.now() - self.start_s, "final_hold",
-                                      f"held {final['held_s']:.1f} s, the most allowed: closing again")
-        elif final["holding"]:  # eased past final_hold_min_m while stopping: the box is close enough to go on to
-            final["holding"] = False
-            self.record.event(self.now() - self.start_s, "final_hold",
-                              f"{to_box_m:.2f} m before the box, inside final_hold_min_m: closing again")
-        target = 0.0 if final["holding"] else 1.0
-        step = dt / o.final_hold_ease_s
-        final["closing"] = min(max(target, final["closing"] - step), final["closing"] + step)
-
-    @staticmethod
-    def _line_speed(final: dict[str, Any], s: float) -> tuple[float, float]:
-        """The final approach's closing speed v(s) and dv/ds: falling linearly from v0 at s0 to v_f at the box."""
-        s0, s_box, v0, v_f = (final[k] for k in ("s0", "s_box", "v0", "v_f"))
-        k = (v0 - v_f) / (s0 - s_box)
-        return (v_f + k * (s - s_box), k) if s > s_box else (v_f, 0.0)
-
-    def _line_point(self, final: dict[str, Any], est: TargetEstimate,
-                    frame: tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray], s: float, closing: float = 1.0
-                    ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-        """The position, velocity and acceleration (NED) of the final approach's point at distance s along the line,
-        for the deck's state est (frame: its _deck_frame): s*u plus the offset A x^n + B x^(n+1), x = (s - s_box) / (s0 - s_box), in the deck's
-        frame, carried into NED with the deck's velocity, acceleration and turn (Coriolis and centripetal terms)."""
-        u, s0, s_box = final["u"], final["s0"], final["s_box"]
-        v, dv = self._line_speed(final, s)
-        s_dot = -closing * v if s > 0 else 0.0  # closing: FlyOptions.final_hold_* (its easing's rate is left out)
-        s_ddot = -dv * s_dot * closing
-        x = max(s - s_box, 0.0) / (s0 - s_box)
-        x_dot = s_dot / (s0 - s_box) if s > s_box else 0.0
-        x_ddot = s_ddot / (s0 - s_box) if s > s_box else 0.0
-        n = self.o.final_approach_shape
-        a_off, b_off = final["A"], final["B"]
-        off = a_off * x ** n + b_off * x ** (n + 1)
-        off1 = a_off * n * x ** (n - 1) + b_off * (n + 1) * x ** n
-        off2 = (a_off * n * (n - 1) * x ** (n - 2) if x > 0 else 0.0) + b_off * (n + 1) * n * x ** (n - 1)
-        q = s * u + off
-        qd = s_dot * u + off1 * x_dot
-        qdd = s_ddot * u + off2 * x_dot * x_dot + off1 * x_ddot
-        rot, deck, deck_vel, deck_acc = frame
-        p_h, v_h, a_h = _turning_frame_to_ned(rot, est.alpha_t_dot, est.alpha_t_ddot, q[:2], qd[:2], qdd[:2])
-        return deck + [*p_h, q[2]], deck_vel + [*v_h, qd[2]], deck_acc + [*a_h, qdd[2]]
+    def hold_event(self, elapsed: float, final: lg.FinalApproach, line: lg.LineSetpoint) -> None:
+        """The final approach's hold gate (FlyOptions.final_hold_*), recorded when it changes."""
+        text = {lg.HoldEvent.Holding: f"{100 * line.across_m:.1f} cm across the line {line.to_box_m:.2f} m before "
+                                      "the box: holding",
+                lg.HoldEvent.OnLineAgain: f"on the line ({100 * line.across_m:.1f} cm across it): closing again",
+                lg.HoldEvent.HeldTooLong: f"held {final.hold.held_s:.1f} s, the most allowed: closing again",
+                lg.HoldEvent.InsideHoldMin: f"{line.to_box_m:.2f} m before the box, inside final_hold_min_m: closing "
+                                            "again"}.get(line.hold)
+        if text is not None:
+            self.record.event(elapsed, "final_hold", text)
 
     def phase1_xi(self, meas: lg.EngagementState, est: TargetEstimate, xi_prev: float | None, dt: float) -> float:
         """Phase 1's LOS azimuth: the bearing the touchdown needs, alpha_t + zeta_des, at the time phase 2 is predicted
@@ -1459,8 +1329,8 @@ class Bridge:
         with the deck on the approach's line; True once the UAV is within 1 m of it."""
         assert self.uav_pos_c is not None
         o, cfg = self.o, self.o.config
-        rot, deck, deck_vel, _ = self._deck_frame(est)
-        rel_h = rot @ (o.go_around_back_m * self._approach_bearing(cfg))
+        rot, deck, deck_vel, _ = lg.deck_frame(est)
+        rel_h = rot @ (o.go_around_back_m * lg.approach_bearing(cfg.zeta_des))
         height = max(o.go_around_climb_m, o.go_around_back_m * math.tan(min(cfg.theta_des, math.radians(80.0))))
         err = deck + np.array([*rel_h, -height]) - self.uav_pos_c
         if np.linalg.norm(err) < 1.0:
@@ -1472,7 +1342,7 @@ class Bridge:
         v_max = o.go_around_speed_mps * min(max(above_m / 2.0, 0.1), 1.0)
         if np.linalg.norm(v_h) > v_max:
             v_h *= v_max / float(np.linalg.norm(v_h))
-        v_h = v_h + deck_vel[:2] + est.alpha_t_dot * _perp(rel_h)
+        v_h = v_h + deck_vel[:2] + est.alpha_t_dot * np.array([-rel_h[1], rel_h[0]])  # the point turning with the deck
         v_d = min(max(0.5 * err[2], -1.5), 1.0)  # climbing at up to 1.5 m/s, down at up to 1
         self.send(None, np.array([*v_h, v_d]), np.zeros(3))
         return False
@@ -1481,7 +1351,7 @@ class Bridge:
         """Match the deck and go down to its centre: the offset from the centre (in the deck's frame) shrinks with the
         height, so the UAV keeps on along its approach line to the centre; disarm on contact."""
         assert self.uav_pos is not None
-        rot, deck, deck_vel, deck_acc = self._deck_frame(est)
+        rot, deck, deck_vel, deck_acc = lg.deck_frame(est)
         w, wd = est.alpha_t_dot, est.alpha_t_ddot
         rate = self.o.finish_descent_mps
         if "offset" not in finish:
@@ -1492,7 +1362,7 @@ class Bridge:
         off = finish["offset"] * (finish["down"] / finish["down0"] if shrinking else 0.0)
         off_dot = finish["offset"] * (rate / finish["down0"]) if shrinking else np.zeros(2)
 
-        p_h, v_h, a_h = _turning_frame_to_ned(rot, w, wd, off, off_dot, np.zeros(2))
+        p_h, v_h, a_h = lg.turning_frame_to_ned(est.alpha_t, w, wd, off, off_dot, np.zeros(2))
         pos, vel, acc = deck + [*p_h, finish["down"]], deck_vel + [*v_h, rate], deck_acc + [*a_h, 0.0]
         if self.o.send_position:
             self.send(pos, vel, acc)

@@ -1,0 +1,158 @@
+// landguide — the final approach: below a few metres of range the law's command is recorded, not flown; the UAV
+// flies a line fixed in the deck's frame to the touchdown box, along the desired approach direction (zeta_des,
+// theta_des), closing at a speed that falls linearly with the distance to `speed_mps` at the box.
+//
+// The deck's frame: x forward, y right (the vehicle's heading alpha_t), z down, origin at the deck's centre. The
+// line is s u, u the unit vector from the deck toward the UAV at the desired angles; the UAV's offset from it when
+// the final approach begins, e0, and its rate across it are flown out by the box along A x^n + B x^(n+1),
+// x = (s - s_box) / (s0 - s_box). The point is carried into NED with the deck's velocity, acceleration and turn
+// (Coriolis and centripetal terms: turning_frame_to_ned). An outer integral loop in the deck's frame flies out the
+// steady offset the autopilot leaves (drag, its velocity loop's lag), and damping on the velocity the ringing of
+// that loop with the autopilot's lag. Optionally (FinalHold) the line's point waits before the box for a UAV off
+// the line. Measured on ArduCopter SITL: README, "What the autopilot can follow".
+//
+// Memory: everything by value; nothing here allocates, and no call throws.
+#pragma once
+
+#include <Eigen/Core>
+
+#include "landguide/guidance.hpp"
+#include "landguide/target_estimator.hpp"
+
+namespace landguide {
+
+//! The final approach's shape, speeds and loops. The defaults are the bridge's (FlyOptions.final_*).
+struct FinalApproachConfig {
+  double theta_des = kPi / 4;     //!< desired LOS elevation at touchdown (the guidance's), rad, in (0, pi/2)
+  double zeta_des = 0.0;          //!< desired psi - alpha_t at touchdown (the guidance's), rad
+  double touchdown_r_xy_m = 0.3;  //!< the touchdown box: r_xy below this ...
+  double touchdown_r_z_m = 0.3;   //!< ... and |r_z| below this, m
+  double speed_mps = 0.2;         //!< the closing speed at the box, m/s
+  double shape = 3.0;             //!< the offset from the line shrinks as (distance past the box)^shape, >= 1
+  double track_ki = 0.6;          //!< the outer integral loop's gain, 1/s (0: off)
+  double track_int_max_m = 0.75;  //!< the integral held within this, m
+  double track_kd = 0.5;          //!< damping: kd (line's velocity - UAV's) added to the velocity sent, 1/s
+  double lead_s = 0.0;            //!< the feed-forward led by this, s, in [0, 1] (0: none)
+  double lead_fade_rads2 = kPi / 18;  //!< the lead fades out as |alpha_t_ddot| grows to this, rad/s^2
+  // The hold (FinalHold): from hold_m to hold_min_m before the box, along the line, the line's point stops
+  // closing while the UAV is more than hold_err_m across the line, and goes on within two thirds of that; the
+  // closing eased over hold_ease_s; hold_max_s of holding in all. hold_m 0: off.
+  double hold_m = 0.0;            //!< m
+  double hold_min_m = 0.3;        //!< m
+  double hold_err_m = 0.025;      //!< m, >= 1 mm
+  double hold_ease_s = 0.5;       //!< s, >= 1 ms
+  double hold_max_s = 8.0;        //!< s
+};
+
+//! Validates a final approach config; names the first offending field (e.g. "shape").
+ConfigCheck validate_final_approach_config(const FinalApproachConfig& config) noexcept;
+
+//! A horizontal point q (with q', q'') in a frame turning at w (w' its rate; rot: that frame to NED), seen in NED
+//! relative to the frame's origin: R q, R (q' + w J q), R (q'' + 2 w J q' + w' J q - w^2 q), J q = (-q_y, q_x).
+void turning_frame_to_ned(const Eigen::Matrix2d& rot, double w, double w_dot, const Eigen::Vector2d& q,
+                          const Eigen::Vector2d& q_dot, const Eigen::Vector2d& q_ddot, Eigen::Vector2d& pos,
+                          Eigen::Vector2d& vel, Eigen::Vector2d& acc) noexcept;
+
+//! The deck's frame from an estimate: its rotation (deck -> NED, horizontal), position, velocity, acceleration.
+struct DeckFrame {
+  Eigen::Matrix2d rot = Eigen::Matrix2d::Identity();
+  Eigen::Vector3d pos_ned = Eigen::Vector3d::Zero();
+  Eigen::Vector3d vel_ned = Eigen::Vector3d::Zero();
+  Eigen::Vector3d acc_ned = Eigen::Vector3d::Zero();
+};
+DeckFrame deck_frame(const TargetEstimate& deck) noexcept;
+
+//! The horizontal unit vector from the deck toward the UAV on the approach's line, in the deck's frame: the UAV
+//! sits at psi + pi from the deck, psi = alpha_t + zeta_des.
+Eigen::Vector2d approach_bearing(double zeta_des_rad) noexcept;
+
+//! What a FinalHold step did.
+enum class HoldEvent : int {
+  Unchanged = 0,        //!< nothing changed
+  Holding = 1,          //!< the UAV went more than hold_err_m across the line in the window: holding
+  OnLineAgain = 2,      //!< back within two thirds of hold_err_m: closing again
+  HeldTooLong = 3,      //!< held hold_max_s in all: closing again, for good
+  InsideHoldMin = 4,    //!< eased past hold_min_m while held: closing again
+};
+
+//! The final approach's hold gate: the line's closing factor (1 closing, 0 held), eased at 1 / hold_ease_s.
+class FinalHold {
+ public:
+  //! One cycle: has_err false before the first error is known; across_m the UAV's last error across the line,
+  //! to_box_m the line's point's distance to the box along it.
+  HoldEvent update(const FinalApproachConfig& c, bool has_err, double across_m, double to_box_m,
+                   double dt_s) noexcept;
+  double closing() const noexcept { return closing_; }
+  bool holding() const noexcept { return holding_; }
+  double held_s() const noexcept { return held_s_; }
+
+ private:
+  double closing_ = 1.0;
+  bool holding_ = false;
+  double held_s_ = 0.0;
+};
+
+//! One cycle's setpoint of the final approach, NED, and the loop's state.
+struct LineSetpoint {
+  Eigen::Vector3d pos_ned = Eigen::Vector3d::Zero();  //!< the line's point plus the integral, m
+  Eigen::Vector3d vel_ned = Eigen::Vector3d::Zero();  //!< its velocity, led, plus the integral's rate and damping
+  Eigen::Vector3d acc_ned = Eigen::Vector3d::Zero();  //!< its acceleration, led, plus the integral's
+  Eigen::Vector3d err_deck = Eigen::Vector3d::Zero(); //!< the line's point less the UAV, in the deck's frame, m
+  Eigen::Vector3d integral_deck = Eigen::Vector3d::Zero();  //!< the integral loop's state, deck frame, m
+  HoldEvent hold = HoldEvent::Unchanged;              //!< what the hold gate did this cycle
+  double across_m = 0.0;                              //!< the error across the line the gate judged, m
+  double to_box_m = 0.0;                              //!< the point's distance to the box along the line, m
+};
+
+//! The final approach: start() where the UAV is, then step() each cycle.
+class FinalApproach {
+ public:
+  explicit FinalApproach(const FinalApproachConfig& config = FinalApproachConfig{}) noexcept;
+  bool ok() const noexcept { return check_.code == Result::Ok; }
+  const ConfigCheck& config_check() const noexcept { return check_; }
+  const FinalApproachConfig& config() const noexcept { return config_; }
+
+  //! The line from the UAV's measured position and velocity (NED) and the deck's estimate: the plan begins at the
+  //! measured relative position and velocity. ErrorInvalidConfig, or ErrorNonFiniteInput for a non-finite input.
+  Result start(const TargetEstimate& deck, const Eigen::Vector3d& uav_pos_ned, const Eigen::Vector3d& uav_vel_ned)
+      noexcept;
+
+  //! One cycle: the point moved on along the line by s' = -closing v(s), the integral loop, the damping. out is
+  //! zero on error (ErrorInvalidConfig; ErrorNonFiniteInput; ErrorNoMeasurement before start()).
+  Result step(const TargetEstimate& deck, const Eigen::Vector3d& uav_pos_ned, const Eigen::Vector3d& uav_vel_ned,
+              double dt_s, LineSetpoint& out) noexcept;
+
+  //! The line's point at distance s along it (position, velocity, acceleration, NED) for the deck's state: no
+  //! integral, no lead, no damping; closing scales s' (its easing's own rate is left out).
+  void line_point(const DeckFrame& frame, double w, double w_dot, double s, double closing, Eigen::Vector3d& pos,
+                  Eigen::Vector3d& vel, Eigen::Vector3d& acc) const noexcept;
+
+  //! The closing speed v(s) and dv/ds: falling linearly from v0 at s0 to speed_mps at the box.
+  void line_speed(double s, double& v, double& dv_ds) const noexcept;
+
+  bool started() const noexcept { return started_; }
+  double s() const noexcept { return s_; }          //!< the point's distance along the line, m
+  double s0() const noexcept { return s0_; }        //!< where the speed profile begins, m
+  double s_box() const noexcept { return s_box_; }  //!< the box's distance along the line, m
+  double v0() const noexcept { return v0_; }        //!< the closing speed it began at, m/s
+  const Eigen::Vector3d& u() const noexcept { return u_; }    //!< the line's direction, deck frame
+  const Eigen::Vector3d& e0() const noexcept { return e0_; }  //!< the UAV's offset from the line at the start
+  const Eigen::Vector3d& integral_deck() const noexcept { return z_; }
+  const FinalHold& hold() const noexcept { return hold_; }
+
+ private:
+  FinalApproachConfig config_;
+  ConfigCheck check_;
+  bool started_ = false;
+  bool has_err_ = false;
+  Eigen::Vector3d u_ = Eigen::Vector3d::Zero();
+  Eigen::Vector3d e0_ = Eigen::Vector3d::Zero();
+  Eigen::Vector3d a_off_ = Eigen::Vector3d::Zero();
+  Eigen::Vector3d b_off_ = Eigen::Vector3d::Zero();
+  Eigen::Vector3d z_ = Eigen::Vector3d::Zero();
+  Eigen::Vector3d err_ = Eigen::Vector3d::Zero();
+  double s_ = 0.0, s0_ = 0.0, s_box_ = 0.0, v0_ = 0.0;
+  FinalHold hold_;
+};
+
+}  // namespace landguide

@@ -1,0 +1,216 @@
+"""The final approach (the core's FinalApproach, which the bridge flies): a line fixed in the turning deck's frame.
+Its feed-forward velocity and acceleration are the derivatives of its position (finite differences, on a moving,
+turning deck), a perfectly followed line arrives at the desired angles at the box speed, the hold gate waits only
+where it should, and the damping opposes the UAV's velocity off its line."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+
+import landguide as lg
+
+
+def test_turning_frame_velocity_and_acceleration_are_the_positions_derivatives() -> None:
+    rng = np.random.default_rng(0)
+    for _ in range(20):
+        heading, w, w_dot = rng.uniform(-math.pi, math.pi), rng.uniform(-1, 1), rng.uniform(-1, 1)
+        q, q_dot, q_ddot = rng.normal(size=(3, 2))
+
+        def ned(t: float) -> np.ndarray:  # the point in NED at time t (heading and q along their Taylor series)
+            a = heading + w * t + 0.5 * w_dot * t * t
+            rot_t = np.array([[math.cos(a), -math.sin(a)], [math.sin(a), math.cos(a)]])
+            return rot_t @ (q + q_dot * t + 0.5 * q_ddot * t * t)
+
+        pos, vel, acc = lg.turning_frame_to_ned(heading, w, w_dot, q, q_dot, q_ddot)
+        h = 1e-4
+        np.testing.assert_allclose(pos, ned(0.0), atol=1e-12)
+        np.testing.assert_allclose(vel, (ned(h) - ned(-h)) / (2 * h), atol=1e-7)
+        np.testing.assert_allclose(acc, (ned(h) - 2 * ned(0.0) + ned(-h)) / (h * h), atol=1e-5)
+
+
+def deck_at(d0: dict[str, float], t: float) -> lg.TargetEstimate:
+    """The deck of estimate d0 moved on by t along its own rates (speed rate, turn rate and its rate constant)."""
+    w, wd, v, vd = d0["alpha_t_dot"], d0["alpha_t_ddot"], d0["v_t"], d0["v_t_dot"]
+    # position: integrate (v + vd s)(cos, sin)(alpha + w s + wd s^2 / 2) over [0, t] by Simpson's rule, finely
+    s = np.linspace(0.0, t, 401) if t != 0 else np.zeros(1)
+    a = d0["alpha_t"] + w * s + 0.5 * wd * s * s
+    speed = v + vd * s
+    n = e = 0.0
+    if t != 0:
+        weights = np.ones_like(s)
+        weights[1:-1:2], weights[2:-1:2] = 4, 2
+        n = float((weights * speed * np.cos(a)).sum() * (s[1] - s[0]) / 3)
+        e = float((weights * speed * np.sin(a)).sum() * (s[1] - s[0]) / 3)
+    return lg.TargetEstimate(north_m=d0["north_m"] + n, east_m=d0["east_m"] + e, v_t=v + vd * t,
+                             alpha_t=d0["alpha_t"] + w * t + 0.5 * wd * t * t, v_t_dot=vd, alpha_t_dot=w + wd * t,
+                             alpha_t_ddot=wd)
+
+
+@pytest.mark.parametrize("seed", range(10))
+def test_line_velocity_and_acceleration_are_the_positions_derivatives(seed: int) -> None:
+    """The line's point at s(t) on a deck moving, speeding up and turning at a changing rate: its velocity and
+    acceleration (what the bridge feeds forward) against central differences of its position in time."""
+    rng = np.random.default_rng(seed)
+    d0 = dict(north_m=float(rng.normal(0, 10)), east_m=float(rng.normal(0, 10)), v_t=float(rng.uniform(1, 6)),
+              alpha_t=float(rng.uniform(-3, 3)), v_t_dot=float(rng.normal(0, 0.3)),
+              alpha_t_dot=float(rng.normal(0, 0.3)), alpha_t_ddot=float(rng.normal(0, 0.2)))
+    config = lg.FinalApproachConfig(theta_des=float(rng.uniform(0.3, 1.3)), zeta_des=float(rng.uniform(-3, 3)),
+                                    shape=float(rng.choice([1.0, 2.0, 3.0])))
+    final = lg.FinalApproach(config)
+    deck = deck_at(d0, 0.0)
+    rot, deck_pos, deck_vel, _ = lg.deck_frame(deck)
+    bearing = rot @ lg.approach_bearing(config.zeta_des)  # the UAV 2-4 m out on the approach's side, off the line
+    uav = deck_pos + np.array([*(float(rng.uniform(2, 4)) * bearing + rng.normal(0, 0.5, 2)), -float(rng.uniform(1, 3))])
+    final.start(deck, uav, deck_vel + rng.normal(0, 1, 3))
+    s_mid = final.s_box + 0.5 * (final.s0 - final.s_box)
+    v, k = final.line_point(deck, s_mid)[1], (final.v0 - config.speed_mps) / (final.s0 - final.s_box)
+    speed = config.speed_mps + k * (s_mid - final.s_box)  # v(s) along the line, ds/dt = -v(s): s(t) exactly
+
+    def s_of(t: float) -> float:  # ds/dt = -(v_f + k (s - s_box))
+        if k == 0.0:
+            return s_mid - config.speed_mps * t
+        return final.s_box + (s_mid - final.s_box + config.speed_mps / k) * math.exp(-k * t) - config.speed_mps / k
+
+    def pos(t: float) -> np.ndarray:
+        return final.line_point(deck_at(d0, t), s_of(t))[0]
+
+    assert abs((s_of(1e-6) - s_of(-1e-6)) / 2e-6 + speed) < 1e-6
+    _, vel, acc = final.line_point(deck, s_mid)
+    h = 1e-3
+    np.testing.assert_allclose(vel, (pos(h) - pos(-h)) / (2 * h), atol=2e-6)
+    np.testing.assert_allclose(acc, (pos(h) - 2 * pos(0.0) + pos(-h)) / (h * h), atol=2e-4)
+    assert v.shape == (3,)
+
+
+@pytest.mark.parametrize("turn_rads", [0.0, 0.17, -0.3])
+def test_a_line_followed_perfectly_arrives_at_the_desired_angles(turn_rads: float) -> None:
+    """A UAV that flies each setpoint as told (a perfect autopilot), from 1.2 m off the line on a moving, turning
+    deck: at the box it is at the desired azimuth and elevation relative to the deck, closing at the box speed, and
+    the integral loop has had next to nothing to do."""
+    zeta, theta = 2.0, 0.6
+    config = lg.FinalApproachConfig(theta_des=theta, zeta_des=zeta)
+    final = lg.FinalApproach(config)
+    d0 = dict(north_m=5.0, east_m=-3.0, v_t=3.0, alpha_t=0.4, v_t_dot=0.0, alpha_t_dot=turn_rads, alpha_t_ddot=0.0)
+    deck = deck_at(d0, 0.0)
+    rot, deck_pos, deck_vel, _ = lg.deck_frame(deck)
+    bearing = rot @ lg.approach_bearing(zeta)
+    uav = deck_pos + np.array([*(3.5 * bearing + 1.2 * np.array([-bearing[1], bearing[0]])), -2.5])
+    final.start(deck, uav, deck_vel)
+    dt, t = 1.0 / 60.0, 0.0
+    line = None
+    while final.s > final.s_box:
+        t += dt
+        deck = deck_at(d0, t)
+        if line is not None:  # flown as told: last cycle's setpoint carried on by its velocity and acceleration
+            uav, uav_vel = line.pos_ned + line.vel_ned * dt + 0.5 * line.acc_ned * dt * dt, line.vel_ned + line.acc_ned * dt
+        else:
+            uav_vel = deck_vel
+        line = final.step(deck, uav, uav_vel, dt)
+        assert t < 60.0
+    rel = line.pos_ned - np.array([deck.north_m, deck.east_m, 0.0])
+    r_xy = math.hypot(rel[0], rel[1])
+    # What we get: both angles within 1.2e-7 rad, the closing speed within 3e-5 m/s, the integral under 1e-6 m.
+    assert abs(lg.wrap_angle(math.atan2(-rel[1], -rel[0]) - deck.alpha_t - zeta)) < 1e-6  # psi - alpha_t
+    assert abs(math.atan2(-rel[2], r_xy) - theta) < 1e-6
+    assert r_xy <= config.touchdown_r_xy_m + 1e-9 and abs(rel[2]) <= config.touchdown_r_z_m + 1e-9
+    rel_v = line.vel_ned - lg.deck_frame(deck)[2]
+    closing = -(rel_v @ rel) / np.linalg.norm(rel)
+    assert abs(closing - config.speed_mps) < 1e-4, closing
+    assert np.linalg.norm(final.integral_deck) < 1e-5
+
+
+def gate_step(hold: lg.FinalHold, config: lg.FinalApproachConfig, err: np.ndarray | None, to_box_m: float,
+              dt: float) -> lg.HoldEvent:
+    """The gate as the final approach calls it: the error across the line (u: from behind, 45 deg up)."""
+    u = np.array([-math.cos(math.pi / 4), 0.0, -math.sin(math.pi / 4)])
+    across = 0.0 if err is None else float(np.linalg.norm(err - (err @ u) * u))
+    return hold.update(config, err is not None, across, to_box_m, dt)
+
+
+def test_final_hold_waits_for_the_uav_on_its_line_and_only_there() -> None:
+    config, dt = lg.FinalApproachConfig(hold_m=0.6), 1.0 / 60.0  # off by default; its window is hold_m .. hold_min_m
+    across = np.array([0.0, 0.04, 0.0])   # 4 cm to the side of the line
+    u = np.array([-math.cos(math.pi / 4), 0.0, -math.sin(math.pi / 4)])
+    # Far from the box, in its last hold_min_m, before any error, or off only along the line (which changes when the
+    # box is reached, not its angles): no hold.
+    for err, to_box in ((across, 1.0), (across, 0.1), (None, 0.45), (0.04 * u, 0.45)):
+        hold = lg.FinalHold()
+        for _ in range(60):
+            assert gate_step(hold, config, err, to_box, dt) == lg.HoldEvent.Unchanged
+        assert hold.closing == 1.0 and not hold.holding
+    # Near the box and 4 cm across: the closing eases out over hold_ease_s and stays out.
+    hold = lg.FinalHold()
+    steps = int(round(config.hold_ease_s / dt))
+    events = [gate_step(hold, config, across, 0.45, dt) for _ in range(steps // 2)]
+    assert events[0] == lg.HoldEvent.Holding and set(events[1:]) == {lg.HoldEvent.Unchanged}
+    assert hold.holding and 0.4 < hold.closing < 0.6
+    for _ in range(steps):
+        gate_step(hold, config, across, 0.45, dt)
+    assert hold.closing == 0.0
+    # 2 cm across: still over two thirds of hold_err_m (hysteresis), so still held; 1 cm: closing again.
+    gate_step(hold, config, np.array([0.0, 0.02, 0.0]), 0.45, dt)
+    assert hold.holding
+    assert gate_step(hold, config, np.array([0.0, 0.01, 0.0]), 0.45, dt) == lg.HoldEvent.OnLineAgain
+    for _ in range(2 * steps):
+        gate_step(hold, config, np.array([0.0, 0.01, 0.0]), 0.45, dt)
+    assert not hold.holding and hold.closing == 1.0
+    # A UAV that never comes onto the line is held hold_max_s in all, then the approach goes on and says so.
+    events = [gate_step(hold, config, across, 0.45, dt)
+              for _ in range(int((config.hold_max_s + 2 * config.hold_ease_s) / dt) + 2)]
+    assert hold.closing == 1.0 and hold.held_s >= config.hold_max_s
+    assert events.count(lg.HoldEvent.HeldTooLong) == 1
+    # A hold that eases past hold_min_m is let go: the approach never stops for good inside it.
+    hold = lg.FinalHold()
+    gate_step(hold, config, across, 0.31, dt)
+    assert hold.holding
+    assert gate_step(hold, config, across, 0.29, dt) == lg.HoldEvent.InsideHoldMin
+    for _ in range(2 * steps):
+        gate_step(hold, config, across, 0.29, dt)
+    assert not hold.holding and hold.closing == 1.0
+
+
+def test_final_track_kd_opposes_the_uavs_velocity_off_its_line() -> None:
+    est = lg.TargetEstimate(t_s=0.0, north_m=0.0, east_m=0.0, v_t=3.0, alpha_t=0.3, v_t_dot=0.0,
+                            alpha_t_dot=-0.17, alpha_t_ddot=0.0, age_s=0.0)
+    uav_pos, uav_vel, change = np.array([-2.0, -1.0, -2.2]), np.array([3.0, 0.4, 0.2]), np.array([0.2, -0.1, 0.05])
+    sent = {}
+    for kd in (0.0, 0.5):
+        lines = []
+        for vel in (uav_vel, uav_vel + change):  # the same cycle, the UAV faster the second time
+            final = lg.FinalApproach(lg.FinalApproachConfig(track_kd=kd))
+            final.start(est, uav_pos, uav_vel)
+            lines.append(final.step(est, uav_pos, vel, 1.0 / 60.0))
+        sent[kd] = lines[0].vel_ned, lines[1].vel_ned
+        np.testing.assert_allclose(lines[0].pos_ned, lines[1].pos_ned, atol=1e-12)
+        np.testing.assert_allclose(lines[0].acc_ned, lines[1].acc_ned, atol=1e-12)
+    # Without damping the velocity sent does not depend on the UAV's velocity within a cycle; with it, kd times the
+    # change is taken off.
+    np.testing.assert_allclose(sent[0.0][1] - sent[0.0][0], 0.0, atol=1e-12)
+    np.testing.assert_allclose(sent[0.5][1] - sent[0.5][0], -0.5 * change, atol=1e-12)
+
+
+def test_bad_input_is_refused_naming_the_field() -> None:
+    with pytest.raises(lg.ConfigError) as info:
+        lg.FinalApproach(lg.FinalApproachConfig(shape=0.5))
+    assert info.value.field == "shape"
+    for field, bad in (("theta_des", 2.0), ("speed_mps", 0.0), ("track_ki", -1.0), ("lead_s", 1.5),
+                       ("hold_err_m", 0.0), ("track_int_max_m", math.nan)):
+        check = lg.validate_final_approach_config(lg.FinalApproachConfig(**{field: bad}))
+        assert (check.code, check.field) == (lg.Result.ErrorInvalidConfig, field)
+    final = lg.FinalApproach()
+    est = lg.TargetEstimate(v_t=1.0)
+    with pytest.raises(RuntimeError, match="before start"):
+        final.step(est, np.zeros(3), np.zeros(3), 0.01)
+    with pytest.raises(ValueError, match="non-finite"):
+        final.start(est, np.array([math.nan, 0, -2]), np.zeros(3))
+    final.start(est, np.array([-3.0, 0, -3]), np.zeros(3))
+    with pytest.raises(ValueError, match="negative dt_s"):
+        final.step(est, np.zeros(3), np.zeros(3), -0.01)
+    from landguide.bridge.fly import FlyOptions
+    with pytest.raises(ValueError, match="final_approach_shape"):
+        FlyOptions(final_approach_shape=0.2).check()
+    with pytest.raises(ValueError, match="final_lead_s"):
+        FlyOptions(final_lead_s=2.0).check()
