@@ -986,6 +986,90 @@ PYBIND11_MODULE(_core, m) {
       .def_property_readonly("e0", &FinalApproach::e0, "the UAV's offset from the line at the start, m")
       .def_property_readonly("integral_deck", &FinalApproach::integral_deck, "the integral loop's state, m")
       .def_property_readonly("hold", &FinalApproach::hold, "the hold gate");
+  // ---- the finish and the go-around (finish.hpp) ----
+  py::class_<FinishConfig>(m, "FinishConfig", "The finish's descent and its contact test.")
+      .def(py::init([](double descent_mps, double contact_height_m, double contact_vertical_mps) {
+             return FinishConfig{descent_mps, contact_height_m, contact_vertical_mps};
+           }),
+           py::kw_only(), py::arg("descent_mps") = FinishConfig{}.descent_mps,
+           py::arg("contact_height_m") = FinishConfig{}.contact_height_m,
+           py::arg("contact_vertical_mps") = FinishConfig{}.contact_vertical_mps)
+      .def_readwrite("descent_mps", &FinishConfig::descent_mps, "descent rate relative to the deck, m/s")
+      .def_readwrite("contact_height_m", &FinishConfig::contact_height_m, "contact: this close above the deck, m")
+      .def_readwrite("contact_vertical_mps", &FinishConfig::contact_vertical_mps,
+                     "contact: slower than this vertically, m/s")
+      .def("__repr__", [](const FinishConfig& c) {
+        return "FinishConfig(descent_mps=" + fmt(c.descent_mps) + ", contact_height_m=" + fmt(c.contact_height_m) +
+               ", contact_vertical_mps=" + fmt(c.contact_vertical_mps) + ")";
+      });
+  m.def("validate_finish_config", &validate_finish_config, py::arg("config"),
+        "Validates a FinishConfig; names the first bad field.");
+  py::class_<DeckSetpoint>(m, "DeckSetpoint", "A setpoint fixed to the deck (NED).")
+      .def(py::init<>())
+      .def_readonly("pos_ned", &DeckSetpoint::pos_ned, "m")
+      .def_readonly("vel_ned", &DeckSetpoint::vel_ned, "m/s")
+      .def_readonly("acc_ned", &DeckSetpoint::acc_ned, "m/s^2");
+  py::class_<Finish>(m, "Finish", "The finish: match the deck, go down to its centre, contact.")
+      .def(py::init([](const FinishConfig& c) {
+             const ConfigCheck check = validate_finish_config(c);
+             if (check.code != Result::Ok) raise_config_error(check);
+             return Finish(c);
+           }),
+           py::arg("config") = FinishConfig{}, "Raises ConfigError (with .code and .field) on a bad config.")
+      .def(
+          "start",
+          [](Finish& f, const TargetEstimate& deck, const Eigen::Vector3d& pos) {
+            if (f.start(deck, pos) != Result::Ok) throw py::value_error("start: non-finite input");
+          },
+          py::arg("deck"), py::arg("uav_pos_ned"), "From the UAV's measured position (NED, m) over the deck.")
+      .def(
+          "step",
+          [](Finish& f, const TargetEstimate& deck, double dt_s) {
+            DeckSetpoint out;
+            const Result r = f.step(deck, dt_s, out);
+            if (r == Result::ErrorNoMeasurement) throw std::runtime_error("step before start");
+            if (r != Result::Ok) throw py::value_error("step: non-finite input or a negative dt_s");
+            return out;
+          },
+          py::arg("deck"), py::arg("dt_s"), "One cycle: the setpoint going down with the offset shrinking.")
+      .def("contact", &Finish::contact, py::arg("uav_pos_ned"), py::arg("uav_vel_ned"),
+           "Contact with the deck, from the UAV's measured position and velocity (NED).")
+      .def_property_readonly("config", &Finish::config, "the config")
+      .def_property_readonly("started", &Finish::started, "start() has been called")
+      .def_property_readonly("down_m", &Finish::down_m, "the setpoint's height, NED down, m")
+      .def_property_readonly("offset_deck", &Finish::offset_deck, "the offset at start, deck frame, m");
+  py::class_<GoAroundConfig>(m, "GoAroundConfig", "The go-around's retry point and the flight to it.")
+      .def(py::init([](double theta_des, double zeta_des, double back_m, double climb_m, double speed_mps) {
+             return GoAroundConfig{theta_des, zeta_des, back_m, climb_m, speed_mps};
+           }),
+           py::kw_only(), py::arg("theta_des") = GoAroundConfig{}.theta_des, py::arg("zeta_des") = 0.0,
+           py::arg("back_m") = GoAroundConfig{}.back_m, py::arg("climb_m") = GoAroundConfig{}.climb_m,
+           py::arg("speed_mps") = GoAroundConfig{}.speed_mps)
+      .def_readwrite("theta_des", &GoAroundConfig::theta_des, "desired LOS elevation, rad")
+      .def_readwrite("zeta_des", &GoAroundConfig::zeta_des, "desired psi - alpha_t, rad")
+      .def_readwrite("back_m", &GoAroundConfig::back_m, "the retry point's range from the deck, m")
+      .def_readwrite("climb_m", &GoAroundConfig::climb_m, "its least height above the deck, m")
+      .def_readwrite("speed_mps", &GoAroundConfig::speed_mps, "horizontal speed relative to the deck at most, m/s")
+      .def("__repr__", [](const GoAroundConfig& c) {
+        return "GoAroundConfig(theta_des=" + fmt(c.theta_des) + ", zeta_des=" + fmt(c.zeta_des) + ", back_m=" +
+               fmt(c.back_m) + ", climb_m=" + fmt(c.climb_m) + ", speed_mps=" + fmt(c.speed_mps) + ")";
+      });
+  m.def("validate_go_around_config", &validate_go_around_config, py::arg("config"),
+        "Validates a GoAroundConfig; names the first bad field.");
+  m.def("go_around_point", &go_around_point, py::arg("config"), py::arg("deck"),
+        "The retry point (NED, m) for the deck's state.");
+  m.def(
+      "go_around_step",
+      [](const GoAroundConfig& c, const TargetEstimate& deck, const Eigen::Vector3d& pos) {
+        bool reached = false;
+        Eigen::Vector3d vel;
+        const Result r = go_around_step(c, deck, pos, reached, vel);
+        if (r == Result::ErrorInvalidConfig) raise_config_error(validate_go_around_config(c));
+        if (r != Result::Ok) throw py::value_error("go_around_step: non-finite input");
+        return py::make_tuple(reached, vel);
+      },
+      py::arg("config"), py::arg("deck"), py::arg("uav_pos_ned"),
+      "One cycle of the flight to the retry point: (reached, the velocity to send, NED, m/s).");
   m.def("approach_bearing", &approach_bearing, py::arg("zeta_des_rad"),
         "The horizontal unit vector from the deck toward the UAV on the approach's line, in the deck's frame.");
   m.def(

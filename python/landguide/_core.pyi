@@ -6,7 +6,7 @@ import collections.abc
 import numpy
 import numpy.typing
 import typing
-__all__: list[str] = ['Command', 'CommandFlag', 'ConfigCheck', 'EngagementState', 'FinalApproach', 'FinalApproachConfig', 'FinalHold', 'FixVerdict', 'GainFactors', 'Gains', 'Guidance', 'GuidanceConfig', 'HoldEvent', 'Kinematics', 'LawOutput', 'LawParams', 'Limits', 'LineSetpoint', 'MotionKind', 'MotionSegment', 'MultiStageRule', 'Result', 'STATE_FIELDS', 'Scheme', 'SimConfig', 'Simulator', 'SingularityGuards', 'StopReason', 'Summary', 'Surface', 'TargetEstimate', 'TargetEstimator', 'TargetEstimatorConfig', 'TargetMotion', 'TargetRates', 'TargetState', 'Tuning', 'VelocitySetpoint', 'acceleration_ned', 'advance_target', 'approach_bearing', 'check_state', 'deck_frame', 'engagement_from_ned', 'evaluate_law', 'evaluate_law_batch', 'integrate_rates', 'k1_sufficient', 'k_equal_time', 'kinematics', 'matrices', 'odd_power', 'polar_from_velocity_ned', 'range_time_lower_bound', 'reaching_gain', 'reaching_time', 'result_message', 'select_gains', 'sliding_variables', 'target_initial', 'target_rates', 'turning_frame_to_ned', 'validate_config', 'validate_final_approach_config', 'validate_law_params', 'validate_motion', 'validate_sim_config', 'validate_target_estimator_config', 'velocity_ned', 'wrap_angle']
+__all__: list[str] = ['Command', 'CommandFlag', 'ConfigCheck', 'DeckSetpoint', 'EngagementState', 'FinalApproach', 'FinalApproachConfig', 'FinalHold', 'Finish', 'FinishConfig', 'FixVerdict', 'GainFactors', 'Gains', 'GoAroundConfig', 'Guidance', 'GuidanceConfig', 'HoldEvent', 'Kinematics', 'LawOutput', 'LawParams', 'Limits', 'LineSetpoint', 'MotionKind', 'MotionSegment', 'MultiStageRule', 'Result', 'STATE_FIELDS', 'Scheme', 'SimConfig', 'Simulator', 'SingularityGuards', 'StopReason', 'Summary', 'Surface', 'TargetEstimate', 'TargetEstimator', 'TargetEstimatorConfig', 'TargetMotion', 'TargetRates', 'TargetState', 'Tuning', 'VelocitySetpoint', 'acceleration_ned', 'advance_target', 'approach_bearing', 'check_state', 'deck_frame', 'engagement_from_ned', 'evaluate_law', 'evaluate_law_batch', 'go_around_point', 'go_around_step', 'integrate_rates', 'k1_sufficient', 'k_equal_time', 'kinematics', 'matrices', 'odd_power', 'polar_from_velocity_ned', 'range_time_lower_bound', 'reaching_gain', 'reaching_time', 'result_message', 'select_gains', 'sliding_variables', 'target_initial', 'target_rates', 'turning_frame_to_ned', 'validate_config', 'validate_final_approach_config', 'validate_finish_config', 'validate_go_around_config', 'validate_law_params', 'validate_motion', 'validate_sim_config', 'validate_target_estimator_config', 'velocity_ned', 'wrap_angle']
 class Result:
     """
     Result codes: 0 is success, negative values are errors.
@@ -2034,6 +2034,147 @@ class FinalApproach:
         """
         the closing speed it began at, m/s
         """
+class FinishConfig:
+    """
+    The finish's descent and its contact test.
+    """
+    def __init__(self, *, descent_mps: typing.SupportsFloat | typing.SupportsIndex = 0.3, contact_height_m: typing.SupportsFloat | typing.SupportsIndex = 0.05, contact_vertical_mps: typing.SupportsFloat | typing.SupportsIndex = 0.2) -> None:
+        ...
+    def __repr__(self) -> str:
+        ...
+    @property
+    def contact_height_m(self) -> float:
+        """
+        contact: this close above the deck, m
+        """
+    @contact_height_m.setter
+    def contact_height_m(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def contact_vertical_mps(self) -> float:
+        """
+        contact: slower than this vertically, m/s
+        """
+    @contact_vertical_mps.setter
+    def contact_vertical_mps(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def descent_mps(self) -> float:
+        """
+        descent rate relative to the deck, m/s
+        """
+    @descent_mps.setter
+    def descent_mps(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+class DeckSetpoint:
+    """
+    A setpoint fixed to the deck (NED).
+    """
+    def __init__(self) -> None:
+        ...
+    @property
+    def acc_ned(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
+        """
+        m/s^2
+        """
+    @property
+    def pos_ned(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
+        """
+        m
+        """
+    @property
+    def vel_ned(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
+        """
+        m/s
+        """
+class Finish:
+    """
+    The finish: match the deck, go down to its centre, contact.
+    """
+    def __init__(self, config: FinishConfig = ...) -> None:
+        """
+        Raises ConfigError (with .code and .field) on a bad config.
+        """
+    def contact(self, uav_pos_ned: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"], uav_vel_ned: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"]) -> bool:
+        """
+        Contact with the deck, from the UAV's measured position and velocity (NED).
+        """
+    def start(self, deck: TargetEstimate, uav_pos_ned: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"]) -> None:
+        """
+        From the UAV's measured position (NED, m) over the deck.
+        """
+    def step(self, deck: TargetEstimate, dt_s: typing.SupportsFloat | typing.SupportsIndex) -> DeckSetpoint:
+        """
+        One cycle: the setpoint going down with the offset shrinking.
+        """
+    @property
+    def config(self) -> FinishConfig:
+        """
+        the config
+        """
+    @property
+    def down_m(self) -> float:
+        """
+        the setpoint's height, NED down, m
+        """
+    @property
+    def offset_deck(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
+        """
+        the offset at start, deck frame, m
+        """
+    @property
+    def started(self) -> bool:
+        """
+        start() has been called
+        """
+class GoAroundConfig:
+    """
+    The go-around's retry point and the flight to it.
+    """
+    def __init__(self, *, theta_des: typing.SupportsFloat | typing.SupportsIndex = 0.7853981633974483, zeta_des: typing.SupportsFloat | typing.SupportsIndex = 0.0, back_m: typing.SupportsFloat | typing.SupportsIndex = 6.0, climb_m: typing.SupportsFloat | typing.SupportsIndex = 5.0, speed_mps: typing.SupportsFloat | typing.SupportsIndex = 3.0) -> None:
+        ...
+    def __repr__(self) -> str:
+        ...
+    @property
+    def back_m(self) -> float:
+        """
+        the retry point's range from the deck, m
+        """
+    @back_m.setter
+    def back_m(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def climb_m(self) -> float:
+        """
+        its least height above the deck, m
+        """
+    @climb_m.setter
+    def climb_m(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def speed_mps(self) -> float:
+        """
+        horizontal speed relative to the deck at most, m/s
+        """
+    @speed_mps.setter
+    def speed_mps(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def theta_des(self) -> float:
+        """
+        desired LOS elevation, rad
+        """
+    @theta_des.setter
+    def theta_des(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def zeta_des(self) -> float:
+        """
+        desired psi - alpha_t, rad
+        """
+    @zeta_des.setter
+    def zeta_des(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
 class StopReason:
     """
     Why a simulation stopped.
@@ -2349,6 +2490,14 @@ def evaluate_law_batch(states: numpy.ndarray, params: LawParams) -> dict:
     """
     Evaluates the law at N states, an (N, 11) array of reals in STATE_FIELDS order, without the GIL (ConfigError on invalid params). Returns a dict of arrays: u, u_raw, sliding (N, 3), kinematics (N, 5: r_xy_dot, r_z_dot, psi_dot, theta, r), status (N,) int32 Result codes, flags (N,) uint32.
     """
+def go_around_point(config: GoAroundConfig, deck: TargetEstimate) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
+    """
+    The retry point (NED, m) for the deck's state.
+    """
+def go_around_step(config: GoAroundConfig, deck: TargetEstimate, uav_pos_ned: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"]) -> tuple[bool, typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]]:
+    """
+    One cycle of the flight to the retry point: (reached, the velocity to send, NED, m/s).
+    """
 def integrate_rates(setpoint: VelocitySetpoint, u: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"], dt_s: typing.SupportsFloat | typing.SupportsIndex, limits: Limits = ...) -> VelocitySetpoint:
     """
     Integrates commanded rates over dt_s (Euler, Section VI), holding Algorithm 1's guards within the period. Raises ValueError on a non-finite or negative dt_s, a non-finite u or setpoint, or a dt_s that overflows.
@@ -2420,6 +2569,14 @@ def validate_config(config: GuidanceConfig) -> ConfigCheck:
 def validate_final_approach_config(config: FinalApproachConfig) -> ConfigCheck:
     """
     Validates a FinalApproachConfig; names the first bad field.
+    """
+def validate_finish_config(config: FinishConfig) -> ConfigCheck:
+    """
+    Validates a FinishConfig; names the first bad field.
+    """
+def validate_go_around_config(config: GoAroundConfig) -> ConfigCheck:
+    """
+    Validates a GoAroundConfig; names the first bad field.
     """
 def validate_law_params(params: LawParams) -> ConfigCheck:
     """

@@ -1,6 +1,7 @@
-// The final approach (final_approach.hpp): a line in the turning deck's frame, flown as told, reaches the box at
-// the desired angles and the box speed; bad configs and inputs are refused. Its derivatives (finite differences)
-// and the hold gate are tests/python/test_final_approach.py's.
+// The flight fixed to the deck (final_approach.hpp, finish.hpp): the final approach flown as told reaches the box at
+// the desired angles and the box speed, the finish goes down to the deck's centre, a go-around flown as told
+// reaches its retry point; bad configs and inputs are refused. The derivatives (finite differences) and the hold
+// gate are tests/python/test_final_approach.py's.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -98,4 +99,48 @@ TEST(FinalApproach, RefusesBadConfigsAndInputs) {
   EXPECT_EQ(good.step(lg::TargetEstimate{}, Eigen::Vector3d(-2.9, 0, -2.9), Eigen::Vector3d::Zero(), 0.01, out),
             lg::Result::Ok);
   EXPECT_TRUE(out.vel_ned.allFinite());
+}
+
+TEST(Finish, GoesDownToTheDeckCentreAndTouches) {
+  lg::Finish finish;
+  ASSERT_TRUE(finish.ok());
+  const lg::TargetEstimate deck = deck_at(0.0, 0.2);
+  const lg::DeckFrame f = lg::deck_frame(deck);
+  Eigen::Vector3d uav;
+  uav << f.pos_ned.head<2>() + f.rot * Eigen::Vector2d(0.2, -0.1), -0.25;
+  ASSERT_EQ(finish.start(deck, uav), lg::Result::Ok);
+  lg::DeckSetpoint sp;
+  double t = 0.0;
+  for (int k = 0; k < 60 && finish.down_m() < 0.0; ++k) {
+    t += 1.0 / 60.0;
+    ASSERT_EQ(finish.step(deck_at(t, 0.2), 1.0 / 60.0, sp), lg::Result::Ok);
+  }
+  // At the deck's surface: over its centre, going down at descent_mps relative to it.
+  const lg::DeckFrame now = lg::deck_frame(deck_at(t, 0.2));
+  EXPECT_LT((sp.pos_ned.head<2>() - now.pos_ned.head<2>()).norm(), 0.01);
+  EXPECT_NEAR(sp.vel_ned.z(), 0.3, 1e-12);
+  EXPECT_TRUE(finish.contact(Eigen::Vector3d(0, 0, -0.04), Eigen::Vector3d(3, 0, 0.1)));
+  EXPECT_FALSE(finish.contact(Eigen::Vector3d(0, 0, -0.04), Eigen::Vector3d(3, 0, 0.3)));
+}
+
+TEST(GoAround, FlownAsToldReachesTheRetryPoint) {
+  lg::GoAroundConfig c;
+  c.zeta_des = 2.0;
+  c.theta_des = 0.6;
+  Eigen::Vector3d uav = lg::deck_frame(deck_at(0.0, 0.2)).pos_ned + Eigen::Vector3d(0, 0, -0.3);
+  bool reached = false;
+  double t = 0.0;
+  Eigen::Vector3d vel;
+  while (!reached && t < 30.0) {
+    ASSERT_EQ(lg::go_around_step(c, deck_at(t, 0.2), uav, reached, vel), lg::Result::Ok);
+    uav += vel * 0.02;
+    t += 0.02;
+  }
+  EXPECT_TRUE(reached);
+  EXPECT_LT((lg::go_around_point(c, deck_at(t - 0.02, 0.2)) - uav).norm(), 1.0);
+  EXPECT_EQ(lg::go_around_step(c, deck_at(0.0, 0.2), Eigen::Vector3d(0, std::nan(""), 0), reached, vel),
+            lg::Result::ErrorNonFiniteInput);
+  EXPECT_FALSE(reached);
+  c.back_m = -1.0;
+  EXPECT_STREQ(lg::validate_go_around_config(c).field, "back_m");
 }

@@ -296,7 +296,7 @@ TEST(NoAlloc, TargetEstimatorAllocatesNothing) {
   EXPECT_GT(estimator.gated(), 10);
 }
 
-TEST(NoAlloc, FinalApproachAllocatesNothing) {
+TEST(NoAlloc, FinalApproachFinishAndGoAroundAllocateNothing) {
   lg::FinalApproachConfig c;
   c.hold_m = 0.6;  // the hold gate too
   lg::FinalApproach final_approach(c);
@@ -313,6 +313,14 @@ TEST(NoAlloc, FinalApproachAllocatesNothing) {
     uav = line.pos_ned + Eigen::Vector3d(0.0, 0.03, 0.0);  // off the line: the hold gate acts
     g_sink = &line;
   }
+  lg::Finish finish;
+  lg::DeckSetpoint sp;
+  ASSERT_EQ(finish.start(deck, uav), lg::Result::Ok);
+  for (int k = 0; k < 200; ++k) ASSERT_EQ(finish.step(deck, 1.0 / 60.0, sp), lg::Result::Ok);
+  bool reached = false;
+  Eigen::Vector3d vel;
+  ASSERT_EQ(lg::go_around_step(lg::GoAroundConfig{}, deck, uav, reached, vel), lg::Result::Ok);
+  g_sink = &sp;
   Eigen::internal::set_is_malloc_allowed(true);
   EXPECT_EQ(g_news.load(), news);
   EXPECT_EQ(g_c_allocations.load(), c_allocations);

@@ -1,7 +1,9 @@
-"""The final approach (the core's FinalApproach, which the bridge flies): a line fixed in the turning deck's frame.
-Its feed-forward velocity and acceleration are the derivatives of its position (finite differences, on a moving,
-turning deck), a perfectly followed line arrives at the desired angles at the box speed, the hold gate waits only
-where it should, and the damping opposes the UAV's velocity off its line."""
+"""The flight fixed to the deck, in the core, which the bridge flies: the final approach (FinalApproach, a line in
+the turning deck's frame), the finish (Finish) and the go-around (go_around_step). Their feed-forward velocities and
+accelerations are the derivatives of their positions (finite differences, on a moving, turning deck); a line flown
+as told arrives at the desired angles at the box speed; the hold gate waits only where it should; the damping
+opposes the UAV's velocity off its line; the finish goes down to the deck's centre along the approach's line; a
+go-around flown as told reaches its retry point on the approach's line within its speed."""
 
 from __future__ import annotations
 
@@ -214,3 +216,87 @@ def test_bad_input_is_refused_naming_the_field() -> None:
         FlyOptions(final_approach_shape=0.2).check()
     with pytest.raises(ValueError, match="final_lead_s"):
         FlyOptions(final_lead_s=2.0).check()
+
+
+def test_finish_goes_down_to_the_centre_and_its_rates_are_the_positions_derivatives() -> None:
+    """From 25 cm up and (0.2, -0.1) m off the centre in the deck's frame, on a moving, turning deck: the offset
+    shrinks in proportion to the height (so the UAV keeps on along its approach line), the setpoint goes on 0.5 m
+    into the deck so that the UAV presses onto it, and the velocity and acceleration sent are the derivatives of the
+    position sent."""
+    d0 = dict(north_m=3.0, east_m=-2.0, v_t=3.0, alpha_t=0.7, v_t_dot=0.1, alpha_t_dot=0.2, alpha_t_ddot=-0.05)
+    deck = deck_at(d0, 0.0)
+    rot, deck_pos, _, _ = lg.deck_frame(deck)
+    offset = np.array([0.2, -0.1])
+    finish = lg.Finish(lg.FinishConfig(descent_mps=0.3))
+    finish.start(deck, np.array([*(deck_pos[:2] + rot @ offset), -0.25]))
+    np.testing.assert_allclose(finish.offset_deck, offset, atol=1e-12)
+    h, points = 1e-3, []
+    for k in range(1, 1400):
+        deck = deck_at(d0, k * h)
+        sp = finish.step(deck, h)
+        rot, deck_pos, _, _ = lg.deck_frame(deck)
+        off = rot.T @ (sp.pos_ned[:2] - deck_pos[:2])
+        expected_down = min(-0.25 + 0.3 * k * h, 0.5)
+        assert abs(sp.pos_ned[2] - expected_down) < 1e-12
+        np.testing.assert_allclose(off, offset * (expected_down / -0.25 if expected_down < 0 else 0.0), atol=1e-12)
+        points.append(sp)
+    for k in (100, 500):  # shrinking, with the deck turning: central differences of the position sent
+        before, now, after = points[k - 1], points[k], points[k + 1]
+        np.testing.assert_allclose(now.vel_ned, (after.pos_ned - before.pos_ned) / (2 * h), atol=1e-5)
+        np.testing.assert_allclose(now.acc_ned, (after.pos_ned - 2 * now.pos_ned + before.pos_ned) / (h * h),
+                                   atol=2e-3)
+    assert finish.contact(np.array([0.0, 0.0, -0.04]), np.array([3.0, 0.0, 0.1]))
+    assert not finish.contact(np.array([0.0, 0.0, -0.06]), np.array([3.0, 0.0, 0.1]))  # still above
+    assert not finish.contact(np.array([0.0, 0.0, -0.04]), np.array([3.0, 0.0, 0.3]))  # still coming down fast
+
+
+@pytest.mark.parametrize("turn_rads", [0.0, 0.2])
+def test_a_go_around_flown_as_told_reaches_its_retry_point_within_its_speed(turn_rads: float) -> None:
+    """From 0.3 m above the deck's centre: the retry point is back_m out on the approach's bearing and back_m
+    tan(theta_des) up; the UAV climbs first (its horizontal speed scaled down below 2 m), never goes faster than
+    speed_mps relative to the point, and is within 1 m of it in bounded time."""
+    config = lg.GoAroundConfig(theta_des=0.6, zeta_des=2.0, back_m=6.0, climb_m=5.0, speed_mps=3.0)
+    d0 = dict(north_m=3.0, east_m=-2.0, v_t=3.0, alpha_t=0.7, v_t_dot=0.0, alpha_t_dot=turn_rads, alpha_t_ddot=0.0)
+    deck = deck_at(d0, 0.0)
+    rot, deck_pos, _, _ = lg.deck_frame(deck)
+    point = lg.go_around_point(config, deck)
+    np.testing.assert_allclose(point[:2] - deck_pos[:2], 6.0 * rot @ lg.approach_bearing(2.0), atol=1e-12)
+    assert abs(-point[2] - 5.0) < 1e-12  # 6 tan(0.6) = 4.1 m, so climb_m
+    steep = lg.go_around_point(lg.GoAroundConfig(theta_des=1.5, back_m=6.0), deck)
+    assert abs(-steep[2] - 6.0 * math.tan(math.radians(80.0))) < 1e-9  # the elevation held to 80 deg
+    uav = deck_pos + np.array([0.0, 0.0, -0.3])
+    dt, t = 0.02, 0.0
+    first = lg.go_around_step(config, deck, uav)
+    assert not first[0] and first[1][2] == -1.5  # climbing at its most
+    rel_first = first[1][:2] - lg.deck_frame(deck)[2][:2]
+    assert np.linalg.norm(rel_first) <= 3.0 * 0.15 + 1e-9 + abs(turn_rads) * 6.0  # slowed while low
+    while True:
+        deck = deck_at(d0, t)
+        reached, vel = lg.go_around_step(config, deck, uav)
+        if reached:
+            break
+        point_vel = (lg.go_around_point(config, deck_at(d0, t + 1e-4)) -
+                     lg.go_around_point(config, deck_at(d0, t - 1e-4))) / 2e-4
+        assert np.linalg.norm(vel[:2] - point_vel[:2]) <= 3.0 + 1e-6
+        assert -1.5 <= vel[2] <= 1.0
+        uav = uav + vel * dt
+        t += dt
+        assert t < 30.0
+    assert np.linalg.norm(lg.go_around_point(config, deck) - uav) < 1.0
+
+
+def test_finish_and_go_around_refuse_bad_input_naming_the_field() -> None:
+    with pytest.raises(lg.ConfigError) as info:
+        lg.Finish(lg.FinishConfig(descent_mps=0.0))
+    assert info.value.field == "descent_mps"
+    check = lg.validate_go_around_config(lg.GoAroundConfig(back_m=math.nan))
+    assert (check.code, check.field) == (lg.Result.ErrorInvalidConfig, "back_m")
+    with pytest.raises(lg.ConfigError, match="theta_des"):
+        lg.go_around_step(lg.GoAroundConfig(theta_des=2.0), lg.TargetEstimate(), np.zeros(3))
+    with pytest.raises(ValueError, match="non-finite"):
+        lg.go_around_step(lg.GoAroundConfig(), lg.TargetEstimate(), np.array([0.0, math.inf, -3.0]))
+    finish = lg.Finish()
+    with pytest.raises(RuntimeError, match="before start"):
+        finish.step(lg.TargetEstimate(), 0.01)
+    with pytest.raises(ValueError, match="non-finite"):
+        finish.start(lg.TargetEstimate(alpha_t=math.nan), np.zeros(3))

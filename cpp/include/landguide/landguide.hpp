@@ -1,10 +1,11 @@
 // landguide — umbrella header: the law, the gain selection, the stateful guidance, the setpoint integration, the
-// vehicle's motion models, the point-mass engagement simulator, the target estimator and the
-// final approach.
+// vehicle's motion models, the point-mass engagement simulator, the target estimator, the
+// final approach, the finish and the go-around.
 #pragma once
 
 #include "landguide/engagement.hpp"
 #include "landguide/final_approach.hpp"
+#include "landguide/finish.hpp"
 #include "landguide/gain_selection.hpp"
 #include "landguide/guidance.hpp"
 #include "landguide/law.hpp"

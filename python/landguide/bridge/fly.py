@@ -295,6 +295,16 @@ class FlyOptions:
             core_field = {"shape": "approach_shape", "speed_mps": "approach_speed_mps"}.get(e.field, e.field)
             raise ValueError(f"final_{core_field}: {e}") from None
 
+    def finish_config(self) -> lg.FinishConfig:
+        """The core's FinishConfig from these options."""
+        return lg.FinishConfig(descent_mps=self.finish_descent_mps)
+
+    def go_around_config(self) -> lg.GoAroundConfig:
+        """The core's GoAroundConfig from these options."""
+        return lg.GoAroundConfig(theta_des=self.config.theta_des, zeta_des=self.config.zeta_des,
+                                 back_m=self.go_around_back_m, climb_m=self.go_around_climb_m,
+                                 speed_mps=self.go_around_speed_mps)
+
     def final_approach_config(self) -> lg.FinalApproachConfig:
         """The core's FinalApproachConfig from these options (validated: ConfigError names its field)."""
         config = lg.FinalApproachConfig(
@@ -388,6 +398,7 @@ class Bridge:
         self.summary: dict[str, Any] = {}
         self.at_1m: dict[str, float] = {}
         self.go_arounds = 0
+        self.go_around_config = options.go_around_config()
         self.go_around_start_s = 0.0
         self.reseeds = 0
         self.not_sent = 0
@@ -965,7 +976,9 @@ class Bridge:
         hold_since: float | None = None
         hold_pos = self.uav_pos.copy()
         refused_since: float | None = None
-        finish: dict[str, Any] = {}
+        finish = lg.Finish(o.finish_config())  # the finish after the box (new at each, started at its first cycle)
+        finish_since_s = land_sent_s = math.nan  # when the box was met; when LAND was last asked for
+        land_shown = False  # the HEARTBEAT has shown LAND
         final: lg.FinalApproach | None = None  # the final approach, once it has begun
         low_and_wide_r_xy_m = o.go_around_r_xy_m * max(1.0, 1.0 / math.tan(o.config.theta_des))
         xi_rad: float | None = None  # phase 1's LOS azimuth (FlyOptions.xi_follows_target)
@@ -994,22 +1007,22 @@ class Bridge:
                 # LAND is our own mode change: wait for the autopilot's touchdown and disarm, commanding nothing.
                 if not self.armed:
                     return self.end(True, "touchdown in LAND mode: disarmed", self.summary)
-                if self.mode == GUIDED and not finish.get("land_shown"):
+                if self.mode == GUIDED and not land_shown:
                     # The HEARTBEAT (1 Hz) has not shown LAND yet: the mode change is ours, still on its way.
-                    if t - finish["since"] > LAND_CONFIRM_S:
+                    if t - finish_since_s > LAND_CONFIRM_S:
                         self.in_control = True  # GUIDED still: ours to hand back
                         confirmed = self.hand_back("LAND not confirmed")
                         return self.end(False, f"LAND not shown on the HEARTBEAT within {LAND_CONFIRM_S:g} s: "
                                                f"{self.handed_back(confirmed)}")
-                    if t - finish["land_sent"] >= 1.0:
+                    if t - land_sent_s >= 1.0:
                         self.set_mode("LAND")
-                        finish["land_sent"] = t
+                        land_sent_s = t
                     continue
                 if self.mode == LAND:
-                    finish["land_shown"] = True
+                    land_shown = True
                 else:
                     return self.end(False, f"LAND left for {MODE_NAMES.get(self.mode, self.mode)} by another system")
-                if t - finish["since"] > 120.0:
+                if t - finish_since_s > 120.0:
                     return self.end(False, "LAND did not touch down within 120 s")
                 continue
             if self.mode != GUIDED:
@@ -1118,7 +1131,7 @@ class Bridge:
                 result = self.finish_step(t, dt, est, finish)
                 if result is not None:
                     return result
-                if t - finish["since"] > o.finish_timeout_s:
+                if t - finish_since_s > o.finish_timeout_s:
                     stage = self.go_around(elapsed, "no contact within the finish's time")
                 self.status(t, "finish", meas)
                 continue
@@ -1176,11 +1189,12 @@ class Bridge:
                 self.record.event(elapsed, "touchdown", "touchdown conditions met: finish "
                                                         f"({o.finish}, {self.summary['relative_speed_mps']:.2f} m/s)")
                 stage = "finish"
+                finish = lg.Finish(o.finish_config())  # a new one for each touchdown (a retry's too)
                 if o.finish == "land":
                     self.set_mode("LAND")
                     self.in_control = False
-                    finish["land_sent"] = t
-                finish["since"] = t
+                    land_sent_s = t
+                finish_since_s = t
                 continue
             if guidance.phase == 2 and final is None and meas.r_xy > o.phase2_max_r_xy_m:
                 stage = self.go_around(elapsed, f"the range grew to {meas.r_xy:.1f} m after the "
@@ -1325,50 +1339,27 @@ class Bridge:
         return "go_around"
 
     def go_around_step(self, est: TargetEstimate) -> bool:
-        """One cycle of a go-around's flight back out to its retry point (FlyOptions.go_around_back_m), which rides
+        """One cycle of a go-around's flight back out to its retry point (the core's go_around_step), which rides
         with the deck on the approach's line; True once the UAV is within 1 m of it."""
         assert self.uav_pos_c is not None
-        o, cfg = self.o, self.o.config
-        rot, deck, deck_vel, _ = lg.deck_frame(est)
-        rel_h = rot @ (o.go_around_back_m * lg.approach_bearing(cfg.zeta_des))
-        height = max(o.go_around_climb_m, o.go_around_back_m * math.tan(min(cfg.theta_des, math.radians(80.0))))
-        err = deck + np.array([*rel_h, -height]) - self.uav_pos_c
-        if np.linalg.norm(err) < 1.0:
-            return True
-        # Horizontal: toward the point at 0.5/s, within go_around_speed_mps, slowed while low over the deck (it
-        # climbs first); the point's own velocity (the deck's, and its turn carrying rel_h) fed forward.
-        above_m = float(-self.uav_pos_c[2])
-        v_h = 0.5 * err[:2]
-        v_max = o.go_around_speed_mps * min(max(above_m / 2.0, 0.1), 1.0)
-        if np.linalg.norm(v_h) > v_max:
-            v_h *= v_max / float(np.linalg.norm(v_h))
-        v_h = v_h + deck_vel[:2] + est.alpha_t_dot * np.array([-rel_h[1], rel_h[0]])  # the point turning with the deck
-        v_d = min(max(0.5 * err[2], -1.5), 1.0)  # climbing at up to 1.5 m/s, down at up to 1
-        self.send(None, np.array([*v_h, v_d]), np.zeros(3))
-        return False
+        reached, vel = lg.go_around_step(self.go_around_config, est, self.uav_pos_c)
+        if not reached:
+            self.send(None, vel, np.zeros(3))
+        return reached
 
-    def finish_step(self, t: float, dt: float, est: TargetEstimate, finish: dict[str, Any]) -> FlightResult | None:
-        """Match the deck and go down to its centre: the offset from the centre (in the deck's frame) shrinks with the
-        height, so the UAV keeps on along its approach line to the centre; disarm on contact."""
-        assert self.uav_pos is not None
-        rot, deck, deck_vel, deck_acc = lg.deck_frame(est)
-        w, wd = est.alpha_t_dot, est.alpha_t_ddot
-        rate = self.o.finish_descent_mps
-        if "offset" not in finish:
-            finish["offset"] = rot.T @ (self.uav_pos[:2] - deck[:2])
-            finish["down0"] = finish["down"] = min(float(self.uav_pos[2]), -0.05)
-        finish["down"] = min(finish["down"] + rate * dt, 0.5)
-        shrinking = finish["down"] < 0.0
-        off = finish["offset"] * (finish["down"] / finish["down0"] if shrinking else 0.0)
-        off_dot = finish["offset"] * (rate / finish["down0"]) if shrinking else np.zeros(2)
-
-        p_h, v_h, a_h = lg.turning_frame_to_ned(est.alpha_t, w, wd, off, off_dot, np.zeros(2))
-        pos, vel, acc = deck + [*p_h, finish["down"]], deck_vel + [*v_h, rate], deck_acc + [*a_h, 0.0]
+    def finish_step(self, t: float, dt: float, est: TargetEstimate, finish: lg.Finish) -> FlightResult | None:
+        """Match the deck and go down to its centre (the core's Finish, started at the first cycle): the offset from
+        the centre (in the deck's frame) shrinks with the height, so the UAV keeps on along its approach line to the
+        centre; disarm on contact."""
+        assert self.uav_pos is not None and self.uav_pos_c is not None
+        if not finish.started:
+            finish.start(est, self.uav_pos)
+        sp = finish.step(est, dt)
         if self.o.send_position:
-            self.send(pos, vel, acc)
+            self.send(sp.pos_ned, sp.vel_ned, sp.acc_ned)
         else:  # never a switch of ArduCopter's GUIDED sub-mode (see final_track_kp)
-            self.send(None, vel + self.o.final_track_kp * (pos - self.uav_pos_c), acc)
-        if -self.uav_pos[2] < 0.05 and abs(self.uav_vel[2]) < 0.2:
+            self.send(None, sp.vel_ned + self.o.final_track_kp * (sp.pos_ned - self.uav_pos_c), sp.acc_ned)
+        if finish.contact(self.uav_pos, self.uav_vel):
             # Contact: the autopilot's own landing detector would take seconds while the deck moves; disarm now.
             self.command(ML.MAV_CMD_COMPONENT_ARM_DISARM, 0, FORCE_DISARM)
             self.in_control = False
