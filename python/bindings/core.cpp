@@ -986,6 +986,50 @@ PYBIND11_MODULE(_core, m) {
       .def_property_readonly("e0", &FinalApproach::e0, "the UAV's offset from the line at the start, m")
       .def_property_readonly("integral_deck", &FinalApproach::integral_deck, "the integral loop's state, m")
       .def_property_readonly("hold", &FinalApproach::hold, "the hold gate");
+  // ---- phase 1's xi (xi_predictor.hpp) ----
+  py::class_<XiPredictorConfig>(m, "XiPredictorConfig", "Phase 1's xi predictor: the touchdown's bearing at phase 2.")
+      .def(py::init([](double zeta_des, double r_switch_m, double window_s, double min_closing_mps, double tau_s) {
+             return XiPredictorConfig{zeta_des, r_switch_m, window_s, min_closing_mps, tau_s};
+           }),
+           py::kw_only(), py::arg("zeta_des") = 0.0, py::arg("r_switch_m") = XiPredictorConfig{}.r_switch_m,
+           py::arg("window_s") = XiPredictorConfig{}.window_s,
+           py::arg("min_closing_mps") = XiPredictorConfig{}.min_closing_mps,
+           py::arg("tau_s") = XiPredictorConfig{}.tau_s)
+      .def_readwrite("zeta_des", &XiPredictorConfig::zeta_des, "desired psi - alpha_t, rad")
+      .def_readwrite("r_switch_m", &XiPredictorConfig::r_switch_m, "the guidance's phase switch range, m")
+      .def_readwrite("window_s", &XiPredictorConfig::window_s, "the headings the line is fitted to, s")
+      .def_readwrite("min_closing_mps", &XiPredictorConfig::min_closing_mps, "least closing speed for t_go, m/s")
+      .def_readwrite("tau_s", &XiPredictorConfig::tau_s, "xi's smoothing time constant, s")
+      .def("__repr__", [](const XiPredictorConfig& c) {
+        return "XiPredictorConfig(zeta_des=" + fmt(c.zeta_des) + ", r_switch_m=" + fmt(c.r_switch_m) +
+               ", window_s=" + fmt(c.window_s) + ", min_closing_mps=" + fmt(c.min_closing_mps) + ", tau_s=" +
+               fmt(c.tau_s) + ")";
+      });
+  m.def("validate_xi_predictor_config", &validate_xi_predictor_config, py::arg("config"),
+        "Validates an XiPredictorConfig; names the first bad field.");
+  py::class_<XiPredictor>(m, "XiPredictor", "Phase 1's xi, cycle by cycle (use with Guidance.set_xi).")
+      .def(py::init([](const XiPredictorConfig& c) {
+             const ConfigCheck check = validate_xi_predictor_config(c);
+             if (check.code != Result::Ok) raise_config_error(check);
+             return XiPredictor(c);
+           }),
+           py::arg("config") = XiPredictorConfig{}, "Raises ConfigError (with .code and .field) on a bad config.")
+      .def(
+          "update",
+          [](XiPredictor& x, double t_s, double alpha_t_rad, double r_xy_m, double r_xy_dot_mps, double dt_s) {
+            double xi = 0.0;
+            if (x.update(t_s, alpha_t_rad, r_xy_m, r_xy_dot_mps, dt_s, xi) != Result::Ok) {
+              throw py::value_error("update: non-finite input");
+            }
+            return xi;
+          },
+          py::arg("t_s"), py::arg("alpha_t_rad"), py::arg("r_xy_m"), py::arg("r_xy_dot_mps"), py::arg("dt_s"),
+          "One cycle: the deck's heading, the engagement's r_xy and r_xy_dot; xi, rad.")
+      .def("reset", &XiPredictor::reset, "Forget the headings and xi.")
+      .def_property_readonly("samples", &XiPredictor::samples, "headings held")
+      .def_property_readonly("xi_rad", &XiPredictor::xi_rad, "the last xi, rad")
+      .def_property_readonly("has_xi", &XiPredictor::has_xi, "an xi has been computed");
+
   // ---- the finish and the go-around (finish.hpp) ----
   py::class_<FinishConfig>(m, "FinishConfig", "The finish's descent and its contact test.")
       .def(py::init([](double descent_mps, double contact_height_m, double contact_vertical_mps) {

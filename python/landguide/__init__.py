@@ -49,6 +49,8 @@ from landguide._core import (
     TargetState,
     Tuning,
     VelocitySetpoint,
+    XiPredictor,
+    XiPredictorConfig,
     __version__,
     acceleration_ned,
     advance_target,
@@ -84,6 +86,7 @@ from landguide._core import (
     validate_motion,
     validate_sim_config,
     validate_target_estimator_config,
+    validate_xi_predictor_config,
     velocity_ned,
     wrap_angle,
 )
@@ -134,6 +137,8 @@ __all__ = [
     "TargetState",
     "Tuning",
     "VelocitySetpoint",
+    "XiPredictor",
+    "XiPredictorConfig",
     "__version__",
     "acceleration_ned",
     "advance_target",
@@ -169,6 +174,7 @@ __all__ = [
     "validate_motion",
     "validate_sim_config",
     "validate_target_estimator_config",
+    "validate_xi_predictor_config",
     "velocity_ned",
     "wrap_angle",
 ]

@@ -6,7 +6,7 @@ import collections.abc
 import numpy
 import numpy.typing
 import typing
-__all__: list[str] = ['Command', 'CommandFlag', 'ConfigCheck', 'DeckSetpoint', 'EngagementState', 'FinalApproach', 'FinalApproachConfig', 'FinalHold', 'Finish', 'FinishConfig', 'FixVerdict', 'GainFactors', 'Gains', 'GoAroundConfig', 'Guidance', 'GuidanceConfig', 'HoldEvent', 'Kinematics', 'LawOutput', 'LawParams', 'Limits', 'LineSetpoint', 'MotionKind', 'MotionSegment', 'MultiStageRule', 'Result', 'STATE_FIELDS', 'Scheme', 'SimConfig', 'Simulator', 'SingularityGuards', 'StopReason', 'Summary', 'Surface', 'TargetEstimate', 'TargetEstimator', 'TargetEstimatorConfig', 'TargetMotion', 'TargetRates', 'TargetState', 'Tuning', 'VelocitySetpoint', 'acceleration_ned', 'advance_target', 'approach_bearing', 'check_state', 'deck_frame', 'engagement_from_ned', 'evaluate_law', 'evaluate_law_batch', 'go_around_point', 'go_around_step', 'integrate_rates', 'k1_sufficient', 'k_equal_time', 'kinematics', 'matrices', 'odd_power', 'polar_from_velocity_ned', 'range_time_lower_bound', 'reaching_gain', 'reaching_time', 'result_message', 'select_gains', 'sliding_variables', 'target_initial', 'target_rates', 'turning_frame_to_ned', 'validate_config', 'validate_final_approach_config', 'validate_finish_config', 'validate_go_around_config', 'validate_law_params', 'validate_motion', 'validate_sim_config', 'validate_target_estimator_config', 'velocity_ned', 'wrap_angle']
+__all__: list[str] = ['Command', 'CommandFlag', 'ConfigCheck', 'DeckSetpoint', 'EngagementState', 'FinalApproach', 'FinalApproachConfig', 'FinalHold', 'Finish', 'FinishConfig', 'FixVerdict', 'GainFactors', 'Gains', 'GoAroundConfig', 'Guidance', 'GuidanceConfig', 'HoldEvent', 'Kinematics', 'LawOutput', 'LawParams', 'Limits', 'LineSetpoint', 'MotionKind', 'MotionSegment', 'MultiStageRule', 'Result', 'STATE_FIELDS', 'Scheme', 'SimConfig', 'Simulator', 'SingularityGuards', 'StopReason', 'Summary', 'Surface', 'TargetEstimate', 'TargetEstimator', 'TargetEstimatorConfig', 'TargetMotion', 'TargetRates', 'TargetState', 'Tuning', 'VelocitySetpoint', 'XiPredictor', 'XiPredictorConfig', 'acceleration_ned', 'advance_target', 'approach_bearing', 'check_state', 'deck_frame', 'engagement_from_ned', 'evaluate_law', 'evaluate_law_batch', 'go_around_point', 'go_around_step', 'integrate_rates', 'k1_sufficient', 'k_equal_time', 'kinematics', 'matrices', 'odd_power', 'polar_from_velocity_ned', 'range_time_lower_bound', 'reaching_gain', 'reaching_time', 'result_message', 'select_gains', 'sliding_variables', 'target_initial', 'target_rates', 'turning_frame_to_ned', 'validate_config', 'validate_final_approach_config', 'validate_finish_config', 'validate_go_around_config', 'validate_law_params', 'validate_motion', 'validate_sim_config', 'validate_target_estimator_config', 'validate_xi_predictor_config', 'velocity_ned', 'wrap_angle']
 class Result:
     """
     Result codes: 0 is success, negative values are errors.
@@ -2034,6 +2034,85 @@ class FinalApproach:
         """
         the closing speed it began at, m/s
         """
+class XiPredictorConfig:
+    """
+    Phase 1's xi predictor: the touchdown's bearing at phase 2.
+    """
+    def __init__(self, *, zeta_des: typing.SupportsFloat | typing.SupportsIndex = 0.0, r_switch_m: typing.SupportsFloat | typing.SupportsIndex = 7.5, window_s: typing.SupportsFloat | typing.SupportsIndex = 8.0, min_closing_mps: typing.SupportsFloat | typing.SupportsIndex = 1.0, tau_s: typing.SupportsFloat | typing.SupportsIndex = 1.0) -> None:
+        ...
+    def __repr__(self) -> str:
+        ...
+    @property
+    def min_closing_mps(self) -> float:
+        """
+        least closing speed for t_go, m/s
+        """
+    @min_closing_mps.setter
+    def min_closing_mps(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def r_switch_m(self) -> float:
+        """
+        the guidance's phase switch range, m
+        """
+    @r_switch_m.setter
+    def r_switch_m(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def tau_s(self) -> float:
+        """
+        xi's smoothing time constant, s
+        """
+    @tau_s.setter
+    def tau_s(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def window_s(self) -> float:
+        """
+        the headings the line is fitted to, s
+        """
+    @window_s.setter
+    def window_s(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def zeta_des(self) -> float:
+        """
+        desired psi - alpha_t, rad
+        """
+    @zeta_des.setter
+    def zeta_des(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+class XiPredictor:
+    """
+    Phase 1's xi, cycle by cycle (use with Guidance.set_xi).
+    """
+    def __init__(self, config: XiPredictorConfig = ...) -> None:
+        """
+        Raises ConfigError (with .code and .field) on a bad config.
+        """
+    def reset(self) -> None:
+        """
+        Forget the headings and xi.
+        """
+    def update(self, t_s: typing.SupportsFloat | typing.SupportsIndex, alpha_t_rad: typing.SupportsFloat | typing.SupportsIndex, r_xy_m: typing.SupportsFloat | typing.SupportsIndex, r_xy_dot_mps: typing.SupportsFloat | typing.SupportsIndex, dt_s: typing.SupportsFloat | typing.SupportsIndex) -> float:
+        """
+        One cycle: the deck's heading, the engagement's r_xy and r_xy_dot; xi, rad.
+        """
+    @property
+    def has_xi(self) -> bool:
+        """
+        an xi has been computed
+        """
+    @property
+    def samples(self) -> int:
+        """
+        headings held
+        """
+    @property
+    def xi_rad(self) -> float:
+        """
+        the last xi, rad
+        """
 class FinishConfig:
     """
     The finish's descent and its contact test.
@@ -2593,6 +2672,10 @@ def validate_sim_config(config: SimConfig) -> ConfigCheck:
 def validate_target_estimator_config(config: TargetEstimatorConfig) -> ConfigCheck:
     """
     Validates a TargetEstimatorConfig; names the first bad field.
+    """
+def validate_xi_predictor_config(config: XiPredictorConfig) -> ConfigCheck:
+    """
+    Validates an XiPredictorConfig; names the first bad field.
     """
 def velocity_ned(setpoint: VelocitySetpoint) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
     """

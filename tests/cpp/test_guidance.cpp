@@ -348,3 +348,24 @@ TEST(SetXi, PhaseOneUsesTheNewXiAndRefusesNonFinite) {
   EXPECT_EQ(g.set_xi(std::numeric_limits<double>::infinity()), Result::ErrorNonFiniteInput);
   EXPECT_EQ(g.config().xi, 0.7);
 }
+
+TEST(XiPredictor, OnACircleIsTheHeadingAtThePredictedSwitch) {
+  lg::XiPredictorConfig c;
+  c.zeta_des = 1.2;
+  c.tau_s = 1e-6;  // unsmoothed
+  lg::XiPredictor xi(c);
+  ASSERT_TRUE(xi.ok());
+  const double dt = 1.0 / 60.0, turn = 0.12, closing = 2.5;
+  double got = 0.0;
+  for (int k = 1; k < 600; ++k) {
+    const double t = k * dt, r_xy = 60.0 - closing * t;
+    ASSERT_EQ(xi.update(t, lg::wrap_angle(0.3 + turn * t), r_xy, -closing, dt, got), lg::Result::Ok);
+    if (t >= 1.2) {
+      const double t_go = (r_xy - c.r_switch_m) / closing;
+      EXPECT_NEAR(lg::wrap_angle(got - (0.3 + turn * (t + t_go) + c.zeta_des)), 0.0, 1e-9) << t;
+    }
+  }
+  EXPECT_EQ(xi.update(10.0, std::nan(""), 40.0, -2.0, dt, got), lg::Result::ErrorNonFiniteInput);
+  c.window_s = 0.0;
+  EXPECT_STREQ(lg::validate_xi_predictor_config(c).field, "window_s");
+}

@@ -296,7 +296,7 @@ TEST(NoAlloc, TargetEstimatorAllocatesNothing) {
   EXPECT_GT(estimator.gated(), 10);
 }
 
-TEST(NoAlloc, FinalApproachFinishAndGoAroundAllocateNothing) {
+TEST(NoAlloc, FinalApproachFinishGoAroundAndXiAllocateNothing) {
   lg::FinalApproachConfig c;
   c.hold_m = 0.6;  // the hold gate too
   lg::FinalApproach final_approach(c);
@@ -320,6 +320,9 @@ TEST(NoAlloc, FinalApproachFinishAndGoAroundAllocateNothing) {
   bool reached = false;
   Eigen::Vector3d vel;
   ASSERT_EQ(lg::go_around_step(lg::GoAroundConfig{}, deck, uav, reached, vel), lg::Result::Ok);
+  lg::XiPredictor xi;
+  double xi_rad = 0.0;
+  for (int k = 0; k < 3000; ++k) ASSERT_EQ(xi.update(k / 60.0, 0.01 * k, 40.0, -2.0, 1 / 60.0, xi_rad), lg::Result::Ok);
   g_sink = &sp;
   Eigen::internal::set_is_malloc_allowed(true);
   EXPECT_EQ(g_news.load(), news);

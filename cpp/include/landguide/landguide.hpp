@@ -1,5 +1,5 @@
 // landguide — umbrella header: the law, the gain selection, the stateful guidance, the setpoint integration, the
-// vehicle's motion models, the point-mass engagement simulator, the target estimator, the
+// vehicle's motion models, the point-mass engagement simulator, the target estimator, phase 1's xi predictor, the
 // final approach, the finish and the go-around.
 #pragma once
 
@@ -15,3 +15,4 @@
 #include "landguide/simulator.hpp"
 #include "landguide/target_estimator.hpp"
 #include "landguide/version.hpp"
+#include "landguide/xi_predictor.hpp"

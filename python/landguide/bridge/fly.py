@@ -8,7 +8,8 @@ How the law meets the autopilot (the README's "Flying it" section says why):
   setpoint from engagement to disarm: a GUIDED sub-mode switch re-initialises ArduCopter's position controller, and
   the UAV swung off the final approach's line at it on SITL (send_position=True sends the law's integrated path as
   position + velocity + acceleration throughout instead).
-- Phase 1's xi is the bearing the touchdown will need when phase 2 begins (phase1_xi), so phase 2 swings little.
+- Phase 1's xi is the bearing the touchdown will need when phase 2 begins (the core's XiPredictor), so phase 2
+  swings little.
 - The reference is seeded from the measured position and velocity (at least engage_speed_mps along the line of
   sight) at engagement, and re-seeded when the measured position is more than reseed_m from it (a gust, a limit the
   autopilot enforced), after a hold, and after a link loss.
@@ -91,8 +92,8 @@ class FlyOptions:
     engage_speed_mps: float = 1.0
     reseed_m: float = 2.0
     law_position: str = "measured"        # the law's UAV position: "measured" or "reference" (its own path)
-    # phase 1's LOS azimuth xi set each cycle to the bearing the touchdown will need when phase 2 begins (Bridge.
-    # phase1_xi: the deck's predicted heading plus zeta_des), so phase 2 has a small swing left; off: the config's
+    # phase 1's LOS azimuth xi set each cycle to the bearing the touchdown will need when phase 2 begins (the core's
+    # XiPredictor: the deck's predicted heading plus zeta_des), so phase 2 has a small swing left; off: the config's
     # fixed xi (the paper's 0), which on SITL left phase 2 a swing of up to 140 deg inside 7.5 m
     xi_follows_target: bool = True
     # the law's accelerations kept within what ArduCopter's GUIDED mode gives its own corrections (its WP_ACC,
@@ -295,6 +296,12 @@ class FlyOptions:
             core_field = {"shape": "approach_shape", "speed_mps": "approach_speed_mps"}.get(e.field, e.field)
             raise ValueError(f"final_{core_field}: {e}") from None
 
+    def xi_predictor_config(self) -> lg.XiPredictorConfig:
+        """The core's XiPredictorConfig from these options (phase 1's xi when xi_follows_target)."""
+        return lg.XiPredictorConfig(zeta_des=self.config.zeta_des, r_switch_m=self.config.r_switch_m,
+                                    window_s=self.xi_window_s, min_closing_mps=self.xi_min_closing_mps,
+                                    tau_s=self.xi_tau_s)
+
     def finish_config(self) -> lg.FinishConfig:
         """The core's FinishConfig from these options."""
         return lg.FinishConfig(descent_mps=self.finish_descent_mps)
@@ -375,7 +382,7 @@ class Bridge:
         self.box_deck_pos = np.zeros(3)       # the deck's estimate then
         self.at_1m_time_s: float | None = None  # when r_xy fell below 1 m (the approach angles' last look)
         self.at_1m_uav_pos = np.zeros(3)
-        self.heading_history: list[tuple[float, float]] = []  # (t, unwrapped alpha_t) for phase 1's xi
+        self.xi = lg.XiPredictor(options.xi_predictor_config())  # phase 1's xi (FlyOptions.xi_follows_target)
         self.heartbeat_time = -math.inf
         self.frame: LocalFrame | None = None
         self.mode = -1
@@ -981,7 +988,6 @@ class Bridge:
         land_shown = False  # the HEARTBEAT has shown LAND
         final: lg.FinalApproach | None = None  # the final approach, once it has begun
         low_and_wide_r_xy_m = o.go_around_r_xy_m * max(1.0, 1.0 / math.tan(o.config.theta_des))
-        xi_rad: float | None = None  # phase 1's LOS azimuth (FlyOptions.xi_follows_target)
         echo_missing_noted = False
         self.record.event(0.0, "engage", f"guidance engaged on {self.target.name}")
         while True:
@@ -1207,8 +1213,7 @@ class Bridge:
 
             law_pos = ref.pos_ned if o.law_position == "reference" else self.uav_pos_c
             if o.xi_follows_target and guidance.phase == 1:
-                xi_rad = self.phase1_xi(meas, est, xi_rad, dt)
-                guidance.set_xi(xi_rad)
+                guidance.set_xi(self.xi.update(t, est.alpha_t, meas.r_xy, lg.kinematics(meas).r_xy_dot, dt))
             state = lg.engagement_from_ned(law_pos, ref.setpoint, target_ned, est.v_t, est.alpha_t, rates)
             cmd = guidance.step(state)
             sent = False
@@ -1295,33 +1300,6 @@ class Bridge:
                                             "again"}.get(line.hold)
         if text is not None:
             self.record.event(elapsed, "final_hold", text)
-
-    def phase1_xi(self, meas: lg.EngagementState, est: TargetEstimate, xi_prev: float | None, dt: float) -> float:
-        """Phase 1's LOS azimuth: the bearing the touchdown needs, alpha_t + zeta_des, at the time phase 2 is predicted
-        to begin (t_go = (r_xy - r_switch) / closing speed), so phase 2 is left a small swing on a turning vehicle too.
-        The heading is predicted by a straight line fitted to the last xi_window_s of estimated headings: on a circle
-        that is exact and hardly moves (t_go shrinks as the heading turns), which phase 1's S3 = psi - xi, blind to
-        xi's rate, needs (a xi that followed alpha_t itself left the UAV 165 deg behind on the 23 m circle); on a
-        weaving vehicle it is the mean heading, not the swing of the moment. Smoothed over xi_tau_s."""
-        o = self.o
-        history = self.heading_history
-        if not history or est.t_s - history[-1][0] >= 0.2:
-            unwrapped = est.alpha_t if not history else history[-1][1] + lg.wrap_angle(est.alpha_t - history[-1][1])
-            history.append((est.t_s, unwrapped))
-            while history[0][0] < est.t_s - o.xi_window_s:
-                history.pop(0)
-        kin = lg.kinematics(meas)
-        t_go = min(max(0.0, meas.r_xy - o.config.r_switch_m) / max(-kin.r_xy_dot, o.xi_min_closing_mps), 60.0)
-        if len(history) >= 5 and history[-1][0] - history[0][0] >= 1.0:
-            times, headings = np.array(history).T
-            slope, offset = np.polyfit(times - times[-1], headings, 1)
-            heading = offset + slope * (est.t_s - times[-1] + t_go)
-        else:
-            heading = est.alpha_t
-        target = heading + o.config.zeta_des
-        if xi_prev is None:
-            return lg.wrap_angle(target)
-        return lg.wrap_angle(xi_prev + lg.wrap_angle(target - xi_prev) * min(1.0, dt / o.xi_tau_s))
 
     def reengage(self, elapsed: float, kind: str, why: str) -> tuple[lg.Guidance, _Reference, None]:
         """A fresh guidance, reference and final approach from the state the vehicle is in now (after an outage or a
