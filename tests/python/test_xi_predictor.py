@@ -78,3 +78,10 @@ def test_bad_input_is_refused_naming_the_field() -> None:
         xi.update(0.02, math.nan, 40.0, -3.0, 0.02)
     assert xi.xi_rad == pytest.approx(0.1) and xi.samples == 1  # nothing changed
     assert np.isfinite(xi.update(0.04, 0.1, 40.0, -3.0, 0.02))
+
+
+def test_the_bridge_names_its_own_option() -> None:
+    from landguide.bridge.fly import FlyOptions
+    with pytest.raises(ValueError, match="xi_window_s"):
+        FlyOptions(xi_window_s=120.0).check()
+    FlyOptions(xi_window_s=100.0).check()

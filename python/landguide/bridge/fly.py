@@ -246,6 +246,8 @@ class FlyOptions:
             value = getattr(self, name)
             if not (isinstance(value, (int, float)) and math.isfinite(value) and value > 0):
                 raise ValueError(f"{name} must be a finite number > 0, got {value!r}")
+        if not self.xi_window_s <= 100.0:  # the core's XiPredictor holds 100 s of headings
+            raise ValueError(f"xi_window_s must be within (0, 100] s, got {self.xi_window_s!r}")
         if not (math.isfinite(self.target_latency_s) and 0 <= self.target_latency_s < 5):
             raise ValueError(f"target_latency_s must be within 0..5 s, got {self.target_latency_s}")
         if not (math.isfinite(self.target_turn_noise) and 0 < self.target_turn_noise <= 100):
