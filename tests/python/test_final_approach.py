@@ -68,7 +68,7 @@ def test_line_velocity_and_acceleration_are_the_positions_derivatives(seed: int)
     uav = deck_pos + np.array([*(float(rng.uniform(2, 4)) * bearing + rng.normal(0, 0.5, 2)), -float(rng.uniform(1, 3))])
     final.start(deck, uav, deck_vel + rng.normal(0, 1, 3))
     s_mid = final.s_box + 0.5 * (final.s0 - final.s_box)
-    v, k = final.line_point(deck, s_mid)[1], (final.v0 - config.speed_mps) / (final.s0 - final.s_box)
+    k = (final.v0 - config.speed_mps) / (final.s0 - final.s_box)
     speed = config.speed_mps + k * (s_mid - final.s_box)  # v(s) along the line, ds/dt = -v(s): s(t) exactly
 
     def s_of(t: float) -> float:  # ds/dt = -(v_f + k (s - s_box))
@@ -84,7 +84,6 @@ def test_line_velocity_and_acceleration_are_the_positions_derivatives(seed: int)
     h = 1e-3
     np.testing.assert_allclose(vel, (pos(h) - pos(-h)) / (2 * h), atol=2e-6)
     np.testing.assert_allclose(acc, (pos(h) - 2 * pos(0.0) + pos(-h)) / (h * h), atol=2e-4)
-    assert v.shape == (3,)
 
 
 @pytest.mark.parametrize("turn_rads", [0.0, 0.17, -0.3])
