@@ -11,11 +11,6 @@ namespace {
 
 Eigen::Vector2d perp(const Eigen::Vector2d& a) noexcept { return {-a.y(), a.x()}; }  // J a
 
-bool finite(const TargetEstimate& d) noexcept {
-  return std::isfinite(d.north_m) && std::isfinite(d.east_m) && std::isfinite(d.v_t) && std::isfinite(d.alpha_t) &&
-         std::isfinite(d.v_t_dot) && std::isfinite(d.alpha_t_dot) && std::isfinite(d.alpha_t_ddot);
-}
-
 }  // namespace
 
 ConfigCheck validate_final_approach_config(const FinalApproachConfig& c) noexcept {
@@ -101,7 +96,7 @@ Result FinalApproach::start(const TargetEstimate& deck, const Eigen::Vector3d& u
                             const Eigen::Vector3d& uav_vel) noexcept {
   started_ = false;
   if (!ok()) return Result::ErrorInvalidConfig;
-  if (!finite(deck) || !uav_pos.allFinite() || !uav_vel.allFinite()) return Result::ErrorNonFiniteInput;
+  if (!all_finite(deck) || !uav_pos.allFinite() || !uav_vel.allFinite()) return Result::ErrorNonFiniteInput;
   const FinalApproachConfig& c = config_;
   const DeckFrame f = deck_frame(deck);
   const double w = deck.alpha_t_dot;
@@ -181,7 +176,7 @@ Result FinalApproach::step(const TargetEstimate& deck, const Eigen::Vector3d& ua
   out = LineSetpoint{};
   if (!ok()) return Result::ErrorInvalidConfig;
   if (!started_) return Result::ErrorNoMeasurement;
-  if (!finite(deck) || !uav_pos.allFinite() || !uav_vel.allFinite() || !std::isfinite(dt) || dt < 0.0) {
+  if (!all_finite(deck) || !uav_pos.allFinite() || !uav_vel.allFinite() || !std::isfinite(dt) || dt < 0.0) {
     return Result::ErrorNonFiniteInput;
   }
   const FinalApproachConfig& c = config_;

@@ -9,12 +9,14 @@ namespace landguide {
 
 namespace {
 
-bool finite(const TargetEstimate& d) noexcept {
-  return std::isfinite(d.north_m) && std::isfinite(d.east_m) && std::isfinite(d.v_t) && std::isfinite(d.alpha_t) &&
-         std::isfinite(d.v_t_dot) && std::isfinite(d.alpha_t_dot) && std::isfinite(d.alpha_t_ddot);
-}
-
 constexpr double kMaxGoAroundTheta = 80.0 * kPi / 180.0;  // the retry point's elevation at most
+
+// The retry point's offset from the deck: horizontal (NED) in rel_h, and the point itself (NED).
+Eigen::Vector3d retry_point(const GoAroundConfig& c, const DeckFrame& f, Eigen::Vector2d& rel_h) noexcept {
+  rel_h = f.rot * (c.back_m * approach_bearing(c.zeta_des));
+  const double height = std::max(c.climb_m, c.back_m * std::tan(std::min(c.theta_des, kMaxGoAroundTheta)));
+  return f.pos_ned + Eigen::Vector3d(rel_h.x(), rel_h.y(), -height);
+}
 
 }  // namespace
 
@@ -32,7 +34,7 @@ Finish::Finish(const FinishConfig& config) noexcept : config_(config), check_(va
 Result Finish::start(const TargetEstimate& deck, const Eigen::Vector3d& uav_pos) noexcept {
   started_ = false;
   if (!ok()) return Result::ErrorInvalidConfig;
-  if (!finite(deck) || !uav_pos.allFinite()) return Result::ErrorNonFiniteInput;
+  if (!all_finite(deck) || !uav_pos.allFinite()) return Result::ErrorNonFiniteInput;
   const DeckFrame f = deck_frame(deck);
   offset_ = f.rot.transpose() * (uav_pos.head<2>() - f.pos_ned.head<2>());
   down0_ = down_ = std::min(uav_pos.z(), -0.05);
@@ -44,7 +46,7 @@ Result Finish::step(const TargetEstimate& deck, double dt, DeckSetpoint& out) no
   out = DeckSetpoint{};
   if (!ok()) return Result::ErrorInvalidConfig;
   if (!started_) return Result::ErrorNoMeasurement;
-  if (!finite(deck) || !std::isfinite(dt) || dt < 0.0) return Result::ErrorNonFiniteInput;
+  if (!all_finite(deck) || !std::isfinite(dt) || dt < 0.0) return Result::ErrorNonFiniteInput;
   const double rate = config_.descent_mps;
   const DeckFrame f = deck_frame(deck);
   down_ = std::min(down_ + rate * dt, 0.5);  // on through the deck's surface, so the UAV presses onto it
@@ -76,10 +78,8 @@ ConfigCheck validate_go_around_config(const GoAroundConfig& c) noexcept {
 }
 
 Eigen::Vector3d go_around_point(const GoAroundConfig& c, const TargetEstimate& deck) noexcept {
-  const DeckFrame f = deck_frame(deck);
-  const Eigen::Vector2d rel_h = f.rot * (c.back_m * approach_bearing(c.zeta_des));
-  const double height = std::max(c.climb_m, c.back_m * std::tan(std::min(c.theta_des, kMaxGoAroundTheta)));
-  return f.pos_ned + Eigen::Vector3d(rel_h.x(), rel_h.y(), -height);
+  Eigen::Vector2d rel_h;
+  return retry_point(c, deck_frame(deck), rel_h);
 }
 
 Result go_around_step(const GoAroundConfig& c, const TargetEstimate& deck, const Eigen::Vector3d& uav_pos,
@@ -87,10 +87,10 @@ Result go_around_step(const GoAroundConfig& c, const TargetEstimate& deck, const
   reached = false;
   vel_ned.setZero();
   if (validate_go_around_config(c).code != Result::Ok) return Result::ErrorInvalidConfig;
-  if (!finite(deck) || !uav_pos.allFinite()) return Result::ErrorNonFiniteInput;
+  if (!all_finite(deck) || !uav_pos.allFinite()) return Result::ErrorNonFiniteInput;
   const DeckFrame f = deck_frame(deck);
-  const Eigen::Vector2d rel_h = f.rot * (c.back_m * approach_bearing(c.zeta_des));
-  const Eigen::Vector3d err = go_around_point(c, deck) - uav_pos;
+  Eigen::Vector2d rel_h;
+  const Eigen::Vector3d err = retry_point(c, f, rel_h) - uav_pos;
   if (err.norm() < 1.0) {
     reached = true;
     return Result::Ok;

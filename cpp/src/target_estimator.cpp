@@ -109,6 +109,23 @@ void measure(const TargetFix& fix, const State& x, const double (&sigma)[3], con
   }
 }
 
+// Whether a fix fails the innovation gate, block by block, against the predicted covariance p.
+bool fails_gate(const Measurement& m, const Cov& p) noexcept {
+  for (int b = 0; b < m.block_count; ++b) {
+    const Block& blk = m.blocks[b];
+    const auto r = m.residual.segment(blk.first, blk.rows);
+    if (!(r.cwiseAbs().maxCoeff() > blk.gate_floor)) continue;
+    const auto h = m.h.middleRows(blk.first, blk.rows);
+    RowsS s = h * p * h.transpose();
+    s.diagonal().array() += blk.sigma * blk.sigma;
+    // A residual of 1e308 overflows: an inf or NaN statistic is gated too.
+    const double nis = r.dot(s.partialPivLu().solve(r));
+    const double quantile = blk.rows == 2 ? kGateChi2Two : kGateChi2One;
+    if (!(nis <= quantile)) return true;
+  }
+  return false;
+}
+
 bool fix_finite(const TargetFix& f) noexcept {
   bool finite = std::isfinite(f.received_s) && std::isfinite(f.north_m) && std::isfinite(f.east_m);
   if (f.has_velocity) finite = finite && std::isfinite(f.vel_north_mps) && std::isfinite(f.vel_east_mps);
@@ -117,6 +134,11 @@ bool fix_finite(const TargetFix& f) noexcept {
 }
 
 }  // namespace
+
+bool all_finite(const TargetEstimate& d) noexcept {
+  return std::isfinite(d.north_m) && std::isfinite(d.east_m) && std::isfinite(d.v_t) && std::isfinite(d.alpha_t) &&
+         std::isfinite(d.v_t_dot) && std::isfinite(d.alpha_t_dot) && std::isfinite(d.alpha_t_ddot);
+}
 
 ConfigCheck validate_target_estimator_config(const TargetEstimatorConfig& c) noexcept {
   ConfigCheck check;
@@ -177,24 +199,6 @@ void TargetEstimator::predict(double dt, State& x, Cov& p) const noexcept {
   x = propagate(x, dt);
 }
 
-bool TargetEstimator::fails_gate(const TargetFix& fix, const State& x, const Cov& p) const noexcept {
-  Measurement m;
-  measure(fix, x, sigma_, config_, m);
-  for (int b = 0; b < m.block_count; ++b) {
-    const Block& blk = m.blocks[b];
-    const auto r = m.residual.segment(blk.first, blk.rows);
-    if (!(r.cwiseAbs().maxCoeff() > blk.gate_floor)) continue;
-    const auto h = m.h.middleRows(blk.first, blk.rows);
-    RowsS s = h * p * h.transpose();
-    s.diagonal().array() += blk.sigma * blk.sigma;
-    // A residual of 1e308 overflows: an inf or NaN statistic is gated too.
-    const double nis = r.dot(s.partialPivLu().solve(r));
-    const double quantile = blk.rows == 2 ? kGateChi2Two : kGateChi2One;
-    if (!(nis <= quantile)) return true;
-  }
-  return false;
-}
-
 void TargetEstimator::start(const TargetFix& fix, double taken_s) noexcept {
   double speed = 0.0;
   double heading = fix.has_heading ? fix.heading_rad : 0.0;
@@ -234,11 +238,14 @@ FixVerdict TargetEstimator::update(const TargetFix& fix) noexcept {
     initialized_ = false;
     verdict = FixVerdict::Restarted;
   }
+  // The state and covariance predicted to the fix's time, and the fix against them: judged by the gate, then used.
+  State x = x_;
+  Cov p = p_;
+  Measurement m;
   if (initialized_) {
-    State x = x_;
-    Cov p = p_;
     predict(taken - t_s_, x, p);
-    if (fails_gate(fix, x, p)) {
+    measure(fix, x, sigma_, config_, m);
+    if (fails_gate(m, p)) {
       if (!gated_run_) {
         gated_run_ = true;
         gated_since_s_ = taken;
@@ -258,10 +265,9 @@ FixVerdict TargetEstimator::update(const TargetFix& fix) noexcept {
     start(fix, taken);
     return verdict == FixVerdict::Restarted ? verdict : FixVerdict::Started;
   }
-  predict(taken - t_s_, x_, p_);
+  x_ = x;
+  p_ = p;
   t_s_ = taken;
-  Measurement m;
-  measure(fix, x_, sigma_, config_, m);
   const int rows = static_cast<int>(m.residual.size());
   Rows noise(rows);
   for (int b = 0; b < m.block_count; ++b) {

@@ -84,6 +84,9 @@ struct TargetEstimate {
   double age_s = 0.0;         //!< time since the newest fix used was taken, s
 };
 
+//! True when every field the law reads (position, v_t, alpha_t and the three rates) is finite.
+bool all_finite(const TargetEstimate& estimate) noexcept;
+
 //! The EKF of the constant-turn-jerk model above.
 class TargetEstimator {
  public:
@@ -123,7 +126,6 @@ class TargetEstimator {
  private:
   void start(const TargetFix& fix, double taken_s) noexcept;
   void predict(double dt_s, StateVector& x, Covariance& p) const noexcept;
-  bool fails_gate(const TargetFix& fix, const StateVector& x, const Covariance& p) const noexcept;
 
   TargetEstimatorConfig config_;
   ConfigCheck check_;
