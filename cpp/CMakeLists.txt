@@ -14,7 +14,8 @@ add_library(landguide_core STATIC
   src/target_estimator.cpp
   src/final_approach.cpp
   src/finish.cpp
-  src/xi_predictor.cpp)
+  src/xi_predictor.cpp
+  src/landing_controller.cpp)
 add_library(landguide::core ALIAS landguide_core)
 set_target_properties(landguide_core PROPERTIES EXPORT_NAME core OUTPUT_NAME landguide)
 target_include_directories(landguide_core PUBLIC

@@ -1241,4 +1241,287 @@ PYBIND11_MODULE(_core, m) {
       .def_property_readonly("time_s", &Simulator::time_s, "current time, s")
       .def_property_readonly("config", &Simulator::config, "the config")
       .def("records", &records_of, "The recorded samples as a dict of numpy arrays, one row per control period.");
+
+  // ---- the landing controller ---------------------------------------------------------------------------------
+  py::enum_<LandingState>(m, "LandingState", "The landing controller's state.")
+      .value("Idle", LandingState::Idle, "not engaged yet")
+      .value("Approach", LandingState::Approach, "the paper's guidance")
+      .value("FinalApproach", LandingState::FinalApproach, "the deck-fixed line to the touchdown box")
+      .value("Finish", LandingState::Finish, "matching the deck, going down onto it")
+      .value("GoAround", LandingState::GoAround, "flying back out to the retry point")
+      .value("Hold", LandingState::Hold, "holding position while the vehicle's data is stale")
+      .value("Done", LandingState::Done, "contact: disarm")
+      .value("Aborted", LandingState::Aborted, "given up: brake and hand back");
+  py::enum_<LandingReason>(m, "LandingReason", "Why the landing controller's last transition happened.")
+      .value("None_", LandingReason::None)
+      .value("Engaged", LandingReason::Engaged)
+      .value("FinalApproachRange", LandingReason::FinalApproachRange)
+      .value("TouchdownBox", LandingReason::TouchdownBox)
+      .value("Contact", LandingReason::Contact)
+      .value("AnglesOffAt1m", LandingReason::AnglesOffAt1m)
+      .value("TooFastAtBox", LandingReason::TooFastAtBox)
+      .value("RangeGrewAfterSwitch", LandingReason::RangeGrewAfterSwitch)
+      .value("LowAndWide", LandingReason::LowAndWide)
+      .value("LostLine", LandingReason::LostLine)
+      .value("FinishTimeout", LandingReason::FinishTimeout)
+      .value("Retry", LandingReason::Retry)
+      .value("RetriesUsedUp", LandingReason::RetriesUsedUp)
+      .value("GoAroundTimeout", LandingReason::GoAroundTimeout)
+      .value("TargetStale", LandingReason::TargetStale)
+      .value("TargetBack", LandingReason::TargetBack)
+      .value("TargetTimeout", LandingReason::TargetTimeout)
+      .value("Resumed", LandingReason::Resumed)
+      .value("SetpointRefused", LandingReason::SetpointRefused)
+      .value("RangeGrowth", LandingReason::RangeGrowth)
+      .value("ReseedStorm", LandingReason::ReseedStorm)
+      .value("EstimateFailed", LandingReason::EstimateFailed);
+  py::enum_<SetpointKind>(m, "SetpointKind", "What the caller sends this cycle.")
+      .value("None_", SetpointKind::None, "nothing (Idle, Done, Aborted)")
+      .value("Velocity", SetpointKind::Velocity, "velocity + acceleration")
+      .value("PositionVelocity", SetpointKind::PositionVelocity, "position + velocity + acceleration")
+      .value("Brake", SetpointKind::Brake, "hold pos_ned, velocity and acceleration zero");
+  py::enum_<Refusal>(m, "Refusal", "Why the landing controller refused a setpoint.")
+      .value("None_", Refusal::None)
+      .value("Law", Refusal::Law, "the guidance refused the state (command.status)")
+      .value("NonFinite", Refusal::NonFinite)
+      .value("HorizontalSpeed", Refusal::HorizontalSpeed, "past max_speed_mps")
+      .value("VerticalSpeed", Refusal::VerticalSpeed, "past max_vertical_mps")
+      .value("Acceleration", Refusal::Acceleration, "past max_accel_mps2");
+  py::enum_<LandingEvent>(m, "LandingEvent", py::arithmetic(), "Bits of LandingOutput.events.")
+      .value("Reseeded", EventReseeded, "the reference was re-seeded from the measured state")
+      .value("FinalHold", EventFinalHold, "the final approach's hold gate changed (line.hold)")
+      .value("Refused", EventRefused, "a setpoint was refused (refusal): braking")
+      .value("At1m", EventAt1m, "r_xy fell below 1 m: the approach angles were judged")
+      .value("LawStepped", EventLawStepped, "the guidance ran (command and law_state valid)");
+
+  py::class_<LandingConfig> landing_config(m, "LandingConfig",
+                                           "Everything the landing controller is built from; keyword arguments set "
+                                           "any field. The sub-configs' theta_des, zeta_des, r_switch_m and "
+                                           "touchdown box are the controller's own (set from guidance and "
+                                           "touchdown_r_*_m).");
+  landing_config
+      .def(py::init([](const py::kwargs& kw) {
+             LandingConfig c;
+             py::object self = py::cast(c);
+             for (const auto& item : kw) {
+               const std::string key = py::str(item.first);
+               if (!py::hasattr(self, key.c_str())) throw py::type_error("LandingConfig has no field " + key);
+               self.attr(key.c_str()) = item.second;
+             }
+             return self.cast<LandingConfig>();
+           }),
+           "Defaults are the bridge's; keyword arguments set fields.")
+      .def_readwrite("guidance", &LandingConfig::guidance)
+      .def_readwrite("estimator", &LandingConfig::estimator)
+      .def_readwrite("final_approach", &LandingConfig::final_approach)
+      .def_readwrite("finish", &LandingConfig::finish)
+      .def_readwrite("go_around", &LandingConfig::go_around)
+      .def_readwrite("xi", &LandingConfig::xi);
+#define LG_FIELD(name, doc) landing_config.def_readwrite(#name, &LandingConfig::name, doc)
+  LG_FIELD(control_period_s, "the rate integration's step, s");
+  LG_FIELD(xi_follows_target, "phase 1's xi from the XiPredictor");
+  LG_FIELD(law_position_reference, "the law's UAV position: the reference's (else the measured)");
+  LG_FIELD(send_position, "PositionVelocity setpoints throughout (else Velocity)");
+  LG_FIELD(uav_lead, "the UAV's measurement brought to the cycle's time");
+  LG_FIELD(engage_speed_mps, "the reference's least speed at a seed, m/s");
+  LG_FIELD(reseed_m, "re-seed when the reference is this far from the UAV, m");
+  LG_FIELD(reach_xy_mps2, "the law's horizontal acceleration within this, m/s^2");
+  LG_FIELD(reach_z_mps2, "the law's vertical acceleration within this, m/s^2");
+  LG_FIELD(final_approach_m, "the final approach below this r_xy (0: none), m");
+  LG_FIELD(final_track_kp, "Velocity setpoints' pull toward the line's point, 1/s");
+  LG_FIELD(final_lost_m, "the final approach lost past this from its point, m");
+  LG_FIELD(touchdown_r_xy_m, "the touchdown box's r_xy, m");
+  LG_FIELD(touchdown_r_z_m, "the touchdown box's |r_z|, m");
+  LG_FIELD(max_touchdown_speed_mps, "relative speed at the box above this: go around, m/s");
+  LG_FIELD(finish_timeout_s, "no contact within this of the box: go around, s");
+  LG_FIELD(go_around_angle_rad, "approach angle errors at r_xy = 1 m above this: go around, rad");
+  LG_FIELD(go_around_height_m, "lower than this above the deck while wide: go around, m");
+  LG_FIELD(go_around_r_xy_m, "wide: farther than this (x max(1, 1/tan(theta_des))), m");
+  LG_FIELD(go_around_timeout_s, "the retry point within this, s");
+  LG_FIELD(retries, "go-arounds that retry");
+  LG_FIELD(phase2_max_r_xy_m, "r_xy past this after the phase switch: go around, m");
+  LG_FIELD(stale_target_s, "no fix for this long: hold, s");
+  LG_FIELD(target_timeout_s, "and abort when it goes on this long, s");
+  LG_FIELD(refuse_timeout_s, "refused setpoints for this long: abort, s");
+  LG_FIELD(reseed_storm, "this many re-seeds within reseed_storm_s: abort (0: off)");
+  LG_FIELD(reseed_storm_s, "s");
+  LG_FIELD(range_growth_m, "the range grown this far past its least: abort, m");
+  LG_FIELD(max_speed_mps, "the envelope: horizontal speed, m/s");
+  LG_FIELD(max_vertical_mps, "the envelope: vertical speed, m/s");
+  LG_FIELD(max_accel_mps2, "the envelope: acceleration, m/s^2");
+#undef LG_FIELD
+  landing_config.def("__repr__", [](const LandingConfig& c) {
+    return "LandingConfig(final_approach_m=" + fmt(c.final_approach_m) + ", retries=" + std::to_string(c.retries) +
+           ", ...)";
+  });
+  m.def("validate_landing_config", &validate_landing_config, py::arg("config"),
+        "Validates a LandingConfig; names the first bad field (sub-configs dotted: 'final_approach.shape').");
+
+  py::class_<UavMeasurement>(m, "UavMeasurement", "The UAV's measurement for one cycle (local NED).")
+      .def(py::init([](double t_s, const Eigen::Vector3d& pos, const Eigen::Vector3d& vel, double age_s) {
+             return UavMeasurement{t_s, pos, vel, age_s};
+           }),
+           py::kw_only(), py::arg("t_s"), py::arg("pos_ned"), py::arg("vel_ned"), py::arg("age_s") = 0.0)
+      .def_readwrite("t_s", &UavMeasurement::t_s, "the cycle's time, s")
+      .def_readwrite("pos_ned", &UavMeasurement::pos_ned, "m")
+      .def_readwrite("vel_ned", &UavMeasurement::vel_ned, "m/s")
+      .def_readwrite("age_s", &UavMeasurement::age_s, "how old they are at t_s, s");
+
+  py::class_<TouchdownSummary>(m, "TouchdownSummary", "The touchdown figures at the box, on the measured state.")
+      .def_readonly("valid", &TouchdownSummary::valid, "the box has been met")
+      .def_readonly("box_t_s", &TouchdownSummary::box_t_s, "the caller's clock at the box, s")
+      .def_readonly("box_uav_pos_ned", &TouchdownSummary::box_uav_pos_ned, "m")
+      .def_readonly("box_deck_pos_ned", &TouchdownSummary::box_deck_pos_ned, "m")
+      .def_readonly("relative_speed_mps", &TouchdownSummary::relative_speed_mps, "m/s")
+      .def_readonly("zeta_error_rad", &TouchdownSummary::zeta_error_rad, "rad")
+      .def_readonly("theta_rad", &TouchdownSummary::theta_rad, "rad")
+      .def(
+          "as_dict",
+          [](const TouchdownSummary& s) {
+            py::dict d;
+            d["r_xy_m"] = s.r_xy_m;
+            d["r_z_m"] = s.r_z_m;
+            d["r_xy_dot_mps"] = s.r_xy_dot_mps;
+            d["r_z_dot_mps"] = s.r_z_dot_mps;
+            d["relative_speed_mps"] = s.relative_speed_mps;
+            d["relative_vertical_speed_mps"] = s.relative_vertical_speed_mps;
+            d["v_p_mps"] = s.v_p_mps;
+            d["v_t_mps"] = s.v_t_mps;
+            d["zeta_error_rad"] = s.zeta_error_rad;
+            d["theta_rad"] = s.theta_rad;
+            d["theta_error_rad"] = s.theta_error_rad;
+            d["alpha_error_rad"] = s.alpha_error_rad;
+            d["gamma_rad"] = s.gamma_rad;
+            d["v_p_max_mps"] = s.v_p_max_mps;
+            d["v_p_dot_abs_max_mps2"] = s.v_p_dot_abs_max_mps2;
+            d["alpha_p_dot_abs_max_rads"] = s.alpha_p_dot_abs_max_rads;
+            d["gamma_dot_abs_max_rads"] = s.gamma_dot_abs_max_rads;
+            d["phase_switch_time_s"] =
+                std::isnan(s.phase_switch_time_s) ? py::object(py::none()) : py::object(py::float_(s.phase_switch_time_s));
+            py::list stages;
+            for (int i = 0; i < s.stage_switches; ++i) stages.append(s.stage_switch_times_s[i]);
+            d["stage_switch_times_s"] = stages;
+            d["touchdown_time_s"] = s.touchdown_time_s;
+            if (s.has_at_1m) {
+              d["zeta_error_at_1m_rad"] = s.zeta_error_at_1m_rad;
+              d["theta_at_1m_rad"] = s.theta_at_1m_rad;
+            }
+            d["raw_zeta_error_rad"] = s.raw_zeta_error_rad;
+            d["raw_theta_rad"] = s.raw_theta_rad;
+            d["raw_r_xy_m"] = s.raw_r_xy_m;
+            d["raw_r_z_m"] = s.raw_r_z_m;
+            d["uav_age_s"] = s.uav_age_s;
+            return d;
+          },
+          "The fields of `landguide simulate --json` (the bridge's summary), as a dict ({} before the box).");
+
+  py::class_<LandingOutput>(m, "LandingOutput", "One cycle of the landing controller.")
+      .def(py::init<>())
+      .def_readonly("state", &LandingOutput::state)
+      .def_readonly("transitioned", &LandingOutput::transitioned, "the state changed this cycle")
+      .def_readonly("reason", &LandingOutput::reason, "the last transition's")
+      .def_property_readonly("text", [](const LandingOutput& o) { return std::string(o.text); },
+                             "the last transition's, in words")
+      .def_readonly("events", &LandingOutput::events, "LandingEvent bits")
+      .def_readonly("refusal", &LandingOutput::refusal, "why a setpoint was refused (events & Refused)")
+      .def_readonly("kind", &LandingOutput::kind, "what to send")
+      .def_readonly("pos_ned", &LandingOutput::pos_ned, "m")
+      .def_readonly("vel_ned", &LandingOutput::vel_ned, "m/s")
+      .def_readonly("acc_ned", &LandingOutput::acc_ned, "m/s^2")
+      .def_readonly("elapsed_s", &LandingOutput::elapsed_s, "since engage, s")
+      .def_readonly("target_age_s", &LandingOutput::target_age_s, "since the newest fix was taken, s")
+      .def_readonly("deck", &LandingOutput::deck, "the vehicle's estimate")
+      .def_readonly("measured", &LandingOutput::measured, "the engagement on the measured UAV state")
+      .def_readonly("law_state", &LandingOutput::law_state, "what the law saw (events & LawStepped)")
+      .def_readonly("command", &LandingOutput::command, "the law's command (events & LawStepped)")
+      .def_readonly("reference", &LandingOutput::reference, "the reference after the cycle")
+      .def_readonly("reference_pos_ned", &LandingOutput::reference_pos_ned, "m")
+      .def_readonly("has_line", &LandingOutput::has_line, "the final approach stepped")
+      .def_readonly("line", &LandingOutput::line, "the final approach's setpoint and loop (has_line)");
+
+  py::class_<LandingController>(m, "LandingController",
+                                "The whole landing: estimator, approach, final approach, finish, go-around, hold.")
+      .def(py::init([](const LandingConfig& c) {
+             const ConfigCheck check = validate_landing_config(c);
+             if (check.code != Result::Ok) raise_config_error(check);
+             return LandingController(c);
+           }),
+           py::arg("config") = LandingConfig{}, "Raises ConfigError (with .code and .field) on a bad config.")
+      .def(
+          "add_fix",
+          [](LandingController& lc, double received_s, double north_m, double east_m,
+             std::optional<std::array<double, 2>> vel_ne_mps, std::optional<double> heading_rad,
+             std::optional<double> age_s) {
+            TargetFix f;
+            f.received_s = received_s;
+            f.north_m = north_m;
+            f.east_m = east_m;
+            if (vel_ne_mps) {
+              f.has_velocity = true;
+              f.vel_north_mps = (*vel_ne_mps)[0];
+              f.vel_east_mps = (*vel_ne_mps)[1];
+            }
+            if (heading_rad) {
+              f.has_heading = true;
+              f.heading_rad = *heading_rad;
+            }
+            if (age_s) {
+              f.has_age = true;
+              f.age_s = *age_s;
+            }
+            return lc.add_fix(f);
+          },
+          py::arg("received_s"), py::arg("north_m"), py::arg("east_m"), py::arg("vel_ne_mps") = py::none(),
+          py::arg("heading_rad") = py::none(), py::arg("age_s") = py::none(),
+          "One vehicle fix, as TargetEstimator.update; returns its FixVerdict.")
+      .def(
+          "set_reach",
+          [](LandingController& lc, double xy, double z) {
+            if (lc.set_reach(xy, z) != Result::Ok) {
+              throw py::value_error("reach must be > 0 (inf: none), got " + fmt(xy) + ", " + fmt(z));
+            }
+          },
+          py::arg("reach_xy_mps2"), py::arg("reach_z_mps2"), "The autopilot's acceleration limits for the law.")
+      .def(
+          "engage",
+          [](LandingController& lc, const UavMeasurement& uav) {
+            const Result r = lc.engage(uav);
+            if (r == Result::ErrorNonFiniteInput) throw py::value_error("engage: a non-finite measurement");
+            if (r != Result::Ok) throw std::runtime_error(std::string("engage: ") + result_message(r));
+          },
+          py::arg("uav"), "Starts the landing where the UAV is. RuntimeError without an estimate of the vehicle.")
+      .def(
+          "resume",
+          [](LandingController& lc, const UavMeasurement& uav) {
+            const Result r = lc.resume(uav);
+            if (r == Result::ErrorNonFiniteInput) throw py::value_error("resume: a non-finite measurement");
+            if (r != Result::Ok) throw std::runtime_error(std::string("resume: ") + result_message(r));
+          },
+          py::arg("uav"), "A new engagement after the caller's outage: Approach, reason Resumed.")
+      .def(
+          "step",
+          [](LandingController& lc, const UavMeasurement& uav) {
+            LandingOutput out;
+            const Result r = lc.step(uav, out);
+            if (r == Result::ErrorNonFiniteInput) throw py::value_error("step: a non-finite measurement");
+            if (r != Result::Ok) throw std::runtime_error(std::string("step: ") + result_message(r));
+            return out;
+          },
+          py::arg("uav"), "One cycle: the setpoint to send and the state.")
+      .def_property_readonly("config", &LandingController::config, "the config (the owned fields set)")
+      .def_property_readonly("state", &LandingController::state)
+      .def_property_readonly("reason", &LandingController::reason)
+      .def_property_readonly("estimator", &LandingController::estimator, py::return_value_policy::reference_internal,
+                             "the vehicle's EKF")
+      .def_property_readonly("guidance", &LandingController::guidance, py::return_value_policy::reference_internal,
+                             "the guidance in force")
+      .def_property_readonly("final_approach", &LandingController::final_approach,
+                             py::return_value_policy::reference_internal, "the final approach")
+      .def_property_readonly("summary", &LandingController::summary, "the touchdown figures (valid once at the box)")
+      .def_property_readonly("has_at_1m", &LandingController::has_at_1m, "the approach angles at 1 m were judged")
+      .def_property_readonly("at_1m_t_s", &LandingController::at_1m_t_s, "when, the caller's clock, s")
+      .def_property_readonly("at_1m_uav_pos_ned", &LandingController::at_1m_uav_pos_ned, "where, m")
+      .def_property_readonly("go_arounds", &LandingController::go_arounds)
+      .def_property_readonly("reseeds", &LandingController::reseeds)
+      .def_property_readonly("start_s", &LandingController::start_s, "when engaged, s");
 }

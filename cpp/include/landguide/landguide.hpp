@@ -8,6 +8,7 @@
 #include "landguide/finish.hpp"
 #include "landguide/gain_selection.hpp"
 #include "landguide/guidance.hpp"
+#include "landguide/landing_controller.hpp"
 #include "landguide/law.hpp"
 #include "landguide/motion.hpp"
 #include "landguide/result.hpp"

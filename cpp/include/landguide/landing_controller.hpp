@@ -1,0 +1,301 @@
+// landguide — the whole landing as one state machine: the target estimator, the paper's guidance (the approach),
+// the final approach along a deck-fixed line, the finish on the deck, the go-around and its retry, and the hold
+// while the vehicle's data is stale. The bridge (MAVLink), the simulator and a companion computer fly this one
+// controller; each keeps only its own link, clock and failsafes.
+//
+// Each cycle: the vehicle's fixes go in as they come (add_fix), then step() with the UAV's measured NED position and
+// velocity returns the setpoint to send and the controller's state. Every transition carries a reason and a line of
+// text. The states:
+//
+//   Approach       the paper's guidance (two-phase surfaces, multi-stage gains), its rates integrated into the
+//                  reference (velocity_ned, acceleration_ned: Section VI), scaled down to what the autopilot flies
+//   FinalApproach  below final_approach_m of range: the law's command is computed and recorded, the line flown
+//   Finish         from the touchdown box: match the deck and go down onto it; Done at contact
+//   GoAround       fly back out to the retry point on the approach's line; then Approach again (retries times)
+//   Hold           no fix for stale_target_s: hold position; resume (a new engagement) when fixes come back
+//   Done           contact with the deck: the caller disarms
+//   Aborted        the landing is given up (retries used up, a timeout, refused setpoints, a runaway): the caller
+//                  brakes and hands the vehicle back
+//
+// Frames: local NED, metres, seconds on the caller's clock. Memory: everything by value, fixed-size Eigen; nothing
+// here allocates, and no call throws.
+#pragma once
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <limits>
+
+#include "landguide/final_approach.hpp"
+#include "landguide/finish.hpp"
+#include "landguide/guidance.hpp"
+#include "landguide/setpoint.hpp"
+#include "landguide/target_estimator.hpp"
+#include "landguide/xi_predictor.hpp"
+
+namespace landguide {
+
+//! The controller's state.
+enum class LandingState : int {
+  Idle = 0,           //!< not engaged yet
+  Approach = 1,       //!< the paper's guidance
+  FinalApproach = 2,  //!< the deck-fixed line to the touchdown box
+  Finish = 3,         //!< matching the deck, going down onto it
+  GoAround = 4,       //!< flying back out to the retry point
+  Hold = 5,           //!< holding position while the vehicle's data is stale
+  Done = 6,           //!< contact: disarm
+  Aborted = 7,        //!< given up: brake and hand back
+};
+
+//! Why the last transition happened.
+enum class LandingReason : int {
+  None = 0,
+  Engaged = 1,                //!< engage(): Approach
+  FinalApproachRange = 2,     //!< r_xy below final_approach_m: FinalApproach
+  TouchdownBox = 3,           //!< the touchdown box met slowly enough: Finish
+  Contact = 4,                //!< on the deck: Done
+  AnglesOffAt1m = 5,          //!< approach angles more than go_around_angle_rad off at r_xy = 1 m: GoAround
+  TooFastAtBox = 6,           //!< relative speed at the box above max_touchdown_speed_mps: GoAround
+  RangeGrewAfterSwitch = 7,   //!< r_xy past phase2_max_r_xy_m after the phase switch: GoAround
+  LowAndWide = 8,             //!< below go_around_height_m while wide of the deck: GoAround
+  LostLine = 9,               //!< the final approach more than final_lost_m from its point: GoAround
+  FinishTimeout = 10,         //!< no contact within finish_timeout_s: GoAround
+  Retry = 11,                 //!< the retry point reached: Approach
+  RetriesUsedUp = 12,         //!< a go-around with no retry left, climbed to go_around.climb_m: Aborted
+  GoAroundTimeout = 13,       //!< the retry point not reached within go_around_timeout_s: Aborted
+  TargetStale = 14,           //!< no fix for stale_target_s: Hold
+  TargetBack = 15,            //!< fixes again after a hold: Approach
+  TargetTimeout = 16,         //!< no fix for stale_target_s + target_timeout_s: Aborted
+  Resumed = 17,               //!< resume() after the caller's outage (its link): Approach
+  SetpointRefused = 18,       //!< the law refused, or its setpoint was out of the envelope, for refuse_timeout_s
+  RangeGrowth = 19,           //!< the range grew range_growth_m past its least in the approach: Aborted
+  ReseedStorm = 20,           //!< reseed_storm re-seeds within reseed_storm_s: Aborted
+  EstimateFailed = 21,        //!< the estimator could not give the vehicle's state: Aborted
+};
+
+//! Short stable identifiers, e.g. "FinalApproach", "LowAndWide".
+const char* landing_state_name(LandingState state) noexcept;
+const char* landing_reason_name(LandingReason reason) noexcept;
+
+//! What the caller sends this cycle.
+enum class SetpointKind : int {
+  None = 0,              //!< nothing (Idle, Done, Aborted)
+  Velocity = 1,          //!< vel_ned + acc_ned (SET_POSITION_TARGET_LOCAL_NED, position ignored)
+  PositionVelocity = 2,  //!< pos_ned + vel_ned + acc_ned
+  Brake = 3,             //!< hold pos_ned: velocity and acceleration zero
+};
+
+//! Things that happened this cycle besides a transition (LandingOutput::events bits).
+enum LandingEvent : std::uint32_t {
+  EventReseeded = 1u << 0,        //!< the reference was more than reseed_m from the UAV: re-seeded
+  EventFinalHold = 1u << 1,       //!< the final approach's hold gate changed (LandingOutput::line.hold)
+  EventRefused = 1u << 2,         //!< a setpoint was refused this cycle (refusal says why): braking
+  EventAt1m = 1u << 3,            //!< r_xy fell below 1 m: the approach angles were judged (summary().at_1m_*)
+  EventLawStepped = 1u << 4,      //!< the guidance ran this cycle (command, law_state valid)
+};
+
+//! Why a setpoint was refused.
+enum class Refusal : int {
+  None = 0,
+  Law = 1,               //!< the guidance refused the state (command.status)
+  NonFinite = 2,         //!< a non-finite setpoint
+  HorizontalSpeed = 3,   //!< faster than max_speed_mps horizontally
+  VerticalSpeed = 4,     //!< faster than max_vertical_mps vertically
+  Acceleration = 5,      //!< more than max_accel_mps2
+};
+const char* refusal_name(Refusal refusal) noexcept;
+
+constexpr int kReseedStormMax = 64;  //!< LandingConfig::reseed_storm at most
+
+//! Everything the landing is built from. Sub-configs' theta_des, zeta_des, r_switch_m and touchdown box are the
+//! guidance's and the controller's own: the controller sets them (they need not be given twice).
+struct LandingConfig {
+  GuidanceConfig guidance;
+  TargetEstimatorConfig estimator;
+  FinalApproachConfig final_approach;
+  FinishConfig finish;
+  GoAroundConfig go_around;
+  XiPredictorConfig xi;
+  double control_period_s = 1.0 / 60.0;  //!< the rate integration's step (the caller's cycle), s
+  bool xi_follows_target = true;       //!< phase 1's xi from the XiPredictor (else the guidance's fixed xi)
+  bool law_position_reference = false; //!< the law's UAV position: the reference's (else the measured)
+  bool send_position = false;          //!< PositionVelocity setpoints throughout (else Velocity)
+  bool uav_lead = true;                //!< the UAV's measurement brought to the cycle's time (+ vel * age)
+  double engage_speed_mps = 1.0;       //!< the reference's least speed at a seed, m/s
+  double reseed_m = 2.0;               //!< re-seed when the reference is this far from the UAV, m
+  double reach_xy_mps2 = std::numeric_limits<double>::infinity();  //!< the law's accelerations within this ...
+  double reach_z_mps2 = std::numeric_limits<double>::infinity();   //!< ... and this (set_reach), m/s^2
+  double final_approach_m = 4.0;       //!< the final approach below this r_xy (0: none), m
+  double final_track_kp = 1.0;         //!< Velocity setpoints' pull toward the line's point, 1/s
+  double final_lost_m = 1.5;           //!< the final approach lost past this from its point, m
+  double touchdown_r_xy_m = 0.3;       //!< the touchdown box: r_xy below this ...
+  double touchdown_r_z_m = 0.3;        //!< ... and |r_z| below this, m
+  double max_touchdown_speed_mps = 0.5;  //!< relative speed at the box above this: go around, m/s
+  double finish_timeout_s = 10.0;      //!< no contact within this of the box: go around, s
+  double go_around_angle_rad = 20.0 * kPi / 180.0;  //!< approach angle errors at r_xy = 1 m above this, rad
+  double go_around_height_m = 1.0;     //!< lower than this above the deck ...
+  double go_around_r_xy_m = 1.5;       //!< ... while farther than this (x max(1, 1/tan(theta_des))): go around, m
+  double go_around_timeout_s = 30.0;   //!< the retry point within this, s
+  int retries = 1;                     //!< go-arounds that retry
+  double phase2_max_r_xy_m = 20.0;     //!< r_xy past this after the phase switch: go around, m
+  double stale_target_s = 1.0;         //!< no fix for this long: hold, s
+  double target_timeout_s = 5.0;       //!< ... and abort when it goes on this long, s
+  double refuse_timeout_s = 1.0;       //!< refused setpoints for this long: abort, s
+  int reseed_storm = 0;                //!< this many re-seeds within reseed_storm_s: abort (0: off)
+  double reseed_storm_s = 2.0;         //!< s
+  double range_growth_m = 25.0;        //!< the range grown this far past its least in the approach: abort, m
+  double max_speed_mps = 15.0;         //!< the envelope of what is sent: horizontal speed, m/s
+  double max_vertical_mps = 5.0;       //!< vertical speed, m/s
+  double max_accel_mps2 = 20.0;        //!< acceleration, m/s^2
+};
+
+//! Validates a landing config (its sub-configs' fields dotted: "final_approach.shape"); names the first field.
+ConfigCheck validate_landing_config(const LandingConfig& config) noexcept;
+
+//! The UAV's measurement for one cycle (local NED).
+struct UavMeasurement {
+  double t_s = 0.0;                                   //!< the cycle's time, s
+  Eigen::Vector3d pos_ned = Eigen::Vector3d::Zero();  //!< measured position, m
+  Eigen::Vector3d vel_ned = Eigen::Vector3d::Zero();  //!< measured velocity, m/s
+  double age_s = 0.0;                                 //!< how old they are at t_s, s (uav_lead)
+};
+
+//! The touchdown figures, taken at the box on the measured state (the fields of `landguide simulate --json`).
+struct TouchdownSummary {
+  bool valid = false;                 //!< the box has been met
+  double touchdown_time_s = 0.0;      //!< since engage(), s
+  double r_xy_m = 0.0, r_z_m = 0.0, r_xy_dot_mps = 0.0, r_z_dot_mps = 0.0;
+  double relative_speed_mps = 0.0, relative_vertical_speed_mps = 0.0, v_p_mps = 0.0, v_t_mps = 0.0;
+  double zeta_error_rad = 0.0, theta_rad = 0.0, theta_error_rad = 0.0, alpha_error_rad = 0.0, gamma_rad = 0.0;
+  // peaks over the approach flown: v_p, |v_p_dot|, |alpha_p_dot|, |gamma_dot|
+  double v_p_max_mps = 0.0, v_p_dot_abs_max_mps2 = 0.0, alpha_p_dot_abs_max_rads = 0.0, gamma_dot_abs_max_rads = 0.0;
+  double phase_switch_time_s = std::numeric_limits<double>::quiet_NaN();  //!< since engage(); NaN: none
+  static constexpr int kMaxStageSwitches = 16;
+  int stage_switches = 0;
+  double stage_switch_times_s[kMaxStageSwitches] = {};
+  bool has_at_1m = false;             //!< the approach angles at r_xy = 1 m (this approach's)
+  double zeta_error_at_1m_rad = 0.0, theta_at_1m_rad = 0.0;
+  // the box on the raw measurement (no uav_lead), and the measurement's age
+  double raw_zeta_error_rad = 0.0, raw_theta_rad = 0.0, raw_r_xy_m = 0.0, raw_r_z_m = 0.0, uav_age_s = 0.0;
+  double box_t_s = 0.0;               //!< the caller's clock at the box, s
+  Eigen::Vector3d box_uav_pos_ned = Eigen::Vector3d::Zero();   //!< led, m
+  Eigen::Vector3d box_deck_pos_ned = Eigen::Vector3d::Zero();  //!< the deck's estimate, m
+};
+
+//! One cycle's output.
+struct LandingOutput {
+  LandingState state = LandingState::Idle;
+  bool transitioned = false;           //!< the state changed this cycle (reason, text say why)
+  LandingReason reason = LandingReason::None;  //!< the last transition's
+  char text[160] = {};                 //!< the last transition's, in words with its figures
+  std::uint32_t events = 0;            //!< LandingEvent bits
+  Refusal refusal = Refusal::None;     //!< EventRefused: why
+  SetpointKind kind = SetpointKind::None;
+  Eigen::Vector3d pos_ned = Eigen::Vector3d::Zero();  //!< m
+  Eigen::Vector3d vel_ned = Eigen::Vector3d::Zero();  //!< m/s
+  Eigen::Vector3d acc_ned = Eigen::Vector3d::Zero();  //!< m/s^2
+  double elapsed_s = 0.0;              //!< since engage(), s
+  double target_age_s = 0.0;           //!< since the newest fix used was taken, s
+  TargetEstimate deck;                 //!< the vehicle's estimate at t_s
+  EngagementState measured;            //!< the engagement on the measured (led) UAV state
+  EngagementState law_state;           //!< what the law saw (EventLawStepped)
+  Command command;                     //!< the law's command (EventLawStepped)
+  VelocitySetpoint reference;          //!< the reference after this cycle
+  Eigen::Vector3d reference_pos_ned = Eigen::Vector3d::Zero();
+  bool has_line = false;               //!< the final approach stepped (line valid)
+  LineSetpoint line;
+};
+
+//! The landing.
+class LandingController {
+ public:
+  explicit LandingController(const LandingConfig& config = LandingConfig{}) noexcept;
+  bool ok() const noexcept { return check_.code == Result::Ok; }
+  const ConfigCheck& config_check() const noexcept { return check_; }
+  const LandingConfig& config() const noexcept { return config_; }
+
+  //! A vehicle fix (before engage() too: the estimator must have one to engage).
+  FixVerdict add_fix(const TargetFix& fix) noexcept;
+
+  //! The autopilot's acceleration limits for the law (ArduCopter: WP_ACC, WP_ACC_Z, the lean angle), positive or
+  //! infinite; ErrorInvalidConfig otherwise (the old ones kept).
+  Result set_reach(double reach_xy_mps2, double reach_z_mps2) noexcept;
+
+  //! Starts the landing where the UAV is: Approach. ErrorInvalidConfig, ErrorNonFiniteInput, or
+  //! ErrorNoMeasurement / ErrorStaleEstimate when the estimator has no state for uav.t_s.
+  Result engage(const UavMeasurement& uav) noexcept;
+
+  //! A new engagement after the caller's own outage (its link): Approach, reason Resumed. As engage().
+  Result resume(const UavMeasurement& uav) noexcept;
+
+  //! One cycle. ErrorNoMeasurement before engage(); ErrorNonFiniteInput for a non-finite measurement (out: kind
+  //! None, nothing changed). Done and Aborted are final: kind None.
+  Result step(const UavMeasurement& uav, LandingOutput& out) noexcept;
+
+  LandingState state() const noexcept { return state_; }
+  LandingReason reason() const noexcept { return reason_; }
+  const TargetEstimator& estimator() const noexcept { return estimator_; }
+  const Guidance& guidance() const noexcept { return guidance_; }
+  const FinalApproach& final_approach() const noexcept { return final_; }
+  const Finish& finish() const noexcept { return finish_; }
+  const TouchdownSummary& summary() const noexcept { return summary_; }
+  //! The approach angles at r_xy = 1 m of the current approach, and when (the caller's clock) and where (led).
+  bool has_at_1m() const noexcept { return at_1m_; }
+  double at_1m_t_s() const noexcept { return at_1m_t_s_; }
+  const Eigen::Vector3d& at_1m_uav_pos_ned() const noexcept { return at_1m_pos_; }
+  int go_arounds() const noexcept { return go_arounds_; }
+  int reseeds() const noexcept { return reseeds_; }
+  double start_s() const noexcept { return start_s_; }
+
+ private:
+  void transition(LandingState to, LandingReason why, LandingOutput& out, const char* format, ...) noexcept;
+  void seed(const TargetEstimate& deck, const Eigen::Vector3d& pos, const Eigen::Vector3d& vel) noexcept;
+  Result reengage(const UavMeasurement& uav, LandingReason why, LandingOutput& out, const char* text) noexcept;
+  void go_around(LandingReason why, LandingOutput& out, const char* text) noexcept;
+  bool offer(LandingOutput& out, SetpointKind kind, const Eigen::Vector3d& pos, const Eigen::Vector3d& vel,
+             const Eigen::Vector3d& acc) noexcept;
+  void line_setpoint(LandingOutput& out, const Eigen::Vector3d& pos, const Eigen::Vector3d& vel,
+                     const Eigen::Vector3d& acc, const Eigen::Vector3d& uav_pos_c, bool& sent) noexcept;
+  void refused(double t_s, const Eigen::Vector3d& pos, LandingOutput& out) noexcept;
+  void box(const UavMeasurement& uav, const Eigen::Vector3d& pos_c, const TargetEstimate& deck,
+           const EngagementState& meas, const VelocitySetpoint& measured_sp, double t_s) noexcept;
+
+  LandingConfig config_;
+  ConfigCheck check_;
+  TargetEstimator estimator_;
+  Guidance guidance_;
+  XiPredictor xi_;
+  FinalApproach final_;
+  Finish finish_;
+  LandingState state_ = LandingState::Idle;
+  LandingReason reason_ = LandingReason::None;
+  char text_[160] = {};
+  double start_s_ = 0.0;
+  double t_prev_s_ = 0.0;
+  VelocitySetpoint ref_;
+  Eigen::Vector3d ref_pos_ = Eigen::Vector3d::Zero();
+  double least_r_xy_ = 0.0;
+  double last_r_xy_ = 0.0;
+  double low_and_wide_r_xy_m_ = 0.0;
+  bool at_1m_ = false;
+  double at_1m_t_s_ = 0.0;
+  double at_1m_zeta_error_ = 0.0;
+  double at_1m_theta_ = 0.0;
+  Eigen::Vector3d at_1m_pos_ = Eigen::Vector3d::Zero();
+  double since_s_ = 0.0;          // when the Hold, Finish or GoAround began (the caller's clock)
+  Eigen::Vector3d hold_pos_ = Eigen::Vector3d::Zero();
+  bool refusing_ = false;
+  double refused_since_s_ = 0.0;
+  int go_arounds_ = 0;
+  int reseeds_ = 0;
+  static constexpr int kReseedRing = kReseedStormMax;
+  double reseed_t_[kReseedRing] = {};
+  int reseed_count_ = 0;          // re-seeds held in the ring (the storm's window)
+  int reseed_first_ = 0;
+  double phase_switch_s_ = 0.0;   // since engage (NaN: none)
+  int stage_switches_ = 0;
+  double stage_switch_s_[TouchdownSummary::kMaxStageSwitches] = {};
+  double peaks_[4] = {};
+  TouchdownSummary summary_;
+};
+
+}  // namespace landguide
