@@ -44,7 +44,6 @@ from pymavlink import mavutil  # noqa: E402
 
 import landguide as lg  # noqa: E402
 from landguide.bridge.echo import SetpointEcho  # noqa: E402
-from landguide.bridge.estimator import TargetEstimate, TargetEstimator, TargetEstimatorConfig  # noqa: E402
 from landguide.bridge.record import CYCLE_COLUMNS, FlightRecord  # noqa: E402
 from landguide.bridge.targets import (BootClock, LocalFrame, TargetSource, deck_velocity_ned,  # noqa: E402
                                       onboard_heartbeat)
@@ -64,6 +63,18 @@ LAND_CONFIRM_S = 3.0  # --finish land: how long the HEARTBEAT may take to show L
 POS_VEL_ACCEL_MASK = 0b110000000000
 VEL_ACCEL_MASK = 0b110000000111
 GUID_NO_POS_XY = 1 << 4  # GUID_OPTIONS: Do not stabilize PositionXY (ArduCopter mode_guided.cpp, stabilizing_pos_NE)
+# The record's event kind for each of the controller's transitions (the rest: "state")
+EVENT_KINDS = {lg.LandingReason.Engaged: "engage", lg.LandingReason.FinalApproachRange: "final_approach",
+               lg.LandingReason.TouchdownBox: "touchdown", lg.LandingReason.Contact: "contact",
+               lg.LandingReason.Retry: "retry", lg.LandingReason.TargetStale: "stale_target",
+               lg.LandingReason.TargetBack: "resume", lg.LandingReason.Resumed: "resume",
+               **{r: "go_around" for r in (lg.LandingReason.AnglesOffAt1m, lg.LandingReason.TooFastAtBox,
+                                           lg.LandingReason.RangeGrewAfterSwitch, lg.LandingReason.LowAndWide,
+                                           lg.LandingReason.LostLine, lg.LandingReason.FinishTimeout)},
+               **{r: "abort" for r in (lg.LandingReason.RetriesUsedUp, lg.LandingReason.GoAroundTimeout,
+                                       lg.LandingReason.TargetTimeout, lg.LandingReason.SetpointRefused,
+                                       lg.LandingReason.RangeGrowth, lg.LandingReason.ReseedStorm,
+                                       lg.LandingReason.EstimateFailed)}}
 FORCE_DISARM = 21196  # MAV_CMD_COMPONENT_ARM_DISARM param2: disarm even in flight (used on the deck only)
 
 
@@ -297,6 +308,29 @@ class FlyOptions:
         except lg.ConfigError as e:
             core_field = {"shape": "approach_shape", "speed_mps": "approach_speed_mps"}.get(e.field, e.field)
             raise ValueError(f"final_{core_field}: {e}") from None
+        check = lg.validate_landing_config(self.landing_config())  # the rest of the landing's, by the core's names
+        if check.field:
+            raise ValueError(f"{check.field}: {check.message}")
+
+    def landing_config(self) -> lg.LandingConfig:
+        """The core's LandingConfig from these options: the landing the bridge flies (LandingController)."""
+        return lg.LandingConfig(
+            guidance=self.config, estimator=lg.TargetEstimatorConfig(latency_s=self.target_latency_s,
+                                                                     turn_snap_noise=self.target_turn_noise),
+            final_approach=self.final_approach_config(), finish=self.finish_config(),
+            go_around=self.go_around_config(), xi=self.xi_predictor_config(), control_period_s=1.0 / self.rate_hz,
+            xi_follows_target=self.xi_follows_target, law_position_reference=self.law_position == "reference",
+            send_position=self.send_position, uav_lead=self.uav_lead, engage_speed_mps=self.engage_speed_mps,
+            reseed_m=self.reseed_m, final_approach_m=self.final_approach_m, final_track_kp=self.final_track_kp,
+            final_lost_m=self.final_lost_m, touchdown_r_xy_m=self.touchdown_r_xy_m,
+            touchdown_r_z_m=self.touchdown_r_z_m, max_touchdown_speed_mps=self.max_touchdown_speed_mps,
+            finish_timeout_s=self.finish_timeout_s, go_around_angle_rad=math.radians(self.go_around_angle_deg),
+            go_around_height_m=self.go_around_height_m, go_around_r_xy_m=self.go_around_r_xy_m,
+            go_around_timeout_s=self.go_around_timeout_s, retries=self.retries,
+            phase2_max_r_xy_m=self.phase2_max_r_xy_m, stale_target_s=self.stale_target_s,
+            target_timeout_s=self.target_timeout_s, reseed_storm=self.reseed_storm,
+            reseed_storm_s=self.reseed_storm_s, range_growth_m=self.range_growth_m, max_speed_mps=self.max_speed_mps,
+            max_vertical_mps=self.max_vertical_mps, max_accel_mps2=self.max_accel_mps2)
 
     def xi_predictor_config(self) -> lg.XiPredictorConfig:
         """The core's XiPredictorConfig from these options (phase 1's xi when xi_follows_target)."""
@@ -335,14 +369,6 @@ class FlightResult:
     summary: dict[str, Any]
 
 
-@dataclass
-class _Reference:
-    """The law's reference: the integrated setpoint and the position integrated with it (local NED)."""
-
-    setpoint: lg.VelocitySetpoint
-    pos_ned: np.ndarray
-
-
 class Bridge:
     def __init__(self, options: FlyOptions, target: TargetSource | None = None) -> None:
         options.check()
@@ -363,8 +389,9 @@ class Bridge:
             # Sign what we send; accept unsigned only for RADIO_STATUS (as ArduPilot does).
             self.m.setup_signing(options.signing_key, sign_outgoing=True,
                                  allow_unsigned_callback=lambda _mav, msg_id: msg_id == ML.MAVLINK_MSG_ID_RADIO_STATUS)
-        self.estimator = TargetEstimator(TargetEstimatorConfig(latency_s=options.target_latency_s,
-                                                               turn_snap_noise=options.target_turn_noise))
+        # The landing (the core's): the vehicle's estimator, the approach, the final approach, the finish, the
+        # go-around and the hold. Fixes go in from the start; engaged when the guidance begins.
+        self.controller = lg.LandingController(options.landing_config())
         self.record = FlightRecord(options.record_dir, 1.0 / (options.rate_hz * options.speedup),
                                    name=f"flight ({target.name})")
         self.record.attach(self.m)
@@ -379,12 +406,6 @@ class Bridge:
         self.truth = Truth(options.target_sysid)  # SITL's SIM_STATE and the deck's own reports, to judge by
         self.deck_clock = BootClock()
         self.sim_state: tuple[Any, float] | None = None  # a SIM_STATE waiting for the LOCAL_POSITION_NED's stamp
-        self.box_time_s: float | None = None  # when the touchdown box was entered (the bridge's clock)
-        self.box_uav_pos = np.zeros(3)
-        self.box_deck_pos = np.zeros(3)       # the deck's estimate then
-        self.at_1m_time_s: float | None = None  # when r_xy fell below 1 m (the approach angles' last look)
-        self.at_1m_uav_pos = np.zeros(3)
-        self.xi = lg.XiPredictor(options.xi_predictor_config())  # phase 1's xi (FlyOptions.xi_follows_target)
         self.heartbeat_time = -math.inf
         self.frame: LocalFrame | None = None
         self.mode = -1
@@ -405,19 +426,15 @@ class Bridge:
         self.took_vehicle = False  # armed by the bridge's take-off, and not yet handed back or disarmed
         self.start_s = 0.0
         self.summary: dict[str, Any] = {}
-        self.at_1m: dict[str, float] = {}
-        self.go_arounds = 0
-        self.go_around_config = options.go_around_config()
-        self.go_around_start_s = 0.0
-        self.reseeds = 0
         self.not_sent = 0
         self.foreign_reported = 0  # foreign senders on the target's feed, noted so far
         self.position_jump: tuple[float, float] | None = None  # (time, m): the UAV's reported position jumped
         self.resets_reported = 0  # target estimator restarts, noted so far
-        self.reach_xy_mps2 = self.reach_z_mps2 = math.inf  # read_reach() settles them at setup
         self.last_status_wall = -math.inf
         self.fence_centre = np.zeros(2)
         self.last_refusal = ""
+        self.refusing = False  # the controller refused its setpoint last cycle
+        self.sent = False  # the last cycle's setpoint went out
 
     def close(self) -> None:
         """Closes the link, the target source and the record's files."""
@@ -442,12 +459,12 @@ class Bridge:
             self.handle(msg, self.now())
         now = self.now()
         for fix in self.target.poll(now, self.frame):
-            self.estimator.update(fix.time_s, fix.north_m, fix.east_m, fix.vel_ne_mps, fix.heading_rad,
-                                  fix.age_s)
-        if self.estimator.resets > self.resets_reported:  # the fixes stayed gated: the estimate starts again
+            self.controller.add_fix(fix.time_s, fix.north_m, fix.east_m, fix.vel_ne_mps, fix.heading_rad,
+                                    fix.age_s)
+        if self.controller.estimator.resets > self.resets_reported:  # the fixes stayed gated: the estimate starts again
             self.note(f"target estimator restarted: its fixes failed the innovation gate for "
-                      f"{self.estimator.reset_after_s:.1f} s (the vehicle, or its feed, moved)")
-            self.resets_reported = self.estimator.resets
+                      f"{self.controller.estimator.reset_after_s:.1f} s (the vehicle, or its feed, moved)")
+            self.resets_reported = self.controller.estimator.resets
         foreign = getattr(self.target, "foreign_senders", ())
         if len(foreign) > self.foreign_reported:  # a second stream on the target's feed: recorded and said once each
             self.note(f"target datagrams from {', '.join(sorted(foreign))} rejected: not the sender of "
@@ -696,19 +713,12 @@ class Bridge:
         angle = first(("ATC_ANGLE_MAX", 1.0), ("ANGLE_MAX", 0.01))
         lean = 0.8 * 9.80665 * math.tan(math.radians(min(angle, 80.0))) if angle is not None else None
         limits = [v for v in (acc_xy, lean) if v is not None]
-        self.reach_xy_mps2 = min(limits) if limits else math.inf
-        self.reach_z_mps2 = acc_z if acc_z is not None else math.inf
-        self.record.event(0.0, "param", f"the law's accelerations within {self.reach_xy_mps2:.2f} m/s^2 horizontally "
-                                        f"and {self.reach_z_mps2:.2f} vertically (WP_ACC {acc_xy}, WP_ACC_Z {acc_z}, "
+        reach_xy = min(limits) if limits else math.inf
+        reach_z = acc_z if acc_z is not None else math.inf
+        self.controller.set_reach(reach_xy, reach_z)
+        self.record.event(0.0, "param", f"the law's accelerations within {reach_xy:.2f} m/s^2 horizontally "
+                                        f"and {reach_z:.2f} vertically (WP_ACC {acc_xy}, WP_ACC_Z {acc_z}, "
                                         f"lean limit {angle} deg)")
-
-    def within_reach(self, sp: lg.VelocitySetpoint, u: np.ndarray) -> np.ndarray:
-        """The law's rates scaled down together (the acceleration's direction kept) until the acceleration they ask
-        of the vehicle is within what the autopilot flies (read_reach)."""
-        a = lg.acceleration_ned(sp, u)
-        h, v = math.hypot(a[0], a[1]), abs(a[2])
-        scale = min(1.0, self.reach_xy_mps2 / h if h > 0 else 1.0, self.reach_z_mps2 / v if v > 0 else 1.0)
-        return np.asarray(u) * scale
 
     def texts_since(self, n: int, prefixes: tuple[str, ...] = ("Arm", "PreArm")) -> str:
         """The autopilot's newest refusal text among those received after the n-th (e.g. 'Arm: Need Position
@@ -808,7 +818,7 @@ class Bridge:
             elif self.o.engage:
                 if not self.wait_until(lambda: self.mode == GUIDED and self.armed and self.uav_pos is not None, 10):
                     raise BridgeError("--engage: the vehicle is not armed and flying in GUIDED")
-            if not self.wait_until(lambda: self.estimator.initialized and self.uav_pos is not None, 20):
+            if not self.wait_until(lambda: self.controller.estimator.initialized and self.uav_pos is not None, 20):
                 raise BridgeError(f"no target ({self.target.name}: {self.target.last_error or 'nothing'}) or UAV "
                                   "telemetry within 20 s")
             self.refuse_a_commanded_vehicle()
@@ -872,12 +882,13 @@ class Bridge:
         if result.landed:
             self.wait_until(lambda: False, settle_s)
             rest = self.truth.on_deck(self.now() - 0.3)
-        if self.box_time_s is not None:
-            true.update(self.truth.touchdown(self.box_time_s, self.o.config.zeta_des, self.box_uav_pos,
-                                             rest[1] if rest else None, self.box_deck_pos) or {})
-        if self.at_1m and self.at_1m_time_s is not None:
+        box, lc = self.controller.summary, self.controller
+        if box.valid:
+            true.update(self.truth.touchdown(box.box_t_s, self.o.config.zeta_des, box.box_uav_pos_ned,
+                                             rest[1] if rest else None, box.box_deck_pos_ned) or {})
+        if lc.has_at_1m:
             # The approach angles at 1 m on the truth too: there the autopilot's position error is degrees, not tens.
-            at_1m = self.truth.touchdown(self.at_1m_time_s, self.o.config.zeta_des, self.at_1m_uav_pos) or {}
+            at_1m = self.truth.touchdown(lc.at_1m_t_s, self.o.config.zeta_des, lc.at_1m_uav_pos_ned) or {}
             names = {"zeta_error_rad": "zeta_error_at_1m_rad", "theta_rad": "theta_at_1m_rad",
                      "uav_position_error_m": "uav_position_error_at_1m_m"}
             true.update({name: at_1m[key] for key, name in names.items() if key in at_1m})
@@ -931,33 +942,18 @@ class Bridge:
         return (f"hand-back to {self.o.hand_back_mode} NOT confirmed (the vehicle reports "
                 f"{MODE_NAMES.get(self.mode, self.mode)}{'' if self.armed else ', disarmed'})")
 
-    def seed(self) -> _Reference:
-        """The reference from the measured state (see the module's text)."""
+    # ---- the landing: the core's LandingController, flown over MAVLink ----------------------------------------------
+    def measurement(self, t: float) -> lg.UavMeasurement:
+        """The UAV's newest telemetry for the controller at the cycle's time t (its age: the lead, FlyOptions.uav_lead)."""
         assert self.uav_pos is not None
-        est = self.estimator.at(self.now())
-        los = math.atan2(est.east_m - self.uav_pos[1], est.north_m - self.uav_pos[0])
-        sp = lg.polar_from_velocity_ned(self.uav_vel, los)
-        sp.v_p = max(sp.v_p, self.o.engage_speed_mps)
-        # A climb or descent at engagement is not a flight path to keep: start within +-30 deg of level.
-        sp.gamma = float(np.clip(sp.gamma, -math.pi / 6, math.pi / 6))
-        return _Reference(sp, self.uav_pos.copy())
+        return lg.UavMeasurement(t_s=t, pos_ned=self.uav_pos, vel_ned=self.uav_vel, age_s=max(0.0, t - self.uav_time))
 
     def runaway(self, t: float) -> str:
-        """Why the approach is running away ('' when it is not): the UAV's reported position jumped (FlyOptions.
-        position_jump_m), the reference was re-seeded reseed_storm times within reseed_storm_s, or the range grew
-        range_growth_m past the least it has been in the approach."""
-        o = self.o
+        """Why the flight is running away in the telemetry ('' when it is not): the UAV's reported position jumped
+        (FlyOptions.position_jump_m). The controller's own runaways (a re-seed storm, a growing range) abort it."""
         if self.position_jump is not None:
             return (f"the UAV's reported position jumped {self.position_jump[1]:.1f} m between two reports "
                     "(a GPS glitch or an EKF reset?)")
-        while self.reseed_times and t - self.reseed_times[0] > o.reseed_storm_s:
-            self.reseed_times.popleft()
-        if o.reseed_storm and len(self.reseed_times) >= o.reseed_storm:
-            return (f"{len(self.reseed_times)} re-seeds within {o.reseed_storm_s:g} s: the UAV does not follow its "
-                    "setpoints")
-        if self.last_r_xy - self.least_r_xy > o.range_growth_m:
-            return (f"the range grew to {self.last_r_xy:.1f} m from {self.least_r_xy:.1f} m in the approach: "
-                    "the UAV is not closing")
         return ""
 
     def inside_fence(self, pos_ned: np.ndarray) -> bool:
@@ -965,416 +961,280 @@ class Bridge:
                 <= self.o.fence_radius_m and -pos_ned[2] <= self.o.fence_alt_max_m)
 
     def guide(self) -> FlightResult:
-        o = self.o
-        period = 1.0 / o.rate_hz
+        """The landing, cycle by cycle: each step below is one of the bridge's own (MAVLink's), and the landing itself
+        is the core's LandingController (approach, final approach, finish, go-around, hold, with a reason for each
+        transition)."""
         assert self.uav_pos is not None
         self.fence_centre = self.uav_pos[:2].copy()
-        guidance = lg.Guidance(o.config)
-        ref = self.seed()
+        self.controller.engage(self.measurement(self.now()))
         self.in_control, self.took_vehicle = True, False  # the guidance holds the vehicle from here
         self.position_jump = None  # only what happens under the guidance counts
-        self.reseed_times: collections.deque[float] = collections.deque()
-        self.least_r_xy = self.last_r_xy = math.inf
-        self.start_s = t_prev = self.now()
-        next_cycle, next_hb = self.start_s, self.start_s
-        phase_switch_s: float | None = None
-        stage_switch_s: list[float] = []
-        peaks = np.zeros(4)  # v_p max, |u| max
-        stage = "approach"
-        lost_since: float | None = None
-        hold_since: float | None = None
-        hold_pos = self.uav_pos.copy()
-        refused_since: float | None = None
-        finish = lg.Finish(o.finish_config())  # the finish after the box (new at each, started at its first cycle)
-        finish_since_s = land_sent_s = math.nan  # when the box was met; when LAND was last asked for
-        land_shown = False  # the HEARTBEAT has shown LAND
-        final: lg.FinalApproach | None = None  # the final approach, once it has begun
-        low_and_wide_r_xy_m = o.go_around_r_xy_m * max(1.0, 1.0 / math.tan(o.config.theta_des))
-        echo_missing_noted = False
-        self.record.event(0.0, "engage", f"guidance engaged on {self.target.name}")
+        self.start_s = self.next_cycle_s = self.next_heartbeat_s = self.controller.start_s
+        self.lost_since: float | None = None
+        self.land_since_s: float | None = None  # finish "land": when LAND was asked for
+        self.echo_missing_noted = False
+        self.record.event(0.0, "engage", f"guidance engaged on {self.target.name}", state="Approach", reason="Engaged")
         while True:
-            # Deadline scheduling on the monotonic clock (simulated seconds at a speedup).
-            self.sleep(next_cycle - self.now())
-            wall = time.monotonic()
-            t = self.now()
-            late_s = (t - next_cycle) / o.speedup
-            next_cycle += period
-            if next_cycle < t:  # late by more than a period: skip the missed cycles, do not bunch them
-                next_cycle = t + period
-            self.record.timing.tick(wall, late_s)
-            dt = t - t_prev
-            t_prev = t
-            elapsed = t - self.start_s
+            t, late_s = self.wait_for_cycle()
             self.drain()
-            if t >= next_hb:
-                self.heartbeat()
-                next_hb = t + 1.0
-
-            # -- release: anyone else's mode change, or a disarm, ends our control for good
-            if stage == "finish" and o.finish == "land":
-                # LAND is our own mode change: wait for the autopilot's touchdown and disarm, commanding nothing.
-                if not self.armed:
-                    return self.end(True, "touchdown in LAND mode: disarmed", self.summary)
-                if self.mode == GUIDED and not land_shown:
-                    # The HEARTBEAT (1 Hz) has not shown LAND yet: the mode change is ours, still on its way.
-                    if t - finish_since_s > LAND_CONFIRM_S:
-                        self.in_control = True  # GUIDED still: ours to hand back
-                        confirmed = self.hand_back("LAND not confirmed")
-                        return self.end(False, f"LAND not shown on the HEARTBEAT within {LAND_CONFIRM_S:g} s: "
-                                               f"{self.handed_back(confirmed)}")
-                    if t - land_sent_s >= 1.0:
-                        self.set_mode("LAND")
-                        land_sent_s = t
-                    continue
-                if self.mode == LAND:
-                    land_shown = True
-                else:
-                    return self.end(False, f"LAND left for {MODE_NAMES.get(self.mode, self.mode)} by another system")
-                if t - finish_since_s > 120.0:
-                    return self.end(False, "LAND did not touch down within 120 s")
+            self.keep_heartbeat(t)
+            if self.land_since_s is not None:  # LAND is flying: the bridge watches it, commanding nothing
+                ended = self.watch_land(t)
+                if ended is not None:
+                    return ended
                 continue
-            if self.mode != GUIDED:
-                self.in_control = False
-                name = MODE_NAMES.get(self.mode, str(self.mode))
-                if stage == "finish" and not self.armed:
-                    return self.end(True, "touchdown: disarmed on the deck", self.summary)
-                self.record.event(elapsed, "release", f"mode changed to {name} by another system")
-                return self.end(False, f"control released: mode changed to {name}")
-            if not self.armed:
-                self.in_control = False
-                return self.end(stage == "finish", "disarmed" + (" on the deck" if stage == "finish" else ""),
-                                self.summary if stage == "finish" else {})
-            # -- another commander on this autopilot (a parameter it set, or setpoints not ours): two would fight
-            foreign = self.foreign_param or self.echo.foreign
-            if foreign:
-                self.record.event(elapsed, "foreign_commander", foreign)
-                confirmed = self.hand_back("another commander")
-                said = f"{foreign} while the bridge flew (another commander?)" if self.foreign_param else foreign
-                return self.end(False, f"{said}: {self.handed_back(confirmed)}")
-            if not self.echo.reports and elapsed > 3.0 and not echo_missing_noted:
-                self.note("no POSITION_TARGET_LOCAL_NED from the autopilot: another component's setpoints cannot be "
-                          "seen")
-                echo_missing_noted = True
-
-            # -- the link and the UAV's telemetry: stop commanding while they are stale; resume when back
-            if t - self.heartbeat_time > o.link_lost_s or t - self.uav_time > o.stale_uav_s:
-                if lost_since is None:
-                    lost_since = t
-                    what = "link lost (no HEARTBEAT)" if t - self.heartbeat_time > o.link_lost_s else \
-                        "stale UAV telemetry (no LOCAL_POSITION_NED)"
-                    self.record.event(elapsed, "stale_uav", f"{what}: setpoints stopped")
-                if t - lost_since > o.reconnect_timeout_s:
-                    # The guidance is over; the vehicle is still ours in GUIDED (braked by GUID_TIMEOUT). Wait for
-                    # the link, and hand back the moment a HEARTBEAT says it is back.
-                    self.record.event(elapsed, "link_lost", f"no link for {o.reconnect_timeout_s:g} s: guidance "
-                                                            f"ended; handing back if the link returns within "
-                                                            f"{o.hand_back_window_s:g} s")
-                    heard = self.heartbeat_time
-                    if self.wait_until(lambda: self.heartbeat_time > heard, o.hand_back_window_s):
-                        if self.mode == GUIDED and self.armed:
-                            confirmed = self.hand_back("link back after the guidance ended")
-                            return self.end(False, f"link lost for {o.reconnect_timeout_s:g} s: guidance ended; "
-                                                   f"the link came back, {self.handed_back(confirmed)}")
-                        self.in_control = False
-                        return self.end(False, f"link lost for {o.reconnect_timeout_s:g} s: guidance ended; the "
-                                               f"link came back with the vehicle in "
-                                               f"{MODE_NAMES.get(self.mode, self.mode)}"
-                                               f"{'' if self.armed else ' (disarmed)'}: nothing to hand back")
-                    self.in_control = False
-                    return self.end(False, f"link lost for {o.reconnect_timeout_s:g} s: setpoints stopped, the "
-                                           "autopilot's GUID_TIMEOUT brakes the vehicle; the link did not come back "
-                                           f"within {o.hand_back_window_s:g} s to hand it back")
+            ended = self.released() or self.another_commander(t)
+            if ended is not None:
+                return ended
+            if self.link_stale(t):
+                ended = self.outage(t)
+                if ended is not None:
+                    return ended
                 continue
-            if lost_since is not None:
-                guidance, ref, final = self.reengage(elapsed, "resume",
-                                                     f"UAV telemetry back after {t - lost_since:.2f} s")
-                lost_since = None
-            assert self.uav_pos is not None
-            self.uav_pos_c = self.uav_pos + self.uav_vel * (t - self.uav_time) if o.uav_lead else self.uav_pos
-            if elapsed > o.timeout_s:
-                confirmed = self.hand_back("time limit")
-                return self.end(False, f"time limit {o.timeout_s:g} s: {self.handed_back(confirmed)}")
+            self.resume_after_outage(t)
+            ended = self.time_limit(t) or self.runaway_or_fence(t)
+            if ended is not None:
+                return ended
+            out = self.controller.step(self.measurement(t))
+            self.note_events(out)
+            ended = self.act(out, t)
+            if ended is not None:
+                return ended
+            self.record_cycle(out, late_s)
+            self.status(t, out.state.name if out.state != lg.LandingState.Approach else
+                        f"phase {out.command.phase} stage {out.command.stage}", out.measured)
 
-            # -- runaway: a position jump, a re-seed storm or a range that keeps growing
-            runaway = self.runaway(t)
-            if runaway:
-                self.hold(self.uav_pos)
-                confirmed = self.hand_back(runaway)
-                return self.end(False, f"{runaway}: braked and {self.handed_back(confirmed)}")
+    def wait_for_cycle(self) -> tuple[float, float]:
+        """Deadline scheduling on the monotonic clock (simulated seconds at a speedup): the cycle's time, and how late
+        it woke (wall seconds). Late by more than a period: the missed cycles are skipped, not bunched."""
+        period = 1.0 / self.o.rate_hz
+        self.sleep(self.next_cycle_s - self.now())
+        wall = time.monotonic()
+        t = self.now()
+        late_s = (t - self.next_cycle_s) / self.o.speedup
+        self.next_cycle_s += period
+        if self.next_cycle_s < t:
+            self.next_cycle_s = t + period
+        self.record.timing.tick(wall, late_s)
+        return t, late_s
 
-            # -- the geofence
-            if not self.inside_fence(self.uav_pos):
-                self.hold(self.uav_pos)
-                confirmed = self.hand_back("geofence")
-                return self.end(False, f"geofence: braked and {self.handed_back(confirmed)}")
+    def keep_heartbeat(self, t: float) -> None:
+        if t >= self.next_heartbeat_s:
+            self.heartbeat()
+            self.next_heartbeat_s = t + 1.0
 
-            # -- the target: hold while its data is stale, resume when it is back, hand back if it stays away
-            target_age = t - self.estimator.last_measurement_s
-            if target_age > o.stale_target_s:
-                if hold_since is None:
-                    hold_since, hold_pos = t, self.uav_pos.copy()
-                    hold_pos[2] = min(hold_pos[2], -o.go_around_height_m)  # never hold below the low limit
-                    self.record.event(elapsed, "stale_target", f"no target data for {target_age:.2f} s: holding")
-                if t - hold_since > o.target_timeout_s:
-                    confirmed = self.hand_back("stale target")
-                    return self.end(False, f"stale target data for {o.target_timeout_s:g} s: "
-                                           f"{self.handed_back(confirmed)}")
-                self.hold(hold_pos)
-                self.status(t, "hold (stale target)", None)
-                continue
-            if hold_since is not None:
-                guidance, ref, final = self.reengage(elapsed, "resume",
-                                                     f"target data back after {t - hold_since:.2f} s")
-                hold_since = None
+    def watch_land(self, t: float) -> FlightResult | None:
+        """Finish "land": LAND is our own mode change; wait for the autopilot's touchdown and disarm."""
+        assert self.land_since_s is not None
+        if not self.armed:
+            return self.end(True, "touchdown in LAND mode: disarmed", self.summary)
+        if self.mode == GUIDED and not self.land_shown:
+            # The HEARTBEAT (1 Hz) has not shown LAND yet: the mode change is ours, still on its way.
+            if t - self.land_since_s > LAND_CONFIRM_S:
+                self.in_control = True  # GUIDED still: ours to hand back
+                confirmed = self.hand_back("LAND not confirmed")
+                return self.end(False, f"LAND not shown on the HEARTBEAT within {LAND_CONFIRM_S:g} s: "
+                                       f"{self.handed_back(confirmed)}")
+            if t - self.land_sent_s >= 1.0:
+                self.set_mode("LAND")
+                self.land_sent_s = t
+            return None
+        if self.mode == LAND:
+            self.land_shown = True
+        else:
+            return self.end(False, f"LAND left for {MODE_NAMES.get(self.mode, self.mode)} by another system")
+        if t - self.land_since_s > 120.0:
+            return self.end(False, "LAND did not touch down within 120 s")
+        return None
 
-            est = self.estimator.at(t)
-            target_ned = np.array([est.north_m, est.east_m, 0.0])
-            rates = lg.TargetRates(v_t_dot=est.v_t_dot, alpha_t_dot=est.alpha_t_dot, alpha_t_ddot=est.alpha_t_ddot)
-            measured_sp = lg.polar_from_velocity_ned(self.uav_vel, ref.setpoint.alpha_p)
-            meas = lg.engagement_from_ned(self.uav_pos_c, measured_sp, target_ned, est.v_t, est.alpha_t, rates)
-            deck_vel = deck_velocity_ned(est.v_t, est.alpha_t)
+    def released(self) -> FlightResult | None:
+        """Anyone else's mode change, or a disarm, ends our control for good."""
+        finishing = self.controller.state == lg.LandingState.Finish
+        if self.mode != GUIDED:
+            self.in_control = False
+            name = MODE_NAMES.get(self.mode, str(self.mode))
+            if finishing and not self.armed:
+                return self.end(True, "touchdown: disarmed on the deck", self.summary)
+            self.record.event(self.now() - self.start_s, "release", f"mode changed to {name} by another system")
+            return self.end(False, f"control released: mode changed to {name}")
+        if not self.armed:
+            self.in_control = False
+            return self.end(finishing, "disarmed" + (" on the deck" if finishing else ""),
+                            self.summary if finishing else {})
+        return None
 
-            # -- finish, go-around: their own setpoints
-            if stage == "finish":
-                result = self.finish_step(t, dt, est, finish)
-                if result is not None:
-                    return result
-                if t - finish_since_s > o.finish_timeout_s:
-                    stage = self.go_around(elapsed, "no contact within the finish's time")
-                self.status(t, "finish", meas)
-                continue
-            if stage == "go_around":
-                if self.go_arounds > o.retries:  # no retry left: climb, then hand back
-                    if -meas.r_z >= o.go_around_climb_m:
-                        confirmed = self.hand_back("go-around")
-                        return self.end(False, f"go-around {self.go_arounds}: retries used up, "
-                                               f"{self.handed_back(confirmed)}")
-                    self.send(None, deck_vel + np.array([0.0, 0.0, -1.5]), np.zeros(3))
-                elif self.go_around_step(est):
-                    guidance, ref, final = self.reengage(elapsed, "retry", "guidance re-engaged after the go-around "
-                                                                           "on the approach's line")
-                    stage = "approach"
-                elif elapsed - self.go_around_start_s > o.go_around_timeout_s:
-                    confirmed = self.hand_back("go-around")
-                    return self.end(False, f"go-around {self.go_arounds}: the retry point not reached within "
-                                           f"{o.go_around_timeout_s:g} s, {self.handed_back(confirmed)}")
-                if stage == "go_around":
-                    self.status(t, "go-around", meas)
-                    continue
+    def another_commander(self, t: float) -> FlightResult | None:
+        """Another commander on this autopilot (a parameter it set, or setpoints not ours): two would fight."""
+        elapsed = t - self.start_s
+        foreign = self.foreign_param or self.echo.foreign
+        if foreign:
+            self.record.event(elapsed, "foreign_commander", foreign)
+            confirmed = self.hand_back("another commander")
+            said = f"{foreign} while the bridge flew (another commander?)" if self.foreign_param else foreign
+            return self.end(False, f"{said}: {self.handed_back(confirmed)}")
+        if not self.echo.reports and elapsed > 3.0 and not self.echo_missing_noted:
+            self.note("no POSITION_TARGET_LOCAL_NED from the autopilot: another component's setpoints cannot be seen")
+            self.echo_missing_noted = True
+        return None
 
-            # -- the approach
-            if np.linalg.norm(ref.pos_ned - self.uav_pos) > o.reseed_m:
-                self.record.event(elapsed, "reseed", f"reference {np.linalg.norm(ref.pos_ned - self.uav_pos):.2f} m "
-                                                     "from the measured position: re-seeded")
-                ref = self.seed()
-                self.reseeds += 1
-                self.reseed_times.append(t)
-            if stage == "approach":
-                self.least_r_xy = min(self.least_r_xy, meas.r_xy)
-                self.last_r_xy = meas.r_xy
-            if meas.r_xy < 1.0 and not self.at_1m:
-                # The approach angles where they still mean a direction: at 0.3 m a 3 cm offset is 6 deg.
-                self.at_1m = {"zeta_error_at_1m_rad": lg.wrap_angle(meas.psi - meas.alpha_t - o.config.zeta_des),
-                              "theta_at_1m_rad": math.atan2(-meas.r_z, meas.r_xy)}
-                self.at_1m_time_s, self.at_1m_uav_pos = t, self.uav_pos_c.copy()
-                off = max(abs(self.at_1m["zeta_error_at_1m_rad"]),
-                          abs(self.at_1m["theta_at_1m_rad"] - o.config.theta_des))
-                if off > math.radians(o.go_around_angle_deg):
-                    stage = self.go_around(elapsed, f"approach angles {math.degrees(off):.1f} deg "
-                                                                    "off at 1 m")
-                    continue
-            if meas.r_xy < o.touchdown_r_xy_m and abs(meas.r_z) < o.touchdown_r_z_m:
-                self.summary = self.touchdown_summary(meas, deck_vel, elapsed, phase_switch_s, stage_switch_s, peaks)
-                self.box_time_s, self.box_uav_pos, self.box_deck_pos = t, self.uav_pos_c.copy(), target_ned.copy()
-                raw = lg.engagement_from_ned(self.uav_pos, measured_sp, target_ned, est.v_t, est.alpha_t, rates)
-                self.summary.update(raw_zeta_error_rad=lg.wrap_angle(raw.psi - raw.alpha_t - o.config.zeta_des),
-                                    raw_theta_rad=math.atan2(-raw.r_z, raw.r_xy), raw_r_xy_m=raw.r_xy,
-                                    raw_r_z_m=raw.r_z, uav_age_s=t - self.uav_time)
-                if self.summary["relative_speed_mps"] > o.max_touchdown_speed_mps:
-                    stage = self.go_around(
-                        elapsed, f"relative speed {self.summary['relative_speed_mps']:.2f} m/s at the deck")
-                    continue
-                self.record.event(elapsed, "touchdown", "touchdown conditions met: finish "
-                                                        f"({o.finish}, {self.summary['relative_speed_mps']:.2f} m/s)")
-                stage = "finish"
-                finish = lg.Finish(o.finish_config())  # a new one for each touchdown (a retry's too)
-                if o.finish == "land":
-                    self.set_mode("LAND")
-                    self.in_control = False
-                    land_sent_s = t
-                finish_since_s = t
-                continue
-            if guidance.phase == 2 and final is None and meas.r_xy > o.phase2_max_r_xy_m:
-                stage = self.go_around(elapsed, f"the range grew to {meas.r_xy:.1f} m after the "
-                                                                "phase switch")
-                continue
-            if -meas.r_z < o.go_around_height_m and meas.r_xy > low_and_wide_r_xy_m:
-                stage = self.go_around(elapsed, f"{-meas.r_z:.2f} m above the deck "
-                                                                f"{meas.r_xy:.2f} m from it")
-                continue
+    def link_stale(self, t: float) -> bool:
+        return t - self.heartbeat_time > self.o.link_lost_s or t - self.uav_time > self.o.stale_uav_s
 
-            law_pos = ref.pos_ned if o.law_position == "reference" else self.uav_pos_c
-            if o.xi_follows_target and guidance.phase == 1:
-                guidance.set_xi(self.xi.update(t, est.alpha_t, meas.r_xy, lg.kinematics(meas).r_xy_dot, dt))
-            state = lg.engagement_from_ned(law_pos, ref.setpoint, target_ned, est.v_t, est.alpha_t, rates)
-            cmd = guidance.step(state)
+    def outage(self, t: float) -> FlightResult | None:
+        """The link or the UAV's telemetry is stale: no setpoints (the autopilot's GUID_TIMEOUT stops the vehicle);
+        after reconnect_timeout_s the guidance is over, and the vehicle is handed back if the link returns."""
+        o = self.o
+        if self.lost_since is None:
+            self.lost_since = t
+            what = "link lost (no HEARTBEAT)" if t - self.heartbeat_time > o.link_lost_s else \
+                "stale UAV telemetry (no LOCAL_POSITION_NED)"
+            self.record.event(t - self.start_s, "stale_uav", f"{what}: setpoints stopped")
+        if t - self.lost_since <= o.reconnect_timeout_s:
+            return None
+        self.record.event(t - self.start_s, "link_lost", f"no link for {o.reconnect_timeout_s:g} s: guidance ended; "
+                                                         f"handing back if the link returns within "
+                                                         f"{o.hand_back_window_s:g} s")
+        heard = self.heartbeat_time
+        if self.wait_until(lambda: self.heartbeat_time > heard, o.hand_back_window_s):
+            if self.mode == GUIDED and self.armed:
+                confirmed = self.hand_back("link back after the guidance ended")
+                return self.end(False, f"link lost for {o.reconnect_timeout_s:g} s: guidance ended; the link came "
+                                       f"back, {self.handed_back(confirmed)}")
+            self.in_control = False
+            return self.end(False, f"link lost for {o.reconnect_timeout_s:g} s: guidance ended; the link came back "
+                                   f"with the vehicle in {MODE_NAMES.get(self.mode, self.mode)}"
+                                   f"{'' if self.armed else ' (disarmed)'}: nothing to hand back")
+        self.in_control = False
+        return self.end(False, f"link lost for {o.reconnect_timeout_s:g} s: setpoints stopped, the autopilot's "
+                               "GUID_TIMEOUT brakes the vehicle; the link did not come back within "
+                               f"{o.hand_back_window_s:g} s to hand it back")
+
+    def resume_after_outage(self, t: float) -> None:
+        """Telemetry back within reconnect_timeout_s: a new engagement from where the vehicle is."""
+        if self.lost_since is None:
+            return
+        self.controller.resume(self.measurement(t))
+        self.record.event(t - self.start_s, "resume", f"UAV telemetry back after {t - self.lost_since:.2f} s",
+                          state="Approach", reason="Resumed")
+        self.lost_since = None
+
+    def time_limit(self, t: float) -> FlightResult | None:
+        if t - self.start_s > self.o.timeout_s:
+            confirmed = self.hand_back("time limit")
+            return self.end(False, f"time limit {self.o.timeout_s:g} s: {self.handed_back(confirmed)}")
+        return None
+
+    def runaway_or_fence(self, t: float) -> FlightResult | None:
+        """A position jump in the telemetry, or the UAV outside the geofence: brake and hand back."""
+        assert self.uav_pos is not None
+        why = self.runaway(t) or ("" if self.inside_fence(self.uav_pos) else "geofence")
+        if not why:
+            return None
+        self.hold(self.uav_pos)
+        confirmed = self.hand_back(why)
+        return self.end(False, f"{why}: braked and {self.handed_back(confirmed)}")
+
+    def note_events(self, out: lg.LandingOutput) -> None:
+        """The controller's transitions and events into the record, each with its reason."""
+        elapsed = out.elapsed_s
+        if out.transitioned:
+            kind = EVENT_KINDS.get(out.reason, "state")
+            self.record.event(elapsed, kind, out.text, state=out.state.name, reason=out.reason.name)
+        if out.events & int(lg.LandingEvent.Reseeded):
+            self.record.event(elapsed, "reseed", f"reference more than {self.o.reseed_m:g} m from the measured "
+                                                 "position: re-seeded")
+        if out.events & int(lg.LandingEvent.FinalHold):
+            self.hold_event(elapsed, out.line)
+        if out.events & int(lg.LandingEvent.Refused) and not self.refusing:
+            self.record.event(elapsed, "refused", f"{self.refusal_text(out)}: braking")
+        self.refusing = bool(out.events & int(lg.LandingEvent.Refused))
+
+    @staticmethod
+    def refusal_text(out: lg.LandingOutput) -> str:
+        return out.command.status.name if out.refusal == lg.Refusal.Law else f"setpoint refused: {out.refusal.name}"
+
+    def act(self, out: lg.LandingOutput, t: float) -> FlightResult | None:
+        """What the controller's output asks of the autopilot: a setpoint, LAND, the disarm on contact, or braking and
+        handing back when it has given up."""
+        o = self.o
+        assert self.uav_pos is not None
+        state = out.state
+        if state == lg.LandingState.Finish and o.finish == "land" and out.transitioned:
+            self.summary = self.controller.summary.as_dict()
+            self.set_mode("LAND")
+            self.in_control = False
+            self.land_since_s = self.land_sent_s = t
+            self.land_shown = False  # the HEARTBEAT has not shown LAND yet
+            return None
+        if state == lg.LandingState.Finish:
+            self.summary = self.controller.summary.as_dict()
+        if state == lg.LandingState.Done:
+            # Contact: the autopilot's own landing detector would take seconds while the deck moves; disarm now.
+            self.command(ML.MAV_CMD_COMPONENT_ARM_DISARM, 0, FORCE_DISARM)
+            self.in_control = False
+            self.record.event(out.elapsed_s, "disarm", "contact with the deck: disarmed")
+            return self.end(True, "touchdown: disarmed on the deck", self.summary)
+        if state == lg.LandingState.Aborted:
+            self.hold(self.uav_pos)
+            confirmed = self.hand_back(out.reason.name)
+            return self.end(False, f"{out.text}: braked and {self.handed_back(confirmed)}")
+        kind = out.kind
+        if kind == lg.SetpointKind.Velocity:
+            sent = self.send(None, out.vel_ned, out.acc_ned)
+        elif kind == lg.SetpointKind.PositionVelocity:
+            sent = self.send(out.pos_ned, out.vel_ned, out.acc_ned)
+        elif kind == lg.SetpointKind.Brake:
+            sent = self.hold(out.pos_ned)
+        else:
             sent = False
-            accel = vel = np.full(3, math.nan)
-            if final is None and o.final_approach_m > 0 and meas.r_xy < o.final_approach_m:
-                final = self.final_start(est)
-                self.record.event(elapsed, "final_approach",
-                                  f"final approach from {final.s:.2f} m at {final.v0:.2f} m/s "
-                                  f"(offset {np.linalg.norm(final.e0):.2f} m from the line)")
-            line: lg.LineSetpoint | None = None
-            if final is not None:
-                # The law's command is recorded, not flown: the line to the deck is (the core's FinalApproach).
-                line = final.step(est, self.uav_pos_c, self.uav_vel, dt)
-                self.hold_event(elapsed, final, line)
-                next_pos, vel, accel = line.pos_ned, line.vel_ned, line.acc_ned
-                lost_m = float(np.linalg.norm(line.err_deck))
-                if lost_m > o.final_lost_m:
-                    stage = self.go_around(elapsed, f"the final approach lost its line: {lost_m:.2f} m from its point")
-                    continue
-                if o.send_position:
-                    sent = self.send(next_pos, vel, accel)
-                else:  # velocity + acceleration, as in the approach: the line's velocity and a pull toward its point
-                    sent = self.send(None, vel + o.final_track_kp * (next_pos - self.uav_pos_c), accel)
-                if sent:
-                    ref = _Reference(lg.polar_from_velocity_ned(vel, ref.setpoint.alpha_p), next_pos)
-                    refused_since = None
-            elif cmd.ok:
-                u = self.within_reach(ref.setpoint, cmd.u)
-                accel = lg.acceleration_ned(ref.setpoint, u)
-                v_before = lg.velocity_ned(ref.setpoint)
-                next_sp = lg.integrate_rates(ref.setpoint, u, period, o.config.limits)
-                vel = lg.velocity_ned(next_sp)
-                next_pos = ref.pos_ned + 0.5 * (v_before + vel) * period
-                sent = self.send(next_pos if o.send_position else None, vel, accel)
-                if sent:
-                    ref = _Reference(next_sp, next_pos)
-                    refused_since = None
-                    if cmd.phase == 2 and phase_switch_s is None:
-                        phase_switch_s = elapsed
-                    if cmd.stage > len(stage_switch_s) + 1:
-                        stage_switch_s.append(elapsed)
-                    peaks = np.maximum(peaks, [next_sp.v_p, *np.abs(cmd.u)])
-            if sent:
-                self.record.timing.telemetry_to_setpoint_s.append(time.monotonic() - self.uav_wall)
-            else:
-                # The law refused the state, or its setpoint is not one to send: brake, hand back after a second.
-                refused_since = t if refused_since is None else refused_since
-                why = cmd.status.name if not cmd.ok else self.last_refusal
-                if refused_since == t:
-                    self.record.event(elapsed, "refused", f"{why}: braking")
-                self.hold(self.uav_pos)
-                if t - refused_since > 1.0:
-                    confirmed = self.hand_back(why)
-                    return self.end(False, f"{why} for 1 s: braked and {self.handed_back(confirmed)}")
-            kin = cmd.kinematics
-            row = [elapsed, self.mode, *self.uav_pos, *self.uav_vel, *ref.pos_ned, est.north_m, est.east_m,
-                   target_age, *[getattr(state, n) for n in lg.STATE_FIELDS],
-                   kin.r_xy_dot, kin.r_z_dot, kin.psi_dot, kin.theta, kin.r, meas.r_xy, meas.r_z, meas.psi,
-                   *cmd.u, *cmd.u_raw, *cmd.sliding,
-                   cmd.gains.k_a, cmd.gains.k_b, cmd.gains.k_c, cmd.gains.k_1, cmd.gains.k_2, cmd.gains.k_3,
-                   cmd.phase, cmd.stage, int(cmd.status), int(cmd.flags), *vel, *accel, int(sent),
-                   self.record.timing.periods_s[-1] if self.record.timing.periods_s else math.nan, max(late_s, 0.0),
-                   time.monotonic() - self.uav_wall,
-                   *(line.err_deck if line is not None else [math.nan] * 3),
-                   *(line.integral_deck if line is not None else [math.nan] * 3)]
-            assert len(row) == len(CYCLE_COLUMNS)
-            self.record.cycle(row)
-            self.status(t, f"phase {cmd.phase} stage {cmd.stage}", meas)
+        if sent:
+            self.record.timing.telemetry_to_setpoint_s.append(time.monotonic() - self.uav_wall)
+        elif kind != lg.SetpointKind.Brake:
+            # The bridge's own wall refused what the controller offered (not in control, the fence): brake, hand back.
+            self.hold(self.uav_pos)
+            confirmed = self.hand_back(self.last_refusal)
+            return self.end(False, f"{self.last_refusal}: braked and {self.handed_back(confirmed)}")
+        self.sent = sent
+        return None
 
-    def final_start(self, est: TargetEstimate) -> lg.FinalApproach:
-        """The final approach's line (the core's FinalApproach) from the UAV's measured state and the deck's."""
-        assert self.uav_pos_c is not None
-        final = lg.FinalApproach(self.o.final_approach_config())
-        final.start(est, self.uav_pos_c, self.uav_vel)
-        return final
+    def record_cycle(self, out: lg.LandingOutput, late_s: float) -> None:
+        """One row of cycles.csv."""
+        assert self.uav_pos is not None
+        cmd, kin, meas, deck, line = out.command, out.command.kinematics, out.measured, out.deck, out.line
+        state = out.law_state
+        nan3 = [math.nan] * 3
+        row = [out.elapsed_s, self.mode, int(out.state), *self.uav_pos, *self.uav_vel, *out.reference_pos_ned,
+               deck.north_m, deck.east_m, out.target_age_s, *[getattr(state, n) for n in lg.STATE_FIELDS],
+               kin.r_xy_dot, kin.r_z_dot, kin.psi_dot, kin.theta, kin.r, meas.r_xy, meas.r_z, meas.psi,
+               *cmd.u, *cmd.u_raw, *cmd.sliding,
+               cmd.gains.k_a, cmd.gains.k_b, cmd.gains.k_c, cmd.gains.k_1, cmd.gains.k_2, cmd.gains.k_3,
+               cmd.phase, cmd.stage, int(cmd.status), int(cmd.flags), *out.vel_ned, *out.acc_ned, int(self.sent),
+               self.record.timing.periods_s[-1] if self.record.timing.periods_s else math.nan, max(late_s, 0.0),
+               time.monotonic() - self.uav_wall,
+               *(line.err_deck if out.has_line else nan3), *(line.integral_deck if out.has_line else nan3)]
+        assert len(row) == len(CYCLE_COLUMNS)
+        self.record.cycle(row)
 
-    def hold_event(self, elapsed: float, final: lg.FinalApproach, line: lg.LineSetpoint) -> None:
+    def hold_event(self, elapsed: float, line: lg.LineSetpoint) -> None:
         """The final approach's hold gate (FlyOptions.final_hold_*), recorded when it changes."""
+        held_s = self.controller.final_approach.hold.held_s
         text = {lg.HoldEvent.Holding: f"{100 * line.across_m:.1f} cm across the line {line.to_box_m:.2f} m before "
                                       "the box: holding",
                 lg.HoldEvent.OnLineAgain: f"on the line ({100 * line.across_m:.1f} cm across it): closing again",
-                lg.HoldEvent.HeldTooLong: f"held {final.hold.held_s:.1f} s, the most allowed: closing again",
+                lg.HoldEvent.HeldTooLong: f"held {held_s:.1f} s, the most allowed: closing again",
                 lg.HoldEvent.InsideHoldMin: f"{line.to_box_m:.2f} m before the box, inside final_hold_min_m: closing "
                                             "again"}.get(line.hold)
         if text is not None:
             self.record.event(elapsed, "final_hold", text)
 
-    def reengage(self, elapsed: float, kind: str, why: str) -> tuple[lg.Guidance, _Reference, None]:
-        """A fresh guidance, reference and final approach from the state the vehicle is in now (after an outage or a
-        go-around): phases and stages are one-way, and the ones in force were chosen for the engagement before."""
-        self.record.event(elapsed, kind, why)
-        self.at_1m = {}
-        self.reseeds += 1
-        self.least_r_xy = self.last_r_xy = math.inf  # a new approach, from wherever the vehicle is now
-        return lg.Guidance(self.o.config), self.seed(), None
-
-    def go_around(self, elapsed: float, why: str) -> str:
-        self.go_arounds += 1
-        self.go_around_start_s = elapsed
-        self.record.event(elapsed, "go_around", why)
-        return "go_around"
-
-    def go_around_step(self, est: TargetEstimate) -> bool:
-        """One cycle of a go-around's flight back out to its retry point (the core's go_around_step), which rides
-        with the deck on the approach's line; True once the UAV is within 1 m of it."""
-        assert self.uav_pos_c is not None
-        reached, vel = lg.go_around_step(self.go_around_config, est, self.uav_pos_c)
-        if not reached:
-            self.send(None, vel, np.zeros(3))
-        return reached
-
-    def finish_step(self, t: float, dt: float, est: TargetEstimate, finish: lg.Finish) -> FlightResult | None:
-        """Match the deck and go down to its centre (the core's Finish, started at the first cycle): the offset from
-        the centre (in the deck's frame) shrinks with the height, so the UAV keeps on along its approach line to the
-        centre; disarm on contact."""
-        assert self.uav_pos is not None and self.uav_pos_c is not None
-        if not finish.started:
-            finish.start(est, self.uav_pos)
-        sp = finish.step(est, dt)
-        if self.o.send_position:
-            self.send(sp.pos_ned, sp.vel_ned, sp.acc_ned)
-        else:  # never a switch of ArduCopter's GUIDED sub-mode (see final_track_kp)
-            self.send(None, sp.vel_ned + self.o.final_track_kp * (sp.pos_ned - self.uav_pos_c), sp.acc_ned)
-        if finish.contact(self.uav_pos, self.uav_vel):
-            # Contact: the autopilot's own landing detector would take seconds while the deck moves; disarm now.
-            self.command(ML.MAV_CMD_COMPONENT_ARM_DISARM, 0, FORCE_DISARM)
-            self.in_control = False
-            self.record.event(t - self.start_s, "disarm", "contact with the deck: disarmed")
-            return self.end(True, "touchdown: disarmed on the deck", self.summary)
-        return None
-
-    def touchdown_summary(self, meas: lg.EngagementState, deck_vel: np.ndarray, elapsed: float,
-                          phase_switch_s: float | None, stage_switch_s: list[float],
-                          peaks: np.ndarray) -> dict[str, Any]:
-        """The fields of `landguide simulate --json`, from the measured state at the touchdown box."""
-        rel = self.uav_vel - deck_vel
-        kin = lg.kinematics(meas)
-        cfg = self.o.config
-        return {
-            "r_xy_m": meas.r_xy, "r_z_m": meas.r_z, "r_xy_dot_mps": kin.r_xy_dot, "r_z_dot_mps": kin.r_z_dot,
-            "relative_speed_mps": float(np.linalg.norm(rel)), "relative_vertical_speed_mps": float(abs(rel[2])),
-            "v_p_mps": meas.v_p, "v_t_mps": meas.v_t,
-            "zeta_error_rad": lg.wrap_angle(meas.psi - meas.alpha_t - cfg.zeta_des),
-            "theta_rad": kin.theta, "theta_error_rad": kin.theta - cfg.theta_des,
-            "alpha_error_rad": lg.wrap_angle(meas.alpha_p - meas.alpha_t), "gamma_rad": meas.gamma,
-            "v_p_max_mps": float(peaks[0]), "v_p_dot_abs_max_mps2": float(peaks[1]),
-            "alpha_p_dot_abs_max_rads": float(peaks[2]), "gamma_dot_abs_max_rads": float(peaks[3]),
-            "phase_switch_time_s": phase_switch_s, "stage_switch_times_s": list(stage_switch_s),
-            "touchdown_time_s": elapsed, **self.at_1m,
-        }
-
     def end(self, landed: bool, reason: str, summary: dict[str, Any] | None = None) -> FlightResult:
         elapsed = self.now() - self.start_s if self.start_s else 0.0
         out = {"scenario": self.record.name, "landed": landed, "reason": reason, "time_s": elapsed,
-               **(summary or {}), "steps": len(self.record.rows), "go_arounds": self.go_arounds,
-               "reseeds": self.reseeds, "setpoints_not_sent": self.not_sent,
-               "target_source": self.target.name, "target_rejected": self.target.rejected + self.estimator.rejected,
-               "target_last_error": self.target.last_error, "target_gated": self.estimator.gated,
-               "target_estimator_resets": self.estimator.resets,
+               **(summary or {}), "steps": len(self.record.rows), "go_arounds": self.controller.go_arounds,
+               "reseeds": self.controller.reseeds, "setpoints_not_sent": self.not_sent,
+               "target_source": self.target.name, "target_rejected": self.target.rejected + self.controller.estimator.rejected,
+               "target_last_error": self.target.last_error, "target_gated": self.controller.estimator.gated,
+               "target_estimator_resets": self.controller.estimator.resets,
                "target_foreign_senders": sorted(getattr(self.target, "foreign_senders", ())),
                "setpoint_echo": self.echo.stats(),
                "autopilot_texts": self.texts[-20:]}

@@ -25,7 +25,7 @@ import numpy as np
 import landguide as lg
 
 CYCLE_COLUMNS = (
-    ["t_s", "mode", "uav_north_m", "uav_east_m", "uav_down_m", "uav_vn_mps", "uav_ve_mps", "uav_vd_mps",
+    ["t_s", "mode", "state", "uav_north_m", "uav_east_m", "uav_down_m", "uav_vn_mps", "uav_ve_mps", "uav_vd_mps",
      "ref_north_m", "ref_east_m", "ref_down_m", "target_north_m", "target_east_m", "target_age_s"]
     + list(lg.STATE_FIELDS)
     + ["r_xy_dot_mps", "r_z_dot_mps", "psi_dot_rads", "theta_rad", "r_m",
@@ -38,7 +38,7 @@ CYCLE_COLUMNS = (
        # tracking error its integral loop flies out) and that loop's integral; NaN before the final approach
        "final_err_x_m", "final_err_y_m", "final_err_z_m", "final_int_x_m", "final_int_y_m", "final_int_z_m"]
 )
-_INT_COLUMNS = {"mode", "phase", "stage", "status", "flags", "sent"}
+_INT_COLUMNS = {"mode", "state", "phase", "stage", "status", "flags", "sent"}
 
 
 def _ms(values: list[float] | np.ndarray, q: float | None = None) -> float | None:
@@ -124,8 +124,12 @@ class FlightRecord:
         connection.mav.set_send_callback(sent)
 
     # ---- cycles and events -------------------------------------------------------------------------------------
-    def event(self, t_s: float, kind: str, text: str) -> None:
-        self.events.append({"t_s": round(t_s, 3), "kind": kind, "text": text})
+    def event(self, t_s: float, kind: str, text: str, state: str | None = None, reason: str | None = None) -> None:
+        """One event; the landing controller's transitions carry its new state and the reason (LandingReason)."""
+        event: dict[str, Any] = {"t_s": round(t_s, 3), "kind": kind, "text": text}
+        if state is not None:
+            event.update(state=state, reason=reason)
+        self.events.append(event)
 
     def cycle(self, row: list[float]) -> None:
         self.rows.append(row)

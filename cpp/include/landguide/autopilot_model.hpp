@@ -1,0 +1,198 @@
+// landguide — a multirotor flying ArduCopter's GUIDED mode in the air, as firmware_sim has it (firmware_sim/copter.py
+// and firmware_sim/poscontrol.py, themselves held to ArduCopter 4.8 SITL): the model the landing is flown against in
+// C++ (LandingSim), without MAVLink, Python or a clock of its own.
+//
+// Each step (10 ms as firmware_sim; the caller sub-steps):
+// - the GUIDED setpoint in force goes to AC_PosControl as mode_guided.cpp gives it: velocity + acceleration through
+//   input_vel_accel (the desired trajectory's position integrated from its velocity, and pulled toward, unless
+//   GUID_OPTIONS bit 4 or 5), position + velocity + acceleration through input_pos_vel_accel (the target itself
+//   moving on along its velocity and acceleration between setpoints); a new kind of setpoint re-initialises the
+//   controllers from the vehicle's state (pva_control_start); GUID_TIMEOUT zeroes a setpoint's velocity and
+//   acceleration (a stop, shaped);
+// - the jerk-limited shaping (AP_Math/control.cpp: shape_vel_accel, shape_pos_vel_accel, sqrt_controller,
+//   limit_accel_*) within WPNAV_SPEED / _ACCEL / _ACCEL_Z and PSC_JERK_XY / _Z, then P on position and PID on
+//   velocity with the desired acceleration fed forward, limited to the lean angle (ANGLE_MAX);
+// - the airframe: the tilt follows the acceleration target through the attitude command model (ATC_INPUT_TC,
+//   ATC_ACCEL_R_MAX) and the rate loop's lag (SIM_ATT_TC); vertically the acceleration PID (PSC_ACCZ_P/I) gives a
+//   throttle, the thrust follows it (SIM_THR_TC) on SITL's thrust curve (MOT_THST_HOVER, MOT_THST_EXPO); SITL's
+//   drag: rotor momentum drag SIM_DRAG_MCOEF (wind - v) and body drag 0.5 rho |v| v / SIM_DRAG_BCOEF, horizontal.
+// Left out (not flown in a landing's air phase): take-off, the ground, modes other than GUIDED, yaw, position-only and
+// acceleration-only setpoints, the EKF (the controllers see the true state).
+//
+// Frame: local NED, m, m/s, s. Memory: everything by value, fixed-size Eigen; nothing allocates, nothing throws.
+#pragma once
+
+#include <Eigen/Core>
+
+#include "landguide/guidance.hpp"
+#include "landguide/landing_controller.hpp"
+
+namespace landguide {
+
+//! ArduCopter's parameters the model flies with, and SITL's airframe. Defaults: firmware_sim's DEFAULT_PARAMS
+//! (ArduCopter 4.8's names in brackets where they changed).
+struct AutopilotConfig {
+  double guid_timeout_s = 3.0;          //!< GUID_TIMEOUT: a setpoint older than this is stopped (at least 0.1 s)
+  bool guid_no_position_xy = false;     //!< GUID_OPTIONS bit 4: no horizontal position correction of velocities
+  bool guid_no_velocity_xy = false;     //!< GUID_OPTIONS bit 5: no horizontal velocity correction either
+  double wp_speed_mps = 10.0;           //!< WPNAV_SPEED [WP_SPD]: horizontal speed of the position correction
+  double wp_speed_up_mps = 2.5;         //!< WPNAV_SPEED_UP [WP_SPD_UP]
+  double wp_speed_dn_mps = 1.5;         //!< WPNAV_SPEED_DN [WP_SPD_DN]
+  double wp_accel_mps2 = 2.5;           //!< WPNAV_ACCEL [WP_ACC]: horizontal shaping's acceleration
+  double wp_accel_z_mps2 = 1.0;         //!< WPNAV_ACCEL_Z [WP_ACC_Z]: vertical shaping's acceleration
+  double psc_pos_xy_p = 1.0;            //!< PSC_POSXY_P [PSC_NE_POS_P], 1/s
+  double psc_vel_xy_p = 2.0;            //!< PSC_VELXY_P [PSC_NE_VEL_P], 1/s
+  double psc_vel_xy_i = 1.0;            //!< PSC_VELXY_I [PSC_NE_VEL_I], 1/s^2
+  double psc_vel_xy_d = 0.25;           //!< PSC_VELXY_D [PSC_NE_VEL_D]
+  double psc_vel_xy_imax_mps2 = 10.0;   //!< PSC_VELXY_IMAX [PSC_NE_VEL_IMAX] (1000 cm/s^2)
+  double psc_vel_xy_filt_hz = 5.0;      //!< the velocity PID's error and derivative filters, Hz
+  double psc_pos_z_p = 1.0;             //!< PSC_POSZ_P [PSC_D_POS_P], 1/s
+  double psc_vel_z_p = 5.0;             //!< PSC_VELZ_P [PSC_D_VEL_P], 1/s
+  double psc_vel_z_filt_hz = 5.0;       //!< its error filter, Hz
+  double psc_acc_z_p = 0.05;            //!< PSC_ACCZ_P x 0.1 [PSC_D_ACC_P]: throttle per m/s^2
+  double psc_acc_z_i = 0.1;             //!< PSC_ACCZ_I x 0.1 [PSC_D_ACC_I]: throttle per m/s^2 s
+  double psc_acc_z_imax = 0.8;          //!< its I term's limit (at least the hover throttle), throttle
+  double psc_acc_z_filt_hz = 20.0;      //!< its error filter, Hz
+  double psc_jerk_xy_mps3 = 5.0;        //!< PSC_JERK_XY [PSC_JERK_NE]
+  double psc_jerk_z_mps3 = 5.0;         //!< PSC_JERK_Z [PSC_JERK_D]
+  double angle_max_rad = 30.0 * kPi / 180.0;  //!< ANGLE_MAX [ATC_ANGLE_MAX]: the lean-angle limit, rad
+  double atc_input_tc_s = 0.15;         //!< ATC_INPUT_TC: the attitude command model's time constant
+  double atc_accel_max_radss = 1100.0 * kPi / 180.0;  //!< ATC_ACCEL_R_MAX (110000 cdeg/s^2), rad/s^2
+  double mot_thst_hover = 0.39;         //!< MOT_THST_HOVER: SITL's copter's hover throttle
+  double mot_thst_expo = 0.65;          //!< MOT_THST_EXPO: the thrust curve (1 - e) t + e t^2
+  double sim_att_tc_s = 0.02;           //!< SIM_ATT_TC: the tilt's lag behind the attitude target
+  double sim_thr_tc_s = 0.05;           //!< SIM_THR_TC: the thrust's lag behind the throttle
+  double sim_drag_mcoef_per_s = 0.25;   //!< SIM_DRAG_MCOEF: rotor momentum drag, 1/s
+  double sim_drag_bcoef_kgm2 = 17.2;    //!< SIM_DRAG_BCOEF: body drag's ballistic coefficient (0: none), kg/m^2
+  double air_density_kgm3 = 1.225;      //!< rho of the body drag
+  double wind_north_mps = 0.0;          //!< the wind's velocity (where it blows to), m/s
+  double wind_east_mps = 0.0;
+};
+
+//! Validates an autopilot config; names the first offending field (e.g. "wp_accel_mps2").
+ConfigCheck validate_autopilot_config(const AutopilotConfig& config) noexcept;
+
+//! One GUIDED setpoint (SET_POSITION_TARGET_LOCAL_NED). Velocity: vel_ned + acc_ned, pos_ned ignored;
+//! PositionVelocity: all three; Brake: hold pos_ned (a PositionVelocity with zero velocity and acceleration);
+//! None: ignored (the one in force is kept).
+struct AutopilotSetpoint {
+  SetpointKind kind = SetpointKind::None;
+  Eigen::Vector3d pos_ned = Eigen::Vector3d::Zero();  //!< m
+  Eigen::Vector3d vel_ned = Eigen::Vector3d::Zero();  //!< m/s
+  Eigen::Vector3d acc_ned = Eigen::Vector3d::Zero();  //!< m/s^2
+  double t_s = 0.0;  //!< when the autopilot receives it, on the model's clock (time_s()), s: GUID_TIMEOUT's start
+};
+
+//! The vehicle in GUIDED, in the air. reset() where it flies, set_setpoint() as they arrive, step() the time.
+class AutopilotModel {
+ public:
+  static constexpr double kDefaultDt = 0.01;  //!< firmware_sim's physics and control step, s
+
+  explicit AutopilotModel(const AutopilotConfig& config = AutopilotConfig{}) noexcept;
+  bool ok() const noexcept { return check_.code == Result::Ok; }
+  const ConfigCheck& config_check() const noexcept { return check_; }
+  const AutopilotConfig& config() const noexcept { return config_; }
+
+  //! Flying at pos_ned with vel_ned at t_s, trimmed (tilted against the drag at vel_ned, within the lean limit,
+  //! thrust at hover), the controllers initialised from that state, GUIDED holding vel_ned (a Velocity setpoint
+  //! received at t_s). Non-finite input: nothing changes.
+  void reset(const Eigen::Vector3d& pos_ned, const Eigen::Vector3d& vel_ned, double t_s = 0.0) noexcept;
+
+  //! A setpoint arrives. False (ignored, as ArduCopter) when a field it uses is non-finite; None: true, kept.
+  bool set_setpoint(const AutopilotSetpoint& setpoint) noexcept;
+
+  //! Advances dt_s (in (0, 0.1] s; else nothing happens): one loop of the controllers and the airframe.
+  void step(double dt_s = kDefaultDt) noexcept;
+
+  double time_s() const noexcept { return t_s_; }
+  const Eigen::Vector3d& pos_ned() const noexcept { return pos_; }
+  const Eigen::Vector3d& vel_ned() const noexcept { return vel_; }
+  //! The vehicle's acceleration over the last step: the thrust's and the drag's, m/s^2.
+  Eigen::Vector3d acc_ned() const noexcept { return acc_ + drag_; }
+  //! The thrust's acceleration alone: g tan(tilt) horizontally, thrust - g vertically (NED), m/s^2.
+  const Eigen::Vector3d& thrust_acc_ned() const noexcept { return acc_; }
+  //! The horizontal acceleration the position controller asked for (within g tan(angle_max)), NE, m/s^2.
+  const Eigen::Vector2d& accel_target_ne() const noexcept { return accel_target_ne_; }
+  //! The sub-mode in force: Velocity or PositionVelocity (a Brake is one).
+  SetpointKind submode() const noexcept { return submode_; }
+  //! The GUIDED target as it stands (moved on along its velocity and acceleration since it arrived).
+  const Eigen::Vector3d& target_pos_ned() const noexcept { return target_pos_; }
+  const Eigen::Vector3d& target_vel_ned() const noexcept { return target_vel_; }
+  const Eigen::Vector3d& target_acc_ned() const noexcept { return target_acc_; }
+  //! AC_PosControl's desired trajectory (the shaped one the controllers follow).
+  Eigen::Vector3d pos_desired_ned() const noexcept;
+  Eigen::Vector3d vel_desired_ned() const noexcept;
+  double throttle() const noexcept { return throttle_; }
+  //! g tan(angle_max): the horizontal acceleration the lean-angle limit allows, m/s^2.
+  double accel_max_lean_mps2() const noexcept;
+
+ private:
+  // AC_PosControl's controllers and shaping (names as poscontrol.py's)
+  void start_controllers(bool accel_from_estimate) noexcept;
+  void ne_init_controller(bool accel_from_estimate) noexcept;
+  void d_init_controller() noexcept;
+  void advance_ne(double dt) noexcept;
+  void advance_d(double dt) noexcept;
+  double overspeed_gain() const noexcept;
+  Eigen::Vector2d input_vel_accel_ne(const Eigen::Vector2d& vel, const Eigen::Vector2d& accel, double dt) noexcept;
+  double input_vel_accel_d(double vel, double accel, double dt) noexcept;
+  void input_pos_vel_accel_ne(Eigen::Vector2d& pos, Eigen::Vector2d& vel, const Eigen::Vector2d& accel,
+                              double dt) noexcept;
+  void input_pos_vel_accel_d(double& pos, double& vel, double accel, double dt) noexcept;
+  Eigen::Vector2d ne_update_controller(double dt) noexcept;
+  void d_update_controller(double dt) noexcept;
+  void guided(double dt) noexcept;
+  void tilt(const Eigen::Vector2d& accel_ne, double dt) noexcept;
+  Eigen::Vector3d drag(const Eigen::Vector3d& vel) const noexcept;
+  double lift_mps2(double throttle) const noexcept;
+
+  AutopilotConfig config_;
+  ConfigCheck check_;
+  double t_s_ = 0.0;
+  // the airframe
+  Eigen::Vector3d pos_ = Eigen::Vector3d::Zero();
+  Eigen::Vector3d vel_ = Eigen::Vector3d::Zero();
+  Eigen::Vector3d acc_ = Eigen::Vector3d::Zero();   // the thrust's (the estimate the controllers initialise from)
+  Eigen::Vector3d drag_ = Eigen::Vector3d::Zero();
+  double att_[2] = {0.0, 0.0};         // the tilt about N and E: tan(att) g = the acceleration, rad
+  double att_target_[2] = {0.0, 0.0};  // the attitude command model's target, its rate and acceleration
+  double att_rate_[2] = {0.0, 0.0};
+  double att_accel_[2] = {0.0, 0.0};
+  double throttle_ = 0.39;             // the motors' (lagging throttle_in_)
+  // the GUIDED target
+  SetpointKind submode_ = SetpointKind::Velocity;
+  Eigen::Vector3d target_pos_ = Eigen::Vector3d::Zero();
+  Eigen::Vector3d target_vel_ = Eigen::Vector3d::Zero();
+  Eigen::Vector3d target_acc_ = Eigen::Vector3d::Zero();
+  double received_s_ = 0.0;
+  // AC_PosControl: limits
+  double vel_max_ne_ = 10.0, accel_max_ne_ = 2.5, jerk_max_ne_ = 5.0;
+  double vel_max_up_ = 2.5, vel_max_down_ = 1.5, accel_max_d_ = 1.0, jerk_max_d_ = 5.0;
+  // horizontal: desired trajectory, targets, the limit vector
+  Eigen::Vector2d pos_desired_ne_ = Eigen::Vector2d::Zero();
+  Eigen::Vector2d vel_desired_ne_ = Eigen::Vector2d::Zero();
+  Eigen::Vector2d accel_desired_ne_ = Eigen::Vector2d::Zero();
+  Eigen::Vector2d vel_target_ne_ = Eigen::Vector2d::Zero();
+  Eigen::Vector2d accel_target_ne_ = Eigen::Vector2d::Zero();
+  Eigen::Vector2d limit_ne_ = Eigen::Vector2d::Zero();
+  // vertical
+  double pos_desired_d_ = 0.0, vel_desired_d_ = 0.0, accel_desired_d_ = 0.0;
+  double vel_target_d_ = 0.0, accel_target_d_ = 0.0;
+  double throttle_in_ = 0.39;
+  // the position P controllers (AC_P_2D, AC_P_1D): their limits and last error
+  double p_ne_error_max_ = 0.0, p_ne_d1_max_ = 0.0;
+  Eigen::Vector2d p_ne_error_ = Eigen::Vector2d::Zero();
+  double p_d_error_min_ = 0.0, p_d_error_max_ = 0.0, p_d_d1_max_ = 0.0, p_d_error_ = 0.0;
+  // the horizontal velocity PID (AC_PID_2D)
+  Eigen::Vector2d v_ne_error_ = Eigen::Vector2d::Zero();
+  Eigen::Vector2d v_ne_derivative_ = Eigen::Vector2d::Zero();
+  Eigen::Vector2d v_ne_integrator_ = Eigen::Vector2d::Zero();
+  bool v_ne_reset_ = true;
+  // the vertical velocity P (AC_PID_Basic, P only) and the acceleration PID (AC_PID_Basic)
+  double v_d_error_ = 0.0;
+  bool v_d_reset_ = true;
+  double a_d_error_ = 0.0, a_d_integrator_ = 0.0;
+  bool a_d_reset_ = true;
+};
+
+}  // namespace landguide
