@@ -177,6 +177,12 @@ void LandingController::transition(LandingState to, LandingReason why, LandingOu
   out.state = to;
   out.reason = why;
   std::snprintf(out.text, sizeof(out.text), "%s", text_);
+  if (out.transition_count < LandingOutput::kMaxTransitions) {
+    LandingTransition& tr = out.transitions[out.transition_count++];
+    tr.state = to;
+    tr.reason = why;
+    std::snprintf(tr.text, sizeof(tr.text), "%s", text_);
+  }
 }
 
 void LandingController::seed(const TargetEstimate& deck, const Eigen::Vector3d& pos, const Eigen::Vector3d& vel)
@@ -416,7 +422,7 @@ Result LandingController::step(const UavMeasurement& uav, LandingOutput& out) no
   const DeckFrame frame = deck_frame(deck);
 
   // A transition within the cycle goes on into the new state, so every cycle ends with a setpoint.
-  for (int pass = 0; pass < 4; ++pass) {
+  for (int pass = 0; pass < LandingOutput::kMaxTransitions; ++pass) {
     if (state_ == LandingState::Done || state_ == LandingState::Aborted) {
       out.kind = SetpointKind::None;
       break;

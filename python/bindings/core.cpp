@@ -1415,6 +1415,11 @@ PYBIND11_MODULE(_core, m) {
           },
           "The fields of `landguide simulate --json` (the bridge's summary), as a dict ({} before the box).");
 
+  py::class_<LandingTransition>(m, "LandingTransition", "One transition of the landing controller.")
+      .def_readonly("state", &LandingTransition::state, "the state entered")
+      .def_readonly("reason", &LandingTransition::reason, "why")
+      .def_property_readonly("text", [](const LandingTransition& tr) { return std::string(tr.text); },
+                             "why, in words with its figures");
   py::class_<LandingOutput>(m, "LandingOutput", "One cycle of the landing controller.")
       .def(py::init<>())
       .def_readonly("state", &LandingOutput::state)
@@ -1422,6 +1427,13 @@ PYBIND11_MODULE(_core, m) {
       .def_readonly("reason", &LandingOutput::reason, "the last transition's")
       .def_property_readonly("text", [](const LandingOutput& o) { return std::string(o.text); },
                              "the last transition's, in words")
+      .def_property_readonly(
+          "transitions",
+          [](const LandingOutput& o) {
+            std::vector<LandingTransition> list(o.transitions, o.transitions + o.transition_count);
+            return list;
+          },
+          "this cycle's transitions, in order")
       .def_readonly("events", &LandingOutput::events, "LandingEvent bits")
       .def_readonly("refusal", &LandingOutput::refusal, "why a setpoint was refused (events & Refused)")
       .def_readonly("kind", &LandingOutput::kind, "what to send")
@@ -1441,12 +1453,14 @@ PYBIND11_MODULE(_core, m) {
 
   py::class_<LandingController>(m, "LandingController",
                                 "The whole landing: estimator, approach, final approach, finish, go-around, hold.")
-      .def(py::init([](const LandingConfig& c) {
+      .def(py::init([](const std::optional<LandingConfig>& given) {
+             const LandingConfig c = given.value_or(LandingConfig{});
              const ConfigCheck check = validate_landing_config(c);
              if (check.code != Result::Ok) raise_config_error(check);
              return LandingController(c);
            }),
-           py::arg("config") = LandingConfig{}, "Raises ConfigError (with .code and .field) on a bad config.")
+           py::arg("config") = py::none(),
+           "None: LandingConfig()'s defaults. Raises ConfigError (with .code and .field) on a bad config.")
       .def(
           "add_fix",
           [](LandingController& lc, double received_s, double north_m, double east_m,

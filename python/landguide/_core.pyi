@@ -6,7 +6,7 @@ import collections.abc
 import numpy
 import numpy.typing
 import typing
-__all__: list[str] = ['Command', 'CommandFlag', 'ConfigCheck', 'DeckSetpoint', 'EngagementState', 'FinalApproach', 'FinalApproachConfig', 'FinalHold', 'Finish', 'FinishConfig', 'FixVerdict', 'GainFactors', 'Gains', 'GoAroundConfig', 'Guidance', 'GuidanceConfig', 'HoldEvent', 'Kinematics', 'LawOutput', 'LawParams', 'Limits', 'LineSetpoint', 'MotionKind', 'MotionSegment', 'MultiStageRule', 'Result', 'STATE_FIELDS', 'Scheme', 'SimConfig', 'Simulator', 'SingularityGuards', 'StopReason', 'Summary', 'Surface', 'TargetEstimate', 'TargetEstimator', 'TargetEstimatorConfig', 'TargetMotion', 'TargetRates', 'TargetState', 'Tuning', 'VelocitySetpoint', 'XiPredictor', 'XiPredictorConfig', 'acceleration_ned', 'advance_target', 'approach_bearing', 'check_state', 'deck_frame', 'engagement_from_ned', 'evaluate_law', 'evaluate_law_batch', 'go_around_point', 'go_around_step', 'integrate_rates', 'k1_sufficient', 'k_equal_time', 'kinematics', 'matrices', 'odd_power', 'polar_from_velocity_ned', 'range_time_lower_bound', 'reaching_gain', 'reaching_time', 'result_message', 'select_gains', 'sliding_variables', 'target_initial', 'target_rates', 'turning_frame_to_ned', 'validate_config', 'validate_final_approach_config', 'validate_finish_config', 'validate_go_around_config', 'validate_law_params', 'validate_motion', 'validate_sim_config', 'validate_target_estimator_config', 'validate_xi_predictor_config', 'velocity_ned', 'wrap_angle']
+__all__: list[str] = ['Command', 'CommandFlag', 'ConfigCheck', 'DeckSetpoint', 'EngagementState', 'FinalApproach', 'FinalApproachConfig', 'FinalHold', 'Finish', 'FinishConfig', 'FixVerdict', 'GainFactors', 'Gains', 'GoAroundConfig', 'Guidance', 'GuidanceConfig', 'HoldEvent', 'Kinematics', 'LandingConfig', 'LandingController', 'LandingEvent', 'LandingOutput', 'LandingReason', 'LandingState', 'LandingTransition', 'LawOutput', 'LawParams', 'Limits', 'LineSetpoint', 'MotionKind', 'MotionSegment', 'MultiStageRule', 'Refusal', 'Result', 'STATE_FIELDS', 'Scheme', 'SetpointKind', 'SimConfig', 'Simulator', 'SingularityGuards', 'StopReason', 'Summary', 'Surface', 'TargetEstimate', 'TargetEstimator', 'TargetEstimatorConfig', 'TargetMotion', 'TargetRates', 'TargetState', 'TouchdownSummary', 'Tuning', 'UavMeasurement', 'VelocitySetpoint', 'XiPredictor', 'XiPredictorConfig', 'acceleration_ned', 'advance_target', 'approach_bearing', 'check_state', 'deck_frame', 'engagement_from_ned', 'evaluate_law', 'evaluate_law_batch', 'go_around_point', 'go_around_step', 'integrate_rates', 'k1_sufficient', 'k_equal_time', 'kinematics', 'matrices', 'odd_power', 'polar_from_velocity_ned', 'range_time_lower_bound', 'reaching_gain', 'reaching_time', 'result_message', 'select_gains', 'sliding_variables', 'target_initial', 'target_rates', 'turning_frame_to_ned', 'validate_config', 'validate_final_approach_config', 'validate_finish_config', 'validate_go_around_config', 'validate_landing_config', 'validate_law_params', 'validate_motion', 'validate_sim_config', 'validate_target_estimator_config', 'validate_xi_predictor_config', 'velocity_ned', 'wrap_angle']
 class Result:
     """
     Result codes: 0 is success, negative values are errors.
@@ -2537,6 +2537,972 @@ class Simulator:
         """
         current time, s
         """
+class LandingState:
+    """
+    The landing controller's state.
+    
+    Members:
+    
+      Idle : not engaged yet
+    
+      Approach : the paper's guidance
+    
+      FinalApproach : the deck-fixed line to the touchdown box
+    
+      Finish : matching the deck, going down onto it
+    
+      GoAround : flying back out to the retry point
+    
+      Hold : holding position while the vehicle's data is stale
+    
+      Done : contact: disarm
+    
+      Aborted : given up: brake and hand back
+    """
+    Aborted: typing.ClassVar[LandingState]
+    Approach: typing.ClassVar[LandingState]
+    Done: typing.ClassVar[LandingState]
+    FinalApproach: typing.ClassVar[LandingState]
+    Finish: typing.ClassVar[LandingState]
+    GoAround: typing.ClassVar[LandingState]
+    Hold: typing.ClassVar[LandingState]
+    Idle: typing.ClassVar[LandingState]
+    __members__: typing.ClassVar[dict[str, LandingState]]
+    @typing.overload
+    def __eq__(self, other: LandingState) -> bool:
+        ...
+    @typing.overload
+    def __eq__(self, other: typing.Any) -> bool:
+        ...
+    def __getstate__(self) -> int:
+        ...
+    def __hash__(self) -> int:
+        ...
+    def __index__(self) -> int:
+        ...
+    def __init__(self, value: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __int__(self) -> int:
+        ...
+    @typing.overload
+    def __ne__(self, other: LandingState) -> bool:
+        ...
+    @typing.overload
+    def __ne__(self, other: typing.Any) -> bool:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, state: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __str__(self) -> str:
+        ...
+    @property
+    def name(self) -> str:
+        ...
+    @property
+    def value(self) -> int:
+        ...
+class LandingReason:
+    """
+    Why the landing controller's last transition happened.
+    
+    Members:
+    
+      None_
+    
+      Engaged
+    
+      FinalApproachRange
+    
+      TouchdownBox
+    
+      Contact
+    
+      AnglesOffAt1m
+    
+      TooFastAtBox
+    
+      RangeGrewAfterSwitch
+    
+      LowAndWide
+    
+      LostLine
+    
+      FinishTimeout
+    
+      Retry
+    
+      RetriesUsedUp
+    
+      GoAroundTimeout
+    
+      TargetStale
+    
+      TargetBack
+    
+      TargetTimeout
+    
+      Resumed
+    
+      SetpointRefused
+    
+      RangeGrowth
+    
+      ReseedStorm
+    
+      EstimateFailed
+    """
+    AnglesOffAt1m: typing.ClassVar[LandingReason]
+    Contact: typing.ClassVar[LandingReason]
+    Engaged: typing.ClassVar[LandingReason]
+    EstimateFailed: typing.ClassVar[LandingReason]
+    FinalApproachRange: typing.ClassVar[LandingReason]
+    FinishTimeout: typing.ClassVar[LandingReason]
+    GoAroundTimeout: typing.ClassVar[LandingReason]
+    LostLine: typing.ClassVar[LandingReason]
+    LowAndWide: typing.ClassVar[LandingReason]
+    None_: typing.ClassVar[LandingReason]
+    RangeGrewAfterSwitch: typing.ClassVar[LandingReason]
+    RangeGrowth: typing.ClassVar[LandingReason]
+    ReseedStorm: typing.ClassVar[LandingReason]
+    Resumed: typing.ClassVar[LandingReason]
+    RetriesUsedUp: typing.ClassVar[LandingReason]
+    Retry: typing.ClassVar[LandingReason]
+    SetpointRefused: typing.ClassVar[LandingReason]
+    TargetBack: typing.ClassVar[LandingReason]
+    TargetStale: typing.ClassVar[LandingReason]
+    TargetTimeout: typing.ClassVar[LandingReason]
+    TooFastAtBox: typing.ClassVar[LandingReason]
+    TouchdownBox: typing.ClassVar[LandingReason]
+    __members__: typing.ClassVar[dict[str, LandingReason]]
+    @typing.overload
+    def __eq__(self, other: LandingReason) -> bool:
+        ...
+    @typing.overload
+    def __eq__(self, other: typing.Any) -> bool:
+        ...
+    def __getstate__(self) -> int:
+        ...
+    def __hash__(self) -> int:
+        ...
+    def __index__(self) -> int:
+        ...
+    def __init__(self, value: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __int__(self) -> int:
+        ...
+    @typing.overload
+    def __ne__(self, other: LandingReason) -> bool:
+        ...
+    @typing.overload
+    def __ne__(self, other: typing.Any) -> bool:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, state: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __str__(self) -> str:
+        ...
+    @property
+    def name(self) -> str:
+        ...
+    @property
+    def value(self) -> int:
+        ...
+class SetpointKind:
+    """
+    What the caller sends this cycle.
+    
+    Members:
+    
+      None_ : nothing (Idle, Done, Aborted)
+    
+      Velocity : velocity + acceleration
+    
+      PositionVelocity : position + velocity + acceleration
+    
+      Brake : hold pos_ned, velocity and acceleration zero
+    """
+    Brake: typing.ClassVar[SetpointKind]
+    None_: typing.ClassVar[SetpointKind]
+    PositionVelocity: typing.ClassVar[SetpointKind]
+    Velocity: typing.ClassVar[SetpointKind]
+    __members__: typing.ClassVar[dict[str, SetpointKind]]
+    @typing.overload
+    def __eq__(self, other: SetpointKind) -> bool:
+        ...
+    @typing.overload
+    def __eq__(self, other: typing.Any) -> bool:
+        ...
+    def __getstate__(self) -> int:
+        ...
+    def __hash__(self) -> int:
+        ...
+    def __index__(self) -> int:
+        ...
+    def __init__(self, value: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __int__(self) -> int:
+        ...
+    @typing.overload
+    def __ne__(self, other: SetpointKind) -> bool:
+        ...
+    @typing.overload
+    def __ne__(self, other: typing.Any) -> bool:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, state: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __str__(self) -> str:
+        ...
+    @property
+    def name(self) -> str:
+        ...
+    @property
+    def value(self) -> int:
+        ...
+class Refusal:
+    """
+    Why the landing controller refused a setpoint.
+    
+    Members:
+    
+      None_
+    
+      Law : the guidance refused the state (command.status)
+    
+      NonFinite
+    
+      HorizontalSpeed : past max_speed_mps
+    
+      VerticalSpeed : past max_vertical_mps
+    
+      Acceleration : past max_accel_mps2
+    """
+    Acceleration: typing.ClassVar[Refusal]
+    HorizontalSpeed: typing.ClassVar[Refusal]
+    Law: typing.ClassVar[Refusal]
+    NonFinite: typing.ClassVar[Refusal]
+    None_: typing.ClassVar[Refusal]
+    VerticalSpeed: typing.ClassVar[Refusal]
+    __members__: typing.ClassVar[dict[str, Refusal]]
+    @typing.overload
+    def __eq__(self, other: Refusal) -> bool:
+        ...
+    @typing.overload
+    def __eq__(self, other: typing.Any) -> bool:
+        ...
+    def __getstate__(self) -> int:
+        ...
+    def __hash__(self) -> int:
+        ...
+    def __index__(self) -> int:
+        ...
+    def __init__(self, value: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __int__(self) -> int:
+        ...
+    @typing.overload
+    def __ne__(self, other: Refusal) -> bool:
+        ...
+    @typing.overload
+    def __ne__(self, other: typing.Any) -> bool:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, state: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __str__(self) -> str:
+        ...
+    @property
+    def name(self) -> str:
+        ...
+    @property
+    def value(self) -> int:
+        ...
+class LandingEvent:
+    """
+    Bits of LandingOutput.events.
+    
+    Members:
+    
+      Reseeded : the reference was re-seeded from the measured state
+    
+      FinalHold : the final approach's hold gate changed (line.hold)
+    
+      Refused : a setpoint was refused (refusal): braking
+    
+      At1m : r_xy fell below 1 m: the approach angles were judged
+    
+      LawStepped : the guidance ran (command and law_state valid)
+    """
+    At1m: typing.ClassVar[LandingEvent]
+    FinalHold: typing.ClassVar[LandingEvent]
+    LawStepped: typing.ClassVar[LandingEvent]
+    Refused: typing.ClassVar[LandingEvent]
+    Reseeded: typing.ClassVar[LandingEvent]
+    __members__: typing.ClassVar[dict[str, LandingEvent]]
+    @typing.overload
+    def __and__(self, other: LandingEvent) -> int:
+        ...
+    @typing.overload
+    def __and__(self, other: typing.SupportsInt | typing.SupportsIndex) -> int:
+        ...
+    @typing.overload
+    def __eq__(self, other: LandingEvent) -> bool:
+        ...
+    @typing.overload
+    def __eq__(self, other: typing.SupportsInt | typing.SupportsIndex) -> bool:
+        ...
+    @typing.overload
+    def __eq__(self, other: typing.Any) -> bool:
+        ...
+    @typing.overload
+    def __ge__(self, other: LandingEvent) -> bool:
+        ...
+    @typing.overload
+    def __ge__(self, other: typing.SupportsInt | typing.SupportsIndex) -> bool:
+        ...
+    def __getstate__(self) -> int:
+        ...
+    @typing.overload
+    def __gt__(self, other: LandingEvent) -> bool:
+        ...
+    @typing.overload
+    def __gt__(self, other: typing.SupportsInt | typing.SupportsIndex) -> bool:
+        ...
+    def __hash__(self) -> int:
+        ...
+    def __index__(self) -> int:
+        ...
+    def __init__(self, value: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __int__(self) -> int:
+        ...
+    def __invert__(self) -> typing.Any:
+        ...
+    @typing.overload
+    def __le__(self, other: LandingEvent) -> bool:
+        ...
+    @typing.overload
+    def __le__(self, other: typing.SupportsInt | typing.SupportsIndex) -> bool:
+        ...
+    @typing.overload
+    def __lt__(self, other: LandingEvent) -> bool:
+        ...
+    @typing.overload
+    def __lt__(self, other: typing.SupportsInt | typing.SupportsIndex) -> bool:
+        ...
+    @typing.overload
+    def __ne__(self, other: LandingEvent) -> bool:
+        ...
+    @typing.overload
+    def __ne__(self, other: typing.SupportsInt | typing.SupportsIndex) -> bool:
+        ...
+    @typing.overload
+    def __ne__(self, other: typing.Any) -> bool:
+        ...
+    @typing.overload
+    def __or__(self, other: LandingEvent) -> int:
+        ...
+    @typing.overload
+    def __or__(self, other: typing.SupportsInt | typing.SupportsIndex) -> int:
+        ...
+    @typing.overload
+    def __rand__(self, other: LandingEvent) -> int:
+        ...
+    @typing.overload
+    def __rand__(self, other: typing.SupportsInt | typing.SupportsIndex) -> int:
+        ...
+    def __repr__(self) -> str:
+        ...
+    @typing.overload
+    def __ror__(self, other: LandingEvent) -> int:
+        ...
+    @typing.overload
+    def __ror__(self, other: typing.SupportsInt | typing.SupportsIndex) -> int:
+        ...
+    @typing.overload
+    def __rxor__(self, other: LandingEvent) -> int:
+        ...
+    @typing.overload
+    def __rxor__(self, other: typing.SupportsInt | typing.SupportsIndex) -> int:
+        ...
+    def __setstate__(self, state: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __str__(self) -> str:
+        ...
+    @typing.overload
+    def __xor__(self, other: LandingEvent) -> int:
+        ...
+    @typing.overload
+    def __xor__(self, other: typing.SupportsInt | typing.SupportsIndex) -> int:
+        ...
+    @property
+    def name(self) -> str:
+        ...
+    @property
+    def value(self) -> int:
+        ...
+class LandingConfig:
+    """
+    Everything the landing controller is built from; keyword arguments set any field. The sub-configs' theta_des, zeta_des, r_switch_m and touchdown box are the controller's own (set from guidance and touchdown_r_*_m).
+    """
+    estimator: TargetEstimatorConfig
+    final_approach: FinalApproachConfig
+    finish: FinishConfig
+    go_around: GoAroundConfig
+    guidance: GuidanceConfig
+    xi: XiPredictorConfig
+    def __init__(self, **kwargs) -> None:
+        """
+        Defaults are the bridge's; keyword arguments set fields.
+        """
+    def __repr__(self) -> str:
+        ...
+    @property
+    def control_period_s(self) -> float:
+        """
+        the rate integration's step, s
+        """
+    @control_period_s.setter
+    def control_period_s(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def engage_speed_mps(self) -> float:
+        """
+        the reference's least speed at a seed, m/s
+        """
+    @engage_speed_mps.setter
+    def engage_speed_mps(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def final_approach_m(self) -> float:
+        """
+        the final approach below this r_xy (0: none), m
+        """
+    @final_approach_m.setter
+    def final_approach_m(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def final_lost_m(self) -> float:
+        """
+        the final approach lost past this from its point, m
+        """
+    @final_lost_m.setter
+    def final_lost_m(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def final_track_kp(self) -> float:
+        """
+        Velocity setpoints' pull toward the line's point, 1/s
+        """
+    @final_track_kp.setter
+    def final_track_kp(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def finish_timeout_s(self) -> float:
+        """
+        no contact within this of the box: go around, s
+        """
+    @finish_timeout_s.setter
+    def finish_timeout_s(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def go_around_angle_rad(self) -> float:
+        """
+        approach angle errors at r_xy = 1 m above this: go around, rad
+        """
+    @go_around_angle_rad.setter
+    def go_around_angle_rad(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def go_around_height_m(self) -> float:
+        """
+        lower than this above the deck while wide: go around, m
+        """
+    @go_around_height_m.setter
+    def go_around_height_m(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def go_around_r_xy_m(self) -> float:
+        """
+        wide: farther than this (x max(1, 1/tan(theta_des))), m
+        """
+    @go_around_r_xy_m.setter
+    def go_around_r_xy_m(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def go_around_timeout_s(self) -> float:
+        """
+        the retry point within this, s
+        """
+    @go_around_timeout_s.setter
+    def go_around_timeout_s(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def law_position_reference(self) -> bool:
+        """
+        the law's UAV position: the reference's (else the measured)
+        """
+    @law_position_reference.setter
+    def law_position_reference(self, arg0: bool) -> None:
+        ...
+    @property
+    def max_accel_mps2(self) -> float:
+        """
+        the envelope: acceleration, m/s^2
+        """
+    @max_accel_mps2.setter
+    def max_accel_mps2(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def max_speed_mps(self) -> float:
+        """
+        the envelope: horizontal speed, m/s
+        """
+    @max_speed_mps.setter
+    def max_speed_mps(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def max_touchdown_speed_mps(self) -> float:
+        """
+        relative speed at the box above this: go around, m/s
+        """
+    @max_touchdown_speed_mps.setter
+    def max_touchdown_speed_mps(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def max_vertical_mps(self) -> float:
+        """
+        the envelope: vertical speed, m/s
+        """
+    @max_vertical_mps.setter
+    def max_vertical_mps(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def phase2_max_r_xy_m(self) -> float:
+        """
+        r_xy past this after the phase switch: go around, m
+        """
+    @phase2_max_r_xy_m.setter
+    def phase2_max_r_xy_m(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def range_growth_m(self) -> float:
+        """
+        the range grown this far past its least: abort, m
+        """
+    @range_growth_m.setter
+    def range_growth_m(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def reach_xy_mps2(self) -> float:
+        """
+        the law's horizontal acceleration within this, m/s^2
+        """
+    @reach_xy_mps2.setter
+    def reach_xy_mps2(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def reach_z_mps2(self) -> float:
+        """
+        the law's vertical acceleration within this, m/s^2
+        """
+    @reach_z_mps2.setter
+    def reach_z_mps2(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def refuse_timeout_s(self) -> float:
+        """
+        refused setpoints for this long: abort, s
+        """
+    @refuse_timeout_s.setter
+    def refuse_timeout_s(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def reseed_m(self) -> float:
+        """
+        re-seed when the reference is this far from the UAV, m
+        """
+    @reseed_m.setter
+    def reseed_m(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def reseed_storm(self) -> int:
+        """
+        this many re-seeds within reseed_storm_s: abort (0: off)
+        """
+    @reseed_storm.setter
+    def reseed_storm(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def reseed_storm_s(self) -> float:
+        """
+        s
+        """
+    @reseed_storm_s.setter
+    def reseed_storm_s(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def retries(self) -> int:
+        """
+        go-arounds that retry
+        """
+    @retries.setter
+    def retries(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def send_position(self) -> bool:
+        """
+        PositionVelocity setpoints throughout (else Velocity)
+        """
+    @send_position.setter
+    def send_position(self, arg0: bool) -> None:
+        ...
+    @property
+    def stale_target_s(self) -> float:
+        """
+        no fix for this long: hold, s
+        """
+    @stale_target_s.setter
+    def stale_target_s(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def target_timeout_s(self) -> float:
+        """
+        and abort when it goes on this long, s
+        """
+    @target_timeout_s.setter
+    def target_timeout_s(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def touchdown_r_xy_m(self) -> float:
+        """
+        the touchdown box's r_xy, m
+        """
+    @touchdown_r_xy_m.setter
+    def touchdown_r_xy_m(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def touchdown_r_z_m(self) -> float:
+        """
+        the touchdown box's |r_z|, m
+        """
+    @touchdown_r_z_m.setter
+    def touchdown_r_z_m(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def uav_lead(self) -> bool:
+        """
+        the UAV's measurement brought to the cycle's time
+        """
+    @uav_lead.setter
+    def uav_lead(self, arg0: bool) -> None:
+        ...
+    @property
+    def xi_follows_target(self) -> bool:
+        """
+        phase 1's xi from the XiPredictor
+        """
+    @xi_follows_target.setter
+    def xi_follows_target(self, arg0: bool) -> None:
+        ...
+class UavMeasurement:
+    """
+    The UAV's measurement for one cycle (local NED).
+    """
+    def __init__(self, *, t_s: typing.SupportsFloat | typing.SupportsIndex, pos_ned: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"], vel_ned: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"], age_s: typing.SupportsFloat | typing.SupportsIndex = 0.0) -> None:
+        ...
+    @property
+    def age_s(self) -> float:
+        """
+        how old they are at t_s, s
+        """
+    @age_s.setter
+    def age_s(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def pos_ned(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
+        """
+        m
+        """
+    @pos_ned.setter
+    def pos_ned(self, arg0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"]) -> None:
+        ...
+    @property
+    def t_s(self) -> float:
+        """
+        the cycle's time, s
+        """
+    @t_s.setter
+    def t_s(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def vel_ned(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
+        """
+        m/s
+        """
+    @vel_ned.setter
+    def vel_ned(self, arg0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"]) -> None:
+        ...
+class TouchdownSummary:
+    """
+    The touchdown figures at the box, on the measured state.
+    """
+    def as_dict(self) -> dict:
+        """
+        The fields of `landguide simulate --json` (the bridge's summary), as a dict ({} before the box).
+        """
+    @property
+    def box_deck_pos_ned(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
+        """
+        m
+        """
+    @property
+    def box_t_s(self) -> float:
+        """
+        the caller's clock at the box, s
+        """
+    @property
+    def box_uav_pos_ned(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
+        """
+        m
+        """
+    @property
+    def relative_speed_mps(self) -> float:
+        """
+        m/s
+        """
+    @property
+    def theta_rad(self) -> float:
+        """
+        rad
+        """
+    @property
+    def valid(self) -> bool:
+        """
+        the box has been met
+        """
+    @property
+    def zeta_error_rad(self) -> float:
+        """
+        rad
+        """
+class LandingTransition:
+    """
+    One transition of the landing controller.
+    """
+    @property
+    def reason(self) -> LandingReason:
+        """
+        why
+        """
+    @property
+    def state(self) -> LandingState:
+        """
+        the state entered
+        """
+    @property
+    def text(self) -> str:
+        """
+        why, in words with its figures
+        """
+class LandingOutput:
+    """
+    One cycle of the landing controller.
+    """
+    def __init__(self) -> None:
+        ...
+    @property
+    def acc_ned(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
+        """
+        m/s^2
+        """
+    @property
+    def command(self) -> Command:
+        """
+        the law's command (events & LawStepped)
+        """
+    @property
+    def deck(self) -> TargetEstimate:
+        """
+        the vehicle's estimate
+        """
+    @property
+    def elapsed_s(self) -> float:
+        """
+        since engage, s
+        """
+    @property
+    def events(self) -> int:
+        """
+        LandingEvent bits
+        """
+    @property
+    def has_line(self) -> bool:
+        """
+        the final approach stepped
+        """
+    @property
+    def kind(self) -> SetpointKind:
+        """
+        what to send
+        """
+    @property
+    def law_state(self) -> EngagementState:
+        """
+        what the law saw (events & LawStepped)
+        """
+    @property
+    def line(self) -> LineSetpoint:
+        """
+        the final approach's setpoint and loop (has_line)
+        """
+    @property
+    def measured(self) -> EngagementState:
+        """
+        the engagement on the measured UAV state
+        """
+    @property
+    def pos_ned(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
+        """
+        m
+        """
+    @property
+    def reason(self) -> LandingReason:
+        """
+        the last transition's
+        """
+    @property
+    def reference(self) -> VelocitySetpoint:
+        """
+        the reference after the cycle
+        """
+    @property
+    def reference_pos_ned(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
+        """
+        m
+        """
+    @property
+    def refusal(self) -> Refusal:
+        """
+        why a setpoint was refused (events & Refused)
+        """
+    @property
+    def state(self) -> LandingState:
+        ...
+    @property
+    def target_age_s(self) -> float:
+        """
+        since the newest fix was taken, s
+        """
+    @property
+    def text(self) -> str:
+        """
+        the last transition's, in words
+        """
+    @property
+    def transitioned(self) -> bool:
+        """
+        the state changed this cycle
+        """
+    @property
+    def transitions(self) -> list[LandingTransition]:
+        """
+        this cycle's transitions, in order
+        """
+    @property
+    def vel_ned(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
+        """
+        m/s
+        """
+class LandingController:
+    """
+    The whole landing: estimator, approach, final approach, finish, go-around, hold.
+    """
+    def __init__(self, config: LandingConfig | None = None) -> None:
+        """
+        None: LandingConfig()'s defaults. Raises ConfigError (with .code and .field) on a bad config.
+        """
+    def add_fix(self, received_s: typing.SupportsFloat | typing.SupportsIndex, north_m: typing.SupportsFloat | typing.SupportsIndex, east_m: typing.SupportsFloat | typing.SupportsIndex, vel_ne_mps: typing.Annotated[collections.abc.Sequence[typing.SupportsFloat | typing.SupportsIndex], "FixedSize(2)"] | None = None, heading_rad: typing.SupportsFloat | typing.SupportsIndex | None = None, age_s: typing.SupportsFloat | typing.SupportsIndex | None = None) -> FixVerdict:
+        """
+        One vehicle fix, as TargetEstimator.update; returns its FixVerdict.
+        """
+    def engage(self, uav: UavMeasurement) -> None:
+        """
+        Starts the landing where the UAV is. RuntimeError without an estimate of the vehicle.
+        """
+    def resume(self, uav: UavMeasurement) -> None:
+        """
+        A new engagement after the caller's outage: Approach, reason Resumed.
+        """
+    def set_reach(self, reach_xy_mps2: typing.SupportsFloat | typing.SupportsIndex, reach_z_mps2: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        """
+        The autopilot's acceleration limits for the law.
+        """
+    def step(self, uav: UavMeasurement) -> LandingOutput:
+        """
+        One cycle: the setpoint to send and the state.
+        """
+    @property
+    def at_1m_t_s(self) -> float:
+        """
+        when, the caller's clock, s
+        """
+    @property
+    def at_1m_uav_pos_ned(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
+        """
+        where, m
+        """
+    @property
+    def config(self) -> LandingConfig:
+        """
+        the config (the owned fields set)
+        """
+    @property
+    def estimator(self) -> TargetEstimator:
+        """
+        the vehicle's EKF
+        """
+    @property
+    def final_approach(self) -> FinalApproach:
+        """
+        the final approach
+        """
+    @property
+    def go_arounds(self) -> int:
+        ...
+    @property
+    def guidance(self) -> Guidance:
+        """
+        the guidance in force
+        """
+    @property
+    def has_at_1m(self) -> bool:
+        """
+        the approach angles at 1 m were judged
+        """
+    @property
+    def reason(self) -> LandingReason:
+        ...
+    @property
+    def reseeds(self) -> int:
+        ...
+    @property
+    def start_s(self) -> float:
+        """
+        when engaged, s
+        """
+    @property
+    def state(self) -> LandingState:
+        ...
+    @property
+    def summary(self) -> TouchdownSummary:
+        """
+        the touchdown figures (valid once at the box)
+        """
 def acceleration_ned(setpoint: VelocitySetpoint, u: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"]) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
     """
     NED acceleration the rates u produce at the setpoint, m/s^2 (velocity feed-forward).
@@ -2656,6 +3622,10 @@ def validate_finish_config(config: FinishConfig) -> ConfigCheck:
 def validate_go_around_config(config: GoAroundConfig) -> ConfigCheck:
     """
     Validates a GoAroundConfig; names the first bad field.
+    """
+def validate_landing_config(config: LandingConfig) -> ConfigCheck:
+    """
+    Validates a LandingConfig; names the first bad field (sub-configs dotted: 'final_approach.shape').
     """
 def validate_law_params(params: LawParams) -> ConfigCheck:
     """

@@ -140,20 +140,13 @@ def test_a_gps_glitch_brakes_and_hands_back_at_once(fly, jump_m: float) -> None:
     assert math.hypot(s["pos_ned"][0], s["pos_ned"][1]) < 60.0, s  # not run off toward the fence
 
 
-def test_runaway_detectors_name_a_reseed_storm_and_a_growing_range() -> None:
-    """The two runaway checks a glitch that the jump test misses would meet: re-seeds in a burst (when asked for:
-    FlyOptions.reseed_storm), and the range grown past range_growth_m above its least in the approach."""
-    bridge = Bridge.__new__(Bridge)  # the checks alone: no link
-    bridge.o = FlyOptions(reseed_storm=10)  # off by default (a UDP landing re-seeded 10 times in 2 s and landed)
+def test_a_position_jump_is_named_as_a_runaway() -> None:
+    """The bridge's own runaway check (the telemetry's): a jump in the reported position. The controller's (a re-seed
+    storm, a growing range) are tests/python/test_landing_controller.py's."""
+    bridge = Bridge.__new__(Bridge)  # the check alone: no link
+    bridge.o = FlyOptions()
     bridge.position_jump = None
-    import collections
-    bridge.reseed_times = collections.deque([10.0 + 0.1 * k for k in range(10)])
-    bridge.least_r_xy, bridge.last_r_xy = 5.0, 6.0
-    assert "10 re-seeds within 2 s" in bridge.runaway(11.0)
-    bridge.reseed_times = collections.deque([10.0, 10.5])
     assert bridge.runaway(11.0) == ""
-    bridge.last_r_xy = 5.0 + bridge.o.range_growth_m + 0.1
-    assert "the range grew" in bridge.runaway(11.0)
     bridge.position_jump = (11.0, 30.0)
     assert "jumped 30.0 m" in bridge.runaway(11.0)
 

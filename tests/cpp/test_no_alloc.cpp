@@ -328,3 +328,36 @@ TEST(NoAlloc, FinalApproachFinishGoAroundAndXiAllocateNothing) {
   EXPECT_EQ(g_news.load(), news);
   EXPECT_EQ(g_c_allocations.load(), c_allocations);
 }
+
+TEST(NoAlloc, LandingControllerAllocatesNothing) {
+  // A whole landing on a straight deck with a follower that flies each setpoint at once: fixes, engage, every state
+  // to Done.
+  lg::LandingController controller;
+  lg::TargetFix fix;
+  fix.north_m = 20.0;
+  fix.has_velocity = true;
+  fix.vel_north_mps = 2.0;
+  lg::LandingOutput out;
+  const long news = g_news.load(), c_allocations = g_c_allocations.load();
+  Eigen::internal::set_is_malloc_allowed(false);
+  ASSERT_EQ(controller.add_fix(fix), lg::FixVerdict::Started);
+  lg::UavMeasurement m{0.0, Eigen::Vector3d(0.0, 0.0, -15.0), Eigen::Vector3d::Zero(), 0.0};
+  ASSERT_EQ(controller.engage(m), lg::Result::Ok);
+  for (int k = 1; k < 60 * 200 && controller.state() != lg::LandingState::Done; ++k) {
+    m.t_s = k / 60.0;
+    if (k % 12 == 0) {
+      fix.received_s = m.t_s;
+      fix.north_m = 20.0 + 2.0 * m.t_s;
+      controller.add_fix(fix);
+    }
+    ASSERT_EQ(controller.step(m, out), lg::Result::Ok);
+    const Eigen::Vector3d vel = out.kind == lg::SetpointKind::Brake ? Eigen::Vector3d::Zero() : out.vel_ned;
+    m.pos_ned += vel / 60.0;
+    m.vel_ned = vel;
+    g_sink = &out;
+  }
+  Eigen::internal::set_is_malloc_allowed(true);
+  EXPECT_EQ(g_news.load(), news);
+  EXPECT_EQ(g_c_allocations.load(), c_allocations);
+  EXPECT_EQ(controller.state(), lg::LandingState::Done);
+}

@@ -214,7 +214,8 @@ def test_the_bridge_stamps_each_message_when_it_reads_it() -> None:
     host = SimpleNamespace(m=SlowLink(), now=lambda: time.monotonic() - t0,
                            handle=lambda msg, now: stamps.append((now, time.monotonic() - t0)),
                            target=SimpleNamespace(poll=lambda now, frame: []), frame=None,
-                           estimator=SimpleNamespace(resets=0), resets_reported=0, foreign_reported=0)
+                           controller=SimpleNamespace(estimator=SimpleNamespace(resets=0)), resets_reported=0,
+                           foreign_reported=0)
     Bridge.drain(host)  # type: ignore[arg-type]
     assert len(stamps) == 3
     for stamp, handled in stamps:

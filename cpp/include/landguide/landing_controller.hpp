@@ -181,12 +181,22 @@ struct TouchdownSummary {
   Eigen::Vector3d box_deck_pos_ned = Eigen::Vector3d::Zero();  //!< the deck's estimate, m
 };
 
+//! One transition: the state entered, why, and the same in words with its figures.
+struct LandingTransition {
+  LandingState state = LandingState::Idle;
+  LandingReason reason = LandingReason::None;
+  char text[160] = {};
+};
+
 //! One cycle's output.
 struct LandingOutput {
+  static constexpr int kMaxTransitions = 4;  //!< a cycle goes on into the state it enters: at most this many
   LandingState state = LandingState::Idle;
-  bool transitioned = false;           //!< the state changed this cycle (reason, text say why)
-  LandingReason reason = LandingReason::None;  //!< the last transition's
+  bool transitioned = false;           //!< the state changed this cycle (transitions[] say why)
+  LandingReason reason = LandingReason::None;  //!< the last transition's (this cycle's or before)
   char text[160] = {};                 //!< the last transition's, in words with its figures
+  int transition_count = 0;            //!< this cycle's transitions, in order
+  LandingTransition transitions[kMaxTransitions];
   std::uint32_t events = 0;            //!< LandingEvent bits
   Refusal refusal = Refusal::None;     //!< EventRefused: why
   SetpointKind kind = SetpointKind::None;

@@ -944,7 +944,7 @@ class Bridge:
 
     # ---- the landing: the core's LandingController, flown over MAVLink ----------------------------------------------
     def measurement(self, t: float) -> lg.UavMeasurement:
-        """The UAV's newest telemetry for the controller at the cycle's time t (its age: the lead, FlyOptions.uav_lead)."""
+        """The UAV's newest telemetry for the controller at the cycle's time t (its age: FlyOptions.uav_lead)."""
         assert self.uav_pos is not None
         return lg.UavMeasurement(t_s=t, pos_ned=self.uav_pos, vel_ned=self.uav_vel, age_s=max(0.0, t - self.uav_time))
 
@@ -972,6 +972,8 @@ class Bridge:
         self.start_s = self.next_cycle_s = self.next_heartbeat_s = self.controller.start_s
         self.lost_since: float | None = None
         self.land_since_s: float | None = None  # finish "land": when LAND was asked for
+        self.land_sent_s = math.nan  # when SET_MODE LAND was last sent
+        self.land_shown = False  # the HEARTBEAT has shown LAND
         self.echo_missing_noted = False
         self.record.event(0.0, "engage", f"guidance engaged on {self.target.name}", state="Approach", reason="Engaged")
         while True:
@@ -1137,9 +1139,9 @@ class Bridge:
     def note_events(self, out: lg.LandingOutput) -> None:
         """The controller's transitions and events into the record, each with its reason."""
         elapsed = out.elapsed_s
-        if out.transitioned:
-            kind = EVENT_KINDS.get(out.reason, "state")
-            self.record.event(elapsed, kind, out.text, state=out.state.name, reason=out.reason.name)
+        for tr in out.transitions:
+            self.record.event(elapsed, EVENT_KINDS.get(tr.reason, "state"), tr.text, state=tr.state.name,
+                              reason=tr.reason.name)
         if out.events & int(lg.LandingEvent.Reseeded):
             self.record.event(elapsed, "reseed", f"reference more than {self.o.reseed_m:g} m from the measured "
                                                  "position: re-seeded")
@@ -1164,7 +1166,6 @@ class Bridge:
             self.set_mode("LAND")
             self.in_control = False
             self.land_since_s = self.land_sent_s = t
-            self.land_shown = False  # the HEARTBEAT has not shown LAND yet
             return None
         if state == lg.LandingState.Finish:
             self.summary = self.controller.summary.as_dict()
@@ -1229,12 +1230,13 @@ class Bridge:
 
     def end(self, landed: bool, reason: str, summary: dict[str, Any] | None = None) -> FlightResult:
         elapsed = self.now() - self.start_s if self.start_s else 0.0
+        estimator = self.controller.estimator
         out = {"scenario": self.record.name, "landed": landed, "reason": reason, "time_s": elapsed,
                **(summary or {}), "steps": len(self.record.rows), "go_arounds": self.controller.go_arounds,
                "reseeds": self.controller.reseeds, "setpoints_not_sent": self.not_sent,
-               "target_source": self.target.name, "target_rejected": self.target.rejected + self.controller.estimator.rejected,
-               "target_last_error": self.target.last_error, "target_gated": self.controller.estimator.gated,
-               "target_estimator_resets": self.controller.estimator.resets,
+               "target_source": self.target.name, "target_rejected": self.target.rejected + estimator.rejected,
+               "target_last_error": self.target.last_error, "target_gated": estimator.gated,
+               "target_estimator_resets": estimator.resets,
                "target_foreign_senders": sorted(getattr(self.target, "foreign_senders", ())),
                "setpoint_echo": self.echo.stats(),
                "autopilot_texts": self.texts[-20:]}

@@ -1,0 +1,118 @@
+"""The landing controller from Python (landguide.LandingController, the core's): a landing flown by a follower that
+lags its velocity setpoint reports each transition with its reason, its touchdown summary has the fields of
+`landguide simulate --json`, the bridge's options become its config field by field, and bad configs and inputs are
+refused by name. The C++ side (every state, no allocation) is tests/cpp/test_landing_controller.cpp's."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+
+import landguide as lg
+from landguide.bridge.fly import FlyOptions
+
+S = lg.LandingState
+R = lg.LandingReason
+
+
+Transitions = list[tuple[float, lg.LandingTransition]]
+
+
+def fly(config: lg.LandingConfig, deck_speed_mps: float = 3.0, t_max_s: float = 200.0, tau_s: float = 0.4,
+        frozen: bool = False) -> tuple[lg.LandingController, Transitions]:
+    """A landing on a deck running North at deck_speed_mps from (20, 0), the UAV 15 m up at the origin, flown by a
+    first-order velocity follower (the acceleration fed forward; frozen: a UAV that does not move), fixes at 5 Hz."""
+    lc = lg.LandingController(config)
+    pos, vel = np.array([0.0, 0.0, -15.0]), np.zeros(3)
+    dt = 1.0 / 60.0
+    lc.add_fix(0.0, 20.0, 0.0, (deck_speed_mps, 0.0), 0.0)
+    lc.engage(lg.UavMeasurement(t_s=0.0, pos_ned=pos, vel_ned=vel))
+    transitions: Transitions = []
+    for k in range(1, int(t_max_s / dt)):
+        t = k * dt
+        if k % 12 == 0:
+            lc.add_fix(t, 20.0 + deck_speed_mps * t, 0.0, (deck_speed_mps, 0.0), 0.0)
+        out = lc.step(lg.UavMeasurement(t_s=t, pos_ned=pos, vel_ned=vel))
+        transitions += [(t, tr) for tr in out.transitions]
+        if out.state in (S.Done, S.Aborted):
+            break
+        assert out.kind != lg.SetpointKind.None_ and np.all(np.isfinite(out.vel_ned))
+        vel_sp, acc_sp = (0.5 * (out.pos_ned - pos), np.zeros(3)) if out.kind == lg.SetpointKind.Brake else \
+            (out.vel_ned, out.acc_ned)
+        acc = acc_sp + (vel_sp - vel) / tau_s
+        if not frozen:
+            pos, vel = pos + vel * dt + 0.5 * acc * dt * dt, vel + acc * dt
+    return lc, transitions
+
+
+def test_a_landing_reports_each_transition_with_its_reason_and_the_simulator_s_summary() -> None:
+    lc, transitions = fly(lg.LandingConfig(guidance=lg.GuidanceConfig(theta_des=math.pi / 4, zeta_des=math.pi / 2)))
+    assert [(tr.state, tr.reason) for _, tr in transitions] == [
+        (S.FinalApproach, R.FinalApproachRange), (S.Finish, R.TouchdownBox), (S.Done, R.Contact)]
+    assert transitions[0][1].text.startswith("final approach from ")
+    summary = lc.summary.as_dict()
+    sim_fields = {"r_xy_m", "r_z_m", "r_xy_dot_mps", "r_z_dot_mps", "relative_speed_mps", "v_p_mps", "v_t_mps",
+                  "zeta_error_rad", "theta_rad", "theta_error_rad", "alpha_error_rad", "gamma_rad", "v_p_max_mps",
+                  "v_p_dot_abs_max_mps2", "alpha_p_dot_abs_max_rads", "gamma_dot_abs_max_rads",
+                  "phase_switch_time_s", "stage_switch_times_s"}
+    assert sim_fields <= set(summary)
+    assert summary["relative_speed_mps"] < 0.3
+    assert abs(summary["zeta_error_rad"]) < math.radians(5) and abs(summary["theta_error_rad"]) < math.radians(5)
+    assert summary["phase_switch_time_s"] is not None and "zeta_error_at_1m_rad" in summary
+    assert lc.go_arounds == 0 and lc.estimator.initialized
+
+
+def test_go_around_retry_and_give_up_are_told_apart() -> None:
+    config = lg.LandingConfig(go_around_height_m=25.0, retries=1)  # low and wide from the start
+    lc, transitions = fly(config)
+    seen = [(tr.state, tr.reason) for _, tr in transitions]
+    assert seen == [(S.GoAround, R.LowAndWide), (S.Approach, R.Retry), (S.GoAround, R.LowAndWide),
+                    (S.Aborted, R.RetriesUsedUp)]
+    assert lc.go_arounds == 2 and "retries used up" in transitions[-1][1].text
+
+
+def test_the_bridge_options_become_the_controller_s_config_field_by_field() -> None:
+    o = FlyOptions(go_around_angle_deg=12.0, retries=3, final_approach_m=3.5, rate_hz=50.0, touchdown_r_xy_m=0.25,
+                   config=lg.GuidanceConfig(theta_des=0.5, zeta_des=1.0, r_switch_m=9.0))
+    c = lg.LandingController(o.landing_config()).config
+    assert c.go_around_angle_rad == pytest.approx(math.radians(12.0))
+    assert (c.retries, c.final_approach_m, c.control_period_s) == (3, 3.5, 1 / 50)
+    # the sub-configs' angles, switch range and box are the controller's own
+    assert c.final_approach.theta_des == c.go_around.theta_des == 0.5
+    assert c.final_approach.zeta_des == c.go_around.zeta_des == c.xi.zeta_des == 1.0
+    assert c.xi.r_switch_m == 9.0 and c.final_approach.touchdown_r_xy_m == 0.25
+
+
+def test_bad_configs_and_inputs_are_refused_by_name() -> None:
+    config = lg.LandingConfig()
+    config.final_approach.shape = 0.5
+    with pytest.raises(lg.ConfigError) as err:
+        lg.LandingController(config)
+    assert err.value.field == "final_approach" and "final_approach.shape" in str(err.value)
+    with pytest.raises(lg.ConfigError) as err:
+        lg.LandingController(lg.LandingConfig(reseed_storm=1000))
+    assert err.value.field == "reseed_storm"
+    with pytest.raises(TypeError, match="no field bogus_m"):
+        lg.LandingConfig(bogus_m=1.0)
+    with pytest.raises(ValueError, match="reseed_storm"):
+        FlyOptions(reseed_storm=65).check()
+    lc = lg.LandingController()
+    with pytest.raises(RuntimeError, match="engage"):  # no fix of the vehicle yet
+        lc.engage(lg.UavMeasurement(t_s=0.0, pos_ned=np.zeros(3), vel_ned=np.zeros(3)))
+    lc.add_fix(0.0, 10.0, 0.0)
+    lc.engage(lg.UavMeasurement(t_s=0.0, pos_ned=np.zeros(3), vel_ned=np.zeros(3)))
+    with pytest.raises(ValueError, match="non-finite"):
+        lc.step(lg.UavMeasurement(t_s=0.1, pos_ned=np.array([math.nan, 0, 0]), vel_ned=np.zeros(3)))
+    with pytest.raises(ValueError, match="reach"):
+        lc.set_reach(0.0, 1.0)
+
+
+def test_a_uav_that_does_not_follow_is_a_runaway_the_controller_names() -> None:
+    """A re-seed storm (when asked for: reseed_storm) and a range grown range_growth_m past its least: Aborted, with
+    the reason. (The follower here never moves.)"""
+    lc, transitions = fly(lg.LandingConfig(reseed_storm=3, reseed_storm_s=10.0), frozen=True)
+    assert transitions[-1][1].reason == R.ReseedStorm and "3 re-seeds within 10 s" in transitions[-1][1].text
+    lc, transitions = fly(lg.LandingConfig(range_growth_m=10.0), deck_speed_mps=3.0, frozen=True)
+    assert transitions[-1][1].reason == R.RangeGrowth and "the range grew" in transitions[-1][1].text
