@@ -11,6 +11,11 @@
 //   step_fixed_track     Guidance::step, fixed gains, the synthetic approaches.
 //   evaluate_law_random  evaluate_law, one-phase surface with the Table 1 gains, random states.
 //   select_gains_random  select_gains alone (what a stage switch adds), random states.
+//   controller_landing   LandingController::step (with the cycle's add_fix, one in 12) replaying the inputs of a
+//                        whole recorded landing: a 3 m/s straight deck, 5 Hz fixes, a follower that lags its
+//                        velocity setpoint 0.4 s; every state from Approach to Done, the EKF's prediction, xi, the
+//                        law, the final approach's line and the finish (a copy of the engaged controller at each
+//                        landing's start).
 //
 // Two timings per case:
 //   batch     time --batch consecutive calls with one pair of clock reads, divide by --batch; --samples
@@ -500,6 +505,68 @@ int main(int argc, char** argv) {
       acc += gg.k_1 + gg.k_2 + gg.k_3;
     }));
   }
+  // The landing controller: the inputs of one recorded landing, replayed (the controller is deterministic, so each
+  // replay retraces the recording).
+  struct LandingInputs {
+    std::vector<UavMeasurement> uav;
+    std::vector<char> has_fix;
+    std::vector<TargetFix> fix;
+  };
+  LandingInputs landing;
+  LandingController engaged;
+  {
+    LandingController lc;
+    TargetFix f;
+    f.north_m = 20.0;
+    f.has_velocity = true;
+    f.vel_north_mps = 3.0;
+    f.has_heading = true;
+    lc.add_fix(f);
+    Eigen::Vector3d pos(0.0, 0.0, -15.0), vel = Eigen::Vector3d::Zero();
+    UavMeasurement m{0.0, pos, vel, 0.0};
+    lc.engage(m);
+    engaged = lc;
+    LandingOutput out;
+    const double dt = 1.0 / 60.0;
+    for (int k = 1; k < 60 * 200 && lc.state() != LandingState::Done && lc.state() != LandingState::Aborted; ++k) {
+      m = UavMeasurement{k * dt, pos, vel, 0.0};
+      f.received_s = m.t_s;
+      f.north_m = 20.0 + 3.0 * m.t_s;
+      const bool fix_now = k % 12 == 0;
+      if (fix_now) lc.add_fix(f);
+      landing.uav.push_back(m);
+      landing.has_fix.push_back(fix_now ? 1 : 0);
+      landing.fix.push_back(f);
+      lc.step(m, out);
+      const bool brake = out.kind == SetpointKind::Brake;
+      const Eigen::Vector3d vel_sp = brake ? Eigen::Vector3d(0.5 * (out.pos_ned - pos)) : out.vel_ned;
+      const Eigen::Vector3d uav_acc = (brake ? Eigen::Vector3d::Zero() : out.acc_ned) + (vel_sp - vel) / 0.4;
+      pos += vel * dt + 0.5 * uav_acc * dt * dt;
+      vel += uav_acc * dt;
+    }
+  }
+  if (want("controller_landing")) {
+    CaseResult r;
+    r.name = "controller_landing";
+    r.description = "LandingController::step (+ add_fix), the inputs of a recorded landing replayed";
+    r.ok_fraction = 1.0;
+    cases.push_back(r);
+    const std::size_t length = landing.uav.size();
+    auto controller = std::make_shared<LandingController>(engaged);
+    auto k = std::make_shared<std::size_t>(0);
+    auto out = std::make_shared<LandingOutput>();
+    const LandingInputs* in = &landing;
+    const LandingController* start = &engaged;
+    timed.push_back(make_case(n, [controller, k, out, in, start, length, &acc](int) {
+      const std::size_t i = (*k)++ % length;
+      if (i == 0) *controller = *start;
+      if (in->has_fix[i]) controller->add_fix(in->fix[i]);
+      controller->step(in->uav[i], *out);
+      escape(*out);
+      acc += out->vel_ned.x();
+    }));
+  }
+
   // Floors: what one law evaluation cannot do without, timed alone on the same states.
   //   floor_solve3  the 3x3 solve the law does (solve_command: cofactor inverse, rcond, A^-1 B), on each state's
   //                 A and B (Eqs. matrixformA-B, computed before timing);

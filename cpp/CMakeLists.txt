@@ -15,7 +15,9 @@ add_library(landguide_core STATIC
   src/final_approach.cpp
   src/finish.cpp
   src/xi_predictor.cpp
-  src/landing_controller.cpp)
+  src/landing_controller.cpp
+  src/autopilot_model.cpp
+  src/landing_sim.cpp)
 add_library(landguide::core ALIAS landguide_core)
 set_target_properties(landguide_core PROPERTIES EXPORT_NAME core OUTPUT_NAME landguide)
 target_include_directories(landguide_core PUBLIC

@@ -14,7 +14,6 @@ using Eigen::Vector3d;
 
 constexpr double kG = 9.80665;
 constexpr double kMaxD = 7.5;  // AC_PosControl: the vertical shaping's upward-acceleration ceiling, m/s^2
-constexpr double kPosRelaxTc = 0.16;  // unused in the air; POSCONTROL_RELAX_TC kept for the record
 constexpr double kOverspeedGain = 2.0;
 
 // ---- AP_Math/control.cpp, as firmware_sim/poscontrol.py ports it (same operations, same order) ----

@@ -55,9 +55,9 @@ struct AutopilotConfig {
   double psc_acc_z_filt_hz = 20.0;      //!< its error filter, Hz
   double psc_jerk_xy_mps3 = 5.0;        //!< PSC_JERK_XY [PSC_JERK_NE]
   double psc_jerk_z_mps3 = 5.0;         //!< PSC_JERK_Z [PSC_JERK_D]
-  double angle_max_rad = 30.0 * kPi / 180.0;  //!< ANGLE_MAX [ATC_ANGLE_MAX]: the lean-angle limit, rad
+  double angle_max_rad = 30.0 * (kPi / 180.0);  //!< ANGLE_MAX [ATC_ANGLE_MAX]: the lean-angle limit, rad
   double atc_input_tc_s = 0.15;         //!< ATC_INPUT_TC: the attitude command model's time constant
-  double atc_accel_max_radss = 1100.0 * kPi / 180.0;  //!< ATC_ACCEL_R_MAX (110000 cdeg/s^2), rad/s^2
+  double atc_accel_max_radss = 1100.0 * (kPi / 180.0);  //!< ATC_ACCEL_R_MAX (110000 cdeg/s^2), rad/s^2
   double mot_thst_hover = 0.39;         //!< MOT_THST_HOVER: SITL's copter's hover throttle
   double mot_thst_expo = 0.65;          //!< MOT_THST_EXPO: the thrust curve (1 - e) t + e t^2
   double sim_att_tc_s = 0.02;           //!< SIM_ATT_TC: the tilt's lag behind the attitude target

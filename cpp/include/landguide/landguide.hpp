@@ -3,12 +3,14 @@
 // final approach, the finish and the go-around.
 #pragma once
 
+#include "landguide/autopilot_model.hpp"
 #include "landguide/engagement.hpp"
 #include "landguide/final_approach.hpp"
 #include "landguide/finish.hpp"
 #include "landguide/gain_selection.hpp"
 #include "landguide/guidance.hpp"
 #include "landguide/landing_controller.hpp"
+#include "landguide/landing_sim.hpp"
 #include "landguide/law.hpp"
 #include "landguide/motion.hpp"
 #include "landguide/result.hpp"

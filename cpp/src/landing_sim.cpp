@@ -1,0 +1,388 @@
+#include "landguide/landing_sim.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include "config_checker.hpp"
+
+namespace landguide {
+
+namespace {
+
+using Eigen::Vector2d;
+using Eigen::Vector3d;
+
+constexpr double kEps = 1e-9;  // clock comparisons, s
+constexpr double kG = 9.80665;
+
+double wrap(double a) noexcept { return std::remainder(a, 2.0 * kPi); }
+
+// The config as flown: the controller's integration step is the simulator's control period.
+LandingSimConfig owned(LandingSimConfig c) noexcept {
+  if (std::isfinite(c.control_rate_hz) && c.control_rate_hz > 0.0) c.controller.control_period_s = 1.0 / c.control_rate_hz;
+  return c;
+}
+
+void nest(detail::Checker& v, const char* prefix, const ConfigCheck& sub) noexcept {
+  if (sub.code != Result::Ok) v.fail(prefix, "%s.%.150s", prefix, sub.message);
+}
+
+Vector3d deck_velocity(const TargetState& s) noexcept {
+  return Vector3d(s.speed_mps * std::cos(s.heading_rad), s.speed_mps * std::sin(s.heading_rad), 0.0);
+}
+
+// A NED point's horizontal offset from the deck's centre in the deck's frame (x forward, y right).
+Vector2d deck_offset(const TargetState& s, const Vector3d& p) noexcept {
+  const double c = std::cos(s.heading_rad), sn = std::sin(s.heading_rad);
+  const double dn = p.x() - s.north_m, de = p.y() - s.east_m;
+  return Vector2d(c * dn + sn * de, -sn * dn + c * de);
+}
+
+}  // namespace
+
+const char* landing_sim_stop_name(LandingSimStop s) noexcept {
+  switch (s) {
+    case LandingSimStop::Running: return "Running";
+    case LandingSimStop::Landed: return "Landed";
+    case LandingSimStop::Aborted: return "Aborted";
+    case LandingSimStop::TimeLimit: return "TimeLimit";
+    case LandingSimStop::BelowDeck: return "BelowDeck";
+    case LandingSimStop::ContactMissed: return "ContactMissed";
+    case LandingSimStop::ControllerError: return "ControllerError";
+    case LandingSimStop::InvalidConfig: return "InvalidConfig";
+  }
+  return "Unknown";
+}
+
+ConfigCheck validate_landing_sim_config(const LandingSimConfig& given) noexcept {
+  const LandingSimConfig c = owned(given);
+  ConfigCheck check;
+  detail::Checker v(check);
+  nest(v, "controller", validate_landing_config(c.controller));
+  nest(v, "autopilot", validate_autopilot_config(c.autopilot));
+  if (!v.failed()) {
+    char message[sizeof(check.message) - 8];
+    const char* field = validate_motion(c.target, message, static_cast<int>(sizeof(message)));
+    if (field[0] != '\0') v.fail("target", "target.%s", message);
+  }
+  v.finite("target_north_m", c.target_north_m);
+  v.finite("target_east_m", c.target_east_m);
+  v.positive("deck_size_m", c.deck_size_m);
+  if (!v.failed() && !c.uav_pos_ned.allFinite()) v.fail("uav_pos_ned", "uav_pos_ned must be finite");
+  if (!v.failed() && !c.uav_vel_ned.allFinite()) v.fail("uav_vel_ned", "uav_vel_ned must be finite");
+  if (!(std::isfinite(c.control_rate_hz) && c.control_rate_hz >= 1.0 && c.control_rate_hz <= 1000.0)) {
+    v.fail("control_rate_hz", "control_rate_hz must be within [1, 1000] Hz, got %g", c.control_rate_hz);
+  }
+  if (!(std::isfinite(c.physics_dt_s) && c.physics_dt_s >= 1e-4 && c.physics_dt_s <= 0.1)) {
+    v.fail("physics_dt_s", "physics_dt_s must be within [1e-4, 0.1] s, got %g", c.physics_dt_s);
+  }
+  if (!v.failed() && c.physics_dt_s > 1.0 / c.control_rate_hz + kEps) {
+    v.fail("physics_dt_s", "physics_dt_s must not exceed the control period 1 / control_rate_hz (%g s), got %g",
+           1.0 / c.control_rate_hz, c.physics_dt_s);
+  }
+  if (!(std::isfinite(c.fix_rate_hz) && c.fix_rate_hz > 0.0 && c.fix_rate_hz <= 100.0)) {
+    v.fail("fix_rate_hz", "fix_rate_hz must be within (0, 100] Hz, got %g", c.fix_rate_hz);
+  }
+  v.non_negative("fix_latency_s", c.fix_latency_s);
+  if (!v.failed() && c.fix_latency_s * c.fix_rate_hz > kLandingSimInFlight - 4) {
+    v.fail("fix_latency_s", "fix_latency_s x fix_rate_hz (fixes in flight) must be at most %d, got %g",
+           kLandingSimInFlight - 4, c.fix_latency_s * c.fix_rate_hz);
+  }
+  v.non_negative("fix_pos_sigma_m", c.fix_pos_sigma_m);
+  v.non_negative("fix_vel_sigma_mps", c.fix_vel_sigma_mps);
+  v.non_negative("fix_heading_sigma_rad", c.fix_heading_sigma_rad);
+  if (!(std::isfinite(c.uav_rate_hz) && c.uav_rate_hz > 0.0 && c.uav_rate_hz <= 1000.0)) {
+    v.fail("uav_rate_hz", "uav_rate_hz must be within (0, 1000] Hz, got %g", c.uav_rate_hz);
+  }
+  v.non_negative("uav_latency_s", c.uav_latency_s);
+  if (!v.failed()) {
+    const double in_flight = c.uav_latency_s * std::min(c.uav_rate_hz, 1.0 / c.physics_dt_s);
+    if (in_flight > kLandingSimInFlight - 4) {
+      v.fail("uav_latency_s", "uav_latency_s x uav_rate_hz (samples in flight) must be at most %d, got %g",
+             kLandingSimInFlight - 4, in_flight);
+    }
+  }
+  v.non_negative("uav_pos_sigma_m", c.uav_pos_sigma_m);
+  v.non_negative("uav_vel_sigma_mps", c.uav_vel_sigma_mps);
+  v.positive("below_deck_m", c.below_deck_m);
+  v.positive("contact_timeout_s", c.contact_timeout_s);
+  if (!(std::isfinite(c.t_max_s) && c.t_max_s > 0.0 && c.t_max_s <= 1e5)) {
+    v.fail("t_max_s", "t_max_s must be within (0, 1e5] s, got %g", c.t_max_s);
+  }
+  return check;
+}
+
+LandingSim::LandingSim(const LandingSimConfig& config) noexcept
+    : config_(owned(config)),
+      check_(validate_landing_sim_config(config)),
+      controller_(config_.controller),
+      autopilot_(config_.autopilot),
+      rng_(config.seed) {
+  if (!ok()) {
+    stop(LandingSimStop::InvalidConfig);
+    return;
+  }
+  const LandingSimConfig& c = config_;
+  target_ = target_initial(c.target, c.target_north_m, c.target_east_m);
+  autopilot_.reset(c.uav_pos_ned, c.uav_vel_ned, 0.0);
+  uav_pos_ = c.uav_pos_ned;
+  uav_vel_ = c.uav_vel_ned;
+  prev_ = Truth{0.0, uav_pos_, uav_vel_, target_};
+  result_.min_height_m = -uav_pos_.z();
+  result_.max_speed_mps = uav_vel_.norm();
+  if (c.autopilot_reach) {
+    // as the bridge's read_reach: WP_ACC and 80 % of the lean limit horizontally, WP_ACC_Z vertically
+    const double lean = 0.8 * kG * std::tan(std::min(c.autopilot.angle_max_rad, 80.0 * kPi / 180.0));
+    controller_.set_reach(std::min(c.autopilot.wp_accel_mps2, lean), c.autopilot.wp_accel_z_mps2);
+  }
+  // t = 0: one fix (age 0) and one telemetry sample, then engage
+  take_fix(0.0, target_);
+  fixes_[fix_first_].received_s = 0.0;
+  fixes_[fix_first_].age_s = 0.0;
+  controller_.add_fix(fixes_[fix_first_]);
+  fix_first_ = (fix_first_ + 1) % kRing;
+  --fix_count_;
+  fix_i_ = 1;
+  sample_uav();
+  uav_j_ = 1;
+  const Telemetry& tel = telemetry_[(tel_next_ + kRing - 1) % kRing];
+  UavMeasurement m;
+  m.t_s = 0.0;
+  m.pos_ned = tel.pos_ned;
+  m.vel_ned = tel.vel_ned;
+  m.age_s = 0.0;
+  const Result r = controller_.engage(m);
+  if (r != Result::Ok) {
+    result_.controller_status = r;
+    stop(LandingSimStop::ControllerError);
+    return;
+  }
+  LandingTransition engaged;
+  engaged.state = controller_.state();
+  engaged.reason = controller_.reason();
+  std::snprintf(engaged.text, sizeof(engaged.text), "guidance engaged");
+  record_transition(0.0, engaged);
+}
+
+double LandingSim::normal(double sigma) noexcept { return sigma * normal_(rng_); }
+
+void LandingSim::take_fix(double t_s, const TargetState& s) noexcept {
+  if (fix_count_ >= kRing) {  // never with a validated latency: the oldest dropped
+    fix_first_ = (fix_first_ + 1) % kRing;
+    --fix_count_;
+  }
+  const LandingSimConfig& c = config_;
+  TargetFix& f = fixes_[(fix_first_ + fix_count_) % kRing];
+  ++fix_count_;
+  f = TargetFix{};
+  f.received_s = t_s + c.fix_latency_s;
+  f.north_m = s.north_m + normal(c.fix_pos_sigma_m);
+  f.east_m = s.east_m + normal(c.fix_pos_sigma_m);
+  const Vector3d v = deck_velocity(s);
+  const double vn = v.x() + normal(c.fix_vel_sigma_mps);
+  const double ve = v.y() + normal(c.fix_vel_sigma_mps);
+  const double h = wrap(s.heading_rad + normal(c.fix_heading_sigma_rad));
+  f.has_velocity = c.fix_velocity;
+  f.vel_north_mps = vn;
+  f.vel_east_mps = ve;
+  f.has_heading = c.fix_heading;
+  f.heading_rad = h;
+  f.has_age = true;
+  f.age_s = c.fix_latency_s;
+}
+
+void LandingSim::sample_uav() noexcept {
+  const LandingSimConfig& c = config_;
+  Telemetry& s = telemetry_[tel_next_];
+  s.t_s = t_phys_s_;
+  for (int i = 0; i < 3; ++i) s.pos_ned(i) = uav_pos_(i) + normal(c.uav_pos_sigma_m);
+  for (int i = 0; i < 3; ++i) s.vel_ned(i) = uav_vel_(i) + normal(c.uav_vel_sigma_mps);
+  tel_next_ = (tel_next_ + 1) % kRing;
+  tel_count_ = std::min(tel_count_ + 1, kRing);
+}
+
+void LandingSim::physics_step() noexcept {
+  const LandingSimConfig& c = config_;
+  const double t0 = t_phys_s_;
+  const double t1 = static_cast<double>(physics_n_ + 1) * c.physics_dt_s;
+  prev_ = Truth{t0, uav_pos_, uav_vel_, target_};
+  const TargetState before = target_;
+  target_ = advance_target(c.target, before, t0, t1 - t0);
+  // the fixes taken within (t0, t1], on the vehicle's own trajectory
+  for (;;) {
+    const double tf = static_cast<double>(fix_i_) / c.fix_rate_hz;
+    if (tf > t1 + kEps) break;
+    take_fix(tf, t1 - tf < kEps ? target_ : advance_target(c.target, before, t0, std::max(tf - t0, 0.0)));
+    ++fix_i_;
+  }
+  if (!on_deck_) {
+    autopilot_.step(t1 - t0);
+    uav_pos_ = autopilot_.pos_ned();
+    uav_vel_ = autopilot_.vel_ned();
+    const Vector2d off = deck_offset(target_, uav_pos_);
+    const double half = 0.5 * c.deck_size_m;
+    if (uav_pos_.z() >= 0.0 && std::abs(off.x()) <= half && std::abs(off.y()) <= half &&
+        uav_pos_.z() <= c.below_deck_m) {
+      // onto the deck: the touch's figures, then the UAV rides with the deck where it came down
+      const Vector3d dv = deck_velocity(target_);
+      on_deck_ = true;
+      deck_offset_ = off;
+      result_.contact_valid = true;
+      result_.contact_t_s = t1;
+      result_.contact_offset_m = off.norm();
+      result_.contact_relative_speed_mps = (uav_vel_ - dv).norm();
+      result_.contact_vertical_speed_mps = uav_vel_.z();
+    } else if (uav_pos_.z() > c.below_deck_m) {
+      below_deck_ = true;
+    }
+  }
+  if (on_deck_) {
+    const double ch = std::cos(target_.heading_rad), sh = std::sin(target_.heading_rad);
+    const Vector2d r(ch * deck_offset_.x() - sh * deck_offset_.y(), sh * deck_offset_.x() + ch * deck_offset_.y());
+    const double w = target_rates(c.target, t1, target_.speed_mps).alpha_t_dot;
+    uav_pos_ = Vector3d(target_.north_m + r.x(), target_.east_m + r.y(), 0.0);
+    uav_vel_ = deck_velocity(target_) + Vector3d(-w * r.y(), w * r.x(), 0.0);
+  }
+  ++physics_n_;
+  t_phys_s_ = t1;
+  result_.min_height_m = std::min(result_.min_height_m, -uav_pos_.z());
+  result_.max_speed_mps = std::max(result_.max_speed_mps, uav_vel_.norm());
+  // telemetry due by now, sampled at this step
+  if (static_cast<double>(uav_j_) / c.uav_rate_hz <= t1 + kEps) {
+    sample_uav();
+    while (static_cast<double>(uav_j_) / c.uav_rate_hz <= t1 + kEps) ++uav_j_;
+  }
+}
+
+LandingSim::Truth LandingSim::truth_at(double t) const noexcept {
+  // between the last two physics instants: the UAV linearly, the vehicle on its own trajectory
+  Truth now{t_phys_s_, uav_pos_, uav_vel_, target_};
+  if (t >= t_phys_s_ || t_phys_s_ - prev_.t_s <= 0.0) return now;
+  if (t <= prev_.t_s) return prev_;
+  const double a = (t - prev_.t_s) / (t_phys_s_ - prev_.t_s);
+  Truth out;
+  out.t_s = t;
+  out.uav_pos = prev_.uav_pos + a * (uav_pos_ - prev_.uav_pos);
+  out.uav_vel = prev_.uav_vel + a * (uav_vel_ - prev_.uav_vel);
+  out.target = advance_target(config_.target, prev_.target, prev_.t_s, t - prev_.t_s);
+  return out;
+}
+
+void LandingSim::truth_at_box(double t) noexcept {
+  const Truth tr = truth_at(t);
+  const GuidanceConfig& g = config_.controller.guidance;
+  const Vector3d rel = tr.uav_vel - deck_velocity(tr.target);
+  const double dn = tr.target.north_m - tr.uav_pos.x(), de = tr.target.east_m - tr.uav_pos.y();
+  const double r_xy = std::hypot(dn, de);
+  const double height = -tr.uav_pos.z();
+  result_.box_valid = true;
+  result_.box_t_s = t;
+  result_.box_relative_speed_mps = rel.norm();
+  result_.box_relative_vertical_speed_mps = std::abs(rel.z());
+  result_.box_zeta_error_rad = wrap(std::atan2(de, dn) - tr.target.heading_rad - g.zeta_des);
+  result_.box_theta_rad = std::atan2(height, r_xy);
+  result_.box_theta_error_rad = result_.box_theta_rad - g.theta_des;
+  result_.box_r_xy_m = r_xy;
+  result_.box_height_m = height;
+}
+
+void LandingSim::record_transition(double t, const LandingTransition& transition) noexcept {
+  ++result_.transitions_total;
+  if (result_.transition_count >= LandingSimResult::kMaxTransitions) return;
+  LandingSimTransition& tr = result_.transitions[result_.transition_count++];
+  tr.t_s = t;
+  tr.transition = transition;
+}
+
+void LandingSim::stop(LandingSimStop why) noexcept {
+  result_.stop = why;
+  result_.landed = why == LandingSimStop::Landed;
+  result_.state = controller_.state();
+  result_.reason = controller_.reason();
+  result_.time_s = t_control_s_;
+  result_.go_arounds = controller_.go_arounds();
+  result_.reseeds = controller_.reseeds();
+  result_.summary = controller_.summary();
+}
+
+LandingSimStop LandingSim::step() noexcept {
+  if (result_.stop != LandingSimStop::Running) return result_.stop;
+  const LandingSimConfig& c = config_;
+  ++control_k_;
+  const double t = static_cast<double>(control_k_) / c.control_rate_hz;
+  t_control_s_ = t;
+  while (t_phys_s_ < t - kEps) physics_step();
+  result_.control_steps = control_k_;
+  if (below_deck_) {
+    stop(LandingSimStop::BelowDeck);
+    return result_.stop;
+  }
+  // the fixes received by now, in order
+  while (fix_count_ > 0 && fixes_[fix_first_].received_s <= t + kEps) {
+    controller_.add_fix(fixes_[fix_first_]);
+    fix_first_ = (fix_first_ + 1) % kRing;
+    --fix_count_;
+  }
+  // the newest telemetry received by now
+  const Telemetry* tel = nullptr;
+  for (int k = 1; k <= tel_count_; ++k) {
+    const Telemetry& s = telemetry_[(tel_next_ + kRing - k) % kRing];
+    if (s.t_s + c.uav_latency_s <= t + kEps) {
+      tel = &s;
+      break;
+    }
+  }
+  if (tel == nullptr) tel = &telemetry_[(tel_next_ + kRing - tel_count_) % kRing];  // the oldest kept
+  UavMeasurement m;
+  m.t_s = t;
+  m.pos_ned = tel->pos_ned;
+  m.vel_ned = tel->vel_ned;
+  m.age_s = std::max(t - tel->t_s, 0.0);
+  const Result r = controller_.step(m, out_);
+  if (r != Result::Ok) {
+    result_.controller_status = r;
+    stop(LandingSimStop::ControllerError);
+    return result_.stop;
+  }
+  for (int i = 0; i < out_.transition_count; ++i) record_transition(t, out_.transitions[i]);
+  const TouchdownSummary& sum = controller_.summary();
+  if (sum.valid && sum.box_t_s != last_box_t_s_) {
+    last_box_t_s_ = sum.box_t_s;
+    truth_at_box(t);
+  }
+  if (controller_.state() == LandingState::Done) {
+    const Truth tr = truth_at(t);
+    result_.done_t_s = t;
+    result_.done_offset_m = std::hypot(tr.uav_pos.x() - tr.target.north_m, tr.uav_pos.y() - tr.target.east_m);
+    stop(LandingSimStop::Landed);
+    return result_.stop;
+  }
+  if (controller_.state() == LandingState::Aborted) {
+    stop(LandingSimStop::Aborted);
+    return result_.stop;
+  }
+  if (out_.kind != SetpointKind::None) {
+    AutopilotSetpoint sp;
+    sp.kind = out_.kind;
+    sp.pos_ned = out_.pos_ned;
+    sp.vel_ned = out_.vel_ned;
+    sp.acc_ned = out_.acc_ned;
+    sp.t_s = autopilot_.time_s();
+    autopilot_.set_setpoint(sp);
+  }
+  if (on_deck_ && t - result_.contact_t_s > c.contact_timeout_s) {
+    stop(LandingSimStop::ContactMissed);
+    return result_.stop;
+  }
+  if (t >= c.t_max_s - kEps) stop(LandingSimStop::TimeLimit);
+  return result_.stop;
+}
+
+LandingSimStop LandingSim::run() noexcept {
+  while (step() == LandingSimStop::Running) {
+  }
+  return result_.stop;
+}
+
+}  // namespace landguide
