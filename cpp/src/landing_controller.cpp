@@ -16,6 +16,8 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr double kRadToDeg = 180.0 / kPi;
 constexpr double kRetryClimbMps = 1.5;  // a go-around with no retry left climbs at this before handing back
+// Below this speed a deck's direction of motion is noise about its orientation (LandingController::steady).
+constexpr double kSlowDeckMps = 0.3;
 
 double wrap(double a) noexcept { return std::remainder(a, 2.0 * kPi); }
 
@@ -196,6 +198,18 @@ void LandingController::seed(const TargetEstimate& deck, const Eigen::Vector3d& 
   ref_pos_ = pos;
 }
 
+void LandingController::steady(TargetEstimate& deck) noexcept {
+  // The estimator gives alpha_t as the heading of the motion: a speed estimate wandering below zero (a stopped deck,
+  // noisy fixes) turns it by pi, and with it the deck's frame that the final approach's line, the finish and
+  // zeta_des are fixed to (the line jumped to the deck's other side: a go-around). Below kSlowDeckMps the
+  // orientation is kept continuous instead; the deck's velocity, at most that slow, then points back.
+  if (has_orientation_ && deck.v_t < kSlowDeckMps && std::abs(wrap(deck.alpha_t - orientation_rad_)) > kPi / 2) {
+    deck.alpha_t = wrap(deck.alpha_t + kPi);
+  }
+  orientation_rad_ = deck.alpha_t;
+  has_orientation_ = true;
+}
+
 Result LandingController::engage(const UavMeasurement& uav) noexcept {
   if (!ok()) return Result::ErrorInvalidConfig;
   if (!std::isfinite(uav.t_s) || !uav.pos_ned.allFinite() || !uav.vel_ned.allFinite() || !std::isfinite(uav.age_s)) {
@@ -212,6 +226,7 @@ Result LandingController::engage(const UavMeasurement& uav) noexcept {
   std::fill(std::begin(peaks_), std::end(peaks_), 0.0);
   summary_ = TouchdownSummary{};
   refusing_ = false;
+  has_orientation_ = false;
   xi_.reset();
   guidance_ = Guidance(config_.guidance);
   final_ = FinalApproach(config_.final_approach);
@@ -414,6 +429,7 @@ Result LandingController::step(const UavMeasurement& uav, LandingOutput& out) no
                result_name(er));
     return Result::Ok;
   }
+  steady(deck);
   const Eigen::Vector3d target(deck.north_m, deck.east_m, 0.0);
   const TargetRates rates{deck.v_t_dot, deck.alpha_t_dot, deck.alpha_t_ddot};
   const VelocitySetpoint measured_sp = polar_from_velocity_ned(uav.vel_ned, ref_.alpha_p);

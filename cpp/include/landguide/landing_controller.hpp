@@ -258,6 +258,7 @@ class LandingController {
 
  private:
   void transition(LandingState to, LandingReason why, LandingOutput& out, const char* format, ...) noexcept;
+  void steady(TargetEstimate& deck) noexcept;
   void seed(const TargetEstimate& deck, const Eigen::Vector3d& pos, const Eigen::Vector3d& vel) noexcept;
   Result reengage(const UavMeasurement& uav, LandingReason why, LandingOutput& out, const char* text) noexcept;
   void go_around(LandingReason why, LandingOutput& out, const char* text) noexcept;
@@ -291,6 +292,8 @@ class LandingController {
   double at_1m_zeta_error_ = 0.0;
   double at_1m_theta_ = 0.0;
   Eigen::Vector3d at_1m_pos_ = Eigen::Vector3d::Zero();
+  bool has_orientation_ = false;  // the deck's orientation kept continuous at low speed (steady)
+  double orientation_rad_ = 0.0;
   double since_s_ = 0.0;          // when the Hold, Finish or GoAround began (the caller's clock)
   Eigen::Vector3d hold_pos_ = Eigen::Vector3d::Zero();
   bool refusing_ = false;

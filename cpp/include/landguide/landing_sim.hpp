@@ -55,9 +55,11 @@ struct LandingSimConfig {
   double fix_latency_s = 0.1;     //!< from a fix's time to its reception, s
   bool fix_velocity = true;       //!< fixes carry the vehicle's velocity ...
   bool fix_heading = true;        //!< ... and heading
-  double fix_pos_sigma_m = 0.05;  //!< their 1-sigma noise: position (each axis), m
-  double fix_vel_sigma_mps = 0.05;     //!< velocity (each axis), m/s
-  double fix_heading_sigma_rad = 0.01; //!< heading, rad
+  // their 1-sigma noise, of the order of SITL's vehicles (the ship's reports are exact, the rover's its EKF's) and
+  // an RTK receiver's. At 5 cm the box's angles (r = 0.42 m) cannot be held within 5 deg: 5 cm there is 7 deg
+  double fix_pos_sigma_m = 0.01;        //!< position (each axis), m
+  double fix_vel_sigma_mps = 0.01;      //!< velocity (each axis), m/s
+  double fix_heading_sigma_rad = 0.002; //!< heading, rad
   double uav_rate_hz = 50.0;      //!< the UAV's telemetry, Hz (LOCAL_POSITION_NED)
   double uav_latency_s = 0.0;     //!< from its time to its reception, s
   double uav_pos_sigma_m = 0.02;  //!< its 1-sigma noise: position (each axis), m
