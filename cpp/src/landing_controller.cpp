@@ -464,7 +464,7 @@ Result LandingController::step(const UavMeasurement& uav, LandingOutput& out) no
       break;
     }
     if (state_ == LandingState::GoAround) {
-      Eigen::Vector3d vel = Eigen::Vector3d::Zero();
+      Eigen::Vector3d vel = Eigen::Vector3d::Zero(), acc = Eigen::Vector3d::Zero();
       if (go_arounds_ > c.retries) {  // no retry left: climb, then abort (the caller hands back)
         if (-meas.r_z >= c.go_around.climb_m) {
           transition(LandingState::Aborted, LandingReason::RetriesUsedUp, out, "go-around %d: retries used up",
@@ -474,7 +474,7 @@ Result LandingController::step(const UavMeasurement& uav, LandingOutput& out) no
         vel = frame.vel_ned + Eigen::Vector3d(0.0, 0.0, -kRetryClimbMps);
       } else {
         bool reached = false;
-        go_around_step(c.go_around, deck, pos_c, reached, vel);
+        go_around_step(c.go_around, deck, pos_c, reached, vel, acc);
         if (reached) {
           if (reengage(uav, LandingReason::Retry, out,
                        "guidance re-engaged after the go-around on the approach's line") != Result::Ok) {
@@ -488,7 +488,7 @@ Result LandingController::step(const UavMeasurement& uav, LandingOutput& out) no
           continue;
         }
       }
-      if (!offer(out, SetpointKind::Velocity, pos, vel, Eigen::Vector3d::Zero())) refused(t, pos, out);
+      if (!offer(out, SetpointKind::Velocity, pos, vel, acc)) refused(t, pos, out);
       break;
     }
 
@@ -579,9 +579,15 @@ Result LandingController::step(const UavMeasurement& uav, LandingOutput& out) no
     out.events |= EventLawStepped;
     if (state_ == LandingState::Approach && c.final_approach_m > 0.0 && meas.r_xy < c.final_approach_m &&
         final_.start(deck, pos_c, uav.vel_ned) == Result::Ok) {
-      transition(LandingState::FinalApproach, LandingReason::FinalApproachRange, out,
-                 "final approach from %.2f m at %.2f m/s (offset %.2f m from the line)", final_.s(), final_.v0(),
-                 final_.e0().norm());
+      if (final_.e0().norm() <= c.final_lost_m) {
+        transition(LandingState::FinalApproach, LandingReason::FinalApproachRange, out,
+                   "final approach from %.2f m at %.2f m/s (offset %.2f m from the line)", final_.s(), final_.v0(),
+                   final_.e0().norm());
+      } else {
+        // Near the deck but off its line (passing over it high, say): a line begun there would be lost at once.
+        // The law goes on, and the line is tried again next cycle.
+        final_ = FinalApproach(c.final_approach);
+      }
     }
     bool sent = false;
     if (state_ == LandingState::FinalApproach) {

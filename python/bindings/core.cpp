@@ -44,6 +44,18 @@ std::string repr_gains(const Gains& g) {
          ", k_2=" + fmt(g.k_2) + ", k_3=" + fmt(g.k_3) + ")";
 }
 
+// A config struct with the keyword arguments set on it by field name (TypeError naming an unknown one).
+template <typename T>
+T with_fields(const T& value, const py::kwargs& kw, const char* type_name) {
+  py::object self = py::cast(value);
+  for (const auto& item : kw) {
+    const std::string key = py::str(item.first);
+    if (!py::hasattr(self, key.c_str())) throw py::type_error(std::string(type_name) + " has no field " + key);
+    self.attr(key.c_str()) = item.second;
+  }
+  return self.cast<T>();
+}
+
 [[noreturn]] void raise_config_error(const ConfigCheck& check) {
   py::object cls = py::module_::import("landguide._errors").attr("ConfigError");
   py::object err = cls(std::string(check.message), static_cast<int>(check.code), std::string(check.field));
@@ -1300,16 +1312,7 @@ PYBIND11_MODULE(_core, m) {
                                            "touchdown box are the controller's own (set from guidance and "
                                            "touchdown_r_*_m).");
   landing_config
-      .def(py::init([](const py::kwargs& kw) {
-             LandingConfig c;
-             py::object self = py::cast(c);
-             for (const auto& item : kw) {
-               const std::string key = py::str(item.first);
-               if (!py::hasattr(self, key.c_str())) throw py::type_error("LandingConfig has no field " + key);
-               self.attr(key.c_str()) = item.second;
-             }
-             return self.cast<LandingConfig>();
-           }),
+      .def(py::init([](const py::kwargs& kw) { return with_fields(LandingConfig{}, kw, "LandingConfig"); }),
            "Defaults are the bridge's; keyword arguments set fields.")
       .def_readwrite("guidance", &LandingConfig::guidance)
       .def_readwrite("estimator", &LandingConfig::estimator)
@@ -1396,8 +1399,8 @@ PYBIND11_MODULE(_core, m) {
             d["v_p_dot_abs_max_mps2"] = s.v_p_dot_abs_max_mps2;
             d["alpha_p_dot_abs_max_rads"] = s.alpha_p_dot_abs_max_rads;
             d["gamma_dot_abs_max_rads"] = s.gamma_dot_abs_max_rads;
-            d["phase_switch_time_s"] =
-                std::isnan(s.phase_switch_time_s) ? py::object(py::none()) : py::object(py::float_(s.phase_switch_time_s));
+            const double switch_s = s.phase_switch_time_s;
+            d["phase_switch_time_s"] = std::isnan(switch_s) ? py::object(py::none()) : py::object(py::float_(switch_s));
             py::list stages;
             for (int i = 0; i < s.stage_switches; ++i) stages.append(s.stage_switch_times_s[i]);
             d["stage_switch_times_s"] = stages;
@@ -1538,4 +1541,195 @@ PYBIND11_MODULE(_core, m) {
       .def_property_readonly("go_arounds", &LandingController::go_arounds)
       .def_property_readonly("reseeds", &LandingController::reseeds)
       .def_property_readonly("start_s", &LandingController::start_s, "when engaged, s");
+
+  // ---- the autopilot model and the closed-loop landing (LandingSim) ------------------------------------------
+  py::class_<AutopilotConfig> autopilot_config(m, "AutopilotConfig",
+      "ArduCopter's GUIDED position controller and SITL's airframe, as firmware_sim has them (parameter names in "
+      "the fields' docs); keyword arguments set any field.");
+  autopilot_config.def(py::init([](const py::kwargs& kw) {
+    return with_fields(AutopilotConfig{}, kw, "AutopilotConfig");
+  }),
+                       "Defaults are firmware_sim's (ArduCopter 4.8 SITL's).");
+  autopilot_config.def_readwrite("guid_timeout_s", &AutopilotConfig::guid_timeout_s,
+      "GUID_TIMEOUT: a setpoint older than this is stopped (at least 0.1 s)");
+  autopilot_config.def_readwrite("guid_no_position_xy", &AutopilotConfig::guid_no_position_xy,
+      "GUID_OPTIONS bit 4: no horizontal position correction of velocities");
+  autopilot_config.def_readwrite("guid_no_velocity_xy", &AutopilotConfig::guid_no_velocity_xy,
+      "GUID_OPTIONS bit 5: no horizontal velocity correction either");
+  autopilot_config.def_readwrite("wp_speed_mps", &AutopilotConfig::wp_speed_mps,
+      "WPNAV_SPEED [WP_SPD]: horizontal speed of the position correction");
+  autopilot_config.def_readwrite("wp_speed_up_mps", &AutopilotConfig::wp_speed_up_mps, "WPNAV_SPEED_UP [WP_SPD_UP]");
+  autopilot_config.def_readwrite("wp_speed_dn_mps", &AutopilotConfig::wp_speed_dn_mps, "WPNAV_SPEED_DN [WP_SPD_DN]");
+  autopilot_config.def_readwrite("wp_accel_mps2", &AutopilotConfig::wp_accel_mps2,
+      "WPNAV_ACCEL [WP_ACC]: horizontal shaping's acceleration");
+  autopilot_config.def_readwrite("wp_accel_z_mps2", &AutopilotConfig::wp_accel_z_mps2,
+      "WPNAV_ACCEL_Z [WP_ACC_Z]: vertical shaping's acceleration");
+  autopilot_config.def_readwrite("psc_pos_xy_p", &AutopilotConfig::psc_pos_xy_p, "PSC_POSXY_P [PSC_NE_POS_P], 1/s");
+  autopilot_config.def_readwrite("psc_vel_xy_p", &AutopilotConfig::psc_vel_xy_p, "PSC_VELXY_P [PSC_NE_VEL_P], 1/s");
+  autopilot_config.def_readwrite("psc_vel_xy_i", &AutopilotConfig::psc_vel_xy_i, "PSC_VELXY_I [PSC_NE_VEL_I], 1/s^2");
+  autopilot_config.def_readwrite("psc_vel_xy_d", &AutopilotConfig::psc_vel_xy_d, "PSC_VELXY_D [PSC_NE_VEL_D]");
+  autopilot_config.def_readwrite("psc_vel_xy_imax_mps2", &AutopilotConfig::psc_vel_xy_imax_mps2,
+      "PSC_VELXY_IMAX [PSC_NE_VEL_IMAX] (1000 cm/s^2)");
+  autopilot_config.def_readwrite("psc_vel_xy_filt_hz", &AutopilotConfig::psc_vel_xy_filt_hz,
+      "the velocity PID's error and derivative filters, Hz");
+  autopilot_config.def_readwrite("psc_pos_z_p", &AutopilotConfig::psc_pos_z_p, "PSC_POSZ_P [PSC_D_POS_P], 1/s");
+  autopilot_config.def_readwrite("psc_vel_z_p", &AutopilotConfig::psc_vel_z_p, "PSC_VELZ_P [PSC_D_VEL_P], 1/s");
+  autopilot_config.def_readwrite("psc_vel_z_filt_hz", &AutopilotConfig::psc_vel_z_filt_hz, "its error filter, Hz");
+  autopilot_config.def_readwrite("psc_acc_z_p", &AutopilotConfig::psc_acc_z_p,
+      "PSC_ACCZ_P x 0.1 [PSC_D_ACC_P]: throttle per m/s^2");
+  autopilot_config.def_readwrite("psc_acc_z_i", &AutopilotConfig::psc_acc_z_i,
+      "PSC_ACCZ_I x 0.1 [PSC_D_ACC_I]: throttle per m/s^2 s");
+  autopilot_config.def_readwrite("psc_acc_z_imax", &AutopilotConfig::psc_acc_z_imax,
+      "its I term's limit (at least the hover throttle), throttle");
+  autopilot_config.def_readwrite("psc_acc_z_filt_hz", &AutopilotConfig::psc_acc_z_filt_hz, "its error filter, Hz");
+  autopilot_config.def_readwrite("psc_jerk_xy_mps3", &AutopilotConfig::psc_jerk_xy_mps3, "PSC_JERK_XY [PSC_JERK_NE]");
+  autopilot_config.def_readwrite("psc_jerk_z_mps3", &AutopilotConfig::psc_jerk_z_mps3, "PSC_JERK_Z [PSC_JERK_D]");
+  autopilot_config.def_readwrite("angle_max_rad", &AutopilotConfig::angle_max_rad,
+      "ANGLE_MAX [ATC_ANGLE_MAX]: the lean-angle limit, rad");
+  autopilot_config.def_readwrite("atc_input_tc_s", &AutopilotConfig::atc_input_tc_s,
+      "ATC_INPUT_TC: the attitude command model's time constant");
+  autopilot_config.def_readwrite("atc_accel_max_radss", &AutopilotConfig::atc_accel_max_radss,
+      "ATC_ACCEL_R_MAX (110000 cdeg/s^2), rad/s^2");
+  autopilot_config.def_readwrite("mot_thst_hover", &AutopilotConfig::mot_thst_hover,
+      "MOT_THST_HOVER: SITL's copter's hover throttle");
+  autopilot_config.def_readwrite("mot_thst_expo", &AutopilotConfig::mot_thst_expo,
+      "MOT_THST_EXPO: the thrust curve (1 - e) t + e t^2");
+  autopilot_config.def_readwrite("sim_att_tc_s", &AutopilotConfig::sim_att_tc_s,
+      "SIM_ATT_TC: the tilt's lag behind the attitude target");
+  autopilot_config.def_readwrite("sim_thr_tc_s", &AutopilotConfig::sim_thr_tc_s,
+      "SIM_THR_TC: the thrust's lag behind the throttle");
+  autopilot_config.def_readwrite("sim_drag_mcoef_per_s", &AutopilotConfig::sim_drag_mcoef_per_s,
+      "SIM_DRAG_MCOEF: rotor momentum drag, 1/s");
+  autopilot_config.def_readwrite("sim_drag_bcoef_kgm2", &AutopilotConfig::sim_drag_bcoef_kgm2,
+      "SIM_DRAG_BCOEF: body drag's ballistic coefficient (0: none), kg/m^2");
+  autopilot_config.def_readwrite("air_density_kgm3", &AutopilotConfig::air_density_kgm3, "rho of the body drag");
+  autopilot_config.def_readwrite("wind_north_mps", &AutopilotConfig::wind_north_mps,
+      "the wind's velocity (where it blows to), m/s");
+  autopilot_config.def_readwrite("wind_east_mps", &AutopilotConfig::wind_east_mps, "");
+  m.def("validate_autopilot_config", &validate_autopilot_config, py::arg("config"),
+        "Validates an AutopilotConfig; names the first bad field.");
+  py::enum_<LandingSimStop>(m, "LandingSimStop", "Why a LandingSim run stopped.")
+      .value("Running", LandingSimStop::Running)
+      .value("Landed", LandingSimStop::Landed, "the controller is Done (contact)")
+      .value("Aborted", LandingSimStop::Aborted, "the controller gave up")
+      .value("TimeLimit", LandingSimStop::TimeLimit)
+      .value("BelowDeck", LandingSimStop::BelowDeck, "the UAV went below the deck's height off the deck")
+      .value("ContactMissed", LandingSimStop::ContactMissed, "on the deck without the controller's Done")
+      .value("ControllerError", LandingSimStop::ControllerError)
+      .value("InvalidConfig", LandingSimStop::InvalidConfig);
+  py::class_<LandingSimConfig> landing_sim_config(m, "LandingSimConfig",
+      "A closed-loop landing: the controller, the autopilot model, the vehicle, the links; keyword arguments set any "
+      "field.");
+  landing_sim_config.def(py::init([](const py::kwargs& kw) {
+    return with_fields(LandingSimConfig{}, kw, "LandingSimConfig");
+  }),
+                         "Defaults: the bridge's landing, firmware_sim's autopilot, links of SITL's order.");
+  landing_sim_config.def_readwrite("controller", &LandingSimConfig::controller,
+      "the landing (its control_period_s is set from control_rate_hz)");
+  landing_sim_config.def_readwrite("autopilot", &LandingSimConfig::autopilot, "the autopilot and airframe");
+  landing_sim_config.def_readwrite("autopilot_reach", &LandingSimConfig::autopilot_reach,
+      "the law's accelerations within the autopilot's (the bridge's read_reach)");
+  landing_sim_config.def_readwrite("target", &LandingSimConfig::target, "the vehicle's motion");
+  landing_sim_config.def_readwrite("target_north_m", &LandingSimConfig::target_north_m, "its start, m");
+  landing_sim_config.def_readwrite("target_east_m", &LandingSimConfig::target_east_m, "");
+  landing_sim_config.def_readwrite("deck_size_m", &LandingSimConfig::deck_size_m,
+      "the deck's side (firmware_sim's SIM_SHIP_DSIZE), m");
+  landing_sim_config.def_readwrite("uav_pos_ned", &LandingSimConfig::uav_pos_ned, "the UAV's start, m");
+  landing_sim_config.def_readwrite("uav_vel_ned", &LandingSimConfig::uav_vel_ned, "m/s");
+  landing_sim_config.def_readwrite("control_rate_hz", &LandingSimConfig::control_rate_hz, "the controller's rate, Hz");
+  landing_sim_config.def_readwrite("physics_dt_s", &LandingSimConfig::physics_dt_s,
+      "the autopilot model's and the vehicle's step, s (firmware_sim's)");
+  landing_sim_config.def_readwrite("fix_rate_hz", &LandingSimConfig::fix_rate_hz, "the vehicle's fixes, Hz");
+  landing_sim_config.def_readwrite("fix_latency_s", &LandingSimConfig::fix_latency_s,
+      "from a fix's time to its reception, s");
+  landing_sim_config.def_readwrite("fix_velocity", &LandingSimConfig::fix_velocity,
+      "fixes carry the vehicle's velocity ...");
+  landing_sim_config.def_readwrite("fix_heading", &LandingSimConfig::fix_heading, "... and heading");
+  landing_sim_config.def_readwrite("fix_pos_sigma_m", &LandingSimConfig::fix_pos_sigma_m, "position (each axis), m");
+  landing_sim_config.def_readwrite("fix_vel_sigma_mps", &LandingSimConfig::fix_vel_sigma_mps,
+      "velocity (each axis), m/s");
+  landing_sim_config.def_readwrite("fix_heading_sigma_rad", &LandingSimConfig::fix_heading_sigma_rad, "heading, rad");
+  landing_sim_config.def_readwrite("uav_rate_hz", &LandingSimConfig::uav_rate_hz,
+      "the UAV's telemetry, Hz (LOCAL_POSITION_NED)");
+  landing_sim_config.def_readwrite("uav_latency_s", &LandingSimConfig::uav_latency_s,
+      "from its time to its reception, s");
+  landing_sim_config.def_readwrite("uav_pos_sigma_m", &LandingSimConfig::uav_pos_sigma_m,
+      "its 1-sigma noise: position (each axis), m");
+  landing_sim_config.def_readwrite("uav_vel_sigma_mps", &LandingSimConfig::uav_vel_sigma_mps,
+      "velocity (each axis), m/s");
+  landing_sim_config.def_readwrite("below_deck_m", &LandingSimConfig::below_deck_m,
+      "a UAV this far below the deck's height (off the deck): stopped, m");
+  landing_sim_config.def_readwrite("contact_timeout_s", &LandingSimConfig::contact_timeout_s,
+      "on the deck this long without the controller's Done: stopped, s");
+  landing_sim_config.def_readwrite("t_max_s", &LandingSimConfig::t_max_s, "the run's time limit, s");
+  landing_sim_config.def_readwrite("seed", &LandingSimConfig::seed, "the noise's");
+  m.def("validate_landing_sim_config", &validate_landing_sim_config, py::arg("config"),
+        "Validates a LandingSimConfig; names the first bad field (sub-configs: controller, autopilot, target).");
+  py::class_<LandingSimResult> landing_sim_result(m, "LandingSimResult", "What a closed-loop landing came to.");
+  landing_sim_result.def_readonly("stop", &LandingSimResult::stop);
+  landing_sim_result.def_readonly("state", &LandingSimResult::state, "the controller's, at the stop");
+  landing_sim_result.def_readonly("reason", &LandingSimResult::reason, "its last transition's");
+  landing_sim_result.def_readonly("controller_status", &LandingSimResult::controller_status);
+  landing_sim_result.def_readonly("landed", &LandingSimResult::landed);
+  landing_sim_result.def_readonly("time_s", &LandingSimResult::time_s);
+  landing_sim_result.def_readonly("control_steps", &LandingSimResult::control_steps);
+  landing_sim_result.def_readonly("go_arounds", &LandingSimResult::go_arounds);
+  landing_sim_result.def_readonly("reseeds", &LandingSimResult::reseeds);
+  landing_sim_result.def_readonly("summary", &LandingSimResult::summary);
+  landing_sim_result.def_readonly("box_valid", &LandingSimResult::box_valid);
+  landing_sim_result.def_readonly("box_t_s", &LandingSimResult::box_t_s);
+  landing_sim_result.def_readonly("box_relative_speed_mps", &LandingSimResult::box_relative_speed_mps);
+  landing_sim_result.def_readonly("box_relative_vertical_speed_mps",
+                                  &LandingSimResult::box_relative_vertical_speed_mps);
+  landing_sim_result.def_readonly("box_zeta_error_rad", &LandingSimResult::box_zeta_error_rad);
+  landing_sim_result.def_readonly("box_theta_rad", &LandingSimResult::box_theta_rad);
+  landing_sim_result.def_readonly("box_theta_error_rad", &LandingSimResult::box_theta_error_rad);
+  landing_sim_result.def_readonly("box_r_xy_m", &LandingSimResult::box_r_xy_m);
+  landing_sim_result.def_readonly("box_height_m", &LandingSimResult::box_height_m);
+  landing_sim_result.def_readonly("contact_valid", &LandingSimResult::contact_valid);
+  landing_sim_result.def_readonly("contact_t_s", &LandingSimResult::contact_t_s);
+  landing_sim_result.def_readonly("contact_offset_m", &LandingSimResult::contact_offset_m);
+  landing_sim_result.def_readonly("contact_relative_speed_mps", &LandingSimResult::contact_relative_speed_mps);
+  landing_sim_result.def_readonly("contact_vertical_speed_mps", &LandingSimResult::contact_vertical_speed_mps);
+  landing_sim_result.def_readonly("done_t_s", &LandingSimResult::done_t_s);
+  landing_sim_result.def_readonly("done_offset_m", &LandingSimResult::done_offset_m);
+  landing_sim_result.def_readonly("min_height_m", &LandingSimResult::min_height_m);
+  landing_sim_result.def_readonly("max_speed_mps", &LandingSimResult::max_speed_mps);
+  landing_sim_result.def_readonly("transition_count", &LandingSimResult::transition_count);
+  landing_sim_result.def_readonly("transitions_total", &LandingSimResult::transitions_total);
+  landing_sim_result.def_property_readonly(
+      "transitions",
+      [](const LandingSimResult& r) {
+        py::list list;
+        for (int i = 0; i < r.transition_count; ++i) {
+          const LandingSimTransition& tr = r.transitions[i];
+          list.append(
+              py::make_tuple(tr.t_s, tr.transition.state, tr.transition.reason, std::string(tr.transition.text)));
+        }
+        return list;
+      },
+      "the controller's transitions, (t_s, state, reason, text), the first 32");
+  py::class_<LandingSim>(m, "LandingSim", "The landing controller flown against the autopilot model (C++).")
+      .def(py::init([](const LandingSimConfig& c) {
+             const ConfigCheck check = validate_landing_sim_config(c);
+             if (check.code != Result::Ok) raise_config_error(check);
+             return std::make_unique<LandingSim>(c);
+           }),
+           py::arg("config"), "Raises ConfigError (with .field) on an invalid config.")
+      .def("step", &LandingSim::step, "One control period; the LandingSimStop (Running while it goes on).")
+      .def(
+          "run",
+          [](LandingSim& sim) {
+            py::gil_scoped_release release;
+            return sim.run();
+          },
+          "Runs to a stop, without the GIL.")
+      .def_property_readonly("result", &LandingSim::result, "the result so far")
+      .def_property_readonly("output", &LandingSim::output, "the controller's last output")
+      .def_property_readonly("time_s", &LandingSim::time_s, "the last controller instant, s")
+      .def_property_readonly("uav_pos_ned", &LandingSim::uav_pos_ned, "the truth: the UAV's position, m")
+      .def_property_readonly("uav_vel_ned", &LandingSim::uav_vel_ned, "the truth: its velocity, m/s")
+      .def_property_readonly("target_state", &LandingSim::target_state, "the truth: the vehicle's state")
+      .def_property_readonly("config", &LandingSim::config, "the config");
+
 }

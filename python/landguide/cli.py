@@ -115,7 +115,7 @@ def _parser() -> argparse.ArgumentParser:
                          description="Lists the built-in scenarios (the paper's Tables 1-3).")
     lst.add_argument("--show", metavar="NAME", help="print the TOML of one built-in scenario, to copy and edit")
 
-    sim = sub.add_parser("simulate", help="fly one engagement in the point-mass simulator",
+    sim = sub.add_parser("simulate", help="fly one engagement: the point mass, or the whole landing (--model)",
                          description="Runs one scenario to touchdown (or a time limit, a guidance error, or below "
                                      "the deck) and prints its summary.")
     _scenario_args(sim)
@@ -141,6 +141,9 @@ def _parser() -> argparse.ArgumentParser:
                     help="success: touchdown relative speed at most this, m/s (default 0.5)")
     mc.add_argument("--max-angle-deg", type=_finite_float, default=5.0,
                     help="success: azimuth and elevation errors at most this, deg (default 5)")
+    mc.add_argument("--max-offset", type=_finite_float, default=0.5,
+                    help="success (the autopilot model): contact at most this from the deck's centre, m "
+                         "(default 0.5)")
     mc.add_argument("--no-progress", action="store_true", help="no progress bar")
 
     fly = sub.add_parser("fly", help="fly the landing on an autopilot over MAVLink",
@@ -221,12 +224,19 @@ def _scenario_args(p: argparse.ArgumentParser) -> None:
     group = p.add_mutually_exclusive_group(required=True)
     group.add_argument("--scenario", metavar="NAME", help="a built-in scenario (see `landguide scenarios`)")
     group.add_argument("--scenario-file", metavar="FILE", help="a scenario TOML file")
+    p.add_argument("--model", choices=("point-mass", "autopilot"),
+                   help="point-mass: the paper's (its figures and claims); autopilot: the whole landing, the "
+                        "LandingController against ArduCopter's GUIDED (default: the scenario's simulation.model)")
 
 
 def _load_scenario(args: argparse.Namespace):  # type: ignore[no-untyped-def]
     from landguide import scenarios
 
-    return scenarios.builtin(args.scenario) if args.scenario else scenarios.load(args.scenario_file)
+    scenario = scenarios.builtin(args.scenario) if args.scenario else scenarios.load(args.scenario_file)
+    if getattr(args, "model", None) and args.model != scenario.model:
+        data = {**scenario.data, "simulation": {**scenario.data.get("simulation", {}), "model": args.model}}
+        scenario = scenarios.from_dict(data, source=scenario.source)
+    return scenario
 
 
 def _scenarios(args: argparse.Namespace) -> int:
@@ -248,6 +258,8 @@ def _simulate(args: argparse.Namespace) -> int:
     _writable(args.csv, False, "--csv")
     _writable(args.plot, True, "--plot")
     record = bool(args.csv or args.plot)
+    if scenario.model == "autopilot":
+        return _simulate_landing(args, scenario, record)
     try:
         run = sim.simulate(scenario, record=record)  # the Simulator checks the recording's bound before it runs
     except lg.ConfigError as err:
@@ -274,6 +286,36 @@ def _simulate(args: argparse.Namespace) -> int:
     return 0 if run.landed else 1
 
 
+def _simulate_landing(args: argparse.Namespace, scenario: Any, record: bool) -> int:
+    """`landguide simulate` in the autopilot model: the whole landing (LandingSim), its transitions and its
+    touchdown on the truth."""
+    from landguide import sim
+
+    run = sim.simulate_landing(scenario, record=record)
+    summary = sim.landing_summary_dict(run)
+    if args.json:
+        path = pathlib.Path(args.json)
+        path.parent.mkdir(parents=True, exist_ok=True)
+        path.write_text(json.dumps(summary, indent=2) + "\n")
+    if args.csv:
+        sim.write_landing_csv(run, args.csv)
+    if args.plot:
+        from landguide import figures
+
+        figures.plot_landing(run, args.plot)
+    print(f"{summary['scenario']} (autopilot model): {summary['reason']} at t = {summary['time_s']:.2f} s, "
+          f"{summary['go_arounds']} go-around(s)")
+    for tr in summary["transitions"]:
+        print(f"  {tr['t_s']:7.2f} s  {tr['state']:13s} {tr['text']}")
+    if summary["relative_speed_mps"] is not None:
+        print(f"  at the box (truth): relative speed {summary['relative_speed_mps']:.3f} m/s, azimuth error "
+              f"{math.degrees(summary['zeta_error_rad']):+.2f} deg, elevation error "
+              f"{math.degrees(summary['theta_error_rad']):+.2f} deg")
+    if summary["contact_offset_m"] is not None:
+        print(f"  contact {summary['contact_offset_m']:.3f} m from the deck's centre")
+    return 0 if run.landed else 1
+
+
 def _montecarlo(args: argparse.Namespace) -> int:
     from landguide import montecarlo
 
@@ -288,6 +330,7 @@ def _montecarlo(args: argparse.Namespace) -> int:
     campaign = montecarlo.run_campaign(base, args.runs, args.seed, envelope, jobs=args.jobs, backend=args.backend,
                                        dask_address=args.dask_address, progress=not args.no_progress,
                                        max_speed_mps=args.max_speed, max_angle_rad=math.radians(args.max_angle_deg),
+                                       max_offset_m=args.max_offset,
                                        runs_path=pathlib.Path(args.out) / "runs.jsonl")
     report = montecarlo.write_outputs(campaign, args.out)
     td = report["touchdown"]["relative_speed_mps"]

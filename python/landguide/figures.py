@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import math
 import pathlib
+from typing import Any
 
 import matplotlib
 
@@ -124,4 +125,63 @@ def plot_run(run: Run, out_dir: str | pathlib.Path) -> list[pathlib.Path]:
         axes[1].plot(t, r["gains"][:, j], label=name)
     axes[1].set_ylabel("reaching gains")
     paths.append(_finish(fig, list(axes), run, "guidance gains in force", out / "gains.png"))
+    return paths
+
+
+def plot_landing(run: Any, out_dir: str | pathlib.Path) -> list[pathlib.Path]:
+    """The figures of a recorded landing of the autopilot model (sim.LandingRun): landing_path.png (the paths seen
+    from above and the height, each coloured by the controller's state) and landing_states.png (the state, the
+    range and the setpoint's speed against time, the transitions dotted)."""
+    r = run.records
+    if not r or len(r["t_s"]) == 0:
+        raise ValueError("plot_landing needs a recorded landing with at least one sample")
+    out = pathlib.Path(out_dir)
+    out.mkdir(parents=True, exist_ok=True)
+    t, uav, deck, state = r["t_s"], r["uav_ned_m"], r["target_ned_m"], r["state"]
+    names = {int(s): s.name for s in lg.LandingState.__members__.values()}
+    colours = plt.get_cmap("tab10")
+    paths = []
+
+    fig, (top, side) = plt.subplots(1, 2, figsize=(11, 5))
+    top.plot(deck[:, 1], deck[:, 0], color="k", linewidth=1.0, label="vehicle")
+    for code in sorted(set(state.tolist())):
+        mask = state == code
+        top.scatter(uav[mask, 1], uav[mask, 0], s=2, color=colours(code), label=names.get(code, str(code)))
+        side.scatter(t[mask], -uav[mask, 2], s=2, color=colours(code), label=names.get(code, str(code)))
+    top.set_xlabel("east (m)")
+    top.set_ylabel("north (m)")
+    top.set_aspect("equal", adjustable="datalim")
+    side.set_xlabel("time (s)")
+    side.set_ylabel("UAV height above the deck (m)")
+    for ax in (top, side):
+        ax.grid(True, alpha=0.3)
+        ax.legend(loc="best", fontsize=8, markerscale=4)
+    fig.suptitle(f"{run.scenario.name}: the landing (autopilot model), by the controller's state")
+    fig.tight_layout()
+    paths.append(out / "landing_path.png")
+    fig.savefig(paths[-1], dpi=110)
+    plt.close(fig)
+
+    fig, axes = plt.subplots(3, 1, figsize=(9, 8), sharex=True)
+    axes[0].step(t, state, where="post")
+    axes[0].set_yticks(sorted(names), [names[k] for k in sorted(names)])
+    axes[0].set_ylabel("state")
+    axes[1].plot(t, r["measured"][:, 0], label="r_xy (measured)")
+    axes[1].plot(t, -r["measured"][:, 1], label="height (measured)")
+    axes[1].set_ylabel("m")
+    axes[2].plot(t, np.linalg.norm(r["vel_sp_ned"], axis=1), label="|velocity setpoint|")
+    axes[2].set_ylabel("m/s")
+    for t_s, _, _, _ in run.result.transitions:
+        for ax in axes:
+            ax.axvline(t_s, color="tab:gray", linestyle=":", linewidth=0.8)
+    for ax in axes:
+        ax.grid(True, alpha=0.3)
+    for ax in axes[1:]:
+        ax.legend(loc="best", fontsize=8)
+    axes[-1].set_xlabel("time (s)")
+    fig.suptitle(f"{run.scenario.name}: the controller's states and transitions")
+    fig.tight_layout()
+    paths.append(out / "landing_states.png")
+    fig.savefig(paths[-1], dpi=110)
+    plt.close(fig)
     return paths

@@ -34,7 +34,7 @@ import numpy as np
 import landguide as lg
 from landguide import scenarios
 from landguide.scenarios import ScenarioError, number
-from landguide.sim import simulate, summary_dict
+from landguide.sim import landing_summary_dict, simulate, simulate_landing, summary_dict
 
 # The keys an envelope may draw: a scenario's initial conditions and its vehicle's motion (not its speed ceiling).
 _INITIAL_KEYS = scenarios.INITIAL_KEYS
@@ -126,12 +126,18 @@ def draw(base: Mapping[str, Any], envelope: Envelope, seed: int, run: int) -> di
         data[table] = section
     if envelope.kinds:
         data["target"]["kind"] = envelope.kinds[int(rng.integers(len(envelope.kinds)))]
+    if data.get("simulation", {}).get("model") == "autopilot":  # the run's own noise, replayed by its file
+        data["simulation"] = {**data["simulation"], "seed": int(rng.integers(2 ** 31))}
     return data
 
 
 def run_one(data: Mapping[str, Any]) -> dict[str, Any]:
-    """Runs one drawn scenario without recording; returns its JSON summary (picklable: for any backend)."""
-    return summary_dict(simulate(scenarios.from_dict(data), record=False))
+    """Runs one drawn scenario without recording, in its model; returns its JSON summary (picklable: for any
+    backend). The autopilot model's run is LandingSim's, its noise seeded by the run (simulation.seed)."""
+    scenario = scenarios.from_dict(data)
+    if scenario.model == "autopilot":
+        return landing_summary_dict(simulate_landing(scenario, record=False))
+    return summary_dict(simulate(scenario, record=False))
 
 
 def run_drawn(base: Mapping[str, Any], envelope: Envelope, seed: int, run: int) -> dict[str, Any]:
@@ -165,6 +171,7 @@ class Campaign:
     runs: int
     max_speed_mps: float
     max_angle_rad: float
+    max_offset_m: float = 0.5
     sample_runs: int = SAMPLE_RUNS
     summaries: list[dict[str, Any]] | None = None
     stride: int = field(init=False)
@@ -183,9 +190,12 @@ class Campaign:
         self.landed = np.zeros(size, dtype=bool)
 
     def success(self, s: Mapping[str, Any]) -> bool:
-        """A touchdown with relative speed and both approach-angle errors inside the tolerances."""
+        """A touchdown with relative speed and both approach-angle errors inside the tolerances (and, for the
+        autopilot model, on the deck within max_offset_m of its centre)."""
+        offset = s.get("contact_offset_m")
         return (bool(s["landed"]) and s["relative_speed_mps"] <= self.max_speed_mps
-                and abs(s["zeta_error_rad"]) <= self.max_angle_rad and abs(s["theta_error_rad"]) <= self.max_angle_rad)
+                and abs(s["zeta_error_rad"]) <= self.max_angle_rad and abs(s["theta_error_rad"]) <= self.max_angle_rad
+                and (offset is None or offset <= self.max_offset_m))
 
     def add(self, run: int, s: Mapping[str, Any]) -> None:
         landed = bool(s["landed"])
@@ -197,7 +207,8 @@ class Campaign:
                 self.maxima[key] = value
         if not self.success(s):
             self.failure_count += 1
-            entry = (-run, run, str(s["reason"]), float(s["relative_speed_mps"]))
+            speed = s["relative_speed_mps"]
+            entry = (-run, run, str(s["reason"]), math.nan if speed is None else float(speed))
             if len(self._failures) < MAX_FAILURE_FILES:
                 heapq.heappush(self._failures, entry)
             elif run < -self._failures[0][0]:
@@ -205,7 +216,7 @@ class Campaign:
         if run % self.stride == 0:
             i = run // self.stride
             for key, column in self.columns.items():
-                column[i] = s[key]
+                column[i] = math.nan if s[key] is None else s[key]
             self.landed[i] = landed
 
     def scenario_data(self, run: int) -> dict[str, Any]:
@@ -253,6 +264,7 @@ def _progress(total: int, enabled: bool) -> Any:
 def run_campaign(base: scenarios.Scenario, runs: int, seed: int, envelope: Envelope | None = None, *,
                  jobs: int | None = None, backend: str = "threads", dask_address: str | None = None,
                  progress: bool = True, max_speed_mps: float = 0.5, max_angle_rad: float = math.radians(5.0),
+                 max_offset_m: float = 0.5,
                  on_result: Callable[[int, dict[str, Any]], None] | None = None,
                  runs_path: str | pathlib.Path | None = None, sample_runs: int = SAMPLE_RUNS) -> Campaign:
     """Runs `runs` randomized engagements around `base`; backends: "threads" (all cores) or "dask".
@@ -265,7 +277,8 @@ def run_campaign(base: scenarios.Scenario, runs: int, seed: int, envelope: Envel
     envelope = envelope or default_envelope(base)
     scenarios.from_dict(draw(base.data, envelope, seed, 0))  # a bad envelope fails here, with its key, not in a worker
     campaign = Campaign(base_name=base.name, base_data=dict(base.data), envelope=envelope, seed=seed, runs=runs,
-                        max_speed_mps=max_speed_mps, max_angle_rad=max_angle_rad, sample_runs=sample_runs,
+                        max_speed_mps=max_speed_mps, max_angle_rad=max_angle_rad, max_offset_m=max_offset_m,
+                        sample_runs=sample_runs,
                         summaries=None if runs_path is not None else [{} for _ in range(runs)])
     workers = jobs or os.cpu_count() or 1
     window = 4 * workers

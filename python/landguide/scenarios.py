@@ -71,6 +71,10 @@ TARGET_KEYS = ("speed_mps", "heading_rad", "turn_rate_rads", "amplitude_rads", "
                 "speed_max_mps")
 _SEGMENT_KEYS = ("duration_s", "accel_mps2", "turn_rate_rads")
 _SIMULATION_KEYS = ("control_period_s", "t_max_s", "touchdown_r_xy_m", "touchdown_r_z_m")
+# The autopilot model's run (model = "autopilot": LandingSim): its links, their noise and latency, its seed
+LINK_KEYS = ("physics_dt_s", "fix_rate_hz", "fix_latency_s", "fix_pos_sigma_m", "fix_vel_sigma_mps",
+             "fix_heading_sigma_rad", "uav_rate_hz", "uav_latency_s", "uav_pos_sigma_m", "uav_vel_sigma_mps")
+MODELS = ("point-mass", "autopilot")
 
 # Where each field the core's validation names lives in a scenario file.
 _CORE_FIELD_TO_KEY: dict[str, str] = {
@@ -166,18 +170,56 @@ def _set_numbers(obj: Any, table: Mapping[str, Any], keys: tuple[str, ...], pref
 
 @dataclass
 class Scenario:
-    """A validated engagement: its name, its description, the simulator config, and the data it came from."""
+    """A validated engagement: its name, its description, the point-mass simulator's config, the landing's (the
+    controller's, from [landing]; the autopilot model's, from [autopilot]), which model `simulate` flies, and the
+    data it came from."""
 
     name: str
     description: str
     config: lg.SimConfig
     data: dict[str, Any] = field(default_factory=dict)
     source: str = ""
+    model: str = "point-mass"
+    landing: lg.LandingConfig = field(default_factory=lg.LandingConfig)
+    autopilot: lg.AutopilotConfig = field(default_factory=lg.AutopilotConfig)
+    links: dict[str, float] = field(default_factory=dict)  # LINK_KEYS given in [simulation]
+    seed: int = 1  # the autopilot model's noise
+
+
+def fields_of(obj: Any) -> list[str]:
+    """The data fields of a bound core struct (its read-write attributes)."""
+    return sorted(n for n in dir(obj) if not n.startswith("_") and not callable(getattr(obj, n)))
+
+
+def set_fields(obj: Any, table: Mapping[str, Any], prefix: str, source: str = "", skip: tuple[str, ...] = ()) -> None:
+    """Every key of a TOML table onto the core struct obj by the field's name: a number, an integer or a boolean by
+    the field's own type, a sub-table onto the struct it names. Unknown keys are errors naming the key."""
+    for key, value in table.items():
+        where = f"{prefix}.{key}"
+        known = [f for f in fields_of(obj) if f not in skip]
+        if key not in known:
+            raise ScenarioError(f"unknown key; {prefix} knows {', '.join(known)}", where, source)
+        current = getattr(obj, key)
+        if isinstance(value, dict):
+            if isinstance(current, (bool, int, float)):
+                raise ScenarioError("expected a value, not a table", where, source)
+            set_fields(current, value, where, source)
+            setattr(obj, key, current)
+        elif isinstance(current, bool):
+            if not isinstance(value, bool):
+                raise ScenarioError(f"expected true or false, got {str(value)[:60]!r}", where, source)
+            setattr(obj, key, value)
+        elif isinstance(current, int):
+            setattr(obj, key, _integer(value, where, source))
+        elif isinstance(current, float):
+            setattr(obj, key, number(value, where, source))
+        else:
+            raise ScenarioError(f"expected a table of {key}'s fields", where, source)
 
 
 def from_dict(data: Mapping[str, Any], source: str = "") -> Scenario:
     """Builds and validates a Scenario from parsed TOML data; raises ScenarioError naming the key."""
-    top = ("name", "description", "guidance", "initial", "target", "simulation")
+    top = ("name", "description", "guidance", "initial", "target", "simulation", "landing", "autopilot")
     unknown = sorted(set(data) - set(top))
     if unknown:
         raise ScenarioError(f"unknown key; a scenario knows {', '.join(top)}", unknown[0], source)
@@ -223,10 +265,20 @@ def from_dict(data: Mapping[str, Any], source: str = "") -> Scenario:
 
     config = lg.SimConfig(guidance=guidance)
     _set_numbers(config, _table(data, "initial", INITIAL_KEYS, source), INITIAL_KEYS, "initial", source)
-    sim_table = _table(data, "simulation", _SIMULATION_KEYS + ("substeps",), source)
+    sim_table = _table(data, "simulation", _SIMULATION_KEYS + ("substeps", "model", "seed") + LINK_KEYS, source)
     _set_numbers(config, sim_table, _SIMULATION_KEYS, "simulation", source)
     if "substeps" in sim_table:
         config.substeps = _integer(sim_table["substeps"], "simulation.substeps", source)
+    model = _choice(sim_table.get("model", "point-mass"), "simulation.model", {m: m for m in MODELS}, source)
+    links = {key: number(sim_table[key], f"simulation.{key}", source) for key in LINK_KEYS if key in sim_table}
+    seed = _integer(sim_table.get("seed", 1), "simulation.seed", source)
+    if model == "point-mass":
+        for key in LINK_KEYS + ("seed",):
+            if key in sim_table:
+                raise ScenarioError("only the autopilot model has links and noise (simulation.model = "
+                                    "\"autopilot\")", f"simulation.{key}", source)
+    if seed < 0:
+        raise ScenarioError(f"must be >= 0, got {seed}", "simulation.seed", source)
 
     t = _table(data, "target", ("kind", "segments") + TARGET_KEYS, source)
     kind = _choice(t.get("kind", "stationary"), "target.kind", MOTION_KINDS, source)
@@ -254,7 +306,30 @@ def from_dict(data: Mapping[str, Any], source: str = "") -> Scenario:
     check = lg.validate_sim_config(config)
     if check.code != lg.Result.Ok:
         raise ScenarioError(check.message, _scenario_key(check.field, check.message), source)
-    return Scenario(name=name, description=description, config=config, data=dict(data), source=source)
+    landing = landing_config(guidance, data.get("landing", {}), source)
+    autopilot = lg.AutopilotConfig()
+    set_fields(autopilot, _table(data, "autopilot", tuple(fields_of(autopilot)), source), "autopilot", source)
+    check = lg.validate_autopilot_config(autopilot)
+    if check.code != lg.Result.Ok:
+        raise ScenarioError(check.message, f"autopilot.{check.field}", source)
+    return Scenario(name=name, description=description, config=config, data=dict(data), source=source, model=model,
+                    landing=landing, autopilot=autopilot, links=links, seed=seed)
+
+
+def landing_config(guidance: lg.GuidanceConfig, table: Any, source: str = "",
+                   base: lg.LandingConfig | None = None) -> lg.LandingConfig:
+    """The landing controller's config: base (default: the core's defaults, which are the bridge's) with the
+    guidance and a scenario's [landing] table (the core's field names; sub-tables final_approach, finish, go_around,
+    xi, estimator); validated, ScenarioError naming the key."""
+    if not isinstance(table, dict):
+        raise ScenarioError("expected a table", "landing", source)
+    landing = base if base is not None else lg.LandingConfig()
+    landing.guidance = guidance
+    set_fields(landing, table, "landing", source, skip=("guidance",))
+    check = lg.validate_landing_config(landing)
+    if check.code != lg.Result.Ok:
+        raise ScenarioError(check.message, f"landing.{check.field}", source)
+    return landing
 
 
 def _scenario_key(core_field: str, message: str) -> str:

@@ -1,4 +1,11 @@
-"""Running engagements: one scenario through the core's simulator, its JSON summary and its CSV trajectory."""
+"""Running engagements: one scenario through the core's simulator, its JSON summary and its CSV trajectory.
+
+Two models (a scenario's simulation.model):
+- "point-mass": the paper's (Simulator): the UAV's speed, heading and flight-path angle integrate the law's commands;
+  the paper's figures and claims (tests/python/test_claims.py) are this model's;
+- "autopilot": the whole landing (LandingSim): the core's LandingController, as the bridge flies it, against the
+  AutopilotModel (ArduCopter's GUIDED as firmware_sim has it), the vehicle's fixes at 5 Hz with noise and latency,
+  the UAV's telemetry at 50 Hz; the touchdown judged on the truth at the box and at contact."""
 
 from __future__ import annotations
 
@@ -36,8 +43,93 @@ class Run:
         return self.summary.reason == lg.StopReason.Touchdown
 
 
+@dataclass
+class LandingRun:
+    """One landing of the autopilot model: the scenario, LandingSim's result and (when recorded) arrays per control
+    period: t_s, uav_ned_m (truth), target_ned_m, state (LandingState), kind (SetpointKind), vel_sp_ned, acc_sp_ned,
+    measured (r_xy, r_z, psi)."""
+
+    scenario: Scenario
+    result: lg.LandingSimResult
+    records: dict[str, np.ndarray]
+
+    @property
+    def landed(self) -> bool:
+        return bool(self.result.landed)
+
+
+def landing_sim_config(scenario: Scenario) -> lg.LandingSimConfig:
+    """The scenario as a LandingSim: the same start as the point mass's (the UAV r_xy0_m from the vehicle along
+    psi0_rad, r_z0_m below it, at v_p0, alpha_p0, gamma0), the scenario's [landing] and [autopilot], its links."""
+    c = scenario.config
+    sp = lg.VelocitySetpoint(v_p=c.v_p0_mps, alpha_p=c.alpha_p0_rad, gamma=c.gamma0_rad)
+    config = lg.LandingSimConfig(
+        controller=scenario.landing, autopilot=scenario.autopilot, target=c.target, t_max_s=c.t_max_s,
+        uav_pos_ned=np.array([-c.r_xy0_m * math.cos(c.psi0_rad), -c.r_xy0_m * math.sin(c.psi0_rad), c.r_z0_m]),
+        uav_vel_ned=lg.velocity_ned(sp), seed=scenario.seed, **scenario.links)
+    check = lg.validate_landing_sim_config(config)
+    if check.code != lg.Result.Ok:
+        raise lg.ConfigError(check.message, int(check.code), check.field)
+    return config
+
+
+def simulate_landing(scenario: Scenario, record: bool = True) -> LandingRun:
+    """Flies a scenario's whole landing against the autopilot model (LandingSim) to its stop."""
+    sim = lg.LandingSim(landing_sim_config(scenario))
+    if not record:
+        sim.run()
+        return LandingRun(scenario=scenario, result=sim.result, records={})
+    rows: list[list[float]] = []
+    while sim.step() == lg.LandingSimStop.Running or not rows:
+        out, target = sim.output, sim.target_state
+        m = out.measured
+        rows.append([sim.time_s, *sim.uav_pos_ned, target.north_m, target.east_m, int(out.state), int(out.kind),
+                     *out.vel_ned, *out.acc_ned, m.r_xy, m.r_z, m.psi])
+        if sim.result.stop != lg.LandingSimStop.Running:
+            break
+    table = np.array(rows, dtype=float)
+    records = {"t_s": table[:, 0], "uav_ned_m": table[:, 1:4], "target_ned_m": np.column_stack(
+        [table[:, 4:6], np.zeros(len(table))]), "state": table[:, 6].astype(int), "kind": table[:, 7].astype(int),
+        "vel_sp_ned": table[:, 8:11], "acc_sp_ned": table[:, 11:14], "measured": table[:, 14:17]}
+    return LandingRun(scenario=scenario, result=sim.result, records=records)
+
+
+def landing_summary_dict(run: LandingRun) -> dict[str, Any]:
+    """The JSON summary of a landing: the touchdown on the truth (at the box and at contact) under the point mass's
+    names, the controller's own figures (on its measurements) under "controller", and every transition."""
+    r = run.result
+    s = r.summary.as_dict() if r.summary.valid else {}
+    theta_des = run.scenario.landing.guidance.theta_des
+    out: dict[str, Any] = {
+        "scenario": run.scenario.name, "model": "autopilot", "landed": run.landed, "reason": r.stop.name,
+        "controller_state": r.state.name, "controller_reason": r.reason.name, "time_s": r.time_s,
+        "r_xy_m": r.box_r_xy_m if r.box_valid else None,
+        "r_z_m": -r.box_height_m if r.box_valid else None,
+        "r_xy_dot_mps": s.get("r_xy_dot_mps"), "r_z_dot_mps": s.get("r_z_dot_mps"),
+        "relative_speed_mps": r.box_relative_speed_mps if r.box_valid else None,
+        "relative_vertical_speed_mps": r.box_relative_vertical_speed_mps if r.box_valid else None,
+        "v_p_mps": s.get("v_p_mps"), "v_t_mps": s.get("v_t_mps"),
+        "zeta_error_rad": r.box_zeta_error_rad if r.box_valid else None,
+        "theta_rad": r.box_theta_rad if r.box_valid else None,
+        "theta_error_rad": r.box_theta_rad - theta_des if r.box_valid else None,
+        "alpha_error_rad": s.get("alpha_error_rad"), "gamma_rad": s.get("gamma_rad"),
+        "v_p_max_mps": s.get("v_p_max_mps", 0.0), "v_p_dot_abs_max_mps2": s.get("v_p_dot_abs_max_mps2", 0.0),
+        "alpha_p_dot_abs_max_rads": s.get("alpha_p_dot_abs_max_rads", 0.0),
+        "gamma_dot_abs_max_rads": s.get("gamma_dot_abs_max_rads", 0.0),
+        "phase_switch_time_s": s.get("phase_switch_time_s"), "stage_switch_times_s": s.get("stage_switch_times_s", []),
+        "contact_offset_m": r.contact_offset_m if r.contact_valid else None,
+        "contact_relative_speed_mps": r.contact_relative_speed_mps if r.contact_valid else None,
+        "go_arounds": r.go_arounds, "reseeds": r.reseeds, "steps": r.control_steps,
+        "controller": s,
+        "transitions": [{"t_s": t, "state": state.name, "reason": reason.name, "text": text}
+                        for t, state, reason, text in r.transitions],
+    }
+    return {k: (None if isinstance(v, float) and not math.isfinite(v) else v) for k, v in out.items()}
+
+
 def simulate(scenario: Scenario, record: bool = True) -> Run:
-    """Runs a scenario to its stop (touchdown, time limit, guidance error or below the deck)."""
+    """Runs a scenario in the point-mass model to its stop (touchdown, time limit, guidance error or below the
+    deck)."""
     config = scenario.config
     config.record = record
     simulator = lg.Simulator(config)
@@ -109,3 +201,21 @@ def write_csv(run: Run, path: str | pathlib.Path) -> None:
     integer_columns = {"phase", "stage", "status", "flags"}
     fmt = ["%d" if name in integer_columns else "%.17g" for name in CSV_COLUMNS]
     np.savetxt(path, table, fmt=fmt, delimiter=",", header=",".join(CSV_COLUMNS), comments="")
+
+
+LANDING_CSV_COLUMNS = ["t_s", "uav_north_m", "uav_east_m", "uav_down_m", "target_north_m", "target_east_m", "state",
+                       "kind", "sp_vn_mps", "sp_ve_mps", "sp_vd_mps", "sp_an_mps2", "sp_ae_mps2", "sp_ad_mps2",
+                       "meas_r_xy_m", "meas_r_z_m", "meas_psi_rad"]
+
+
+def write_landing_csv(run: LandingRun, path: str | pathlib.Path) -> None:
+    """A recorded landing at every control period: the truth, the controller's state and setpoint, what it measured."""
+    r = run.records
+    if not r:
+        raise ValueError("the run was not recorded (simulate_landing(..., record=True))")
+    table = np.column_stack([r["t_s"], r["uav_ned_m"], r["target_ned_m"][:, :2], r["state"], r["kind"],
+                             r["vel_sp_ned"], r["acc_sp_ned"], r["measured"]])
+    path = pathlib.Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fmt = ["%d" if name in ("state", "kind") else "%.17g" for name in LANDING_CSV_COLUMNS]
+    np.savetxt(path, table, fmt=fmt, delimiter=",", header=",".join(LANDING_CSV_COLUMNS), comments="")

@@ -92,5 +92,8 @@ Eigen::Vector3d go_around_point(const GoAroundConfig& config, const TargetEstima
 //! 1.5 m/s, going down at up to 1 m/s. ErrorInvalidConfig or ErrorNonFiniteInput: not reached, vel_ned zero.
 Result go_around_step(const GoAroundConfig& config, const TargetEstimate& deck, const Eigen::Vector3d& uav_pos_ned,
                       bool& reached, Eigen::Vector3d& vel_ned) noexcept;
+//! The same, with the retry point's acceleration (NED, horizontal: the deck's and its turn's) to feed forward.
+Result go_around_step(const GoAroundConfig& config, const TargetEstimate& deck, const Eigen::Vector3d& uav_pos_ned,
+                      bool& reached, Eigen::Vector3d& vel_ned, Eigen::Vector3d& acc_ned) noexcept;
 
 }  // namespace landguide

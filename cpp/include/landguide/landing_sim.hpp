@@ -61,9 +61,11 @@ struct LandingSimConfig {
   double fix_vel_sigma_mps = 0.01;      //!< velocity (each axis), m/s
   double fix_heading_sigma_rad = 0.002; //!< heading, rad
   double uav_rate_hz = 50.0;      //!< the UAV's telemetry, Hz (LOCAL_POSITION_NED)
-  double uav_latency_s = 0.0;     //!< from its time to its reception, s
-  double uav_pos_sigma_m = 0.02;  //!< its 1-sigma noise: position (each axis), m
-  double uav_vel_sigma_mps = 0.02;  //!< velocity (each axis), m/s
+  // As ArduCopter's EKF gives it on SITL: its position lagged the truth by 29-30 ms (README, "What the autopilot can
+  // follow"), smooth to millimetres; white noise of 2 cm sample to sample put 4 deg of scatter into the box's azimuth
+  double uav_latency_s = 0.03;     //!< from its time to its reception, s
+  double uav_pos_sigma_m = 0.005;  //!< its 1-sigma noise: position (each axis), m
+  double uav_vel_sigma_mps = 0.01; //!< velocity (each axis), m/s
   double below_deck_m = 0.3;      //!< a UAV this far below the deck's height (off the deck): stopped, m
   double contact_timeout_s = 2.0; //!< on the deck this long without the controller's Done: stopped, s
   double t_max_s = 300.0;         //!< the run's time limit, s
