@@ -6,7 +6,7 @@ import collections.abc
 import numpy
 import numpy.typing
 import typing
-__all__: list[str] = ['Command', 'CommandFlag', 'ConfigCheck', 'DeckSetpoint', 'EngagementState', 'FinalApproach', 'FinalApproachConfig', 'FinalHold', 'Finish', 'FinishConfig', 'FixVerdict', 'GainFactors', 'Gains', 'GoAroundConfig', 'Guidance', 'GuidanceConfig', 'HoldEvent', 'Kinematics', 'LandingConfig', 'LandingController', 'LandingEvent', 'LandingOutput', 'LandingReason', 'LandingState', 'LandingTransition', 'LawOutput', 'LawParams', 'Limits', 'LineSetpoint', 'MotionKind', 'MotionSegment', 'MultiStageRule', 'Refusal', 'Result', 'STATE_FIELDS', 'Scheme', 'SetpointKind', 'SimConfig', 'Simulator', 'SingularityGuards', 'StopReason', 'Summary', 'Surface', 'TargetEstimate', 'TargetEstimator', 'TargetEstimatorConfig', 'TargetMotion', 'TargetRates', 'TargetState', 'TouchdownSummary', 'Tuning', 'UavMeasurement', 'VelocitySetpoint', 'XiPredictor', 'XiPredictorConfig', 'acceleration_ned', 'advance_target', 'approach_bearing', 'check_state', 'deck_frame', 'engagement_from_ned', 'evaluate_law', 'evaluate_law_batch', 'go_around_point', 'go_around_step', 'integrate_rates', 'k1_sufficient', 'k_equal_time', 'kinematics', 'matrices', 'odd_power', 'polar_from_velocity_ned', 'range_time_lower_bound', 'reaching_gain', 'reaching_time', 'result_message', 'select_gains', 'sliding_variables', 'target_initial', 'target_rates', 'turning_frame_to_ned', 'validate_config', 'validate_final_approach_config', 'validate_finish_config', 'validate_go_around_config', 'validate_landing_config', 'validate_law_params', 'validate_motion', 'validate_sim_config', 'validate_target_estimator_config', 'validate_xi_predictor_config', 'velocity_ned', 'wrap_angle']
+__all__: list[str] = ['AutopilotConfig', 'Command', 'CommandFlag', 'ConfigCheck', 'DeckSetpoint', 'EngagementState', 'FinalApproach', 'FinalApproachConfig', 'FinalHold', 'Finish', 'FinishConfig', 'FixVerdict', 'GainFactors', 'Gains', 'GoAroundConfig', 'Guidance', 'GuidanceConfig', 'HoldEvent', 'Kinematics', 'LandingConfig', 'LandingController', 'LandingEvent', 'LandingOutput', 'LandingReason', 'LandingSim', 'LandingSimConfig', 'LandingSimResult', 'LandingSimStop', 'LandingState', 'LandingTransition', 'LawOutput', 'LawParams', 'Limits', 'LineSetpoint', 'MotionKind', 'MotionSegment', 'MultiStageRule', 'Refusal', 'Result', 'STATE_FIELDS', 'Scheme', 'SetpointKind', 'SimConfig', 'Simulator', 'SingularityGuards', 'StopReason', 'Summary', 'Surface', 'TargetEstimate', 'TargetEstimator', 'TargetEstimatorConfig', 'TargetMotion', 'TargetRates', 'TargetState', 'TouchdownSummary', 'Tuning', 'UavMeasurement', 'VelocitySetpoint', 'XiPredictor', 'XiPredictorConfig', 'acceleration_ned', 'advance_target', 'approach_bearing', 'check_state', 'deck_frame', 'engagement_from_ned', 'evaluate_law', 'evaluate_law_batch', 'go_around_point', 'go_around_step', 'integrate_rates', 'k1_sufficient', 'k_equal_time', 'kinematics', 'matrices', 'odd_power', 'polar_from_velocity_ned', 'range_time_lower_bound', 'reaching_gain', 'reaching_time', 'result_message', 'select_gains', 'sliding_variables', 'target_initial', 'target_rates', 'turning_frame_to_ned', 'validate_autopilot_config', 'validate_config', 'validate_final_approach_config', 'validate_finish_config', 'validate_go_around_config', 'validate_landing_config', 'validate_landing_sim_config', 'validate_law_params', 'validate_motion', 'validate_sim_config', 'validate_target_estimator_config', 'validate_xi_predictor_config', 'velocity_ned', 'wrap_angle']
 class Result:
     """
     Result codes: 0 is success, negative values are errors.
@@ -3503,6 +3503,725 @@ class LandingController:
         """
         the touchdown figures (valid once at the box)
         """
+class AutopilotConfig:
+    """
+    ArduCopter's GUIDED position controller and SITL's airframe, as firmware_sim has them (parameter names in the fields' docs); keyword arguments set any field.
+    """
+    def __init__(self, **kwargs) -> None:
+        """
+        Defaults are firmware_sim's (ArduCopter 4.8 SITL's).
+        """
+    @property
+    def air_density_kgm3(self) -> float:
+        """
+        rho of the body drag
+        """
+    @air_density_kgm3.setter
+    def air_density_kgm3(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def angle_max_rad(self) -> float:
+        """
+        ANGLE_MAX [ATC_ANGLE_MAX]: the lean-angle limit, rad
+        """
+    @angle_max_rad.setter
+    def angle_max_rad(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def atc_accel_max_radss(self) -> float:
+        """
+        ATC_ACCEL_R_MAX (110000 cdeg/s^2), rad/s^2
+        """
+    @atc_accel_max_radss.setter
+    def atc_accel_max_radss(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def atc_input_tc_s(self) -> float:
+        """
+        ATC_INPUT_TC: the attitude command model's time constant
+        """
+    @atc_input_tc_s.setter
+    def atc_input_tc_s(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def guid_no_position_xy(self) -> bool:
+        """
+        GUID_OPTIONS bit 4: no horizontal position correction of velocities
+        """
+    @guid_no_position_xy.setter
+    def guid_no_position_xy(self, arg0: bool) -> None:
+        ...
+    @property
+    def guid_no_velocity_xy(self) -> bool:
+        """
+        GUID_OPTIONS bit 5: no horizontal velocity correction either
+        """
+    @guid_no_velocity_xy.setter
+    def guid_no_velocity_xy(self, arg0: bool) -> None:
+        ...
+    @property
+    def guid_timeout_s(self) -> float:
+        """
+        GUID_TIMEOUT: a setpoint older than this is stopped (at least 0.1 s)
+        """
+    @guid_timeout_s.setter
+    def guid_timeout_s(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def mot_thst_expo(self) -> float:
+        """
+        MOT_THST_EXPO: the thrust curve (1 - e) t + e t^2
+        """
+    @mot_thst_expo.setter
+    def mot_thst_expo(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def mot_thst_hover(self) -> float:
+        """
+        MOT_THST_HOVER: SITL's copter's hover throttle
+        """
+    @mot_thst_hover.setter
+    def mot_thst_hover(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def psc_acc_z_filt_hz(self) -> float:
+        """
+        its error filter, Hz
+        """
+    @psc_acc_z_filt_hz.setter
+    def psc_acc_z_filt_hz(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def psc_acc_z_i(self) -> float:
+        """
+        PSC_ACCZ_I x 0.1 [PSC_D_ACC_I]: throttle per m/s^2 s
+        """
+    @psc_acc_z_i.setter
+    def psc_acc_z_i(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def psc_acc_z_imax(self) -> float:
+        """
+        its I term's limit (at least the hover throttle), throttle
+        """
+    @psc_acc_z_imax.setter
+    def psc_acc_z_imax(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def psc_acc_z_p(self) -> float:
+        """
+        PSC_ACCZ_P x 0.1 [PSC_D_ACC_P]: throttle per m/s^2
+        """
+    @psc_acc_z_p.setter
+    def psc_acc_z_p(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def psc_jerk_xy_mps3(self) -> float:
+        """
+        PSC_JERK_XY [PSC_JERK_NE]
+        """
+    @psc_jerk_xy_mps3.setter
+    def psc_jerk_xy_mps3(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def psc_jerk_z_mps3(self) -> float:
+        """
+        PSC_JERK_Z [PSC_JERK_D]
+        """
+    @psc_jerk_z_mps3.setter
+    def psc_jerk_z_mps3(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def psc_pos_xy_p(self) -> float:
+        """
+        PSC_POSXY_P [PSC_NE_POS_P], 1/s
+        """
+    @psc_pos_xy_p.setter
+    def psc_pos_xy_p(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def psc_pos_z_p(self) -> float:
+        """
+        PSC_POSZ_P [PSC_D_POS_P], 1/s
+        """
+    @psc_pos_z_p.setter
+    def psc_pos_z_p(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def psc_vel_xy_d(self) -> float:
+        """
+        PSC_VELXY_D [PSC_NE_VEL_D]
+        """
+    @psc_vel_xy_d.setter
+    def psc_vel_xy_d(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def psc_vel_xy_filt_hz(self) -> float:
+        """
+        the velocity PID's error and derivative filters, Hz
+        """
+    @psc_vel_xy_filt_hz.setter
+    def psc_vel_xy_filt_hz(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def psc_vel_xy_i(self) -> float:
+        """
+        PSC_VELXY_I [PSC_NE_VEL_I], 1/s^2
+        """
+    @psc_vel_xy_i.setter
+    def psc_vel_xy_i(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def psc_vel_xy_imax_mps2(self) -> float:
+        """
+        PSC_VELXY_IMAX [PSC_NE_VEL_IMAX] (1000 cm/s^2)
+        """
+    @psc_vel_xy_imax_mps2.setter
+    def psc_vel_xy_imax_mps2(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def psc_vel_xy_p(self) -> float:
+        """
+        PSC_VELXY_P [PSC_NE_VEL_P], 1/s
+        """
+    @psc_vel_xy_p.setter
+    def psc_vel_xy_p(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def psc_vel_z_filt_hz(self) -> float:
+        """
+        its error filter, Hz
+        """
+    @psc_vel_z_filt_hz.setter
+    def psc_vel_z_filt_hz(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def psc_vel_z_p(self) -> float:
+        """
+        PSC_VELZ_P [PSC_D_VEL_P], 1/s
+        """
+    @psc_vel_z_p.setter
+    def psc_vel_z_p(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def sim_att_tc_s(self) -> float:
+        """
+        SIM_ATT_TC: the tilt's lag behind the attitude target
+        """
+    @sim_att_tc_s.setter
+    def sim_att_tc_s(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def sim_drag_bcoef_kgm2(self) -> float:
+        """
+        SIM_DRAG_BCOEF: body drag's ballistic coefficient (0: none), kg/m^2
+        """
+    @sim_drag_bcoef_kgm2.setter
+    def sim_drag_bcoef_kgm2(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def sim_drag_mcoef_per_s(self) -> float:
+        """
+        SIM_DRAG_MCOEF: rotor momentum drag, 1/s
+        """
+    @sim_drag_mcoef_per_s.setter
+    def sim_drag_mcoef_per_s(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def sim_thr_tc_s(self) -> float:
+        """
+        SIM_THR_TC: the thrust's lag behind the throttle
+        """
+    @sim_thr_tc_s.setter
+    def sim_thr_tc_s(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def wind_east_mps(self) -> float:
+        ...
+    @wind_east_mps.setter
+    def wind_east_mps(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def wind_north_mps(self) -> float:
+        """
+        the wind's velocity (where it blows to), m/s
+        """
+    @wind_north_mps.setter
+    def wind_north_mps(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def wp_accel_mps2(self) -> float:
+        """
+        WPNAV_ACCEL [WP_ACC]: horizontal shaping's acceleration
+        """
+    @wp_accel_mps2.setter
+    def wp_accel_mps2(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def wp_accel_z_mps2(self) -> float:
+        """
+        WPNAV_ACCEL_Z [WP_ACC_Z]: vertical shaping's acceleration
+        """
+    @wp_accel_z_mps2.setter
+    def wp_accel_z_mps2(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def wp_speed_dn_mps(self) -> float:
+        """
+        WPNAV_SPEED_DN [WP_SPD_DN]
+        """
+    @wp_speed_dn_mps.setter
+    def wp_speed_dn_mps(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def wp_speed_mps(self) -> float:
+        """
+        WPNAV_SPEED [WP_SPD]: horizontal speed of the position correction
+        """
+    @wp_speed_mps.setter
+    def wp_speed_mps(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def wp_speed_up_mps(self) -> float:
+        """
+        WPNAV_SPEED_UP [WP_SPD_UP]
+        """
+    @wp_speed_up_mps.setter
+    def wp_speed_up_mps(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+class LandingSimStop:
+    """
+    Why a LandingSim run stopped.
+    
+    Members:
+    
+      Running
+    
+      Landed : the controller is Done (contact)
+    
+      Aborted : the controller gave up
+    
+      TimeLimit
+    
+      BelowDeck : the UAV went below the deck's height off the deck
+    
+      ContactMissed : on the deck without the controller's Done
+    
+      ControllerError
+    
+      InvalidConfig
+    """
+    Aborted: typing.ClassVar[LandingSimStop]
+    BelowDeck: typing.ClassVar[LandingSimStop]
+    ContactMissed: typing.ClassVar[LandingSimStop]
+    ControllerError: typing.ClassVar[LandingSimStop]
+    InvalidConfig: typing.ClassVar[LandingSimStop]
+    Landed: typing.ClassVar[LandingSimStop]
+    Running: typing.ClassVar[LandingSimStop]
+    TimeLimit: typing.ClassVar[LandingSimStop]
+    __members__: typing.ClassVar[dict[str, LandingSimStop]]
+    @typing.overload
+    def __eq__(self, other: LandingSimStop) -> bool:
+        ...
+    @typing.overload
+    def __eq__(self, other: typing.Any) -> bool:
+        ...
+    def __getstate__(self) -> int:
+        ...
+    def __hash__(self) -> int:
+        ...
+    def __index__(self) -> int:
+        ...
+    def __init__(self, value: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __int__(self) -> int:
+        ...
+    @typing.overload
+    def __ne__(self, other: LandingSimStop) -> bool:
+        ...
+    @typing.overload
+    def __ne__(self, other: typing.Any) -> bool:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, state: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __str__(self) -> str:
+        ...
+    @property
+    def name(self) -> str:
+        ...
+    @property
+    def value(self) -> int:
+        ...
+class LandingSimConfig:
+    """
+    A closed-loop landing: the controller, the autopilot model, the vehicle, the links; keyword arguments set any field.
+    """
+    def __init__(self, **kwargs) -> None:
+        """
+        Defaults: the bridge's landing, firmware_sim's autopilot, links of SITL's order.
+        """
+    @property
+    def autopilot(self) -> AutopilotConfig:
+        """
+        the autopilot and airframe
+        """
+    @autopilot.setter
+    def autopilot(self, arg0: AutopilotConfig) -> None:
+        ...
+    @property
+    def autopilot_reach(self) -> bool:
+        """
+        the law's accelerations within the autopilot's (the bridge's read_reach)
+        """
+    @autopilot_reach.setter
+    def autopilot_reach(self, arg0: bool) -> None:
+        ...
+    @property
+    def below_deck_m(self) -> float:
+        """
+        a UAV this far below the deck's height (off the deck): stopped, m
+        """
+    @below_deck_m.setter
+    def below_deck_m(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def contact_timeout_s(self) -> float:
+        """
+        on the deck this long without the controller's Done: stopped, s
+        """
+    @contact_timeout_s.setter
+    def contact_timeout_s(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def control_rate_hz(self) -> float:
+        """
+        the controller's rate, Hz
+        """
+    @control_rate_hz.setter
+    def control_rate_hz(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def controller(self) -> LandingConfig:
+        """
+        the landing (its control_period_s is set from control_rate_hz)
+        """
+    @controller.setter
+    def controller(self, arg0: LandingConfig) -> None:
+        ...
+    @property
+    def deck_size_m(self) -> float:
+        """
+        the deck's side (firmware_sim's SIM_SHIP_DSIZE), m
+        """
+    @deck_size_m.setter
+    def deck_size_m(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def fix_heading(self) -> bool:
+        """
+        ... and heading
+        """
+    @fix_heading.setter
+    def fix_heading(self, arg0: bool) -> None:
+        ...
+    @property
+    def fix_heading_sigma_rad(self) -> float:
+        """
+        heading, rad
+        """
+    @fix_heading_sigma_rad.setter
+    def fix_heading_sigma_rad(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def fix_latency_s(self) -> float:
+        """
+        from a fix's time to its reception, s
+        """
+    @fix_latency_s.setter
+    def fix_latency_s(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def fix_pos_sigma_m(self) -> float:
+        """
+        position (each axis), m
+        """
+    @fix_pos_sigma_m.setter
+    def fix_pos_sigma_m(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def fix_rate_hz(self) -> float:
+        """
+        the vehicle's fixes, Hz
+        """
+    @fix_rate_hz.setter
+    def fix_rate_hz(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def fix_vel_sigma_mps(self) -> float:
+        """
+        velocity (each axis), m/s
+        """
+    @fix_vel_sigma_mps.setter
+    def fix_vel_sigma_mps(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def fix_velocity(self) -> bool:
+        """
+        fixes carry the vehicle's velocity ...
+        """
+    @fix_velocity.setter
+    def fix_velocity(self, arg0: bool) -> None:
+        ...
+    @property
+    def physics_dt_s(self) -> float:
+        """
+        the autopilot model's and the vehicle's step, s (firmware_sim's)
+        """
+    @physics_dt_s.setter
+    def physics_dt_s(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def seed(self) -> int:
+        """
+        the noise's
+        """
+    @seed.setter
+    def seed(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def t_max_s(self) -> float:
+        """
+        the run's time limit, s
+        """
+    @t_max_s.setter
+    def t_max_s(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def target(self) -> TargetMotion:
+        """
+        the vehicle's motion
+        """
+    @target.setter
+    def target(self, arg0: TargetMotion) -> None:
+        ...
+    @property
+    def target_east_m(self) -> float:
+        ...
+    @target_east_m.setter
+    def target_east_m(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def target_north_m(self) -> float:
+        """
+        its start, m
+        """
+    @target_north_m.setter
+    def target_north_m(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def uav_latency_s(self) -> float:
+        """
+        from its time to its reception, s
+        """
+    @uav_latency_s.setter
+    def uav_latency_s(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def uav_pos_ned(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
+        """
+        the UAV's start, m
+        """
+    @uav_pos_ned.setter
+    def uav_pos_ned(self, arg0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"]) -> None:
+        ...
+    @property
+    def uav_pos_sigma_m(self) -> float:
+        """
+        its 1-sigma noise: position (each axis), m
+        """
+    @uav_pos_sigma_m.setter
+    def uav_pos_sigma_m(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def uav_rate_hz(self) -> float:
+        """
+        the UAV's telemetry, Hz (LOCAL_POSITION_NED)
+        """
+    @uav_rate_hz.setter
+    def uav_rate_hz(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def uav_vel_ned(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
+        """
+        m/s
+        """
+    @uav_vel_ned.setter
+    def uav_vel_ned(self, arg0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"]) -> None:
+        ...
+    @property
+    def uav_vel_sigma_mps(self) -> float:
+        """
+        velocity (each axis), m/s
+        """
+    @uav_vel_sigma_mps.setter
+    def uav_vel_sigma_mps(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+class LandingSimResult:
+    """
+    What a closed-loop landing came to.
+    """
+    @property
+    def box_height_m(self) -> float:
+        ...
+    @property
+    def box_r_xy_m(self) -> float:
+        ...
+    @property
+    def box_relative_speed_mps(self) -> float:
+        ...
+    @property
+    def box_relative_vertical_speed_mps(self) -> float:
+        ...
+    @property
+    def box_t_s(self) -> float:
+        ...
+    @property
+    def box_theta_error_rad(self) -> float:
+        ...
+    @property
+    def box_theta_rad(self) -> float:
+        ...
+    @property
+    def box_valid(self) -> bool:
+        ...
+    @property
+    def box_zeta_error_rad(self) -> float:
+        ...
+    @property
+    def contact_offset_m(self) -> float:
+        ...
+    @property
+    def contact_relative_speed_mps(self) -> float:
+        ...
+    @property
+    def contact_t_s(self) -> float:
+        ...
+    @property
+    def contact_valid(self) -> bool:
+        ...
+    @property
+    def contact_vertical_speed_mps(self) -> float:
+        ...
+    @property
+    def control_steps(self) -> int:
+        ...
+    @property
+    def controller_status(self) -> Result:
+        ...
+    @property
+    def done_offset_m(self) -> float:
+        ...
+    @property
+    def done_t_s(self) -> float:
+        ...
+    @property
+    def go_arounds(self) -> int:
+        ...
+    @property
+    def landed(self) -> bool:
+        ...
+    @property
+    def max_speed_mps(self) -> float:
+        ...
+    @property
+    def min_height_m(self) -> float:
+        ...
+    @property
+    def reason(self) -> LandingReason:
+        """
+        its last transition's
+        """
+    @property
+    def reseeds(self) -> int:
+        ...
+    @property
+    def state(self) -> LandingState:
+        """
+        the controller's, at the stop
+        """
+    @property
+    def stop(self) -> LandingSimStop:
+        ...
+    @property
+    def summary(self) -> TouchdownSummary:
+        ...
+    @property
+    def time_s(self) -> float:
+        ...
+    @property
+    def transition_count(self) -> int:
+        ...
+    @property
+    def transitions(self) -> list:
+        """
+        the controller's transitions, (t_s, state, reason, text), the first 32
+        """
+    @property
+    def transitions_total(self) -> int:
+        ...
+class LandingSim:
+    """
+    The landing controller flown against the autopilot model (C++).
+    """
+    def __init__(self, config: LandingSimConfig) -> None:
+        """
+        Raises ConfigError (with .field) on an invalid config.
+        """
+    def run(self) -> LandingSimStop:
+        """
+        Runs to a stop, without the GIL.
+        """
+    def step(self) -> LandingSimStop:
+        """
+        One control period; the LandingSimStop (Running while it goes on).
+        """
+    @property
+    def config(self) -> LandingSimConfig:
+        """
+        the config
+        """
+    @property
+    def output(self) -> LandingOutput:
+        """
+        the controller's last output
+        """
+    @property
+    def result(self) -> LandingSimResult:
+        """
+        the result so far
+        """
+    @property
+    def target_state(self) -> TargetState:
+        """
+        the truth: the vehicle's state
+        """
+    @property
+    def time_s(self) -> float:
+        """
+        the last controller instant, s
+        """
+    @property
+    def uav_pos_ned(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
+        """
+        the truth: the UAV's position, m
+        """
+    @property
+    def uav_vel_ned(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
+        """
+        the truth: its velocity, m/s
+        """
 def acceleration_ned(setpoint: VelocitySetpoint, u: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"]) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
     """
     NED acceleration the rates u produce at the setpoint, m/s^2 (velocity feed-forward).
@@ -3607,6 +4326,10 @@ def turning_frame_to_ned(heading_rad: typing.SupportsFloat | typing.SupportsInde
     """
     A horizontal point (q, q', q'') in a frame at heading_rad turning at w (w' its rate), in NED relative to the frame's origin: (position, velocity, acceleration).
     """
+def validate_autopilot_config(config: AutopilotConfig) -> ConfigCheck:
+    """
+    Validates an AutopilotConfig; names the first bad field.
+    """
 def validate_config(config: GuidanceConfig) -> ConfigCheck:
     """
     Validates a config; names the first bad field.
@@ -3626,6 +4349,10 @@ def validate_go_around_config(config: GoAroundConfig) -> ConfigCheck:
 def validate_landing_config(config: LandingConfig) -> ConfigCheck:
     """
     Validates a LandingConfig; names the first bad field (sub-configs dotted: 'final_approach.shape').
+    """
+def validate_landing_sim_config(config: LandingSimConfig) -> ConfigCheck:
+    """
+    Validates a LandingSimConfig; names the first bad field (sub-configs: controller, autopilot, target).
     """
 def validate_law_params(params: LawParams) -> ConfigCheck:
     """

@@ -400,7 +400,8 @@ def _fly_options(args: argparse.Namespace, connect: str) -> Any:
                          realtime_priority=args.realtime_priority,
                          finish=args.finish, retries=args.retries, hand_back_mode=args.hand_back,
                          fence_radius_m=args.fence_radius, fence_alt_max_m=args.fence_alt, record_dir=args.record,
-                         figures=not args.no_figures, status=None if args.quiet else sys.stderr)
+                         figures=not args.no_figures, status=None if args.quiet else sys.stderr,
+                         landing_table=dict(scenario.data.get("landing", {})))
     options.takeoff_alt_m = 20.0  # the demo: the paper's software-in-the-loop start, 20 m up
     if hasattr(args, "target"):
         if args.takeoff is None and not args.engage:

@@ -238,6 +238,10 @@ class FlyOptions:
     status: TextIO | None = None          # the live one-line status (sys.stderr from the CLI)
     source_system: int = 1
     source_component: int = 191
+    # a scenario's [landing] table (the core's LandingConfig names, sub-tables final_approach, finish, go_around, xi,
+    # estimator), applied over the options above: `landguide fly --scenario` flies the landing the scenario's
+    # simulation does
+    landing_table: dict[str, Any] = field(default_factory=dict)
 
     def check(self) -> None:
         """Raises ValueError naming the first option that is out of range."""
@@ -313,8 +317,11 @@ class FlyOptions:
             raise ValueError(f"{check.field}: {check.message}")
 
     def landing_config(self) -> lg.LandingConfig:
-        """The core's LandingConfig from these options: the landing the bridge flies (LandingController)."""
-        return lg.LandingConfig(
+        """The core's LandingConfig from these options, and landing_table over them: the landing the bridge flies
+        (LandingController). ValueError names a bad key of the table."""
+        from landguide import scenarios
+
+        config = lg.LandingConfig(
             guidance=self.config, estimator=lg.TargetEstimatorConfig(latency_s=self.target_latency_s,
                                                                      turn_snap_noise=self.target_turn_noise),
             final_approach=self.final_approach_config(), finish=self.finish_config(),
@@ -331,6 +338,8 @@ class FlyOptions:
             target_timeout_s=self.target_timeout_s, reseed_storm=self.reseed_storm,
             reseed_storm_s=self.reseed_storm_s, range_growth_m=self.range_growth_m, max_speed_mps=self.max_speed_mps,
             max_vertical_mps=self.max_vertical_mps, max_accel_mps2=self.max_accel_mps2)
+        return scenarios.landing_config(self.config, self.landing_table, base=config) if self.landing_table \
+            else config
 
     def xi_predictor_config(self) -> lg.XiPredictorConfig:
         """The core's XiPredictorConfig from these options (phase 1's xi when xi_follows_target)."""
