@@ -19,12 +19,17 @@ from landguide import cli, scenarios
 from landguide.scenarios import ScenarioError
 
 
-def test_builtins_are_the_papers_twelve() -> None:
+def test_builtins_are_the_papers_twelve_and_their_landings() -> None:
     names = scenarios.builtin_names()
-    assert len(names) == 12
-    for table in ("1phase", "2phase", "sitl"):
-        for kind in ("stationary", "straight", "circle", "sinusoid"):
+    assert len(names) == 16
+    for kind in ("stationary", "straight", "circle", "sinusoid"):
+        for table in ("1phase", "2phase", "sitl"):
             assert f"paper-{table}-{kind}" in names
+            assert scenarios.builtin(f"paper-{table}-{kind}").model == "point-mass"  # the paper's figures' model
+        # the whole landing in the autopilot model, from the software-in-the-loop start
+        landing = scenarios.builtin(f"landing-{kind}")
+        assert landing.model == "autopilot"
+        assert landing.data["initial"] == scenarios.builtin(f"paper-sitl-{kind}").data["initial"]
 
 
 def test_paper_numbers_are_read_as_the_paper_writes_them() -> None:
@@ -179,7 +184,9 @@ def test_simulate_writes_json_csv_and_figures_for_every_builtin(tmp_path: pathli
     summary = json.loads((tmp_path / "s.json").read_text())
     assert code == (0 if summary["landed"] else 1)
     assert (tmp_path / "t.csv").stat().st_size > 1000
-    for figure in ("trajectory", "ranges", "commands", "uav_state", "sliding", "gains"):
+    figures = ("landing_path", "landing_states") if summary.get("model") == "autopilot" else \
+        ("trajectory", "ranges", "commands", "uav_state", "sliding", "gains")
+    for figure in figures:
         assert (tmp_path / "fig" / f"{figure}.png").stat().st_size > 10_000, figure
 
 
