@@ -7,6 +7,7 @@
 
 #include <cmath>
 #include <cstring>
+#include <limits>
 #include <vector>
 
 #include "landguide/landguide.hpp"
@@ -209,4 +210,28 @@ TEST(LandingController, ConfigNamesTheField) {
   EXPECT_FALSE(lc.ok());
   lg::UavMeasurement m;
   EXPECT_EQ(lc.engage(m), lg::Result::ErrorInvalidConfig);
+}
+
+TEST(LandingController, LowAndWideIsJudgedOnTheHeightTheUavWouldStopAt) {
+  // 3 m above the deck, 10 m from it, coming down at 2.5 m/s: with the autopilot's vertical acceleration 1 m/s^2 it
+  // stops 3.1 m lower, below the deck (a go-around judged at the height alone went around too late to climb).
+  lg::LandingConfig c = paper_like(0.0);
+  lg::TargetFix fix;
+  fix.north_m = 10.0;
+  for (double reach_z : {std::numeric_limits<double>::infinity(), 1.0}) {
+    lg::LandingController lc(c);
+    ASSERT_EQ(lc.set_reach(2.5, reach_z), lg::Result::Ok);
+    lc.add_fix(fix);
+    const lg::UavMeasurement m{0.0, Eigen::Vector3d(0.0, 0.0, -3.0), Eigen::Vector3d(1.0, 0.0, 2.5), 0.0};
+    ASSERT_EQ(lc.engage(m), lg::Result::Ok);
+    lg::LandingOutput out;
+    ASSERT_EQ(lc.step(lg::UavMeasurement{1.0 / 60.0, m.pos_ned, m.vel_ned, 0.0}, out), lg::Result::Ok);
+    if (std::isinf(reach_z)) {
+      EXPECT_EQ(out.state, lg::LandingState::Approach);  // no limit known: the height alone, 3 m, is not low
+    } else {
+      EXPECT_EQ(out.state, lg::LandingState::GoAround);
+      EXPECT_EQ(out.reason, lg::LandingReason::LowAndWide);
+      EXPECT_NE(std::strstr(out.text, "descending at 2.5 m/s"), nullptr) << out.text;
+    }
+  }
 }
