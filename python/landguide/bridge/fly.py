@@ -1,7 +1,12 @@
-"""The bridge's flight: connect, take off (or engage a vehicle already flying in GUIDED), fly the guidance at 60 Hz
+"""The bridge's flight: connect, take off (or engage a vehicle already flying in GUIDED), fly the landing at 60 Hz
 as GUIDED setpoints, finish on the deck, and keep the aircraft safe whatever happens on the way.
 
-How the law meets the autopilot (the README's "Flying it" section says why):
+The landing itself is the core's LandingController (approach, final approach, finish, go-around, hold, each
+transition with its reason; README, "The landing controller"): the bridge feeds it the vehicle's fixes and the UAV's
+telemetry and sends what it returns. What stays here is MAVLink's: the link, the clock and the deadline loop, the
+failsafes that watch the link, the mode, the fence, LAND, the disarm and the hand-back, and the flight record.
+
+How the law meets the autopilot (the README's "Flying it" section says why; the controller does each of these):
 - The law reads the measured position and, as its velocity, the integrated setpoint (v_p, alpha_p, gamma) as in the
   paper's Section VI; its rates are first scaled down to the accelerations ArduCopter gives its own corrections
   (read_reach). The setpoint goes out as velocity + acceleration in SET_POSITION_TARGET_LOCAL_NED, one kind of
@@ -30,7 +35,6 @@ brakes and hands back.
 
 from __future__ import annotations
 
-import collections
 import math
 import os
 import time
@@ -45,8 +49,7 @@ from pymavlink import mavutil  # noqa: E402
 import landguide as lg  # noqa: E402
 from landguide.bridge.echo import SetpointEcho  # noqa: E402
 from landguide.bridge.record import CYCLE_COLUMNS, FlightRecord  # noqa: E402
-from landguide.bridge.targets import (BootClock, LocalFrame, TargetSource, deck_velocity_ned,  # noqa: E402
-                                      onboard_heartbeat)
+from landguide.bridge.targets import BootClock, LocalFrame, TargetSource, onboard_heartbeat  # noqa: E402
 from landguide.bridge.truth import Truth  # noqa: E402
 
 ML = mavutil.mavlink
