@@ -7,7 +7,7 @@ touchdown box, as the bridge judges it) agree within the stated band:
 - the azimuth and elevation errors within 4 deg of each other;
 - the time from engagement to touchdown within 15 %.
 
-(The autopilot model is a port of firmware_sim's ArduCopter: bit-identical on the same setpoints,
+(The autopilot model is a port of firmware_sim's ArduCopter: within 1e-12 m of it on the same setpoints,
 tests/cpp/test_landing_sim.cpp. What differs here is everything around it: the bridge's 60 Hz loop on a clock,
 MAVLink's stamps and the BootClock, the vehicle's fixes over the link, and the random noise of the model's fixes.)
 The SITL landings themselves are tests/sitl's; firmware_sim agrees with SITL by tests/sitl/test_conformance.py."""
