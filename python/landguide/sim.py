@@ -80,13 +80,13 @@ def simulate_landing(scenario: Scenario, record: bool = True) -> LandingRun:
         sim.run()
         return LandingRun(scenario=scenario, result=sim.result, records={})
     rows: list[list[float]] = []
-    while sim.step() == lg.LandingSimStop.Running or not rows:
+    stop = lg.LandingSimStop.Running
+    while stop == lg.LandingSimStop.Running:  # every cycle, the last (Done, Aborted) too
+        stop = sim.step()
         out, target = sim.output, sim.target_state
         m = out.measured
         rows.append([sim.time_s, *sim.uav_pos_ned, target.north_m, target.east_m, int(out.state), int(out.kind),
                      *out.vel_ned, *out.acc_ned, m.r_xy, m.r_z, m.psi])
-        if sim.result.stop != lg.LandingSimStop.Running:
-            break
     table = np.array(rows, dtype=float)
     records = {"t_s": table[:, 0], "uav_ned_m": table[:, 1:4], "target_ned_m": np.column_stack(
         [table[:, 4:6], np.zeros(len(table))]), "state": table[:, 6].astype(int), "kind": table[:, 7].astype(int),
@@ -219,3 +219,43 @@ def write_landing_csv(run: LandingRun, path: str | pathlib.Path) -> None:
     path.parent.mkdir(parents=True, exist_ok=True)
     fmt = ["%d" if name in ("state", "kind") else "%.17g" for name in LANDING_CSV_COLUMNS]
     np.savetxt(path, table, fmt=fmt, delimiter=",", header=",".join(LANDING_CSV_COLUMNS), comments="")
+
+
+def engagement_from_record(record_dir: str | pathlib.Path) -> dict[str, Any]:
+    """Where a flight of the bridge engaged, from its record's first cycle (cycles.csv): the UAV's measured position
+    and velocity (NED), the vehicle's estimated position and heading (alpha_t), and the time (s)."""
+    import csv
+
+    with open(pathlib.Path(record_dir) / "cycles.csv", newline="") as f:
+        first = next(csv.DictReader(f))
+    return {"uav_pos_ned": np.array([float(first[k]) for k in ("uav_north_m", "uav_east_m", "uav_down_m")]),
+            "uav_vel_ned": np.array([float(first[k]) for k in ("uav_vn_mps", "uav_ve_mps", "uav_vd_mps")]),
+            "target_north_m": float(first["target_north_m"]), "target_east_m": float(first["target_east_m"]),
+            "alpha_t": float(first["alpha_t"]), "t_s": float(first["t_s"])}
+
+
+def landing_from_engagement(record_dir: str | pathlib.Path, controller: lg.LandingConfig, target: lg.TargetMotion,
+                            seed: int = 1) -> lg.LandingSimResult:
+    """The autopilot model's landing from where a flight of the bridge engaged (engagement_from_record), with the
+    landing it flew (controller) and the vehicle's motion from there (target): the two flights' touchdowns can then
+    be compared (tests/bridge/test_agreement.py, tests/sitl)."""
+    e = engagement_from_record(record_dir)
+    config = lg.LandingSimConfig(controller=controller, target=target, uav_pos_ned=e["uav_pos_ned"],
+                                 uav_vel_ned=e["uav_vel_ned"], target_north_m=e["target_north_m"],
+                                 target_east_m=e["target_east_m"], seed=seed)
+    check = lg.validate_landing_sim_config(config)
+    if check.code != lg.Result.Ok:
+        raise lg.ConfigError(check.message, int(check.code), check.field)
+    landing = lg.LandingSim(config)
+    landing.run()
+    return landing.result
+
+
+def touchdown_differences(flown: dict[str, Any], modelled: dict[str, Any]) -> dict[str, float]:
+    """How two landings' touchdowns differ, each a summary of the controller's own figures at the box (the
+    bridge's summary, TouchdownSummary.as_dict()): relative speed (m/s), azimuth and elevation errors (rad), and the
+    time from engagement to the box, relative to the flown one's."""
+    return {"relative_speed_mps": abs(modelled["relative_speed_mps"] - flown["relative_speed_mps"]),
+            "zeta_error_rad": abs(lg.wrap_angle(modelled["zeta_error_rad"] - flown["zeta_error_rad"])),
+            "theta_rad": abs(modelled["theta_rad"] - flown["theta_rad"]),
+            "touchdown_time": abs(modelled["touchdown_time_s"] - flown["touchdown_time_s"]) / flown["touchdown_time_s"]}

@@ -114,3 +114,26 @@ def test_another_commander_streaming_setpoints_stops_the_bridge(ship_flight) -> 
     assert flight.streamed_from is not None and first_mode is not None
     detected_s = (first_mode - flight.streamed_from) * flight.speedup
     assert 0 < detected_s < 6.0, detected_s
+
+
+def test_the_simulator_s_autopilot_model_lands_as_sitl_does(ship_flight) -> None:  # type: ignore[no-untyped-def]
+    """Agreement on real ArduCopter: the stationary ship's landing, and the simulator's autopilot model (LandingSim)
+    flown from where the bridge engaged with the landing it flew. Both land; at the box their relative speeds are
+    within 0.1 m/s, their azimuth and elevation errors within 6 deg and their times within 20 % of each other
+    (measured: 0.014 m/s, 0.01 and 1.3 deg, 2 %; the angles' band is firmware_sim's, tests/bridge/test_agreement.py,
+    where the model's own noise is the reason)."""
+    import landguide as lg
+    from landguide import sim
+    from landguide.bridge.fly import FlyOptions
+
+    flight = ship_flight(psize_m=200.0, speed_mps=0.0, zeta_des=math.pi / 2, theta_des=math.pi / 4)
+    assert flight.result.landed, flight.result.reason
+    heading = sim.engagement_from_record(flight.record)["alpha_t"]
+    modelled = sim.landing_from_engagement(flight.record, FlyOptions(config=flight.config).landing_config(),
+                                           lg.TargetMotion(kind=lg.MotionKind.Stationary, heading_rad=heading))
+    assert modelled.landed, modelled.transitions
+    d = sim.touchdown_differences(flight.summary, modelled.summary.as_dict())
+    print(f"SITL vs the autopilot model: {d}")  # shown with pytest -s
+    assert d["relative_speed_mps"] < 0.1, d
+    assert d["zeta_error_rad"] < math.radians(6.0) and d["theta_rad"] < math.radians(6.0), d
+    assert d["touchdown_time"] < 0.2, d
