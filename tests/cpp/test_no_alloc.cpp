@@ -361,3 +361,21 @@ TEST(NoAlloc, LandingControllerAllocatesNothing) {
   EXPECT_EQ(g_c_allocations.load(), c_allocations);
   EXPECT_EQ(controller.state(), lg::LandingState::Done);
 }
+
+TEST(NoAlloc, LandingSimRunAllocatesNothing) {
+  // A whole closed-loop landing: the controller, the autopilot model, the vehicle, the noise (constructed outside
+  // the measured region, as a campaign's worker would).
+  lg::LandingSimConfig config;
+  config.target.kind = lg::MotionKind::ConstantTurn;
+  config.target.speed_mps = 3.0;
+  config.target.turn_rate_rads = 0.03;
+  lg::LandingSim sim(config);
+  ASSERT_TRUE(sim.ok());
+  const long news = g_news.load(), c_allocations = g_c_allocations.load();
+  Eigen::internal::set_is_malloc_allowed(false);
+  const lg::LandingSimStop stop = sim.run();
+  Eigen::internal::set_is_malloc_allowed(true);
+  EXPECT_EQ(g_news.load(), news);
+  EXPECT_EQ(g_c_allocations.load(), c_allocations);
+  EXPECT_EQ(stop, lg::LandingSimStop::Landed);
+}
