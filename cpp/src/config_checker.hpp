@@ -32,6 +32,12 @@ class Checker {
     if (!(std::isfinite(value) && value >= 0.0)) fail(field, "%s must be finite and >= 0, got %g", field, value);
   }
 
+  // A sub-config's check: the field is the sub-config's name (a literal: ConfigCheck keeps the pointer), the message
+  // dotted under it ("final_approach.shape must be ...": a sub-config's message begins with its own field).
+  void nested(const char* prefix, const ConfigCheck& sub) {
+    if (sub.code != Result::Ok) fail(prefix, "%s.%.150s", prefix, sub.message);
+  }
+
   void finite(const char* field, double value) {
     if (!std::isfinite(value)) fail(field, "%s must be finite, got %g", field, value);
   }

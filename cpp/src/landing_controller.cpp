@@ -32,12 +32,6 @@ LandingConfig owned(LandingConfig c) noexcept {
   return c;
 }
 
-// A sub-config's check into the controller's: the field is the sub-config's name, the message dotted under it
-// ("final_approach.shape must be ...": a sub-config's message begins with its field).
-void nest(detail::Checker& v, const char* prefix, const ConfigCheck& sub) noexcept {
-  if (sub.code != Result::Ok) v.fail(prefix, "%s.%.150s", prefix, sub.message);
-}
-
 }  // namespace
 
 const char* landing_state_name(LandingState s) noexcept {
@@ -98,12 +92,12 @@ ConfigCheck validate_landing_config(const LandingConfig& given) noexcept {
   const LandingConfig c = owned(given);
   ConfigCheck check;
   detail::Checker v(check);
-  nest(v, "guidance", validate_config(c.guidance));
-  nest(v, "estimator", validate_target_estimator_config(c.estimator));
-  nest(v, "final_approach", validate_final_approach_config(c.final_approach));
-  nest(v, "finish", validate_finish_config(c.finish));
-  nest(v, "go_around", validate_go_around_config(c.go_around));
-  nest(v, "xi", validate_xi_predictor_config(c.xi));
+  v.nested("guidance", validate_config(c.guidance));
+  v.nested("estimator", validate_target_estimator_config(c.estimator));
+  v.nested("final_approach", validate_final_approach_config(c.final_approach));
+  v.nested("finish", validate_finish_config(c.finish));
+  v.nested("go_around", validate_go_around_config(c.go_around));
+  v.nested("xi", validate_xi_predictor_config(c.xi));
   v.open_interval("control_period_s", c.control_period_s, 0.0, 1.0 + 1e-12, "(0, 1] s");
   v.positive("engage_speed_mps", c.engage_speed_mps);
   v.positive("reseed_m", c.reseed_m);
@@ -225,14 +219,9 @@ Result LandingController::engage(const UavMeasurement& uav) noexcept {
   stage_switches_ = 0;
   std::fill(std::begin(peaks_), std::end(peaks_), 0.0);
   summary_ = TouchdownSummary{};
-  refusing_ = false;
   has_orientation_ = false;
   xi_.reset();
-  guidance_ = Guidance(config_.guidance);
-  final_ = FinalApproach(config_.final_approach);
-  at_1m_ = false;
-  least_r_xy_ = last_r_xy_ = kInf;
-  seed(deck, uav.pos_ned, uav.vel_ned);
+  new_approach(deck, uav);
   LandingOutput ignored;
   transition(LandingState::Approach, LandingReason::Engaged, ignored, "guidance engaged");
   return Result::Ok;
@@ -252,15 +241,20 @@ Result LandingController::reengage(const UavMeasurement& uav, LandingReason why,
   TargetEstimate deck;
   const Result r = estimator_.at(uav.t_s, deck);
   if (r != Result::Ok) return r;
+  ++reseeds_;
+  new_approach(deck, uav);
+  transition(LandingState::Approach, why, out, "%s", text);
+  return Result::Ok;
+}
+
+void LandingController::new_approach(const TargetEstimate& deck, const UavMeasurement& uav) noexcept {
+  // A new approach from wherever the vehicle is now (engage() and every re-engagement).
   guidance_ = Guidance(config_.guidance);
   final_ = FinalApproach(config_.final_approach);
   at_1m_ = false;
-  ++reseeds_;
-  least_r_xy_ = last_r_xy_ = kInf;  // a new approach, from wherever the vehicle is now
-  seed(deck, uav.pos_ned, uav.vel_ned);
+  least_r_xy_ = last_r_xy_ = kInf;
   refusing_ = false;
-  transition(LandingState::Approach, why, out, "%s", text);
-  return Result::Ok;
+  seed(deck, uav.pos_ned, uav.vel_ned);
 }
 
 void LandingController::go_around(LandingReason why, LandingOutput& out, const char* text) noexcept {

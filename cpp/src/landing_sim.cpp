@@ -24,10 +24,6 @@ LandingSimConfig owned(LandingSimConfig c) noexcept {
   return c;
 }
 
-void nest(detail::Checker& v, const char* prefix, const ConfigCheck& sub) noexcept {
-  if (sub.code != Result::Ok) v.fail(prefix, "%s.%.150s", prefix, sub.message);
-}
-
 Vector3d deck_velocity(const TargetState& s) noexcept {
   return Vector3d(s.speed_mps * std::cos(s.heading_rad), s.speed_mps * std::sin(s.heading_rad), 0.0);
 }
@@ -59,8 +55,8 @@ ConfigCheck validate_landing_sim_config(const LandingSimConfig& given) noexcept 
   const LandingSimConfig c = owned(given);
   ConfigCheck check;
   detail::Checker v(check);
-  nest(v, "controller", validate_landing_config(c.controller));
-  nest(v, "autopilot", validate_autopilot_config(c.autopilot));
+  v.nested("controller", validate_landing_config(c.controller));
+  v.nested("autopilot", validate_autopilot_config(c.autopilot));
   if (!v.failed()) {
     char message[sizeof(check.message) - 8];
     const char* field = validate_motion(c.target, message, static_cast<int>(sizeof(message)));

@@ -259,6 +259,7 @@ class LandingController {
  private:
   void transition(LandingState to, LandingReason why, LandingOutput& out, const char* format, ...) noexcept;
   void steady(TargetEstimate& deck) noexcept;
+  void new_approach(const TargetEstimate& deck, const UavMeasurement& uav) noexcept;
   void seed(const TargetEstimate& deck, const Eigen::Vector3d& pos, const Eigen::Vector3d& vel) noexcept;
   Result reengage(const UavMeasurement& uav, LandingReason why, LandingOutput& out, const char* text) noexcept;
   void go_around(LandingReason why, LandingOutput& out, const char* text) noexcept;
