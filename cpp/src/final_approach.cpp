@@ -93,10 +93,13 @@ FinalApproach::FinalApproach(const FinalApproachConfig& config) noexcept
     : config_(config), check_(validate_final_approach_config(config)) {}
 
 Result FinalApproach::start(const TargetEstimate& deck, const Eigen::Vector3d& uav_pos,
-                            const Eigen::Vector3d& uav_vel) noexcept {
+                            const Eigen::Vector3d& uav_vel, double min_speed_mps) noexcept {
   started_ = false;
   if (!ok()) return Result::ErrorInvalidConfig;
-  if (!all_finite(deck) || !uav_pos.allFinite() || !uav_vel.allFinite()) return Result::ErrorNonFiniteInput;
+  if (!all_finite(deck) || !uav_pos.allFinite() || !uav_vel.allFinite() || !(min_speed_mps >= 0.0) ||
+      !std::isfinite(min_speed_mps)) {
+    return Result::ErrorNonFiniteInput;
+  }
   const FinalApproachConfig& c = config_;
   const DeckFrame f = deck_frame(deck);
   const double w = deck.alpha_t_dot;
@@ -113,7 +116,7 @@ Result FinalApproach::start(const TargetEstimate& deck, const Eigen::Vector3d& u
   // The box's distance along the line: where the line enters r_xy < touchdown_r_xy_m and |r_z| < touchdown_r_z_m.
   s_box_ = std::min(c.touchdown_r_xy_m / std::max(std::cos(c.theta_des), 1e-6),
                     c.touchdown_r_z_m / std::max(std::sin(c.theta_des), 1e-6));
-  v0_ = std::max(c.speed_mps, -qd.dot(u_));
+  v0_ = std::max({c.speed_mps, min_speed_mps, -qd.dot(u_)});
   s0_ = std::max(s_start, s_box_ + 1e-3);
   // The offset from the line starts with the UAV's own offset e0 and its rate across the line (the plan begins at
   // the measured relative position and velocity, not with a step in velocity):

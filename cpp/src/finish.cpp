@@ -12,9 +12,10 @@ namespace {
 constexpr double kMaxGoAroundTheta = 80.0 * kPi / 180.0;  // the retry point's elevation at most
 
 // The retry point's offset from the deck: horizontal (NED) in rel_h, and the point itself (NED).
-Eigen::Vector3d retry_point(const GoAroundConfig& c, const DeckFrame& f, Eigen::Vector2d& rel_h) noexcept {
-  rel_h = f.rot * (c.back_m * approach_bearing(c.zeta_des));
-  const double height = std::max(c.climb_m, c.back_m * std::tan(std::min(c.theta_des, kMaxGoAroundTheta)));
+Eigen::Vector3d retry_point(const GoAroundConfig& c, const DeckFrame& f, double range_m,
+                            Eigen::Vector2d& rel_h) noexcept {
+  rel_h = f.rot * (range_m * approach_bearing(c.zeta_des));
+  const double height = std::max(c.climb_m, range_m * std::tan(std::min(c.theta_des, kMaxGoAroundTheta)));
   return f.pos_ned + Eigen::Vector3d(rel_h.x(), rel_h.y(), -height);
 }
 
@@ -74,12 +75,27 @@ ConfigCheck validate_go_around_config(const GoAroundConfig& c) noexcept {
   v.positive("back_m", c.back_m);
   v.positive("climb_m", c.climb_m);
   v.positive("speed_mps", c.speed_mps);
+  if (!(c.reach_share > 0.0 && c.reach_share <= 1.0)) {
+    v.fail("reach_share", "reach_share must be within (0, 1], got %g", c.reach_share);
+  }
+  if (!(c.min_back_m > 0.0 && c.min_back_m <= c.back_m)) {
+    v.fail("min_back_m", "min_back_m must be > 0 and at most back_m (%g m), got %g", c.back_m, c.min_back_m);
+  }
   return check;
 }
 
-Eigen::Vector3d go_around_point(const GoAroundConfig& c, const TargetEstimate& deck) noexcept {
+double go_around_range(const GoAroundConfig& c, const TargetEstimate& deck, double reach_xy_mps2) noexcept {
+  // The offset's own acceleration in the turning frame, w' J q - w^2 q: |.| = r sqrt(w^4 + w'^2).
+  const double w = deck.alpha_t_dot, w_dot = deck.alpha_t_ddot;
+  const double per_m = std::sqrt(w * w * w * w + w_dot * w_dot);
+  const double allowed = c.reach_share * reach_xy_mps2;
+  if (!(per_m > 0.0) || !(allowed < std::numeric_limits<double>::infinity())) return c.back_m;
+  return std::min(c.back_m, std::max(c.min_back_m, allowed / per_m));
+}
+
+Eigen::Vector3d go_around_point(const GoAroundConfig& c, const TargetEstimate& deck, double reach_xy_mps2) noexcept {
   Eigen::Vector2d rel_h;
-  return retry_point(c, deck_frame(deck), rel_h);
+  return retry_point(c, deck_frame(deck), go_around_range(c, deck, reach_xy_mps2), rel_h);
 }
 
 Result go_around_step(const GoAroundConfig& c, const TargetEstimate& deck, const Eigen::Vector3d& uav_pos,
@@ -89,7 +105,8 @@ Result go_around_step(const GoAroundConfig& c, const TargetEstimate& deck, const
 }
 
 Result go_around_step(const GoAroundConfig& c, const TargetEstimate& deck, const Eigen::Vector3d& uav_pos,
-                      bool& reached, Eigen::Vector3d& vel_ned, Eigen::Vector3d& acc_ned) noexcept {
+                      bool& reached, Eigen::Vector3d& vel_ned, Eigen::Vector3d& acc_ned,
+                      double reach_xy_mps2) noexcept {
   reached = false;
   vel_ned.setZero();
   acc_ned.setZero();
@@ -97,7 +114,8 @@ Result go_around_step(const GoAroundConfig& c, const TargetEstimate& deck, const
   if (!all_finite(deck) || !uav_pos.allFinite()) return Result::ErrorNonFiniteInput;
   const DeckFrame f = deck_frame(deck);
   Eigen::Vector2d rel_h;
-  const Eigen::Vector3d err = retry_point(c, f, rel_h) - uav_pos;
+  if (std::isnan(reach_xy_mps2) || !(reach_xy_mps2 > 0.0)) return Result::ErrorNonFiniteInput;
+  const Eigen::Vector3d err = retry_point(c, f, go_around_range(c, deck, reach_xy_mps2), rel_h) - uav_pos;
   if (err.norm() < 1.0) {
     reached = true;
     return Result::Ok;

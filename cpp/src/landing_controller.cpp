@@ -119,6 +119,7 @@ ConfigCheck validate_landing_config(const LandingConfig& given) noexcept {
   v.positive("go_around_r_xy_m", c.go_around_r_xy_m);
   v.positive("go_around_timeout_s", c.go_around_timeout_s);
   if (!(c.retries >= 0 && c.retries <= 100)) v.fail("retries", "retries must be within 0..100, got %d", c.retries);
+  v.positive("retry_speed_mps", c.retry_speed_mps);
   v.positive("phase2_max_r_xy_m", c.phase2_max_r_xy_m);
   v.positive("stale_target_s", c.stale_target_s);
   v.positive("target_timeout_s", c.target_timeout_s);
@@ -245,6 +246,31 @@ Result LandingController::reengage(const UavMeasurement& uav, LandingReason why,
   new_approach(deck, uav);
   transition(LandingState::Approach, why, out, "%s", text);
   return Result::Ok;
+}
+
+void LandingController::retry(const UavMeasurement& uav, const Eigen::Vector3d& pos_c, const TargetEstimate& deck,
+                              LandingOutput& out) noexcept {
+  // The retry point is on the approach's line: the line is flown from there, not the guidance's manoeuvre again
+  // (phase 2's swing that went around on a tight turn would go around again from the same place).
+  const LandingConfig& c = config_;
+  if (c.retry_on_line) {
+    ++reseeds_;
+    new_approach(deck, uav);
+    if (final_.start(deck, pos_c, uav.vel_ned, c.retry_speed_mps) == Result::Ok && final_.e0().norm() <= c.final_lost_m) {
+      transition(LandingState::FinalApproach, LandingReason::Retry, out,
+                 "retry: the final approach from the retry point, %.2f m at %.2f m/s (offset %.2f m from the line)",
+                 final_.s(), final_.v0(), final_.e0().norm());
+      return;
+    }
+    final_ = FinalApproach(c.final_approach);  // the point off the line (theta_des past 80 deg): the guidance
+    transition(LandingState::Approach, LandingReason::Retry, out,
+               "guidance re-engaged after the go-around: the retry point is off the approach's line");
+    return;
+  }
+  if (reengage(uav, LandingReason::Retry, out, "guidance re-engaged after the go-around on the approach's line") !=
+      Result::Ok) {
+    transition(LandingState::Aborted, LandingReason::EstimateFailed, out, "no estimate of the vehicle");
+  }
 }
 
 void LandingController::new_approach(const TargetEstimate& deck, const UavMeasurement& uav) noexcept {
@@ -468,12 +494,9 @@ Result LandingController::step(const UavMeasurement& uav, LandingOutput& out) no
         vel = frame.vel_ned + Eigen::Vector3d(0.0, 0.0, -kRetryClimbMps);
       } else {
         bool reached = false;
-        go_around_step(c.go_around, deck, pos_c, reached, vel, acc);
+        go_around_step(c.go_around, deck, pos_c, reached, vel, acc, c.reach_xy_mps2);
         if (reached) {
-          if (reengage(uav, LandingReason::Retry, out,
-                       "guidance re-engaged after the go-around on the approach's line") != Result::Ok) {
-            transition(LandingState::Aborted, LandingReason::EstimateFailed, out, "no estimate of the vehicle");
-          }
+          retry(uav, pos_c, deck, out);
           continue;
         }
         if (t - since_s_ > c.go_around_timeout_s) {

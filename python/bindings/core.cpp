@@ -962,11 +962,16 @@ PYBIND11_MODULE(_core, m) {
            py::arg("config") = FinalApproachConfig{}, "Raises ConfigError (with .code and .field) on a bad config.")
       .def(
           "start",
-          [](FinalApproach& f, const TargetEstimate& deck, const Eigen::Vector3d& pos, const Eigen::Vector3d& vel) {
-            if (f.start(deck, pos, vel) != Result::Ok) throw py::value_error("start: non-finite input");
+          [](FinalApproach& f, const TargetEstimate& deck, const Eigen::Vector3d& pos, const Eigen::Vector3d& vel,
+             double min_speed_mps) {
+            if (!(min_speed_mps >= 0.0) || !std::isfinite(min_speed_mps)) {
+              throw py::value_error("min_speed_mps must be finite and >= 0, got " + std::to_string(min_speed_mps));
+            }
+            if (f.start(deck, pos, vel, min_speed_mps) != Result::Ok) throw py::value_error("start: non-finite input");
           },
-          py::arg("deck"), py::arg("uav_pos_ned"), py::arg("uav_vel_ned"),
-          "The line from the UAV's measured position and velocity (NED, m, m/s) and the deck's estimate.")
+          py::arg("deck"), py::arg("uav_pos_ned"), py::arg("uav_vel_ned"), py::arg("min_speed_mps") = 0.0,
+          "The line from the UAV's measured position and velocity (NED, m, m/s) and the deck's estimate, closing at\n"
+          "no less than min_speed_mps where it begins.")
       .def(
           "step",
           [](FinalApproach& f, const TargetEstimate& deck, const Eigen::Vector3d& pos, const Eigen::Vector3d& vel,
@@ -1095,37 +1100,49 @@ PYBIND11_MODULE(_core, m) {
       .def_property_readonly("down_m", &Finish::down_m, "the setpoint's height, NED down, m")
       .def_property_readonly("offset_deck", &Finish::offset_deck, "the offset at start, deck frame, m");
   py::class_<GoAroundConfig>(m, "GoAroundConfig", "The go-around's retry point and the flight to it.")
-      .def(py::init([](double theta_des, double zeta_des, double back_m, double climb_m, double speed_mps) {
-             return GoAroundConfig{theta_des, zeta_des, back_m, climb_m, speed_mps};
+      .def(py::init([](double theta_des, double zeta_des, double back_m, double climb_m, double speed_mps,
+                            double reach_share, double min_back_m) {
+             return GoAroundConfig{theta_des, zeta_des, back_m, climb_m, speed_mps, reach_share, min_back_m};
            }),
            py::kw_only(), py::arg("theta_des") = GoAroundConfig{}.theta_des, py::arg("zeta_des") = 0.0,
            py::arg("back_m") = GoAroundConfig{}.back_m, py::arg("climb_m") = GoAroundConfig{}.climb_m,
-           py::arg("speed_mps") = GoAroundConfig{}.speed_mps)
+           py::arg("speed_mps") = GoAroundConfig{}.speed_mps, py::arg("reach_share") = GoAroundConfig{}.reach_share,
+           py::arg("min_back_m") = GoAroundConfig{}.min_back_m)
       .def_readwrite("theta_des", &GoAroundConfig::theta_des, "desired LOS elevation, rad")
       .def_readwrite("zeta_des", &GoAroundConfig::zeta_des, "desired psi - alpha_t, rad")
       .def_readwrite("back_m", &GoAroundConfig::back_m, "the retry point's range from the deck, m")
       .def_readwrite("climb_m", &GoAroundConfig::climb_m, "its least height above the deck, m")
       .def_readwrite("speed_mps", &GoAroundConfig::speed_mps, "horizontal speed relative to the deck at most, m/s")
+      .def_readwrite("reach_share", &GoAroundConfig::reach_share,
+                     "riding at the retry point asks at most this share of the autopilot's reach beyond the deck's")
+      .def_readwrite("min_back_m", &GoAroundConfig::min_back_m, "the retry point's range on a tight turn at least, m")
       .def("__repr__", [](const GoAroundConfig& c) {
         return "GoAroundConfig(theta_des=" + fmt(c.theta_des) + ", zeta_des=" + fmt(c.zeta_des) + ", back_m=" +
-               fmt(c.back_m) + ", climb_m=" + fmt(c.climb_m) + ", speed_mps=" + fmt(c.speed_mps) + ")";
+               fmt(c.back_m) + ", climb_m=" + fmt(c.climb_m) + ", speed_mps=" + fmt(c.speed_mps) + ", reach_share=" + fmt(c.reach_share) + ", min_back_m=" +
+               fmt(c.min_back_m) + ")";
       });
   m.def("validate_go_around_config", &validate_go_around_config, py::arg("config"),
         "Validates a GoAroundConfig; names the first bad field.");
+  m.def("go_around_range", &go_around_range, py::arg("config"), py::arg("deck"),
+        py::arg("reach_xy_mps2") = std::numeric_limits<double>::infinity(),
+        "The retry point's horizontal range from the deck for its turn, m (back_m with an infinite reach).");
   m.def("go_around_point", &go_around_point, py::arg("config"), py::arg("deck"),
-        "The retry point (NED, m) for the deck's state.");
+        py::arg("reach_xy_mps2") = std::numeric_limits<double>::infinity(),
+        "The retry point (NED, m) for the deck's state and the autopilot's horizontal reach (m/s^2).");
   m.def(
       "go_around_step",
-      [](const GoAroundConfig& c, const TargetEstimate& deck, const Eigen::Vector3d& pos) {
+      [](const GoAroundConfig& c, const TargetEstimate& deck, const Eigen::Vector3d& pos, double reach_xy_mps2) {
         bool reached = false;
-        Eigen::Vector3d vel;
-        const Result r = go_around_step(c, deck, pos, reached, vel);
+        Eigen::Vector3d vel, acc;
+        const Result r = go_around_step(c, deck, pos, reached, vel, acc, reach_xy_mps2);
         if (r == Result::ErrorInvalidConfig) raise_config_error(validate_go_around_config(c));
-        if (r != Result::Ok) throw py::value_error("go_around_step: non-finite input");
-        return py::make_tuple(reached, vel);
+        if (r != Result::Ok) throw py::value_error("go_around_step: non-finite input, or reach_xy_mps2 not > 0");
+        return py::make_tuple(reached, vel, acc);
       },
       py::arg("config"), py::arg("deck"), py::arg("uav_pos_ned"),
-      "One cycle of the flight to the retry point: (reached, the velocity to send, NED, m/s).");
+      py::arg("reach_xy_mps2") = std::numeric_limits<double>::infinity(),
+      "One cycle of the flight to the retry point: (reached, the velocity to send, NED, m/s, the point's acceleration\n"
+      "to feed forward, NED, m/s^2).");
   m.def("approach_bearing", &approach_bearing, py::arg("zeta_des_rad"),
         "The horizontal unit vector from the deck toward the UAV on the approach's line, in the deck's frame.");
   m.def(
@@ -1342,6 +1359,8 @@ PYBIND11_MODULE(_core, m) {
   LG_FIELD(go_around_r_xy_m, "wide: farther than this (x max(1, 1/tan(theta_des))), m");
   LG_FIELD(go_around_timeout_s, "the retry point within this, s");
   LG_FIELD(retries, "go-arounds that retry");
+  LG_FIELD(retry_on_line, "a retry flies the final approach from the retry point (else the guidance again)");
+  LG_FIELD(retry_speed_mps, "the final approach's closing speed from the retry point, m/s");
   LG_FIELD(phase2_max_r_xy_m, "r_xy past this after the phase switch: go around, m");
   LG_FIELD(stale_target_s, "no fix for this long: hold, s");
   LG_FIELD(target_timeout_s, "and abort when it goes on this long, s");

@@ -6,7 +6,7 @@ import collections.abc
 import numpy
 import numpy.typing
 import typing
-__all__: list[str] = ['AutopilotConfig', 'Command', 'CommandFlag', 'ConfigCheck', 'DeckSetpoint', 'EngagementState', 'FinalApproach', 'FinalApproachConfig', 'FinalHold', 'Finish', 'FinishConfig', 'FixVerdict', 'GainFactors', 'Gains', 'GoAroundConfig', 'Guidance', 'GuidanceConfig', 'HoldEvent', 'Kinematics', 'LandingConfig', 'LandingController', 'LandingEvent', 'LandingOutput', 'LandingReason', 'LandingSim', 'LandingSimConfig', 'LandingSimResult', 'LandingSimStop', 'LandingState', 'LandingTransition', 'LawOutput', 'LawParams', 'Limits', 'LineSetpoint', 'MotionKind', 'MotionSegment', 'MultiStageRule', 'Refusal', 'Result', 'STATE_FIELDS', 'Scheme', 'SetpointKind', 'SimConfig', 'Simulator', 'SingularityGuards', 'StopReason', 'Summary', 'Surface', 'TargetEstimate', 'TargetEstimator', 'TargetEstimatorConfig', 'TargetMotion', 'TargetRates', 'TargetState', 'TouchdownSummary', 'Tuning', 'UavMeasurement', 'VelocitySetpoint', 'XiPredictor', 'XiPredictorConfig', 'acceleration_ned', 'advance_target', 'approach_bearing', 'check_state', 'deck_frame', 'engagement_from_ned', 'evaluate_law', 'evaluate_law_batch', 'go_around_point', 'go_around_step', 'integrate_rates', 'k1_sufficient', 'k_equal_time', 'kinematics', 'matrices', 'odd_power', 'polar_from_velocity_ned', 'range_time_lower_bound', 'reaching_gain', 'reaching_time', 'result_message', 'select_gains', 'sliding_variables', 'target_initial', 'target_rates', 'turning_frame_to_ned', 'validate_autopilot_config', 'validate_config', 'validate_final_approach_config', 'validate_finish_config', 'validate_go_around_config', 'validate_landing_config', 'validate_landing_sim_config', 'validate_law_params', 'validate_motion', 'validate_sim_config', 'validate_target_estimator_config', 'validate_xi_predictor_config', 'velocity_ned', 'wrap_angle']
+__all__: list[str] = ['AutopilotConfig', 'Command', 'CommandFlag', 'ConfigCheck', 'DeckSetpoint', 'EngagementState', 'FinalApproach', 'FinalApproachConfig', 'FinalHold', 'Finish', 'FinishConfig', 'FixVerdict', 'GainFactors', 'Gains', 'GoAroundConfig', 'Guidance', 'GuidanceConfig', 'HoldEvent', 'Kinematics', 'LandingConfig', 'LandingController', 'LandingEvent', 'LandingOutput', 'LandingReason', 'LandingSim', 'LandingSimConfig', 'LandingSimResult', 'LandingSimStop', 'LandingState', 'LandingTransition', 'LawOutput', 'LawParams', 'Limits', 'LineSetpoint', 'MotionKind', 'MotionSegment', 'MultiStageRule', 'Refusal', 'Result', 'STATE_FIELDS', 'Scheme', 'SetpointKind', 'SimConfig', 'Simulator', 'SingularityGuards', 'StopReason', 'Summary', 'Surface', 'TargetEstimate', 'TargetEstimator', 'TargetEstimatorConfig', 'TargetMotion', 'TargetRates', 'TargetState', 'TouchdownSummary', 'Tuning', 'UavMeasurement', 'VelocitySetpoint', 'XiPredictor', 'XiPredictorConfig', 'acceleration_ned', 'advance_target', 'approach_bearing', 'check_state', 'deck_frame', 'engagement_from_ned', 'evaluate_law', 'evaluate_law_batch', 'go_around_point', 'go_around_range', 'go_around_step', 'integrate_rates', 'k1_sufficient', 'k_equal_time', 'kinematics', 'matrices', 'odd_power', 'polar_from_velocity_ned', 'range_time_lower_bound', 'reaching_gain', 'reaching_time', 'result_message', 'select_gains', 'sliding_variables', 'target_initial', 'target_rates', 'turning_frame_to_ned', 'validate_autopilot_config', 'validate_config', 'validate_final_approach_config', 'validate_finish_config', 'validate_go_around_config', 'validate_landing_config', 'validate_landing_sim_config', 'validate_law_params', 'validate_motion', 'validate_sim_config', 'validate_target_estimator_config', 'validate_xi_predictor_config', 'velocity_ned', 'wrap_angle']
 class Result:
     """
     Result codes: 0 is success, negative values are errors.
@@ -1976,9 +1976,10 @@ class FinalApproach:
         """
         (position, velocity, acceleration) NED of the line's point at distance s, for the deck's state.
         """
-    def start(self, deck: TargetEstimate, uav_pos_ned: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"], uav_vel_ned: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"]) -> None:
+    def start(self, deck: TargetEstimate, uav_pos_ned: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"], uav_vel_ned: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"], min_speed_mps: typing.SupportsFloat | typing.SupportsIndex = 0.0) -> None:
         """
-        The line from the UAV's measured position and velocity (NED, m, m/s) and the deck's estimate.
+        The line from the UAV's measured position and velocity (NED, m, m/s) and the deck's estimate, closing at
+        no less than min_speed_mps where it begins.
         """
     def step(self, deck: TargetEstimate, uav_pos_ned: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"], uav_vel_ned: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"], dt_s: typing.SupportsFloat | typing.SupportsIndex) -> LineSetpoint:
         """
@@ -2210,7 +2211,7 @@ class GoAroundConfig:
     """
     The go-around's retry point and the flight to it.
     """
-    def __init__(self, *, theta_des: typing.SupportsFloat | typing.SupportsIndex = 0.7853981633974483, zeta_des: typing.SupportsFloat | typing.SupportsIndex = 0.0, back_m: typing.SupportsFloat | typing.SupportsIndex = 6.0, climb_m: typing.SupportsFloat | typing.SupportsIndex = 5.0, speed_mps: typing.SupportsFloat | typing.SupportsIndex = 3.0) -> None:
+    def __init__(self, *, theta_des: typing.SupportsFloat | typing.SupportsIndex = 0.7853981633974483, zeta_des: typing.SupportsFloat | typing.SupportsIndex = 0.0, back_m: typing.SupportsFloat | typing.SupportsIndex = 6.0, climb_m: typing.SupportsFloat | typing.SupportsIndex = 5.0, speed_mps: typing.SupportsFloat | typing.SupportsIndex = 3.0, reach_share: typing.SupportsFloat | typing.SupportsIndex = 0.25, min_back_m: typing.SupportsFloat | typing.SupportsIndex = 2.5) -> None:
         ...
     def __repr__(self) -> str:
         ...
@@ -2229,6 +2230,22 @@ class GoAroundConfig:
         """
     @climb_m.setter
     def climb_m(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def min_back_m(self) -> float:
+        """
+        the retry point's range on a tight turn at least, m
+        """
+    @min_back_m.setter
+    def min_back_m(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def reach_share(self) -> float:
+        """
+        riding at the retry point asks at most this share of the autopilot's reach beyond the deck's
+        """
+    @reach_share.setter
+    def reach_share(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def speed_mps(self) -> float:
@@ -3152,6 +3169,22 @@ class LandingConfig:
         """
     @retries.setter
     def retries(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def retry_on_line(self) -> bool:
+        """
+        a retry flies the final approach from the retry point (else the guidance again)
+        """
+    @retry_on_line.setter
+    def retry_on_line(self, arg0: bool) -> None:
+        ...
+    @property
+    def retry_speed_mps(self) -> float:
+        """
+        the final approach's closing speed from the retry point, m/s
+        """
+    @retry_speed_mps.setter
+    def retry_speed_mps(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def send_position(self) -> bool:
@@ -4254,13 +4287,18 @@ def evaluate_law_batch(states: numpy.ndarray, params: LawParams) -> dict:
     """
     Evaluates the law at N states, an (N, 11) array of reals in STATE_FIELDS order, without the GIL (ConfigError on invalid params). Returns a dict of arrays: u, u_raw, sliding (N, 3), kinematics (N, 5: r_xy_dot, r_z_dot, psi_dot, theta, r), status (N,) int32 Result codes, flags (N,) uint32.
     """
-def go_around_point(config: GoAroundConfig, deck: TargetEstimate) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
+def go_around_point(config: GoAroundConfig, deck: TargetEstimate, reach_xy_mps2: typing.SupportsFloat | typing.SupportsIndex = ...) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
     """
-    The retry point (NED, m) for the deck's state.
+    The retry point (NED, m) for the deck's state and the autopilot's horizontal reach (m/s^2).
     """
-def go_around_step(config: GoAroundConfig, deck: TargetEstimate, uav_pos_ned: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"]) -> tuple[bool, typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]]:
+def go_around_range(config: GoAroundConfig, deck: TargetEstimate, reach_xy_mps2: typing.SupportsFloat | typing.SupportsIndex = ...) -> float:
     """
-    One cycle of the flight to the retry point: (reached, the velocity to send, NED, m/s).
+    The retry point's horizontal range from the deck for its turn, m (back_m with an infinite reach).
+    """
+def go_around_step(config: GoAroundConfig, deck: TargetEstimate, uav_pos_ned: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"], reach_xy_mps2: typing.SupportsFloat | typing.SupportsIndex = ...) -> tuple[bool, typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]]:
+    """
+    One cycle of the flight to the retry point: (reached, the velocity to send, NED, m/s, the point's acceleration
+    to feed forward, NED, m/s^2).
     """
 def integrate_rates(setpoint: VelocitySetpoint, u: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"], dt_s: typing.SupportsFloat | typing.SupportsIndex, limits: Limits = ...) -> VelocitySetpoint:
     """

@@ -144,3 +144,29 @@ TEST(GoAround, FlownAsToldReachesTheRetryPoint) {
   c.back_m = -1.0;
   EXPECT_STREQ(lg::validate_go_around_config(c).field, "back_m");
 }
+
+TEST(GoAround, TheRetryPointComesInOnATightTurn) {
+  // Riding r from the deck asks r sqrt(w^4 + w'^2) beyond the deck's acceleration: held to reach_share of the reach.
+  lg::GoAroundConfig c;
+  lg::TargetEstimate deck = deck_at(0.0, 0.37);
+  EXPECT_EQ(lg::go_around_range(c, deck, std::numeric_limits<double>::infinity()), c.back_m);
+  const double r = lg::go_around_range(c, deck, 2.5);
+  EXPECT_NEAR(r * 0.37 * 0.37, c.reach_share * 2.5, 1e-12);
+  EXPECT_GT(r, c.min_back_m);
+  EXPECT_LT(r, c.back_m);
+  EXPECT_EQ(lg::go_around_range(c, deck_at(0.0, 2.0), 2.5), c.min_back_m);
+  EXPECT_EQ(lg::go_around_range(c, deck_at(0.0, 0.0), 2.5), c.back_m);
+  const lg::DeckFrame f = lg::deck_frame(deck);
+  const Eigen::Vector3d point = lg::go_around_point(c, deck, 2.5);
+  EXPECT_NEAR((point.head<2>() - f.pos_ned.head<2>()).norm(), r, 1e-12);
+  bool reached = false;
+  Eigen::Vector3d vel, acc;
+  EXPECT_EQ(lg::go_around_step(c, deck, point, reached, vel, acc, 2.5), lg::Result::Ok);
+  EXPECT_TRUE(reached);
+  EXPECT_EQ(lg::go_around_step(c, deck, point, reached, vel, acc, std::nan("")), lg::Result::ErrorNonFiniteInput);
+  c.min_back_m = c.back_m + 1.0;
+  EXPECT_STREQ(lg::validate_go_around_config(c).field, "min_back_m");
+  c = lg::GoAroundConfig{};
+  c.reach_share = 0.0;
+  EXPECT_STREQ(lg::validate_go_around_config(c).field, "reach_share");
+}

@@ -162,9 +162,22 @@ TEST(LandingController, GoesAroundRetriesAndGivesUp) {
   ASSERT_EQ(f.fly(200.0), lg::LandingState::Aborted);
   EXPECT_EQ(f.controller.reason(), lg::LandingReason::RetriesUsedUp);
   EXPECT_TRUE(f.went_through(lg::LandingState::GoAround, lg::LandingReason::LowAndWide));
-  EXPECT_TRUE(f.went_through(lg::LandingState::Approach, lg::LandingReason::Retry));
+  EXPECT_TRUE(f.went_through(lg::LandingState::FinalApproach, lg::LandingReason::Retry));  // on the line
   EXPECT_EQ(f.controller.go_arounds(), 2);
   EXPECT_GE(-f.pos.z(), c.go_around.climb_m - 0.1);  // climbed before giving up
+}
+
+TEST(LandingController, ARetryWithoutTheLineFliesTheGuidanceAgain) {
+  lg::LandingConfig c = paper_like(0.0);
+  c.go_around_height_m = 25.0;
+  c.retries = 1;
+  c.retry_on_line = false;
+  Flight f(c);
+  ASSERT_EQ(f.fly(200.0), lg::LandingState::Aborted);
+  EXPECT_TRUE(f.went_through(lg::LandingState::Approach, lg::LandingReason::Retry));
+  EXPECT_FALSE(f.went_through(lg::LandingState::FinalApproach, lg::LandingReason::Retry));
+  c.retry_speed_mps = 0.0;
+  EXPECT_STREQ(lg::validate_landing_config(c).field, "retry_speed_mps");
 }
 
 TEST(LandingController, RefusesWhatItMayNotSendAndAbortsAfterASecond) {

@@ -271,7 +271,7 @@ def test_a_go_around_flown_as_told_reaches_its_retry_point_within_its_speed(turn
     assert np.linalg.norm(rel_first) <= 3.0 * 0.15 + 1e-9 + abs(turn_rads) * 6.0  # slowed while low
     while True:
         deck = deck_at(d0, t)
-        reached, vel = lg.go_around_step(config, deck, uav)
+        reached, vel, _ = lg.go_around_step(config, deck, uav)
         if reached:
             break
         point_vel = (lg.go_around_point(config, deck_at(d0, t + 1e-4)) -
@@ -282,6 +282,55 @@ def test_a_go_around_flown_as_told_reaches_its_retry_point_within_its_speed(turn
         t += dt
         assert t < 30.0
     assert np.linalg.norm(lg.go_around_point(config, deck) - uav) < 1.0
+
+
+def test_the_retry_point_comes_in_on_a_tight_turn_to_what_the_autopilot_can_ride() -> None:
+    """Riding at range r from a deck turning at w (w' its rate) asks r sqrt(w^4 + w'^2) more acceleration than the
+    deck's: the retry point is held to where that is reach_share of the autopilot's reach, within
+    [min_back_m, back_m], on the approach's line (its height r tan(theta_des), at least climb_m)."""
+    config = lg.GoAroundConfig(theta_des=math.pi / 4, zeta_des=math.pi / 2, back_m=6.0, climb_m=3.0,
+                               reach_share=0.25, min_back_m=2.5)
+    d0 = dict(north_m=1.0, east_m=2.0, v_t=4.0, alpha_t=0.3, v_t_dot=0.0, alpha_t_dot=0.0, alpha_t_ddot=0.0)
+    assert lg.go_around_range(config, deck_at(d0, 0.0), 2.5) == 6.0  # not turning
+    tight = deck_at({**d0, "alpha_t_dot": 0.37}, 0.0)  # 21 deg/s
+    assert lg.go_around_range(config, tight) == 6.0  # no reach given: back_m
+    r = lg.go_around_range(config, tight, 2.5)
+    assert r * 0.37**2 == pytest.approx(0.25 * 2.5) and 2.5 < r < 6.0
+    changing = deck_at({**d0, "alpha_t_dot": 0.37, "alpha_t_ddot": 0.2}, 0.0)
+    assert lg.go_around_range(config, changing, 2.5) * math.hypot(0.37**2, 0.2) == pytest.approx(0.625)
+    assert lg.go_around_range(config, deck_at({**d0, "alpha_t_dot": 1.5}, 0.0), 2.5) == 2.5  # min_back_m
+    rot, deck_pos, _, _ = lg.deck_frame(tight)
+    point = lg.go_around_point(config, tight, 2.5)
+    np.testing.assert_allclose(point[:2] - deck_pos[:2], r * rot @ lg.approach_bearing(math.pi / 2), atol=1e-12)
+    assert -point[2] == pytest.approx(max(3.0, r))  # on the 45 deg line above climb_m
+    # the flight to it goes to the nearer point
+    reached, _, _ = lg.go_around_step(config, tight, point, 2.5)
+    assert reached and not lg.go_around_step(config, tight, point)[0]  # 6 m out without the reach
+    for field, kwargs in (("reach_share", dict(reach_share=0.0)), ("reach_share", dict(reach_share=1.5)),
+                          ("min_back_m", dict(min_back_m=7.0)), ("min_back_m", dict(min_back_m=-1.0))):
+        check = lg.validate_go_around_config(lg.GoAroundConfig(**kwargs))
+        assert (check.code, check.field) == (lg.Result.ErrorInvalidConfig, field)
+    with pytest.raises(ValueError, match="reach_xy_mps2"):
+        lg.go_around_step(config, tight, point, 0.0)
+
+
+def test_a_line_begun_at_rest_closes_at_its_least_speed() -> None:
+    """A retry begins at rest relative to the deck: the line's closing speed where it begins is min_speed_mps, not
+    the box's speed_mps (8 m at 0.2 m/s would take 40 s)."""
+    deck = lg.TargetEstimate(north_m=0.0, east_m=0.0, v_t=3.0, alpha_t=0.0)
+    config = lg.FinalApproachConfig(theta_des=math.pi / 4, zeta_des=0.0)
+    start = np.array([-5.0, 0.0, -5.0])
+    at_rest = np.array([3.0, 0.0, 0.0])  # the deck's velocity
+    line = lg.FinalApproach(config)
+    line.start(deck, start, at_rest)
+    assert line.v0 == pytest.approx(config.speed_mps)
+    line.start(deck, start, at_rest, min_speed_mps=1.0)
+    assert line.v0 == pytest.approx(1.0)
+    line.start(deck, start, at_rest + np.array([1.5, 0.0, 1.5]), min_speed_mps=1.0)  # closing faster already
+    assert line.v0 == pytest.approx(1.5 * math.sqrt(2.0))
+    for bad in (-0.1, math.nan, math.inf):
+        with pytest.raises(ValueError, match="min_speed_mps"):
+            line.start(deck, start, at_rest, min_speed_mps=bad)
 
 
 def test_finish_and_go_around_refuse_bad_input_naming_the_field() -> None:

@@ -68,7 +68,7 @@ def test_go_around_retry_and_give_up_are_told_apart() -> None:
     config = lg.LandingConfig(go_around_height_m=25.0, retries=1)  # low and wide from the start
     lc, transitions = fly(config)
     seen = [(tr.state, tr.reason) for _, tr in transitions]
-    assert seen == [(S.GoAround, R.LowAndWide), (S.Approach, R.Retry), (S.GoAround, R.LowAndWide),
+    assert seen == [(S.GoAround, R.LowAndWide), (S.FinalApproach, R.Retry), (S.GoAround, R.LowAndWide),
                     (S.Aborted, R.RetriesUsedUp)]
     assert lc.go_arounds == 2 and "retries used up" in transitions[-1][1].text
 

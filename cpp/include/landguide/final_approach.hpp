@@ -31,7 +31,7 @@ struct FinalApproachConfig {
   double shape = 3.0;             //!< the offset from the line shrinks as (distance past the box)^shape, >= 1
   double track_ki = 0.6;          //!< the outer integral loop's gain, 1/s (0: off)
   double track_int_max_m = 0.75;  //!< the integral held within this, m
-  double track_kd = 0.5;          //!< damping: kd (line's velocity - UAV's) added to the velocity sent, 1/s
+  double track_kd = 0.25;         //!< damping: kd (line's velocity - UAV's) added to the velocity sent, 1/s
   double lead_s = 0.0;            //!< the feed-forward led by this, s, in [0, 1] (0: none)
   double lead_fade_rads2 = kPi / 18;  //!< the lead fades out as |alpha_t_ddot| grows to this, rad/s^2
   // The hold (FinalHold): from hold_m to hold_min_m before the box, along the line, the line's point stops
@@ -113,9 +113,11 @@ class FinalApproach {
   const FinalApproachConfig& config() const noexcept { return config_; }
 
   //! The line from the UAV's measured position and velocity (NED) and the deck's estimate: the plan begins at the
-  //! measured relative position and velocity. ErrorInvalidConfig, or ErrorNonFiniteInput for a non-finite input.
-  Result start(const TargetEstimate& deck, const Eigen::Vector3d& uav_pos_ned, const Eigen::Vector3d& uav_vel_ned)
-      noexcept;
+  //! measured relative position and velocity, closing at no less than min_speed_mps (and speed_mps) where it begins
+  //! (a start from rest relative to the deck: a retry). ErrorInvalidConfig, or ErrorNonFiniteInput for a non-finite
+  //! input or a negative min_speed_mps.
+  Result start(const TargetEstimate& deck, const Eigen::Vector3d& uav_pos_ned, const Eigen::Vector3d& uav_vel_ned,
+               double min_speed_mps = 0.0) noexcept;
 
   //! One cycle: the point moved on along the line by s' = -closing v(s), the integral loop, the damping. out is
   //! zero on error (ErrorInvalidConfig; ErrorNonFiniteInput; ErrorNoMeasurement before start()).

@@ -14,6 +14,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <limits>
 
 #include "landguide/final_approach.hpp"
 #include "landguide/guidance.hpp"
@@ -77,14 +78,25 @@ struct GoAroundConfig {
   double back_m = 6.0;         //!< the retry point's horizontal range from the deck, m
   double climb_m = 5.0;        //!< its least height above the deck, m
   double speed_mps = 3.0;      //!< the horizontal speed relative to the deck at most, m/s
+  // On a tight turn the point comes in: riding at range r from the deck asks r sqrt(w^4 + w'^2) more acceleration
+  // than the deck's (w = alpha_t_dot), and r is held to where that is at most reach_share of the autopilot's
+  // horizontal reach, but no nearer than min_back_m. (At 6 m on the outside of a 10 m, 21 deg/s circle the autopilot
+  // could not ride there: its retries oscillated off the line.)
+  double reach_share = 0.25;   //!< in (0, 1]
+  double min_back_m = 2.5;     //!< m, at most back_m
 };
 
 //! Validates a go-around config; names the first offending field.
 ConfigCheck validate_go_around_config(const GoAroundConfig& config) noexcept;
 
-//! The retry point (NED) for the deck's state: back_m along zeta_des, back_m tan(min(theta_des, 80 deg)) up
-//! (at least climb_m).
-Eigen::Vector3d go_around_point(const GoAroundConfig& config, const TargetEstimate& deck) noexcept;
+//! The retry point's horizontal range from the deck for its turn (see reach_share), m: back_m with reach_xy_mps2
+//! infinite or the deck not turning.
+double go_around_range(const GoAroundConfig& config, const TargetEstimate& deck, double reach_xy_mps2) noexcept;
+
+//! The retry point (NED) for the deck's state: r = go_around_range along zeta_des, r tan(min(theta_des, 80 deg)) up
+//! (at least climb_m). reach_xy_mps2: the autopilot's horizontal acceleration (infinite: r = back_m).
+Eigen::Vector3d go_around_point(const GoAroundConfig& config, const TargetEstimate& deck,
+                                double reach_xy_mps2 = std::numeric_limits<double>::infinity()) noexcept;
 
 //! One cycle of the flight to the retry point: reached once the UAV is within 1 m of it (vel_ned then zero), else
 //! the velocity to send (NED, no acceleration): toward the point at 0.5/s within speed_mps, scaled down below 2 m
@@ -94,6 +106,7 @@ Result go_around_step(const GoAroundConfig& config, const TargetEstimate& deck, 
                       bool& reached, Eigen::Vector3d& vel_ned) noexcept;
 //! The same, with the retry point's acceleration (NED, horizontal: the deck's and its turn's) to feed forward.
 Result go_around_step(const GoAroundConfig& config, const TargetEstimate& deck, const Eigen::Vector3d& uav_pos_ned,
-                      bool& reached, Eigen::Vector3d& vel_ned, Eigen::Vector3d& acc_ned) noexcept;
+                      bool& reached, Eigen::Vector3d& vel_ned, Eigen::Vector3d& acc_ned,
+                      double reach_xy_mps2 = std::numeric_limits<double>::infinity()) noexcept;
 
 }  // namespace landguide

@@ -136,6 +136,10 @@ struct LandingConfig {
   double go_around_r_xy_m = 1.5;       //!< ... while farther than this (x max(1, 1/tan(theta_des))): go around, m
   double go_around_timeout_s = 30.0;   //!< the retry point within this, s
   int retries = 1;                     //!< go-arounds that retry
+  // A retry begins at the retry point, on the approach's line: it flies the final approach down that line from
+  // there (closing at retry_speed_mps where it begins). retry_on_line false: the guidance again, from the point.
+  bool retry_on_line = true;
+  double retry_speed_mps = 1.0;        //!< m/s
   double phase2_max_r_xy_m = 20.0;     //!< r_xy past this after the phase switch: go around, m
   double stale_target_s = 1.0;         //!< no fix for this long: hold, s
   double target_timeout_s = 5.0;       //!< ... and abort when it goes on this long, s
@@ -262,6 +266,8 @@ class LandingController {
   void new_approach(const TargetEstimate& deck, const UavMeasurement& uav) noexcept;
   void seed(const TargetEstimate& deck, const Eigen::Vector3d& pos, const Eigen::Vector3d& vel) noexcept;
   Result reengage(const UavMeasurement& uav, LandingReason why, LandingOutput& out, const char* text) noexcept;
+  void retry(const UavMeasurement& uav, const Eigen::Vector3d& pos_c, const TargetEstimate& deck,
+             LandingOutput& out) noexcept;
   void go_around(LandingReason why, LandingOutput& out, const char* text) noexcept;
   bool offer(LandingOutput& out, SetpointKind kind, const Eigen::Vector3d& pos, const Eigen::Vector3d& vel,
              const Eigen::Vector3d& acc) noexcept;

@@ -150,7 +150,7 @@ class FlyOptions:
     # the final approach's damping, 1/s: this times the line's velocity less the UAV's measured one, added to the
     # velocity sent (0: none). Without it the pull and the integral loop rang with the autopilot's lag (about 0.8 s
     # from the velocity sent to the UAV's) after a turn's end (README)
-    final_track_kd: float = 0.5
+    final_track_kd: float = 0.25
     # the final approach's feed-forward led by this (s; 0: none, the default), for the autopilot's lag from an
     # acceleration setpoint to the UAV's acceleration (its attitude loop: 0.3-0.4 s on SITL): on the SITL rover's
     # 10 deg/s turns the UAV fell 18 cm off the line without it, and 0.3 s brought three flights within 2.7 deg. The
@@ -201,7 +201,17 @@ class FlyOptions:
     go_around_back_m: float = 6.0
     go_around_speed_mps: float = 3.0
     go_around_timeout_s: float = 30.0
+    # on a tight turn the retry point comes in toward the deck (to go_around_min_back_m at most): riding at r from
+    # the deck asks r sqrt(w^4 + w'^2) more acceleration than the deck's, held to go_around_reach_share of the
+    # autopilot's horizontal reach (read_reach). 6 m out on the outside of a 10 m, 21 deg/s circle was not flyable
+    go_around_reach_share: float = 0.25
+    go_around_min_back_m: float = 2.5
     retries: int = 1                      # go-arounds that retry; after them, hand back
+    # a retry flies the final approach down the approach's line from the retry point, closing at retry_speed_mps
+    # where it begins (False: the guidance again from the point; phase 2's swing that went around on a tight turn
+    # went around again from there: 2.3 % of 10,000 simulated landings on paper-sitl-circle's envelope)
+    retry_on_line: bool = True
+    retry_speed_mps: float = 1.0
     phase2_max_r_xy_m: float = 20.0       # the range growing past this after the phase switch: go around
     # runaway: the measured position jumping farther than the UAV can move between two reports (a GPS glitch or an
     # EKF reset), reseed_storm re-seeds within reseed_storm_s (0: off; a landing over a UDP link at speedup 3
@@ -336,8 +346,8 @@ class FlyOptions:
             touchdown_r_z_m=self.touchdown_r_z_m, max_touchdown_speed_mps=self.max_touchdown_speed_mps,
             finish_timeout_s=self.finish_timeout_s, go_around_angle_rad=math.radians(self.go_around_angle_deg),
             go_around_height_m=self.go_around_height_m, go_around_r_xy_m=self.go_around_r_xy_m,
-            go_around_timeout_s=self.go_around_timeout_s, retries=self.retries,
-            phase2_max_r_xy_m=self.phase2_max_r_xy_m, stale_target_s=self.stale_target_s,
+            go_around_timeout_s=self.go_around_timeout_s, retries=self.retries, retry_on_line=self.retry_on_line,
+            retry_speed_mps=self.retry_speed_mps, phase2_max_r_xy_m=self.phase2_max_r_xy_m, stale_target_s=self.stale_target_s,
             target_timeout_s=self.target_timeout_s, reseed_storm=self.reseed_storm,
             reseed_storm_s=self.reseed_storm_s, range_growth_m=self.range_growth_m, max_speed_mps=self.max_speed_mps,
             max_vertical_mps=self.max_vertical_mps, max_accel_mps2=self.max_accel_mps2)
@@ -358,7 +368,8 @@ class FlyOptions:
         """The core's GoAroundConfig from these options."""
         return lg.GoAroundConfig(theta_des=self.config.theta_des, zeta_des=self.config.zeta_des,
                                  back_m=self.go_around_back_m, climb_m=self.go_around_climb_m,
-                                 speed_mps=self.go_around_speed_mps)
+                                 speed_mps=self.go_around_speed_mps, reach_share=self.go_around_reach_share,
+                                 min_back_m=self.go_around_min_back_m)
 
     def final_approach_config(self) -> lg.FinalApproachConfig:
         """The core's FinalApproachConfig from these options (validated: ConfigError names its field)."""
