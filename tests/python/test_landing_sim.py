@@ -89,6 +89,34 @@ def test_a_monte_carlo_run_of_the_whole_landing_replays_from_its_seed() -> None:
     assert replayed["time_s"] == first["time_s"] and replayed["transitions"] == first["transitions"]
 
 
+def test_a_go_around_on_a_tight_circle_retries_down_the_line_and_lands() -> None:
+    """Run 132 of landing-circle's campaign 1: a 4.3 m/s deck turning at 22 deg/s. The first approach goes low and
+    wide; the retry flies the final approach down the line from the retry point and lands within the touchdown
+    figures. Flown again by the guidance from the retry point (retry_on_line false), it went low and wide again and
+    gave up, as 2.3 % of the campaign's 10,000 runs did before the retry flew the line."""
+    base = scenarios.builtin("landing-circle")
+    drawn = montecarlo.draw(base.data, montecarlo.default_envelope(base), 1, 132)
+    assert drawn["target"]["turn_rate_rads"] > math.radians(21) and drawn["target"]["speed_mps"] > 4.0
+    run = sim.landing_summary_dict(sim.simulate_landing(scenarios.from_dict(drawn), record=False))
+    S, R = lg.LandingState, lg.LandingReason
+    assert [(t["state"], t["reason"]) for t in run["transitions"]] == [
+        (S.Approach.name, R.Engaged.name), (S.GoAround.name, R.LowAndWide.name),
+        (S.FinalApproach.name, R.Retry.name), (S.Finish.name, R.TouchdownBox.name), (S.Done.name, R.Contact.name)]
+    assert run["landed"] and run["relative_speed_mps"] < 0.3 and run["contact_offset_m"] < 0.5
+    assert abs(run["zeta_error_rad"]) < math.radians(5) and abs(run["theta_error_rad"]) < math.radians(5)
+    drawn["landing"]["retry_on_line"] = False
+    again = sim.landing_summary_dict(sim.simulate_landing(scenarios.from_dict(drawn), record=False))
+    assert (again["reason"], again["controller_reason"]) == ("Aborted", R.RetriesUsedUp.name)
+
+
+def test_the_circle_s_campaign_meets_the_touchdown_figures() -> None:
+    """The issue's Monte-Carlo target on a sample: at least 99 % of landing-circle's envelope (paper-sitl-circle's,
+    x0.5-1.5) within 0.3 m/s, 5 deg and 0.5 m on the truth (10,000 runs: BENCHMARKS.md). 400 runs, seed 7: 1 fails."""
+    campaign = montecarlo.run_campaign(scenarios.builtin("landing-circle"), 400, 7, progress=False, jobs=2,
+                                       max_speed_mps=0.3)
+    assert campaign.failure_count <= 4, campaign.reason_counts
+
+
 def test_a_campaign_judges_the_deck_offset_too() -> None:
     campaign = montecarlo.run_campaign(scenarios.builtin("landing-straight"), 4, 1, progress=False, jobs=2,
                                        max_offset_m=1e-6)
