@@ -31,7 +31,7 @@ struct FinalApproachConfig {
   double shape = 3.0;             //!< the offset from the line shrinks as (distance past the box)^shape, >= 1
   double track_ki = 0.6;          //!< the outer integral loop's gain, 1/s (0: off)
   double track_int_max_m = 0.75;  //!< the integral held within this, m
-  double track_kd = 0.25;         //!< damping: kd (line's velocity - UAV's) added to the velocity sent, 1/s
+  double track_kd = 0.5;          //!< damping: kd (line's velocity - UAV's) added to the velocity sent, 1/s
   double lead_s = 0.0;            //!< the feed-forward led by this, s, in [0, 1] (0: none)
   double lead_fade_rads2 = kPi / 18;  //!< the lead fades out as |alpha_t_ddot| grows to this, rad/s^2
   // The hold (FinalHold): from hold_m to hold_min_m before the box, along the line, the line's point stops

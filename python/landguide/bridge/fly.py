@@ -150,7 +150,7 @@ class FlyOptions:
     # the final approach's damping, 1/s: this times the line's velocity less the UAV's measured one, added to the
     # velocity sent (0: none). Without it the pull and the integral loop rang with the autopilot's lag (about 0.8 s
     # from the velocity sent to the UAV's) after a turn's end (README)
-    final_track_kd: float = 0.25
+    final_track_kd: float = 0.5
     # the final approach's feed-forward led by this (s; 0: none, the default), for the autopilot's lag from an
     # acceleration setpoint to the UAV's acceleration (its attitude loop: 0.3-0.4 s on SITL): on the SITL rover's
     # 10 deg/s turns the UAV fell 18 cm off the line without it, and 0.3 s brought three flights within 2.7 deg. The
