@@ -114,7 +114,7 @@ Result go_around_step(const GoAroundConfig& c, const TargetEstimate& deck, const
   if (!all_finite(deck) || !uav_pos.allFinite()) return Result::ErrorNonFiniteInput;
   const DeckFrame f = deck_frame(deck);
   Eigen::Vector2d rel_h;
-  if (std::isnan(reach_xy_mps2) || !(reach_xy_mps2 > 0.0)) return Result::ErrorNonFiniteInput;
+  if (!(reach_xy_mps2 > 0.0)) return Result::ErrorNonFiniteInput;  // NaN too
   const Eigen::Vector3d err = retry_point(c, f, go_around_range(c, deck, reach_xy_mps2), rel_h) - uav_pos;
   if (err.norm() < 1.0) {
     reached = true;

@@ -256,7 +256,8 @@ void LandingController::retry(const UavMeasurement& uav, const Eigen::Vector3d& 
   if (c.retry_on_line) {
     ++reseeds_;
     new_approach(deck, uav);
-    if (final_.start(deck, pos_c, uav.vel_ned, c.retry_speed_mps) == Result::Ok && final_.e0().norm() <= c.final_lost_m) {
+    if (final_.start(deck, pos_c, uav.vel_ned, c.retry_speed_mps) == Result::Ok &&
+        final_.e0().norm() <= c.final_lost_m) {
       transition(LandingState::FinalApproach, LandingReason::Retry, out,
                  "retry: the final approach from the retry point, %.2f m at %.2f m/s (offset %.2f m from the line)",
                  final_.s(), final_.v0(), final_.e0().norm());

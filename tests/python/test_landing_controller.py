@@ -83,6 +83,12 @@ def test_the_bridge_options_become_the_controller_s_config_field_by_field() -> N
     assert c.final_approach.theta_des == c.go_around.theta_des == 0.5
     assert c.final_approach.zeta_des == c.go_around.zeta_des == c.xi.zeta_des == 1.0
     assert c.xi.r_switch_m == 9.0 and c.final_approach.touchdown_r_xy_m == 0.25
+    o = FlyOptions(retry_on_line=False, retry_speed_mps=0.7, go_around_reach_share=0.5, go_around_min_back_m=3.0)
+    c = lg.LandingController(o.landing_config()).config
+    assert (c.retry_on_line, c.retry_speed_mps, c.go_around.reach_share, c.go_around.min_back_m) == (
+        False, 0.7, 0.5, 3.0)
+    with pytest.raises(ValueError, match="min_back_m"):
+        FlyOptions(go_around_min_back_m=7.0).check()  # beyond go_around_back_m
 
 
 def test_bad_configs_and_inputs_are_refused_by_name() -> None:

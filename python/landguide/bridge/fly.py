@@ -347,7 +347,8 @@ class FlyOptions:
             finish_timeout_s=self.finish_timeout_s, go_around_angle_rad=math.radians(self.go_around_angle_deg),
             go_around_height_m=self.go_around_height_m, go_around_r_xy_m=self.go_around_r_xy_m,
             go_around_timeout_s=self.go_around_timeout_s, retries=self.retries, retry_on_line=self.retry_on_line,
-            retry_speed_mps=self.retry_speed_mps, phase2_max_r_xy_m=self.phase2_max_r_xy_m, stale_target_s=self.stale_target_s,
+            retry_speed_mps=self.retry_speed_mps, phase2_max_r_xy_m=self.phase2_max_r_xy_m,
+            stale_target_s=self.stale_target_s,
             target_timeout_s=self.target_timeout_s, reseed_storm=self.reseed_storm,
             reseed_storm_s=self.reseed_storm_s, range_growth_m=self.range_growth_m, max_speed_mps=self.max_speed_mps,
             max_vertical_mps=self.max_vertical_mps, max_accel_mps2=self.max_accel_mps2)
