@@ -1118,8 +1118,8 @@ PYBIND11_MODULE(_core, m) {
       .def_readwrite("min_back_m", &GoAroundConfig::min_back_m, "the retry point's range on a tight turn at least, m")
       .def("__repr__", [](const GoAroundConfig& c) {
         return "GoAroundConfig(theta_des=" + fmt(c.theta_des) + ", zeta_des=" + fmt(c.zeta_des) + ", back_m=" +
-               fmt(c.back_m) + ", climb_m=" + fmt(c.climb_m) + ", speed_mps=" + fmt(c.speed_mps) + ", reach_share=" + fmt(c.reach_share) + ", min_back_m=" +
-               fmt(c.min_back_m) + ")";
+               fmt(c.back_m) + ", climb_m=" + fmt(c.climb_m) + ", speed_mps=" + fmt(c.speed_mps) +
+               ", reach_share=" + fmt(c.reach_share) + ", min_back_m=" + fmt(c.min_back_m) + ")";
       });
   m.def("validate_go_around_config", &validate_go_around_config, py::arg("config"),
         "Validates a GoAroundConfig; names the first bad field.");

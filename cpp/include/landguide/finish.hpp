@@ -104,7 +104,8 @@ Eigen::Vector3d go_around_point(const GoAroundConfig& config, const TargetEstima
 //! 1.5 m/s, going down at up to 1 m/s. ErrorInvalidConfig or ErrorNonFiniteInput: not reached, vel_ned zero.
 Result go_around_step(const GoAroundConfig& config, const TargetEstimate& deck, const Eigen::Vector3d& uav_pos_ned,
                       bool& reached, Eigen::Vector3d& vel_ned) noexcept;
-//! The same, with the retry point's acceleration (NED, horizontal: the deck's and its turn's) to feed forward.
+//! The same, with the retry point's acceleration (NED, horizontal: the deck's and its turn's) to feed forward, for
+//! the autopilot's horizontal reach (go_around_range; ErrorNonFiniteInput unless reach_xy_mps2 > 0).
 Result go_around_step(const GoAroundConfig& config, const TargetEstimate& deck, const Eigen::Vector3d& uav_pos_ned,
                       bool& reached, Eigen::Vector3d& vel_ned, Eigen::Vector3d& acc_ned,
                       double reach_xy_mps2 = std::numeric_limits<double>::infinity()) noexcept;
