@@ -252,26 +252,34 @@ void LandingController::retry(const UavMeasurement& uav, const Eigen::Vector3d& 
                               LandingOutput& out) noexcept {
   // The retry point is on the approach's line: the line is flown from there, not the guidance's manoeuvre again
   // (phase 2's swing that went around on a tight turn would go around again from the same place).
-  const LandingConfig& c = config_;
-  if (c.retry_on_line) {
-    ++reseeds_;
-    new_approach(deck, uav);
-    if (final_.start(deck, pos_c, uav.vel_ned, c.retry_speed_mps) == Result::Ok &&
-        final_.e0().norm() <= c.final_lost_m) {
-      transition(LandingState::FinalApproach, LandingReason::Retry, out,
-                 "retry: the final approach from the retry point, %.2f m at %.2f m/s (offset %.2f m from the line)",
-                 final_.s(), final_.v0(), final_.e0().norm());
-      return;
+  if (!config_.retry_on_line) {
+    if (reengage(uav, LandingReason::Retry, out, "guidance re-engaged after the go-around on the approach's line") !=
+        Result::Ok) {
+      transition(LandingState::Aborted, LandingReason::EstimateFailed, out, "no estimate of the vehicle");
     }
-    final_ = FinalApproach(c.final_approach);  // the point off the line (theta_des past 80 deg): the guidance
-    transition(LandingState::Approach, LandingReason::Retry, out,
-               "guidance re-engaged after the go-around: the retry point is off the approach's line");
     return;
   }
-  if (reengage(uav, LandingReason::Retry, out, "guidance re-engaged after the go-around on the approach's line") !=
-      Result::Ok) {
-    transition(LandingState::Aborted, LandingReason::EstimateFailed, out, "no estimate of the vehicle");
+  ++reseeds_;
+  new_approach(deck, uav);
+  if (begin_line(deck, pos_c, uav.vel_ned, config_.retry_speed_mps)) {
+    transition(LandingState::FinalApproach, LandingReason::Retry, out,
+               "retry: the final approach from the retry point, %.2f m at %.2f m/s (offset %.2f m from the line)",
+               final_.s(), final_.v0(), final_.e0().norm());
+  } else {  // the point off the line (theta_des past 80 deg): the guidance
+    transition(LandingState::Approach, LandingReason::Retry, out,
+               "guidance re-engaged after the go-around: the retry point is off the approach's line");
   }
+}
+
+bool LandingController::begin_line(const TargetEstimate& deck, const Eigen::Vector3d& pos_c,
+                                   const Eigen::Vector3d& vel, double min_speed_mps) noexcept {
+  // The final approach from here, if the UAV is within final_lost_m of its line: one begun farther off it would be
+  // lost at once (else none is left started).
+  if (final_.start(deck, pos_c, vel, min_speed_mps) == Result::Ok && final_.e0().norm() <= config_.final_lost_m) {
+    return true;
+  }
+  final_ = FinalApproach(config_.final_approach);
+  return false;
 }
 
 void LandingController::new_approach(const TargetEstimate& deck, const UavMeasurement& uav) noexcept {
@@ -601,17 +609,13 @@ Result LandingController::step(const UavMeasurement& uav, LandingOutput& out) no
     Command& cmd = out.command;
     guidance_.step(out.law_state, cmd);
     out.events |= EventLawStepped;
+    // Near the deck but off its line (passing over it high, say), no line is begun: the law goes on, and the line
+    // is tried again next cycle.
     if (state_ == LandingState::Approach && c.final_approach_m > 0.0 && meas.r_xy < c.final_approach_m &&
-        final_.start(deck, pos_c, uav.vel_ned) == Result::Ok) {
-      if (final_.e0().norm() <= c.final_lost_m) {
-        transition(LandingState::FinalApproach, LandingReason::FinalApproachRange, out,
-                   "final approach from %.2f m at %.2f m/s (offset %.2f m from the line)", final_.s(), final_.v0(),
-                   final_.e0().norm());
-      } else {
-        // Near the deck but off its line (passing over it high, say): a line begun there would be lost at once.
-        // The law goes on, and the line is tried again next cycle.
-        final_ = FinalApproach(c.final_approach);
-      }
+        begin_line(deck, pos_c, uav.vel_ned, 0.0)) {
+      transition(LandingState::FinalApproach, LandingReason::FinalApproachRange, out,
+                 "final approach from %.2f m at %.2f m/s (offset %.2f m from the line)", final_.s(), final_.v0(),
+                 final_.e0().norm());
     }
     bool sent = false;
     if (state_ == LandingState::FinalApproach) {

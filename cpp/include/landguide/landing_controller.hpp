@@ -268,6 +268,8 @@ class LandingController {
   Result reengage(const UavMeasurement& uav, LandingReason why, LandingOutput& out, const char* text) noexcept;
   void retry(const UavMeasurement& uav, const Eigen::Vector3d& pos_c, const TargetEstimate& deck,
              LandingOutput& out) noexcept;
+  bool begin_line(const TargetEstimate& deck, const Eigen::Vector3d& pos_c, const Eigen::Vector3d& vel,
+                  double min_speed_mps) noexcept;
   void go_around(LandingReason why, LandingOutput& out, const char* text) noexcept;
   bool offer(LandingOutput& out, SetpointKind kind, const Eigen::Vector3d& pos, const Eigen::Vector3d& vel,
              const Eigen::Vector3d& acc) noexcept;
