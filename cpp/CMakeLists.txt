@@ -4,6 +4,7 @@ configure_file(include/landguide/version.hpp.in "${CMAKE_CURRENT_BINARY_DIR}/gen
 
 add_library(landguide_core STATIC
   src/result.cpp
+  src/params.cpp
   src/law.cpp
   src/gain_selection.cpp
   src/guidance.cpp

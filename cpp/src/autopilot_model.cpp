@@ -244,46 +244,7 @@ double thrust_curve(double throttle, double expo) noexcept { return (1.0 - expo)
 
 }  // namespace
 
-ConfigCheck validate_autopilot_config(const AutopilotConfig& c) noexcept {
-  ConfigCheck check;
-  detail::Checker v(check);
-  v.positive("guid_timeout_s", c.guid_timeout_s);
-  v.positive("wp_speed_mps", c.wp_speed_mps);
-  v.positive("wp_speed_up_mps", c.wp_speed_up_mps);
-  v.positive("wp_speed_dn_mps", c.wp_speed_dn_mps);
-  v.positive("wp_accel_mps2", c.wp_accel_mps2);
-  v.positive("wp_accel_z_mps2", c.wp_accel_z_mps2);
-  v.positive("psc_pos_xy_p", c.psc_pos_xy_p);
-  v.non_negative("psc_vel_xy_p", c.psc_vel_xy_p);
-  v.non_negative("psc_vel_xy_i", c.psc_vel_xy_i);
-  v.non_negative("psc_vel_xy_d", c.psc_vel_xy_d);
-  v.non_negative("psc_vel_xy_imax_mps2", c.psc_vel_xy_imax_mps2);
-  v.positive("psc_vel_xy_filt_hz", c.psc_vel_xy_filt_hz);
-  v.positive("psc_pos_z_p", c.psc_pos_z_p);
-  v.non_negative("psc_vel_z_p", c.psc_vel_z_p);
-  v.positive("psc_vel_z_filt_hz", c.psc_vel_z_filt_hz);
-  v.non_negative("psc_acc_z_p", c.psc_acc_z_p);
-  v.non_negative("psc_acc_z_i", c.psc_acc_z_i);
-  v.non_negative("psc_acc_z_imax", c.psc_acc_z_imax);
-  v.positive("psc_acc_z_filt_hz", c.psc_acc_z_filt_hz);
-  v.positive("psc_jerk_xy_mps3", c.psc_jerk_xy_mps3);
-  v.positive("psc_jerk_z_mps3", c.psc_jerk_z_mps3);
-  v.open_interval("angle_max_rad", c.angle_max_rad, 0.0, 80.0 * kPi / 180.0, "(0, 80 deg) rad");
-  v.non_negative("atc_input_tc_s", c.atc_input_tc_s);
-  v.positive("atc_accel_max_radss", c.atc_accel_max_radss);
-  v.open_interval("mot_thst_hover", c.mot_thst_hover, 0.0, 1.0, "(0, 1)");
-  if (!(std::isfinite(c.mot_thst_expo) && c.mot_thst_expo >= -1.0 && c.mot_thst_expo <= 1.0)) {
-    v.fail("mot_thst_expo", "mot_thst_expo must be within [-1, 1], got %g", c.mot_thst_expo);
-  }
-  v.non_negative("sim_att_tc_s", c.sim_att_tc_s);
-  v.non_negative("sim_thr_tc_s", c.sim_thr_tc_s);
-  v.non_negative("sim_drag_mcoef_per_s", c.sim_drag_mcoef_per_s);
-  v.non_negative("sim_drag_bcoef_kgm2", c.sim_drag_bcoef_kgm2);
-  v.non_negative("air_density_kgm3", c.air_density_kgm3);
-  v.finite("wind_north_mps", c.wind_north_mps);
-  v.finite("wind_east_mps", c.wind_east_mps);
-  return check;
-}
+ConfigCheck validate_autopilot_config(const AutopilotConfig& c) noexcept { return detail::check_params(c); }
 
 AutopilotModel::AutopilotModel(const AutopilotConfig& config) noexcept
     : config_(config), check_(validate_autopilot_config(config)) {

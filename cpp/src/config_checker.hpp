@@ -1,13 +1,20 @@
-// landguide — internal: the validation helper every config check uses (not installed).
+// landguide — internal: the validation every config check uses (not installed). A config's parameters are checked
+// against their table's ranges (params()); what a table cannot say (one field against another, a rule of the
+// paper's) is written beside it in the config's validate function.
 #pragma once
 
 #include <cmath>
 #include <cstdio>
+#include <cstring>
+#include <utility>
 
-#include "landguide/guidance.hpp"
+#include "landguide/params.hpp"
 
 namespace landguide {
 namespace detail {
+
+//! True when value lies in range (a non-finite value only as the +inf an infinite_ok range allows).
+bool in_range(const ParamRange& range, double value) noexcept;
 
 // Writes the first failure into a ConfigCheck; later failures are ignored (validation names the first field).
 class Checker {
@@ -16,63 +23,81 @@ class Checker {
 
   bool failed() const { return check_.code != Result::Ok; }
 
+  // A failure of field (its dotted name within the config); the message begins with the field.
   template <typename... Args>
   void fail(const char* field, const char* format, Args... args) {
     if (failed()) return;
     check_.code = Result::ErrorInvalidConfig;
-    check_.field = field;
+    std::snprintf(check_.field, sizeof(check_.field), "%s", field);
     std::snprintf(check_.message, sizeof(check_.message), format, args...);
   }
 
-  void positive(const char* field, double value) {
-    if (!(std::isfinite(value) && value > 0.0)) fail(field, "%s must be positive and finite, got %g", field, value);
+  // Every parameter of T's table against its range, in the table's order.
+  template <typename T>
+  void params(const T& config) {
+    params_of(config, std::make_index_sequence<static_cast<std::size_t>(ParamTableOf<T>::table.param_count)>{});
   }
 
-  void non_negative(const char* field, double value) {
-    if (!(std::isfinite(value) && value >= 0.0)) fail(field, "%s must be finite and >= 0, got %g", field, value);
-  }
-
-  // A sub-config's check: the field is the sub-config's name (a literal: ConfigCheck keeps the pointer), the message
-  // dotted under it ("final_approach.shape must be ...": a sub-config's message begins with its own field).
+  // A sub-config's check, its field and message dotted under the sub-config's name ("final_approach.shape").
   void nested(const char* prefix, const ConfigCheck& sub) {
-    if (sub.code != Result::Ok) fail(prefix, "%s.%.150s", prefix, sub.message);
-  }
-
-  void finite(const char* field, double value) {
-    if (!std::isfinite(value)) fail(field, "%s must be finite, got %g", field, value);
-  }
-
-  void open_interval(const char* field, double value, double lo, double hi, const char* range) {
-    if (!(std::isfinite(value) && value > lo && value < hi)) fail(field, "%s must be in %s, got %g", field, range, value);
-  }
-
-  void above_one(const char* field, double value) {
-    if (!(std::isfinite(value) && value > 1.0)) {
-      fail(field, "%s must be finite and greater than 1 (Section III-D: k_b > k_a, k_c > k_a), got %g", field, value);
-    }
-  }
-
-  // The six gains of a fixed-gain set, with the paper's criteria k_b > k_a and k_c > k_a (Section III-D).
-  void gains(const Gains& g, const char* const (&names)[6]) {
-    positive(names[0], g.k_a);
-    positive(names[1], g.k_b);
-    positive(names[2], g.k_c);
-    positive(names[3], g.k_1);
-    positive(names[4], g.k_2);
-    positive(names[5], g.k_3);
-    if (!failed() && !(g.k_b > g.k_a)) {
-      fail(names[1], "%s must exceed %s (Section III-D: theta converges only if k_b > k_a), got k_b=%g, k_a=%g",
-           names[1], names[0], g.k_b, g.k_a);
-    }
-    if (!failed() && !(g.k_c > g.k_a)) {
-      fail(names[2], "%s must exceed %s (Section III-D: k_c > k_a), got k_c=%g, k_a=%g", names[2], names[0], g.k_c,
-           g.k_a);
-    }
+    if (failed() || sub.code == Result::Ok) return;
+    check_.code = sub.code;
+    dotted(check_.field, sizeof(check_.field), prefix, sub.field);
+    dotted(check_.message, sizeof(check_.message), prefix, sub.message);
   }
 
  private:
+  // "a.b" into out (truncated to size, terminated).
+  static void dotted(char* out, std::size_t size, const char* a, const char* b) {
+    std::size_t i = 0;
+    for (; *a != '\0' && i + 1 < size; ++a) out[i++] = *a;
+    if (i + 1 < size) out[i++] = '.';
+    for (; *b != '\0' && i + 1 < size; ++b) out[i++] = *b;
+    out[i] = '\0';
+  }
+
+  template <typename T, std::size_t... I>
+  void params_of(const T& config, std::index_sequence<I...>) {
+    (value(ParamTableOf<T>::table.params[I], config.*std::get<I>(ParamTableOf<T>::members)), ...);
+  }
+
+  void value(const Param& p, double v) {
+    if (in_range(p.range, v)) return;
+    char range[96];
+    fail(p.name, "%s must be %s, got %g", p.name, describe_range(p.range, p.unit, range, sizeof(range)), v);
+  }
+
+  void value(const Param& p, int v) {
+    if (in_range(p.range, static_cast<double>(v))) return;
+    char range[96];
+    fail(p.name, "%s must be an integer %s, got %d", p.name,
+         describe_range(p.range, p.unit, range, sizeof(range), true), v);
+  }
+
+  void value(const Param&, bool) {}
+
+  template <typename E, typename = std::enable_if_t<std::is_enum_v<E>>>
+  void value(const Param& p, E v) {
+    if (choice_row(v) != nullptr) return;
+    char names[128] = {};
+    for (int i = 0, at = 0; i < p.choice_count && at < static_cast<int>(sizeof(names)); ++i) {
+      at += std::snprintf(names + at, sizeof(names) - static_cast<std::size_t>(at), "%s%s (%d)", i ? ", " : "",
+                          p.choices[i].name, p.choices[i].value);
+    }
+    fail(p.name, "%s must be one of %s, got %d", p.name, names, static_cast<int>(v));
+  }
+
   ConfigCheck& check_;
 };
+
+// A config's parameters alone against their ranges (the configs with no rule of their own: limits, guards, ...).
+template <typename T>
+ConfigCheck check_params(const T& config) {
+  ConfigCheck check;
+  Checker v(check);
+  v.params(config);
+  return check;
+}
 
 }  // namespace detail
 }  // namespace landguide

@@ -14,29 +14,7 @@ Eigen::Vector2d perp(const Eigen::Vector2d& a) noexcept { return {-a.y(), a.x()}
 }  // namespace
 
 ConfigCheck validate_final_approach_config(const FinalApproachConfig& c) noexcept {
-  ConfigCheck check;
-  detail::Checker v(check);
-  v.open_interval("theta_des", c.theta_des, 0.0, kPi / 2, "(0, pi/2) rad");
-  v.finite("zeta_des", c.zeta_des);
-  v.positive("touchdown_r_xy_m", c.touchdown_r_xy_m);
-  v.positive("touchdown_r_z_m", c.touchdown_r_z_m);
-  v.positive("speed_mps", c.speed_mps);
-  if (!(std::isfinite(c.shape) && c.shape >= 1.0)) v.fail("shape", "shape must be finite and >= 1, got %g", c.shape);
-  v.non_negative("track_ki", c.track_ki);
-  v.positive("track_int_max_m", c.track_int_max_m);
-  v.non_negative("track_kd", c.track_kd);
-  if (!(c.lead_s >= 0.0 && c.lead_s <= 1.0)) v.fail("lead_s", "lead_s must be within [0, 1] s, got %g", c.lead_s);
-  v.positive("lead_fade_rads2", c.lead_fade_rads2);
-  v.non_negative("hold_m", c.hold_m);
-  v.non_negative("hold_min_m", c.hold_min_m);
-  if (!(std::isfinite(c.hold_err_m) && c.hold_err_m >= 1e-3)) {
-    v.fail("hold_err_m", "hold_err_m must be finite and >= 0.001 m, got %g", c.hold_err_m);
-  }
-  if (!(std::isfinite(c.hold_ease_s) && c.hold_ease_s >= 1e-3)) {
-    v.fail("hold_ease_s", "hold_ease_s must be finite and >= 0.001 s, got %g", c.hold_ease_s);
-  }
-  v.non_negative("hold_max_s", c.hold_max_s);
-  return check;
+  return detail::check_params(c);
 }
 
 void turning_frame_to_ned(const Eigen::Matrix2d& rot, double w, double w_dot, const Eigen::Vector2d& q,

@@ -21,14 +21,7 @@ Eigen::Vector3d retry_point(const GoAroundConfig& c, const DeckFrame& f, double 
 
 }  // namespace
 
-ConfigCheck validate_finish_config(const FinishConfig& c) noexcept {
-  ConfigCheck check;
-  detail::Checker v(check);
-  v.positive("descent_mps", c.descent_mps);
-  v.positive("contact_height_m", c.contact_height_m);
-  v.positive("contact_vertical_mps", c.contact_vertical_mps);
-  return check;
-}
+ConfigCheck validate_finish_config(const FinishConfig& c) noexcept { return detail::check_params(c); }
 
 Finish::Finish(const FinishConfig& config) noexcept : config_(config), check_(validate_finish_config(config)) {}
 
@@ -70,16 +63,9 @@ bool Finish::contact(const Eigen::Vector3d& uav_pos, const Eigen::Vector3d& uav_
 ConfigCheck validate_go_around_config(const GoAroundConfig& c) noexcept {
   ConfigCheck check;
   detail::Checker v(check);
-  v.open_interval("theta_des", c.theta_des, 0.0, kPi / 2, "(0, pi/2) rad");
-  v.finite("zeta_des", c.zeta_des);
-  v.positive("back_m", c.back_m);
-  v.positive("climb_m", c.climb_m);
-  v.positive("speed_mps", c.speed_mps);
-  if (!(c.reach_share > 0.0 && c.reach_share <= 1.0)) {
-    v.fail("reach_share", "reach_share must be within (0, 1], got %g", c.reach_share);
-  }
-  if (!(c.min_back_m > 0.0 && c.min_back_m <= c.back_m)) {
-    v.fail("min_back_m", "min_back_m must be > 0 and at most back_m (%g m), got %g", c.back_m, c.min_back_m);
+  v.params(c);
+  if (!(c.min_back_m <= c.back_m)) {
+    v.fail("min_back_m", "min_back_m must be at most back_m (%g m), got %g", c.back_m, c.min_back_m);
   }
   return check;
 }

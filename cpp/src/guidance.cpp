@@ -19,38 +19,22 @@ int gcd(int a, int b) {
   return a;
 }
 
-constexpr const char* kGainNames[6] = {"gains.k_a", "gains.k_b", "gains.k_c",
-                                       "gains.k_1", "gains.k_2", "gains.k_3"};
-constexpr const char* kGainPhase2Names[6] = {"gains_phase2.k_a", "gains_phase2.k_b", "gains_phase2.k_c",
-                                             "gains_phase2.k_1", "gains_phase2.k_2", "gains_phase2.k_3"};
-
-// What a GuidanceConfig and a LawParams share: the exponents, the approach angles, Algorithm 1's limits and the
-// refusal guards.
-void check_law_constants(Checker& v, int n, int m, double theta_des, double zeta_des, double xi, const Limits& limits,
-                         const SingularityGuards& guards) {
+// What a GuidanceConfig and a LawParams share beyond their tables: the exponents' rule, and Algorithm 1's guards
+// acting before the solve's refusals.
+void check_law_constants(Checker& v, int n, int m, const Limits& limits, const SingularityGuards& guards) {
+  v.nested("limits", detail::check_params(limits));
+  v.nested("guards", detail::check_params(guards));
   const bool n_ok = n > 0 && n % 2 == 1;
   const bool m_ok = m > n && m % 2 == 1;
   if (!n_ok || !m_ok || gcd(m, n) != 1) {
     v.fail(n_ok ? "m" : "n", "m and n must be odd and co-prime with 0 < n < m, got n=%d, m=%d", n, m);
   }
-  v.open_interval("theta_des", theta_des, 0.0, kPi / 2, "(0, pi/2) rad");
-  v.finite("zeta_des", zeta_des);
-  v.finite("xi", xi);
-  v.positive("limits.v_p_dot_max", limits.v_p_dot_max);
-  v.positive("limits.alpha_p_dot_max", limits.alpha_p_dot_max);
-  v.positive("limits.gamma_dot_max", limits.gamma_dot_max);
-  v.positive("limits.v_p_min", limits.v_p_min);
-  v.open_interval("limits.cos_gamma_min", limits.cos_gamma_min, 0.0, 1.0, "(0, 1)");
-  v.positive("guards.r_xy_min_m", guards.r_xy_min_m);
-  v.positive("guards.v_p_min_mps", guards.v_p_min_mps);
-  v.open_interval("guards.cos_gamma_min", guards.cos_gamma_min, 0.0, 1.0, "(0, 1)");
-  v.open_interval("guards.rcond_min", guards.rcond_min, 0.0, 1.0, "(0, 1)");
-  if (!v.failed() && !(guards.v_p_min_mps < limits.v_p_min)) {
+  if (!(guards.v_p_min_mps < limits.v_p_min)) {
     v.fail("guards.v_p_min_mps",
            "guards.v_p_min_mps must be below limits.v_p_min (M1) so Algorithm 1's guard acts first, got %g >= %g",
            guards.v_p_min_mps, limits.v_p_min);
   }
-  if (!v.failed() && !(guards.cos_gamma_min < limits.cos_gamma_min)) {
+  if (!(guards.cos_gamma_min < limits.cos_gamma_min)) {
     v.fail("guards.cos_gamma_min",
            "guards.cos_gamma_min must be below limits.cos_gamma_min (M2) so Algorithm 1's guard acts first, "
            "got %g >= %g",
@@ -58,58 +42,51 @@ void check_law_constants(Checker& v, int n, int m, double theta_des, double zeta
   }
 }
 
+// A fixed-gain set: positive gains (its table), and the paper's criteria k_b > k_a and k_c > k_a (Section III-D).
+ConfigCheck validate_gains(const Gains& g) {
+  ConfigCheck check;
+  Checker v(check);
+  v.params(g);
+  if (!(g.k_b > g.k_a)) {
+    v.fail("k_b", "k_b must exceed k_a (Section III-D: theta converges only if k_b > k_a), got k_b=%g, k_a=%g", g.k_b,
+           g.k_a);
+  }
+  if (!(g.k_c > g.k_a)) v.fail("k_c", "k_c must exceed k_a (Section III-D: k_c > k_a), got k_c=%g, k_a=%g", g.k_c, g.k_a);
+  return check;
+}
+
+ConfigCheck validate_multistage(const MultiStageRule& r) {
+  ConfigCheck check;
+  Checker v(check);
+  v.nested("factors", detail::check_params(r.factors));
+  v.params(r);
+  return check;
+}
+
 }  // namespace
 
 ConfigCheck validate_law_params(const LawParams& p) noexcept {
-  ConfigCheck check;
-  Checker v(check);
-  if (p.surface != Surface::OnePhase && p.surface != Surface::Phase1 && p.surface != Surface::Phase2) {
-    v.fail("surface", "surface must be OnePhase (0), Phase1 (1) or Phase2 (2), got %d", static_cast<int>(p.surface));
-  }
   // One evaluation of the law is defined for any positive gains; Section III-D's k_b > k_a and k_c > k_a are
   // criteria of convergence, checked on a GuidanceConfig.
-  v.positive("gains.k_a", p.gains.k_a);
-  v.positive("gains.k_b", p.gains.k_b);
-  v.positive("gains.k_c", p.gains.k_c);
-  v.positive("gains.k_1", p.gains.k_1);
-  v.positive("gains.k_2", p.gains.k_2);
-  v.positive("gains.k_3", p.gains.k_3);
-  check_law_constants(v, p.n, p.m, p.theta_des, p.zeta_des, p.xi, p.limits, p.guards);
+  ConfigCheck check;
+  Checker v(check);
+  v.params(p);
+  v.nested("gains", detail::check_params(p.gains));
+  check_law_constants(v, p.n, p.m, p.limits, p.guards);
   return check;
 }
 
 ConfigCheck validate_config(const GuidanceConfig& c) noexcept {
   ConfigCheck check;
   Checker v(check);
-
-  if (c.scheme != Scheme::OnePhase && c.scheme != Scheme::TwoPhase) {
-    v.fail("scheme", "scheme must be OnePhase (0) or TwoPhase (1), got %d", static_cast<int>(c.scheme));
-  }
-  if (c.tuning != Tuning::Fixed && c.tuning != Tuning::MultiStage) {
-    v.fail("tuning", "tuning must be Fixed (0) or MultiStage (1), got %d", static_cast<int>(c.tuning));
-  }
-  check_law_constants(v, c.n, c.m, c.theta_des, c.zeta_des, c.xi, c.limits, c.guards);
-  if (c.scheme == Scheme::TwoPhase) v.positive("r_switch_m", c.r_switch_m);
-
+  v.params(c);
+  check_law_constants(v, c.n, c.m, c.limits, c.guards);
   if (c.tuning == Tuning::Fixed) {
-    v.gains(c.gains, kGainNames);
-    if (c.scheme == Scheme::TwoPhase) v.gains(c.gains_phase2, kGainPhase2Names);
+    v.nested("gains", validate_gains(c.gains));
+    if (c.scheme == Scheme::TwoPhase) v.nested("gains_phase2", validate_gains(c.gains_phase2));
   } else {
-    const MultiStageRule& r = c.multistage;
-    v.positive("multistage.factors.c", r.factors.c);
-    v.above_one("multistage.factors.kb_over_ka", r.factors.kb_over_ka);
-    v.above_one("multistage.factors.kc_over_ka", r.factors.kc_over_ka);
-    v.positive("multistage.factors.k1_margin", r.factors.k1_margin);
-    v.positive("multistage.factors.k_min", r.factors.k_min);
-    v.open_interval("multistage.stage_shrink_ratio", r.stage_shrink_ratio, 0.0, 1.0, "(0, 1)");
-    v.positive("multistage.stage_regrow_m", r.stage_regrow_m);
-    if (!(std::isfinite(r.r_xy_floor_m) && r.r_xy_floor_m >= 0.0)) {
-      v.fail("multistage.r_xy_floor_m", "multistage.r_xy_floor_m must be finite and >= 0, got %g", r.r_xy_floor_m);
-    }
-    v.above_one("multistage.final_kb_over_ka", r.final_kb_over_ka);
-    v.above_one("multistage.final_kc_over_ka", r.final_kc_over_ka);
+    v.nested("multistage", validate_multistage(c.multistage));
   }
-
   return check;
 }
 

@@ -18,6 +18,9 @@ constexpr double kRadToDeg = 180.0 / kPi;
 constexpr double kRetryClimbMps = 1.5;  // a go-around with no retry left climbs at this before handing back
 // Below this speed a deck's direction of motion is noise about its orientation (LandingController::steady).
 constexpr double kSlowDeckMps = 0.3;
+constexpr double kG = 9.80665;
+constexpr double kLeanShare = 0.8;               // of the lean limit's acceleration, for the law (autopilot_reach)
+constexpr double kLeanMaxRad = 80.0 * kPi / 180.0;
 
 double wrap(double a) noexcept { return std::remainder(a, 2.0 * kPi); }
 
@@ -34,58 +37,18 @@ LandingConfig owned(LandingConfig c) noexcept {
 
 }  // namespace
 
-const char* landing_state_name(LandingState s) noexcept {
-  switch (s) {
-    case LandingState::Idle: return "Idle";
-    case LandingState::Approach: return "Approach";
-    case LandingState::FinalApproach: return "FinalApproach";
-    case LandingState::Finish: return "Finish";
-    case LandingState::GoAround: return "GoAround";
-    case LandingState::Hold: return "Hold";
-    case LandingState::Done: return "Done";
-    case LandingState::Aborted: return "Aborted";
-  }
-  return "Unknown";
+const TransitionRule& transition_rule(LandingReason reason) noexcept {
+  const int i = static_cast<int>(reason);
+  return kTransitions[i >= 0 && i < kTransitionCount && kTransitions[i].reason == reason ? i : 0];
 }
 
-const char* landing_reason_name(LandingReason r) noexcept {
-  switch (r) {
-    case LandingReason::None: return "None";
-    case LandingReason::Engaged: return "Engaged";
-    case LandingReason::FinalApproachRange: return "FinalApproachRange";
-    case LandingReason::TouchdownBox: return "TouchdownBox";
-    case LandingReason::Contact: return "Contact";
-    case LandingReason::AnglesOffAt1m: return "AnglesOffAt1m";
-    case LandingReason::TooFastAtBox: return "TooFastAtBox";
-    case LandingReason::RangeGrewAfterSwitch: return "RangeGrewAfterSwitch";
-    case LandingReason::LowAndWide: return "LowAndWide";
-    case LandingReason::LostLine: return "LostLine";
-    case LandingReason::FinishTimeout: return "FinishTimeout";
-    case LandingReason::Retry: return "Retry";
-    case LandingReason::RetriesUsedUp: return "RetriesUsedUp";
-    case LandingReason::GoAroundTimeout: return "GoAroundTimeout";
-    case LandingReason::TargetStale: return "TargetStale";
-    case LandingReason::TargetBack: return "TargetBack";
-    case LandingReason::TargetTimeout: return "TargetTimeout";
-    case LandingReason::Resumed: return "Resumed";
-    case LandingReason::SetpointRefused: return "SetpointRefused";
-    case LandingReason::RangeGrowth: return "RangeGrowth";
-    case LandingReason::ReseedStorm: return "ReseedStorm";
-    case LandingReason::EstimateFailed: return "EstimateFailed";
-  }
-  return "Unknown";
-}
-
-const char* refusal_name(Refusal r) noexcept {
-  switch (r) {
-    case Refusal::None: return "None";
-    case Refusal::Law: return "Law";
-    case Refusal::NonFinite: return "NonFinite";
-    case Refusal::HorizontalSpeed: return "HorizontalSpeed";
-    case Refusal::VerticalSpeed: return "VerticalSpeed";
-    case Refusal::Acceleration: return "Acceleration";
-  }
-  return "Unknown";
+Reach autopilot_reach(double wp_accel_mps2, double wp_accel_z_mps2, double angle_max_rad) noexcept {
+  const auto known = [](double v) { return std::isfinite(v) && v > 0.0; };
+  Reach reach;
+  if (known(wp_accel_mps2)) reach.xy_mps2 = wp_accel_mps2;
+  if (known(angle_max_rad)) reach.xy_mps2 = std::min(reach.xy_mps2, kLeanShare * kG * std::tan(std::min(angle_max_rad, kLeanMaxRad)));
+  if (known(wp_accel_z_mps2)) reach.z_mps2 = wp_accel_z_mps2;
+  return reach;
 }
 
 ConfigCheck validate_landing_config(const LandingConfig& given) noexcept {
@@ -98,44 +61,15 @@ ConfigCheck validate_landing_config(const LandingConfig& given) noexcept {
   v.nested("finish", validate_finish_config(c.finish));
   v.nested("go_around", validate_go_around_config(c.go_around));
   v.nested("xi", validate_xi_predictor_config(c.xi));
-  v.open_interval("control_period_s", c.control_period_s, 0.0, 1.0 + 1e-12, "(0, 1] s");
-  v.positive("engage_speed_mps", c.engage_speed_mps);
-  v.positive("reseed_m", c.reseed_m);
-  if (!(c.reach_xy_mps2 > 0.0)) v.fail("reach_xy_mps2", "reach_xy_mps2 must be > 0 (inf: none), got %g", c.reach_xy_mps2);
-  if (!(c.reach_z_mps2 > 0.0)) v.fail("reach_z_mps2", "reach_z_mps2 must be > 0 (inf: none), got %g", c.reach_z_mps2);
-  v.non_negative("final_approach_m", c.final_approach_m);
-  v.non_negative("final_track_kp", c.final_track_kp);
-  v.positive("final_lost_m", c.final_lost_m);
-  v.positive("touchdown_r_xy_m", c.touchdown_r_xy_m);
-  v.positive("touchdown_r_z_m", c.touchdown_r_z_m);
-  v.positive("max_touchdown_speed_mps", c.max_touchdown_speed_mps);
-  if (!v.failed() && !(c.final_approach.speed_mps < c.max_touchdown_speed_mps)) {
+  v.params(c);
+  if (!(c.final_approach.speed_mps < c.max_touchdown_speed_mps)) {
     v.fail("final_approach.speed_mps", "final_approach.speed_mps must be below max_touchdown_speed_mps (%g), got %g",
            c.max_touchdown_speed_mps, c.final_approach.speed_mps);
   }
-  v.positive("finish_timeout_s", c.finish_timeout_s);
-  v.open_interval("go_around_angle_rad", c.go_around_angle_rad, 0.0, kPi, "(0, pi) rad");
-  v.positive("go_around_height_m", c.go_around_height_m);
-  v.positive("go_around_r_xy_m", c.go_around_r_xy_m);
-  v.positive("go_around_timeout_s", c.go_around_timeout_s);
-  if (!(c.retries >= 0 && c.retries <= 100)) v.fail("retries", "retries must be within 0..100, got %d", c.retries);
-  v.positive("retry_speed_mps", c.retry_speed_mps);
-  v.positive("phase2_max_r_xy_m", c.phase2_max_r_xy_m);
-  v.positive("stale_target_s", c.stale_target_s);
-  v.positive("target_timeout_s", c.target_timeout_s);
-  if (!v.failed() && !(c.stale_target_s + c.target_timeout_s < c.estimator.max_prediction_s)) {
+  if (!(c.stale_target_s + c.target_timeout_s < c.estimator.max_prediction_s)) {
     v.fail("target_timeout_s", "stale_target_s + target_timeout_s must be below estimator.max_prediction_s (%g s), "
            "got %g", c.estimator.max_prediction_s, c.stale_target_s + c.target_timeout_s);
   }
-  v.positive("refuse_timeout_s", c.refuse_timeout_s);
-  if (!(c.reseed_storm >= 0 && c.reseed_storm <= kReseedStormMax)) {
-    v.fail("reseed_storm", "reseed_storm must be within 0..%d (0: off), got %d", kReseedStormMax, c.reseed_storm);
-  }
-  v.positive("reseed_storm_s", c.reseed_storm_s);
-  v.positive("range_growth_m", c.range_growth_m);
-  v.positive("max_speed_mps", c.max_speed_mps);
-  v.positive("max_vertical_mps", c.max_vertical_mps);
-  v.positive("max_accel_mps2", c.max_accel_mps2);
   return check;
 }
 
@@ -300,15 +234,18 @@ void LandingController::go_around(LandingReason why, LandingOutput& out, const c
 
 bool LandingController::offer(LandingOutput& out, SetpointKind kind, const Eigen::Vector3d& pos,
                               const Eigen::Vector3d& vel, const Eigen::Vector3d& acc) noexcept {
-  // The envelope of what may be sent: never a non-finite or out-of-envelope setpoint.
+  // The envelope of what may be sent: never a non-finite or out-of-envelope setpoint (drag_ff_per_s's included).
+  const Eigen::Vector3d acc_sent =
+      config_.drag_ff_per_s > 0.0 ? Eigen::Vector3d(acc + config_.drag_ff_per_s * Eigen::Vector3d(vel.x(), vel.y(), 0.0))
+                                  : acc;
   Refusal why = Refusal::None;
-  if (!pos.allFinite() || !vel.allFinite() || !acc.allFinite()) {
+  if (!pos.allFinite() || !vel.allFinite() || !acc_sent.allFinite()) {
     why = Refusal::NonFinite;
   } else if (std::hypot(vel.x(), vel.y()) > config_.max_speed_mps) {
     why = Refusal::HorizontalSpeed;
   } else if (std::abs(vel.z()) > config_.max_vertical_mps) {
     why = Refusal::VerticalSpeed;
-  } else if (acc.norm() > config_.max_accel_mps2) {
+  } else if (acc_sent.norm() > config_.max_accel_mps2) {
     why = Refusal::Acceleration;
   }
   if (why != Refusal::None) {
@@ -318,7 +255,7 @@ bool LandingController::offer(LandingOutput& out, SetpointKind kind, const Eigen
   out.kind = kind;
   out.pos_ned = pos;
   out.vel_ned = vel;
-  out.acc_ned = acc;
+  out.acc_ned = acc_sent;
   refusing_ = false;
   return true;
 }
@@ -347,7 +284,7 @@ void LandingController::refused(double t, const Eigen::Vector3d& pos, LandingOut
   out.vel_ned.setZero();
   out.acc_ned.setZero();
   if (t - refused_since_s_ > config_.refuse_timeout_s) {
-    const char* what = out.refusal == Refusal::Law ? result_name(out.command.status) : refusal_name(out.refusal);
+    const char* what = out.refusal == Refusal::Law ? result_name(out.command.status) : choice_name(out.refusal);
     transition(LandingState::Aborted, LandingReason::SetpointRefused, out, "%s for %g s: braked", what,
                config_.refuse_timeout_s);
   }

@@ -14,7 +14,6 @@ using Eigen::Vector2d;
 using Eigen::Vector3d;
 
 constexpr double kEps = 1e-9;  // clock comparisons, s
-constexpr double kG = 9.80665;
 
 double wrap(double a) noexcept { return std::remainder(a, 2.0 * kPi); }
 
@@ -37,74 +36,30 @@ Vector2d deck_offset(const TargetState& s, const Vector3d& p) noexcept {
 
 }  // namespace
 
-const char* landing_sim_stop_name(LandingSimStop s) noexcept {
-  switch (s) {
-    case LandingSimStop::Running: return "Running";
-    case LandingSimStop::Landed: return "Landed";
-    case LandingSimStop::Aborted: return "Aborted";
-    case LandingSimStop::TimeLimit: return "TimeLimit";
-    case LandingSimStop::BelowDeck: return "BelowDeck";
-    case LandingSimStop::ContactMissed: return "ContactMissed";
-    case LandingSimStop::ControllerError: return "ControllerError";
-    case LandingSimStop::InvalidConfig: return "InvalidConfig";
-  }
-  return "Unknown";
-}
-
 ConfigCheck validate_landing_sim_config(const LandingSimConfig& given) noexcept {
   const LandingSimConfig c = owned(given);
   ConfigCheck check;
   detail::Checker v(check);
   v.nested("controller", validate_landing_config(c.controller));
   v.nested("autopilot", validate_autopilot_config(c.autopilot));
-  if (!v.failed()) {
-    char message[sizeof(check.message) - 8];
-    const char* field = validate_motion(c.target, message, static_cast<int>(sizeof(message)));
-    if (field[0] != '\0') v.fail("target", "target.%s", message);
-  }
-  v.finite("target_north_m", c.target_north_m);
-  v.finite("target_east_m", c.target_east_m);
-  v.positive("deck_size_m", c.deck_size_m);
-  if (!v.failed() && !c.uav_pos_ned.allFinite()) v.fail("uav_pos_ned", "uav_pos_ned must be finite");
-  if (!v.failed() && !c.uav_vel_ned.allFinite()) v.fail("uav_vel_ned", "uav_vel_ned must be finite");
-  if (!(std::isfinite(c.control_rate_hz) && c.control_rate_hz >= 1.0 && c.control_rate_hz <= 1000.0)) {
-    v.fail("control_rate_hz", "control_rate_hz must be within [1, 1000] Hz, got %g", c.control_rate_hz);
-  }
-  if (!(std::isfinite(c.physics_dt_s) && c.physics_dt_s >= 1e-4 && c.physics_dt_s <= 0.1)) {
-    v.fail("physics_dt_s", "physics_dt_s must be within [1e-4, 0.1] s, got %g", c.physics_dt_s);
-  }
+  v.nested("target", validate_target_motion(c.target));
+  v.params(c);
+  if (!c.uav_pos_ned.allFinite()) v.fail("uav_pos_ned", "uav_pos_ned must be finite");
+  if (!c.uav_vel_ned.allFinite()) v.fail("uav_vel_ned", "uav_vel_ned must be finite");
   if (!v.failed() && c.physics_dt_s > 1.0 / c.control_rate_hz + kEps) {
     v.fail("physics_dt_s", "physics_dt_s must not exceed the control period 1 / control_rate_hz (%g s), got %g",
            1.0 / c.control_rate_hz, c.physics_dt_s);
   }
-  if (!(std::isfinite(c.fix_rate_hz) && c.fix_rate_hz > 0.0 && c.fix_rate_hz <= 100.0)) {
-    v.fail("fix_rate_hz", "fix_rate_hz must be within (0, 100] Hz, got %g", c.fix_rate_hz);
-  }
-  v.non_negative("fix_latency_s", c.fix_latency_s);
   if (!v.failed() && c.fix_latency_s * c.fix_rate_hz > kLandingSimInFlight - 4) {
     v.fail("fix_latency_s", "fix_latency_s x fix_rate_hz (fixes in flight) must be at most %d, got %g",
            kLandingSimInFlight - 4, c.fix_latency_s * c.fix_rate_hz);
   }
-  v.non_negative("fix_pos_sigma_m", c.fix_pos_sigma_m);
-  v.non_negative("fix_vel_sigma_mps", c.fix_vel_sigma_mps);
-  v.non_negative("fix_heading_sigma_rad", c.fix_heading_sigma_rad);
-  if (!(std::isfinite(c.uav_rate_hz) && c.uav_rate_hz > 0.0 && c.uav_rate_hz <= 1000.0)) {
-    v.fail("uav_rate_hz", "uav_rate_hz must be within (0, 1000] Hz, got %g", c.uav_rate_hz);
-  }
-  v.non_negative("uav_latency_s", c.uav_latency_s);
   if (!v.failed()) {
     const double in_flight = c.uav_latency_s * std::min(c.uav_rate_hz, 1.0 / c.physics_dt_s);
     if (in_flight > kLandingSimInFlight - 4) {
       v.fail("uav_latency_s", "uav_latency_s x uav_rate_hz (samples in flight) must be at most %d, got %g",
              kLandingSimInFlight - 4, in_flight);
     }
-  }
-  v.non_negative("uav_pos_sigma_m", c.uav_pos_sigma_m);
-  v.non_negative("uav_vel_sigma_mps", c.uav_vel_sigma_mps);
-  v.positive("below_deck_m", c.below_deck_m);
-  v.positive("contact_timeout_s", c.contact_timeout_s);
-  if (!(std::isfinite(c.t_max_s) && c.t_max_s > 0.0 && c.t_max_s <= 1e5)) {
-    v.fail("t_max_s", "t_max_s must be within (0, 1e5] s, got %g", c.t_max_s);
   }
   return check;
 }
@@ -128,9 +83,8 @@ LandingSim::LandingSim(const LandingSimConfig& config) noexcept
   result_.min_height_m = -uav_pos_.z();
   result_.max_speed_mps = uav_vel_.norm();
   if (c.autopilot_reach) {
-    // as the bridge's read_reach: WP_ACC and 80 % of the lean limit horizontally, WP_ACC_Z vertically
-    const double lean = 0.8 * kG * std::tan(std::min(c.autopilot.angle_max_rad, 80.0 * kPi / 180.0));
-    controller_.set_reach(std::min(c.autopilot.wp_accel_mps2, lean), c.autopilot.wp_accel_z_mps2);
+    const Reach reach = autopilot_reach(c.autopilot.wp_accel_mps2, c.autopilot.wp_accel_z_mps2, c.autopilot.angle_max_rad);
+    controller_.set_reach(reach.xy_mps2, reach.z_mps2);
   }
   // t = 0: one fix (age 0) and one telemetry sample, then engage
   take_fix(0.0, target_);

@@ -3,6 +3,8 @@
 #include <cmath>
 #include <cstdio>
 
+#include "config_checker.hpp"
+
 namespace landguide {
 
 namespace {
@@ -79,54 +81,25 @@ TargetState advance_target(const TargetMotion& m, const TargetState& s, double t
   return next;
 }
 
-const char* validate_motion(const TargetMotion& m, char* message, int message_size) noexcept {
-  const auto fail = [&](const char* field, const char* what, double value) {
-    if (message != nullptr && message_size > 0) {
-      std::snprintf(message, static_cast<std::size_t>(message_size), "%s %s, got %g", field, what, value);
-    }
-    return field;
-  };
-  if (static_cast<int>(m.kind) < 0 || static_cast<int>(m.kind) > static_cast<int>(MotionKind::Schedule)) {
-    return fail("kind", "must be a MotionKind", static_cast<double>(static_cast<int>(m.kind)));
+ConfigCheck validate_target_motion(const TargetMotion& m) noexcept {
+  ConfigCheck check;
+  detail::Checker v(check);
+  v.params(m);
+  if (!v.failed() && m.speed_mps > m.speed_max_mps) {
+    v.fail("speed_mps", "speed_mps must not exceed speed_max_mps (%g m/s), got %g", m.speed_max_mps, m.speed_mps);
   }
-  if (!(std::isfinite(m.speed_mps) && m.speed_mps >= 0.0)) return fail("speed_mps", "must be finite and >= 0", m.speed_mps);
-  if (!std::isfinite(m.heading_rad)) return fail("heading_rad", "must be finite", m.heading_rad);
-  if (!std::isfinite(m.turn_rate_rads)) return fail("turn_rate_rads", "must be finite", m.turn_rate_rads);
-  if (!std::isfinite(m.amplitude_rads)) return fail("amplitude_rads", "must be finite", m.amplitude_rads);
-  if (!std::isfinite(m.omega_rads)) return fail("omega_rads", "must be finite", m.omega_rads);
-  if (!std::isfinite(m.accel_mps2)) return fail("accel_mps2", "must be finite", m.accel_mps2);
-  if (!(m.speed_max_mps > 0.0) || std::isnan(m.speed_max_mps)) {
-    return fail("speed_max_mps", "must be positive", m.speed_max_mps);
-  }
-  if (m.speed_mps > m.speed_max_mps) return fail("speed_mps", "must not exceed speed_max_mps", m.speed_mps);
   if (m.segment_count < 0 || m.segment_count > kMaxMotionSegments) {
-    return fail("segment_count", "must be between 0 and 32", static_cast<double>(m.segment_count));
+    v.fail("segment_count", "segment_count must be within [0, %d], got %d", kMaxMotionSegments, m.segment_count);
   }
   if (m.kind == MotionKind::Schedule && m.segment_count == 0) {
-    return fail("segments", "must hold at least one segment for a schedule", 0.0);
+    v.fail("segments", "segments must hold at least one segment for a schedule");
   }
-  // A segment's message names its index, segments[i].field; the field returned stays the static name.
-  const auto fail_segment = [&](int i, const char* field, const char* name, const char* what, double value) {
-    if (message != nullptr && message_size > 0) {
-      std::snprintf(message, static_cast<std::size_t>(message_size), "segments[%d].%s %s, got %g", i, name, what,
-                    value);
-    }
-    return field;
-  };
-  for (int i = 0; i < m.segment_count; ++i) {
-    const MotionSegment& seg = m.segments[static_cast<std::size_t>(i)];
-    if (!(std::isfinite(seg.duration_s) && seg.duration_s > 0.0)) {
-      return fail_segment(i, "segments.duration_s", "duration_s", "must be positive and finite", seg.duration_s);
-    }
-    if (!std::isfinite(seg.accel_mps2)) {
-      return fail_segment(i, "segments.accel_mps2", "accel_mps2", "must be finite", seg.accel_mps2);
-    }
-    if (!std::isfinite(seg.turn_rate_rads)) {
-      return fail_segment(i, "segments.turn_rate_rads", "turn_rate_rads", "must be finite", seg.turn_rate_rads);
-    }
+  for (int i = 0; i < m.segment_count && i < kMaxMotionSegments && !v.failed(); ++i) {
+    char name[24];
+    std::snprintf(name, sizeof(name), "segments[%d]", i);
+    v.nested(name, detail::check_params(m.segments[static_cast<std::size_t>(i)]));
   }
-  if (message != nullptr && message_size > 0) message[0] = '\0';
-  return "";
+  return check;
 }
 
 }  // namespace landguide

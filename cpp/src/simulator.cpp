@@ -1,5 +1,7 @@
 #include "landguide/simulator.hpp"
 
+#include "config_checker.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -7,49 +9,20 @@
 namespace landguide {
 
 ConfigCheck validate_sim_config(const SimConfig& c) noexcept {
-  ConfigCheck check = validate_config(c.guidance);
-  if (check.code != Result::Ok) return check;
-  const auto fail = [&check](const char* field, const char* what, double value) {
-    check.code = Result::ErrorInvalidConfig;
-    check.field = field;
-    std::snprintf(check.message, sizeof(check.message), "%s %s, got %g", field, what, value);
-    return check;
-  };
-  char motion_message[sizeof(check.message) - 8];
-  const char* motion_field = validate_motion(c.target, motion_message, static_cast<int>(sizeof(motion_message)));
-  if (motion_field[0] != '\0') {
-    check.code = Result::ErrorInvalidConfig;
-    check.field = "target";
-    std::snprintf(check.message, sizeof(check.message), "target.%s", motion_message);
-    return check;
-  }
-  if (!(std::isfinite(c.r_xy0_m) && c.r_xy0_m >= 0.0)) return fail("r_xy0_m", "must be finite and >= 0", c.r_xy0_m);
-  if (!std::isfinite(c.r_z0_m)) return fail("r_z0_m", "must be finite", c.r_z0_m);
-  if (!std::isfinite(c.psi0_rad)) return fail("psi0_rad", "must be finite", c.psi0_rad);
-  if (!(std::isfinite(c.v_p0_mps) && c.v_p0_mps >= 0.0)) return fail("v_p0_mps", "must be finite and >= 0", c.v_p0_mps);
-  if (!std::isfinite(c.alpha_p0_rad)) return fail("alpha_p0_rad", "must be finite", c.alpha_p0_rad);
-  if (!(std::isfinite(c.gamma0_rad) && std::abs(c.gamma0_rad) < kPi / 2)) {
-    return fail("gamma0_rad", "must be in (-pi/2, pi/2) rad", c.gamma0_rad);
-  }
-  if (!(std::isfinite(c.control_period_s) && c.control_period_s >= 1e-4 && c.control_period_s <= 1.0)) {
-    return fail("control_period_s", "must be in [1e-4, 1] s", c.control_period_s);
-  }
-  if (c.substeps < 1 || c.substeps > 1000) return fail("substeps", "must be between 1 and 1000", c.substeps);
-  if (!(std::isfinite(c.t_max_s) && c.t_max_s > 0.0 && c.t_max_s <= 1e5)) {
-    return fail("t_max_s", "must be in (0, 1e5] s", c.t_max_s);
-  }
+  ConfigCheck check;
+  detail::Checker v(check);
+  v.nested("guidance", validate_config(c.guidance));
+  v.nested("target", validate_target_motion(c.target));
+  v.nested("initial", detail::check_params(c.initial));
+  v.params(c);
+  if (v.failed()) return check;
   const double steps = std::ceil(c.t_max_s / c.control_period_s);
   if (steps > kMaxSteps) {
-    return fail("t_max_s", "/ control_period_s must be at most 1e8 control periods", steps);
+    v.fail("t_max_s", "t_max_s / control_period_s must be at most 1e8 control periods, got %g", steps);
   }
   if (c.record && steps > kMaxRecordedSteps) {
-    return fail("t_max_s", "/ control_period_s must be at most 1e6 control periods when recording (320 MB)", steps);
-  }
-  if (!(std::isfinite(c.touchdown_r_xy_m) && c.touchdown_r_xy_m > 0.0)) {
-    return fail("touchdown_r_xy_m", "must be positive and finite", c.touchdown_r_xy_m);
-  }
-  if (!(std::isfinite(c.touchdown_r_z_m) && c.touchdown_r_z_m > 0.0)) {
-    return fail("touchdown_r_z_m", "must be positive and finite", c.touchdown_r_z_m);
+    v.fail("t_max_s", "t_max_s / control_period_s must be at most 1e6 control periods when recording (320 MB), got %g",
+           steps);
   }
   return check;
 }
@@ -58,9 +31,9 @@ Simulator::Simulator(const SimConfig& config)
     : config_(config), check_(validate_sim_config(config)), guidance_(config.guidance) {
   state_.target = target_initial(config_.target, 0.0, 0.0);
   // The vehicle at the origin; the UAV r_xy0 back along the line of sight psi_0, -r_z0 above the deck.
-  state_.uav_ned = Eigen::Vector3d(-config_.r_xy0_m * std::cos(config_.psi0_rad),
-                                   -config_.r_xy0_m * std::sin(config_.psi0_rad), config_.r_z0_m);
-  state_.uav_vel = VelocitySetpoint{config_.v_p0_mps, config_.alpha_p0_rad, config_.gamma0_rad};
+  state_.uav_ned = Eigen::Vector3d(-config_.initial.r_xy0_m * std::cos(config_.initial.psi0_rad),
+                                   -config_.initial.r_xy0_m * std::sin(config_.initial.psi0_rad), config_.initial.r_z0_m);
+  state_.uav_vel = VelocitySetpoint{config_.initial.v_p0_mps, config_.initial.alpha_p0_rad, config_.initial.gamma0_rad};
   if (check_.code != Result::Ok) {
     summary_.reason = StopReason::GuidanceError;
     summary_.guidance_status = Result::ErrorInvalidConfig;

@@ -141,33 +141,7 @@ bool all_finite(const TargetEstimate& d) noexcept {
 }
 
 ConfigCheck validate_target_estimator_config(const TargetEstimatorConfig& c) noexcept {
-  ConfigCheck check;
-  detail::Checker v(check);
-  v.non_negative("latency_s", c.latency_s);
-  v.non_negative("accel_noise", c.accel_noise);
-  v.non_negative("turn_snap_noise", c.turn_snap_noise);
-  v.non_negative("pos_sigma_m", c.pos_sigma_m);
-  v.non_negative("vel_sigma_mps", c.vel_sigma_mps);
-  v.non_negative("heading_sigma_rad", c.heading_sigma_rad);
-  v.non_negative("gate_pos_m", c.gate_pos_m);
-  v.non_negative("gate_vel_mps", c.gate_vel_mps);
-  v.non_negative("gate_heading_rad", c.gate_heading_rad);
-  v.non_negative("reset_after_s", c.reset_after_s);
-  v.positive("max_prediction_s", c.max_prediction_s);
-  return check;
-}
-
-const char* fix_verdict_name(FixVerdict verdict) noexcept {
-  switch (verdict) {
-    case FixVerdict::Used: return "Used";
-    case FixVerdict::Started: return "Started";
-    case FixVerdict::Restarted: return "Restarted";
-    case FixVerdict::Gated: return "Gated";
-    case FixVerdict::NonFinite: return "NonFinite";
-    case FixVerdict::OutOfOrder: return "OutOfOrder";
-    case FixVerdict::InvalidConfig: return "InvalidConfig";
-  }
-  return "Unknown";
+  return detail::check_params(c);
 }
 
 TargetEstimator::TargetEstimator(const TargetEstimatorConfig& config) noexcept

@@ -8,18 +8,7 @@
 
 namespace landguide {
 
-ConfigCheck validate_xi_predictor_config(const XiPredictorConfig& c) noexcept {
-  ConfigCheck check;
-  detail::Checker v(check);
-  v.finite("zeta_des", c.zeta_des);
-  v.positive("r_switch_m", c.r_switch_m);
-  if (!(c.window_s > 0.0 && c.window_s <= 100.0)) {
-    v.fail("window_s", "window_s must be within (0, 100] s, got %g", c.window_s);
-  }
-  v.positive("min_closing_mps", c.min_closing_mps);
-  v.positive("tau_s", c.tau_s);
-  return check;
-}
+ConfigCheck validate_xi_predictor_config(const XiPredictorConfig& c) noexcept { return detail::check_params(c); }
 
 XiPredictor::XiPredictor(const XiPredictorConfig& config) noexcept
     : config_(config), check_(validate_xi_predictor_config(config)) {}

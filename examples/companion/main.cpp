@@ -67,7 +67,7 @@ int main() {
         return 1;
       }
       for (int i = 0; k > 0 && i < out.transition_count; ++i) {
-        std::printf("t=%6.2f s  %-13s %s\n", t, landing_state_name(out.transitions[i].state), out.transitions[i].text);
+        std::printf("t=%6.2f s  %-13s %s\n", t, choice_name(out.transitions[i].state), out.transitions[i].text);
       }
       if (k > 0 && out.state == LandingState::Done) {
         const TouchdownSummary& s = controller.summary();
@@ -80,7 +80,7 @@ int main() {
         return 1;
       }
       if (k > 0 && k % 500 == 0) {
-        std::printf("t=%6.2f s  %-13s r_xy %6.2f m  height %6.2f m\n", t, landing_state_name(out.state),
+        std::printf("t=%6.2f s  %-13s r_xy %6.2f m  height %6.2f m\n", t, choice_name(out.state),
                     out.measured.r_xy, -out.measured.r_z);
       }
       AutopilotSetpoint sp;  // -> MAVLink: SET_POSITION_TARGET_LOCAL_NED (out.kind says which fields)

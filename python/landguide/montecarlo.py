@@ -32,13 +32,16 @@ from typing import Any, Callable, Mapping
 import numpy as np
 
 import landguide as lg
-from landguide import scenarios
+from landguide import params, scenarios
 from landguide.scenarios import ScenarioError, number
 from landguide.sim import landing_summary_dict, simulate, simulate_landing, summary_dict
 
-# The keys an envelope may draw: a scenario's initial conditions and its vehicle's motion (not its speed ceiling).
-_INITIAL_KEYS = scenarios.INITIAL_KEYS
-_TARGET_KEYS = tuple(k for k in scenarios.TARGET_KEYS if k != "speed_max_mps")
+# The keys an envelope may draw: a scenario's initial conditions and its vehicle's motion (the numbers of their tables,
+# but the speed ceiling).
+_INITIAL_KEYS = tuple(p.name for p in lg.InitialConditions.table().params)
+_TARGET_KEYS = tuple(p.name for p in lg.TargetMotion.table().params
+                     if p.type == lg.ParamType.Real and p.name != "speed_max_mps")
+_KIND = next(p for p in lg.TargetMotion.table().params if p.name == "kind")
 
 
 @dataclass
@@ -51,7 +54,7 @@ class Envelope:
 
 def default_envelope(base: scenarios.Scenario) -> Envelope:
     """Around a scenario: range, height, speeds within x0.5-1.5 of its values, bearing and headings all round."""
-    c = base.config
+    c = base.config.initial
     ranges: dict[str, dict[str, tuple[float, float]]] = {
         "initial": {
             "r_xy0_m": (0.5 * c.r_xy0_m, 1.5 * c.r_xy0_m),
@@ -62,7 +65,7 @@ def default_envelope(base: scenarios.Scenario) -> Envelope:
         },
         "target": {},
     }
-    t = c.target
+    t = base.config.target
     if t.kind != lg.MotionKind.Stationary:
         ranges["target"]["speed_mps"] = (0.5 * t.speed_mps, 1.5 * t.speed_mps)
         ranges["target"]["heading_rad"] = (-math.pi, math.pi)
@@ -98,8 +101,9 @@ def load_envelope(path: str | pathlib.Path) -> Envelope:
             if key == "kind":
                 kinds = [value] if isinstance(value, str) else list(value)
                 for kind in kinds:
-                    if kind not in scenarios.MOTION_KINDS:
-                        raise ScenarioError(f"unknown kind {kind!r}", where, source)
+                    if kind not in params.choice_names(_KIND):
+                        raise ScenarioError(f"unknown kind {kind!r}; the kinds are "
+                                            f"{', '.join(params.choice_names(_KIND))}", where, source)
                 continue
             if isinstance(value, list):
                 if len(value) != 2:

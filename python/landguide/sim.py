@@ -58,24 +58,9 @@ class LandingRun:
         return bool(self.result.landed)
 
 
-def landing_sim_config(scenario: Scenario) -> lg.LandingSimConfig:
-    """The scenario as a LandingSim: the same start as the point mass's (the UAV r_xy0_m from the vehicle along
-    psi0_rad, r_z0_m below it, at v_p0, alpha_p0, gamma0), the scenario's [landing] and [autopilot], its links."""
-    c = scenario.config
-    sp = lg.VelocitySetpoint(v_p=c.v_p0_mps, alpha_p=c.alpha_p0_rad, gamma=c.gamma0_rad)
-    config = lg.LandingSimConfig(
-        controller=scenario.landing, autopilot=scenario.autopilot, target=c.target, t_max_s=c.t_max_s,
-        uav_pos_ned=np.array([-c.r_xy0_m * math.cos(c.psi0_rad), -c.r_xy0_m * math.sin(c.psi0_rad), c.r_z0_m]),
-        uav_vel_ned=lg.velocity_ned(sp), seed=scenario.seed, **scenario.links)
-    check = lg.validate_landing_sim_config(config)
-    if check.code != lg.Result.Ok:
-        raise lg.ConfigError(check.message, int(check.code), check.field)
-    return config
-
-
 def simulate_landing(scenario: Scenario, record: bool = True) -> LandingRun:
     """Flies a scenario's whole landing against the autopilot model (LandingSim) to its stop."""
-    sim = lg.LandingSim(landing_sim_config(scenario))
+    sim = lg.LandingSim(scenario.landing_sim)
     if not record:
         sim.run()
         return LandingRun(scenario=scenario, result=sim.result, records={})

@@ -58,8 +58,8 @@ std::string transitions(const lg::LandingSimResult& r) {
   for (int i = 0; i < r.transition_count; ++i) {
     char line[256];
     std::snprintf(line, sizeof(line), "  %.2f %s %s: %s\n", r.transitions[i].t_s,
-                  lg::landing_state_name(r.transitions[i].transition.state),
-                  lg::landing_reason_name(r.transitions[i].transition.reason), r.transitions[i].transition.text);
+                  lg::choice_name(r.transitions[i].transition.state),
+                  lg::choice_name(r.transitions[i].transition.reason), r.transitions[i].transition.text);
     s += line;
   }
   return s;
@@ -70,7 +70,7 @@ void expect_soft_landing(const lg::LandingSimConfig& c, double max_angle_deg = 5
   ASSERT_TRUE(sim.ok()) << sim.config_check().message;
   sim.run();
   const lg::LandingSimResult& r = sim.result();
-  ASSERT_EQ(r.stop, lg::LandingSimStop::Landed) << lg::landing_sim_stop_name(r.stop) << "\n" << transitions(r);
+  ASSERT_EQ(r.stop, lg::LandingSimStop::Landed) << lg::choice_name(r.stop) << "\n" << transitions(r);
   EXPECT_TRUE(r.landed);
   EXPECT_EQ(r.state, lg::LandingState::Done);
   EXPECT_EQ(r.reason, lg::LandingReason::Contact);

@@ -235,10 +235,10 @@ TEST(NoAlloc, StepAndEvaluateLawAllocateNothing) {
 // The simulator reserves its record and switch-time list in the constructor; stepping it allocates nothing.
 TEST(NoAlloc, SimulatorStepAllocatesNothingAfterConstruction) {
   lg::SimConfig config;  // the paper's Section IV start
-  config.r_xy0_m = 20.0;
-  config.r_z0_m = -20.0;
-  config.psi0_rad = 0.0;
-  config.alpha_p0_rad = lg::kPi;  // Table 3: flying away, the turn-around, stages and the phase switch
+  config.initial.r_xy0_m = 20.0;
+  config.initial.r_z0_m = -20.0;
+  config.initial.psi0_rad = 0.0;
+  config.initial.alpha_p0_rad = lg::kPi;  // Table 3: flying away, the turn-around, stages and the phase switch
   config.target.kind = lg::MotionKind::SinusoidalTurn;
   config.target.speed_mps = 3.0;
   config.target.amplitude_rads = lg::kPi / 6;

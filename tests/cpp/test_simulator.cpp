@@ -11,10 +11,10 @@ namespace lg = landguide;
 namespace {
 lg::SimConfig sitl_start() {  // the paper's Table 3 start
   lg::SimConfig c;
-  c.r_xy0_m = 20.0;
-  c.r_z0_m = -20.0;
-  c.psi0_rad = 0.0;
-  c.alpha_p0_rad = lg::kPi;
+  c.initial.r_xy0_m = 20.0;
+  c.initial.r_z0_m = -20.0;
+  c.initial.psi0_rad = 0.0;
+  c.initial.alpha_p0_rad = lg::kPi;
   c.guidance.zeta_des = lg::kPi / 2;
   c.target.kind = lg::MotionKind::Straight;
   c.target.speed_mps = 3.0;
@@ -47,15 +47,15 @@ TEST(Simulator, StopsAtTheTimeLimitAndBelowTheDeck) {
   EXPECT_EQ(timed.run(), lg::StopReason::TimeLimit);
   EXPECT_DOUBLE_EQ(timed.summary().time_s, 2.0);
   c = sitl_start();
-  c.r_z0_m = 1.0;  // starts 1 m below the deck
+  c.initial.r_z0_m = 1.0;  // starts 1 m below the deck
   lg::Simulator low(c);
   EXPECT_EQ(low.run(), lg::StopReason::BelowDeck);
 }
 
 TEST(Simulator, ReportsTheGuidanceErrorThatStoppedIt) {
   lg::SimConfig c;
-  c.r_xy0_m = 5e-4;  // right above the vehicle: psi_dot is undefined
-  c.r_z0_m = -10.0;
+  c.initial.r_xy0_m = 5e-4;  // right above the vehicle: psi_dot is undefined
+  c.initial.r_z0_m = -10.0;
   lg::Simulator sim(c);
   EXPECT_EQ(sim.run(), lg::StopReason::GuidanceError);
   EXPECT_EQ(sim.summary().guidance_status, lg::Result::ErrorRangeTooSmall);

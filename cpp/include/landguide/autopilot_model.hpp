@@ -31,43 +31,48 @@ namespace landguide {
 
 //! ArduCopter's parameters the model flies with, and SITL's airframe. Defaults: firmware_sim's DEFAULT_PARAMS
 //! (ArduCopter 4.8's names in brackets where they changed).
+#define LANDGUIDE_AUTOPILOT_CONFIG_PARAMS(P, S)                                                                \
+  P(double, guid_timeout_s, 3.0, "s", range::positive(), "GUID_TIMEOUT: a setpoint older than this is stopped (at least 0.1 s)") \
+  P(bool, guid_no_position_xy, false, "", range::any(), "GUID_OPTIONS bit 4: no horizontal position correction of velocities") \
+  P(bool, guid_no_velocity_xy, false, "", range::any(), "GUID_OPTIONS bit 5: no horizontal velocity correction either") \
+  P(double, wp_speed_mps, 10.0, "m/s", range::positive(), "WPNAV_SPEED [WP_SPD]: horizontal speed of the position correction") \
+  P(double, wp_speed_up_mps, 2.5, "m/s", range::positive(), "WPNAV_SPEED_UP [WP_SPD_UP]")                     \
+  P(double, wp_speed_dn_mps, 1.5, "m/s", range::positive(), "WPNAV_SPEED_DN [WP_SPD_DN]")                     \
+  P(double, wp_accel_mps2, 2.5, "m/s^2", range::positive(), "WPNAV_ACCEL [WP_ACC]: horizontal shaping's acceleration") \
+  P(double, wp_accel_z_mps2, 1.0, "m/s^2", range::positive(), "WPNAV_ACCEL_Z [WP_ACC_Z]: vertical shaping's acceleration") \
+  P(double, psc_pos_xy_p, 1.0, "1/s", range::positive(), "PSC_POSXY_P [PSC_NE_POS_P]")                        \
+  P(double, psc_vel_xy_p, 2.0, "1/s", range::non_negative(), "PSC_VELXY_P [PSC_NE_VEL_P]")                    \
+  P(double, psc_vel_xy_i, 1.0, "1/s^2", range::non_negative(), "PSC_VELXY_I [PSC_NE_VEL_I]")                  \
+  P(double, psc_vel_xy_d, 0.25, "", range::non_negative(), "PSC_VELXY_D [PSC_NE_VEL_D]")                      \
+  P(double, psc_vel_xy_imax_mps2, 10.0, "m/s^2", range::non_negative(), "PSC_VELXY_IMAX [PSC_NE_VEL_IMAX] (1000 cm/s^2)") \
+  P(double, psc_vel_xy_filt_hz, 5.0, "Hz", range::positive(), "the velocity PID's error and derivative filters") \
+  P(double, psc_pos_z_p, 1.0, "1/s", range::positive(), "PSC_POSZ_P [PSC_D_POS_P]")                           \
+  P(double, psc_vel_z_p, 5.0, "1/s", range::non_negative(), "PSC_VELZ_P [PSC_D_VEL_P]")                       \
+  P(double, psc_vel_z_filt_hz, 5.0, "Hz", range::positive(), "its error filter")                              \
+  P(double, psc_acc_z_p, 0.05, "1/(m/s^2)", range::non_negative(), "PSC_ACCZ_P x 0.1 [PSC_D_ACC_P]: throttle per m/s^2") \
+  P(double, psc_acc_z_i, 0.1, "1/(m/s)", range::non_negative(), "PSC_ACCZ_I x 0.1 [PSC_D_ACC_I]: throttle per m/s^2 s") \
+  P(double, psc_acc_z_imax, 0.8, "", range::non_negative(), "its I term's limit (at least the hover throttle), throttle") \
+  P(double, psc_acc_z_filt_hz, 20.0, "Hz", range::positive(), "its error filter")                             \
+  P(double, psc_jerk_xy_mps3, 5.0, "m/s^3", range::positive(), "PSC_JERK_XY [PSC_JERK_NE]")                   \
+  P(double, psc_jerk_z_mps3, 5.0, "m/s^3", range::positive(), "PSC_JERK_Z [PSC_JERK_D]")                      \
+  P(double, angle_max_rad, 30.0 * (kPi / 180.0), "rad", range::open(0.0, 80.0 * kPi / 180.0, "(0, 80 deg)"),  \
+    "ANGLE_MAX [ATC_ANGLE_MAX]: the lean-angle limit")                                                        \
+  P(double, atc_input_tc_s, 0.15, "s", range::non_negative(), "ATC_INPUT_TC: the attitude command model's time constant") \
+  P(double, atc_accel_max_radss, 1100.0 * (kPi / 180.0), "rad/s^2", range::positive(), "ATC_ACCEL_R_MAX (110000 cdeg/s^2)") \
+  P(double, mot_thst_hover, 0.39, "", range::open(0.0, 1.0), "MOT_THST_HOVER: SITL's copter's hover throttle") \
+  P(double, mot_thst_expo, 0.65, "", range::closed(-1.0, 1.0), "MOT_THST_EXPO: the thrust curve (1 - e) t + e t^2") \
+  P(double, sim_att_tc_s, 0.02, "s", range::non_negative(), "SIM_ATT_TC: the tilt's lag behind the attitude target") \
+  P(double, sim_thr_tc_s, 0.05, "s", range::non_negative(), "SIM_THR_TC: the thrust's lag behind the throttle") \
+  P(double, sim_drag_mcoef_per_s, 0.25, "1/s", range::non_negative(), "SIM_DRAG_MCOEF: rotor momentum drag")  \
+  P(double, sim_drag_bcoef_kgm2, 17.2, "kg/m^2", range::non_negative(), "SIM_DRAG_BCOEF: body drag's ballistic coefficient (0: none)") \
+  P(double, air_density_kgm3, 1.225, "kg/m^3", range::non_negative(), "rho of the body drag")                 \
+  P(double, wind_north_mps, 0.0, "m/s", range::finite(), "the wind's velocity (where it blows to), North")    \
+  P(double, wind_east_mps, 0.0, "m/s", range::finite(), "... East")
 struct AutopilotConfig {
-  double guid_timeout_s = 3.0;          //!< GUID_TIMEOUT: a setpoint older than this is stopped (at least 0.1 s)
-  bool guid_no_position_xy = false;     //!< GUID_OPTIONS bit 4: no horizontal position correction of velocities
-  bool guid_no_velocity_xy = false;     //!< GUID_OPTIONS bit 5: no horizontal velocity correction either
-  double wp_speed_mps = 10.0;           //!< WPNAV_SPEED [WP_SPD]: horizontal speed of the position correction
-  double wp_speed_up_mps = 2.5;         //!< WPNAV_SPEED_UP [WP_SPD_UP]
-  double wp_speed_dn_mps = 1.5;         //!< WPNAV_SPEED_DN [WP_SPD_DN]
-  double wp_accel_mps2 = 2.5;           //!< WPNAV_ACCEL [WP_ACC]: horizontal shaping's acceleration
-  double wp_accel_z_mps2 = 1.0;         //!< WPNAV_ACCEL_Z [WP_ACC_Z]: vertical shaping's acceleration
-  double psc_pos_xy_p = 1.0;            //!< PSC_POSXY_P [PSC_NE_POS_P], 1/s
-  double psc_vel_xy_p = 2.0;            //!< PSC_VELXY_P [PSC_NE_VEL_P], 1/s
-  double psc_vel_xy_i = 1.0;            //!< PSC_VELXY_I [PSC_NE_VEL_I], 1/s^2
-  double psc_vel_xy_d = 0.25;           //!< PSC_VELXY_D [PSC_NE_VEL_D]
-  double psc_vel_xy_imax_mps2 = 10.0;   //!< PSC_VELXY_IMAX [PSC_NE_VEL_IMAX] (1000 cm/s^2)
-  double psc_vel_xy_filt_hz = 5.0;      //!< the velocity PID's error and derivative filters, Hz
-  double psc_pos_z_p = 1.0;             //!< PSC_POSZ_P [PSC_D_POS_P], 1/s
-  double psc_vel_z_p = 5.0;             //!< PSC_VELZ_P [PSC_D_VEL_P], 1/s
-  double psc_vel_z_filt_hz = 5.0;       //!< its error filter, Hz
-  double psc_acc_z_p = 0.05;            //!< PSC_ACCZ_P x 0.1 [PSC_D_ACC_P]: throttle per m/s^2
-  double psc_acc_z_i = 0.1;             //!< PSC_ACCZ_I x 0.1 [PSC_D_ACC_I]: throttle per m/s^2 s
-  double psc_acc_z_imax = 0.8;          //!< its I term's limit (at least the hover throttle), throttle
-  double psc_acc_z_filt_hz = 20.0;      //!< its error filter, Hz
-  double psc_jerk_xy_mps3 = 5.0;        //!< PSC_JERK_XY [PSC_JERK_NE]
-  double psc_jerk_z_mps3 = 5.0;         //!< PSC_JERK_Z [PSC_JERK_D]
-  double angle_max_rad = 30.0 * (kPi / 180.0);  //!< ANGLE_MAX [ATC_ANGLE_MAX]: the lean-angle limit, rad
-  double atc_input_tc_s = 0.15;         //!< ATC_INPUT_TC: the attitude command model's time constant
-  double atc_accel_max_radss = 1100.0 * (kPi / 180.0);  //!< ATC_ACCEL_R_MAX (110000 cdeg/s^2), rad/s^2
-  double mot_thst_hover = 0.39;         //!< MOT_THST_HOVER: SITL's copter's hover throttle
-  double mot_thst_expo = 0.65;          //!< MOT_THST_EXPO: the thrust curve (1 - e) t + e t^2
-  double sim_att_tc_s = 0.02;           //!< SIM_ATT_TC: the tilt's lag behind the attitude target
-  double sim_thr_tc_s = 0.05;           //!< SIM_THR_TC: the thrust's lag behind the throttle
-  double sim_drag_mcoef_per_s = 0.25;   //!< SIM_DRAG_MCOEF: rotor momentum drag, 1/s
-  double sim_drag_bcoef_kgm2 = 17.2;    //!< SIM_DRAG_BCOEF: body drag's ballistic coefficient (0: none), kg/m^2
-  double air_density_kgm3 = 1.225;      //!< rho of the body drag
-  double wind_north_mps = 0.0;          //!< the wind's velocity (where it blows to), m/s
-  double wind_east_mps = 0.0;
+  LANDGUIDE_DECLARE_PARAMS(LANDGUIDE_AUTOPILOT_CONFIG_PARAMS)
 };
+LANDGUIDE_DECLARE_TABLE(AutopilotConfig, LANDGUIDE_AUTOPILOT_CONFIG_PARAMS,
+                        "ArduCopter's GUIDED in the air and SITL's airframe, as the simulator's autopilot model")
 
 //! Validates an autopilot config; names the first offending field (e.g. "wp_accel_mps2").
 ConfigCheck validate_autopilot_config(const AutopilotConfig& config) noexcept;

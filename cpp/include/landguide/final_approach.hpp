@@ -21,28 +21,33 @@
 
 namespace landguide {
 
-//! The final approach's shape, speeds and loops. The defaults are the bridge's (FlyOptions.final_*).
+//! The final approach's shape, speeds and loops. The defaults are the bridge's. The hold (FinalHold): from hold_m to
+//! hold_min_m before the box, along the line, the line's point stops closing while the UAV is more than hold_err_m
+//! across the line, and goes on within two thirds of that; the closing eased over hold_ease_s; hold_max_s of
+//! holding in all. hold_m 0: off.
+#define LANDGUIDE_FINAL_APPROACH_CONFIG_PARAMS(P, S)                                                           \
+  P(double, theta_des, kPi / 4, "rad", range::open(0.0, kPi / 2, "(0, pi/2)"),                                \
+    "desired LOS elevation at touchdown (in a LandingConfig: the guidance's)")                                \
+  P(double, zeta_des, 0.0, "rad", range::finite(), "desired psi - alpha_t at touchdown (in a LandingConfig: the guidance's)") \
+  P(double, touchdown_r_xy_m, 0.3, "m", range::positive(), "the touchdown box: r_xy below this ...")          \
+  P(double, touchdown_r_z_m, 0.3, "m", range::positive(), "... and |r_z| below this")                         \
+  P(double, speed_mps, 0.2, "m/s", range::positive(), "the closing speed at the box")                         \
+  P(double, shape, 3.0, "", range::at_least(1.0), "the offset from the line shrinks as (distance past the box)^shape") \
+  P(double, track_ki, 0.6, "1/s", range::non_negative(), "the outer integral loop's gain (0: off)")           \
+  P(double, track_int_max_m, 0.75, "m", range::positive(), "the integral held within this")                   \
+  P(double, track_kd, 0.5, "1/s", range::non_negative(), "damping: kd (line's velocity - UAV's) added to the velocity sent") \
+  P(double, lead_s, 0.0, "s", range::closed(0.0, 1.0), "the feed-forward led by this (0: none)")              \
+  P(double, lead_fade_rads2, kPi / 18, "rad/s^2", range::positive(), "the lead fades out as |alpha_t_ddot| grows to this") \
+  P(double, hold_m, 0.0, "m", range::non_negative(), "the hold's window begins this far before the box (0: off)") \
+  P(double, hold_min_m, 0.3, "m", range::non_negative(), "... and ends this far before it")                    \
+  P(double, hold_err_m, 0.025, "m", range::at_least(1e-3), "hold while the UAV is more than this across the line") \
+  P(double, hold_ease_s, 0.5, "s", range::at_least(1e-3), "the closing eased out and in over this")           \
+  P(double, hold_max_s, 8.0, "s", range::non_negative(), "holding this long in all at most")
 struct FinalApproachConfig {
-  double theta_des = kPi / 4;     //!< desired LOS elevation at touchdown (the guidance's), rad, in (0, pi/2)
-  double zeta_des = 0.0;          //!< desired psi - alpha_t at touchdown (the guidance's), rad
-  double touchdown_r_xy_m = 0.3;  //!< the touchdown box: r_xy below this ...
-  double touchdown_r_z_m = 0.3;   //!< ... and |r_z| below this, m
-  double speed_mps = 0.2;         //!< the closing speed at the box, m/s
-  double shape = 3.0;             //!< the offset from the line shrinks as (distance past the box)^shape, >= 1
-  double track_ki = 0.6;          //!< the outer integral loop's gain, 1/s (0: off)
-  double track_int_max_m = 0.75;  //!< the integral held within this, m
-  double track_kd = 0.5;          //!< damping: kd (line's velocity - UAV's) added to the velocity sent, 1/s
-  double lead_s = 0.0;            //!< the feed-forward led by this, s, in [0, 1] (0: none)
-  double lead_fade_rads2 = kPi / 18;  //!< the lead fades out as |alpha_t_ddot| grows to this, rad/s^2
-  // The hold (FinalHold): from hold_m to hold_min_m before the box, along the line, the line's point stops
-  // closing while the UAV is more than hold_err_m across the line, and goes on within two thirds of that; the
-  // closing eased over hold_ease_s; hold_max_s of holding in all. hold_m 0: off.
-  double hold_m = 0.0;            //!< m
-  double hold_min_m = 0.3;        //!< m
-  double hold_err_m = 0.025;      //!< m, >= 1 mm
-  double hold_ease_s = 0.5;       //!< s, >= 1 ms
-  double hold_max_s = 8.0;        //!< s
+  LANDGUIDE_DECLARE_PARAMS(LANDGUIDE_FINAL_APPROACH_CONFIG_PARAMS)
 };
+LANDGUIDE_DECLARE_TABLE(FinalApproachConfig, LANDGUIDE_FINAL_APPROACH_CONFIG_PARAMS,
+                        "the final approach: the line to the deck, its speed, loops and hold")
 
 //! Validates a final approach config; names the first offending field (e.g. "shape").
 ConfigCheck validate_final_approach_config(const FinalApproachConfig& config) noexcept;
@@ -67,13 +72,14 @@ DeckFrame deck_frame(const TargetEstimate& deck) noexcept;
 Eigen::Vector2d approach_bearing(double zeta_des_rad) noexcept;
 
 //! What a FinalHold step did.
-enum class HoldEvent : int {
-  Unchanged = 0,        //!< nothing changed
-  Holding = 1,          //!< the UAV went more than hold_err_m across the line in the window: holding
-  OnLineAgain = 2,      //!< back within two thirds of hold_err_m: closing again
-  HeldTooLong = 3,      //!< held hold_max_s in all: closing again, for good
-  InsideHoldMin = 4,    //!< eased past hold_min_m while held: closing again
-};
+#define LANDGUIDE_HOLD_EVENT_VALUES(V)                                                                         \
+  V(Unchanged, 0, "nothing changed")                                                                          \
+  V(Holding, 1, "the UAV went more than hold_err_m across the line in the window: holding")                   \
+  V(OnLineAgain, 2, "back within two thirds of hold_err_m: closing again")                                    \
+  V(HeldTooLong, 3, "held hold_max_s in all: closing again, for good")                                        \
+  V(InsideHoldMin, 4, "eased past hold_min_m while held: closing again")
+enum class HoldEvent : int { LANDGUIDE_HOLD_EVENT_VALUES(LANDGUIDE_ENUM_VALUE_) };
+LANDGUIDE_DECLARE_CHOICE(HoldEvent, LANDGUIDE_HOLD_EVENT_VALUES)
 
 //! The final approach's hold gate: the line's closing factor (1 closing, 0 held), eased at 1 / hold_ease_s.
 class FinalHold {

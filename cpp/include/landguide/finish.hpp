@@ -22,12 +22,15 @@
 
 namespace landguide {
 
-//! The finish's descent and its contact test. The defaults are the bridge's (FlyOptions.finish_*).
+//! The finish's descent and its contact test. The defaults are the bridge's.
+#define LANDGUIDE_FINISH_CONFIG_PARAMS(P, S)                                                                   \
+  P(double, descent_mps, 0.3, "m/s", range::positive(), "descent rate relative to the deck")                  \
+  P(double, contact_height_m, 0.05, "m", range::positive(), "contact: the UAV this close above the deck ...")  \
+  P(double, contact_vertical_mps, 0.2, "m/s", range::positive(), "... and slower than this vertically")
 struct FinishConfig {
-  double descent_mps = 0.3;            //!< descent rate relative to the deck, m/s
-  double contact_height_m = 0.05;      //!< contact: the UAV this close above the deck ...
-  double contact_vertical_mps = 0.2;   //!< ... and slower than this vertically
+  LANDGUIDE_DECLARE_PARAMS(LANDGUIDE_FINISH_CONFIG_PARAMS)
 };
+LANDGUIDE_DECLARE_TABLE(FinishConfig, LANDGUIDE_FINISH_CONFIG_PARAMS, "the finish: the descent onto the deck and contact")
 
 //! Validates a finish config; names the first offending field.
 ConfigCheck validate_finish_config(const FinishConfig& config) noexcept;
@@ -71,20 +74,23 @@ class Finish {
   double down_ = -0.05;
 };
 
-//! The go-around's retry point and the flight to it. The defaults are the bridge's (FlyOptions.go_around_*).
+//! The go-around's retry point and the flight to it. The defaults are the bridge's. On a tight turn the point comes
+//! in: riding at range r from the deck asks r sqrt(w^4 + w'^2) more acceleration than the deck's (w = alpha_t_dot),
+//! and r is held to where that is at most reach_share of the autopilot's horizontal reach, but no nearer than
+//! min_back_m.
+#define LANDGUIDE_GO_AROUND_CONFIG_PARAMS(P, S)                                                                \
+  P(double, theta_des, kPi / 4, "rad", range::open(0.0, kPi / 2, "(0, pi/2)"),                                \
+    "desired LOS elevation (in a LandingConfig: the guidance's)")                                             \
+  P(double, zeta_des, 0.0, "rad", range::finite(), "desired psi - alpha_t (in a LandingConfig: the guidance's)") \
+  P(double, back_m, 6.0, "m", range::positive(), "the retry point's horizontal range from the deck")          \
+  P(double, climb_m, 5.0, "m", range::positive(), "its least height above the deck")                          \
+  P(double, speed_mps, 3.0, "m/s", range::positive(), "the horizontal speed relative to the deck at most")    \
+  P(double, reach_share, 0.25, "", range::left_open(0.0, 1.0), "the share of the autopilot's reach the ride may ask") \
+  P(double, min_back_m, 2.5, "m", range::positive(), "the point no nearer than this (at most back_m)")
 struct GoAroundConfig {
-  double theta_des = kPi / 4;  //!< desired LOS elevation (the guidance's), rad, in (0, pi/2)
-  double zeta_des = 0.0;       //!< desired psi - alpha_t (the guidance's), rad
-  double back_m = 6.0;         //!< the retry point's horizontal range from the deck, m
-  double climb_m = 5.0;        //!< its least height above the deck, m
-  double speed_mps = 3.0;      //!< the horizontal speed relative to the deck at most, m/s
-  // On a tight turn the point comes in: riding at range r from the deck asks r sqrt(w^4 + w'^2) more acceleration
-  // than the deck's (w = alpha_t_dot), and r is held to where that is at most reach_share of the autopilot's
-  // horizontal reach, but no nearer than min_back_m. (At 6 m on the outside of a 10 m, 21 deg/s circle the autopilot
-  // could not ride there: its retries oscillated off the line.)
-  double reach_share = 0.25;   //!< in (0, 1]
-  double min_back_m = 2.5;     //!< m, at most back_m
+  LANDGUIDE_DECLARE_PARAMS(LANDGUIDE_GO_AROUND_CONFIG_PARAMS)
 };
+LANDGUIDE_DECLARE_TABLE(GoAroundConfig, LANDGUIDE_GO_AROUND_CONFIG_PARAMS, "the go-around: its retry point and the flight to it")
 
 //! Validates a go-around config; names the first offending field.
 ConfigCheck validate_go_around_config(const GoAroundConfig& config) noexcept;

@@ -21,13 +21,17 @@ double k1_sufficient(double s1_0, double r_xy0_m, double r_xy_dot0_mps, double k
 double k_equal_time(double k1, double s1_0, double si_0, int n, int m) noexcept;
 
 //! Factors of the automatic (multi-stage) gain selection.
+#define LANDGUIDE_GAIN_FACTORS_PARAMS(P, S)                                                                    \
+  P(double, c, 1.5, "m/s", range::positive(), "k_a = c / max(r_xy0, r_xy_floor_m) (paper: 1.5)")             \
+  P(double, kb_over_ka, 3.0, "", range::above(1.0), "k_b = kb_over_ka k_a (paper: 3; Section III-D: k_b > k_a)") \
+  P(double, kc_over_ka, 2.0, "", range::above(1.0), "k_c = kc_over_ka k_a (paper: 2; Section III-D: k_c > k_a)") \
+  P(double, k1_margin, 1.0, "", range::positive(), "k_1 = k1_margin x the sufficient value")                  \
+  P(double, k_min, 0.01, "", range::positive(), "floor of k_1, k_2, k_3 (keeps a correcting gain when S_i0 = 0)")
 struct GainFactors {
-  double c = 1.5;           //!< k_a = c / max(r_xy0, r_xy_floor_m) (paper: 1.5)
-  double kb_over_ka = 3.0;  //!< k_b = kb_over_ka k_a (paper: 3)
-  double kc_over_ka = 2.0;  //!< k_c = kc_over_ka k_a (paper: 2)
-  double k1_margin = 1.0;   //!< k_1 = k1_margin x the sufficient value
-  double k_min = 0.01;      //!< floor of k_1, k_2, k_3 (keeps a correcting gain when S_i0 = 0)
+  LANDGUIDE_DECLARE_PARAMS(LANDGUIDE_GAIN_FACTORS_PARAMS)
 };
+LANDGUIDE_DECLARE_TABLE(GainFactors, LANDGUIDE_GAIN_FACTORS_PARAMS,
+                        "factors of the automatic gain selection (Section III-D)")
 
 //! Gains selected at a stage's start state by Section III-D: k_a = c / max(r_xy0, r_xy_floor_m),
 //! k_b, k_c by the ratios, k_1 from the sufficient condition and k_2, k_3 for equal convergence times,

@@ -22,50 +22,56 @@
 namespace landguide {
 
 //! One-phase (Section III) or two-phase (Section V) sliding surfaces.
-enum class Scheme : int {
-  OnePhase = 0,  //!< Eq. (Sdefn) throughout
-  TwoPhase = 1,  //!< Eq. (Sdefn2i) while r_xy > r_switch_m, then Eq. (Sdefn2ii)
-};
+#define LANDGUIDE_SCHEME_VALUES(V)                                                                             \
+  V(OnePhase, 0, "Eq. (Sdefn) throughout")                                                                    \
+  V(TwoPhase, 1, "Eq. (Sdefn2i) while r_xy > r_switch_m, then Eq. (Sdefn2ii)")
+enum class Scheme : int { LANDGUIDE_SCHEME_VALUES(LANDGUIDE_ENUM_VALUE_) };
+LANDGUIDE_DECLARE_CHOICE(Scheme, LANDGUIDE_SCHEME_VALUES)
 
 //! How gains are chosen.
-enum class Tuning : int {
-  Fixed = 0,       //!< the given gains (phase 2 uses gains_phase2): reproduces the paper's Tables 1 and 2
-  MultiStage = 1,  //!< re-tuned at each stage by Section III-D (paper Section VI), with a re-tuning floor
-};
+#define LANDGUIDE_TUNING_VALUES(V)                                                                             \
+  V(Fixed, 0, "the given gains (phase 2: gains_phase2): the paper's Tables 1 and 2")                          \
+  V(MultiStage, 1, "re-tuned at each stage by Section III-D (Section VI), with a re-tuning floor")
+enum class Tuning : int { LANDGUIDE_TUNING_VALUES(LANDGUIDE_ENUM_VALUE_) };
+LANDGUIDE_DECLARE_CHOICE(Tuning, LANDGUIDE_TUNING_VALUES)
 
 //! The multi-stage rule of Section VI plus our finish (re-tuning floor and final stage).
+#define LANDGUIDE_MULTI_STAGE_RULE_PARAMS(P, S)                                                                \
+  S(GainFactors, factors, "selection factors of every stage but the final one")                               \
+  P(double, stage_shrink_ratio, 0.5, "", range::open(0.0, 1.0),                                               \
+    "new stage when r_xy <= ratio x r_xy at the stage's start (paper: halved)")                               \
+  P(double, stage_regrow_m, 5.0, "m", range::positive(),                                                      \
+    "new stage when r_xy >= r_xy at the stage's start + this (paper: 5)")                                     \
+  P(double, r_xy_floor_m, 3.0, "m", range::non_negative(),                                                    \
+    "no ordinary re-tuning below this range; 0 gives the rule as printed")                                    \
+  P(double, final_kb_over_ka, 6.0, "", range::above(1.0), "k_b / k_a of the final stage")                     \
+  P(double, final_kc_over_ka, 8.0, "", range::above(1.0), "k_c / k_a of the final stage")
 struct MultiStageRule {
-  GainFactors factors;             //!< selection factors of every stage but the final one
-  double stage_shrink_ratio = 0.5; //!< new stage when r_xy <= ratio x r_xy at the stage's start (paper: halved)
-  double stage_regrow_m = 5.0;     //!< new stage when r_xy >= r_xy at the stage's start + this, m (paper: 5)
-  double r_xy_floor_m = 3.0;       //!< no ordinary re-tuning below this range; 0 gives the rule as printed, m
-  double final_kb_over_ka = 6.0;   //!< k_b / k_a of the final stage (measured: examples/finish_study.py)
-  double final_kc_over_ka = 8.0;   //!< k_c / k_a of the final stage (measured: examples/finish_study.py)
+  LANDGUIDE_DECLARE_PARAMS(LANDGUIDE_MULTI_STAGE_RULE_PARAMS)
 };
+LANDGUIDE_DECLARE_TABLE(MultiStageRule, LANDGUIDE_MULTI_STAGE_RULE_PARAMS,
+                        "Section VI's multi-stage re-tuning, and the finish's floor and final stage")
 
 //! Everything a Guidance is built from. Defaults are the paper's where it gives one (Sections IV-VI).
+#define LANDGUIDE_GUIDANCE_CONFIG_PARAMS(P, S)                                                                 \
+  P(Scheme, scheme, Scheme::TwoPhase, "", range::any(), "one- or two-phase surfaces")                         \
+  P(Tuning, tuning, Tuning::MultiStage, "", range::any(), "fixed or automatic gains")                         \
+  P(double, theta_des, kPi / 4, "rad", range::open(0.0, kPi / 2, "(0, pi/2)"), "desired LOS elevation at touchdown") \
+  P(double, zeta_des, 0.0, "rad", range::finite(), "desired psi - alpha_t at touchdown (0: from behind the vehicle)") \
+  P(double, xi, 0.0, "rad", range::finite(), "phase-1 LOS azimuth (paper: 0)")                                \
+  P(double, r_switch_m, 7.5, "m", range::positive(), "the phase switch range R_switch (paper: 7.5)")          \
+  P(int, n, 3, "", range::at_least(1.0), "reaching-law exponent numerator (paper: 3; odd, 0 < n < m)")        \
+  P(int, m, 5, "", range::at_least(1.0), "reaching-law exponent denominator (paper: 5; odd, co-prime with n)") \
+  S(Gains, gains, "Tuning::Fixed: the one-phase or phase-1 gains")                                            \
+  S(Gains, gains_phase2, "Tuning::Fixed with Scheme::TwoPhase: the phase-2 gains")                            \
+  S(MultiStageRule, multistage, "Tuning::MultiStage")                                                         \
+  S(Limits, limits, "Algorithm 1")                                                                            \
+  S(SingularityGuards, guards, "refusal thresholds")
 struct GuidanceConfig {
-  Scheme scheme = Scheme::TwoPhase;     //!< one- or two-phase surfaces
-  Tuning tuning = Tuning::MultiStage;   //!< fixed or automatic gains
-  double theta_des = kPi / 4;           //!< desired LOS elevation at touchdown, rad, in (0, pi/2)
-  double zeta_des = 0.0;                //!< desired psi - alpha_t at touchdown, rad (0: from behind the vehicle)
-  double xi = 0.0;                      //!< phase-1 LOS azimuth, rad (paper: 0)
-  double r_switch_m = 7.5;              //!< phase switch range R_switch, m (paper: 7.5)
-  int n = 3;                            //!< reaching-law exponent numerator (paper: 3)
-  int m = 5;                            //!< reaching-law exponent denominator (paper: 5)
-  Gains gains;                          //!< Tuning::Fixed: one-phase or phase-1 gains
-  Gains gains_phase2;                   //!< Tuning::Fixed with Scheme::TwoPhase: phase-2 gains
-  MultiStageRule multistage;            //!< Tuning::MultiStage
-  Limits limits;                        //!< Algorithm 1
-  SingularityGuards guards;             //!< refusal thresholds
+  LANDGUIDE_DECLARE_PARAMS(LANDGUIDE_GUIDANCE_CONFIG_PARAMS)
 };
-
-//! What validation found: Result::Ok, or Result::ErrorInvalidConfig with the field and a message.
-struct ConfigCheck {
-  Result code = Result::Ok;  //!< Ok or ErrorInvalidConfig
-  const char* field = "";    //!< dotted name of the offending field, e.g. "multistage.factors.c"
-  char message[192] = {};    //!< e.g. "m and n must be odd and co-prime with 0 < n < m, got n=3, m=4"
-};
+LANDGUIDE_DECLARE_TABLE(GuidanceConfig, LANDGUIDE_GUIDANCE_CONFIG_PARAMS,
+                        "the paper's guidance: surfaces, gains, Algorithm 1")
 
 //! Validates a config; names the first offending field.
 ConfigCheck validate_config(const GuidanceConfig& config) noexcept;

@@ -35,122 +35,185 @@
 namespace landguide {
 
 //! The controller's state.
-enum class LandingState : int {
-  Idle = 0,           //!< not engaged yet
-  Approach = 1,       //!< the paper's guidance
-  FinalApproach = 2,  //!< the deck-fixed line to the touchdown box
-  Finish = 3,         //!< matching the deck, going down onto it
-  GoAround = 4,       //!< flying back out to the retry point
-  Hold = 5,           //!< holding position while the vehicle's data is stale
-  Done = 6,           //!< contact: disarm
-  Aborted = 7,        //!< given up: brake and hand back
+#define LANDGUIDE_LANDING_STATE_VALUES(V)                                                                      \
+  V(Idle, 0, "not engaged yet")                                                                               \
+  V(Approach, 1, "the paper's guidance")                                                                      \
+  V(FinalApproach, 2, "the deck-fixed line to the touchdown box")                                             \
+  V(Finish, 3, "matching the deck, going down onto it")                                                       \
+  V(GoAround, 4, "flying back out to the retry point")                                                        \
+  V(Hold, 5, "holding position while the vehicle's data is stale")                                            \
+  V(Done, 6, "contact: disarm")                                                                               \
+  V(Aborted, 7, "given up: brake and hand back")
+enum class LandingState : int { LANDGUIDE_LANDING_STATE_VALUES(LANDGUIDE_ENUM_VALUE_) };
+LANDGUIDE_DECLARE_CHOICE(LandingState, LANDGUIDE_LANDING_STATE_VALUES)
+
+//! What a transition is, for whoever flies the controller: its record, a ground station, a campaign's count.
+#define LANDGUIDE_TRANSITION_KIND_VALUES(V)                                                                    \
+  V(None, 0, "no transition")                                                                                 \
+  V(Landing, 1, "on toward the deck")                                                                         \
+  V(GoAround, 2, "a go-around: the approach is flown again")                                                  \
+  V(Retry, 3, "the retry after a go-around")                                                                  \
+  V(Hold, 4, "holding while the vehicle's data is away")                                                      \
+  V(Resume, 5, "a new engagement after a hold or the caller's outage")                                        \
+  V(Abort, 6, "the landing is given up")
+enum class TransitionKind : int { LANDGUIDE_TRANSITION_KIND_VALUES(LANDGUIDE_ENUM_VALUE_) };
+LANDGUIDE_DECLARE_CHOICE(TransitionKind, LANDGUIDE_TRANSITION_KIND_VALUES)
+
+//! Why a transition happened: the transition table. Each reason leads to one state, and is of one kind.
+#define LANDGUIDE_LANDING_REASON_ROWS(R)                                                                       \
+  R(None, 0, Idle, None, "no transition yet")                                                                 \
+  R(Engaged, 1, Approach, Landing, "engage(): the guidance begins")                                           \
+  R(FinalApproachRange, 2, FinalApproach, Landing, "r_xy below final_approach_m, near the line")              \
+  R(TouchdownBox, 3, Finish, Landing, "the touchdown box met slowly enough")                                  \
+  R(Contact, 4, Done, Landing, "on the deck")                                                                 \
+  R(AnglesOffAt1m, 5, GoAround, GoAround, "approach angles more than go_around_angle_rad off at r_xy = 1 m")  \
+  R(TooFastAtBox, 6, GoAround, GoAround, "relative speed at the box above max_touchdown_speed_mps")           \
+  R(RangeGrewAfterSwitch, 7, GoAround, GoAround, "r_xy past phase2_max_r_xy_m after the phase switch")        \
+  R(LowAndWide, 8, GoAround, GoAround, "below go_around_height_m while wide of the deck")                     \
+  R(LostLine, 9, GoAround, GoAround, "the final approach more than final_lost_m from its point")              \
+  R(FinishTimeout, 10, GoAround, GoAround, "no contact within finish_timeout_s")                              \
+  R(Retry, 11, FinalApproach, Retry, "the retry point reached: the final approach down the line from it")    \
+  R(RetriesUsedUp, 12, Aborted, Abort, "a go-around with no retry left, climbed to go_around.climb_m")        \
+  R(GoAroundTimeout, 13, Aborted, Abort, "the retry point not reached within go_around_timeout_s")            \
+  R(TargetStale, 14, Hold, Hold, "no fix for stale_target_s")                                                 \
+  R(TargetBack, 15, Approach, Resume, "fixes again after a hold")                                             \
+  R(TargetTimeout, 16, Aborted, Abort, "no fix for stale_target_s + target_timeout_s")                        \
+  R(Resumed, 17, Approach, Resume, "resume() after the caller's outage (its link)")                           \
+  R(SetpointRefused, 18, Aborted, Abort, "the law refused, or its setpoint was out of the envelope, for refuse_timeout_s") \
+  R(RangeGrowth, 19, Aborted, Abort, "the range grew range_growth_m past its least in the approach")          \
+  R(ReseedStorm, 20, Aborted, Abort, "reseed_storm re-seeds within reseed_storm_s")                           \
+  R(EstimateFailed, 21, Aborted, Abort, "the estimator could not give the vehicle's state")                   \
+  R(RetryByGuidance, 22, Approach, Retry,                                                                     \
+    "the retry point reached: the guidance again (retry_on_line off, or the point off the line)")
+#define LANDGUIDE_REASON_ENUM_(name, value, state, kind, doc) name = value,
+enum class LandingReason : int { LANDGUIDE_LANDING_REASON_ROWS(LANDGUIDE_REASON_ENUM_) };
+#define LANDGUIDE_REASON_CHOICE_(name, value, state, kind, doc) ::landguide::ChoiceValue{#name, value, doc},
+template <>
+struct ChoiceTable<LandingReason> {
+  static constexpr ChoiceValue rows[] = {LANDGUIDE_LANDING_REASON_ROWS(LANDGUIDE_REASON_CHOICE_)};
+  static constexpr const ChoiceValue* values = rows;
+  static constexpr int count = static_cast<int>(sizeof(rows) / sizeof(rows[0]));
+  static constexpr const char* type_name = "LandingReason";
 };
 
-//! Why the last transition happened.
-enum class LandingReason : int {
-  None = 0,
-  Engaged = 1,                //!< engage(): Approach
-  FinalApproachRange = 2,     //!< r_xy below final_approach_m: FinalApproach
-  TouchdownBox = 3,           //!< the touchdown box met slowly enough: Finish
-  Contact = 4,                //!< on the deck: Done
-  AnglesOffAt1m = 5,          //!< approach angles more than go_around_angle_rad off at r_xy = 1 m: GoAround
-  TooFastAtBox = 6,           //!< relative speed at the box above max_touchdown_speed_mps: GoAround
-  RangeGrewAfterSwitch = 7,   //!< r_xy past phase2_max_r_xy_m after the phase switch: GoAround
-  LowAndWide = 8,             //!< below go_around_height_m while wide of the deck: GoAround
-  LostLine = 9,               //!< the final approach more than final_lost_m from its point: GoAround
-  FinishTimeout = 10,         //!< no contact within finish_timeout_s: GoAround
-  Retry = 11,                 //!< the retry point reached: Approach
-  RetriesUsedUp = 12,         //!< a go-around with no retry left, climbed to go_around.climb_m: Aborted
-  GoAroundTimeout = 13,       //!< the retry point not reached within go_around_timeout_s: Aborted
-  TargetStale = 14,           //!< no fix for stale_target_s: Hold
-  TargetBack = 15,            //!< fixes again after a hold: Approach
-  TargetTimeout = 16,         //!< no fix for stale_target_s + target_timeout_s: Aborted
-  Resumed = 17,               //!< resume() after the caller's outage (its link): Approach
-  SetpointRefused = 18,       //!< the law refused, or its setpoint was out of the envelope, for refuse_timeout_s
-  RangeGrowth = 19,           //!< the range grew range_growth_m past its least in the approach: Aborted
-  ReseedStorm = 20,           //!< reseed_storm re-seeds within reseed_storm_s: Aborted
-  EstimateFailed = 21,        //!< the estimator could not give the vehicle's state: Aborted
+//! One row of the transition table.
+struct TransitionRule {
+  LandingReason reason;
+  LandingState state;   //!< the state it leads to
+  TransitionKind kind;
+  const char* name;     //!< the reason's, e.g. "LowAndWide"
+  const char* doc;      //!< one line
 };
-
-//! Short stable identifiers, e.g. "FinalApproach", "LowAndWide".
-const char* landing_state_name(LandingState state) noexcept;
-const char* landing_reason_name(LandingReason reason) noexcept;
+#define LANDGUIDE_TRANSITION_RULE_(name, value, state, kind, doc)                                              \
+  TransitionRule{LandingReason::name, LandingState::state, TransitionKind::kind, #name, doc},
+//! The transition table, in LandingReason's order (kTransitions[int(reason)] is its row).
+inline constexpr TransitionRule kTransitions[] = {LANDGUIDE_LANDING_REASON_ROWS(LANDGUIDE_TRANSITION_RULE_)};
+inline constexpr int kTransitionCount = static_cast<int>(sizeof(kTransitions) / sizeof(kTransitions[0]));
+//! The reason's row (None's for a value out of the table).
+const TransitionRule& transition_rule(LandingReason reason) noexcept;
 
 //! What the caller sends this cycle.
-enum class SetpointKind : int {
-  None = 0,              //!< nothing (Idle, Done, Aborted)
-  Velocity = 1,          //!< vel_ned + acc_ned (SET_POSITION_TARGET_LOCAL_NED, position ignored)
-  PositionVelocity = 2,  //!< pos_ned + vel_ned + acc_ned
-  Brake = 3,             //!< hold pos_ned: velocity and acceleration zero
-};
+#define LANDGUIDE_SETPOINT_KIND_VALUES(V)                                                                      \
+  V(None, 0, "nothing (Idle, Done, Aborted)")                                                                 \
+  V(Velocity, 1, "vel_ned + acc_ned (SET_POSITION_TARGET_LOCAL_NED, position ignored)")                       \
+  V(PositionVelocity, 2, "pos_ned + vel_ned + acc_ned")                                                       \
+  V(Brake, 3, "hold pos_ned: velocity and acceleration zero")
+enum class SetpointKind : int { LANDGUIDE_SETPOINT_KIND_VALUES(LANDGUIDE_ENUM_VALUE_) };
+LANDGUIDE_DECLARE_CHOICE(SetpointKind, LANDGUIDE_SETPOINT_KIND_VALUES)
 
 //! Things that happened this cycle besides a transition (LandingOutput::events bits).
-enum LandingEvent : std::uint32_t {
-  EventReseeded = 1u << 0,        //!< the reference was more than reseed_m from the UAV: re-seeded
-  EventFinalHold = 1u << 1,       //!< the final approach's hold gate changed (LandingOutput::line.hold)
-  EventRefused = 1u << 2,         //!< a setpoint was refused this cycle (refusal says why): braking
-  EventAt1m = 1u << 3,            //!< r_xy fell below 1 m: the approach angles were judged (summary().at_1m_*)
-  EventLawStepped = 1u << 4,      //!< the guidance ran this cycle (command, law_state valid)
-};
+#define LANDGUIDE_LANDING_EVENT_VALUES(V)                                                                      \
+  V(Reseeded, 1 << 0, "the reference was more than reseed_m from the UAV: re-seeded")                    \
+  V(FinalHold, 1 << 1, "the final approach's hold gate changed (LandingOutput::line.hold)")               \
+  V(Refused, 1 << 2, "a setpoint was refused this cycle (refusal says why): braking")                    \
+  V(At1m, 1 << 3, "r_xy fell below 1 m: the approach angles were judged (summary().at_1m_*)")             \
+  V(LawStepped, 1 << 4, "the guidance ran this cycle (command, law_state valid)")
+#define LANDGUIDE_LANDING_EVENT_ENUM_(name, value, doc) Event##name = value,
+enum LandingEvent : std::uint32_t { LANDGUIDE_LANDING_EVENT_VALUES(LANDGUIDE_LANDING_EVENT_ENUM_) };
+#undef LANDGUIDE_LANDING_EVENT_ENUM_
+LANDGUIDE_DECLARE_CHOICE(LandingEvent, LANDGUIDE_LANDING_EVENT_VALUES)
 
 //! Why a setpoint was refused.
-enum class Refusal : int {
-  None = 0,
-  Law = 1,               //!< the guidance refused the state (command.status)
-  NonFinite = 2,         //!< a non-finite setpoint
-  HorizontalSpeed = 3,   //!< faster than max_speed_mps horizontally
-  VerticalSpeed = 4,     //!< faster than max_vertical_mps vertically
-  Acceleration = 5,      //!< more than max_accel_mps2
-};
-const char* refusal_name(Refusal refusal) noexcept;
+#define LANDGUIDE_REFUSAL_VALUES(V)                                                                            \
+  V(None, 0, "not refused")                                                                                   \
+  V(Law, 1, "the guidance refused the state (command.status)")                                                \
+  V(NonFinite, 2, "a non-finite setpoint")                                                                    \
+  V(HorizontalSpeed, 3, "faster than max_speed_mps horizontally")                                             \
+  V(VerticalSpeed, 4, "faster than max_vertical_mps vertically")                                              \
+  V(Acceleration, 5, "more than max_accel_mps2")
+enum class Refusal : int { LANDGUIDE_REFUSAL_VALUES(LANDGUIDE_ENUM_VALUE_) };
+LANDGUIDE_DECLARE_CHOICE(Refusal, LANDGUIDE_REFUSAL_VALUES)
 
-constexpr int kReseedStormMax = 64;  //!< LandingConfig::reseed_storm at most
+constexpr int kReseedStormMax = 64;  //!< LandingConfig::reseed_storm at most (the controller's ring of re-seeds)
 
-//! Everything the landing is built from. Sub-configs' theta_des, zeta_des, r_switch_m and touchdown box are the
-//! guidance's and the controller's own: the controller sets them (they need not be given twice).
+//! Everything the landing is built from. The sub-configs' approach angles, phase switch and touchdown box are the
+//! guidance's and the controller's own (kLandingOwned): the controller sets them, so they are given once.
+#define LANDGUIDE_LANDING_CONFIG_PARAMS(P, S)                                                                  \
+  S(GuidanceConfig, guidance, "the paper's guidance, flown in the approach")                                  \
+  S(TargetEstimatorConfig, estimator, "the vehicle's EKF")                                                    \
+  S(FinalApproachConfig, final_approach, "the line to the deck")                                              \
+  S(FinishConfig, finish, "the descent onto the deck")                                                        \
+  S(GoAroundConfig, go_around, "the go-around's retry point")                                                 \
+  S(XiPredictorConfig, xi, "phase 1's xi")                                                                    \
+  P(double, control_period_s, 1.0 / 60.0, "s", range::left_open(0.0, 1.0),                                   \
+    "the rate integration's step: the caller's cycle (the bridge and LandingSim set it from their rate)")     \
+  P(bool, xi_follows_target, true, "", range::any(), "phase 1's xi from the XiPredictor (else the guidance's fixed xi)") \
+  P(bool, law_position_reference, false, "", range::any(), "the law's UAV position: the reference's (else the measured)") \
+  P(bool, send_position, false, "", range::any(), "PositionVelocity setpoints throughout (else Velocity)")      \
+  P(bool, uav_lead, true, "", range::any(), "the UAV's measurement brought to the cycle's time (+ vel x age)") \
+  P(double, engage_speed_mps, 1.0, "m/s", range::positive(), "the reference's least speed at a seed")         \
+  P(double, reseed_m, 2.0, "m", range::positive(), "re-seed when the reference is this far from the UAV")     \
+  P(double, reach_xy_mps2, range::kInf, "m/s^2", range::positive_or_inf(),                                    \
+    "the law's horizontal acceleration within this (inf: none; set_reach, autopilot_reach)")                  \
+  P(double, reach_z_mps2, range::kInf, "m/s^2", range::positive_or_inf(), "... and its vertical (inf: none)") \
+  P(double, drag_ff_per_s, 0.0, "1/s", range::non_negative(),                                                 \
+    "a linear drag added to every setpoint's acceleration, for an autopilot that adds it as thrust (not ArduCopter)") \
+  P(double, final_approach_m, 4.0, "m", range::non_negative(), "the final approach below this r_xy (0: none)") \
+  P(double, final_track_kp, 1.0, "1/s", range::non_negative(), "Velocity setpoints' pull toward the line's point") \
+  P(double, final_lost_m, 1.5, "m", range::positive(), "the final approach lost past this from its point")    \
+  P(double, touchdown_r_xy_m, 0.3, "m", range::positive(), "the touchdown box: r_xy below this ...")          \
+  P(double, touchdown_r_z_m, 0.3, "m", range::positive(), "... and |r_z| below this")                         \
+  P(double, max_touchdown_speed_mps, 0.5, "m/s", range::positive(), "relative speed at the box above this: go around") \
+  P(double, finish_timeout_s, 10.0, "s", range::positive(), "no contact within this of the box: go around")   \
+  P(double, go_around_angle_rad, 20.0 * kPi / 180.0, "rad", range::open(0.0, kPi, "(0, pi)"),                 \
+    "approach angle errors at r_xy = 1 m above this: go around")                                              \
+  P(double, go_around_height_m, 1.0, "m", range::positive(), "lower than this above the deck ...")            \
+  P(double, go_around_r_xy_m, 1.5, "m", range::positive(),                                                    \
+    "... while farther than this (x max(1, 1/tan(theta_des))): go around")                                    \
+  P(double, go_around_timeout_s, 30.0, "s", range::positive(), "the retry point within this")                 \
+  P(int, retries, 1, "", range::closed(0.0, 100.0), "go-arounds that retry")                                  \
+  P(bool, retry_on_line, true, "", range::any(),                                                              \
+    "a retry flies the final approach down the line from the retry point (else the guidance again)")          \
+  P(double, retry_speed_mps, 1.0, "m/s", range::positive(), "the retry's closing speed where it begins")      \
+  P(double, phase2_max_r_xy_m, 20.0, "m", range::positive(), "r_xy past this after the phase switch: go around") \
+  P(double, stale_target_s, 1.0, "s", range::positive(), "no fix for this long: hold")                        \
+  P(double, target_timeout_s, 5.0, "s", range::positive(), "... and abort when it goes on this long")         \
+  P(double, refuse_timeout_s, 1.0, "s", range::positive(), "refused setpoints for this long: abort")          \
+  P(int, reseed_storm, 0, "", range::closed(0.0, kReseedStormMax), "this many re-seeds within reseed_storm_s: abort (0: off)") \
+  P(double, reseed_storm_s, 2.0, "s", range::positive(), "the re-seed storm's window")                        \
+  P(double, range_growth_m, 25.0, "m", range::positive(), "the range grown this far past its least in the approach: abort") \
+  P(double, max_speed_mps, 15.0, "m/s", range::positive(), "the envelope of what is sent: horizontal speed")  \
+  P(double, max_vertical_mps, 5.0, "m/s", range::positive(), "... vertical speed")                            \
+  P(double, max_accel_mps2, 20.0, "m/s^2", range::positive(), "... acceleration")
 struct LandingConfig {
-  GuidanceConfig guidance;
-  TargetEstimatorConfig estimator;
-  FinalApproachConfig final_approach;
-  FinishConfig finish;
-  GoAroundConfig go_around;
-  XiPredictorConfig xi;
-  double control_period_s = 1.0 / 60.0;  //!< the rate integration's step (the caller's cycle), s
-  bool xi_follows_target = true;       //!< phase 1's xi from the XiPredictor (else the guidance's fixed xi)
-  bool law_position_reference = false; //!< the law's UAV position: the reference's (else the measured)
-  bool send_position = false;          //!< PositionVelocity setpoints throughout (else Velocity)
-  bool uav_lead = true;                //!< the UAV's measurement brought to the cycle's time (+ vel * age)
-  double engage_speed_mps = 1.0;       //!< the reference's least speed at a seed, m/s
-  double reseed_m = 2.0;               //!< re-seed when the reference is this far from the UAV, m
-  double reach_xy_mps2 = std::numeric_limits<double>::infinity();  //!< the law's accelerations within this ...
-  double reach_z_mps2 = std::numeric_limits<double>::infinity();   //!< ... and this (set_reach), m/s^2
-  double final_approach_m = 4.0;       //!< the final approach below this r_xy (0: none), m
-  double final_track_kp = 1.0;         //!< Velocity setpoints' pull toward the line's point, 1/s
-  double final_lost_m = 1.5;           //!< the final approach lost past this from its point, m
-  double touchdown_r_xy_m = 0.3;       //!< the touchdown box: r_xy below this ...
-  double touchdown_r_z_m = 0.3;        //!< ... and |r_z| below this, m
-  double max_touchdown_speed_mps = 0.5;  //!< relative speed at the box above this: go around, m/s
-  double finish_timeout_s = 10.0;      //!< no contact within this of the box: go around, s
-  double go_around_angle_rad = 20.0 * kPi / 180.0;  //!< approach angle errors at r_xy = 1 m above this, rad
-  double go_around_height_m = 1.0;     //!< lower than this above the deck ...
-  double go_around_r_xy_m = 1.5;       //!< ... while farther than this (x max(1, 1/tan(theta_des))): go around, m
-  double go_around_timeout_s = 30.0;   //!< the retry point within this, s
-  int retries = 1;                     //!< go-arounds that retry
-  // A retry begins at the retry point, on the approach's line: it flies the final approach down that line from
-  // there (closing at retry_speed_mps where it begins). retry_on_line false: the guidance again, from the point.
-  bool retry_on_line = true;
-  double retry_speed_mps = 1.0;        //!< m/s
-  double phase2_max_r_xy_m = 20.0;     //!< r_xy past this after the phase switch: go around, m
-  double stale_target_s = 1.0;         //!< no fix for this long: hold, s
-  double target_timeout_s = 5.0;       //!< ... and abort when it goes on this long, s
-  double refuse_timeout_s = 1.0;       //!< refused setpoints for this long: abort, s
-  int reseed_storm = 0;                //!< this many re-seeds within reseed_storm_s: abort (0: off)
-  double reseed_storm_s = 2.0;         //!< s
-  double range_growth_m = 25.0;        //!< the range grown this far past its least in the approach: abort, m
-  double max_speed_mps = 15.0;         //!< the envelope of what is sent: horizontal speed, m/s
-  double max_vertical_mps = 5.0;       //!< vertical speed, m/s
-  double max_accel_mps2 = 20.0;        //!< acceleration, m/s^2
+  LANDGUIDE_DECLARE_PARAMS(LANDGUIDE_LANDING_CONFIG_PARAMS)
 };
+namespace detail {
+inline constexpr const char* kLandingOwned[] = {
+    "final_approach.theta_des", "final_approach.zeta_des", "final_approach.touchdown_r_xy_m",
+    "final_approach.touchdown_r_z_m", "go_around.theta_des", "go_around.zeta_des", "xi.zeta_des", "xi.r_switch_m",
+    nullptr};
+}  // namespace detail
+LANDGUIDE_DECLARE_TABLE_OWNED(LandingConfig, LANDGUIDE_LANDING_CONFIG_PARAMS, "the whole landing", detail::kLandingOwned)
+
+//! The horizontal and vertical accelerations an ArduCopter's GUIDED mode gives its own corrections, for the law
+//! (LandingController::set_reach): WP_ACC and 80 % of the lean limit g tan(ATC_ANGLE_MAX) horizontally (the rest is
+//! left for the drag and a margin), WP_ACC_Z vertically. An argument that is not positive and finite is not known.
+struct Reach {
+  double xy_mps2 = range::kInf;
+  double z_mps2 = range::kInf;
+};
+Reach autopilot_reach(double wp_accel_mps2, double wp_accel_z_mps2, double angle_max_rad) noexcept;
 
 //! Validates a landing config (its sub-configs' fields dotted: "final_approach.shape"); names the first field.
 ConfigCheck validate_landing_config(const LandingConfig& config) noexcept;

@@ -38,56 +38,64 @@ namespace landguide {
 inline constexpr int kLandingSimInFlight = 64;
 
 //! Everything a closed-loop landing is built from. Defaults: the bridge's landing, firmware_sim's autopilot, a
-//! stationary vehicle at the origin, the UAV 20 m south of it (behind: zeta_des 0) and 15 m above, hovering.
+//! stationary vehicle at the origin, the UAV 20 m south of it (behind: zeta_des 0) and 15 m above, hovering. The
+//! fixes' noise is of the order of SITL's vehicles' (the ship's reports are exact, the rover's its EKF's) and an
+//! RTK receiver's; the UAV's telemetry is ArduCopter's EKF's on SITL (its position lags the truth by 30 ms, smooth
+//! to millimetres). The run's figures: docs/simulator.md.
+#define LANDGUIDE_LANDING_SIM_CONFIG_PARAMS(P, S)                                                              \
+  S(LandingConfig, controller, "the landing (its control_period_s set from control_rate_hz)")                 \
+  S(AutopilotConfig, autopilot, "the autopilot and airframe")                                                 \
+  S(TargetMotion, target, "the vehicle's motion")                                                             \
+  P(bool, autopilot_reach, true, "", range::any(), "the law's accelerations within the autopilot's (autopilot_reach)") \
+  P(double, target_north_m, 0.0, "m", range::finite(), "the vehicle's start, North")                          \
+  P(double, target_east_m, 0.0, "m", range::finite(), "... East")                                             \
+  P(double, deck_size_m, 10.0, "m", range::positive(), "the deck's side (firmware_sim's SIM_SHIP_DSIZE)")      \
+  P(double, control_rate_hz, 60.0, "Hz", range::closed(1.0, 1000.0), "the controller's rate")                 \
+  P(double, physics_dt_s, 0.01, "s", range::closed(1e-4, 0.1), "the autopilot model's and the vehicle's step (firmware_sim's)") \
+  P(double, fix_rate_hz, 5.0, "Hz", range::left_open(0.0, 100.0), "the vehicle's fixes")                     \
+  P(double, fix_latency_s, 0.1, "s", range::non_negative(), "from a fix's time to its reception")             \
+  P(bool, fix_velocity, true, "", range::any(), "fixes carry the vehicle's velocity ...")                     \
+  P(bool, fix_heading, true, "", range::any(), "... and heading")                                             \
+  P(double, fix_pos_sigma_m, 0.01, "m", range::non_negative(), "a fix's 1-sigma noise: position (each axis)") \
+  P(double, fix_vel_sigma_mps, 0.01, "m/s", range::non_negative(), "... velocity (each axis)")                \
+  P(double, fix_heading_sigma_rad, 0.002, "rad", range::non_negative(), "... heading")                        \
+  P(double, uav_rate_hz, 50.0, "Hz", range::left_open(0.0, 1000.0), "the UAV's telemetry (LOCAL_POSITION_NED)") \
+  P(double, uav_latency_s, 0.03, "s", range::non_negative(), "from its time to its reception")                \
+  P(double, uav_pos_sigma_m, 0.005, "m", range::non_negative(), "its 1-sigma noise: position (each axis)")    \
+  P(double, uav_vel_sigma_mps, 0.01, "m/s", range::non_negative(), "... velocity (each axis)")                \
+  P(double, below_deck_m, 0.3, "m", range::positive(), "a UAV this far below the deck's height (off the deck): stopped") \
+  P(double, contact_timeout_s, 2.0, "s", range::positive(), "on the deck this long without the controller's Done: stopped") \
+  P(double, t_max_s, 300.0, "s", range::left_open(0.0, 1e5), "the run's time limit")
 struct LandingSimConfig {
-  LandingConfig controller;       //!< the landing (its control_period_s is set from control_rate_hz)
-  AutopilotConfig autopilot;      //!< the autopilot and airframe
-  bool autopilot_reach = true;    //!< the law's accelerations within the autopilot's (the bridge's read_reach)
-  TargetMotion target;            //!< the vehicle's motion
-  double target_north_m = 0.0;    //!< its start, m
-  double target_east_m = 0.0;
-  double deck_size_m = 10.0;      //!< the deck's side (firmware_sim's SIM_SHIP_DSIZE), m
+  LANDGUIDE_DECLARE_PARAMS(LANDGUIDE_LANDING_SIM_CONFIG_PARAMS)
+  // The start and the noise's seed: the run's, not parameters (a scenario's [initial], its simulation.seed).
   Eigen::Vector3d uav_pos_ned = Eigen::Vector3d(-20.0, 0.0, -15.0);  //!< the UAV's start, m
   Eigen::Vector3d uav_vel_ned = Eigen::Vector3d::Zero();             //!< m/s
-  double control_rate_hz = 60.0;  //!< the controller's rate, Hz
-  double physics_dt_s = 0.01;     //!< the autopilot model's and the vehicle's step, s (firmware_sim's)
-  double fix_rate_hz = 5.0;       //!< the vehicle's fixes, Hz
-  double fix_latency_s = 0.1;     //!< from a fix's time to its reception, s
-  bool fix_velocity = true;       //!< fixes carry the vehicle's velocity ...
-  bool fix_heading = true;        //!< ... and heading
-  // their 1-sigma noise, of the order of SITL's vehicles (the ship's reports are exact, the rover's its EKF's) and
-  // an RTK receiver's. At 5 cm the box's angles (r = 0.42 m) cannot be held within 5 deg: 5 cm there is 7 deg
-  double fix_pos_sigma_m = 0.01;        //!< position (each axis), m
-  double fix_vel_sigma_mps = 0.01;      //!< velocity (each axis), m/s
-  double fix_heading_sigma_rad = 0.002; //!< heading, rad
-  double uav_rate_hz = 50.0;      //!< the UAV's telemetry, Hz (LOCAL_POSITION_NED)
-  // As ArduCopter's EKF gives it on SITL: its position lagged the truth by 29-30 ms (README, "What the autopilot can
-  // follow"), smooth to millimetres; white noise of 2 cm sample to sample put 4 deg of scatter into the box's azimuth
-  double uav_latency_s = 0.03;     //!< from its time to its reception, s
-  double uav_pos_sigma_m = 0.005;  //!< its 1-sigma noise: position (each axis), m
-  double uav_vel_sigma_mps = 0.01; //!< velocity (each axis), m/s
-  double below_deck_m = 0.3;      //!< a UAV this far below the deck's height (off the deck): stopped, m
-  double contact_timeout_s = 2.0; //!< on the deck this long without the controller's Done: stopped, s
-  double t_max_s = 300.0;         //!< the run's time limit, s
-  std::uint64_t seed = 1;         //!< the noise's
+  std::uint64_t seed = 1;                                            //!< the noise's
 };
+namespace detail {
+inline constexpr const char* kLandingSimOwned[] = {"controller.control_period_s", nullptr};
+}  // namespace detail
+LANDGUIDE_DECLARE_TABLE_OWNED(LandingSimConfig, LANDGUIDE_LANDING_SIM_CONFIG_PARAMS,
+                              "the whole landing in closed loop: the controller against the autopilot model",
+                              detail::kLandingSimOwned)
 
 //! Validates a LandingSimConfig: its own fields by name; a sub-config's failure as "controller", "autopilot" or
 //! "target" with the sub-config's message dotted under it ("autopilot.wp_accel_mps2 must be ...").
 ConfigCheck validate_landing_sim_config(const LandingSimConfig& config) noexcept;
 
 //! Why a run stopped (or that it runs on).
-enum class LandingSimStop : int {
-  Running = 0,          //!< not stopped
-  Landed = 1,           //!< the controller is Done (contact)
-  Aborted = 2,          //!< the controller gave up (LandingSimResult::reason says why)
-  TimeLimit = 3,        //!< t_max_s reached
-  BelowDeck = 4,        //!< the UAV went below_deck_m below the deck's height off the deck
-  ContactMissed = 5,    //!< on the deck contact_timeout_s without the controller's Done (e.g. hit in a go-around)
-  ControllerError = 6,  //!< engage() or step() returned an error (LandingSimResult::controller_status)
-  InvalidConfig = 7,    //!< the config failed validation (LandingSim::config_check())
-};
-const char* landing_sim_stop_name(LandingSimStop stop) noexcept;
+#define LANDGUIDE_LANDING_SIM_STOP_VALUES(V)                                                                   \
+  V(Running, 0, "not stopped")                                                                                \
+  V(Landed, 1, "the controller is Done (contact)")                                                            \
+  V(Aborted, 2, "the controller gave up (LandingSimResult::reason says why)")                                 \
+  V(TimeLimit, 3, "t_max_s reached")                                                                          \
+  V(BelowDeck, 4, "the UAV went below_deck_m below the deck's height off the deck")                           \
+  V(ContactMissed, 5, "on the deck contact_timeout_s without the controller's Done (e.g. hit in a go-around)") \
+  V(ControllerError, 6, "engage() or step() returned an error (LandingSimResult::controller_status)")         \
+  V(InvalidConfig, 7, "the config failed validation (LandingSim::config_check())")
+enum class LandingSimStop : int { LANDGUIDE_LANDING_SIM_STOP_VALUES(LANDGUIDE_ENUM_VALUE_) };
+LANDGUIDE_DECLARE_CHOICE(LandingSimStop, LANDGUIDE_LANDING_SIM_STOP_VALUES)
 
 //! One transition of the controller, and the cycle's time.
 struct LandingSimTransition {

@@ -14,6 +14,7 @@
 #include <Eigen/Core>
 #include <cstdint>
 
+#include "landguide/params.hpp"
 #include "landguide/result.hpp"
 
 namespace landguide {
@@ -22,89 +23,112 @@ namespace landguide {
 inline constexpr double kPi = 3.14159265358979323846;
 
 //! The engagement state the law reads (paper Section II-B). Units: m, m/s, rad, rad/s, rad/s^2.
+#define LANDGUIDE_ENGAGEMENT_STATE_FIELDS(P, S)                                                                \
+  P(double, r_xy, 0.0, "m", range::any(), "horizontal range UAV -> target (>= 0)")                            \
+  P(double, r_z, 0.0, "m", range::any(), "target height minus UAV height (negative when the UAV is above)")    \
+  P(double, psi, 0.0, "rad", range::any(), "LOS azimuth UAV -> target, bearing from North")                   \
+  P(double, v_p, 0.0, "m/s", range::any(), "UAV speed (>= 0)")                                                \
+  P(double, alpha_p, 0.0, "rad", range::any(), "UAV heading, bearing from North")                             \
+  P(double, gamma, 0.0, "rad", range::any(), "UAV flight-path angle, positive climbing, in [-pi/2, pi/2]")     \
+  P(double, v_t, 0.0, "m/s", range::any(), "target speed (>= 0)")                                             \
+  P(double, alpha_t, 0.0, "rad", range::any(), "target heading, bearing from North")                          \
+  P(double, v_t_dot, 0.0, "m/s^2", range::any(), "target speed rate")                                         \
+  P(double, alpha_t_dot, 0.0, "rad/s", range::any(), "target heading rate")                                   \
+  P(double, alpha_t_ddot, 0.0, "rad/s^2", range::any(), "target heading acceleration")
 struct EngagementState {
-  double r_xy = 0.0;          //!< horizontal range UAV -> target, m (>= 0)
-  double r_z = 0.0;           //!< target height minus UAV height, m (negative when the UAV is above)
-  double psi = 0.0;           //!< LOS azimuth UAV -> target, bearing from North, rad
-  double v_p = 0.0;           //!< UAV speed, m/s (>= 0)
-  double alpha_p = 0.0;       //!< UAV heading, bearing from North, rad
-  double gamma = 0.0;         //!< UAV flight-path angle, rad, positive climbing, in [-pi/2, pi/2]
-  double v_t = 0.0;           //!< target speed, m/s (>= 0)
-  double alpha_t = 0.0;       //!< target heading, bearing from North, rad
-  double v_t_dot = 0.0;       //!< target speed rate, m/s^2
-  double alpha_t_dot = 0.0;   //!< target heading rate, rad/s
-  double alpha_t_ddot = 0.0;  //!< target heading acceleration, rad/s^2
+  LANDGUIDE_DECLARE_PARAMS(LANDGUIDE_ENGAGEMENT_STATE_FIELDS)
 };
+LANDGUIDE_DECLARE_TABLE(EngagementState, LANDGUIDE_ENGAGEMENT_STATE_FIELDS, "the engagement state the law reads")
 
 //! Engagement kinematics derived from a state (Eqs. Rxydot, Rzdot, psidot; theta and R of Section II-B).
+#define LANDGUIDE_KINEMATICS_FIELDS(P, S)                                                                      \
+  P(double, r_xy_dot, 0.0, "m/s", range::any(), "Eq. (Rxydot)")                                               \
+  P(double, r_z_dot, 0.0, "m/s", range::any(), "Eq. (Rzdot)")                                                 \
+  P(double, psi_dot, 0.0, "rad/s", range::any(), "Eq. (psidot)")                                              \
+  P(double, theta, 0.0, "rad", range::any(), "LOS elevation atan2(-r_z, r_xy)")                               \
+  P(double, r, 0.0, "m", range::any(), "range sqrt(r_xy^2 + r_z^2)")
 struct Kinematics {
-  double r_xy_dot = 0.0;  //!< m/s, Eq. (Rxydot)
-  double r_z_dot = 0.0;   //!< m/s, Eq. (Rzdot)
-  double psi_dot = 0.0;   //!< rad/s, Eq. (psidot)
-  double theta = 0.0;     //!< LOS elevation atan2(-r_z, r_xy), rad
-  double r = 0.0;         //!< range sqrt(r_xy^2 + r_z^2), m
+  LANDGUIDE_DECLARE_PARAMS(LANDGUIDE_KINEMATICS_FIELDS)
 };
+LANDGUIDE_DECLARE_TABLE(Kinematics, LANDGUIDE_KINEMATICS_FIELDS, "the engagement's kinematics")
 
 //! The six gains of the law: k_a, k_b, k_c shape the sliding surface (Eq. Sdefn), k_1..k_3 the reaching law
-//! (Eq. Sdotdefn). All must be positive.
+//! (Eq. Sdotdefn). All must be positive (zero: not given, as with multi-stage tuning).
+#define LANDGUIDE_GAINS_PARAMS(P, S)                                                                           \
+  P(double, k_a, 0.0, "1/s", range::positive(), "decay rate of r_xy on the surface (Eq. Sdefn)")              \
+  P(double, k_b, 0.0, "1/s", range::positive(), "decay rate of r_z + tan(theta_des) r_xy (Eq. Sdefn)")        \
+  P(double, k_c, 0.0, "1/s", range::positive(), "decay rate of the azimuth error (Eq. Sdefn)")                \
+  P(double, k_1, 0.0, "", range::positive(), "reaching gain of S1 (Eq. Sdotdefn)")                            \
+  P(double, k_2, 0.0, "", range::positive(), "reaching gain of S2 (Eq. Sdotdefn)")                            \
+  P(double, k_3, 0.0, "", range::positive(), "reaching gain of S3 (Eq. Sdotdefn)")
 struct Gains {
-  double k_a = 0.0;  //!< decay rate of r_xy on the surface, 1/s
-  double k_b = 0.0;  //!< decay rate of r_z + tan(theta_des) r_xy, 1/s
-  double k_c = 0.0;  //!< decay rate of the azimuth error, 1/s
-  double k_1 = 0.0;  //!< reaching gain of S1
-  double k_2 = 0.0;  //!< reaching gain of S2
-  double k_3 = 0.0;  //!< reaching gain of S3
+  LANDGUIDE_DECLARE_PARAMS(LANDGUIDE_GAINS_PARAMS)
 };
+LANDGUIDE_DECLARE_TABLE(Gains, LANDGUIDE_GAINS_PARAMS, "the law's six gains (Tuning::Fixed)")
 
 //! Algorithm 1's constants: the guards M1, M2 and the symmetric clamps N1..N3 (paper Section IV values).
+#define LANDGUIDE_LIMITS_PARAMS(P, S)                                                                          \
+  P(double, v_p_dot_max, 10.0, "m/s^2", range::positive(), "N1: |v_p_dot| clamped to this")                   \
+  P(double, alpha_p_dot_max, kPi / 2, "rad/s", range::positive(), "N2: |alpha_p_dot| clamped to this")        \
+  P(double, gamma_dot_max, kPi / 2, "rad/s", range::positive(), "N3: |gamma_dot| clamped to this")            \
+  P(double, v_p_min, 0.1, "m/s", range::positive(), "M1: below it v_p is not commanded to fall further")      \
+  P(double, cos_gamma_min, 0.15, "", range::open(0.0, 1.0), "M2: below it |gamma| is not commanded to grow")  \
+  P(bool, turn_around, true, "", range::any(), "slow, slowing and heading away from the LOS: turn toward it at N2")
 struct Limits {
-  double v_p_dot_max = 10.0;          //!< N1, m/s^2
-  double alpha_p_dot_max = kPi / 2;   //!< N2, rad/s
-  double gamma_dot_max = kPi / 2;     //!< N3, rad/s
-  double v_p_min = 0.1;               //!< M1, m/s: below it v_p is not commanded to fall further
-  double cos_gamma_min = 0.15;        //!< M2: below it |gamma| is not commanded to grow further
-  bool turn_around = true;            //!< slow, slowing and heading away from the LOS: turn toward it at N2
+  LANDGUIDE_DECLARE_PARAMS(LANDGUIDE_LIMITS_PARAMS)
 };
+LANDGUIDE_DECLARE_TABLE(Limits, LANDGUIDE_LIMITS_PARAMS, "Algorithm 1: the guards M1, M2 and the clamps N1..N3")
 
 //! Where the solve is refused rather than attempted (the law's singularities, paper Section III-C).
+#define LANDGUIDE_SINGULARITY_GUARDS_PARAMS(P, S)                                                              \
+  P(double, r_xy_min_m, 1e-3, "m", range::positive(), "psi_dot = (...)/r_xy is refused below this range")     \
+  P(double, v_p_min_mps, 1e-3, "m/s", range::positive(), "det(A) = v_p^2 cos(gamma): refused below this speed") \
+  P(double, cos_gamma_min, 1e-6, "", range::open(0.0, 1.0), "refused below this cos(gamma)")                  \
+  P(double, rcond_min, 1e-12, "", range::open(0.0, 1.0), "refused below this reciprocal 1-norm condition of A")
 struct SingularityGuards {
-  double r_xy_min_m = 1e-3;    //!< psi_dot = (...)/r_xy is refused below this range, m
-  double v_p_min_mps = 1e-3;   //!< det(A) = v_p^2 cos(gamma): refused below this speed, m/s
-  double cos_gamma_min = 1e-6; //!< refused below this cos(gamma)
-  double rcond_min = 1e-12;    //!< refused below this reciprocal 1-norm condition number of A
+  LANDGUIDE_DECLARE_PARAMS(LANDGUIDE_SINGULARITY_GUARDS_PARAMS)
 };
+LANDGUIDE_DECLARE_TABLE(SingularityGuards, LANDGUIDE_SINGULARITY_GUARDS_PARAMS,
+                        "where the solve is refused rather than attempted")
 
 //! Which sliding surface is in force.
-enum class Surface : int {
-  OnePhase = 0,  //!< Eq. (Sdefn): S3 tracks psi - alpha_t -> zeta_des throughout
-  Phase1 = 1,    //!< Eq. (Sdefn2i): S3 tracks a fixed LOS azimuth psi -> xi
-  Phase2 = 2,    //!< Eq. (Sdefn2ii): as OnePhase, after the switch at R_switch
-};
+#define LANDGUIDE_SURFACE_VALUES(V)                                                                            \
+  V(OnePhase, 0, "Eq. (Sdefn): S3 tracks psi - alpha_t -> zeta_des throughout")                               \
+  V(Phase1, 1, "Eq. (Sdefn2i): S3 tracks a fixed LOS azimuth psi -> xi")                                      \
+  V(Phase2, 2, "Eq. (Sdefn2ii): as OnePhase, after the switch at R_switch")
+enum class Surface : int { LANDGUIDE_SURFACE_VALUES(LANDGUIDE_ENUM_VALUE_) };
+LANDGUIDE_DECLARE_CHOICE(Surface, LANDGUIDE_SURFACE_VALUES)
 
 //! Everything the law needs besides the state.
+#define LANDGUIDE_LAW_PARAMS_PARAMS(P, S)                                                                      \
+  P(Surface, surface, Surface::OnePhase, "", range::any(), "sliding-variable form")                           \
+  S(Gains, gains, "the gains in force")                                                                       \
+  P(double, theta_des, kPi / 4, "rad", range::open(0.0, kPi / 2, "(0, pi/2)"), "desired LOS elevation at touchdown") \
+  P(double, zeta_des, 0.0, "rad", range::finite(), "desired psi - alpha_t at touchdown")                      \
+  P(double, xi, 0.0, "rad", range::finite(), "phase-1 LOS azimuth")                                           \
+  P(int, n, 3, "", range::at_least(1.0), "reaching-law exponent numerator (odd, 0 < n < m)")                  \
+  P(int, m, 5, "", range::at_least(1.0), "reaching-law exponent denominator (odd, co-prime with n)")          \
+  S(Limits, limits, "Algorithm 1")                                                                            \
+  S(SingularityGuards, guards, "refusal thresholds")
 struct LawParams {
-  Surface surface = Surface::OnePhase;  //!< sliding-variable form
-  Gains gains;                          //!< gains in force
-  double theta_des = kPi / 4;           //!< desired LOS elevation at touchdown, rad, in (0, pi/2)
-  double zeta_des = 0.0;                //!< desired psi - alpha_t at touchdown, rad
-  double xi = 0.0;                      //!< phase-1 LOS azimuth, rad
-  int n = 3;                            //!< reaching-law exponent numerator (odd, 0 < n < m)
-  int m = 5;                            //!< reaching-law exponent denominator (odd, co-prime with n)
-  Limits limits;                        //!< Algorithm 1
-  SingularityGuards guards;             //!< refusal thresholds
+  LANDGUIDE_DECLARE_PARAMS(LANDGUIDE_LAW_PARAMS_PARAMS)
 };
+LANDGUIDE_DECLARE_TABLE(LawParams, LANDGUIDE_LAW_PARAMS_PARAMS, "everything one evaluation of the law needs")
 
 //! Bits of LawOutput::flags / Command::flags: which guard or clamp of Algorithm 1 acted, and switches.
-enum CommandFlag : std::uint32_t {
-  kFlagGuardSpeed = 1u << 0,        //!< v_p < M1 and v_p_dot' < 0: v_p_dot set to 0
-  kFlagGuardFlightPath = 1u << 1,   //!< cos(gamma) < M2 and gamma_dot' gamma > 0: gamma_dot set to 0
-  kFlagClampVpDot = 1u << 2,        //!< |v_p_dot| clamped to N1
-  kFlagClampAlphaPDot = 1u << 3,    //!< |alpha_p_dot| clamped to N2
-  kFlagClampGammaDot = 1u << 4,     //!< |gamma_dot| clamped to N3
-  kFlagPhaseSwitched = 1u << 5,     //!< Guidance: phase 1 -> 2 on this step
-  kFlagStageSwitched = 1u << 6,     //!< Guidance: a new multi-stage stage began on this step
-  kFlagTurnAround = 1u << 7,        //!< v_p <= M1, slowing, heading away from the LOS: alpha_p_dot = +-N2
-};
+#define LANDGUIDE_COMMAND_FLAG_VALUES(V)                                                                       \
+  V(GuardSpeed, 1 << 0, "v_p < M1 and v_p_dot' < 0: v_p_dot set to 0")                                        \
+  V(GuardFlightPath, 1 << 1, "cos(gamma) < M2 and gamma_dot' gamma > 0: gamma_dot set to 0")                  \
+  V(ClampVpDot, 1 << 2, "|v_p_dot| clamped to N1")                                                            \
+  V(ClampAlphaPDot, 1 << 3, "|alpha_p_dot| clamped to N2")                                                    \
+  V(ClampGammaDot, 1 << 4, "|gamma_dot| clamped to N3")                                                       \
+  V(PhaseSwitched, 1 << 5, "Guidance: phase 1 -> 2 on this step")                                             \
+  V(StageSwitched, 1 << 6, "Guidance: a new multi-stage stage began on this step")                            \
+  V(TurnAround, 1 << 7, "v_p <= M1, slowing, heading away from the LOS: alpha_p_dot = +-N2")
+#define LANDGUIDE_COMMAND_FLAG_ENUM_(name, value, doc) kFlag##name = value,
+enum CommandFlag : std::uint32_t { LANDGUIDE_COMMAND_FLAG_VALUES(LANDGUIDE_COMMAND_FLAG_ENUM_) };
+#undef LANDGUIDE_COMMAND_FLAG_ENUM_
+LANDGUIDE_DECLARE_CHOICE(CommandFlag, LANDGUIDE_COMMAND_FLAG_VALUES)
 
 //! What one evaluation of the law gives.
 struct LawOutput {

@@ -5,19 +5,22 @@ namespace landguide {
 
 //! Result of a guidance call, an estimate or a config check. 0 is success, negative values are errors.
 //! On any error the command is the documented safe command (all three rates zero: hold the current velocity).
-enum class Result : int {
-  Ok = 0,                       //!< command computed
-  ErrorNonFiniteInput = -1,     //!< a state field is NaN or infinite
-  ErrorInvalidState = -2,       //!< a state field is out of its domain (r_xy < 0, v_p < 0, v_t < 0, |gamma| > pi/2)
-  ErrorRangeTooSmall = -3,      //!< r_xy below guards.r_xy_min_m: psi_dot is undefined at the target
-  ErrorSpeedTooSmall = -4,      //!< v_p below guards.v_p_min_mps: det(A) = v_p^2 cos(gamma) vanishes
-  ErrorFlightPathVertical = -5, //!< cos(gamma) below guards.cos_gamma_min: det(A) vanishes
-  ErrorIllConditioned = -6,     //!< reciprocal condition number of A below guards.rcond_min
-  ErrorNonFiniteCommand = -7,   //!< the solve overflowed (inputs too large to give a finite command)
-  ErrorInvalidConfig = -10,     //!< the config failed validation (see ConfigCheck for the field)
-  ErrorNoMeasurement = -11,     //!< the target estimator has had no fix yet
-  ErrorStaleEstimate = -12,     //!< asked to predict past the estimator's max_prediction_s from its newest fix
-};
+//! Each row: the name, the code, and its one-sentence message (result_message).
+#define LANDGUIDE_RESULT_VALUES(V)                                                                             \
+  V(Ok, 0, "command computed")                                                                                \
+  V(ErrorNonFiniteInput, -1, "a state field is NaN or infinite")                                              \
+  V(ErrorInvalidState, -2, "a state field is out of its domain (r_xy < 0, v_p < 0, v_t < 0 or |gamma| > pi/2)") \
+  V(ErrorRangeTooSmall, -3, "r_xy is below guards.r_xy_min_m: psi_dot is undefined at the target")            \
+  V(ErrorSpeedTooSmall, -4, "v_p is below guards.v_p_min_mps: A is singular (det A = v_p^2 cos gamma)")       \
+  V(ErrorFlightPathVertical, -5, "cos(gamma) is below guards.cos_gamma_min: A is singular (det A = v_p^2 cos gamma)") \
+  V(ErrorIllConditioned, -6, "the reciprocal condition number of A is below guards.rcond_min")                \
+  V(ErrorNonFiniteCommand, -7, "the solve overflowed: the inputs are too large for a finite command")          \
+  V(ErrorInvalidConfig, -10, "the config failed validation")                                                  \
+  V(ErrorNoMeasurement, -11, "the target estimator has had no fix yet")                                       \
+  V(ErrorStaleEstimate, -12, "the newest fix is older than the estimator's max_prediction_s")
+#define LANDGUIDE_RESULT_ENUM_(name, value, doc) name = value,
+enum class Result : int { LANDGUIDE_RESULT_VALUES(LANDGUIDE_RESULT_ENUM_) };
+#undef LANDGUIDE_RESULT_ENUM_
 
 //! Short stable identifier of a result, e.g. "ErrorRangeTooSmall".
 const char* result_name(Result result) noexcept;

@@ -9,11 +9,14 @@
 namespace landguide {
 
 //! The velocity setpoint the commanded rates integrate into: speed, heading and flight-path angle.
+#define LANDGUIDE_VELOCITY_SETPOINT_FIELDS(P, S)                                                               \
+  P(double, v_p, 0.0, "m/s", range::any(), "speed (>= 0)")                                                    \
+  P(double, alpha_p, 0.0, "rad", range::any(), "heading, bearing from North, in (-pi, pi]")                   \
+  P(double, gamma, 0.0, "rad", range::any(), "flight-path angle, positive climbing")
 struct VelocitySetpoint {
-  double v_p = 0.0;      //!< speed, m/s (>= 0)
-  double alpha_p = 0.0;  //!< heading, bearing from North, rad, in (-pi, pi]
-  double gamma = 0.0;    //!< flight-path angle, rad, positive climbing
+  LANDGUIDE_DECLARE_PARAMS(LANDGUIDE_VELOCITY_SETPOINT_FIELDS)
 };
+LANDGUIDE_DECLARE_TABLE(VelocitySetpoint, LANDGUIDE_VELOCITY_SETPOINT_FIELDS, "the velocity setpoint the rates integrate into")
 
 //! Integrates the commanded rates u = (v_p_dot, alpha_p_dot, gamma_dot) over dt_s (explicit Euler, as the paper
 //! integrates its commands), keeping Algorithm 1's guards within the period: integration does not take v_p below

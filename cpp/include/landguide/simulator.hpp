@@ -25,32 +25,45 @@ constexpr double kMaxSteps = 1e8;
 constexpr double kMaxRecordedSteps = 1e6;
 
 //! Why a simulation stopped (or that it runs on).
-enum class StopReason : int {
-  Running = 0,        //!< not stopped
-  Touchdown = 1,      //!< r_xy < touchdown_r_xy_m and |r_z| < touchdown_r_z_m
-  TimeLimit = 2,      //!< t reached t_max_s
-  GuidanceError = 3,  //!< the guidance returned an error status (Summary::guidance_status says which)
-  BelowDeck = 4,      //!< the UAV went more than touchdown_r_z_m below the deck away from it
+#define LANDGUIDE_STOP_REASON_VALUES(V)                                                                        \
+  V(Running, 0, "not stopped")                                                                                \
+  V(Touchdown, 1, "r_xy < touchdown_r_xy_m and |r_z| < touchdown_r_z_m")                                      \
+  V(TimeLimit, 2, "t reached t_max_s")                                                                        \
+  V(GuidanceError, 3, "the guidance returned an error status (Summary::guidance_status says which)")          \
+  V(BelowDeck, 4, "the UAV went more than touchdown_r_z_m below the deck away from it")
+enum class StopReason : int { LANDGUIDE_STOP_REASON_VALUES(LANDGUIDE_ENUM_VALUE_) };
+LANDGUIDE_DECLARE_CHOICE(StopReason, LANDGUIDE_STOP_REASON_VALUES)
+
+//! Where the engagement begins (the paper's Section IV start by default): the vehicle at the origin, the UAV
+//! r_xy0_m from it at the bearing psi0_rad, -r_z0_m above it.
+#define LANDGUIDE_INITIAL_CONDITIONS_PARAMS(P, S)                                                              \
+  P(double, r_xy0_m, 100.0, "m", range::non_negative(), "initial horizontal range")                           \
+  P(double, r_z0_m, -173.20508075688772, "m", range::finite(), "initial vehicle height minus UAV height")     \
+  P(double, psi0_rad, -kPi / 3, "rad", range::finite(), "initial LOS azimuth")                                \
+  P(double, v_p0_mps, 5.0, "m/s", range::non_negative(), "initial UAV speed")                                 \
+  P(double, alpha_p0_rad, -kPi / 3, "rad", range::finite(), "initial UAV heading")                            \
+  P(double, gamma0_rad, 0.0, "rad", range::open(-kPi / 2, kPi / 2, "(-pi/2, pi/2)"), "initial UAV flight-path angle")
+struct InitialConditions {
+  LANDGUIDE_DECLARE_PARAMS(LANDGUIDE_INITIAL_CONDITIONS_PARAMS)
 };
+LANDGUIDE_DECLARE_TABLE(InitialConditions, LANDGUIDE_INITIAL_CONDITIONS_PARAMS, "the engagement's start")
 
 //! Everything a simulation is built from. Defaults: the paper's Section IV start (V_p0 = 5 m/s, R_xy0 = 100 m,
 //! R_z0 = -100 sqrt(3) m, alpha_p0 = psi_0 = -pi/3, gamma_0 = 0), a stationary vehicle at the origin, 60 Hz.
+#define LANDGUIDE_SIM_CONFIG_PARAMS(P, S)                                                                      \
+  S(GuidanceConfig, guidance, "the guidance under test")                                                      \
+  S(TargetMotion, target, "the vehicle's motion model")                                                       \
+  S(InitialConditions, initial, "the engagement's start")                                                     \
+  P(double, control_period_s, 1.0 / 60.0, "s", range::closed(1e-4, 1.0), "the guidance period")              \
+  P(int, substeps, 1, "", range::closed(1.0, 1000.0), "RK4 steps per control period")                         \
+  P(double, t_max_s, 300.0, "s", range::left_open(0.0, 1e5), "the time limit")                                \
+  P(double, touchdown_r_xy_m, 0.3, "m", range::positive(), "touchdown when r_xy is below this ...")           \
+  P(double, touchdown_r_z_m, 0.3, "m", range::positive(), "... and |r_z| below this")
 struct SimConfig {
-  GuidanceConfig guidance;              //!< the guidance under test
-  TargetMotion target;                  //!< the vehicle's motion model
-  double r_xy0_m = 100.0;               //!< initial horizontal range, m
-  double r_z0_m = -173.20508075688772;  //!< initial vehicle height minus UAV height, m
-  double psi0_rad = -kPi / 3;           //!< initial LOS azimuth, rad
-  double v_p0_mps = 5.0;                //!< initial UAV speed, m/s
-  double alpha_p0_rad = -kPi / 3;       //!< initial UAV heading, rad
-  double gamma0_rad = 0.0;              //!< initial UAV flight-path angle, rad
-  double control_period_s = 1.0 / 60.0; //!< guidance period, s
-  int substeps = 1;                     //!< RK4 steps per control period
-  double t_max_s = 300.0;               //!< time limit, s
-  double touchdown_r_xy_m = 0.3;        //!< touchdown when r_xy is below this ...
-  double touchdown_r_z_m = 0.3;         //!< ... and |r_z| below this, m
-  bool record = true;                   //!< keep a Sample per control period
+  LANDGUIDE_DECLARE_PARAMS(LANDGUIDE_SIM_CONFIG_PARAMS)
+  bool record = true;  //!< keep a Sample per control period (the run's choice, not a parameter)
 };
+LANDGUIDE_DECLARE_TABLE(SimConfig, LANDGUIDE_SIM_CONFIG_PARAMS, "the paper's point-mass engagement")
 
 //! One control period's record: the state the guidance saw and what it commanded.
 struct Sample {

@@ -26,19 +26,26 @@
 namespace landguide {
 
 //! The estimator's tuning and its measurement model. The defaults are the bridge's.
+#define LANDGUIDE_TARGET_ESTIMATOR_CONFIG_PARAMS(P, S)                                                         \
+  P(double, latency_s, 0.0, "s", range::non_negative(), "a fix's age at reception when it gives none")        \
+  P(double, accel_noise, 0.5, "m/s^3/sqrt(Hz)", range::non_negative(), "spectral density of w_a (a' = w_a)")   \
+  P(double, turn_snap_noise, 1.0, "rad/s^4/sqrt(Hz)", range::non_negative(),                                  \
+    "spectral density of w_w (omega_ddot' = w_w); lower (0.3) for a noisy heading")                           \
+  P(double, pos_sigma_m, 0.1, "m", range::non_negative(), "a position fix's 1-sigma noise (floored at 1 mm)")  \
+  P(double, vel_sigma_mps, 0.1, "m/s", range::non_negative(), "a velocity fix's 1-sigma noise (floored at 1 mm/s)") \
+  P(double, heading_sigma_rad, 0.02, "rad", range::non_negative(),                                            \
+    "a heading fix's 1-sigma noise (floored at 1e-4 rad)")                                                    \
+  P(double, gate_pos_m, 3.0, "m", range::non_negative(), "a position residual within this is never gated")    \
+  P(double, gate_vel_mps, 3.0, "m/s", range::non_negative(), "a velocity residual within this is never gated") \
+  P(double, gate_heading_rad, 0.8, "rad", range::non_negative(), "a heading residual within this is never gated") \
+  P(double, reset_after_s, 2.0, "s", range::non_negative(), "fixes gated this long restart the filter from the newest") \
+  P(double, max_prediction_s, 10.0, "s", range::positive(),                                                   \
+    "the longest the model predicts across: a later fix restarts, at() refuses")
 struct TargetEstimatorConfig {
-  double latency_s = 0.0;           //!< a fix's age at reception when it gives none, s
-  double accel_noise = 0.5;         //!< spectral density of w_a (a' = w_a), m/s^3 per sqrt(Hz)
-  double turn_snap_noise = 1.0;     //!< spectral density of w_w (omega_ddot' = w_w), rad/s^4 per sqrt(Hz)
-  double pos_sigma_m = 0.1;         //!< a position fix's 1-sigma noise, m (floored at 1 mm)
-  double vel_sigma_mps = 0.1;       //!< a velocity fix's 1-sigma noise, m/s (floored at 1 mm/s)
-  double heading_sigma_rad = 0.02;  //!< a heading fix's 1-sigma noise, rad (floored at 1e-4 rad)
-  double gate_pos_m = 3.0;          //!< a position residual within this is never gated, m
-  double gate_vel_mps = 3.0;        //!< a velocity residual within this is never gated, m/s
-  double gate_heading_rad = 0.8;    //!< a heading residual within this is never gated, rad
-  double reset_after_s = 2.0;       //!< fixes gated this long restart the filter from the newest, s
-  double max_prediction_s = 10.0;   //!< the longest the model predicts across: a later fix restarts, at() refuses, s
+  LANDGUIDE_DECLARE_PARAMS(LANDGUIDE_TARGET_ESTIMATOR_CONFIG_PARAMS)
 };
+LANDGUIDE_DECLARE_TABLE(TargetEstimatorConfig, LANDGUIDE_TARGET_ESTIMATOR_CONFIG_PARAMS,
+                        "the vehicle's EKF: its process noise, measurement model and gate")
 
 //! Validates an estimator config; names the first offending field (e.g. "gate_pos_m").
 ConfigCheck validate_target_estimator_config(const TargetEstimatorConfig& config) noexcept;
@@ -58,31 +65,32 @@ struct TargetFix {
 };
 
 //! What the estimator did with a fix. Negative: not used.
-enum class FixVerdict : int {
-  Used = 0,           //!< predicted to its time and updated
-  Started = 1,        //!< the first fix: the filter starts from it
-  Restarted = 2,      //!< gated for reset_after_s, or after a gap past max_prediction_s: starts again from it
-  Gated = -1,         //!< its innovation failed the gate: a glitch, not flown
-  NonFinite = -2,     //!< a field it gives is NaN or infinite
-  OutOfOrder = -3,    //!< taken before a fix already used
-  InvalidConfig = -4, //!< the estimator's config is invalid
-};
-
-//! Short stable identifier of a verdict, e.g. "Gated".
-const char* fix_verdict_name(FixVerdict verdict) noexcept;
+#define LANDGUIDE_FIX_VERDICT_VALUES(V)                                                                        \
+  V(Used, 0, "predicted to its time and updated")                                                             \
+  V(Started, 1, "the first fix: the filter starts from it")                                                   \
+  V(Restarted, 2, "gated for reset_after_s, or after a gap past max_prediction_s: starts again from it")      \
+  V(Gated, -1, "its innovation failed the gate: a glitch, not flown")                                         \
+  V(NonFinite, -2, "a field it gives is NaN or infinite")                                                     \
+  V(OutOfOrder, -3, "taken before a fix already used")                                                        \
+  V(InvalidConfig, -4, "the estimator's config is invalid")
+enum class FixVerdict : int { LANDGUIDE_FIX_VERDICT_VALUES(LANDGUIDE_ENUM_VALUE_) };
+LANDGUIDE_DECLARE_CHOICE(FixVerdict, LANDGUIDE_FIX_VERDICT_VALUES)
 
 //! The vehicle's state at one time, in the law's variables.
+#define LANDGUIDE_TARGET_ESTIMATE_FIELDS(P, S)                                                                 \
+  P(double, t_s, 0.0, "s", range::any(), "the time it is predicted to")                                       \
+  P(double, north_m, 0.0, "m", range::any(), "position North")                                                \
+  P(double, east_m, 0.0, "m", range::any(), "position East")                                                  \
+  P(double, v_t, 0.0, "m/s", range::any(), "speed along the direction of motion, >= 0")                       \
+  P(double, alpha_t, 0.0, "rad", range::any(), "heading of the motion, [-pi, pi]")                            \
+  P(double, v_t_dot, 0.0, "m/s^2", range::any(), "speed rate")                                                \
+  P(double, alpha_t_dot, 0.0, "rad/s", range::any(), "heading rate")                                          \
+  P(double, alpha_t_ddot, 0.0, "rad/s^2", range::any(), "heading acceleration")                               \
+  P(double, age_s, 0.0, "s", range::any(), "time since the newest fix used was taken")
 struct TargetEstimate {
-  double t_s = 0.0;           //!< the time it is predicted to, s
-  double north_m = 0.0;       //!< position North, m
-  double east_m = 0.0;        //!< position East, m
-  double v_t = 0.0;           //!< speed along the direction of motion, >= 0, m/s
-  double alpha_t = 0.0;       //!< heading of the motion, [-pi, pi], rad
-  double v_t_dot = 0.0;       //!< speed rate, m/s^2
-  double alpha_t_dot = 0.0;   //!< heading rate, rad/s
-  double alpha_t_ddot = 0.0;  //!< heading acceleration, rad/s^2
-  double age_s = 0.0;         //!< time since the newest fix used was taken, s
+  LANDGUIDE_DECLARE_PARAMS(LANDGUIDE_TARGET_ESTIMATE_FIELDS)
 };
+LANDGUIDE_DECLARE_TABLE(TargetEstimate, LANDGUIDE_TARGET_ESTIMATE_FIELDS, "the vehicle's state at one time")
 
 //! True when every field the law reads (position, v_t, alpha_t and the three rates) is finite.
 bool all_finite(const TargetEstimate& estimate) noexcept;

@@ -17,14 +17,18 @@
 
 namespace landguide {
 
-//! The xi predictor's settings. The defaults are the bridge's (FlyOptions.xi_*).
+//! The xi predictor's settings. The defaults are the bridge's.
+#define LANDGUIDE_XI_PREDICTOR_CONFIG_PARAMS(P, S)                                                             \
+  P(double, zeta_des, 0.0, "rad", range::finite(), "desired psi - alpha_t at touchdown (in a LandingConfig: the guidance's)") \
+  P(double, r_switch_m, 7.5, "m", range::positive(), "the phase switch range (in a LandingConfig: the guidance's)") \
+  P(double, window_s, 8.0, "s", range::left_open(0.0, 100.0), "the headings the line is fitted to")           \
+  P(double, min_closing_mps, 1.0, "m/s", range::positive(), "the closing speed below which t_go stops growing") \
+  P(double, tau_s, 1.0, "s", range::positive(), "xi's smoothing time constant")
 struct XiPredictorConfig {
-  double zeta_des = 0.0;          //!< desired psi - alpha_t at touchdown (the guidance's), rad
-  double r_switch_m = 7.5;        //!< the guidance's phase switch range, m
-  double window_s = 8.0;          //!< the headings the line is fitted to, s, in (0, 100]
-  double min_closing_mps = 1.0;   //!< the closing speed below which t_go stops growing, m/s
-  double tau_s = 1.0;             //!< xi's smoothing time constant, s
+  LANDGUIDE_DECLARE_PARAMS(LANDGUIDE_XI_PREDICTOR_CONFIG_PARAMS)
 };
+LANDGUIDE_DECLARE_TABLE(XiPredictorConfig, LANDGUIDE_XI_PREDICTOR_CONFIG_PARAMS,
+                        "phase 1's xi: the touchdown's bearing predicted to the phase switch")
 
 //! Validates an xi predictor config; names the first offending field.
 ConfigCheck validate_xi_predictor_config(const XiPredictorConfig& config) noexcept;
