@@ -84,7 +84,9 @@ LANDGUIDE_DECLARE_CHOICE(TransitionKind, LANDGUIDE_TRANSITION_KIND_VALUES)
   R(ReseedStorm, 20, Aborted, Abort, "reseed_storm re-seeds within reseed_storm_s")                           \
   R(EstimateFailed, 21, Aborted, Abort, "the estimator could not give the vehicle's state")                   \
   R(RetryByGuidance, 22, Approach, Retry,                                                                     \
-    "the retry point reached: the guidance again (retry_on_line off, or the point off the line)")
+    "the retry point reached: the guidance again (retry_on_line off, or the point off the line)")               \
+  R(PositionJump, 23, Aborted, Abort,                                                                         \
+    "the UAV's measured position jumped position_jump_m from where its last one put it (a GPS glitch, an EKF reset)")
 #define LANDGUIDE_REASON_ENUM_(name, value, state, kind, doc) name = value,
 enum class LandingReason : int { LANDGUIDE_LANDING_REASON_ROWS(LANDGUIDE_REASON_ENUM_) };
 #define LANDGUIDE_REASON_CHOICE_(name, value, state, kind, doc) ::landguide::ChoiceValue{#name, value, doc},
@@ -192,6 +194,8 @@ constexpr int kReseedStormMax = 64;  //!< LandingConfig::reseed_storm at most (t
   P(int, reseed_storm, 0, "", range::closed(0.0, kReseedStormMax), "this many re-seeds within reseed_storm_s: abort (0: off)") \
   P(double, reseed_storm_s, 2.0, "s", range::positive(), "the re-seed storm's window")                        \
   P(double, range_growth_m, 25.0, "m", range::positive(), "the range grown this far past its least in the approach: abort") \
+  P(double, position_jump_m, 5.0, "m", range::positive(),                                                     \
+    "the UAV's measured position this far from where its last one and its velocity put it: abort")            \
   P(double, max_speed_mps, 15.0, "m/s", range::positive(), "the envelope of what is sent: horizontal speed")  \
   P(double, max_vertical_mps, 5.0, "m/s", range::positive(), "... vertical speed")                            \
   P(double, max_accel_mps2, 20.0, "m/s^2", range::positive(), "... acceleration")
