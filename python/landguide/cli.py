@@ -1,6 +1,7 @@
 """The ``landguide`` command line.
 
 ``landguide command``: the guidance command for one engagement state given on the command line.
+``landguide params``: the parameter reference (every scenario key and flag, from the tables).
 ``landguide scenarios``: the built-in scenarios (``--show NAME`` prints one to copy and edit).
 ``landguide simulate``: one engagement, with its JSON summary, CSV trajectory and figures.
 ``landguide montecarlo``: a randomized campaign around a scenario, in parallel, with its report and histograms.
@@ -111,11 +112,17 @@ def _parser() -> argparse.ArgumentParser:
     cmd.add_argument("--r-switch", type=_finite_float, default=7.5, help="phase switch range, m (default 7.5)")
     cmd.add_argument("--json", action="store_true", help="print JSON instead of text")
 
+    sub.add_parser("params", help="print the parameter reference: every scenario key and flag, from the tables",
+                   description="Prints docs/reference/parameters.md: each parameter's key, unit, range, default and "
+                               "doc, as the core's tables and the bridge's declare them.")
+
     lst = sub.add_parser("scenarios", help="list the built-in scenarios",
                          description="Lists the built-in scenarios (the paper's Tables 1-3).")
     lst.add_argument("--show", metavar="NAME", help="print the TOML of one built-in scenario, to copy and edit")
 
-    sim = sub.add_parser("simulate", help="fly one engagement: the point mass, or the whole landing (--model)",
+    sim = sub.add_parser("simulate", usage="landguide simulate (--scenario NAME | --scenario-file FILE) [--json FILE] "
+                                           "[--csv FILE] [--plot DIR] [--KEY VALUE ...]", help="fly one engagement: the point mass, or the whole landing "
+                                          "(--simulation.model)",
                          description="Runs one scenario to touchdown (or a time limit, a guidance error, or below "
                                      "the deck) and prints its summary.")
     _scenario_args(sim)
@@ -123,7 +130,8 @@ def _parser() -> argparse.ArgumentParser:
     sim.add_argument("--csv", metavar="FILE", help="write the trajectory at every control step here")
     sim.add_argument("--plot", metavar="DIR", help="write the figures (PNG) into this folder")
 
-    mc = sub.add_parser("montecarlo", help="run a randomized campaign around a scenario",
+    mc = sub.add_parser("montecarlo", usage="landguide montecarlo (--scenario NAME | --scenario-file FILE) [--runs N] "
+                                            "[--seed S] [--out DIR] [...] [--KEY VALUE ...]", help="run a randomized campaign around a scenario",
                         description="Draws runs inside an envelope (default: around the scenario's start), runs them "
                                     "in parallel and reports success rate, touchdown errors, peak commands and "
                                     "failures (each written as a scenario file that replays exactly).")
@@ -146,15 +154,17 @@ def _parser() -> argparse.ArgumentParser:
                          "(default 0.5)")
     mc.add_argument("--no-progress", action="store_true", help="no progress bar")
 
-    fly = sub.add_parser("fly", help="fly the landing on an autopilot over MAVLink",
+    fly = sub.add_parser("fly", usage="landguide fly --connect URL (--takeoff M | --engage) [--scenario NAME] "
+                                      "[--OPTION VALUE ...] [--guidance.KEY VALUE ...] [--landing.KEY VALUE ...]",
+                         help="fly the landing on an autopilot over MAVLink",
                          description="Connects (pymavlink connection strings), takes off in GUIDED (--takeoff) or "
                                      "engages a vehicle already flying in GUIDED (--engage), flies the guidance at "
                                      "60 Hz as GUIDED setpoints onto the ground vehicle and finishes on its deck. "
                                      "Writes session.tlog, cycles.csv, summary.json and figures/ into --record.")
-    fly.add_argument("--connect", required=True, help="tcp:127.0.0.1:5760, udpin:0.0.0.0:14550, /dev/ttyACM0,921600")
     _fly_args(fly)
 
-    demo = sub.add_parser("demo", help="the whole loop without an autopilot: firmware_sim, a manoeuvring vehicle, "
+    demo = sub.add_parser("demo", usage="landguide demo [--speedup X] [--record DIR] [--OPTION VALUE ...] "
+                                        "[--landing.KEY VALUE ...]", help="the whole loop without an autopilot: firmware_sim, a manoeuvring vehicle, "
                                        "a landing and its record",
                           description="Starts firmware_sim (python -m firmware_sim) with the ground vehicle driving "
                                       "a scenario's target 20 m north of home, takes off to 20 m, flies the landing "
@@ -165,78 +175,63 @@ def _parser() -> argparse.ArgumentParser:
     return parser
 
 
+# The demo flies firmware_sim's own vehicle from a fixed start: these options are its, not the user's.
+_DEMO_FIXED = ("connect", "target", "target_sysid", "target_offset_m", "target_rate_hz", "takeoff", "engage",
+               "signing_key", "set_guid_timeout", "set_guid_no_pos_xy", "source_system", "source_component")
+
+
 def _fly_args(p: argparse.ArgumentParser, demo: bool = False) -> None:
+    from landguide import params, scenarios
+    from landguide.bridge.options import FlyOptions
+
     if demo:
         p.add_argument("--scenario", default="paper-sitl-sinusoid",
-                       help="the vehicle's motion and the guidance (default paper-sitl-sinusoid)")
+                       help="the vehicle's motion and the landing (default paper-sitl-sinusoid)")
     else:
         p.add_argument("--scenario", default="paper-sitl-circle",
-                       help="the guidance configuration (scheme, tuning, approach angles) of this scenario (built-in "
-                            "name or TOML file; default paper-sitl-circle: two-phase, multi-stage); with --target "
-                            "scenario its vehicle too")
-        group = p.add_mutually_exclusive_group()
-        group.add_argument("--takeoff", type=_finite_float, metavar="ALT_M", help="GUIDED, arm, take off to ALT_M")
-        group.add_argument("--engage", action="store_true", help="engage a vehicle already flying in GUIDED")
-        p.add_argument("--target", default="mavlink",
-                       help="the ground vehicle: mavlink (a MAVLink system on this link, default), mavlink:URL (on a "
-                            "second link), scenario:NAME (simulated in-process), udp:[HOST:]PORT[@SENDER] (JSON "
-                            "datagrams, on 127.0.0.1 unless HOST is given, from SENDER or the first good sender)")
-        p.add_argument("--target-sysid", type=int, default=17, help="its MAVLink system (default 17, SITL's ship)")
-        p.add_argument("--target-offset", default="20,0", metavar="N,E",
-                       help="scenario target: its start from the local origin, m (default 20,0)")
-        p.add_argument("--target-latency-ms", type=_finite_float, default=0.0,
-                       help="age of the vehicle's telemetry on arrival, ms (default 0: SITL, firmware_sim)")
-        p.add_argument("--target-turn-noise", type=_finite_float, default=1.0, metavar="Q",
-                       help="the target estimator's turn-snap noise, rad/s^4 (default 1.0, a clean feed such as SITL's "
-                            "ship or RTK; lower it, 0.3, for a noisy heading)")
-        p.add_argument("--drag-coef", type=_finite_float, default=0.0, metavar="PER_S",
-                       help="a linear drag, 1/s, added to the setpoints' acceleration (default 0: ArduCopter takes "
-                            "that acceleration as its trajectory's and overspeeds; for an autopilot that adds it as "
-                            "thrust)")
-        p.add_argument("--set-guid-timeout", type=_finite_float, metavar="S",
-                       help="consent to set GUID_TIMEOUT to S seconds (checked and reported otherwise)")
-        p.add_argument("--set-guid-no-pos-xy", action="store_true",
-                       help="consent to set GUID_OPTIONS bit 4 (Do not stabilize PositionXY) for the flight, restored "
-                            "after: ArduCopter's own position loop then no longer stacks with the bridge's")
-        p.add_argument("--signing-key", metavar="HEX", help="MAVLink2 signing key, 64 hex digits")
-    p.add_argument("--theta-des", type=_finite_float, help="approach elevation, rad (default: the scenario's)")
-    p.add_argument("--zeta-des", type=_finite_float, help="approach azimuth psi - alpha_t, rad (default: the "
-                                                          "scenario's)")
-    p.add_argument("--finish", choices=("disarm", "land"), default="disarm",
-                   help="disarm: match the deck and disarm on contact (default); land: switch to LAND")
-    p.add_argument("--retries", type=int, default=1, help="go-arounds that retry before handing back (default 1)")
-    p.add_argument("--hand-back", default="LOITER", choices=("LOITER", "BRAKE", "RTL", "LAND"),
-                   help="the mode control is handed back in (default LOITER)")
-    p.add_argument("--fence-radius", type=_finite_float, default=1000.0, help="geofence radius, m (default 1000)")
-    p.add_argument("--fence-alt", type=_finite_float, default=100.0, help="geofence ceiling, m (default 100)")
-    p.add_argument("--rate", type=_finite_float, default=60.0, help="guidance rate, Hz (default 60)")
-    p.add_argument("--speedup", type=_finite_float, default=1.0, help="the simulator's speedup (firmware_sim, SITL)")
-    p.add_argument("--realtime-priority", type=int, default=0, metavar="N",
-                   help="run the guidance loop under Linux SCHED_FIFO at priority N, 1-99 (root or CAP_SYS_NICE; "
-                        "default 0: the normal scheduler)")
-    p.add_argument("--record", metavar="DIR", default="demo" if demo else "flight",
-                   help="the flight's record goes here")
-    p.add_argument("--no-figures", action="store_true", help="no figures in the record")
+                       help="the landing ([guidance] and [landing]) of this scenario (built-in name or TOML file; "
+                            "default paper-sitl-circle: two-phase, multi-stage); with --target scenario its vehicle "
+                            "too")
+    params.add_option_flags(p, FlyOptions, "the bridge (the link, the take-off, the failsafes, the record)",
+                            skip=_DEMO_FIXED if demo else ())
+    p.set_defaults(record="demo" if demo else "flight")
     p.add_argument("--quiet", action="store_true", help="no live status line")
+    params.add_flags(p, [s for s in scenarios.sections() if s.key in ("guidance", "landing")])
 
 
 def _scenario_args(p: argparse.ArgumentParser) -> None:
+    from landguide import params, scenarios
+
     group = p.add_mutually_exclusive_group(required=True)
     group.add_argument("--scenario", metavar="NAME", help="a built-in scenario (see `landguide scenarios`)")
     group.add_argument("--scenario-file", metavar="FILE", help="a scenario TOML file")
-    p.add_argument("--model", choices=("point-mass", "autopilot"),
-                   help="point-mass: the paper's (its figures and claims); autopilot: the whole landing, the "
-                        "LandingController against ArduCopter's GUIDED (default: the scenario's simulation.model)")
+    sim = p.add_argument_group("[simulation] model and seed")
+    sim.add_argument("--simulation.model", dest=params.FLAG_PREFIX + "simulation.model",
+                     choices=scenarios.MODELS, default=None,
+                     help="point-mass: the paper's (its figures and claims); autopilot: the whole landing, the "
+                          "LandingController against ArduCopter's GUIDED (default: the scenario's)")
+    sim.add_argument("--simulation.seed", dest=params.FLAG_PREFIX + "simulation.seed", metavar="N", default=None,
+                     help="the autopilot model's noise seed (default: the scenario's, else 1)")
+    params.add_flags(p, scenarios.sections())
 
 
 def _load_scenario(args: argparse.Namespace):  # type: ignore[no-untyped-def]
-    from landguide import scenarios
+    """The scenario of --scenario or --scenario-file, with the flags' keys over its own (the command line wins)."""
+    from landguide import params, scenarios
 
-    scenario = scenarios.builtin(args.scenario) if args.scenario else scenarios.load(args.scenario_file)
-    if getattr(args, "model", None) and args.model != scenario.model:
-        data = {**scenario.data, "simulation": {**scenario.data.get("simulation", {}), "model": args.model}}
-        scenario = scenarios.from_dict(data, source=scenario.source)
-    return scenario
+    file = getattr(args, "scenario_file", None)
+    scenario = scenarios.load(file) if file else scenarios.builtin_or_file(args.scenario)
+    over = params.overrides(args)
+    if not over:
+        return scenario
+    return scenarios.from_dict(params.merged(scenario.data, over), source=f"{scenario.source} + command line")
+
+
+def _params(args: argparse.Namespace) -> int:
+    from landguide import params
+
+    sys.stdout.write(params.reference_markdown())
+    return 0
 
 
 def _scenarios(args: argparse.Namespace) -> int:
@@ -384,48 +379,27 @@ def _command(args: argparse.Namespace) -> int:
     return 0 if cmd.ok else 1
 
 
-def _fly_options(args: argparse.Namespace, connect: str) -> Any:
-    """FlyOptions from the fly or demo flags; ValueError names the flag at fault."""
-    from landguide import scenarios
-    from landguide.bridge.fly import FlyOptions
+def _fly_options(args: argparse.Namespace, connect: str | None = None) -> Any:
+    """FlyOptions from the fly or demo flags: the bridge's options from their flags, the landing from --scenario's
+    [guidance] and [landing] with the --guidance.* and --landing.* flags over them. ValueError names the flag."""
+    from landguide import params, scenarios
+    from landguide.bridge.options import FlyOptions
 
     scenario = scenarios.builtin_or_file(args.scenario)
+    over = params.overrides(args)
+    if over:
+        scenario = scenarios.from_dict(params.merged(scenario.data, over), source=f"{scenario.source} + command line")
     _writable(args.record, True, "--record")
-    config = scenario.config.guidance
-    if args.theta_des is not None:
-        config.theta_des = args.theta_des
-    if args.zeta_des is not None:
-        config.zeta_des = args.zeta_des
-    options = FlyOptions(connect=connect, config=config, rate_hz=args.rate, speedup=args.speedup,
-                         realtime_priority=args.realtime_priority,
-                         finish=args.finish, retries=args.retries, hand_back_mode=args.hand_back,
-                         fence_radius_m=args.fence_radius, fence_alt_max_m=args.fence_alt, record_dir=args.record,
-                         figures=not args.no_figures, status=None if args.quiet else sys.stderr,
-                         landing_table=dict(scenario.data.get("landing", {})))
-    options.takeoff_alt_m = 20.0  # the demo: the paper's software-in-the-loop start, 20 m up
-    if hasattr(args, "target"):
+    given = {name: getattr(args, name) for name, _meta, _default in params.options_of(FlyOptions)
+             if hasattr(args, name)}
+    options = FlyOptions(**given, landing=scenario.landing, status=None if args.quiet else sys.stderr)
+    if connect is not None:  # the demo: firmware_sim's link, its own vehicle, the paper's start 20 m up
+        options.connect, options.takeoff = connect, 20.0
+    else:
         if args.takeoff is None and not args.engage:
-            raise ValueError("give --takeoff ALT_M or --engage")
-        options.takeoff_alt_m, options.engage = args.takeoff, args.engage
-        target = args.target
-        if target == "scenario" or target == "scenario:":
-            target = f"scenario:{args.scenario}"
-        options.target, options.target_sysid = target, args.target_sysid
-        north, _, east = args.target_offset.partition(",")
-        try:
-            options.target_offset_m = (float(north), float(east))
-        except ValueError:
-            raise ValueError(f"--target-offset takes N,E in m, got {args.target_offset!r}") from None
-        options.target_latency_s = args.target_latency_ms / 1000.0
-        options.target_turn_noise = args.target_turn_noise
-        options.drag_ff_per_s = args.drag_coef
-        options.set_guid_timeout_s = args.set_guid_timeout
-        options.set_guid_no_pos_xy = args.set_guid_no_pos_xy
-        if args.signing_key is not None:
-            try:
-                options.signing_key = bytes.fromhex(args.signing_key)
-            except ValueError:
-                raise ValueError("--signing-key must be 64 hex digits") from None
+            raise ValueError("give --takeoff M or --engage")
+        if options.target in ("scenario", "scenario:"):
+            options.target = f"scenario:{args.scenario}"
     return options
 
 
@@ -452,15 +426,17 @@ def _run_flight(options) -> int:  # type: ignore[no-untyped-def]
         print(f"  loop: {timing['cycles']} cycles, period p50 {timing['period_p50_ms']:.2f} / p99 "
               f"{timing['period_p99_ms']:.2f} / max {timing['period_max_ms']:.2f} ms, missed "
               f"{timing['missed_cycles']}, CPU {100 * timing['cpu_share_of_one_core']:.1f} % of one core")
-    if options.record_dir:
-        print(f"  record: {options.record_dir}/ (session.tlog, cycles.csv, summary.json, figures/)")
+    if options.record:
+        print(f"  record: {options.record}/ (session.tlog, cycles.csv, summary.json, figures/)")
     return 0 if result.landed else 1
 
 
 def _fly(args: argparse.Namespace) -> int:
+    from landguide.scenarios import ScenarioError
+
     try:
-        options = _fly_options(args, args.connect)
-    except ValueError as err:
+        options = _fly_options(args)
+    except (ValueError, ScenarioError) as err:
         print(f"landguide: {err}", file=sys.stderr)
         return 2
     return _run_flight(options)
@@ -481,6 +457,8 @@ def stop_process(proc: subprocess.Popen, timeout_s: float = 5.0) -> None:  # typ
 def _demo(args: argparse.Namespace) -> int:
     import shlex
 
+    from landguide.scenarios import ScenarioError
+
     sim_cmd = [sys.executable, "-m", "firmware_sim", "--tcp", "127.0.0.1:0", "--speedup", str(args.speedup),
                "--ekf-delay-s", "2", "--target", args.scenario, "--target-offset-m", "20,0",
                *shlex.split(args.firmware_sim_args)]
@@ -495,7 +473,7 @@ def _demo(args: argparse.Namespace) -> int:
         print(f"landguide demo: firmware_sim on {connect}, ground vehicle: {args.scenario}", file=sys.stderr)
         try:
             options = _fly_options(args, connect)
-        except ValueError as err:
+        except (ValueError, ScenarioError) as err:
             print(f"landguide: {err}", file=sys.stderr)
             return 2
         return _run_flight(options)
@@ -509,7 +487,7 @@ def main(argv: Sequence[str] | None = None) -> int:
     args = _parser().parse_args(argv)
     from landguide.scenarios import ScenarioError
 
-    verbs = {"command": _command, "scenarios": _scenarios, "simulate": _simulate, "montecarlo": _montecarlo,
+    verbs = {"command": _command, "params": _params, "scenarios": _scenarios, "simulate": _simulate, "montecarlo": _montecarlo,
              "fly": _fly, "demo": _demo}
     try:
         return verbs[args.verb](args)

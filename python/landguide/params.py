@@ -230,7 +230,7 @@ def metavar(param: lg.Param) -> str:
         return "{true,false}"
     if param.type == lg.ParamType.Integer:
         return "N"
-    return param.unit.upper().replace("/", "_PER_").replace("^", "") if param.unit else "X"
+    return param.unit or "VALUE"
 
 
 def help_text(param: lg.Param) -> str:
@@ -254,11 +254,16 @@ def section_params(section: Section) -> Iterator[tuple[str, lg.Param]]:
 
 def add_flags(parser: argparse.ArgumentParser, sections: list[Section]) -> None:
     """One flag per parameter of each section, named by its scenario key, in a group per section."""
+    added: set[str] = set()
     for section in sections:
-        group = parser.add_argument_group(f"[{section.key}]", f"{section.table.doc}: the scenario's [{section.key}] "
-                                                              "keys, over the scenario file")
+        group = parser.add_argument_group(f"[{section.key}] {section.table.type_name}",
+                                          f"{section.table.doc}: the scenario's [{section.key}] keys, over the "
+                                          "scenario file")
         for path, param in section_params(section):
             key = f"{section.key}.{path}"
+            if key in added:  # [simulation] t_max_s: the point mass's and the autopilot model's
+                continue
+            added.add(key)
             group.add_argument(f"--{key}", dest=FLAG_PREFIX + key, metavar=metavar(param), default=None,
                                help=help_text(param))
 
@@ -283,6 +288,118 @@ def merged(base: Mapping[str, Any], over: Mapping[str, Any]) -> dict[str, Any]:
     for key, value in over.items():
         out[key] = merged(out.get(key, {}), value) if isinstance(value, dict) else value
     return out
+
+
+# ---- options of Python's own layers (the bridge's) ---------------------------------------------------------------
+@dataclass(frozen=True)
+class Option:
+    """A Python layer's own option, declared once beside its storage (a dataclass field's metadata): its unit, range
+    or choices, and one line of doc; its name and default are the field's. The flag is --name with - for _ (a
+    boolean whose default is true: --no-name). from_core takes the unit, range and doc of a core table's
+    parameter of the same name (the bridge's autopilot_reach is LandingSimConfig's)."""
+
+    unit: str = ""
+    doc: str = ""
+    low: float | None = None
+    high: float | None = None
+    low_open: bool = False
+    high_open: bool = False
+    choices: tuple[str, ...] = ()
+    flag: bool = True
+    kind: str = ""  # "" (the field's type), "hex" (bytes as hex digits), "pair" (two numbers "N,E")
+
+
+def option(default: Any, unit: str = "", doc: str = "", low: float | None = None, high: float | None = None,
+           low_open: bool = False, high_open: bool = False, choices: tuple[str, ...] = (), flag: bool = True,
+           kind: str = "", from_core: tuple[Any, str] | None = None) -> Any:
+    """A dataclass field that is an option (see Option)."""
+    import dataclasses
+
+    if from_core is not None:
+        core, name = from_core
+        p = next(q for q in core.table().params if q.name == name)
+        unit, doc = p.unit, p.doc
+    meta = Option(unit, doc, low, high, low_open, high_open, choices, flag, kind)
+    return dataclasses.field(default=default, metadata={"option": meta})
+
+
+def options_of(cls: Any) -> list[tuple[str, Option, Any]]:
+    """A dataclass's options: (name, Option, default)."""
+    import dataclasses
+
+    return [(f.name, f.metadata["option"], f.default) for f in dataclasses.fields(cls) if "option" in f.metadata]
+
+
+def option_range_text(o: Option) -> str:
+    if o.choices:
+        return ", ".join(o.choices)
+    if o.low is None and o.high is None:
+        return ""
+    if o.low is not None and o.high is not None:
+        return f"within {'(' if o.low_open else '['}{o.low:g}, {o.high:g}{')' if o.high_open else ']'}"
+    if o.low == 0 and o.low_open:
+        return "positive and finite"
+    return f"{'>' if o.low_open else '>='} {o.low:g}" if o.low is not None else f"<= {o.high:g}"
+
+
+def check_option(name: str, o: Option, value: Any) -> None:
+    """Raises ParamError naming an option whose value is not of its type, range or choices (None: not given)."""
+    if value is None:
+        return
+    if o.choices:
+        if value not in o.choices:
+            raise ParamError(f"must be one of {', '.join(o.choices)}, got {value!r}", name)
+        return
+    if o.low is None and o.high is None:
+        return
+    if isinstance(value, bool) or not isinstance(value, (int, float)) or not math.isfinite(value):
+        raise ParamError(f"must be a finite number, got {value!r}", name)
+    low_ok = o.low is None or (value > o.low if o.low_open else value >= o.low)
+    high_ok = o.high is None or (value < o.high if o.high_open else value <= o.high)
+    if not (low_ok and high_ok):
+        raise ParamError(f"must be {option_range_text(o)}{' ' + o.unit if o.unit else ''}, got {value!r}", name)
+
+
+def add_option_flags(parser: argparse.ArgumentParser, cls: Any, title: str, skip: tuple[str, ...] = ()) -> None:
+    """The flags of a dataclass's options (dest: the field's name), in one group."""
+    group = parser.add_argument_group(title)
+    for name, o, default in options_of(cls):
+        if not o.flag or name in skip:
+            continue
+        flag = "--" + name.replace("_", "-")
+        words = f"{o.doc} ({'; '.join(x for x in (o.unit, option_range_text(o), f'default {default}') if x)})"
+        words = words.replace("%", "%%")
+        if isinstance(default, bool):
+            if default:
+                group.add_argument("--no-" + name.replace("_", "-"), dest=name, action="store_false", help=words)
+            else:
+                group.add_argument(flag, dest=name, action="store_true", help=words)
+        elif o.choices:
+            words = f"{o.doc} (default {default})".replace("%", "%%")
+            group.add_argument(flag, dest=name, choices=o.choices, default=default, help=words)
+        elif o.kind == "pair":
+            group.add_argument(flag, dest=name, type=_pair, default=default, metavar="N,E", help=words)
+        else:
+            kind: Any = int if isinstance(default, int) else float if isinstance(default, float) or o.unit else str
+            shown = "N" if kind is int else o.unit or ("HEX" if o.kind == "hex" else "VALUE")
+            group.add_argument(flag, dest=name, type=kind, default=default, metavar=shown, help=words)
+
+
+def _pair(text: str) -> tuple[float, float]:
+    """Two numbers "N,E"."""
+    north, _, east = text.partition(",")
+    try:
+        return float(north), float(east)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"expected N,E (two numbers), got {text!r}") from None
+
+
+def option_rows(cls: Any) -> list[str]:
+    rows = ["| option (flag) | unit | range | default | what it is |", "|---|---|---|---|---|"]
+    for name, o, default in options_of(cls):
+        flag = ("--no-" if default is True else "--") + name.replace("_", "-") if o.flag else "(Python only)"
+        rows.append(f"| `{name}` (`{flag}`) | {o.unit} | {option_range_text(o)} | {default} | {o.doc} |")
+    return rows
 
 
 # ---- the reference ----------------------------------------------------------------------------------------------
@@ -319,7 +436,7 @@ def reference_markdown() -> str:
         out += reference_rows(section) + [""]
     out += ["## The bridge's own options (`landguide fly`)", "",
             "The link, the clock, the take-off and the failsafes on the link: what the landing itself (the keys "
-            "above) does not hold. Flags are the names with `-` for `_`.", "", *options.reference_rows(), ""]
+            "above) does not hold. Flags are the names with `-` for `_`.", "", *option_rows(options.FlyOptions), ""]
     out += ["## Transitions", "", "The landing controller's transition table (`lg.TRANSITIONS`): each reason, the "
             "state it leads to, and its kind.", "", "| reason | state | kind | when |", "|---|---|---|---|"]
     out += [f"| `{r.reason.name}` | `{r.state.name}` | {r.kind.name} | {r.doc} |" for r in lg.TRANSITIONS
