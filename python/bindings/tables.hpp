@@ -128,6 +128,8 @@ py::class_<T> bind_class(py::handle scope, const char* name, const char* doc = n
   bind_fields<T>(cls, read_only, !read_only);
   cls.def_static("table", []() { return &ParamTableOf<T>::table; }, py::return_value_policy::reference,
                  "The table this struct is declared in: its fields' names, units, ranges, defaults and docs.");
+  cls.def("__copy__", [](const T& v) { return T(v); });
+  cls.def("__deepcopy__", [](const T& v, const py::dict&) { return T(v); }, py::arg("memo"));
   return cls;
 }
 

@@ -5,6 +5,7 @@ which is the core's one LandingConfig (its parameters declared in the core's tab
 
 from __future__ import annotations
 
+import copy
 import math
 import os
 from dataclasses import dataclass, field
@@ -108,14 +109,9 @@ class FlyOptions:
 
     def landing_config(self) -> lg.LandingConfig:
         """The landing the bridge flies: the options' LandingConfig, its integration step the loop's period."""
-        config = lg.LandingConfig(**{name: getattr(self.landing, name) for name in _landing_fields()})
+        config = copy.copy(self.landing)
         config.control_period_s = 1.0 / self.rate_hz
         return config
-
-
-def _landing_fields() -> list[str]:
-    table = lg.LandingConfig.table()
-    return [p.name for p in table.params] + [name for name, _sub, _doc in table.subs]
 
 
 def describe(options: FlyOptions) -> dict[str, Any]:
