@@ -32,10 +32,13 @@ class Checker {
     std::snprintf(check_.message, sizeof(check_.message), format, args...);
   }
 
-  // Every parameter of T's table against its range, in the table's order.
+  // Every parameter of T's table against its range, in the table's order; unused (a name, or null) is one the
+  // config's other choices leave unread, and is not checked.
   template <typename T>
-  void params(const T& config) {
+  void params(const T& config, const char* unused = nullptr) {
+    unused_ = unused;
     params_of(config, std::make_index_sequence<static_cast<std::size_t>(ParamTableOf<T>::table.param_count)>{});
+    unused_ = nullptr;
   }
 
   // A sub-config's check, its field and message dotted under the sub-config's name ("final_approach.shape").
@@ -61,14 +64,16 @@ class Checker {
     (value(ParamTableOf<T>::table.params[I], config.*std::get<I>(ParamTableOf<T>::members)), ...);
   }
 
+  bool skipped(const Param& p) const { return unused_ != nullptr && std::strcmp(p.name, unused_) == 0; }
+
   void value(const Param& p, double v) {
-    if (in_range(p.range, v)) return;
+    if (skipped(p) || in_range(p.range, v)) return;
     char range[96];
     fail(p.name, "%s must be %s, got %g", p.name, describe_range(p.range, p.unit, range, sizeof(range)), v);
   }
 
   void value(const Param& p, int v) {
-    if (in_range(p.range, static_cast<double>(v))) return;
+    if (skipped(p) || in_range(p.range, static_cast<double>(v))) return;
     char range[96];
     fail(p.name, "%s must be an integer %s, got %d", p.name,
          describe_range(p.range, p.unit, range, sizeof(range), true), v);
@@ -88,6 +93,7 @@ class Checker {
   }
 
   ConfigCheck& check_;
+  const char* unused_ = nullptr;
 };
 
 // A config's parameters alone against their ranges (the configs with no rule of their own: limits, guards, ...).

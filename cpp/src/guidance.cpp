@@ -79,7 +79,7 @@ ConfigCheck validate_law_params(const LawParams& p) noexcept {
 ConfigCheck validate_config(const GuidanceConfig& c) noexcept {
   ConfigCheck check;
   Checker v(check);
-  v.params(c);
+  v.params(c, c.scheme == Scheme::OnePhase ? "r_switch_m" : nullptr);  // one phase: no switch
   check_law_constants(v, c.n, c.m, c.limits, c.guards);
   if (c.tuning == Tuning::Fixed) {
     v.nested("gains", validate_gains(c.gains));

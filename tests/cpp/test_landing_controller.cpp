@@ -208,8 +208,8 @@ TEST(LandingController, ConfigNamesTheField) {
   lg::LandingConfig c;
   c.final_approach.shape = 0.5;
   lg::ConfigCheck check = lg::validate_landing_config(c);
-  EXPECT_STREQ(check.field, "final_approach");
-  EXPECT_NE(std::strstr(check.message, "final_approach.shape"), nullptr) << check.message;
+  EXPECT_STREQ(check.field, "final_approach.shape");
+  EXPECT_EQ(std::strncmp(check.message, "final_approach.shape", 20), 0) << check.message;
   c = lg::LandingConfig{};
   c.reseed_m = -1.0;
   EXPECT_STREQ(lg::validate_landing_config(c).field, "reseed_m");
@@ -218,7 +218,7 @@ TEST(LandingController, ConfigNamesTheField) {
   EXPECT_STREQ(lg::validate_landing_config(c).field, "target_timeout_s");
   c = lg::LandingConfig{};
   c.guidance.theta_des = 2.0;
-  EXPECT_STREQ(lg::validate_landing_config(c).field, "guidance");
+  EXPECT_STREQ(lg::validate_landing_config(c).field, "guidance.theta_des");
   lg::LandingController lc(c);
   EXPECT_FALSE(lc.ok());
   lg::UavMeasurement m;

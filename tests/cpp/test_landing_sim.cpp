@@ -389,19 +389,19 @@ TEST(LandingSim, ValidationNamesTheField) {
   c = lg::LandingSimConfig{};
   c.autopilot.wp_accel_mps2 = -1.0;
   check = lg::validate_landing_sim_config(c);
-  EXPECT_STREQ(check.field, "autopilot");
+  EXPECT_STREQ(check.field, "autopilot.wp_accel_mps2");
   EXPECT_EQ(std::strncmp(check.message, "autopilot.wp_accel_mps2", 23), 0) << check.message;
 
   c = lg::LandingSimConfig{};
   c.controller.retries = -1;
   check = lg::validate_landing_sim_config(c);
-  EXPECT_STREQ(check.field, "controller");
+  EXPECT_STREQ(check.field, "controller.retries");
   EXPECT_EQ(std::strncmp(check.message, "controller.retries", 18), 0) << check.message;
 
   c = lg::LandingSimConfig{};
   c.target.kind = lg::MotionKind::Straight;
   c.target.speed_mps = -1.0;
-  EXPECT_STREQ(lg::validate_landing_sim_config(c).field, "target");
+  EXPECT_STREQ(lg::validate_landing_sim_config(c).field, "target.speed_mps");
 
   lg::LandingSim sim(c);
   EXPECT_FALSE(sim.ok());

@@ -67,12 +67,12 @@ TEST(Simulator, InvalidConfigsNameTheField) {
   EXPECT_STREQ(lg::validate_sim_config(c).field, "control_period_s");
   c = lg::SimConfig{};
   c.guidance.n = 2;
-  EXPECT_STREQ(lg::validate_sim_config(c).field, "n");
+  EXPECT_STREQ(lg::validate_sim_config(c).field, "guidance.n");
   c = lg::SimConfig{};
   c.target.kind = lg::MotionKind::Schedule;
   const lg::ConfigCheck check = lg::validate_sim_config(c);
-  EXPECT_STREQ(check.field, "target");
-  EXPECT_NE(std::strstr(check.message, "target.segments"), nullptr);
+  EXPECT_STREQ(check.field, "target.segments");
+  EXPECT_EQ(std::strncmp(check.message, "target.segments", 15), 0) << check.message;
   lg::Simulator refused(c);
   EXPECT_EQ(refused.step(), lg::StopReason::GuidanceError);
   EXPECT_EQ(refused.summary().guidance_status, lg::Result::ErrorInvalidConfig);
