@@ -50,6 +50,11 @@ cmake --build build/embedded -j "$jobs"
 step "Python: pytest against the installed package, and firmware_sim's conformance suite"
 python -m pytest tests/python tests/firmware_sim tests/bridge tests/sitl -q
 
+step "docs: the site built strictly (mkdocs: a warning or a broken link fails), the parameter reference as generated"
+python -m landguide.params | diff -u docs/reference/parameters.md - \
+  || { echo "docs/reference/parameters.md is stale: python -m landguide.params > docs/reference/parameters.md"; exit 1; }
+mkdocs build --strict -d build/docs
+
 step "benchmarks: each run small (built above in the strict build); what they compute checked, no time judged"
 build/test/benchmarks/bench_step --smoke --check build/test/bench_check.json >/dev/null
 python benchmarks/check_bench.py build/test/bench_check.json
