@@ -10,6 +10,7 @@ markdown_extensions:
   - toc:
       permalink: true
   - admonition
+# MkDocs 1.6: links to missing anchors, omitted pages and absolute links are warnings, so --strict fails on them
 validation:
   omitted_files: warn
   absolute_links: warn
