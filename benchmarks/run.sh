@@ -3,8 +3,9 @@
 # (every figure), benchmarks/results/core.md (the Markdown table) and benchmarks/results/machine.txt (lscpu, nproc,
 # free -h, compiler, Python, date).
 #
-# Needs: cmake >= 3.18, a C++17 compiler, Eigen 3 (system package, or cmeel-eigen in $PYTHON), and landguide
-# installed in the active Python (`pip install .`). Run from anywhere:
+# Needs only a C++17 compiler and Python 3: where the active Python cannot import landguide, a virtual environment
+# build/bench-venv gets it (`pip install .`, which brings Eigen as cmeel-eigen, and cmake and ninja); where no
+# system Eigen is found, cmeel-eigen is installed into the Python that runs the build. Run from anywhere:
 #
 #   benchmarks/run.sh                    # build/bench, default settings
 #   BUILD_DIR=/tmp/bench benchmarks/run.sh --pin 1
@@ -26,8 +27,21 @@ RESULTS="${RESULTS:-benchmarks/results}"
 JOBS="$(nproc 2>/dev/null || echo 2)"
 
 if ! "$PYTHON" -c "import landguide" >/dev/null 2>&1; then
-  echo "run.sh: 'import landguide' fails in $PYTHON; install it first (pip install .)" >&2
-  exit 1
+  VENV="${BENCH_VENV:-build/bench-venv}"
+  echo "== 'import landguide' fails in $PYTHON: installing it into $VENV" >&2
+  [[ -x "$VENV/bin/python" ]] || "$PYTHON" -m venv "$VENV"
+  PYTHON="$ROOT/$VENV/bin/python"
+  [[ "$VENV" = /* ]] && PYTHON="$VENV/bin/python"
+  "$PYTHON" -m pip install -q --upgrade pip
+  "$PYTHON" -m pip install -q cmake ninja cmeel-eigen .
+fi
+# bench_step's build finds Eigen as the package does (cmake/LandguideFindEigen.cmake): the system's, else cmeel-eigen.
+if ! "$PYTHON" -m cmeel cmake >/dev/null 2>&1 && [[ ! -e /usr/include/eigen3/Eigen/Core ]]; then
+  "$PYTHON" -m pip install -q cmeel-eigen
+fi
+if ! command -v cmake >/dev/null 2>&1; then
+  "$PYTHON" -m pip install -q cmake ninja
+  PATH="$(dirname "$PYTHON"):$PATH"
 fi
 
 echo "== configure and build bench_step (Release) in $BUILD_DIR" >&2

@@ -95,7 +95,6 @@ void state_row(const EngagementState& s, double* out) { state_to(s, out, kStateI
 
 void bind_law(py::module_& m) {
   m.attr("STATE_FIELDS") = state_fields();
-  bind_choice<Result>(m, "Result", "Result codes: 0 is success, negative values are errors.");
   m.def("result_message", &result_message, py::arg("result"), "One-sentence description of a result code.");
   bind_choice<Surface>(m, "Surface", "Which sliding surface is in force.");
   bind_choice<CommandFlag>(m, "CommandFlag", "Bits of Command.flags.", py::arithmetic());

@@ -107,6 +107,8 @@ void bind_params(py::module_& m) {
           },
           "its sub-configs' fields it sets itself (dotted): not its parameters")
       .def("__repr__", [](const ParamTable& t) { return "<ParamTable " + std::string(t.type_name) + ">"; });
+  // Result before ConfigCheck, whose code is one (so its signatures name the Python type).
+  bind_choice<Result>(m, "Result", "Result codes: 0 is success, negative values are errors.");
   py::class_<ConfigCheck>(m, "ConfigCheck", "What validation found.")
       .def_readonly("code", &ConfigCheck::code, "Result.Ok or Result.ErrorInvalidConfig")
       .def_property_readonly("field", [](const ConfigCheck& c) { return std::string(c.field); },

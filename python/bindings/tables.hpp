@@ -112,12 +112,15 @@ std::string repr_of(const T& value) {
   const py::object self = py::cast(value);
   std::string out = std::string(table.type_name) + "(";
   bool first = true;
-  const auto add = [&](const char* name) {
-    out += (first ? "" : ", ") + std::string(name) + "=" + py::repr(self.attr(name)).cast<std::string>();
+  // An enum's value as Scheme.TwoPhase (its str), not <Scheme.TwoPhase: 1>, so the repr reads as Python.
+  const auto add = [&](const char* name, bool choice) {
+    const py::object field = self.attr(name);
+    const py::str text = choice ? py::str(field) : py::repr(field);
+    out += (first ? "" : ", ") + std::string(name) + "=" + text.cast<std::string>();
     first = false;
   };
-  for (int i = 0; i < table.param_count; ++i) add(table.params[i].name);
-  for (int i = 0; i < table.sub_count; ++i) add(table.subs[i].name);
+  for (int i = 0; i < table.param_count; ++i) add(table.params[i].name, table.params[i].type == ParamType::Choice);
+  for (int i = 0; i < table.sub_count; ++i) add(table.subs[i].name, false);
   return out + ")";
 }
 

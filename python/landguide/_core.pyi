@@ -6,34 +6,195 @@ import collections.abc
 import numpy
 import numpy.typing
 import typing
-__all__: list[str] = ['AutopilotConfig', 'Command', 'CommandFlag', 'ConfigCheck', 'DeckSetpoint', 'EngagementState', 'FinalApproach', 'FinalApproachConfig', 'FinalHold', 'Finish', 'FinishConfig', 'FixVerdict', 'GainFactors', 'Gains', 'GoAroundConfig', 'Guidance', 'GuidanceConfig', 'HoldEvent', 'Kinematics', 'LandingConfig', 'LandingController', 'LandingEvent', 'LandingOutput', 'LandingReason', 'LandingSim', 'LandingSimConfig', 'LandingSimResult', 'LandingSimStop', 'LandingState', 'LandingTransition', 'LawOutput', 'LawParams', 'Limits', 'LineSetpoint', 'MotionKind', 'MotionSegment', 'MultiStageRule', 'Refusal', 'Result', 'STATE_FIELDS', 'Scheme', 'SetpointKind', 'SimConfig', 'Simulator', 'SingularityGuards', 'StopReason', 'Summary', 'Surface', 'TargetEstimate', 'TargetEstimator', 'TargetEstimatorConfig', 'TargetMotion', 'TargetRates', 'TargetState', 'TouchdownSummary', 'Tuning', 'UavMeasurement', 'VelocitySetpoint', 'XiPredictor', 'XiPredictorConfig', 'acceleration_ned', 'advance_target', 'approach_bearing', 'check_state', 'deck_frame', 'engagement_from_ned', 'evaluate_law', 'evaluate_law_batch', 'go_around_point', 'go_around_range', 'go_around_step', 'integrate_rates', 'k1_sufficient', 'k_equal_time', 'kinematics', 'matrices', 'odd_power', 'polar_from_velocity_ned', 'range_time_lower_bound', 'reaching_gain', 'reaching_time', 'result_message', 'select_gains', 'sliding_variables', 'target_initial', 'target_rates', 'turning_frame_to_ned', 'validate_autopilot_config', 'validate_config', 'validate_final_approach_config', 'validate_finish_config', 'validate_go_around_config', 'validate_landing_config', 'validate_landing_sim_config', 'validate_law_params', 'validate_motion', 'validate_sim_config', 'validate_target_estimator_config', 'validate_xi_predictor_config', 'velocity_ned', 'wrap_angle']
+__all__: list[str] = ['AutopilotConfig', 'ChoiceValue', 'Command', 'CommandFlag', 'ConfigCheck', 'DeckSetpoint', 'EngagementState', 'FinalApproach', 'FinalApproachConfig', 'FinalHold', 'Finish', 'FinishConfig', 'FixVerdict', 'GainFactors', 'Gains', 'GoAroundConfig', 'Guidance', 'GuidanceConfig', 'HoldEvent', 'InitialConditions', 'Kinematics', 'LandingConfig', 'LandingController', 'LandingEvent', 'LandingOutput', 'LandingReason', 'LandingSim', 'LandingSimConfig', 'LandingSimResult', 'LandingSimStop', 'LandingState', 'LandingTransition', 'LawOutput', 'LawParams', 'Limits', 'LineSetpoint', 'MotionKind', 'MotionSegment', 'MultiStageRule', 'Param', 'ParamRange', 'ParamTable', 'ParamType', 'Reach', 'Refusal', 'Result', 'STATE_FIELDS', 'Scheme', 'SetpointKind', 'SimConfig', 'Simulator', 'SingularityGuards', 'StopReason', 'Summary', 'Surface', 'TRANSITIONS', 'TargetEstimate', 'TargetEstimator', 'TargetEstimatorConfig', 'TargetMotion', 'TargetRates', 'TargetState', 'TouchdownSummary', 'TransitionKind', 'TransitionRule', 'Tuning', 'UavMeasurement', 'VelocitySetpoint', 'XiPredictor', 'XiPredictorConfig', 'acceleration_ned', 'advance_target', 'approach_bearing', 'autopilot_reach', 'check_state', 'deck_frame', 'engagement_from_ned', 'evaluate_law', 'evaluate_law_batch', 'go_around_point', 'go_around_range', 'go_around_step', 'integrate_rates', 'k1_sufficient', 'k_equal_time', 'kinematics', 'matrices', 'odd_power', 'polar_from_velocity_ned', 'range_time_lower_bound', 'reaching_gain', 'reaching_time', 'result_message', 'select_gains', 'sliding_variables', 'target_initial', 'target_rates', 'transition_rule', 'turning_frame_to_ned', 'validate_autopilot_config', 'validate_config', 'validate_final_approach_config', 'validate_finish_config', 'validate_go_around_config', 'validate_landing_config', 'validate_landing_sim_config', 'validate_law_params', 'validate_sim_config', 'validate_target_estimator_config', 'validate_target_motion', 'validate_xi_predictor_config', 'velocity_ned', 'wrap_angle']
+class ParamType:
+    """
+    What a parameter holds.
+    
+    Members:
+    
+      Real : a double
+    
+      Integer : an int
+    
+      Boolean : a bool
+    
+      Choice : one of an enum's values (Param::choices)
+    """
+    Boolean: typing.ClassVar[ParamType]
+    Choice: typing.ClassVar[ParamType]
+    Integer: typing.ClassVar[ParamType]
+    Real: typing.ClassVar[ParamType]
+    __members__: typing.ClassVar[dict[str, ParamType]]
+    @typing.overload
+    def __eq__(self, other: ParamType) -> bool:
+        ...
+    @typing.overload
+    def __eq__(self, other: typing.Any) -> bool:
+        ...
+    def __getstate__(self) -> int:
+        ...
+    def __hash__(self) -> int:
+        ...
+    def __index__(self) -> int:
+        ...
+    def __init__(self, value: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __int__(self) -> int:
+        ...
+    @typing.overload
+    def __ne__(self, other: ParamType) -> bool:
+        ...
+    @typing.overload
+    def __ne__(self, other: typing.Any) -> bool:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, state: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __str__(self) -> str:
+        ...
+    @property
+    def name(self) -> str:
+        ...
+    @property
+    def value(self) -> int:
+        ...
+class ParamRange:
+    """
+    Where a parameter's value may lie.
+    """
+    @property
+    def infinite_ok(self) -> bool:
+        """
+        +inf is allowed (none)
+        """
+    @property
+    def max(self) -> float:
+        ...
+    @property
+    def max_open(self) -> bool:
+        ...
+    @property
+    def min(self) -> float:
+        ...
+    @property
+    def min_open(self) -> bool:
+        ...
+    @property
+    def text(self) -> str:
+        """
+        how it is written where its numbers would not say it, e.g. '(0, pi/2)'
+        """
+class ChoiceValue:
+    """
+    One value of a choice.
+    """
+    @property
+    def doc(self) -> str:
+        ...
+    @property
+    def name(self) -> str:
+        ...
+    @property
+    def value(self) -> int:
+        ...
+class Param:
+    """
+    One parameter of a config: declared once, in the core's table.
+    """
+    @property
+    def choice_type(self) -> str:
+        """
+        a choice's enum, e.g. 'Scheme'
+        """
+    @property
+    def choices(self) -> list[ChoiceValue]:
+        ...
+    @property
+    def default(self) -> float:
+        """
+        its default (a choice's or a boolean's as its integer)
+        """
+    @property
+    def default_text(self) -> str:
+        """
+        the default as the reference writes it
+        """
+    @property
+    def doc(self) -> str:
+        ...
+    @property
+    def name(self) -> str:
+        ...
+    @property
+    def range(self) -> ParamRange:
+        ...
+    @property
+    def range_text(self) -> str:
+        """
+        the range in words, e.g. 'positive and finite'
+        """
+    @property
+    def type(self) -> ParamType:
+        ...
+    @property
+    def unit(self) -> str:
+        """
+        '' for none
+        """
+class ParamTable:
+    """
+    A config's table: its parameters and sub-configs in declaration order.
+    """
+    def __repr__(self) -> str:
+        ...
+    @property
+    def doc(self) -> str:
+        ...
+    @property
+    def owned(self) -> list[str]:
+        """
+        its sub-configs' fields it sets itself (dotted): not its parameters
+        """
+    @property
+    def params(self) -> list[Param]:
+        ...
+    @property
+    def subs(self) -> list:
+        """
+        (name, table, doc) of each sub-config
+        """
+    @property
+    def type_name(self) -> str:
+        ...
 class Result:
     """
     Result codes: 0 is success, negative values are errors.
     
     Members:
     
-      Ok
+      Ok : command computed
     
-      ErrorNonFiniteInput
+      ErrorNonFiniteInput : a state field is NaN or infinite
     
-      ErrorInvalidState
+      ErrorInvalidState : a state field is out of its domain (r_xy < 0, v_p < 0, v_t < 0 or |gamma| > pi/2)
     
-      ErrorRangeTooSmall
+      ErrorRangeTooSmall : r_xy is below guards.r_xy_min_m: psi_dot is undefined at the target
     
-      ErrorSpeedTooSmall
+      ErrorSpeedTooSmall : v_p is below guards.v_p_min_mps: A is singular (det A = v_p^2 cos gamma)
     
-      ErrorFlightPathVertical
+      ErrorFlightPathVertical : cos(gamma) is below guards.cos_gamma_min: A is singular (det A = v_p^2 cos gamma)
     
-      ErrorIllConditioned
+      ErrorIllConditioned : the reciprocal condition number of A is below guards.rcond_min
     
-      ErrorNonFiniteCommand
+      ErrorNonFiniteCommand : the solve overflowed: the inputs are too large for a finite command
     
-      ErrorInvalidConfig
+      ErrorInvalidConfig : the config failed validation
     
-      ErrorNoMeasurement
+      ErrorNoMeasurement : the target estimator has had no fix yet
     
-      ErrorStaleEstimate
+      ErrorStaleEstimate : the newest fix is older than the estimator's max_prediction_s
     """
     ErrorFlightPathVertical: typing.ClassVar[Result]
     ErrorIllConditioned: typing.ClassVar[Result]
@@ -81,17 +242,38 @@ class Result:
     @property
     def value(self) -> int:
         ...
+class ConfigCheck:
+    """
+    What validation found.
+    """
+    def __repr__(self) -> str:
+        ...
+    @property
+    def code(self) -> Result:
+        """
+        Result.Ok or Result.ErrorInvalidConfig
+        """
+    @property
+    def field(self) -> str:
+        """
+        the offending field, dotted ('final_approach.shape')
+        """
+    @property
+    def message(self) -> str:
+        """
+        why
+        """
 class Surface:
     """
     Which sliding surface is in force.
     
     Members:
     
-      OnePhase : Eq. (Sdefn)
+      OnePhase : Eq. (Sdefn): S3 tracks psi - alpha_t -> zeta_des throughout
     
-      Phase1 : Eq. (Sdefn2i): fixed LOS azimuth xi
+      Phase1 : Eq. (Sdefn2i): S3 tracks a fixed LOS azimuth psi -> xi
     
-      Phase2 : Eq. (Sdefn2ii)
+      Phase2 : Eq. (Sdefn2ii): as OnePhase, after the switch at R_switch
     """
     OnePhase: typing.ClassVar[Surface]
     Phase1: typing.ClassVar[Surface]
@@ -131,109 +313,15 @@ class Surface:
     @property
     def value(self) -> int:
         ...
-class Scheme:
-    """
-    One-phase (Section III) or two-phase (Section V) guidance.
-    
-    Members:
-    
-      OnePhase
-    
-      TwoPhase
-    """
-    OnePhase: typing.ClassVar[Scheme]
-    TwoPhase: typing.ClassVar[Scheme]
-    __members__: typing.ClassVar[dict[str, Scheme]]
-    @typing.overload
-    def __eq__(self, other: Scheme) -> bool:
-        ...
-    @typing.overload
-    def __eq__(self, other: typing.Any) -> bool:
-        ...
-    def __getstate__(self) -> int:
-        ...
-    def __hash__(self) -> int:
-        ...
-    def __index__(self) -> int:
-        ...
-    def __init__(self, value: typing.SupportsInt | typing.SupportsIndex) -> None:
-        ...
-    def __int__(self) -> int:
-        ...
-    @typing.overload
-    def __ne__(self, other: Scheme) -> bool:
-        ...
-    @typing.overload
-    def __ne__(self, other: typing.Any) -> bool:
-        ...
-    def __repr__(self) -> str:
-        ...
-    def __setstate__(self, state: typing.SupportsInt | typing.SupportsIndex) -> None:
-        ...
-    def __str__(self) -> str:
-        ...
-    @property
-    def name(self) -> str:
-        ...
-    @property
-    def value(self) -> int:
-        ...
-class Tuning:
-    """
-    Fixed gains (the paper's tables) or multi-stage re-tuning (Section VI).
-    
-    Members:
-    
-      Fixed
-    
-      MultiStage
-    """
-    Fixed: typing.ClassVar[Tuning]
-    MultiStage: typing.ClassVar[Tuning]
-    __members__: typing.ClassVar[dict[str, Tuning]]
-    @typing.overload
-    def __eq__(self, other: Tuning) -> bool:
-        ...
-    @typing.overload
-    def __eq__(self, other: typing.Any) -> bool:
-        ...
-    def __getstate__(self) -> int:
-        ...
-    def __hash__(self) -> int:
-        ...
-    def __index__(self) -> int:
-        ...
-    def __init__(self, value: typing.SupportsInt | typing.SupportsIndex) -> None:
-        ...
-    def __int__(self) -> int:
-        ...
-    @typing.overload
-    def __ne__(self, other: Tuning) -> bool:
-        ...
-    @typing.overload
-    def __ne__(self, other: typing.Any) -> bool:
-        ...
-    def __repr__(self) -> str:
-        ...
-    def __setstate__(self, state: typing.SupportsInt | typing.SupportsIndex) -> None:
-        ...
-    def __str__(self) -> str:
-        ...
-    @property
-    def name(self) -> str:
-        ...
-    @property
-    def value(self) -> int:
-        ...
 class CommandFlag:
     """
     Bits of Command.flags.
     
     Members:
     
-      GuardSpeed : Algorithm 1: v_p < M1 and v_p_dot < 0, v_p_dot set to 0
+      GuardSpeed : v_p < M1 and v_p_dot' < 0: v_p_dot set to 0
     
-      GuardFlightPath : Algorithm 1: cos(gamma) < M2 and gamma_dot gamma > 0
+      GuardFlightPath : cos(gamma) < M2 and gamma_dot' gamma > 0: gamma_dot set to 0
     
       ClampVpDot : |v_p_dot| clamped to N1
     
@@ -241,11 +329,11 @@ class CommandFlag:
     
       ClampGammaDot : |gamma_dot| clamped to N3
     
-      PhaseSwitched : phase 1 -> 2 on this step
+      PhaseSwitched : Guidance: phase 1 -> 2 on this step
     
-      StageSwitched : a new stage began on this step
+      StageSwitched : Guidance: a new multi-stage stage began on this step
     
-      TurnAround : M1 guard while heading away from the LOS: turning toward it at N2
+      TurnAround : v_p <= M1, slowing, heading away from the LOS: alpha_p_dot = +-N2
     """
     ClampAlphaPDot: typing.ClassVar[CommandFlag]
     ClampGammaDot: typing.ClassVar[CommandFlag]
@@ -367,18 +455,29 @@ class EngagementState:
         """
         A state from 11 values in STATE_FIELDS order.
         """
-    def __init__(self, *, r_xy: typing.SupportsFloat | typing.SupportsIndex = 0.0, r_z: typing.SupportsFloat | typing.SupportsIndex = 0.0, psi: typing.SupportsFloat | typing.SupportsIndex = 0.0, v_p: typing.SupportsFloat | typing.SupportsIndex = 0.0, alpha_p: typing.SupportsFloat | typing.SupportsIndex = 0.0, gamma: typing.SupportsFloat | typing.SupportsIndex = 0.0, v_t: typing.SupportsFloat | typing.SupportsIndex = 0.0, alpha_t: typing.SupportsFloat | typing.SupportsIndex = 0.0, v_t_dot: typing.SupportsFloat | typing.SupportsIndex = 0.0, alpha_t_dot: typing.SupportsFloat | typing.SupportsIndex = 0.0, alpha_t_ddot: typing.SupportsFloat | typing.SupportsIndex = 0.0) -> None:
+    @staticmethod
+    def table() -> ParamTable:
+        """
+        The table this struct is declared in: its fields' names, units, ranges, defaults and docs.
+        """
+    def __copy__(self) -> EngagementState:
         ...
+    def __deepcopy__(self, memo: dict) -> EngagementState:
+        ...
+    def __init__(self, *, r_xy: typing.SupportsFloat | typing.SupportsIndex = 0.0, r_z: typing.SupportsFloat | typing.SupportsIndex = 0.0, psi: typing.SupportsFloat | typing.SupportsIndex = 0.0, v_p: typing.SupportsFloat | typing.SupportsIndex = 0.0, alpha_p: typing.SupportsFloat | typing.SupportsIndex = 0.0, gamma: typing.SupportsFloat | typing.SupportsIndex = 0.0, v_t: typing.SupportsFloat | typing.SupportsIndex = 0.0, alpha_t: typing.SupportsFloat | typing.SupportsIndex = 0.0, v_t_dot: typing.SupportsFloat | typing.SupportsIndex = 0.0, alpha_t_dot: typing.SupportsFloat | typing.SupportsIndex = 0.0, alpha_t_ddot: typing.SupportsFloat | typing.SupportsIndex = 0.0) -> None:
+        """
+        Keyword arguments set fields; the rest keep their defaults.
+        """
     def __repr__(self) -> str:
         ...
     def to_array(self) -> numpy.typing.NDArray[numpy.float64]:
         """
-        The 11 fields in STATE_FIELDS order.
+        The fields in STATE_FIELDS order.
         """
     @property
     def alpha_p(self) -> float:
         """
-        UAV heading, bearing from North, rad
+        UAV heading, bearing from North (rad; finite; default 0)
         """
     @alpha_p.setter
     def alpha_p(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
@@ -386,7 +485,7 @@ class EngagementState:
     @property
     def alpha_t(self) -> float:
         """
-        target heading, bearing from North, rad
+        target heading, bearing from North (rad; finite; default 0)
         """
     @alpha_t.setter
     def alpha_t(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
@@ -394,7 +493,7 @@ class EngagementState:
     @property
     def alpha_t_ddot(self) -> float:
         """
-        target heading acceleration, rad/s^2
+        target heading acceleration (rad/s^2; finite; default 0)
         """
     @alpha_t_ddot.setter
     def alpha_t_ddot(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
@@ -402,7 +501,7 @@ class EngagementState:
     @property
     def alpha_t_dot(self) -> float:
         """
-        target heading rate, rad/s
+        target heading rate (rad/s; finite; default 0)
         """
     @alpha_t_dot.setter
     def alpha_t_dot(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
@@ -410,7 +509,7 @@ class EngagementState:
     @property
     def gamma(self) -> float:
         """
-        UAV flight-path angle, rad, positive climbing
+        UAV flight-path angle, positive climbing, in [-pi/2, pi/2] (rad; finite; default 0)
         """
     @gamma.setter
     def gamma(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
@@ -418,7 +517,7 @@ class EngagementState:
     @property
     def psi(self) -> float:
         """
-        LOS azimuth UAV -> target, bearing from North, rad
+        LOS azimuth UAV -> target, bearing from North (rad; finite; default 0)
         """
     @psi.setter
     def psi(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
@@ -426,7 +525,7 @@ class EngagementState:
     @property
     def r_xy(self) -> float:
         """
-        horizontal range UAV -> target, m (>= 0)
+        horizontal range UAV -> target (>= 0) (m; finite; default 0)
         """
     @r_xy.setter
     def r_xy(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
@@ -434,7 +533,7 @@ class EngagementState:
     @property
     def r_z(self) -> float:
         """
-        target height minus UAV height, m (negative: UAV above)
+        target height minus UAV height (negative when the UAV is above) (m; finite; default 0)
         """
     @r_z.setter
     def r_z(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
@@ -442,7 +541,7 @@ class EngagementState:
     @property
     def v_p(self) -> float:
         """
-        UAV speed, m/s
+        UAV speed (>= 0) (m/s; finite; default 0)
         """
     @v_p.setter
     def v_p(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
@@ -450,7 +549,7 @@ class EngagementState:
     @property
     def v_t(self) -> float:
         """
-        target speed, m/s
+        target speed (>= 0) (m/s; finite; default 0)
         """
     @v_t.setter
     def v_t(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
@@ -458,56 +557,78 @@ class EngagementState:
     @property
     def v_t_dot(self) -> float:
         """
-        target speed rate, m/s^2
+        target speed rate (m/s^2; finite; default 0)
         """
     @v_t_dot.setter
     def v_t_dot(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
 class Kinematics:
     """
-    Kinematics derived from a state (Eqs. Rxydot, Rzdot, psidot).
+    the engagement's kinematics
     """
-    def __init__(self) -> None:
+    @staticmethod
+    def table() -> ParamTable:
+        """
+        The table this struct is declared in: its fields' names, units, ranges, defaults and docs.
+        """
+    def __copy__(self) -> Kinematics:
         ...
+    def __deepcopy__(self, memo: dict) -> Kinematics:
+        ...
+    def __init__(self, *, r_xy_dot: typing.SupportsFloat | typing.SupportsIndex = 0.0, r_z_dot: typing.SupportsFloat | typing.SupportsIndex = 0.0, psi_dot: typing.SupportsFloat | typing.SupportsIndex = 0.0, theta: typing.SupportsFloat | typing.SupportsIndex = 0.0, r: typing.SupportsFloat | typing.SupportsIndex = 0.0) -> None:
+        """
+        Keyword arguments set fields; the rest keep their defaults.
+        """
     def __repr__(self) -> str:
         ...
     @property
     def psi_dot(self) -> float:
         """
-        rad/s, Eq. (psidot)
+        Eq. (psidot) (rad/s)
         """
     @property
     def r(self) -> float:
         """
-        range, m
+        range sqrt(r_xy^2 + r_z^2) (m)
         """
     @property
     def r_xy_dot(self) -> float:
         """
-        m/s, Eq. (Rxydot)
+        Eq. (Rxydot) (m/s)
         """
     @property
     def r_z_dot(self) -> float:
         """
-        m/s, Eq. (Rzdot)
+        Eq. (Rzdot) (m/s)
         """
     @property
     def theta(self) -> float:
         """
-        LOS elevation atan2(-r_z, r_xy), rad
+        LOS elevation atan2(-r_z, r_xy) (rad)
         """
 class Gains:
     """
-    The six gains: k_a, k_b, k_c (surface, Eq. Sdefn) and k_1..k_3 (Eq. Sdotdefn).
+    the law's six gains (Tuning::Fixed)
     """
-    def __init__(self, *, k_a: typing.SupportsFloat | typing.SupportsIndex = 0.0, k_b: typing.SupportsFloat | typing.SupportsIndex = 0.0, k_c: typing.SupportsFloat | typing.SupportsIndex = 0.0, k_1: typing.SupportsFloat | typing.SupportsIndex = 0.0, k_2: typing.SupportsFloat | typing.SupportsIndex = 0.0, k_3: typing.SupportsFloat | typing.SupportsIndex = 0.0) -> None:
+    @staticmethod
+    def table() -> ParamTable:
+        """
+        The table this struct is declared in: its fields' names, units, ranges, defaults and docs.
+        """
+    def __copy__(self) -> Gains:
         ...
+    def __deepcopy__(self, memo: dict) -> Gains:
+        ...
+    def __init__(self, *, k_a: typing.SupportsFloat | typing.SupportsIndex = 0.0, k_b: typing.SupportsFloat | typing.SupportsIndex = 0.0, k_c: typing.SupportsFloat | typing.SupportsIndex = 0.0, k_1: typing.SupportsFloat | typing.SupportsIndex = 0.0, k_2: typing.SupportsFloat | typing.SupportsIndex = 0.0, k_3: typing.SupportsFloat | typing.SupportsIndex = 0.0) -> None:
+        """
+        Keyword arguments set fields; the rest keep their defaults.
+        """
     def __repr__(self) -> str:
         ...
     @property
     def k_1(self) -> float:
         """
-        reaching gain of S1
+        reaching gain of S1 (Eq. Sdotdefn) (positive and finite; default 0)
         """
     @k_1.setter
     def k_1(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
@@ -515,7 +636,7 @@ class Gains:
     @property
     def k_2(self) -> float:
         """
-        reaching gain of S2
+        reaching gain of S2 (Eq. Sdotdefn) (positive and finite; default 0)
         """
     @k_2.setter
     def k_2(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
@@ -523,7 +644,7 @@ class Gains:
     @property
     def k_3(self) -> float:
         """
-        reaching gain of S3
+        reaching gain of S3 (Eq. Sdotdefn) (positive and finite; default 0)
         """
     @k_3.setter
     def k_3(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
@@ -531,7 +652,7 @@ class Gains:
     @property
     def k_a(self) -> float:
         """
-        decay rate of r_xy on the surface, 1/s
+        decay rate of r_xy on the surface (Eq. Sdefn) (1/s; positive and finite; default 0)
         """
     @k_a.setter
     def k_a(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
@@ -539,7 +660,7 @@ class Gains:
     @property
     def k_b(self) -> float:
         """
-        decay rate of r_z + tan(theta_des) r_xy, 1/s
+        decay rate of r_z + tan(theta_des) r_xy (Eq. Sdefn) (1/s; positive and finite; default 0)
         """
     @k_b.setter
     def k_b(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
@@ -547,23 +668,34 @@ class Gains:
     @property
     def k_c(self) -> float:
         """
-        decay rate of the azimuth error, 1/s
+        decay rate of the azimuth error (Eq. Sdefn) (1/s; positive and finite; default 0)
         """
     @k_c.setter
     def k_c(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
 class Limits:
     """
-    Algorithm 1: guards M1, M2 and symmetric clamps N1..N3 (paper Section IV).
+    Algorithm 1: the guards M1, M2 and the clamps N1..N3
     """
-    def __init__(self, *, v_p_dot_max: typing.SupportsFloat | typing.SupportsIndex = 10.0, alpha_p_dot_max: typing.SupportsFloat | typing.SupportsIndex = 1.5707963267948966, gamma_dot_max: typing.SupportsFloat | typing.SupportsIndex = 1.5707963267948966, v_p_min: typing.SupportsFloat | typing.SupportsIndex = 0.1, cos_gamma_min: typing.SupportsFloat | typing.SupportsIndex = 0.15, turn_around: bool = True) -> None:
+    @staticmethod
+    def table() -> ParamTable:
+        """
+        The table this struct is declared in: its fields' names, units, ranges, defaults and docs.
+        """
+    def __copy__(self) -> Limits:
         ...
+    def __deepcopy__(self, memo: dict) -> Limits:
+        ...
+    def __init__(self, *, v_p_dot_max: typing.SupportsFloat | typing.SupportsIndex = 10.0, alpha_p_dot_max: typing.SupportsFloat | typing.SupportsIndex = 1.5707963267948966, gamma_dot_max: typing.SupportsFloat | typing.SupportsIndex = 1.5707963267948966, v_p_min: typing.SupportsFloat | typing.SupportsIndex = 0.1, cos_gamma_min: typing.SupportsFloat | typing.SupportsIndex = 0.15, turn_around: bool = True) -> None:
+        """
+        Keyword arguments set fields; the rest keep their defaults.
+        """
     def __repr__(self) -> str:
         ...
     @property
     def alpha_p_dot_max(self) -> float:
         """
-        N2, rad/s
+        N2: |alpha_p_dot| clamped to this (rad/s; positive and finite; default 1.5708)
         """
     @alpha_p_dot_max.setter
     def alpha_p_dot_max(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
@@ -571,7 +703,7 @@ class Limits:
     @property
     def cos_gamma_min(self) -> float:
         """
-        M2
+        M2: below it |gamma| is not commanded to grow (within (0, 1); default 0.15)
         """
     @cos_gamma_min.setter
     def cos_gamma_min(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
@@ -579,7 +711,7 @@ class Limits:
     @property
     def gamma_dot_max(self) -> float:
         """
-        N3, rad/s
+        N3: |gamma_dot| clamped to this (rad/s; positive and finite; default 1.5708)
         """
     @gamma_dot_max.setter
     def gamma_dot_max(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
@@ -587,7 +719,7 @@ class Limits:
     @property
     def turn_around(self) -> bool:
         """
-        M1 guard while heading away from the LOS: turn toward it at N2 (ours, not the paper's)
+        slow, slowing and heading away from the LOS: turn toward it at N2 (default true)
         """
     @turn_around.setter
     def turn_around(self, arg0: bool) -> None:
@@ -595,7 +727,7 @@ class Limits:
     @property
     def v_p_dot_max(self) -> float:
         """
-        N1, m/s^2
+        N1: |v_p_dot| clamped to this (m/s^2; positive and finite; default 10)
         """
     @v_p_dot_max.setter
     def v_p_dot_max(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
@@ -603,23 +735,34 @@ class Limits:
     @property
     def v_p_min(self) -> float:
         """
-        M1, m/s
+        M1: below it v_p is not commanded to fall further (m/s; positive and finite; default 0.1)
         """
     @v_p_min.setter
     def v_p_min(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
 class SingularityGuards:
     """
-    Where the solve is refused rather than attempted.
+    where the solve is refused rather than attempted
     """
-    def __init__(self, *, r_xy_min_m: typing.SupportsFloat | typing.SupportsIndex = 0.001, v_p_min_mps: typing.SupportsFloat | typing.SupportsIndex = 0.001, cos_gamma_min: typing.SupportsFloat | typing.SupportsIndex = 1e-06, rcond_min: typing.SupportsFloat | typing.SupportsIndex = 1e-12) -> None:
+    @staticmethod
+    def table() -> ParamTable:
+        """
+        The table this struct is declared in: its fields' names, units, ranges, defaults and docs.
+        """
+    def __copy__(self) -> SingularityGuards:
         ...
+    def __deepcopy__(self, memo: dict) -> SingularityGuards:
+        ...
+    def __init__(self, *, r_xy_min_m: typing.SupportsFloat | typing.SupportsIndex = 0.001, v_p_min_mps: typing.SupportsFloat | typing.SupportsIndex = 0.001, cos_gamma_min: typing.SupportsFloat | typing.SupportsIndex = 1e-06, rcond_min: typing.SupportsFloat | typing.SupportsIndex = 1e-12) -> None:
+        """
+        Keyword arguments set fields; the rest keep their defaults.
+        """
     def __repr__(self) -> str:
         ...
     @property
     def cos_gamma_min(self) -> float:
         """
-        refuse below this cos(gamma)
+        refused below this cos(gamma) (within (0, 1); default 1e-06)
         """
     @cos_gamma_min.setter
     def cos_gamma_min(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
@@ -627,7 +770,7 @@ class SingularityGuards:
     @property
     def r_xy_min_m(self) -> float:
         """
-        refuse below this r_xy, m
+        psi_dot = (...)/r_xy is refused below this range (m; positive and finite; default 0.001)
         """
     @r_xy_min_m.setter
     def r_xy_min_m(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
@@ -635,7 +778,7 @@ class SingularityGuards:
     @property
     def rcond_min(self) -> float:
         """
-        refuse below this reciprocal condition of A
+        refused below this reciprocal 1-norm condition of A (within (0, 1); default 1e-12)
         """
     @rcond_min.setter
     def rcond_min(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
@@ -643,21 +786,34 @@ class SingularityGuards:
     @property
     def v_p_min_mps(self) -> float:
         """
-        refuse below this v_p, m/s
+        det(A) = v_p^2 cos(gamma): refused below this speed (m/s; positive and finite; default 0.001)
         """
     @v_p_min_mps.setter
     def v_p_min_mps(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
 class LawParams:
     """
-    Everything the law needs besides the state (for the pure functions).
+    everything one evaluation of the law needs
     """
-    def __init__(self, *, surface: Surface = Surface.OnePhase, gains: Gains = ..., theta_des: typing.SupportsFloat | typing.SupportsIndex = 0.7853981633974483, zeta_des: typing.SupportsFloat | typing.SupportsIndex = 0.0, xi: typing.SupportsFloat | typing.SupportsIndex = 0.0, n: typing.SupportsInt | typing.SupportsIndex = 3, m: typing.SupportsInt | typing.SupportsIndex = 5, limits: Limits = ..., guards: SingularityGuards = ...) -> None:
+    @staticmethod
+    def table() -> ParamTable:
+        """
+        The table this struct is declared in: its fields' names, units, ranges, defaults and docs.
+        """
+    def __copy__(self) -> LawParams:
+        ...
+    def __deepcopy__(self, memo: dict) -> LawParams:
+        ...
+    def __init__(self, *, surface: Surface = Surface.OnePhase, theta_des: typing.SupportsFloat | typing.SupportsIndex = 0.7853981633974483, zeta_des: typing.SupportsFloat | typing.SupportsIndex = 0.0, xi: typing.SupportsFloat | typing.SupportsIndex = 0.0, n: typing.SupportsInt | typing.SupportsIndex = 3, m: typing.SupportsInt | typing.SupportsIndex = 5, gains: Gains = ..., limits: Limits = ..., guards: SingularityGuards = ...) -> None:
+        """
+        Keyword arguments set fields; the rest keep their defaults.
+        """
+    def __repr__(self) -> str:
         ...
     @property
     def gains(self) -> Gains:
         """
-        gains in force
+        the gains in force
         """
     @gains.setter
     def gains(self, arg0: Gains) -> None:
@@ -681,7 +837,7 @@ class LawParams:
     @property
     def m(self) -> int:
         """
-        exponent denominator
+        reaching-law exponent denominator (odd, co-prime with n) (>= 1; default 5)
         """
     @m.setter
     def m(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
@@ -689,7 +845,7 @@ class LawParams:
     @property
     def n(self) -> int:
         """
-        exponent numerator
+        reaching-law exponent numerator (odd, 0 < n < m) (>= 1; default 3)
         """
     @n.setter
     def n(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
@@ -697,7 +853,7 @@ class LawParams:
     @property
     def surface(self) -> Surface:
         """
-        sliding-variable form
+        sliding-variable form (default OnePhase)
         """
     @surface.setter
     def surface(self, arg0: Surface) -> None:
@@ -705,7 +861,7 @@ class LawParams:
     @property
     def theta_des(self) -> float:
         """
-        desired LOS elevation, rad
+        desired LOS elevation at touchdown (rad; within (0, pi/2) rad; default 0.785398)
         """
     @theta_des.setter
     def theta_des(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
@@ -713,7 +869,7 @@ class LawParams:
     @property
     def xi(self) -> float:
         """
-        phase-1 LOS azimuth, rad
+        phase-1 LOS azimuth (rad; finite; default 0)
         """
     @xi.setter
     def xi(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
@@ -721,7 +877,7 @@ class LawParams:
     @property
     def zeta_des(self) -> float:
         """
-        desired psi - alpha_t, rad
+        desired psi - alpha_t at touchdown (rad; finite; default 0)
         """
     @zeta_des.setter
     def zeta_des(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
@@ -762,16 +918,27 @@ class LawOutput:
         """
 class GainFactors:
     """
-    Factors of the automatic gain selection (Section III-D).
+    factors of the automatic gain selection (Section III-D)
     """
-    def __init__(self, *, c: typing.SupportsFloat | typing.SupportsIndex = 1.5, kb_over_ka: typing.SupportsFloat | typing.SupportsIndex = 3.0, kc_over_ka: typing.SupportsFloat | typing.SupportsIndex = 2.0, k1_margin: typing.SupportsFloat | typing.SupportsIndex = 1.0, k_min: typing.SupportsFloat | typing.SupportsIndex = 0.01) -> None:
+    @staticmethod
+    def table() -> ParamTable:
+        """
+        The table this struct is declared in: its fields' names, units, ranges, defaults and docs.
+        """
+    def __copy__(self) -> GainFactors:
         ...
+    def __deepcopy__(self, memo: dict) -> GainFactors:
+        ...
+    def __init__(self, *, c: typing.SupportsFloat | typing.SupportsIndex = 1.5, kb_over_ka: typing.SupportsFloat | typing.SupportsIndex = 3.0, kc_over_ka: typing.SupportsFloat | typing.SupportsIndex = 2.0, k1_margin: typing.SupportsFloat | typing.SupportsIndex = 1.0, k_min: typing.SupportsFloat | typing.SupportsIndex = 0.01) -> None:
+        """
+        Keyword arguments set fields; the rest keep their defaults.
+        """
     def __repr__(self) -> str:
         ...
     @property
     def c(self) -> float:
         """
-        k_a = c / max(r_xy0, floor)
+        k_a = c / max(r_xy0, r_xy_floor_m) (paper: 1.5) (m/s; positive and finite; default 1.5)
         """
     @c.setter
     def c(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
@@ -779,7 +946,7 @@ class GainFactors:
     @property
     def k1_margin(self) -> float:
         """
-        k_1 = margin x the sufficient value
+        k_1 = k1_margin x the sufficient value (positive and finite; default 1)
         """
     @k1_margin.setter
     def k1_margin(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
@@ -787,7 +954,7 @@ class GainFactors:
     @property
     def k_min(self) -> float:
         """
-        floor of k_1, k_2, k_3
+        floor of k_1, k_2, k_3 (keeps a correcting gain when S_i0 = 0) (positive and finite; default 0.01)
         """
     @k_min.setter
     def k_min(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
@@ -795,7 +962,7 @@ class GainFactors:
     @property
     def kb_over_ka(self) -> float:
         """
-        k_b / k_a
+        k_b = kb_over_ka k_a (paper: 3; Section III-D: k_b > k_a) (finite and > 1; default 3)
         """
     @kb_over_ka.setter
     def kb_over_ka(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
@@ -803,23 +970,128 @@ class GainFactors:
     @property
     def kc_over_ka(self) -> float:
         """
-        k_c / k_a
+        k_c = kc_over_ka k_a (paper: 2; Section III-D: k_c > k_a) (finite and > 1; default 2)
         """
     @kc_over_ka.setter
     def kc_over_ka(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
+class Scheme:
+    """
+    One-phase (Section III) or two-phase (Section V) guidance.
+    
+    Members:
+    
+      OnePhase : Eq. (Sdefn) throughout
+    
+      TwoPhase : Eq. (Sdefn2i) while r_xy > r_switch_m, then Eq. (Sdefn2ii)
+    """
+    OnePhase: typing.ClassVar[Scheme]
+    TwoPhase: typing.ClassVar[Scheme]
+    __members__: typing.ClassVar[dict[str, Scheme]]
+    @typing.overload
+    def __eq__(self, other: Scheme) -> bool:
+        ...
+    @typing.overload
+    def __eq__(self, other: typing.Any) -> bool:
+        ...
+    def __getstate__(self) -> int:
+        ...
+    def __hash__(self) -> int:
+        ...
+    def __index__(self) -> int:
+        ...
+    def __init__(self, value: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __int__(self) -> int:
+        ...
+    @typing.overload
+    def __ne__(self, other: Scheme) -> bool:
+        ...
+    @typing.overload
+    def __ne__(self, other: typing.Any) -> bool:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, state: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __str__(self) -> str:
+        ...
+    @property
+    def name(self) -> str:
+        ...
+    @property
+    def value(self) -> int:
+        ...
+class Tuning:
+    """
+    Fixed gains (the paper's tables) or multi-stage re-tuning (Section VI).
+    
+    Members:
+    
+      Fixed : the given gains (phase 2: gains_phase2): the paper's Tables 1 and 2
+    
+      MultiStage : re-tuned at each stage by Section III-D (Section VI), with a re-tuning floor
+    """
+    Fixed: typing.ClassVar[Tuning]
+    MultiStage: typing.ClassVar[Tuning]
+    __members__: typing.ClassVar[dict[str, Tuning]]
+    @typing.overload
+    def __eq__(self, other: Tuning) -> bool:
+        ...
+    @typing.overload
+    def __eq__(self, other: typing.Any) -> bool:
+        ...
+    def __getstate__(self) -> int:
+        ...
+    def __hash__(self) -> int:
+        ...
+    def __index__(self) -> int:
+        ...
+    def __init__(self, value: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __int__(self) -> int:
+        ...
+    @typing.overload
+    def __ne__(self, other: Tuning) -> bool:
+        ...
+    @typing.overload
+    def __ne__(self, other: typing.Any) -> bool:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, state: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __str__(self) -> str:
+        ...
+    @property
+    def name(self) -> str:
+        ...
+    @property
+    def value(self) -> int:
+        ...
 class MultiStageRule:
     """
-    Section VI's multi-stage re-tuning plus our finish.
+    Section VI's multi-stage re-tuning, and the finish's floor and final stage
     """
-    def __init__(self, *, factors: GainFactors = ..., stage_shrink_ratio: typing.SupportsFloat | typing.SupportsIndex = 0.5, stage_regrow_m: typing.SupportsFloat | typing.SupportsIndex = 5.0, r_xy_floor_m: typing.SupportsFloat | typing.SupportsIndex = 3.0, final_kb_over_ka: typing.SupportsFloat | typing.SupportsIndex = 6.0, final_kc_over_ka: typing.SupportsFloat | typing.SupportsIndex = 8.0) -> None:
+    @staticmethod
+    def table() -> ParamTable:
+        """
+        The table this struct is declared in: its fields' names, units, ranges, defaults and docs.
+        """
+    def __copy__(self) -> MultiStageRule:
         ...
+    def __deepcopy__(self, memo: dict) -> MultiStageRule:
+        ...
+    def __init__(self, *, stage_shrink_ratio: typing.SupportsFloat | typing.SupportsIndex = 0.5, stage_regrow_m: typing.SupportsFloat | typing.SupportsIndex = 5.0, r_xy_floor_m: typing.SupportsFloat | typing.SupportsIndex = 3.0, final_kb_over_ka: typing.SupportsFloat | typing.SupportsIndex = 6.0, final_kc_over_ka: typing.SupportsFloat | typing.SupportsIndex = 8.0, factors: GainFactors = ...) -> None:
+        """
+        Keyword arguments set fields; the rest keep their defaults.
+        """
     def __repr__(self) -> str:
         ...
     @property
     def factors(self) -> GainFactors:
         """
-        selection factors of the ordinary stages
+        selection factors of every stage but the final one
         """
     @factors.setter
     def factors(self, arg0: GainFactors) -> None:
@@ -827,7 +1099,7 @@ class MultiStageRule:
     @property
     def final_kb_over_ka(self) -> float:
         """
-        k_b / k_a of the final stage
+        k_b / k_a of the final stage (finite and > 1; default 6)
         """
     @final_kb_over_ka.setter
     def final_kb_over_ka(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
@@ -835,7 +1107,7 @@ class MultiStageRule:
     @property
     def final_kc_over_ka(self) -> float:
         """
-        k_c / k_a of the final stage
+        k_c / k_a of the final stage (finite and > 1; default 8)
         """
     @final_kc_over_ka.setter
     def final_kc_over_ka(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
@@ -843,7 +1115,7 @@ class MultiStageRule:
     @property
     def r_xy_floor_m(self) -> float:
         """
-        no ordinary re-tuning below this, m
+        no ordinary re-tuning below this range; 0 gives the rule as printed (m; finite and >= 0 m; default 3)
         """
     @r_xy_floor_m.setter
     def r_xy_floor_m(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
@@ -851,7 +1123,7 @@ class MultiStageRule:
     @property
     def stage_regrow_m(self) -> float:
         """
-        new stage at r_xy >= r0 + this, m
+        new stage when r_xy >= r_xy at the stage's start + this (paper: 5) (m; positive and finite; default 5)
         """
     @stage_regrow_m.setter
     def stage_regrow_m(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
@@ -859,23 +1131,34 @@ class MultiStageRule:
     @property
     def stage_shrink_ratio(self) -> float:
         """
-        new stage at r_xy <= ratio x r0
+        new stage when r_xy <= ratio x r_xy at the stage's start (paper: halved) (within (0, 1); default 0.5)
         """
     @stage_shrink_ratio.setter
     def stage_shrink_ratio(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
 class GuidanceConfig:
     """
-    Everything a Guidance is built from (paper defaults).
+    the paper's guidance: surfaces, gains, Algorithm 1
     """
-    def __init__(self, *, scheme: Scheme = Scheme.TwoPhase, tuning: Tuning = Tuning.MultiStage, theta_des: typing.SupportsFloat | typing.SupportsIndex = 0.7853981633974483, zeta_des: typing.SupportsFloat | typing.SupportsIndex = 0.0, xi: typing.SupportsFloat | typing.SupportsIndex = 0.0, r_switch_m: typing.SupportsFloat | typing.SupportsIndex = 7.5, n: typing.SupportsInt | typing.SupportsIndex = 3, m: typing.SupportsInt | typing.SupportsIndex = 5, gains: Gains = ..., gains_phase2: Gains = ..., multistage: MultiStageRule = ..., limits: Limits = ..., guards: SingularityGuards = ...) -> None:
+    @staticmethod
+    def table() -> ParamTable:
+        """
+        The table this struct is declared in: its fields' names, units, ranges, defaults and docs.
+        """
+    def __copy__(self) -> GuidanceConfig:
         ...
+    def __deepcopy__(self, memo: dict) -> GuidanceConfig:
+        ...
+    def __init__(self, *, scheme: Scheme = Scheme.TwoPhase, tuning: Tuning = Tuning.MultiStage, theta_des: typing.SupportsFloat | typing.SupportsIndex = 0.7853981633974483, zeta_des: typing.SupportsFloat | typing.SupportsIndex = 0.0, xi: typing.SupportsFloat | typing.SupportsIndex = 0.0, r_switch_m: typing.SupportsFloat | typing.SupportsIndex = 7.5, n: typing.SupportsInt | typing.SupportsIndex = 3, m: typing.SupportsInt | typing.SupportsIndex = 5, gains: Gains = ..., gains_phase2: Gains = ..., multistage: MultiStageRule = ..., limits: Limits = ..., guards: SingularityGuards = ...) -> None:
+        """
+        Keyword arguments set fields; the rest keep their defaults.
+        """
     def __repr__(self) -> str:
         ...
     @property
     def gains(self) -> Gains:
         """
-        Fixed: one-phase or phase-1 gains
+        Tuning::Fixed: the one-phase or phase-1 gains
         """
     @gains.setter
     def gains(self, arg0: Gains) -> None:
@@ -883,7 +1166,7 @@ class GuidanceConfig:
     @property
     def gains_phase2(self) -> Gains:
         """
-        Fixed, two-phase: phase-2 gains
+        Tuning::Fixed with Scheme::TwoPhase: the phase-2 gains
         """
     @gains_phase2.setter
     def gains_phase2(self, arg0: Gains) -> None:
@@ -907,7 +1190,7 @@ class GuidanceConfig:
     @property
     def m(self) -> int:
         """
-        exponent denominator
+        reaching-law exponent denominator (paper: 5; odd, co-prime with n) (>= 1; default 5)
         """
     @m.setter
     def m(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
@@ -915,7 +1198,7 @@ class GuidanceConfig:
     @property
     def multistage(self) -> MultiStageRule:
         """
-        MultiStage: the rule
+        Tuning::MultiStage
         """
     @multistage.setter
     def multistage(self, arg0: MultiStageRule) -> None:
@@ -923,7 +1206,7 @@ class GuidanceConfig:
     @property
     def n(self) -> int:
         """
-        exponent numerator
+        reaching-law exponent numerator (paper: 3; odd, 0 < n < m) (>= 1; default 3)
         """
     @n.setter
     def n(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
@@ -931,7 +1214,7 @@ class GuidanceConfig:
     @property
     def r_switch_m(self) -> float:
         """
-        phase switch range, m
+        the phase switch range R_switch (paper: 7.5) (m; positive and finite; default 7.5)
         """
     @r_switch_m.setter
     def r_switch_m(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
@@ -939,7 +1222,7 @@ class GuidanceConfig:
     @property
     def scheme(self) -> Scheme:
         """
-        one- or two-phase
+        one- or two-phase surfaces (default TwoPhase)
         """
     @scheme.setter
     def scheme(self, arg0: Scheme) -> None:
@@ -947,7 +1230,7 @@ class GuidanceConfig:
     @property
     def theta_des(self) -> float:
         """
-        desired LOS elevation at touchdown, rad
+        desired LOS elevation at touchdown (rad; within (0, pi/2) rad; default 0.785398)
         """
     @theta_des.setter
     def theta_des(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
@@ -955,7 +1238,7 @@ class GuidanceConfig:
     @property
     def tuning(self) -> Tuning:
         """
-        fixed or multi-stage gains
+        fixed or automatic gains (default MultiStage)
         """
     @tuning.setter
     def tuning(self, arg0: Tuning) -> None:
@@ -963,7 +1246,7 @@ class GuidanceConfig:
     @property
     def xi(self) -> float:
         """
-        phase-1 LOS azimuth, rad
+        phase-1 LOS azimuth (paper: 0) (rad; finite; default 0)
         """
     @xi.setter
     def xi(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
@@ -971,32 +1254,11 @@ class GuidanceConfig:
     @property
     def zeta_des(self) -> float:
         """
-        desired psi - alpha_t at touchdown, rad
+        desired psi - alpha_t at touchdown (0: from behind the vehicle) (rad; finite; default 0)
         """
     @zeta_des.setter
     def zeta_des(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
-class ConfigCheck:
-    """
-    What validation found.
-    """
-    def __repr__(self) -> str:
-        ...
-    @property
-    def code(self) -> Result:
-        """
-        Result.Ok or Result.ErrorInvalidConfig
-        """
-    @property
-    def field(self) -> str:
-        """
-        offending field
-        """
-    @property
-    def message(self) -> str:
-        """
-        why
-        """
 class Command:
     """
     The command of one guidance step.
@@ -1072,38 +1334,6 @@ class Command:
         """
         commanded speed rate, m/s^2
         """
-class VelocitySetpoint:
-    """
-    The velocity setpoint the rates integrate into.
-    """
-    def __init__(self, *, v_p: typing.SupportsFloat | typing.SupportsIndex = 0.0, alpha_p: typing.SupportsFloat | typing.SupportsIndex = 0.0, gamma: typing.SupportsFloat | typing.SupportsIndex = 0.0) -> None:
-        ...
-    def __repr__(self) -> str:
-        ...
-    @property
-    def alpha_p(self) -> float:
-        """
-        heading, bearing from North, rad
-        """
-    @alpha_p.setter
-    def alpha_p(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
-        ...
-    @property
-    def gamma(self) -> float:
-        """
-        flight-path angle, rad, positive climbing
-        """
-    @gamma.setter
-    def gamma(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
-        ...
-    @property
-    def v_p(self) -> float:
-        """
-        speed, m/s
-        """
-    @v_p.setter
-    def v_p(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
-        ...
 class Guidance:
     """
     The stateful guidance law: build once from a config, step once per period.
@@ -1167,23 +1397,66 @@ class Guidance:
         """
         r_xy when the stage began, m
         """
+class VelocitySetpoint:
+    """
+    the velocity setpoint the rates integrate into
+    """
+    @staticmethod
+    def table() -> ParamTable:
+        """
+        The table this struct is declared in: its fields' names, units, ranges, defaults and docs.
+        """
+    def __copy__(self) -> VelocitySetpoint:
+        ...
+    def __deepcopy__(self, memo: dict) -> VelocitySetpoint:
+        ...
+    def __init__(self, *, v_p: typing.SupportsFloat | typing.SupportsIndex = 0.0, alpha_p: typing.SupportsFloat | typing.SupportsIndex = 0.0, gamma: typing.SupportsFloat | typing.SupportsIndex = 0.0) -> None:
+        """
+        Keyword arguments set fields; the rest keep their defaults.
+        """
+    def __repr__(self) -> str:
+        ...
+    @property
+    def alpha_p(self) -> float:
+        """
+        heading, bearing from North, in (-pi, pi] (rad; finite; default 0)
+        """
+    @alpha_p.setter
+    def alpha_p(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def gamma(self) -> float:
+        """
+        flight-path angle, positive climbing (rad; finite; default 0)
+        """
+    @gamma.setter
+    def gamma(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def v_p(self) -> float:
+        """
+        speed (>= 0) (m/s; finite; default 0)
+        """
+    @v_p.setter
+    def v_p(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
 class MotionKind:
     """
     The ground vehicle's motion model.
     
     Members:
     
-      Stationary
+      Stationary : never moves
     
-      Straight
+      Straight : constant speed and heading
     
-      ConstantTurn
+      ConstantTurn : constant speed, alpha_t_dot = turn_rate_rads (a circle)
     
-      SinusoidalTurn
+      SinusoidalTurn : constant speed, alpha_t_dot = amplitude_rads sin(omega_rads t)
     
-      ConstantAcceleration
+      ConstantAcceleration : constant heading, v_t_dot = accel_mps2 (speed kept within [0, speed_max_mps])
     
-      Schedule
+      Schedule : piecewise-constant speed rate and turn rate, segment after segment
     """
     ConstantAcceleration: typing.ClassVar[MotionKind]
     ConstantTurn: typing.ClassVar[MotionKind]
@@ -1228,16 +1501,27 @@ class MotionKind:
         ...
 class MotionSegment:
     """
-    One piece of a schedule: duration, speed rate, heading rate.
+    one piece of a schedule
     """
-    def __init__(self, *, duration_s: typing.SupportsFloat | typing.SupportsIndex, accel_mps2: typing.SupportsFloat | typing.SupportsIndex = 0.0, turn_rate_rads: typing.SupportsFloat | typing.SupportsIndex = 0.0) -> None:
+    @staticmethod
+    def table() -> ParamTable:
+        """
+        The table this struct is declared in: its fields' names, units, ranges, defaults and docs.
+        """
+    def __copy__(self) -> MotionSegment:
         ...
+    def __deepcopy__(self, memo: dict) -> MotionSegment:
+        ...
+    def __init__(self, *, duration_s: typing.SupportsFloat | typing.SupportsIndex = 0.0, accel_mps2: typing.SupportsFloat | typing.SupportsIndex = 0.0, turn_rate_rads: typing.SupportsFloat | typing.SupportsIndex = 0.0) -> None:
+        """
+        Keyword arguments set fields; the rest keep their defaults.
+        """
     def __repr__(self) -> str:
         ...
     @property
     def accel_mps2(self) -> float:
         """
-        m/s^2
+        speed rate (m/s^2; finite; default 0)
         """
     @accel_mps2.setter
     def accel_mps2(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
@@ -1245,7 +1529,7 @@ class MotionSegment:
     @property
     def duration_s(self) -> float:
         """
-        s
+        how long the segment lasts (s; positive and finite; default 0)
         """
     @duration_s.setter
     def duration_s(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
@@ -1253,23 +1537,34 @@ class MotionSegment:
     @property
     def turn_rate_rads(self) -> float:
         """
-        rad/s
+        heading rate (rad/s; finite; default 0)
         """
     @turn_rate_rads.setter
     def turn_rate_rads(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
 class TargetMotion:
     """
-    A motion model of the ground vehicle, as plain data.
+    the ground vehicle's motion model
     """
-    def __init__(self, *, kind: MotionKind = MotionKind.Stationary, speed_mps: typing.SupportsFloat | typing.SupportsIndex = 0.0, heading_rad: typing.SupportsFloat | typing.SupportsIndex = 0.0, turn_rate_rads: typing.SupportsFloat | typing.SupportsIndex = 0.0, amplitude_rads: typing.SupportsFloat | typing.SupportsIndex = 0.0, omega_rads: typing.SupportsFloat | typing.SupportsIndex = 0.0, accel_mps2: typing.SupportsFloat | typing.SupportsIndex = 0.0, speed_max_mps: typing.SupportsFloat | typing.SupportsIndex = 1000000000.0, segments: collections.abc.Sequence[MotionSegment] = []) -> None:
+    @staticmethod
+    def table() -> ParamTable:
+        """
+        The table this struct is declared in: its fields' names, units, ranges, defaults and docs.
+        """
+    def __copy__(self) -> TargetMotion:
         ...
+    def __deepcopy__(self, memo: dict) -> TargetMotion:
+        ...
+    def __init__(self, **kwargs) -> None:
+        """
+        Keyword arguments set any field; the rest keep their defaults.
+        """
     def __repr__(self) -> str:
         ...
     @property
     def accel_mps2(self) -> float:
         """
-        ConstantAcceleration: m/s^2
+        ConstantAcceleration: the speed rate (m/s^2; finite; default 0)
         """
     @accel_mps2.setter
     def accel_mps2(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
@@ -1277,7 +1572,7 @@ class TargetMotion:
     @property
     def amplitude_rads(self) -> float:
         """
-        SinusoidalTurn: A, rad/s
+        SinusoidalTurn: the heading rate's amplitude A (rad/s; finite; default 0)
         """
     @amplitude_rads.setter
     def amplitude_rads(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
@@ -1285,7 +1580,7 @@ class TargetMotion:
     @property
     def heading_rad(self) -> float:
         """
-        initial heading, rad
+        initial heading, bearing from North (rad; finite; default 0)
         """
     @heading_rad.setter
     def heading_rad(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
@@ -1293,7 +1588,7 @@ class TargetMotion:
     @property
     def kind(self) -> MotionKind:
         """
-        the model
+        the model (default Stationary)
         """
     @kind.setter
     def kind(self, arg0: MotionKind) -> None:
@@ -1301,7 +1596,7 @@ class TargetMotion:
     @property
     def omega_rads(self) -> float:
         """
-        SinusoidalTurn: w, rad/s
+        SinusoidalTurn: its angular frequency w (rad/s; finite; default 0)
         """
     @omega_rads.setter
     def omega_rads(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
@@ -1309,12 +1604,15 @@ class TargetMotion:
     @property
     def segments(self) -> list[MotionSegment]:
         """
-        Schedule: the segments
+        Schedule: the segments, in order (at most 32)
         """
+    @segments.setter
+    def segments(self, arg1: collections.abc.Sequence[MotionSegment]) -> None:
+        ...
     @property
     def speed_max_mps(self) -> float:
         """
-        speed ceiling, m/s
+        ConstantAcceleration and Schedule: the speed ceiling (m/s; > 0 m/s (inf: none); default 1e+09)
         """
     @speed_max_mps.setter
     def speed_max_mps(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
@@ -1322,7 +1620,7 @@ class TargetMotion:
     @property
     def speed_mps(self) -> float:
         """
-        initial speed, m/s
+        initial speed (Stationary: ignored, 0) (m/s; finite and >= 0 m/s; default 0)
         """
     @speed_mps.setter
     def speed_mps(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
@@ -1330,21 +1628,34 @@ class TargetMotion:
     @property
     def turn_rate_rads(self) -> float:
         """
-        ConstantTurn: rad/s
+        ConstantTurn: the heading rate (rad/s; finite; default 0)
         """
     @turn_rate_rads.setter
     def turn_rate_rads(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
 class TargetRates:
     """
-    The vehicle's rates the law reads.
+    the vehicle's rates the law reads
     """
+    @staticmethod
+    def table() -> ParamTable:
+        """
+        The table this struct is declared in: its fields' names, units, ranges, defaults and docs.
+        """
+    def __copy__(self) -> TargetRates:
+        ...
+    def __deepcopy__(self, memo: dict) -> TargetRates:
+        ...
     def __init__(self, *, v_t_dot: typing.SupportsFloat | typing.SupportsIndex = 0.0, alpha_t_dot: typing.SupportsFloat | typing.SupportsIndex = 0.0, alpha_t_ddot: typing.SupportsFloat | typing.SupportsIndex = 0.0) -> None:
+        """
+        Keyword arguments set fields; the rest keep their defaults.
+        """
+    def __repr__(self) -> str:
         ...
     @property
     def alpha_t_ddot(self) -> float:
         """
-        rad/s^2
+        heading acceleration (a schedule's jumps are not impulses: 0) (rad/s^2; finite; default 0)
         """
     @alpha_t_ddot.setter
     def alpha_t_ddot(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
@@ -1352,7 +1663,7 @@ class TargetRates:
     @property
     def alpha_t_dot(self) -> float:
         """
-        rad/s
+        heading rate (rad/s; finite; default 0)
         """
     @alpha_t_dot.setter
     def alpha_t_dot(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
@@ -1360,23 +1671,34 @@ class TargetRates:
     @property
     def v_t_dot(self) -> float:
         """
-        m/s^2
+        speed rate (m/s^2; finite; default 0)
         """
     @v_t_dot.setter
     def v_t_dot(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
 class TargetState:
     """
-    The vehicle's horizontal state.
+    the vehicle's horizontal state
     """
-    def __init__(self, *, north_m: typing.SupportsFloat | typing.SupportsIndex = 0.0, east_m: typing.SupportsFloat | typing.SupportsIndex = 0.0, speed_mps: typing.SupportsFloat | typing.SupportsIndex = 0.0, heading_rad: typing.SupportsFloat | typing.SupportsIndex = 0.0) -> None:
+    @staticmethod
+    def table() -> ParamTable:
+        """
+        The table this struct is declared in: its fields' names, units, ranges, defaults and docs.
+        """
+    def __copy__(self) -> TargetState:
         ...
+    def __deepcopy__(self, memo: dict) -> TargetState:
+        ...
+    def __init__(self, *, north_m: typing.SupportsFloat | typing.SupportsIndex = 0.0, east_m: typing.SupportsFloat | typing.SupportsIndex = 0.0, speed_mps: typing.SupportsFloat | typing.SupportsIndex = 0.0, heading_rad: typing.SupportsFloat | typing.SupportsIndex = 0.0) -> None:
+        """
+        Keyword arguments set fields; the rest keep their defaults.
+        """
     def __repr__(self) -> str:
         ...
     @property
     def east_m(self) -> float:
         """
-        m
+        position East (m; finite; default 0)
         """
     @east_m.setter
     def east_m(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
@@ -1384,7 +1706,7 @@ class TargetState:
     @property
     def heading_rad(self) -> float:
         """
-        rad (continuous, not wrapped)
+        heading, bearing from North (not wrapped: integrates continuously) (rad; finite; default 0)
         """
     @heading_rad.setter
     def heading_rad(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
@@ -1392,7 +1714,7 @@ class TargetState:
     @property
     def north_m(self) -> float:
         """
-        m
+        position North (m; finite; default 0)
         """
     @north_m.setter
     def north_m(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
@@ -1400,23 +1722,357 @@ class TargetState:
     @property
     def speed_mps(self) -> float:
         """
-        m/s
+        speed (m/s; finite; default 0)
         """
     @speed_mps.setter
     def speed_mps(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
+class StopReason:
+    """
+    Why a simulation stopped.
+    
+    Members:
+    
+      Running : not stopped
+    
+      Touchdown : r_xy < touchdown_r_xy_m and |r_z| < touchdown_r_z_m
+    
+      TimeLimit : t reached t_max_s
+    
+      GuidanceError : the guidance returned an error status (Summary::guidance_status says which)
+    
+      BelowDeck : the UAV went more than touchdown_r_z_m below the deck away from it
+    """
+    BelowDeck: typing.ClassVar[StopReason]
+    GuidanceError: typing.ClassVar[StopReason]
+    Running: typing.ClassVar[StopReason]
+    TimeLimit: typing.ClassVar[StopReason]
+    Touchdown: typing.ClassVar[StopReason]
+    __members__: typing.ClassVar[dict[str, StopReason]]
+    @typing.overload
+    def __eq__(self, other: StopReason) -> bool:
+        ...
+    @typing.overload
+    def __eq__(self, other: typing.Any) -> bool:
+        ...
+    def __getstate__(self) -> int:
+        ...
+    def __hash__(self) -> int:
+        ...
+    def __index__(self) -> int:
+        ...
+    def __init__(self, value: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __int__(self) -> int:
+        ...
+    @typing.overload
+    def __ne__(self, other: StopReason) -> bool:
+        ...
+    @typing.overload
+    def __ne__(self, other: typing.Any) -> bool:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, state: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __str__(self) -> str:
+        ...
+    @property
+    def name(self) -> str:
+        ...
+    @property
+    def value(self) -> int:
+        ...
+class InitialConditions:
+    """
+    the engagement's start
+    """
+    @staticmethod
+    def table() -> ParamTable:
+        """
+        The table this struct is declared in: its fields' names, units, ranges, defaults and docs.
+        """
+    def __copy__(self) -> InitialConditions:
+        ...
+    def __deepcopy__(self, memo: dict) -> InitialConditions:
+        ...
+    def __init__(self, *, r_xy0_m: typing.SupportsFloat | typing.SupportsIndex = 100.0, r_z0_m: typing.SupportsFloat | typing.SupportsIndex = -173.20508075688772, psi0_rad: typing.SupportsFloat | typing.SupportsIndex = -1.0471975511965976, v_p0_mps: typing.SupportsFloat | typing.SupportsIndex = 5.0, alpha_p0_rad: typing.SupportsFloat | typing.SupportsIndex = -1.0471975511965976, gamma0_rad: typing.SupportsFloat | typing.SupportsIndex = 0.0) -> None:
+        """
+        Keyword arguments set fields; the rest keep their defaults.
+        """
+    def __repr__(self) -> str:
+        ...
+    @property
+    def alpha_p0_rad(self) -> float:
+        """
+        initial UAV heading (rad; finite; default -1.0472)
+        """
+    @alpha_p0_rad.setter
+    def alpha_p0_rad(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def gamma0_rad(self) -> float:
+        """
+        initial UAV flight-path angle (rad; within (-pi/2, pi/2) rad; default 0)
+        """
+    @gamma0_rad.setter
+    def gamma0_rad(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def psi0_rad(self) -> float:
+        """
+        initial LOS azimuth (rad; finite; default -1.0472)
+        """
+    @psi0_rad.setter
+    def psi0_rad(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def r_xy0_m(self) -> float:
+        """
+        initial horizontal range (m; finite and >= 0 m; default 100)
+        """
+    @r_xy0_m.setter
+    def r_xy0_m(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def r_z0_m(self) -> float:
+        """
+        initial vehicle height minus UAV height (m; finite; default -173.205)
+        """
+    @r_z0_m.setter
+    def r_z0_m(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def v_p0_mps(self) -> float:
+        """
+        initial UAV speed (m/s; finite and >= 0 m/s; default 5)
+        """
+    @v_p0_mps.setter
+    def v_p0_mps(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+class SimConfig:
+    """
+    the paper's point-mass engagement
+    """
+    @staticmethod
+    def table() -> ParamTable:
+        """
+        The table this struct is declared in: its fields' names, units, ranges, defaults and docs.
+        """
+    def __copy__(self) -> SimConfig:
+        ...
+    def __deepcopy__(self, memo: dict) -> SimConfig:
+        ...
+    def __init__(self, **kwargs) -> None:
+        """
+        Keyword arguments set any field; the rest keep their defaults.
+        """
+    def __repr__(self) -> str:
+        ...
+    @property
+    def control_period_s(self) -> float:
+        """
+        the guidance period (s; within [0.0001, 1] s; default 0.0166667)
+        """
+    @control_period_s.setter
+    def control_period_s(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def guidance(self) -> GuidanceConfig:
+        """
+        the guidance under test
+        """
+    @guidance.setter
+    def guidance(self, arg0: GuidanceConfig) -> None:
+        ...
+    @property
+    def initial(self) -> InitialConditions:
+        """
+        the engagement's start
+        """
+    @initial.setter
+    def initial(self, arg0: InitialConditions) -> None:
+        ...
+    @property
+    def record(self) -> bool:
+        """
+        keep a Sample per control period (the run's choice)
+        """
+    @record.setter
+    def record(self, arg0: bool) -> None:
+        ...
+    @property
+    def substeps(self) -> int:
+        """
+        RK4 steps per control period (within [1, 1000]; default 1)
+        """
+    @substeps.setter
+    def substeps(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def t_max_s(self) -> float:
+        """
+        the time limit (s; within (0, 100000] s; default 300)
+        """
+    @t_max_s.setter
+    def t_max_s(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def target(self) -> TargetMotion:
+        """
+        the vehicle's motion model
+        """
+    @target.setter
+    def target(self, arg0: TargetMotion) -> None:
+        ...
+    @property
+    def touchdown_r_xy_m(self) -> float:
+        """
+        touchdown when r_xy is below this ... (m; positive and finite; default 0.3)
+        """
+    @touchdown_r_xy_m.setter
+    def touchdown_r_xy_m(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def touchdown_r_z_m(self) -> float:
+        """
+        ... and |r_z| below this (m; positive and finite; default 0.3)
+        """
+    @touchdown_r_z_m.setter
+    def touchdown_r_z_m(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+class Summary:
+    """
+    What a run came to.
+    """
+    @property
+    def alpha_error_rad(self) -> float:
+        """
+        wrap(alpha_p - alpha_t) at the stop
+        """
+    @property
+    def alpha_p_dot_abs_max(self) -> float:
+        """
+        largest |alpha_p_dot|, rad/s
+        """
+    @property
+    def final_kinematics(self) -> Kinematics:
+        """
+        its kinematics
+        """
+    @property
+    def final_state(self) -> EngagementState:
+        """
+        engagement state at the stop
+        """
+    @property
+    def gamma_dot_abs_max(self) -> float:
+        """
+        largest |gamma_dot|, rad/s
+        """
+    @property
+    def guidance_status(self) -> Result:
+        """
+        the last guidance Result
+        """
+    @property
+    def phase_switch_time_s(self) -> float:
+        """
+        phase 2 began, s (-1: never)
+        """
+    @property
+    def reason(self) -> StopReason:
+        """
+        StopReason
+        """
+    @property
+    def stage_switch_times_s(self) -> list[float]:
+        """
+        new stages began, s
+        """
+    @property
+    def steps(self) -> int:
+        """
+        control periods run
+        """
+    @property
+    def time_s(self) -> float:
+        """
+        time at the stop, s
+        """
+    @property
+    def v_p_dot_abs_max(self) -> float:
+        """
+        largest |v_p_dot|, m/s^2
+        """
+    @property
+    def v_p_max_mps(self) -> float:
+        """
+        largest UAV speed, m/s
+        """
+    @property
+    def zeta_error_rad(self) -> float:
+        """
+        wrap(psi - alpha_t - zeta_des) at the stop
+        """
+class Simulator:
+    """
+    The point-mass engagement simulator (Sections IV-V).
+    """
+    def __init__(self, config: SimConfig) -> None:
+        """
+        Raises ConfigError (with .field) on an invalid config.
+        """
+    def records(self) -> dict:
+        """
+        The recorded samples as a dict of numpy arrays, one row per control period.
+        """
+    def run(self) -> StopReason:
+        """
+        Runs to a stop (without the GIL; a KeyboardInterrupt between chunks of 20,000 control periods).
+        """
+    def step(self) -> StopReason:
+        """
+        One control period; returns the StopReason (Running while it goes on).
+        """
+    @property
+    def config(self) -> SimConfig:
+        """
+        the config
+        """
+    @property
+    def summary(self) -> Summary:
+        """
+        the summary so far
+        """
+    @property
+    def time_s(self) -> float:
+        """
+        current time, s
+        """
 class TargetEstimatorConfig:
     """
-    The target estimator's tuning and measurement model.
+    the vehicle's EKF: its process noise, measurement model and gate
     """
-    def __init__(self, *, latency_s: typing.SupportsFloat | typing.SupportsIndex = 0.0, accel_noise: typing.SupportsFloat | typing.SupportsIndex = 0.5, turn_snap_noise: typing.SupportsFloat | typing.SupportsIndex = 1.0, pos_sigma_m: typing.SupportsFloat | typing.SupportsIndex = 0.1, vel_sigma_mps: typing.SupportsFloat | typing.SupportsIndex = 0.1, heading_sigma_rad: typing.SupportsFloat | typing.SupportsIndex = 0.02, gate_pos_m: typing.SupportsFloat | typing.SupportsIndex = 3.0, gate_vel_mps: typing.SupportsFloat | typing.SupportsIndex = 3.0, gate_heading_rad: typing.SupportsFloat | typing.SupportsIndex = 0.8, reset_after_s: typing.SupportsFloat | typing.SupportsIndex = 2.0, max_prediction_s: typing.SupportsFloat | typing.SupportsIndex = 10.0) -> None:
+    @staticmethod
+    def table() -> ParamTable:
+        """
+        The table this struct is declared in: its fields' names, units, ranges, defaults and docs.
+        """
+    def __copy__(self) -> TargetEstimatorConfig:
         ...
+    def __deepcopy__(self, memo: dict) -> TargetEstimatorConfig:
+        ...
+    def __init__(self, *, latency_s: typing.SupportsFloat | typing.SupportsIndex = 0.0, accel_noise: typing.SupportsFloat | typing.SupportsIndex = 0.5, turn_snap_noise: typing.SupportsFloat | typing.SupportsIndex = 1.0, pos_sigma_m: typing.SupportsFloat | typing.SupportsIndex = 0.1, vel_sigma_mps: typing.SupportsFloat | typing.SupportsIndex = 0.1, heading_sigma_rad: typing.SupportsFloat | typing.SupportsIndex = 0.02, gate_pos_m: typing.SupportsFloat | typing.SupportsIndex = 3.0, gate_vel_mps: typing.SupportsFloat | typing.SupportsIndex = 3.0, gate_heading_rad: typing.SupportsFloat | typing.SupportsIndex = 0.8, reset_after_s: typing.SupportsFloat | typing.SupportsIndex = 2.0, max_prediction_s: typing.SupportsFloat | typing.SupportsIndex = 10.0) -> None:
+        """
+        Keyword arguments set fields; the rest keep their defaults.
+        """
     def __repr__(self) -> str:
         ...
     @property
     def accel_noise(self) -> float:
         """
-        w_a's spectral density, m/s^3/sqrt(Hz)
+        spectral density of w_a (a' = w_a) (m/s^3/sqrt(Hz); finite and >= 0 m/s^3/sqrt(Hz); default 0.5)
         """
     @accel_noise.setter
     def accel_noise(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
@@ -1424,7 +2080,7 @@ class TargetEstimatorConfig:
     @property
     def gate_heading_rad(self) -> float:
         """
-        heading residual never gated, rad
+        a heading residual within this is never gated (rad; finite and >= 0 rad; default 0.8)
         """
     @gate_heading_rad.setter
     def gate_heading_rad(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
@@ -1432,7 +2088,7 @@ class TargetEstimatorConfig:
     @property
     def gate_pos_m(self) -> float:
         """
-        position residual never gated, m
+        a position residual within this is never gated (m; finite and >= 0 m; default 3)
         """
     @gate_pos_m.setter
     def gate_pos_m(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
@@ -1440,7 +2096,7 @@ class TargetEstimatorConfig:
     @property
     def gate_vel_mps(self) -> float:
         """
-        velocity residual never gated, m/s
+        a velocity residual within this is never gated (m/s; finite and >= 0 m/s; default 3)
         """
     @gate_vel_mps.setter
     def gate_vel_mps(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
@@ -1448,7 +2104,7 @@ class TargetEstimatorConfig:
     @property
     def heading_sigma_rad(self) -> float:
         """
-        heading fix 1-sigma, rad
+        a heading fix's 1-sigma noise (floored at 1e-4 rad) (rad; finite and >= 0 rad; default 0.02)
         """
     @heading_sigma_rad.setter
     def heading_sigma_rad(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
@@ -1456,7 +2112,7 @@ class TargetEstimatorConfig:
     @property
     def latency_s(self) -> float:
         """
-        a fix's age at reception when it gives none, s
+        a fix's age at reception when it gives none (s; finite and >= 0 s; default 0)
         """
     @latency_s.setter
     def latency_s(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
@@ -1464,7 +2120,7 @@ class TargetEstimatorConfig:
     @property
     def max_prediction_s(self) -> float:
         """
-        the longest the model predicts across, s
+        the longest the model predicts across: a later fix restarts, at() refuses (s; positive and finite; default 10)
         """
     @max_prediction_s.setter
     def max_prediction_s(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
@@ -1472,7 +2128,7 @@ class TargetEstimatorConfig:
     @property
     def pos_sigma_m(self) -> float:
         """
-        position fix 1-sigma, m
+        a position fix's 1-sigma noise (floored at 1 mm) (m; finite and >= 0 m; default 0.1)
         """
     @pos_sigma_m.setter
     def pos_sigma_m(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
@@ -1480,7 +2136,7 @@ class TargetEstimatorConfig:
     @property
     def reset_after_s(self) -> float:
         """
-        gated this long: restart, s
+        fixes gated this long restart the filter from the newest (s; finite and >= 0 s; default 2)
         """
     @reset_after_s.setter
     def reset_after_s(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
@@ -1488,7 +2144,7 @@ class TargetEstimatorConfig:
     @property
     def turn_snap_noise(self) -> float:
         """
-        w_w's spectral density, rad/s^4/sqrt(Hz)
+        spectral density of w_w (omega_ddot' = w_w); lower (0.3) for a noisy heading (rad/s^4/sqrt(Hz); finite and >= 0 rad/s^4/sqrt(Hz); default 1)
         """
     @turn_snap_noise.setter
     def turn_snap_noise(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
@@ -1496,7 +2152,7 @@ class TargetEstimatorConfig:
     @property
     def vel_sigma_mps(self) -> float:
         """
-        velocity fix 1-sigma, m/s
+        a velocity fix's 1-sigma noise (floored at 1 mm/s) (m/s; finite and >= 0 m/s; default 0.1)
         """
     @vel_sigma_mps.setter
     def vel_sigma_mps(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
@@ -1507,19 +2163,19 @@ class FixVerdict:
     
     Members:
     
-      Used
+      Used : predicted to its time and updated
     
-      Started
+      Started : the first fix: the filter starts from it
     
-      Restarted
+      Restarted : gated for reset_after_s, or after a gap past max_prediction_s: starts again from it
     
-      Gated
+      Gated : its innovation failed the gate: a glitch, not flown
     
-      NonFinite
+      NonFinite : a field it gives is NaN or infinite
     
-      OutOfOrder
+      OutOfOrder : taken before a fix already used
     
-      InvalidConfig
+      InvalidConfig : the estimator's config is invalid
     """
     Gated: typing.ClassVar[FixVerdict]
     InvalidConfig: typing.ClassVar[FixVerdict]
@@ -1570,56 +2226,67 @@ class FixVerdict:
         ...
 class TargetEstimate:
     """
-    The vehicle's state at one time, in the law's variables.
+    the vehicle's state at one time
     """
-    def __init__(self, *, t_s: typing.SupportsFloat | typing.SupportsIndex = 0.0, north_m: typing.SupportsFloat | typing.SupportsIndex = 0.0, east_m: typing.SupportsFloat | typing.SupportsIndex = 0.0, v_t: typing.SupportsFloat | typing.SupportsIndex = 0.0, alpha_t: typing.SupportsFloat | typing.SupportsIndex = 0.0, v_t_dot: typing.SupportsFloat | typing.SupportsIndex = 0.0, alpha_t_dot: typing.SupportsFloat | typing.SupportsIndex = 0.0, alpha_t_ddot: typing.SupportsFloat | typing.SupportsIndex = 0.0, age_s: typing.SupportsFloat | typing.SupportsIndex = 0.0) -> None:
+    @staticmethod
+    def table() -> ParamTable:
+        """
+        The table this struct is declared in: its fields' names, units, ranges, defaults and docs.
+        """
+    def __copy__(self) -> TargetEstimate:
         ...
+    def __deepcopy__(self, memo: dict) -> TargetEstimate:
+        ...
+    def __init__(self, *, t_s: typing.SupportsFloat | typing.SupportsIndex = 0.0, north_m: typing.SupportsFloat | typing.SupportsIndex = 0.0, east_m: typing.SupportsFloat | typing.SupportsIndex = 0.0, v_t: typing.SupportsFloat | typing.SupportsIndex = 0.0, alpha_t: typing.SupportsFloat | typing.SupportsIndex = 0.0, v_t_dot: typing.SupportsFloat | typing.SupportsIndex = 0.0, alpha_t_dot: typing.SupportsFloat | typing.SupportsIndex = 0.0, alpha_t_ddot: typing.SupportsFloat | typing.SupportsIndex = 0.0, age_s: typing.SupportsFloat | typing.SupportsIndex = 0.0) -> None:
+        """
+        Keyword arguments set fields; the rest keep their defaults.
+        """
     def __repr__(self) -> str:
         ...
     @property
     def age_s(self) -> float:
         """
-        time since the newest fix used was taken, s
+        time since the newest fix used was taken (s)
         """
     @property
     def alpha_t(self) -> float:
         """
-        heading of the motion, rad
+        heading of the motion, [-pi, pi] (rad)
         """
     @property
     def alpha_t_ddot(self) -> float:
         """
-        heading acceleration, rad/s^2
+        heading acceleration (rad/s^2)
         """
     @property
     def alpha_t_dot(self) -> float:
         """
-        heading rate, rad/s
+        heading rate (rad/s)
         """
     @property
     def east_m(self) -> float:
         """
-        position East, m
+        position East (m)
         """
     @property
     def north_m(self) -> float:
         """
-        position North, m
+        position North (m)
         """
     @property
     def t_s(self) -> float:
         """
-        the time it is predicted to, s
+        the time it is predicted to (s)
         """
     @property
     def v_t(self) -> float:
         """
-        speed along the direction of motion, m/s
+        speed along the direction of motion, >= 0 (m/s)
         """
     @property
     def v_t_dot(self) -> float:
         """
-        speed rate, m/s^2
+        speed rate (m/s^2)
         """
 class TargetEstimator:
     """
@@ -1703,16 +2370,27 @@ class TargetEstimator:
         """
 class FinalApproachConfig:
     """
-    The final approach's shape, speeds and loops.
+    the final approach: the line to the deck, its speed, loops and hold
     """
-    def __init__(self, *, theta_des: typing.SupportsFloat | typing.SupportsIndex = 0.7853981633974483, zeta_des: typing.SupportsFloat | typing.SupportsIndex = 0.0, touchdown_r_xy_m: typing.SupportsFloat | typing.SupportsIndex = 0.3, touchdown_r_z_m: typing.SupportsFloat | typing.SupportsIndex = 0.3, speed_mps: typing.SupportsFloat | typing.SupportsIndex = 0.2, shape: typing.SupportsFloat | typing.SupportsIndex = 3.0, track_ki: typing.SupportsFloat | typing.SupportsIndex = 0.6, track_int_max_m: typing.SupportsFloat | typing.SupportsIndex = 0.75, track_kd: typing.SupportsFloat | typing.SupportsIndex = 0.5, lead_s: typing.SupportsFloat | typing.SupportsIndex = 0.0, lead_fade_rads2: typing.SupportsFloat | typing.SupportsIndex = 0.17453292519943295, hold_m: typing.SupportsFloat | typing.SupportsIndex = 0.0, hold_min_m: typing.SupportsFloat | typing.SupportsIndex = 0.3, hold_err_m: typing.SupportsFloat | typing.SupportsIndex = 0.025, hold_ease_s: typing.SupportsFloat | typing.SupportsIndex = 0.5, hold_max_s: typing.SupportsFloat | typing.SupportsIndex = 8.0) -> None:
+    @staticmethod
+    def table() -> ParamTable:
+        """
+        The table this struct is declared in: its fields' names, units, ranges, defaults and docs.
+        """
+    def __copy__(self) -> FinalApproachConfig:
         ...
+    def __deepcopy__(self, memo: dict) -> FinalApproachConfig:
+        ...
+    def __init__(self, *, theta_des: typing.SupportsFloat | typing.SupportsIndex = 0.7853981633974483, zeta_des: typing.SupportsFloat | typing.SupportsIndex = 0.0, touchdown_r_xy_m: typing.SupportsFloat | typing.SupportsIndex = 0.3, touchdown_r_z_m: typing.SupportsFloat | typing.SupportsIndex = 0.3, speed_mps: typing.SupportsFloat | typing.SupportsIndex = 0.2, shape: typing.SupportsFloat | typing.SupportsIndex = 3.0, track_ki: typing.SupportsFloat | typing.SupportsIndex = 0.6, track_int_max_m: typing.SupportsFloat | typing.SupportsIndex = 0.75, track_kd: typing.SupportsFloat | typing.SupportsIndex = 0.5, lead_s: typing.SupportsFloat | typing.SupportsIndex = 0.0, lead_fade_rads2: typing.SupportsFloat | typing.SupportsIndex = 0.17453292519943295, hold_m: typing.SupportsFloat | typing.SupportsIndex = 0.0, hold_min_m: typing.SupportsFloat | typing.SupportsIndex = 0.3, hold_err_m: typing.SupportsFloat | typing.SupportsIndex = 0.025, hold_ease_s: typing.SupportsFloat | typing.SupportsIndex = 0.5, hold_max_s: typing.SupportsFloat | typing.SupportsIndex = 8.0) -> None:
+        """
+        Keyword arguments set fields; the rest keep their defaults.
+        """
     def __repr__(self) -> str:
         ...
     @property
     def hold_ease_s(self) -> float:
         """
-        closing eased over this, s
+        the closing eased out and in over this (s; finite and >= 0.001 s; default 0.5)
         """
     @hold_ease_s.setter
     def hold_ease_s(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
@@ -1720,7 +2398,7 @@ class FinalApproachConfig:
     @property
     def hold_err_m(self) -> float:
         """
-        hold when farther across the line, m
+        hold while the UAV is more than this across the line (m; finite and >= 0.001 m; default 0.025)
         """
     @hold_err_m.setter
     def hold_err_m(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
@@ -1728,7 +2406,7 @@ class FinalApproachConfig:
     @property
     def hold_m(self) -> float:
         """
-        hold window's far end before the box, m (0: off)
+        the hold's window begins this far before the box (0: off) (m; finite and >= 0 m; default 0)
         """
     @hold_m.setter
     def hold_m(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
@@ -1736,7 +2414,7 @@ class FinalApproachConfig:
     @property
     def hold_max_s(self) -> float:
         """
-        holding in all at most, s
+        holding this long in all at most (s; finite and >= 0 s; default 8)
         """
     @hold_max_s.setter
     def hold_max_s(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
@@ -1744,7 +2422,7 @@ class FinalApproachConfig:
     @property
     def hold_min_m(self) -> float:
         """
-        hold window's near end, m
+        ... and ends this far before it (m; finite and >= 0 m; default 0.3)
         """
     @hold_min_m.setter
     def hold_min_m(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
@@ -1752,7 +2430,7 @@ class FinalApproachConfig:
     @property
     def lead_fade_rads2(self) -> float:
         """
-        lead fade, rad/s^2
+        the lead fades out as |alpha_t_ddot| grows to this (rad/s^2; positive and finite; default 0.174533)
         """
     @lead_fade_rads2.setter
     def lead_fade_rads2(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
@@ -1760,7 +2438,7 @@ class FinalApproachConfig:
     @property
     def lead_s(self) -> float:
         """
-        feed-forward lead, s
+        the feed-forward led by this (0: none) (s; within [0, 1] s; default 0)
         """
     @lead_s.setter
     def lead_s(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
@@ -1768,7 +2446,7 @@ class FinalApproachConfig:
     @property
     def shape(self) -> float:
         """
-        the offset shrinks as (distance past the box)^shape
+        the offset from the line shrinks as (distance past the box)^shape (finite and >= 1; default 3)
         """
     @shape.setter
     def shape(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
@@ -1776,7 +2454,7 @@ class FinalApproachConfig:
     @property
     def speed_mps(self) -> float:
         """
-        closing speed at the box, m/s
+        the closing speed at the box (m/s; positive and finite; default 0.2)
         """
     @speed_mps.setter
     def speed_mps(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
@@ -1784,7 +2462,7 @@ class FinalApproachConfig:
     @property
     def theta_des(self) -> float:
         """
-        desired LOS elevation, rad
+        desired LOS elevation at touchdown (in a LandingConfig: the guidance's) (rad; within (0, pi/2) rad; default 0.785398)
         """
     @theta_des.setter
     def theta_des(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
@@ -1792,7 +2470,7 @@ class FinalApproachConfig:
     @property
     def touchdown_r_xy_m(self) -> float:
         """
-        the box's r_xy, m
+        the touchdown box: r_xy below this ... (m; positive and finite; default 0.3)
         """
     @touchdown_r_xy_m.setter
     def touchdown_r_xy_m(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
@@ -1800,7 +2478,7 @@ class FinalApproachConfig:
     @property
     def touchdown_r_z_m(self) -> float:
         """
-        the box's |r_z|, m
+        ... and |r_z| below this (m; positive and finite; default 0.3)
         """
     @touchdown_r_z_m.setter
     def touchdown_r_z_m(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
@@ -1808,7 +2486,7 @@ class FinalApproachConfig:
     @property
     def track_int_max_m(self) -> float:
         """
-        integral bound, m
+        the integral held within this (m; positive and finite; default 0.75)
         """
     @track_int_max_m.setter
     def track_int_max_m(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
@@ -1816,7 +2494,7 @@ class FinalApproachConfig:
     @property
     def track_kd(self) -> float:
         """
-        damping, 1/s
+        damping: kd (line's velocity - UAV's) added to the velocity sent (1/s; finite and >= 0 1/s; default 0.5)
         """
     @track_kd.setter
     def track_kd(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
@@ -1824,7 +2502,7 @@ class FinalApproachConfig:
     @property
     def track_ki(self) -> float:
         """
-        integral loop gain, 1/s
+        the outer integral loop's gain (0: off) (1/s; finite and >= 0 1/s; default 0.6)
         """
     @track_ki.setter
     def track_ki(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
@@ -1832,7 +2510,7 @@ class FinalApproachConfig:
     @property
     def zeta_des(self) -> float:
         """
-        desired psi - alpha_t, rad
+        desired psi - alpha_t at touchdown (in a LandingConfig: the guidance's) (rad; finite; default 0)
         """
     @zeta_des.setter
     def zeta_des(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
@@ -1843,15 +2521,15 @@ class HoldEvent:
     
     Members:
     
-      Unchanged
+      Unchanged : nothing changed
     
-      Holding
+      Holding : the UAV went more than hold_err_m across the line in the window: holding
     
-      OnLineAgain
+      OnLineAgain : back within two thirds of hold_err_m: closing again
     
-      HeldTooLong
+      HeldTooLong : held hold_max_s in all: closing again, for good
     
-      InsideHoldMin
+      InsideHoldMin : eased past hold_min_m while held: closing again
     """
     HeldTooLong: typing.ClassVar[HoldEvent]
     Holding: typing.ClassVar[HoldEvent]
@@ -2035,97 +2713,29 @@ class FinalApproach:
         """
         the closing speed it began at, m/s
         """
-class XiPredictorConfig:
-    """
-    Phase 1's xi predictor: the touchdown's bearing at phase 2.
-    """
-    def __init__(self, *, zeta_des: typing.SupportsFloat | typing.SupportsIndex = 0.0, r_switch_m: typing.SupportsFloat | typing.SupportsIndex = 7.5, window_s: typing.SupportsFloat | typing.SupportsIndex = 8.0, min_closing_mps: typing.SupportsFloat | typing.SupportsIndex = 1.0, tau_s: typing.SupportsFloat | typing.SupportsIndex = 1.0) -> None:
-        ...
-    def __repr__(self) -> str:
-        ...
-    @property
-    def min_closing_mps(self) -> float:
-        """
-        least closing speed for t_go, m/s
-        """
-    @min_closing_mps.setter
-    def min_closing_mps(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
-        ...
-    @property
-    def r_switch_m(self) -> float:
-        """
-        the guidance's phase switch range, m
-        """
-    @r_switch_m.setter
-    def r_switch_m(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
-        ...
-    @property
-    def tau_s(self) -> float:
-        """
-        xi's smoothing time constant, s
-        """
-    @tau_s.setter
-    def tau_s(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
-        ...
-    @property
-    def window_s(self) -> float:
-        """
-        the headings the line is fitted to, s
-        """
-    @window_s.setter
-    def window_s(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
-        ...
-    @property
-    def zeta_des(self) -> float:
-        """
-        desired psi - alpha_t, rad
-        """
-    @zeta_des.setter
-    def zeta_des(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
-        ...
-class XiPredictor:
-    """
-    Phase 1's xi, cycle by cycle (use with Guidance.set_xi).
-    """
-    def __init__(self, config: XiPredictorConfig = ...) -> None:
-        """
-        Raises ConfigError (with .code and .field) on a bad config.
-        """
-    def reset(self) -> None:
-        """
-        Forget the headings and xi.
-        """
-    def update(self, t_s: typing.SupportsFloat | typing.SupportsIndex, alpha_t_rad: typing.SupportsFloat | typing.SupportsIndex, r_xy_m: typing.SupportsFloat | typing.SupportsIndex, r_xy_dot_mps: typing.SupportsFloat | typing.SupportsIndex, dt_s: typing.SupportsFloat | typing.SupportsIndex) -> float:
-        """
-        One cycle: the deck's heading, the engagement's r_xy and r_xy_dot; xi, rad.
-        """
-    @property
-    def has_xi(self) -> bool:
-        """
-        an xi has been computed
-        """
-    @property
-    def samples(self) -> int:
-        """
-        headings held
-        """
-    @property
-    def xi_rad(self) -> float:
-        """
-        the last xi, rad
-        """
 class FinishConfig:
     """
-    The finish's descent and its contact test.
+    the finish: the descent onto the deck and contact
     """
-    def __init__(self, *, descent_mps: typing.SupportsFloat | typing.SupportsIndex = 0.3, contact_height_m: typing.SupportsFloat | typing.SupportsIndex = 0.05, contact_vertical_mps: typing.SupportsFloat | typing.SupportsIndex = 0.2) -> None:
+    @staticmethod
+    def table() -> ParamTable:
+        """
+        The table this struct is declared in: its fields' names, units, ranges, defaults and docs.
+        """
+    def __copy__(self) -> FinishConfig:
         ...
+    def __deepcopy__(self, memo: dict) -> FinishConfig:
+        ...
+    def __init__(self, *, descent_mps: typing.SupportsFloat | typing.SupportsIndex = 0.3, contact_height_m: typing.SupportsFloat | typing.SupportsIndex = 0.05, contact_vertical_mps: typing.SupportsFloat | typing.SupportsIndex = 0.2) -> None:
+        """
+        Keyword arguments set fields; the rest keep their defaults.
+        """
     def __repr__(self) -> str:
         ...
     @property
     def contact_height_m(self) -> float:
         """
-        contact: this close above the deck, m
+        contact: the UAV this close above the deck ... (m; positive and finite; default 0.05)
         """
     @contact_height_m.setter
     def contact_height_m(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
@@ -2133,7 +2743,7 @@ class FinishConfig:
     @property
     def contact_vertical_mps(self) -> float:
         """
-        contact: slower than this vertically, m/s
+        ... and slower than this vertically (m/s; positive and finite; default 0.2)
         """
     @contact_vertical_mps.setter
     def contact_vertical_mps(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
@@ -2141,7 +2751,7 @@ class FinishConfig:
     @property
     def descent_mps(self) -> float:
         """
-        descent rate relative to the deck, m/s
+        descent rate relative to the deck (m/s; positive and finite; default 0.3)
         """
     @descent_mps.setter
     def descent_mps(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
@@ -2209,16 +2819,27 @@ class Finish:
         """
 class GoAroundConfig:
     """
-    The go-around's retry point and the flight to it.
+    the go-around: its retry point and the flight to it
     """
-    def __init__(self, *, theta_des: typing.SupportsFloat | typing.SupportsIndex = 0.7853981633974483, zeta_des: typing.SupportsFloat | typing.SupportsIndex = 0.0, back_m: typing.SupportsFloat | typing.SupportsIndex = 6.0, climb_m: typing.SupportsFloat | typing.SupportsIndex = 5.0, speed_mps: typing.SupportsFloat | typing.SupportsIndex = 3.0, reach_share: typing.SupportsFloat | typing.SupportsIndex = 0.25, min_back_m: typing.SupportsFloat | typing.SupportsIndex = 2.5) -> None:
+    @staticmethod
+    def table() -> ParamTable:
+        """
+        The table this struct is declared in: its fields' names, units, ranges, defaults and docs.
+        """
+    def __copy__(self) -> GoAroundConfig:
         ...
+    def __deepcopy__(self, memo: dict) -> GoAroundConfig:
+        ...
+    def __init__(self, *, theta_des: typing.SupportsFloat | typing.SupportsIndex = 0.7853981633974483, zeta_des: typing.SupportsFloat | typing.SupportsIndex = 0.0, back_m: typing.SupportsFloat | typing.SupportsIndex = 6.0, climb_m: typing.SupportsFloat | typing.SupportsIndex = 5.0, speed_mps: typing.SupportsFloat | typing.SupportsIndex = 3.0, reach_share: typing.SupportsFloat | typing.SupportsIndex = 0.25, min_back_m: typing.SupportsFloat | typing.SupportsIndex = 2.5) -> None:
+        """
+        Keyword arguments set fields; the rest keep their defaults.
+        """
     def __repr__(self) -> str:
         ...
     @property
     def back_m(self) -> float:
         """
-        the retry point's range from the deck, m
+        the retry point's horizontal range from the deck (m; positive and finite; default 6)
         """
     @back_m.setter
     def back_m(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
@@ -2226,7 +2847,7 @@ class GoAroundConfig:
     @property
     def climb_m(self) -> float:
         """
-        its least height above the deck, m
+        its least height above the deck (m; positive and finite; default 5)
         """
     @climb_m.setter
     def climb_m(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
@@ -2234,7 +2855,7 @@ class GoAroundConfig:
     @property
     def min_back_m(self) -> float:
         """
-        the retry point's range on a tight turn at least, m
+        the point no nearer than this (at most back_m) (m; positive and finite; default 2.5)
         """
     @min_back_m.setter
     def min_back_m(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
@@ -2242,7 +2863,7 @@ class GoAroundConfig:
     @property
     def reach_share(self) -> float:
         """
-        riding at the retry point asks at most this share of the autopilot's reach beyond the deck's
+        the share of the autopilot's reach the ride may ask (within (0, 1]; default 0.25)
         """
     @reach_share.setter
     def reach_share(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
@@ -2250,7 +2871,7 @@ class GoAroundConfig:
     @property
     def speed_mps(self) -> float:
         """
-        horizontal speed relative to the deck at most, m/s
+        the horizontal speed relative to the deck at most (m/s; positive and finite; default 3)
         """
     @speed_mps.setter
     def speed_mps(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
@@ -2258,7 +2879,7 @@ class GoAroundConfig:
     @property
     def theta_des(self) -> float:
         """
-        desired LOS elevation, rad
+        desired LOS elevation (in a LandingConfig: the guidance's) (rad; within (0, pi/2) rad; default 0.785398)
         """
     @theta_des.setter
     def theta_des(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
@@ -2266,293 +2887,100 @@ class GoAroundConfig:
     @property
     def zeta_des(self) -> float:
         """
-        desired psi - alpha_t, rad
+        desired psi - alpha_t (in a LandingConfig: the guidance's) (rad; finite; default 0)
         """
     @zeta_des.setter
     def zeta_des(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
-class StopReason:
+class XiPredictorConfig:
     """
-    Why a simulation stopped.
-    
-    Members:
-    
-      Running
-    
-      Touchdown
-    
-      TimeLimit
-    
-      GuidanceError
-    
-      BelowDeck
+    phase 1's xi: the touchdown's bearing predicted to the phase switch
     """
-    BelowDeck: typing.ClassVar[StopReason]
-    GuidanceError: typing.ClassVar[StopReason]
-    Running: typing.ClassVar[StopReason]
-    TimeLimit: typing.ClassVar[StopReason]
-    Touchdown: typing.ClassVar[StopReason]
-    __members__: typing.ClassVar[dict[str, StopReason]]
-    @typing.overload
-    def __eq__(self, other: StopReason) -> bool:
+    @staticmethod
+    def table() -> ParamTable:
+        """
+        The table this struct is declared in: its fields' names, units, ranges, defaults and docs.
+        """
+    def __copy__(self) -> XiPredictorConfig:
         ...
-    @typing.overload
-    def __eq__(self, other: typing.Any) -> bool:
+    def __deepcopy__(self, memo: dict) -> XiPredictorConfig:
         ...
-    def __getstate__(self) -> int:
-        ...
-    def __hash__(self) -> int:
-        ...
-    def __index__(self) -> int:
-        ...
-    def __init__(self, value: typing.SupportsInt | typing.SupportsIndex) -> None:
-        ...
-    def __int__(self) -> int:
-        ...
-    @typing.overload
-    def __ne__(self, other: StopReason) -> bool:
-        ...
-    @typing.overload
-    def __ne__(self, other: typing.Any) -> bool:
-        ...
+    def __init__(self, *, zeta_des: typing.SupportsFloat | typing.SupportsIndex = 0.0, r_switch_m: typing.SupportsFloat | typing.SupportsIndex = 7.5, window_s: typing.SupportsFloat | typing.SupportsIndex = 8.0, min_closing_mps: typing.SupportsFloat | typing.SupportsIndex = 1.0, tau_s: typing.SupportsFloat | typing.SupportsIndex = 1.0) -> None:
+        """
+        Keyword arguments set fields; the rest keep their defaults.
+        """
     def __repr__(self) -> str:
         ...
-    def __setstate__(self, state: typing.SupportsInt | typing.SupportsIndex) -> None:
-        ...
-    def __str__(self) -> str:
+    @property
+    def min_closing_mps(self) -> float:
+        """
+        the closing speed below which t_go stops growing (m/s; positive and finite; default 1)
+        """
+    @min_closing_mps.setter
+    def min_closing_mps(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
-    def name(self) -> str:
+    def r_switch_m(self) -> float:
+        """
+        the phase switch range (in a LandingConfig: the guidance's) (m; positive and finite; default 7.5)
+        """
+    @r_switch_m.setter
+    def r_switch_m(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
-    def value(self) -> int:
+    def tau_s(self) -> float:
+        """
+        xi's smoothing time constant (s; positive and finite; default 1)
+        """
+    @tau_s.setter
+    def tau_s(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
-class SimConfig:
+    @property
+    def window_s(self) -> float:
+        """
+        the headings the line is fitted to (s; within (0, 100] s; default 8)
+        """
+    @window_s.setter
+    def window_s(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def zeta_des(self) -> float:
+        """
+        desired psi - alpha_t at touchdown (in a LandingConfig: the guidance's) (rad; finite; default 0)
+        """
+    @zeta_des.setter
+    def zeta_des(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+class XiPredictor:
     """
-    Everything a simulation is built from (paper Section IV start by default).
+    Phase 1's xi, cycle by cycle (use with Guidance.set_xi).
     """
-    def __init__(self, *, guidance: GuidanceConfig = ..., target: TargetMotion = ..., r_xy0_m: typing.SupportsFloat | typing.SupportsIndex = 100.0, r_z0_m: typing.SupportsFloat | typing.SupportsIndex = -173.20508075688772, psi0_rad: typing.SupportsFloat | typing.SupportsIndex = -1.0471975511965976, v_p0_mps: typing.SupportsFloat | typing.SupportsIndex = 5.0, alpha_p0_rad: typing.SupportsFloat | typing.SupportsIndex = -1.0471975511965976, gamma0_rad: typing.SupportsFloat | typing.SupportsIndex = 0.0, control_period_s: typing.SupportsFloat | typing.SupportsIndex = 0.016666666666666666, substeps: typing.SupportsInt | typing.SupportsIndex = 1, t_max_s: typing.SupportsFloat | typing.SupportsIndex = 300.0, touchdown_r_xy_m: typing.SupportsFloat | typing.SupportsIndex = 0.3, touchdown_r_z_m: typing.SupportsFloat | typing.SupportsIndex = 0.3, record: bool = True) -> None:
-        ...
-    @property
-    def alpha_p0_rad(self) -> float:
+    def __init__(self, config: XiPredictorConfig = ...) -> None:
         """
-        initial UAV heading, rad
+        Raises ConfigError (with .code and .field) on a bad config.
         """
-    @alpha_p0_rad.setter
-    def alpha_p0_rad(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
-        ...
-    @property
-    def control_period_s(self) -> float:
+    def reset(self) -> None:
         """
-        guidance period, s
+        Forget the headings and xi.
         """
-    @control_period_s.setter
-    def control_period_s(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
-        ...
-    @property
-    def gamma0_rad(self) -> float:
+    def update(self, t_s: typing.SupportsFloat | typing.SupportsIndex, alpha_t_rad: typing.SupportsFloat | typing.SupportsIndex, r_xy_m: typing.SupportsFloat | typing.SupportsIndex, r_xy_dot_mps: typing.SupportsFloat | typing.SupportsIndex, dt_s: typing.SupportsFloat | typing.SupportsIndex) -> float:
         """
-        initial flight-path angle, rad
-        """
-    @gamma0_rad.setter
-    def gamma0_rad(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
-        ...
-    @property
-    def guidance(self) -> GuidanceConfig:
-        """
-        the guidance config
-        """
-    @guidance.setter
-    def guidance(self, arg0: GuidanceConfig) -> None:
-        ...
-    @property
-    def psi0_rad(self) -> float:
-        """
-        initial LOS azimuth, rad
-        """
-    @psi0_rad.setter
-    def psi0_rad(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
-        ...
-    @property
-    def r_xy0_m(self) -> float:
-        """
-        initial horizontal range, m
-        """
-    @r_xy0_m.setter
-    def r_xy0_m(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
-        ...
-    @property
-    def r_z0_m(self) -> float:
-        """
-        initial vehicle minus UAV height, m
-        """
-    @r_z0_m.setter
-    def r_z0_m(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
-        ...
-    @property
-    def record(self) -> bool:
-        """
-        keep a sample per period
-        """
-    @record.setter
-    def record(self, arg0: bool) -> None:
-        ...
-    @property
-    def substeps(self) -> int:
-        """
-        RK4 steps per period
-        """
-    @substeps.setter
-    def substeps(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
-        ...
-    @property
-    def t_max_s(self) -> float:
-        """
-        time limit, s
-        """
-    @t_max_s.setter
-    def t_max_s(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
-        ...
-    @property
-    def target(self) -> TargetMotion:
-        """
-        the vehicle's motion model
-        """
-    @target.setter
-    def target(self, arg0: TargetMotion) -> None:
-        ...
-    @property
-    def touchdown_r_xy_m(self) -> float:
-        """
-        touchdown r_xy, m
-        """
-    @touchdown_r_xy_m.setter
-    def touchdown_r_xy_m(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
-        ...
-    @property
-    def touchdown_r_z_m(self) -> float:
-        """
-        touchdown |r_z|, m
-        """
-    @touchdown_r_z_m.setter
-    def touchdown_r_z_m(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
-        ...
-    @property
-    def v_p0_mps(self) -> float:
-        """
-        initial UAV speed, m/s
-        """
-    @v_p0_mps.setter
-    def v_p0_mps(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
-        ...
-class Summary:
-    """
-    What a run came to.
-    """
-    @property
-    def alpha_error_rad(self) -> float:
-        """
-        wrap(alpha_p - alpha_t) at the stop
+        One cycle: the deck's heading, the engagement's r_xy and r_xy_dot; xi, rad.
         """
     @property
-    def alpha_p_dot_abs_max(self) -> float:
+    def has_xi(self) -> bool:
         """
-        largest |alpha_p_dot|, rad/s
-        """
-    @property
-    def final_kinematics(self) -> Kinematics:
-        """
-        its kinematics
+        an xi has been computed
         """
     @property
-    def final_state(self) -> EngagementState:
+    def samples(self) -> int:
         """
-        engagement state at the stop
-        """
-    @property
-    def gamma_dot_abs_max(self) -> float:
-        """
-        largest |gamma_dot|, rad/s
+        headings held
         """
     @property
-    def guidance_status(self) -> Result:
+    def xi_rad(self) -> float:
         """
-        the last guidance Result
-        """
-    @property
-    def phase_switch_time_s(self) -> float:
-        """
-        phase 2 began, s (-1: never)
-        """
-    @property
-    def reason(self) -> StopReason:
-        """
-        StopReason
-        """
-    @property
-    def stage_switch_times_s(self) -> list[float]:
-        """
-        new stages began, s
-        """
-    @property
-    def steps(self) -> int:
-        """
-        control periods run
-        """
-    @property
-    def time_s(self) -> float:
-        """
-        time at the stop, s
-        """
-    @property
-    def v_p_dot_abs_max(self) -> float:
-        """
-        largest |v_p_dot|, m/s^2
-        """
-    @property
-    def v_p_max_mps(self) -> float:
-        """
-        largest UAV speed, m/s
-        """
-    @property
-    def zeta_error_rad(self) -> float:
-        """
-        wrap(psi - alpha_t - zeta_des) at the stop
-        """
-class Simulator:
-    """
-    The point-mass engagement simulator (Sections IV-V).
-    """
-    def __init__(self, config: SimConfig) -> None:
-        """
-        Raises ConfigError (with .field) on an invalid config.
-        """
-    def records(self) -> dict:
-        """
-        The recorded samples as a dict of numpy arrays, one row per control period.
-        """
-    def run(self) -> StopReason:
-        """
-        Runs to a stop (without the GIL; a KeyboardInterrupt between chunks of 20,000 control periods).
-        """
-    def step(self) -> StopReason:
-        """
-        One control period; returns the StopReason (Running while it goes on).
-        """
-    @property
-    def config(self) -> SimConfig:
-        """
-        the config
-        """
-    @property
-    def summary(self) -> Summary:
-        """
-        the summary so far
-        """
-    @property
-    def time_s(self) -> float:
-        """
-        current time, s
+        the last xi, rad
         """
 class LandingState:
     """
@@ -2619,55 +3047,121 @@ class LandingState:
     @property
     def value(self) -> int:
         ...
+class TransitionKind:
+    """
+    What a transition is: on toward the deck, a go-around, an abort, ...
+    
+    Members:
+    
+      None_ : no transition
+    
+      Landing : on toward the deck
+    
+      GoAround : a go-around: the approach is flown again
+    
+      Retry : the retry after a go-around
+    
+      Hold : holding while the vehicle's data is away
+    
+      Resume : a new engagement after a hold or the caller's outage
+    
+      Abort : the landing is given up
+    """
+    Abort: typing.ClassVar[TransitionKind]
+    GoAround: typing.ClassVar[TransitionKind]
+    Hold: typing.ClassVar[TransitionKind]
+    Landing: typing.ClassVar[TransitionKind]
+    None_: typing.ClassVar[TransitionKind]
+    Resume: typing.ClassVar[TransitionKind]
+    Retry: typing.ClassVar[TransitionKind]
+    __members__: typing.ClassVar[dict[str, TransitionKind]]
+    @typing.overload
+    def __eq__(self, other: TransitionKind) -> bool:
+        ...
+    @typing.overload
+    def __eq__(self, other: typing.Any) -> bool:
+        ...
+    def __getstate__(self) -> int:
+        ...
+    def __hash__(self) -> int:
+        ...
+    def __index__(self) -> int:
+        ...
+    def __init__(self, value: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __int__(self) -> int:
+        ...
+    @typing.overload
+    def __ne__(self, other: TransitionKind) -> bool:
+        ...
+    @typing.overload
+    def __ne__(self, other: typing.Any) -> bool:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, state: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __str__(self) -> str:
+        ...
+    @property
+    def name(self) -> str:
+        ...
+    @property
+    def value(self) -> int:
+        ...
 class LandingReason:
     """
     Why the landing controller's last transition happened.
     
     Members:
     
-      None_
+      None_ : no transition yet
     
-      Engaged
+      Engaged : engage(): the guidance begins
     
-      FinalApproachRange
+      FinalApproachRange : r_xy below final_approach_m, near the line
     
-      TouchdownBox
+      TouchdownBox : the touchdown box met slowly enough
     
-      Contact
+      Contact : on the deck
     
-      AnglesOffAt1m
+      AnglesOffAt1m : approach angles more than go_around_angle_rad off at r_xy = 1 m
     
-      TooFastAtBox
+      TooFastAtBox : relative speed at the box above max_touchdown_speed_mps
     
-      RangeGrewAfterSwitch
+      RangeGrewAfterSwitch : r_xy past phase2_max_r_xy_m after the phase switch
     
-      LowAndWide
+      LowAndWide : below go_around_height_m while wide of the deck
     
-      LostLine
+      LostLine : the final approach more than final_lost_m from its point
     
-      FinishTimeout
+      FinishTimeout : no contact within finish_timeout_s
     
-      Retry
+      Retry : the retry point reached: the final approach down the line from it
     
-      RetriesUsedUp
+      RetriesUsedUp : a go-around with no retry left, climbed to go_around.climb_m
     
-      GoAroundTimeout
+      GoAroundTimeout : the retry point not reached within go_around_timeout_s
     
-      TargetStale
+      TargetStale : no fix for stale_target_s
     
-      TargetBack
+      TargetBack : fixes again after a hold
     
-      TargetTimeout
+      TargetTimeout : no fix for stale_target_s + target_timeout_s
     
-      Resumed
+      Resumed : resume() after the caller's outage (its link)
     
-      SetpointRefused
+      SetpointRefused : the law refused, or its setpoint was out of the envelope, for refuse_timeout_s
     
-      RangeGrowth
+      RangeGrowth : the range grew range_growth_m past its least in the approach
     
-      ReseedStorm
+      ReseedStorm : reseed_storm re-seeds within reseed_storm_s
     
-      EstimateFailed
+      EstimateFailed : the estimator could not give the vehicle's state
+    
+      RetryByGuidance : the retry point reached: the guidance again (retry_on_line off, or the point off the line)
+    
+      PositionJump : the UAV's measured position jumped position_jump_m from where its last one put it (a GPS glitch, an EKF reset)
     """
     AnglesOffAt1m: typing.ClassVar[LandingReason]
     Contact: typing.ClassVar[LandingReason]
@@ -2679,12 +3173,14 @@ class LandingReason:
     LostLine: typing.ClassVar[LandingReason]
     LowAndWide: typing.ClassVar[LandingReason]
     None_: typing.ClassVar[LandingReason]
+    PositionJump: typing.ClassVar[LandingReason]
     RangeGrewAfterSwitch: typing.ClassVar[LandingReason]
     RangeGrowth: typing.ClassVar[LandingReason]
     ReseedStorm: typing.ClassVar[LandingReason]
     Resumed: typing.ClassVar[LandingReason]
     RetriesUsedUp: typing.ClassVar[LandingReason]
     Retry: typing.ClassVar[LandingReason]
+    RetryByGuidance: typing.ClassVar[LandingReason]
     SetpointRefused: typing.ClassVar[LandingReason]
     TargetBack: typing.ClassVar[LandingReason]
     TargetStale: typing.ClassVar[LandingReason]
@@ -2726,6 +3222,26 @@ class LandingReason:
     @property
     def value(self) -> int:
         ...
+class TransitionRule:
+    """
+    One row of the transition table: a reason, its state and kind.
+    """
+    def __repr__(self) -> str:
+        ...
+    @property
+    def doc(self) -> str:
+        ...
+    @property
+    def kind(self) -> TransitionKind:
+        ...
+    @property
+    def reason(self) -> LandingReason:
+        ...
+    @property
+    def state(self) -> LandingState:
+        """
+        the state it leads to
+        """
 class SetpointKind:
     """
     What the caller sends this cycle.
@@ -2734,11 +3250,11 @@ class SetpointKind:
     
       None_ : nothing (Idle, Done, Aborted)
     
-      Velocity : velocity + acceleration
+      Velocity : vel_ned + acc_ned (SET_POSITION_TARGET_LOCAL_NED, position ignored)
     
-      PositionVelocity : position + velocity + acceleration
+      PositionVelocity : pos_ned + vel_ned + acc_ned
     
-      Brake : hold pos_ned, velocity and acceleration zero
+      Brake : hold pos_ned: velocity and acceleration zero
     """
     Brake: typing.ClassVar[SetpointKind]
     None_: typing.ClassVar[SetpointKind]
@@ -2785,17 +3301,17 @@ class Refusal:
     
     Members:
     
-      None_
+      None_ : not refused
     
       Law : the guidance refused the state (command.status)
     
-      NonFinite
+      NonFinite : a non-finite setpoint
     
-      HorizontalSpeed : past max_speed_mps
+      HorizontalSpeed : faster than max_speed_mps horizontally
     
-      VerticalSpeed : past max_vertical_mps
+      VerticalSpeed : faster than max_vertical_mps vertically
     
-      Acceleration : past max_accel_mps2
+      Acceleration : more than max_accel_mps2
     """
     Acceleration: typing.ClassVar[Refusal]
     HorizontalSpeed: typing.ClassVar[Refusal]
@@ -2844,15 +3360,15 @@ class LandingEvent:
     
     Members:
     
-      Reseeded : the reference was re-seeded from the measured state
+      Reseeded : the reference was more than reseed_m from the UAV: re-seeded
     
-      FinalHold : the final approach's hold gate changed (line.hold)
+      FinalHold : the final approach's hold gate changed (LandingOutput::line.hold)
     
-      Refused : a setpoint was refused (refusal): braking
+      Refused : a setpoint was refused this cycle (refusal says why): braking
     
-      At1m : r_xy fell below 1 m: the approach angles were judged
+      At1m : r_xy fell below 1 m: the approach angles were judged (summary().at_1m_*)
     
-      LawStepped : the guidance ran (command and law_state valid)
+      LawStepped : the guidance ran this cycle (command, law_state valid)
     """
     At1m: typing.ClassVar[LandingEvent]
     FinalHold: typing.ClassVar[LandingEvent]
@@ -2964,40 +3480,67 @@ class LandingEvent:
         ...
 class LandingConfig:
     """
-    Everything the landing controller is built from; keyword arguments set any field. The sub-configs' theta_des, zeta_des, r_switch_m and touchdown box are the controller's own (set from guidance and touchdown_r_*_m).
+    the whole landing
     """
-    estimator: TargetEstimatorConfig
-    final_approach: FinalApproachConfig
-    finish: FinishConfig
-    go_around: GoAroundConfig
-    guidance: GuidanceConfig
-    xi: XiPredictorConfig
-    def __init__(self, **kwargs) -> None:
+    @staticmethod
+    def table() -> ParamTable:
         """
-        Defaults are the bridge's; keyword arguments set fields.
+        The table this struct is declared in: its fields' names, units, ranges, defaults and docs.
+        """
+    def __copy__(self) -> LandingConfig:
+        ...
+    def __deepcopy__(self, memo: dict) -> LandingConfig:
+        ...
+    def __init__(self, *, control_period_s: typing.SupportsFloat | typing.SupportsIndex = 0.016666666666666666, xi_follows_target: bool = True, law_position_reference: bool = False, send_position: bool = False, uav_lead: bool = True, engage_speed_mps: typing.SupportsFloat | typing.SupportsIndex = 1.0, reseed_m: typing.SupportsFloat | typing.SupportsIndex = 2.0, reach_xy_mps2: typing.SupportsFloat | typing.SupportsIndex = ..., reach_z_mps2: typing.SupportsFloat | typing.SupportsIndex = ..., drag_ff_per_s: typing.SupportsFloat | typing.SupportsIndex = 0.0, final_approach_m: typing.SupportsFloat | typing.SupportsIndex = 4.0, final_track_kp: typing.SupportsFloat | typing.SupportsIndex = 1.0, final_lost_m: typing.SupportsFloat | typing.SupportsIndex = 1.5, touchdown_r_xy_m: typing.SupportsFloat | typing.SupportsIndex = 0.3, touchdown_r_z_m: typing.SupportsFloat | typing.SupportsIndex = 0.3, max_touchdown_speed_mps: typing.SupportsFloat | typing.SupportsIndex = 0.5, finish_timeout_s: typing.SupportsFloat | typing.SupportsIndex = 10.0, go_around_angle_rad: typing.SupportsFloat | typing.SupportsIndex = 0.3490658503988659, go_around_height_m: typing.SupportsFloat | typing.SupportsIndex = 1.0, go_around_r_xy_m: typing.SupportsFloat | typing.SupportsIndex = 1.5, go_around_timeout_s: typing.SupportsFloat | typing.SupportsIndex = 30.0, retries: typing.SupportsInt | typing.SupportsIndex = 1, retry_on_line: bool = True, retry_speed_mps: typing.SupportsFloat | typing.SupportsIndex = 1.0, phase2_max_r_xy_m: typing.SupportsFloat | typing.SupportsIndex = 20.0, stale_target_s: typing.SupportsFloat | typing.SupportsIndex = 1.0, target_timeout_s: typing.SupportsFloat | typing.SupportsIndex = 5.0, refuse_timeout_s: typing.SupportsFloat | typing.SupportsIndex = 1.0, reseed_storm: typing.SupportsInt | typing.SupportsIndex = 0, reseed_storm_s: typing.SupportsFloat | typing.SupportsIndex = 2.0, range_growth_m: typing.SupportsFloat | typing.SupportsIndex = 25.0, position_jump_m: typing.SupportsFloat | typing.SupportsIndex = 5.0, max_speed_mps: typing.SupportsFloat | typing.SupportsIndex = 15.0, max_vertical_mps: typing.SupportsFloat | typing.SupportsIndex = 5.0, max_accel_mps2: typing.SupportsFloat | typing.SupportsIndex = 20.0, guidance: GuidanceConfig = ..., estimator: TargetEstimatorConfig = ..., final_approach: FinalApproachConfig = ..., finish: FinishConfig = ..., go_around: GoAroundConfig = ..., xi: XiPredictorConfig = ...) -> None:
+        """
+        Keyword arguments set fields; the rest keep their defaults.
         """
     def __repr__(self) -> str:
         ...
     @property
     def control_period_s(self) -> float:
         """
-        the rate integration's step, s
+        the rate integration's step: the caller's cycle (the bridge and LandingSim set it from their rate) (s; within (0, 1] s; default 0.0166667)
         """
     @control_period_s.setter
     def control_period_s(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
+    def drag_ff_per_s(self) -> float:
+        """
+        a linear drag added to every setpoint's acceleration, for an autopilot that adds it as thrust (not ArduCopter) (1/s; finite and >= 0 1/s; default 0)
+        """
+    @drag_ff_per_s.setter
+    def drag_ff_per_s(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
     def engage_speed_mps(self) -> float:
         """
-        the reference's least speed at a seed, m/s
+        the reference's least speed at a seed (m/s; positive and finite; default 1)
         """
     @engage_speed_mps.setter
     def engage_speed_mps(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
+    def estimator(self) -> TargetEstimatorConfig:
+        """
+        the vehicle's EKF
+        """
+    @estimator.setter
+    def estimator(self, arg0: TargetEstimatorConfig) -> None:
+        ...
+    @property
+    def final_approach(self) -> FinalApproachConfig:
+        """
+        the line to the deck
+        """
+    @final_approach.setter
+    def final_approach(self, arg0: FinalApproachConfig) -> None:
+        ...
+    @property
     def final_approach_m(self) -> float:
         """
-        the final approach below this r_xy (0: none), m
+        the final approach below this r_xy (0: none) (m; finite and >= 0 m; default 4)
         """
     @final_approach_m.setter
     def final_approach_m(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
@@ -3005,7 +3548,7 @@ class LandingConfig:
     @property
     def final_lost_m(self) -> float:
         """
-        the final approach lost past this from its point, m
+        the final approach lost past this from its point (m; positive and finite; default 1.5)
         """
     @final_lost_m.setter
     def final_lost_m(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
@@ -3013,23 +3556,39 @@ class LandingConfig:
     @property
     def final_track_kp(self) -> float:
         """
-        Velocity setpoints' pull toward the line's point, 1/s
+        Velocity setpoints' pull toward the line's point (1/s; finite and >= 0 1/s; default 1)
         """
     @final_track_kp.setter
     def final_track_kp(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
+    def finish(self) -> FinishConfig:
+        """
+        the descent onto the deck
+        """
+    @finish.setter
+    def finish(self, arg0: FinishConfig) -> None:
+        ...
+    @property
     def finish_timeout_s(self) -> float:
         """
-        no contact within this of the box: go around, s
+        no contact within this of the box: go around (s; positive and finite; default 10)
         """
     @finish_timeout_s.setter
     def finish_timeout_s(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
+    def go_around(self) -> GoAroundConfig:
+        """
+        the go-around's retry point
+        """
+    @go_around.setter
+    def go_around(self, arg0: GoAroundConfig) -> None:
+        ...
+    @property
     def go_around_angle_rad(self) -> float:
         """
-        approach angle errors at r_xy = 1 m above this: go around, rad
+        approach angle errors at r_xy = 1 m above this: go around (rad; within (0, pi) rad; default 0.349066)
         """
     @go_around_angle_rad.setter
     def go_around_angle_rad(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
@@ -3037,7 +3596,7 @@ class LandingConfig:
     @property
     def go_around_height_m(self) -> float:
         """
-        lower than this above the deck while wide: go around, m
+        lower than this above the deck ... (m; positive and finite; default 1)
         """
     @go_around_height_m.setter
     def go_around_height_m(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
@@ -3045,7 +3604,7 @@ class LandingConfig:
     @property
     def go_around_r_xy_m(self) -> float:
         """
-        wide: farther than this (x max(1, 1/tan(theta_des))), m
+        ... while farther than this (x max(1, 1/tan(theta_des))): go around (m; positive and finite; default 1.5)
         """
     @go_around_r_xy_m.setter
     def go_around_r_xy_m(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
@@ -3053,15 +3612,23 @@ class LandingConfig:
     @property
     def go_around_timeout_s(self) -> float:
         """
-        the retry point within this, s
+        the retry point within this (s; positive and finite; default 30)
         """
     @go_around_timeout_s.setter
     def go_around_timeout_s(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
+    def guidance(self) -> GuidanceConfig:
+        """
+        the paper's guidance, flown in the approach
+        """
+    @guidance.setter
+    def guidance(self, arg0: GuidanceConfig) -> None:
+        ...
+    @property
     def law_position_reference(self) -> bool:
         """
-        the law's UAV position: the reference's (else the measured)
+        the law's UAV position: the reference's (else the measured) (default false)
         """
     @law_position_reference.setter
     def law_position_reference(self, arg0: bool) -> None:
@@ -3069,7 +3636,7 @@ class LandingConfig:
     @property
     def max_accel_mps2(self) -> float:
         """
-        the envelope: acceleration, m/s^2
+        ... acceleration (m/s^2; positive and finite; default 20)
         """
     @max_accel_mps2.setter
     def max_accel_mps2(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
@@ -3077,7 +3644,7 @@ class LandingConfig:
     @property
     def max_speed_mps(self) -> float:
         """
-        the envelope: horizontal speed, m/s
+        the envelope of what is sent: horizontal speed (m/s; positive and finite; default 15)
         """
     @max_speed_mps.setter
     def max_speed_mps(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
@@ -3085,7 +3652,7 @@ class LandingConfig:
     @property
     def max_touchdown_speed_mps(self) -> float:
         """
-        relative speed at the box above this: go around, m/s
+        relative speed at the box above this: go around (m/s; positive and finite; default 0.5)
         """
     @max_touchdown_speed_mps.setter
     def max_touchdown_speed_mps(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
@@ -3093,7 +3660,7 @@ class LandingConfig:
     @property
     def max_vertical_mps(self) -> float:
         """
-        the envelope: vertical speed, m/s
+        ... vertical speed (m/s; positive and finite; default 5)
         """
     @max_vertical_mps.setter
     def max_vertical_mps(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
@@ -3101,15 +3668,23 @@ class LandingConfig:
     @property
     def phase2_max_r_xy_m(self) -> float:
         """
-        r_xy past this after the phase switch: go around, m
+        r_xy past this after the phase switch: go around (m; positive and finite; default 20)
         """
     @phase2_max_r_xy_m.setter
     def phase2_max_r_xy_m(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
+    def position_jump_m(self) -> float:
+        """
+        the UAV's measured position this far from where its last one and its velocity put it: abort (m; positive and finite; default 5)
+        """
+    @position_jump_m.setter
+    def position_jump_m(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
     def range_growth_m(self) -> float:
         """
-        the range grown this far past its least: abort, m
+        the range grown this far past its least in the approach: abort (m; positive and finite; default 25)
         """
     @range_growth_m.setter
     def range_growth_m(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
@@ -3117,7 +3692,7 @@ class LandingConfig:
     @property
     def reach_xy_mps2(self) -> float:
         """
-        the law's horizontal acceleration within this, m/s^2
+        the law's horizontal acceleration within this (inf: none; set_reach, autopilot_reach) (m/s^2; > 0 m/s^2 (inf: none); default inf)
         """
     @reach_xy_mps2.setter
     def reach_xy_mps2(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
@@ -3125,7 +3700,7 @@ class LandingConfig:
     @property
     def reach_z_mps2(self) -> float:
         """
-        the law's vertical acceleration within this, m/s^2
+        ... and its vertical (inf: none) (m/s^2; > 0 m/s^2 (inf: none); default inf)
         """
     @reach_z_mps2.setter
     def reach_z_mps2(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
@@ -3133,7 +3708,7 @@ class LandingConfig:
     @property
     def refuse_timeout_s(self) -> float:
         """
-        refused setpoints for this long: abort, s
+        refused setpoints for this long: abort (s; positive and finite; default 1)
         """
     @refuse_timeout_s.setter
     def refuse_timeout_s(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
@@ -3141,7 +3716,7 @@ class LandingConfig:
     @property
     def reseed_m(self) -> float:
         """
-        re-seed when the reference is this far from the UAV, m
+        re-seed when the reference is this far from the UAV (m; positive and finite; default 2)
         """
     @reseed_m.setter
     def reseed_m(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
@@ -3149,7 +3724,7 @@ class LandingConfig:
     @property
     def reseed_storm(self) -> int:
         """
-        this many re-seeds within reseed_storm_s: abort (0: off)
+        this many re-seeds within reseed_storm_s: abort (0: off) (within [0, 64]; default 0)
         """
     @reseed_storm.setter
     def reseed_storm(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
@@ -3157,7 +3732,7 @@ class LandingConfig:
     @property
     def reseed_storm_s(self) -> float:
         """
-        s
+        the re-seed storm's window (s; positive and finite; default 2)
         """
     @reseed_storm_s.setter
     def reseed_storm_s(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
@@ -3165,7 +3740,7 @@ class LandingConfig:
     @property
     def retries(self) -> int:
         """
-        go-arounds that retry
+        go-arounds that retry (within [0, 100]; default 1)
         """
     @retries.setter
     def retries(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
@@ -3173,7 +3748,7 @@ class LandingConfig:
     @property
     def retry_on_line(self) -> bool:
         """
-        a retry flies the final approach from the retry point (else the guidance again)
+        a retry flies the final approach down the line from the retry point (else the guidance again) (default true)
         """
     @retry_on_line.setter
     def retry_on_line(self, arg0: bool) -> None:
@@ -3181,7 +3756,7 @@ class LandingConfig:
     @property
     def retry_speed_mps(self) -> float:
         """
-        the final approach's closing speed from the retry point, m/s
+        the retry's closing speed where it begins (m/s; positive and finite; default 1)
         """
     @retry_speed_mps.setter
     def retry_speed_mps(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
@@ -3189,7 +3764,7 @@ class LandingConfig:
     @property
     def send_position(self) -> bool:
         """
-        PositionVelocity setpoints throughout (else Velocity)
+        PositionVelocity setpoints throughout (else Velocity) (default false)
         """
     @send_position.setter
     def send_position(self, arg0: bool) -> None:
@@ -3197,7 +3772,7 @@ class LandingConfig:
     @property
     def stale_target_s(self) -> float:
         """
-        no fix for this long: hold, s
+        no fix for this long: hold (s; positive and finite; default 1)
         """
     @stale_target_s.setter
     def stale_target_s(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
@@ -3205,7 +3780,7 @@ class LandingConfig:
     @property
     def target_timeout_s(self) -> float:
         """
-        and abort when it goes on this long, s
+        ... and abort when it goes on this long (s; positive and finite; default 5)
         """
     @target_timeout_s.setter
     def target_timeout_s(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
@@ -3213,7 +3788,7 @@ class LandingConfig:
     @property
     def touchdown_r_xy_m(self) -> float:
         """
-        the touchdown box's r_xy, m
+        the touchdown box: r_xy below this ... (m; positive and finite; default 0.3)
         """
     @touchdown_r_xy_m.setter
     def touchdown_r_xy_m(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
@@ -3221,7 +3796,7 @@ class LandingConfig:
     @property
     def touchdown_r_z_m(self) -> float:
         """
-        the touchdown box's |r_z|, m
+        ... and |r_z| below this (m; positive and finite; default 0.3)
         """
     @touchdown_r_z_m.setter
     def touchdown_r_z_m(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
@@ -3229,18 +3804,38 @@ class LandingConfig:
     @property
     def uav_lead(self) -> bool:
         """
-        the UAV's measurement brought to the cycle's time
+        the UAV's measurement brought to the cycle's time (+ vel x age) (default true)
         """
     @uav_lead.setter
     def uav_lead(self, arg0: bool) -> None:
         ...
     @property
+    def xi(self) -> XiPredictorConfig:
+        """
+        phase 1's xi
+        """
+    @xi.setter
+    def xi(self, arg0: XiPredictorConfig) -> None:
+        ...
+    @property
     def xi_follows_target(self) -> bool:
         """
-        phase 1's xi from the XiPredictor
+        phase 1's xi from the XiPredictor (else the guidance's fixed xi) (default true)
         """
     @xi_follows_target.setter
     def xi_follows_target(self, arg0: bool) -> None:
+        ...
+class Reach:
+    """
+    The accelerations the law is held within, m/s^2 (inf: none).
+    """
+    def __repr__(self) -> str:
+        ...
+    @property
+    def xy_mps2(self) -> float:
+        ...
+    @property
+    def z_mps2(self) -> float:
         ...
 class UavMeasurement:
     """
@@ -3538,16 +4133,27 @@ class LandingController:
         """
 class AutopilotConfig:
     """
-    ArduCopter's GUIDED position controller and SITL's airframe, as firmware_sim has them (parameter names in the fields' docs); keyword arguments set any field.
+    ArduCopter's GUIDED in the air and SITL's airframe, as the simulator's autopilot model
     """
-    def __init__(self, **kwargs) -> None:
+    @staticmethod
+    def table() -> ParamTable:
         """
-        Defaults are firmware_sim's (ArduCopter 4.8 SITL's).
+        The table this struct is declared in: its fields' names, units, ranges, defaults and docs.
         """
+    def __copy__(self) -> AutopilotConfig:
+        ...
+    def __deepcopy__(self, memo: dict) -> AutopilotConfig:
+        ...
+    def __init__(self, *, guid_timeout_s: typing.SupportsFloat | typing.SupportsIndex = 3.0, guid_no_position_xy: bool = False, guid_no_velocity_xy: bool = False, wp_speed_mps: typing.SupportsFloat | typing.SupportsIndex = 10.0, wp_speed_up_mps: typing.SupportsFloat | typing.SupportsIndex = 2.5, wp_speed_dn_mps: typing.SupportsFloat | typing.SupportsIndex = 1.5, wp_accel_mps2: typing.SupportsFloat | typing.SupportsIndex = 2.5, wp_accel_z_mps2: typing.SupportsFloat | typing.SupportsIndex = 1.0, psc_pos_xy_p: typing.SupportsFloat | typing.SupportsIndex = 1.0, psc_vel_xy_p: typing.SupportsFloat | typing.SupportsIndex = 2.0, psc_vel_xy_i: typing.SupportsFloat | typing.SupportsIndex = 1.0, psc_vel_xy_d: typing.SupportsFloat | typing.SupportsIndex = 0.25, psc_vel_xy_imax_mps2: typing.SupportsFloat | typing.SupportsIndex = 10.0, psc_vel_xy_filt_hz: typing.SupportsFloat | typing.SupportsIndex = 5.0, psc_pos_z_p: typing.SupportsFloat | typing.SupportsIndex = 1.0, psc_vel_z_p: typing.SupportsFloat | typing.SupportsIndex = 5.0, psc_vel_z_filt_hz: typing.SupportsFloat | typing.SupportsIndex = 5.0, psc_acc_z_p: typing.SupportsFloat | typing.SupportsIndex = 0.05, psc_acc_z_i: typing.SupportsFloat | typing.SupportsIndex = 0.1, psc_acc_z_imax: typing.SupportsFloat | typing.SupportsIndex = 0.8, psc_acc_z_filt_hz: typing.SupportsFloat | typing.SupportsIndex = 20.0, psc_jerk_xy_mps3: typing.SupportsFloat | typing.SupportsIndex = 5.0, psc_jerk_z_mps3: typing.SupportsFloat | typing.SupportsIndex = 5.0, angle_max_rad: typing.SupportsFloat | typing.SupportsIndex = 0.5235987755982988, atc_input_tc_s: typing.SupportsFloat | typing.SupportsIndex = 0.15, atc_accel_max_radss: typing.SupportsFloat | typing.SupportsIndex = 19.198621771937624, mot_thst_hover: typing.SupportsFloat | typing.SupportsIndex = 0.39, mot_thst_expo: typing.SupportsFloat | typing.SupportsIndex = 0.65, sim_att_tc_s: typing.SupportsFloat | typing.SupportsIndex = 0.02, sim_thr_tc_s: typing.SupportsFloat | typing.SupportsIndex = 0.05, sim_drag_mcoef_per_s: typing.SupportsFloat | typing.SupportsIndex = 0.25, sim_drag_bcoef_kgm2: typing.SupportsFloat | typing.SupportsIndex = 17.2, air_density_kgm3: typing.SupportsFloat | typing.SupportsIndex = 1.225, wind_north_mps: typing.SupportsFloat | typing.SupportsIndex = 0.0, wind_east_mps: typing.SupportsFloat | typing.SupportsIndex = 0.0) -> None:
+        """
+        Keyword arguments set fields; the rest keep their defaults.
+        """
+    def __repr__(self) -> str:
+        ...
     @property
     def air_density_kgm3(self) -> float:
         """
-        rho of the body drag
+        rho of the body drag (kg/m^3; finite and >= 0 kg/m^3; default 1.225)
         """
     @air_density_kgm3.setter
     def air_density_kgm3(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
@@ -3555,7 +4161,7 @@ class AutopilotConfig:
     @property
     def angle_max_rad(self) -> float:
         """
-        ANGLE_MAX [ATC_ANGLE_MAX]: the lean-angle limit, rad
+        ANGLE_MAX [ATC_ANGLE_MAX]: the lean-angle limit (rad; within (0, 80 deg) rad; default 0.523599)
         """
     @angle_max_rad.setter
     def angle_max_rad(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
@@ -3563,7 +4169,7 @@ class AutopilotConfig:
     @property
     def atc_accel_max_radss(self) -> float:
         """
-        ATC_ACCEL_R_MAX (110000 cdeg/s^2), rad/s^2
+        ATC_ACCEL_R_MAX (110000 cdeg/s^2) (rad/s^2; positive and finite; default 19.1986)
         """
     @atc_accel_max_radss.setter
     def atc_accel_max_radss(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
@@ -3571,7 +4177,7 @@ class AutopilotConfig:
     @property
     def atc_input_tc_s(self) -> float:
         """
-        ATC_INPUT_TC: the attitude command model's time constant
+        ATC_INPUT_TC: the attitude command model's time constant (s; finite and >= 0 s; default 0.15)
         """
     @atc_input_tc_s.setter
     def atc_input_tc_s(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
@@ -3579,7 +4185,7 @@ class AutopilotConfig:
     @property
     def guid_no_position_xy(self) -> bool:
         """
-        GUID_OPTIONS bit 4: no horizontal position correction of velocities
+        GUID_OPTIONS bit 4: no horizontal position correction of velocities (default false)
         """
     @guid_no_position_xy.setter
     def guid_no_position_xy(self, arg0: bool) -> None:
@@ -3587,7 +4193,7 @@ class AutopilotConfig:
     @property
     def guid_no_velocity_xy(self) -> bool:
         """
-        GUID_OPTIONS bit 5: no horizontal velocity correction either
+        GUID_OPTIONS bit 5: no horizontal velocity correction either (default false)
         """
     @guid_no_velocity_xy.setter
     def guid_no_velocity_xy(self, arg0: bool) -> None:
@@ -3595,7 +4201,7 @@ class AutopilotConfig:
     @property
     def guid_timeout_s(self) -> float:
         """
-        GUID_TIMEOUT: a setpoint older than this is stopped (at least 0.1 s)
+        GUID_TIMEOUT: a setpoint older than this is stopped (at least 0.1 s) (s; positive and finite; default 3)
         """
     @guid_timeout_s.setter
     def guid_timeout_s(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
@@ -3603,7 +4209,7 @@ class AutopilotConfig:
     @property
     def mot_thst_expo(self) -> float:
         """
-        MOT_THST_EXPO: the thrust curve (1 - e) t + e t^2
+        MOT_THST_EXPO: the thrust curve (1 - e) t + e t^2 (within [-1, 1]; default 0.65)
         """
     @mot_thst_expo.setter
     def mot_thst_expo(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
@@ -3611,7 +4217,7 @@ class AutopilotConfig:
     @property
     def mot_thst_hover(self) -> float:
         """
-        MOT_THST_HOVER: SITL's copter's hover throttle
+        MOT_THST_HOVER: SITL's copter's hover throttle (within (0, 1); default 0.39)
         """
     @mot_thst_hover.setter
     def mot_thst_hover(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
@@ -3619,7 +4225,7 @@ class AutopilotConfig:
     @property
     def psc_acc_z_filt_hz(self) -> float:
         """
-        its error filter, Hz
+        its error filter (Hz; positive and finite; default 20)
         """
     @psc_acc_z_filt_hz.setter
     def psc_acc_z_filt_hz(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
@@ -3627,7 +4233,7 @@ class AutopilotConfig:
     @property
     def psc_acc_z_i(self) -> float:
         """
-        PSC_ACCZ_I x 0.1 [PSC_D_ACC_I]: throttle per m/s^2 s
+        PSC_ACCZ_I x 0.1 [PSC_D_ACC_I]: throttle per m/s^2 s (1/(m/s); finite and >= 0 1/(m/s); default 0.1)
         """
     @psc_acc_z_i.setter
     def psc_acc_z_i(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
@@ -3635,7 +4241,7 @@ class AutopilotConfig:
     @property
     def psc_acc_z_imax(self) -> float:
         """
-        its I term's limit (at least the hover throttle), throttle
+        its I term's limit (at least the hover throttle), throttle (finite and >= 0; default 0.8)
         """
     @psc_acc_z_imax.setter
     def psc_acc_z_imax(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
@@ -3643,7 +4249,7 @@ class AutopilotConfig:
     @property
     def psc_acc_z_p(self) -> float:
         """
-        PSC_ACCZ_P x 0.1 [PSC_D_ACC_P]: throttle per m/s^2
+        PSC_ACCZ_P x 0.1 [PSC_D_ACC_P]: throttle per m/s^2 (1/(m/s^2); finite and >= 0 1/(m/s^2); default 0.05)
         """
     @psc_acc_z_p.setter
     def psc_acc_z_p(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
@@ -3651,7 +4257,7 @@ class AutopilotConfig:
     @property
     def psc_jerk_xy_mps3(self) -> float:
         """
-        PSC_JERK_XY [PSC_JERK_NE]
+        PSC_JERK_XY [PSC_JERK_NE] (m/s^3; positive and finite; default 5)
         """
     @psc_jerk_xy_mps3.setter
     def psc_jerk_xy_mps3(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
@@ -3659,7 +4265,7 @@ class AutopilotConfig:
     @property
     def psc_jerk_z_mps3(self) -> float:
         """
-        PSC_JERK_Z [PSC_JERK_D]
+        PSC_JERK_Z [PSC_JERK_D] (m/s^3; positive and finite; default 5)
         """
     @psc_jerk_z_mps3.setter
     def psc_jerk_z_mps3(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
@@ -3667,7 +4273,7 @@ class AutopilotConfig:
     @property
     def psc_pos_xy_p(self) -> float:
         """
-        PSC_POSXY_P [PSC_NE_POS_P], 1/s
+        PSC_POSXY_P [PSC_NE_POS_P] (1/s; positive and finite; default 1)
         """
     @psc_pos_xy_p.setter
     def psc_pos_xy_p(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
@@ -3675,7 +4281,7 @@ class AutopilotConfig:
     @property
     def psc_pos_z_p(self) -> float:
         """
-        PSC_POSZ_P [PSC_D_POS_P], 1/s
+        PSC_POSZ_P [PSC_D_POS_P] (1/s; positive and finite; default 1)
         """
     @psc_pos_z_p.setter
     def psc_pos_z_p(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
@@ -3683,7 +4289,7 @@ class AutopilotConfig:
     @property
     def psc_vel_xy_d(self) -> float:
         """
-        PSC_VELXY_D [PSC_NE_VEL_D]
+        PSC_VELXY_D [PSC_NE_VEL_D] (finite and >= 0; default 0.25)
         """
     @psc_vel_xy_d.setter
     def psc_vel_xy_d(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
@@ -3691,7 +4297,7 @@ class AutopilotConfig:
     @property
     def psc_vel_xy_filt_hz(self) -> float:
         """
-        the velocity PID's error and derivative filters, Hz
+        the velocity PID's error and derivative filters (Hz; positive and finite; default 5)
         """
     @psc_vel_xy_filt_hz.setter
     def psc_vel_xy_filt_hz(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
@@ -3699,7 +4305,7 @@ class AutopilotConfig:
     @property
     def psc_vel_xy_i(self) -> float:
         """
-        PSC_VELXY_I [PSC_NE_VEL_I], 1/s^2
+        PSC_VELXY_I [PSC_NE_VEL_I] (1/s^2; finite and >= 0 1/s^2; default 1)
         """
     @psc_vel_xy_i.setter
     def psc_vel_xy_i(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
@@ -3707,7 +4313,7 @@ class AutopilotConfig:
     @property
     def psc_vel_xy_imax_mps2(self) -> float:
         """
-        PSC_VELXY_IMAX [PSC_NE_VEL_IMAX] (1000 cm/s^2)
+        PSC_VELXY_IMAX [PSC_NE_VEL_IMAX] (1000 cm/s^2) (m/s^2; finite and >= 0 m/s^2; default 10)
         """
     @psc_vel_xy_imax_mps2.setter
     def psc_vel_xy_imax_mps2(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
@@ -3715,7 +4321,7 @@ class AutopilotConfig:
     @property
     def psc_vel_xy_p(self) -> float:
         """
-        PSC_VELXY_P [PSC_NE_VEL_P], 1/s
+        PSC_VELXY_P [PSC_NE_VEL_P] (1/s; finite and >= 0 1/s; default 2)
         """
     @psc_vel_xy_p.setter
     def psc_vel_xy_p(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
@@ -3723,7 +4329,7 @@ class AutopilotConfig:
     @property
     def psc_vel_z_filt_hz(self) -> float:
         """
-        its error filter, Hz
+        its error filter (Hz; positive and finite; default 5)
         """
     @psc_vel_z_filt_hz.setter
     def psc_vel_z_filt_hz(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
@@ -3731,7 +4337,7 @@ class AutopilotConfig:
     @property
     def psc_vel_z_p(self) -> float:
         """
-        PSC_VELZ_P [PSC_D_VEL_P], 1/s
+        PSC_VELZ_P [PSC_D_VEL_P] (1/s; finite and >= 0 1/s; default 5)
         """
     @psc_vel_z_p.setter
     def psc_vel_z_p(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
@@ -3739,7 +4345,7 @@ class AutopilotConfig:
     @property
     def sim_att_tc_s(self) -> float:
         """
-        SIM_ATT_TC: the tilt's lag behind the attitude target
+        SIM_ATT_TC: the tilt's lag behind the attitude target (s; finite and >= 0 s; default 0.02)
         """
     @sim_att_tc_s.setter
     def sim_att_tc_s(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
@@ -3747,7 +4353,7 @@ class AutopilotConfig:
     @property
     def sim_drag_bcoef_kgm2(self) -> float:
         """
-        SIM_DRAG_BCOEF: body drag's ballistic coefficient (0: none), kg/m^2
+        SIM_DRAG_BCOEF: body drag's ballistic coefficient (0: none) (kg/m^2; finite and >= 0 kg/m^2; default 17.2)
         """
     @sim_drag_bcoef_kgm2.setter
     def sim_drag_bcoef_kgm2(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
@@ -3755,7 +4361,7 @@ class AutopilotConfig:
     @property
     def sim_drag_mcoef_per_s(self) -> float:
         """
-        SIM_DRAG_MCOEF: rotor momentum drag, 1/s
+        SIM_DRAG_MCOEF: rotor momentum drag (1/s; finite and >= 0 1/s; default 0.25)
         """
     @sim_drag_mcoef_per_s.setter
     def sim_drag_mcoef_per_s(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
@@ -3763,21 +4369,23 @@ class AutopilotConfig:
     @property
     def sim_thr_tc_s(self) -> float:
         """
-        SIM_THR_TC: the thrust's lag behind the throttle
+        SIM_THR_TC: the thrust's lag behind the throttle (s; finite and >= 0 s; default 0.05)
         """
     @sim_thr_tc_s.setter
     def sim_thr_tc_s(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def wind_east_mps(self) -> float:
-        ...
+        """
+        ... East (m/s; finite; default 0)
+        """
     @wind_east_mps.setter
     def wind_east_mps(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def wind_north_mps(self) -> float:
         """
-        the wind's velocity (where it blows to), m/s
+        the wind's velocity (where it blows to), North (m/s; finite; default 0)
         """
     @wind_north_mps.setter
     def wind_north_mps(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
@@ -3785,7 +4393,7 @@ class AutopilotConfig:
     @property
     def wp_accel_mps2(self) -> float:
         """
-        WPNAV_ACCEL [WP_ACC]: horizontal shaping's acceleration
+        WPNAV_ACCEL [WP_ACC]: horizontal shaping's acceleration (m/s^2; positive and finite; default 2.5)
         """
     @wp_accel_mps2.setter
     def wp_accel_mps2(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
@@ -3793,7 +4401,7 @@ class AutopilotConfig:
     @property
     def wp_accel_z_mps2(self) -> float:
         """
-        WPNAV_ACCEL_Z [WP_ACC_Z]: vertical shaping's acceleration
+        WPNAV_ACCEL_Z [WP_ACC_Z]: vertical shaping's acceleration (m/s^2; positive and finite; default 1)
         """
     @wp_accel_z_mps2.setter
     def wp_accel_z_mps2(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
@@ -3801,7 +4409,7 @@ class AutopilotConfig:
     @property
     def wp_speed_dn_mps(self) -> float:
         """
-        WPNAV_SPEED_DN [WP_SPD_DN]
+        WPNAV_SPEED_DN [WP_SPD_DN] (m/s; positive and finite; default 1.5)
         """
     @wp_speed_dn_mps.setter
     def wp_speed_dn_mps(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
@@ -3809,7 +4417,7 @@ class AutopilotConfig:
     @property
     def wp_speed_mps(self) -> float:
         """
-        WPNAV_SPEED [WP_SPD]: horizontal speed of the position correction
+        WPNAV_SPEED [WP_SPD]: horizontal speed of the position correction (m/s; positive and finite; default 10)
         """
     @wp_speed_mps.setter
     def wp_speed_mps(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
@@ -3817,7 +4425,7 @@ class AutopilotConfig:
     @property
     def wp_speed_up_mps(self) -> float:
         """
-        WPNAV_SPEED_UP [WP_SPD_UP]
+        WPNAV_SPEED_UP [WP_SPD_UP] (m/s; positive and finite; default 2.5)
         """
     @wp_speed_up_mps.setter
     def wp_speed_up_mps(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
@@ -3828,21 +4436,21 @@ class LandingSimStop:
     
     Members:
     
-      Running
+      Running : not stopped
     
       Landed : the controller is Done (contact)
     
-      Aborted : the controller gave up
+      Aborted : the controller gave up (LandingSimResult::reason says why)
     
-      TimeLimit
+      TimeLimit : t_max_s reached
     
-      BelowDeck : the UAV went below the deck's height off the deck
+      BelowDeck : the UAV went below_deck_m below the deck's height off the deck
     
-      ContactMissed : on the deck without the controller's Done
+      ContactMissed : on the deck contact_timeout_s without the controller's Done (e.g. hit in a go-around)
     
-      ControllerError
+      ControllerError : engage() or step() returned an error (LandingSimResult::controller_status)
     
-      InvalidConfig
+      InvalidConfig : the config failed validation (LandingSim::config_check())
     """
     Aborted: typing.ClassVar[LandingSimStop]
     BelowDeck: typing.ClassVar[LandingSimStop]
@@ -3889,12 +4497,23 @@ class LandingSimStop:
         ...
 class LandingSimConfig:
     """
-    A closed-loop landing: the controller, the autopilot model, the vehicle, the links; keyword arguments set any field.
+    the whole landing in closed loop: the controller against the autopilot model
     """
+    @staticmethod
+    def table() -> ParamTable:
+        """
+        The table this struct is declared in: its fields' names, units, ranges, defaults and docs.
+        """
+    def __copy__(self) -> LandingSimConfig:
+        ...
+    def __deepcopy__(self, memo: dict) -> LandingSimConfig:
+        ...
     def __init__(self, **kwargs) -> None:
         """
-        Defaults: the bridge's landing, firmware_sim's autopilot, links of SITL's order.
+        Keyword arguments set any field; the rest keep their defaults.
         """
+    def __repr__(self) -> str:
+        ...
     @property
     def autopilot(self) -> AutopilotConfig:
         """
@@ -3906,7 +4525,7 @@ class LandingSimConfig:
     @property
     def autopilot_reach(self) -> bool:
         """
-        the law's accelerations within the autopilot's (the bridge's read_reach)
+        the law's accelerations within the autopilot's (autopilot_reach) (default true)
         """
     @autopilot_reach.setter
     def autopilot_reach(self, arg0: bool) -> None:
@@ -3914,7 +4533,7 @@ class LandingSimConfig:
     @property
     def below_deck_m(self) -> float:
         """
-        a UAV this far below the deck's height (off the deck): stopped, m
+        a UAV this far below the deck's height (off the deck): stopped (m; positive and finite; default 0.3)
         """
     @below_deck_m.setter
     def below_deck_m(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
@@ -3922,7 +4541,7 @@ class LandingSimConfig:
     @property
     def contact_timeout_s(self) -> float:
         """
-        on the deck this long without the controller's Done: stopped, s
+        on the deck this long without the controller's Done: stopped (s; positive and finite; default 2)
         """
     @contact_timeout_s.setter
     def contact_timeout_s(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
@@ -3930,7 +4549,7 @@ class LandingSimConfig:
     @property
     def control_rate_hz(self) -> float:
         """
-        the controller's rate, Hz
+        the controller's rate (Hz; within [1, 1000] Hz; default 60)
         """
     @control_rate_hz.setter
     def control_rate_hz(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
@@ -3938,7 +4557,7 @@ class LandingSimConfig:
     @property
     def controller(self) -> LandingConfig:
         """
-        the landing (its control_period_s is set from control_rate_hz)
+        the landing (its control_period_s set from control_rate_hz)
         """
     @controller.setter
     def controller(self, arg0: LandingConfig) -> None:
@@ -3946,7 +4565,7 @@ class LandingSimConfig:
     @property
     def deck_size_m(self) -> float:
         """
-        the deck's side (firmware_sim's SIM_SHIP_DSIZE), m
+        the deck's side (firmware_sim's SIM_SHIP_DSIZE) (m; positive and finite; default 10)
         """
     @deck_size_m.setter
     def deck_size_m(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
@@ -3954,7 +4573,7 @@ class LandingSimConfig:
     @property
     def fix_heading(self) -> bool:
         """
-        ... and heading
+        ... and heading (default true)
         """
     @fix_heading.setter
     def fix_heading(self, arg0: bool) -> None:
@@ -3962,7 +4581,7 @@ class LandingSimConfig:
     @property
     def fix_heading_sigma_rad(self) -> float:
         """
-        heading, rad
+        ... heading (rad; finite and >= 0 rad; default 0.002)
         """
     @fix_heading_sigma_rad.setter
     def fix_heading_sigma_rad(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
@@ -3970,7 +4589,7 @@ class LandingSimConfig:
     @property
     def fix_latency_s(self) -> float:
         """
-        from a fix's time to its reception, s
+        from a fix's time to its reception (s; finite and >= 0 s; default 0.1)
         """
     @fix_latency_s.setter
     def fix_latency_s(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
@@ -3978,7 +4597,7 @@ class LandingSimConfig:
     @property
     def fix_pos_sigma_m(self) -> float:
         """
-        position (each axis), m
+        a fix's 1-sigma noise: position (each axis) (m; finite and >= 0 m; default 0.01)
         """
     @fix_pos_sigma_m.setter
     def fix_pos_sigma_m(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
@@ -3986,7 +4605,7 @@ class LandingSimConfig:
     @property
     def fix_rate_hz(self) -> float:
         """
-        the vehicle's fixes, Hz
+        the vehicle's fixes (Hz; within (0, 100] Hz; default 5)
         """
     @fix_rate_hz.setter
     def fix_rate_hz(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
@@ -3994,7 +4613,7 @@ class LandingSimConfig:
     @property
     def fix_vel_sigma_mps(self) -> float:
         """
-        velocity (each axis), m/s
+        ... velocity (each axis) (m/s; finite and >= 0 m/s; default 0.01)
         """
     @fix_vel_sigma_mps.setter
     def fix_vel_sigma_mps(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
@@ -4002,7 +4621,7 @@ class LandingSimConfig:
     @property
     def fix_velocity(self) -> bool:
         """
-        fixes carry the vehicle's velocity ...
+        fixes carry the vehicle's velocity ... (default true)
         """
     @fix_velocity.setter
     def fix_velocity(self, arg0: bool) -> None:
@@ -4010,7 +4629,7 @@ class LandingSimConfig:
     @property
     def physics_dt_s(self) -> float:
         """
-        the autopilot model's and the vehicle's step, s (firmware_sim's)
+        the autopilot model's and the vehicle's step (firmware_sim's) (s; within [0.0001, 0.1] s; default 0.01)
         """
     @physics_dt_s.setter
     def physics_dt_s(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
@@ -4018,7 +4637,7 @@ class LandingSimConfig:
     @property
     def seed(self) -> int:
         """
-        the noise's
+        the noise's seed
         """
     @seed.setter
     def seed(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
@@ -4026,7 +4645,7 @@ class LandingSimConfig:
     @property
     def t_max_s(self) -> float:
         """
-        the run's time limit, s
+        the run's time limit (s; within (0, 100000] s; default 300)
         """
     @t_max_s.setter
     def t_max_s(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
@@ -4041,14 +4660,16 @@ class LandingSimConfig:
         ...
     @property
     def target_east_m(self) -> float:
-        ...
+        """
+        ... East (m; finite; default 0)
+        """
     @target_east_m.setter
     def target_east_m(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def target_north_m(self) -> float:
         """
-        its start, m
+        the vehicle's start, North (m; finite; default 0)
         """
     @target_north_m.setter
     def target_north_m(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
@@ -4056,7 +4677,7 @@ class LandingSimConfig:
     @property
     def uav_latency_s(self) -> float:
         """
-        from its time to its reception, s
+        from its time to its reception (s; finite and >= 0 s; default 0.03)
         """
     @uav_latency_s.setter
     def uav_latency_s(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
@@ -4064,7 +4685,7 @@ class LandingSimConfig:
     @property
     def uav_pos_ned(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
         """
-        the UAV's start, m
+        the UAV's start, NED, m
         """
     @uav_pos_ned.setter
     def uav_pos_ned(self, arg0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"]) -> None:
@@ -4072,7 +4693,7 @@ class LandingSimConfig:
     @property
     def uav_pos_sigma_m(self) -> float:
         """
-        its 1-sigma noise: position (each axis), m
+        its 1-sigma noise: position (each axis) (m; finite and >= 0 m; default 0.005)
         """
     @uav_pos_sigma_m.setter
     def uav_pos_sigma_m(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
@@ -4080,7 +4701,7 @@ class LandingSimConfig:
     @property
     def uav_rate_hz(self) -> float:
         """
-        the UAV's telemetry, Hz (LOCAL_POSITION_NED)
+        the UAV's telemetry (LOCAL_POSITION_NED) (Hz; within (0, 1000] Hz; default 50)
         """
     @uav_rate_hz.setter
     def uav_rate_hz(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
@@ -4088,7 +4709,7 @@ class LandingSimConfig:
     @property
     def uav_vel_ned(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
         """
-        m/s
+        its velocity, NED, m/s
         """
     @uav_vel_ned.setter
     def uav_vel_ned(self, arg0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"]) -> None:
@@ -4096,7 +4717,7 @@ class LandingSimConfig:
     @property
     def uav_vel_sigma_mps(self) -> float:
         """
-        velocity (each axis), m/s
+        ... velocity (each axis) (m/s; finite and >= 0 m/s; default 0.01)
         """
     @uav_vel_sigma_mps.setter
     def uav_vel_sigma_mps(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
@@ -4267,6 +4888,10 @@ def approach_bearing(zeta_des_rad: typing.SupportsFloat | typing.SupportsIndex) 
     """
     The horizontal unit vector from the deck toward the UAV on the approach's line, in the deck's frame.
     """
+def autopilot_reach(wp_accel_mps2: typing.SupportsFloat | typing.SupportsIndex, wp_accel_z_mps2: typing.SupportsFloat | typing.SupportsIndex, angle_max_rad: typing.SupportsFloat | typing.SupportsIndex) -> Reach:
+    """
+    The accelerations an ArduCopter's GUIDED mode gives its own corrections: WP_ACC and 80 % of the lean limit horizontally, WP_ACC_Z vertically (an argument not positive and finite is not known: NaN).
+    """
 def check_state(state: EngagementState, guards: SingularityGuards = ...) -> Result:
     """
     Result of checking a state against its domain and the singularity guards.
@@ -4360,57 +4985,61 @@ def target_rates(motion: TargetMotion, t_s: typing.SupportsFloat | typing.Suppor
     """
     The vehicle's rates at time t_s and speed v_mps.
     """
+def transition_rule(reason: LandingReason) -> TransitionRule:
+    """
+    The transition table's row of a reason.
+    """
 def turning_frame_to_ned(heading_rad: typing.SupportsFloat | typing.SupportsIndex, w: typing.SupportsFloat | typing.SupportsIndex, w_dot: typing.SupportsFloat | typing.SupportsIndex, q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"], q_dot: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"], q_ddot: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> tuple[typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]]:
     """
     A horizontal point (q, q', q'') in a frame at heading_rad turning at w (w' its rate), in NED relative to the frame's origin: (position, velocity, acceleration).
     """
 def validate_autopilot_config(config: AutopilotConfig) -> ConfigCheck:
     """
-    Validates an AutopilotConfig; names the first bad field.
+    Validates a AutopilotConfig; names the first bad field (dotted: 'final_approach.shape').
     """
 def validate_config(config: GuidanceConfig) -> ConfigCheck:
     """
-    Validates a config; names the first bad field.
+    Validates a GuidanceConfig; names the first bad field (dotted: 'final_approach.shape').
     """
 def validate_final_approach_config(config: FinalApproachConfig) -> ConfigCheck:
     """
-    Validates a FinalApproachConfig; names the first bad field.
+    Validates a FinalApproachConfig; names the first bad field (dotted: 'final_approach.shape').
     """
 def validate_finish_config(config: FinishConfig) -> ConfigCheck:
     """
-    Validates a FinishConfig; names the first bad field.
+    Validates a FinishConfig; names the first bad field (dotted: 'final_approach.shape').
     """
 def validate_go_around_config(config: GoAroundConfig) -> ConfigCheck:
     """
-    Validates a GoAroundConfig; names the first bad field.
+    Validates a GoAroundConfig; names the first bad field (dotted: 'final_approach.shape').
     """
 def validate_landing_config(config: LandingConfig) -> ConfigCheck:
     """
-    Validates a LandingConfig; names the first bad field (sub-configs dotted: 'final_approach.shape').
+    Validates a LandingConfig; names the first bad field (dotted: 'final_approach.shape').
     """
 def validate_landing_sim_config(config: LandingSimConfig) -> ConfigCheck:
     """
-    Validates a LandingSimConfig; names the first bad field (sub-configs: controller, autopilot, target).
+    Validates a LandingSimConfig; names the first bad field (dotted: 'controller.retries').
     """
 def validate_law_params(params: LawParams) -> ConfigCheck:
     """
     Validates the parameters of a law evaluation; names the first bad field.
     """
-def validate_motion(motion: TargetMotion) -> tuple[str, str]:
-    """
-    (field, message) of the first problem, or ('', '') when valid.
-    """
 def validate_sim_config(config: SimConfig) -> ConfigCheck:
     """
-    Validates a SimConfig; names the field.
+    Validates a SimConfig; names the first bad field (dotted: 'initial.r_xy0_m').
     """
 def validate_target_estimator_config(config: TargetEstimatorConfig) -> ConfigCheck:
     """
-    Validates a TargetEstimatorConfig; names the first bad field.
+    Validates a TargetEstimatorConfig; names the first bad field (dotted: 'final_approach.shape').
+    """
+def validate_target_motion(motion: TargetMotion) -> ConfigCheck:
+    """
+    Validates a TargetMotion; names the first bad field (a segment's as 'segments[2].duration_s').
     """
 def validate_xi_predictor_config(config: XiPredictorConfig) -> ConfigCheck:
     """
-    Validates an XiPredictorConfig; names the first bad field.
+    Validates a XiPredictorConfig; names the first bad field (dotted: 'final_approach.shape').
     """
 def velocity_ned(setpoint: VelocitySetpoint) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
     """
@@ -4421,4 +5050,5 @@ def wrap_angle(angle_rad: typing.SupportsFloat | typing.SupportsIndex) -> float:
     Wraps an angle to (-pi, pi].
     """
 STATE_FIELDS: tuple = ('r_xy', 'r_z', 'psi', 'v_p', 'alpha_p', 'gamma', 'v_t', 'alpha_t', 'v_t_dot', 'alpha_t_dot', 'alpha_t_ddot')
+TRANSITIONS: list
 __version__: str = '0.1.0'

@@ -126,7 +126,8 @@ def test_state_array_round_trip_and_repr() -> None:
     values = state.to_array()
     assert values.shape == (11,) and values[lg.STATE_FIELDS.index("v_t")] == 3.0
     assert repr(lg.EngagementState.from_array(values)) == repr(state)
-    assert "alpha_t_dot=0.10000000000000001" in repr(state)
+    assert "alpha_t_dot=0.1," in repr(state)  # Python's shortest repr of each float, which reads back exactly
+    assert eval(repr(state), {"EngagementState": lg.EngagementState}).to_array().tolist() == values.tolist()
     with pytest.raises(ValueError):
         lg.EngagementState.from_array(np.zeros(10))
 

@@ -34,7 +34,7 @@ def test_builtins_are_the_papers_twelve_and_their_landings() -> None:
 
 def test_paper_numbers_are_read_as_the_paper_writes_them() -> None:
     c = scenarios.builtin("paper-1phase-stationary").config
-    assert c.r_z0_m == -100 * math.sqrt(3) and c.psi0_rad == -math.pi / 3
+    assert c.initial.r_z0_m == -100 * math.sqrt(3) and c.initial.psi0_rad == -math.pi / 3
     assert c.guidance.zeta_des == math.pi and c.guidance.gains.k_1 == 0.1395
     sinus = scenarios.builtin("paper-sitl-sinusoid").config
     assert sinus.target.amplitude_rads == math.pi / 6 and sinus.target.omega_rads == math.pi / 4

@@ -34,8 +34,9 @@ def reference_fly(scenario: scenarios.Scenario) -> tuple[np.ndarray, np.ndarray]
     assert c.target.kind == lg.MotionKind.Straight
     v_t, alpha_t = c.target.speed_mps, c.target.heading_rad
     # x = (uav n, e, d, v_p, alpha_p, gamma, target n, e)
-    x = np.array([-c.r_xy0_m * math.cos(c.psi0_rad), -c.r_xy0_m * math.sin(c.psi0_rad), c.r_z0_m,
-                  c.v_p0_mps, c.alpha_p0_rad, c.gamma0_rad, 0.0, 0.0])
+    i = c.initial
+    x = np.array([-i.r_xy0_m * math.cos(i.psi0_rad), -i.r_xy0_m * math.sin(i.psi0_rad), i.r_z0_m,
+                  i.v_p0_mps, i.alpha_p0_rad, i.gamma0_rad, 0.0, 0.0])
     m1, m2 = g.limits.v_p_min, g.limits.cos_gamma_min
 
     def f(x: np.ndarray, u: np.ndarray) -> np.ndarray:
@@ -136,7 +137,7 @@ def test_stop_reasons() -> None:
     run = sim.simulate(short, record=False)
     assert run.summary.reason == lg.StopReason.TimeLimit and run.summary.time_s == pytest.approx(5.0)
     climbing = scenarios.builtin("paper-sitl-straight")
-    climbing.config.r_z0_m = 5.0  # start 5 m below the deck
+    climbing.config.initial.r_z0_m = 5.0  # start 5 m below the deck
     assert sim.simulate(climbing, record=False).summary.reason == lg.StopReason.BelowDeck
     overfly = scenarios.from_dict({"initial": {"r_xy0_m": 0.0005, "r_z0_m": -10.0}})
     run = sim.simulate(overfly, record=False)
