@@ -311,16 +311,27 @@ class Option:
 
 def option(default: Any, unit: str = "", doc: str = "", low: float | None = None, high: float | None = None,
            low_open: bool = False, high_open: bool = False, choices: tuple[str, ...] = (), flag: bool = True,
-           kind: str = "", from_core: tuple[Any, str] | None = None) -> Any:
+           kind: str = "") -> Any:
     """A dataclass field that is an option (see Option)."""
     import dataclasses
 
-    if from_core is not None:
-        core, name = from_core
-        p = next(q for q in core.table().params if q.name == name)
-        unit, doc = p.unit, p.doc
     meta = Option(unit, doc, low, high, low_open, high_open, choices, flag, kind)
     return dataclasses.field(default=default, metadata={"option": meta})
+
+
+def core_option(core: Any, name: str) -> Any:
+    """An option that is a core table's parameter of the same name (the bridge's autopilot_reach is
+    LandingSimConfig's): its default, unit, range and doc are the table's, written nowhere else."""
+    p = next((q for q in core.table().params if q.name == name), None)
+    if p is None:
+        raise KeyError(f"{core.__name__} has no parameter {name!r}")
+    if p.type == lg.ParamType.Boolean:
+        return option(bool(p.default), p.unit, p.doc)
+    r = p.range
+    low = None if math.isinf(r.min) else r.min
+    high = None if math.isinf(r.max) else r.max
+    default = int(p.default) if p.type == lg.ParamType.Integer else p.default
+    return option(default, p.unit, p.doc, low, high, r.min_open, r.max_open)
 
 
 def options_of(cls: Any) -> list[tuple[str, Option, Any]]:
@@ -371,6 +382,7 @@ def add_option_flags(parser: argparse.ArgumentParser, cls: Any, title: str, skip
         words = words.replace("%", "%%")
         if isinstance(default, bool):
             if default:
+                words = f"turns off: {o.doc}".replace("%", "%%")
                 group.add_argument("--no-" + name.replace("_", "-"), dest=name, action="store_false", help=words)
             else:
                 group.add_argument(flag, dest=name, action="store_true", help=words)
@@ -429,7 +441,10 @@ def reference_markdown() -> str:
            "`[landing]` keys) `fly`. The command line wins over the scenario file, the scenario file over the "
            "default.", ""]
     for section in scenarios.sections():
-        out += [f"## [{section.key}]", "", f"{section.table.doc}.", ""]
+        title = f"[{section.key}]"
+        if section.key == "simulation":  # twice: the two models' own keys
+            title += " (point mass)" if section.table.type_name == "SimConfig" else " (autopilot model)"
+        out += [f"## {title}", "", f"{section.table.doc}.", ""]
         if section.key == "simulation":
             out += ["Besides `model` (`point-mass` or `autopilot`) and `seed` (the autopilot model's noise), the "
                     "keys of the model the scenario flies: the point mass's first, then the autopilot model's.", ""]

@@ -12,7 +12,7 @@ from dataclasses import dataclass, field
 from typing import Any, TextIO
 
 import landguide as lg
-from landguide.params import ParamError, check_option, option, options_of
+from landguide.params import ParamError, check_option, core_option, option, options_of
 
 # The modes the vehicle may be handed back in (ArduCopter's names; the link layer knows their numbers).
 HAND_BACK_MODES = ("LOITER", "BRAKE", "RTL", "LAND")
@@ -46,10 +46,10 @@ class FlyOptions:
     takeoff: float | None = option(None, "m", "GUIDED, arm and take off to this height first", low=1.0,
                                    high=1000.0)
     engage: bool = option(False, doc="engage a vehicle already flying in GUIDED, where it is")
-    finish: str = option("disarm", doc="disarm: match the deck and disarm on contact; land: switch to LAND at the box",
-                         choices=("disarm", "land"))
+    finish_mode: str = option("disarm", doc="disarm: match the deck and disarm on contact; land: switch to LAND at "
+                                            "the box", choices=("disarm", "land"))
     hand_back: str = option("LOITER", doc="the mode control is handed back in", choices=HAND_BACK_MODES)
-    autopilot_reach: bool = option(True, from_core=(lg.LandingSimConfig, "autopilot_reach"))
+    autopilot_reach: bool = core_option(lg.LandingSimConfig, "autopilot_reach")
     set_guid_timeout: float | None = option(None, "s", "consent to set GUID_TIMEOUT to this for the flight "
                                                        "(checked and reported otherwise)", low=0.1, high=5.0)
     set_guid_no_pos_xy: bool = option(False, doc="consent to set GUID_OPTIONS bit 4 (Do not stabilize PositionXY) for "
