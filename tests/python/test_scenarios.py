@@ -177,6 +177,7 @@ def test_ctrl_c_stops_a_long_simulation(tmp_path: pathlib.Path) -> None:
     assert time.monotonic() - started < 10.0
 
 
+@pytest.mark.full
 @pytest.mark.parametrize("name", scenarios.builtin_names())
 def test_simulate_writes_json_csv_and_figures_for_every_builtin(tmp_path: pathlib.Path, name: str) -> None:
     code = cli.main(["simulate", "--scenario", name, "--json", str(tmp_path / "s.json"), "--csv",

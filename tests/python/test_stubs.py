@@ -8,11 +8,14 @@ import pathlib
 import subprocess
 import sys
 
+import pytest
+
 import landguide
 
 ROOT = pathlib.Path(__file__).resolve().parents[2]
 
 
+@pytest.mark.full
 def test_committed_stub_matches_a_fresh_generation() -> None:
     spec = importlib.util.spec_from_file_location("generate_stubs", ROOT / "python" / "tools" / "generate_stubs.py")
     assert spec is not None and spec.loader is not None
@@ -28,6 +31,7 @@ def test_installed_package_ships_the_stub_and_py_typed() -> None:
     assert (package / "_core.pyi").is_file()
 
 
+@pytest.mark.full
 def test_typed_usage_passes_mypy_strict() -> None:
     result = subprocess.run([sys.executable, "-m", "mypy", "--strict", "--no-incremental",
                              str(ROOT / "tests" / "python" / "typed_usage.py")],
@@ -35,6 +39,7 @@ def test_typed_usage_passes_mypy_strict() -> None:
     assert result.returncode == 0, result.stdout + result.stderr
 
 
+@pytest.mark.full
 def test_the_bridge_passes_mypy() -> None:
     # pymavlink ships no types: its imports are Any; everything else is checked.
     result = subprocess.run([sys.executable, "-m", "mypy", "--no-incremental", "--ignore-missing-imports",
