@@ -2,7 +2,7 @@
 ArduCopter's position controller (firmware_sim/poscontrol.py: AC_PosControl with AP_Math/control.cpp's jerk-limited
 shaping) over a point-mass airframe that tilts to accelerate. Frame: NED from home, m and m/s; down is positive.
 
-What it models and how (README of firmware_sim), each 10 ms step:
+What it models and how (docs/firmware_sim.md), each 10 ms step:
 - the flight mode gives AC_PosControl its targets as ArduCopter's modes do (mode_guided.cpp: take-off through
   _AutoTakeoff::run, position targets through input_pos_NED_m, position+velocity(+acceleration) through
   input_pos_vel_accel_NE_m/_D_m, velocity(+acceleration) through input_vel_accel_NE_m/_D_m, acceleration through

@@ -1,6 +1,5 @@
-"""The paper's claims (../shared/paper/NOTES.md, "Numbers the paper reports") as assertions on the built-in
-scenarios. Where our run disagrees with a claim, the test asserts what we get and says so; the README's
-"Reproducing the paper" explains why."""
+"""The paper's claims (the numbers the paper reports) as assertions on the built-in scenarios. Where our run
+disagrees with a claim, the test asserts what we get and says so; docs/law.md explains why."""
 
 from __future__ import annotations
 

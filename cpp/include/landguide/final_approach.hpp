@@ -9,7 +9,7 @@
 // (Coriolis and centripetal terms: turning_frame_to_ned). An outer integral loop in the deck's frame flies out the
 // steady offset the autopilot leaves (drag, its velocity loop's lag), and damping on the velocity the ringing of
 // that loop with the autopilot's lag. Optionally (FinalHold) the line's point waits before the box for a UAV off
-// the line. Measured on ArduCopter SITL: README, "What the autopilot can follow".
+// the line. Measured on ArduCopter SITL: docs/results.md.
 //
 // Memory: everything by value; nothing here allocates, and no call throws.
 #pragma once

@@ -40,8 +40,8 @@ inline constexpr int kLandingSimInFlight = 64;
 //! Everything a closed-loop landing is built from. Defaults: the bridge's landing, firmware_sim's autopilot, a
 //! stationary vehicle at the origin, the UAV 20 m south of it (behind: zeta_des 0) and 15 m above, hovering. The
 //! fixes' noise is of the order of SITL's vehicles' (the ship's reports are exact, the rover's its EKF's) and an
-//! RTK receiver's; the UAV's telemetry is ArduCopter's EKF's on SITL (its position lags the truth by 30 ms, smooth
-//! to millimetres). The run's figures: docs/simulator.md.
+//! RTK receiver's; the UAV's telemetry is ArduCopter's EKF's on SITL (a little behind the truth, smooth; its
+//! figures in docs/results.md). The run's figures: docs/simulator.md.
 #define LANDGUIDE_LANDING_SIM_CONFIG_PARAMS(P, S)                                                              \
   S(LandingConfig, controller, "the landing (its control_period_s set from control_rate_hz)")                 \
   S(AutopilotConfig, autopilot, "the autopilot and airframe")                                                 \

@@ -1,6 +1,6 @@
 // landguide — the terminal-angle-constrained sliding-mode landing law (Modali, Ghosh, Sujit), as pure functions.
 //
-// Frame and sign conventions (see the README and ../shared/paper/NOTES.md):
+// Frame and sign conventions (docs/law.md):
 //  * The paper's inertial x is North, y is East, z is Up.
 //  * alpha_p, alpha_t (headings) and psi (line-of-sight azimuth, UAV -> target) are compass bearings, measured
 //    from North toward East, in rad. gamma > 0 is climbing. theta = atan(-r_z / r_xy) is the LOS elevation.

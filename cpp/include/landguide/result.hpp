@@ -25,7 +25,7 @@ enum class Result : int { LANDGUIDE_RESULT_VALUES(LANDGUIDE_RESULT_ENUM_) };
 //! Short stable identifier of a result, e.g. "ErrorRangeTooSmall".
 const char* result_name(Result result) noexcept;
 
-//! One-sentence description of a result (the README's result-code table).
+//! One-sentence description of a result (docs/reference/result-codes.md).
 const char* result_message(Result result) noexcept;
 
 //! True for Result::Ok.

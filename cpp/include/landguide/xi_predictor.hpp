@@ -1,6 +1,6 @@
 // landguide — phase 1's LOS azimuth xi (Eq. Sdefn2i: S3 = psi - xi) set each cycle to the bearing the touchdown
 // will need, alpha_t + zeta_des, at the time phase 2 is predicted to begin, so that phase 2 is left a small swing on
-// a turning vehicle too (with the paper's fixed xi = 0, phase 2 swung up to 140 deg inside 7.5 m on SITL).
+// a turning vehicle too (with the paper's fixed xi = 0 it swings far inside R_switch: docs/results.md).
 //
 // The time to phase 2 is t_go = (r_xy - r_switch) / closing speed (the closing speed at least min_closing_mps,
 // t_go at most 60 s). The heading then is predicted by a straight line fitted to the estimated headings of the last
