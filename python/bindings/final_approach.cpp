@@ -25,10 +25,7 @@ void bind_final_approach(py::module_& m) {
       .def_readonly("across_m", &LineSetpoint::across_m, "the error across the line the gate judged, m")
       .def_readonly("to_box_m", &LineSetpoint::to_box_m, "the point's distance to the box, m");
   py::class_<FinalApproach>(m, "FinalApproach", "The final approach: a line in the deck's frame to the box.")
-      .def(py::init([](const FinalApproachConfig& c) {
-             require(validate_final_approach_config(c));
-             return FinalApproach(c);
-           }),
+      .def(checked_init<FinalApproach>(&validate_final_approach_config),
            py::arg("config") = FinalApproachConfig{}, "Raises ConfigError (with .code and .field) on a bad config.")
       .def(
           "start",

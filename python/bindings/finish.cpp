@@ -11,10 +11,7 @@ void bind_finish(py::module_& m) {
       .def_readonly("vel_ned", &DeckSetpoint::vel_ned, "m/s")
       .def_readonly("acc_ned", &DeckSetpoint::acc_ned, "m/s^2");
   py::class_<Finish>(m, "Finish", "The finish: match the deck, go down to its centre, contact.")
-      .def(py::init([](const FinishConfig& c) {
-             require(validate_finish_config(c));
-             return Finish(c);
-           }),
+      .def(checked_init<Finish>(&validate_finish_config),
            py::arg("config") = FinishConfig{}, "Raises ConfigError (with .code and .field) on a bad config.")
       .def(
           "start",

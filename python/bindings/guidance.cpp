@@ -33,10 +33,7 @@ void bind_guidance(py::module_& m) {
       });
 
   py::class_<Guidance>(m, "Guidance", "The stateful guidance law: build once from a config, step once per period.")
-      .def(py::init([](const GuidanceConfig& c) {
-             require(validate_config(c));
-             return Guidance(c);
-           }),
+      .def(checked_init<Guidance>(&validate_config),
            py::arg("config") = GuidanceConfig{}, "Raises ConfigError (with .code and .field) on an invalid config.")
       .def(
           "step",

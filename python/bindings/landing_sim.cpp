@@ -58,10 +58,7 @@ void bind_landing_sim(py::module_& m) {
       },
       "the controller's transitions, (t_s, state, reason, text), the first 32");
   py::class_<LandingSim>(m, "LandingSim", "The landing controller flown against the autopilot model (C++).")
-      .def(py::init([](const LandingSimConfig& c) {
-             require(validate_landing_sim_config(c));
-             return std::make_unique<LandingSim>(c);
-           }),
+      .def(checked_init<LandingSim>(&validate_landing_sim_config),
            py::arg("config"), "Raises ConfigError (with .field) on an invalid config.")
       .def("step", &LandingSim::step, "One control period; the LandingSimStop (Running while it goes on).")
       .def(

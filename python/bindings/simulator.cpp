@@ -98,10 +98,7 @@ void bind_simulator(py::module_& m) {
       .def_readonly("steps", &Summary::steps, "control periods run");
 
   py::class_<Simulator>(m, "Simulator", "The point-mass engagement simulator (Sections IV-V).")
-      .def(py::init([](const SimConfig& c) {
-             require(validate_sim_config(c));
-             return std::make_unique<Simulator>(c);
-           }),
+      .def(checked_init<Simulator>(&validate_sim_config),
            py::arg("config"), "Raises ConfigError (with .field) on an invalid config.")
       .def("step", &Simulator::step, "One control period; returns the StopReason (Running while it goes on).")
       .def(

@@ -9,10 +9,11 @@
 
 #include <algorithm>
 #include <array>
+#include <memory>
 #include <optional>
 #include <string>
-#include <vector>
 #include <tuple>
+#include <vector>
 #include <type_traits>
 #include <utility>
 
@@ -32,6 +33,15 @@ std::string fmt(double value);
 //! Raises ConfigError when check failed.
 inline void require(const ConfigCheck& check) {
   if (check.code != Result::Ok) raise_config_error(check);
+}
+
+//! The __init__(config) of a class built from a config: the config validated first (ConfigError names the field).
+template <typename Class, typename Config>
+auto checked_init(ConfigCheck (*validate)(const Config&) noexcept) {
+  return py::init([validate](const Config& config) {
+    require(validate(config));
+    return std::make_unique<Class>(config);
+  });
 }
 
 //! A field's docstring: its doc, unit, range and default, e.g. "damping ... (1/s; finite and >= 0; default 0.5)".

@@ -34,10 +34,7 @@ void bind_target_estimator(py::module_& m) {
   py::class_<TargetEstimator>(m, "TargetEstimator",
                               "The ground vehicle's EKF (constant acceleration, constant turn jerk): fixes in, the "
                               "law's target variables out, predicted to the guidance's time.")
-      .def(py::init([](const TargetEstimatorConfig& c) {
-             require(validate_target_estimator_config(c));
-             return TargetEstimator(c);
-           }),
+      .def(checked_init<TargetEstimator>(&validate_target_estimator_config),
            py::arg("config") = TargetEstimatorConfig{}, "Raises ConfigError (with .code and .field) on a bad config.")
       .def(
           "update",

@@ -7,10 +7,7 @@ void bind_xi_predictor(py::module_& m) {
   bind_config<XiPredictorConfig>(m, "XiPredictorConfig", &validate_xi_predictor_config,
                                  "validate_xi_predictor_config");
   py::class_<XiPredictor>(m, "XiPredictor", "Phase 1's xi, cycle by cycle (use with Guidance.set_xi).")
-      .def(py::init([](const XiPredictorConfig& c) {
-             require(validate_xi_predictor_config(c));
-             return XiPredictor(c);
-           }),
+      .def(checked_init<XiPredictor>(&validate_xi_predictor_config),
            py::arg("config") = XiPredictorConfig{}, "Raises ConfigError (with .code and .field) on a bad config.")
       .def(
           "update",
