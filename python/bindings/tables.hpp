@@ -13,9 +13,9 @@
 #include <optional>
 #include <string>
 #include <tuple>
-#include <vector>
 #include <type_traits>
 #include <utility>
+#include <vector>
 
 #include "landguide/landguide.hpp"
 
