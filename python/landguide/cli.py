@@ -21,21 +21,11 @@ import sys
 from typing import Any, Callable, Sequence
 
 import landguide as lg
+from landguide import params
 
 # (flag, EngagementState field, unit, help)
-_STATE_ARGS = (
-    ("--r-xy", "r_xy", "m", "horizontal range UAV -> target"),
-    ("--r-z", "r_z", "m", "target height minus UAV height (negative: UAV above)"),
-    ("--psi", "psi", "rad", "LOS azimuth UAV -> target, bearing from North"),
-    ("--v-p", "v_p", "m/s", "UAV speed"),
-    ("--alpha-p", "alpha_p", "rad", "UAV heading, bearing from North"),
-    ("--gamma", "gamma", "rad", "UAV flight-path angle, positive climbing"),
-    ("--v-t", "v_t", "m/s", "target speed"),
-    ("--alpha-t", "alpha_t", "rad", "target heading, bearing from North"),
-    ("--v-t-dot", "v_t_dot", "m/s^2", "target speed rate"),
-    ("--alpha-t-dot", "alpha_t_dot", "rad/s", "target heading rate"),
-    ("--alpha-t-ddot", "alpha_t_ddot", "rad/s^2", "target heading acceleration"),
-)
+# `landguide command`: the state's keys that have no meaningful default
+_STATE_REQUIRED = ("r_xy", "r_z", "v_p")
 
 
 def _finite_float(text: str) -> float:
@@ -98,18 +88,8 @@ def _parser() -> argparse.ArgumentParser:
         "command", help="print the guidance command for one engagement state",
         description="Steps a fresh Guidance once at the given state and prints the command. Angles in rad; "
                     "bearings from North toward East; the paper's x North, y East, z Up.")
-    for flag, field, unit, text in _STATE_ARGS:
-        required = field in ("r_xy", "r_z", "v_p")
-        cmd.add_argument(flag, dest=field, type=_finite_float, required=required,
-                         default=None if required else 0.0, help=f"{text}, {unit}")
-    cmd.add_argument("--scheme", choices=("one-phase", "two-phase"), default="two-phase",
-                     help="sliding surfaces: Section III (one-phase) or Section V (two-phase, default)")
-    cmd.add_argument("--theta-des", type=_finite_float, default=math.pi / 4,
-                     help="desired LOS elevation at touchdown, rad (default pi/4)")
-    cmd.add_argument("--zeta-des", type=_finite_float, default=0.0,
-                     help="desired psi - alpha_t at touchdown, rad (default 0: from behind the vehicle)")
-    cmd.add_argument("--xi", type=_finite_float, default=0.0, help="phase-1 LOS azimuth, rad (default 0)")
-    cmd.add_argument("--r-switch", type=_finite_float, default=7.5, help="phase switch range, m (default 7.5)")
+    params.add_flags(cmd, [params.Section("state", lg.EngagementState.table()),
+                           params.Section("guidance", lg.GuidanceConfig.table())], scenario=False)
     cmd.add_argument("--json", action="store_true", help="print JSON instead of text")
 
     sub.add_parser("params", help="print the parameter reference: every scenario key and flag, from the tables",
@@ -342,14 +322,23 @@ def _montecarlo(args: argparse.Namespace) -> int:
 
 
 def _command(args: argparse.Namespace) -> int:
-    state = lg.EngagementState(**{field: getattr(args, field) for _, field, _, _ in _STATE_ARGS})
-    config = lg.GuidanceConfig(
-        scheme=lg.Scheme.OnePhase if args.scheme == "one-phase" else lg.Scheme.TwoPhase,
-        theta_des=args.theta_des, zeta_des=args.zeta_des, xi=args.xi, r_switch_m=args.r_switch)
+    from landguide.params import ParamError
+
+    over = params.overrides(args)
+    missing = [f"--state.{name}" for name in _STATE_REQUIRED if name not in over.get("state", {})]
+    if missing:
+        print(f"landguide command: give {', '.join(missing)}", file=sys.stderr)
+        return 2
+    state, config = lg.EngagementState(), lg.GuidanceConfig()
     try:
+        params.set_fields(state, over["state"], "state")
+        params.set_fields(config, over.get("guidance", {}), "guidance")
         guidance = lg.Guidance(config)
+    except ParamError as err:
+        print(f"landguide command: {err}", file=sys.stderr)
+        return 2
     except lg.ConfigError as err:
-        print(f"landguide: invalid config: {err}", file=sys.stderr)
+        print(f"landguide: invalid config: guidance.{err}", file=sys.stderr)
         return 2
     cmd = guidance.step(state)
     gains = {k: getattr(cmd.gains, k) for k in ("k_a", "k_b", "k_c", "k_1", "k_2", "k_3")}

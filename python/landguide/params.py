@@ -252,13 +252,13 @@ def section_params(section: Section) -> Iterator[tuple[str, lg.Param]]:
             yield path, p
 
 
-def add_flags(parser: argparse.ArgumentParser, sections: list[Section]) -> None:
-    """One flag per parameter of each section, named by its scenario key, in a group per section."""
+def add_flags(parser: argparse.ArgumentParser, sections: list[Section], scenario: bool = True) -> None:
+    """One flag per parameter of each section, named by its scenario key, in a group per section (scenario: the
+    flags are a scenario file's keys, over the file)."""
     added: set[str] = set()
     for section in sections:
-        group = parser.add_argument_group(f"[{section.key}] {section.table.type_name}",
-                                          f"{section.table.doc}: the scenario's [{section.key}] keys, over the "
-                                          "scenario file")
+        over = f": the scenario's [{section.key}] keys, over the scenario file" if scenario else ""
+        group = parser.add_argument_group(f"[{section.key}] {section.table.type_name}", section.table.doc + over)
         for path, param in section_params(section):
             key = f"{section.key}.{path}"
             if key in added:  # [simulation] t_max_s: the point mass's and the autopilot model's

@@ -181,8 +181,8 @@ def test_acceleration_ned_is_the_derivative_of_velocity_ned() -> None:
 
 
 def test_cli_prints_the_command(capsys: pytest.CaptureFixture[str]) -> None:
-    code = cli.main(["command", "--r-xy", "20", "--r-z", "-20", "--v-p", "5", "--alpha-p", str(math.pi),
-                     "--v-t", "3", "--json"])
+    code = cli.main(["command", "--state.r_xy", "20", "--state.r_z", "-20", "--state.v_p", "5", "--state.alpha_p", str(math.pi),
+                     "--state.v_t", "3", "--json"])
     assert code == 0
     out = json.loads(capsys.readouterr().out)
     assert out["status"] == "Ok" and out["phase"] == 1 and out["stage"] == 1
@@ -191,12 +191,17 @@ def test_cli_prints_the_command(capsys: pytest.CaptureFixture[str]) -> None:
 
 
 def test_cli_reports_a_bad_config_by_field(capsys: pytest.CaptureFixture[str]) -> None:
-    assert cli.main(["command", "--r-xy", "20", "--r-z", "-20", "--v-p", "5", "--theta-des", "2"]) == 2
-    assert "theta_des" in capsys.readouterr().err
+    assert cli.main(["command", "--state.r_xy", "20", "--state.r_z", "-20", "--state.v_p", "5",
+                     "--guidance.theta_des", "2"]) == 2
+    assert "guidance.theta_des" in capsys.readouterr().err
+    assert cli.main(["command", "--state.r_xy", "20", "--state.v_p", "5"]) == 2
+    assert "--state.r_z" in capsys.readouterr().err
+    with pytest.raises(SystemExit):  # argparse: no such key
+        cli.main(["command", "--state.r_xy", "20", "--state.r_z", "-20", "--state.v_p", "5", "--state.speed", "1"])
 
 
 def test_cli_reports_an_error_status(capsys: pytest.CaptureFixture[str]) -> None:
-    assert cli.main(["command", "--r-xy", "20", "--r-z", "-20", "--v-p", "0"]) == 1
+    assert cli.main(["command", "--state.r_xy", "20", "--state.r_z", "-20", "--state.v_p", "0"]) == 1
     assert "ErrorSpeedTooSmall" in capsys.readouterr().out
 
 
