@@ -125,13 +125,9 @@ def _parser() -> argparse.ArgumentParser:
     mc.add_argument("--backend", choices=("threads", "dask"), default="threads",
                     help="threads on this machine (default), or a Dask cluster")
     mc.add_argument("--dask-address", metavar="URL", help="scheduler address for --backend dask (default: local)")
-    mc.add_argument("--max-speed", type=_finite_float, default=0.5,
-                    help="success: touchdown relative speed at most this, m/s (default 0.5)")
-    mc.add_argument("--max-angle-deg", type=_finite_float, default=5.0,
-                    help="success: azimuth and elevation errors at most this, deg (default 5)")
-    mc.add_argument("--max-offset", type=_finite_float, default=0.5,
-                    help="success (the autopilot model): contact at most this from the deck's centre, m "
-                         "(default 0.5)")
+    from landguide.montecarlo import Tolerances
+
+    params.add_option_flags(mc, Tolerances, "success: what a run must meet")
     mc.add_argument("--no-progress", action="store_true", help="no progress bar")
 
     fly = sub.add_parser("fly", usage="landguide fly --connect URL (--takeoff M | --engage) [--scenario NAME] "
@@ -294,6 +290,7 @@ def _simulate_landing(args: argparse.Namespace, scenario: Any, record: bool) -> 
 def _montecarlo(args: argparse.Namespace) -> int:
     from landguide import montecarlo
 
+    params.check_options(montecarlo.Tolerances(args.max_speed_mps, args.max_angle_deg, args.max_offset_m))
     base = _load_scenario(args)
     envelope = montecarlo.load_envelope(args.envelope) if args.envelope else None
     _writable(args.out, True, "--out")
@@ -304,8 +301,8 @@ def _montecarlo(args: argparse.Namespace) -> int:
               file=sys.stderr)
     campaign = montecarlo.run_campaign(base, args.runs, args.seed, envelope, jobs=args.jobs, backend=args.backend,
                                        dask_address=args.dask_address, progress=not args.no_progress,
-                                       max_speed_mps=args.max_speed, max_angle_rad=math.radians(args.max_angle_deg),
-                                       max_offset_m=args.max_offset,
+                                       max_speed_mps=args.max_speed_mps,
+                                       max_angle_rad=math.radians(args.max_angle_deg), max_offset_m=args.max_offset_m,
                                        runs_path=pathlib.Path(args.out) / "runs.jsonl")
     report = montecarlo.write_outputs(campaign, args.out)
     td = report["touchdown"]["relative_speed_mps"]
@@ -476,11 +473,11 @@ def main(argv: Sequence[str] | None = None) -> int:
     args = _parser().parse_args(argv)
     from landguide.scenarios import ScenarioError
 
-    verbs = {"command": _command, "params": _params, "scenarios": _scenarios, "simulate": _simulate, "montecarlo": _montecarlo,
-             "fly": _fly, "demo": _demo}
+    verbs = {"command": _command, "params": _params, "scenarios": _scenarios, "simulate": _simulate,
+             "montecarlo": _montecarlo, "fly": _fly, "demo": _demo}
     try:
         return verbs[args.verb](args)
-    except (ScenarioError, lg.ConfigError, OutputError) as err:
+    except (ScenarioError, lg.ConfigError, OutputError, params.ParamError) as err:
         print(f"landguide: {err}", file=sys.stderr)
         return 2
     except KeyboardInterrupt:  # fly handles its own (it hands the vehicle back); the others have nothing to undo

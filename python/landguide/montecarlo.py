@@ -33,6 +33,7 @@ import numpy as np
 
 import landguide as lg
 from landguide import params, scenarios
+from landguide.params import option
 from landguide.scenarios import ScenarioError, number
 from landguide.sim import landing_summary_dict, simulate, simulate_landing, summary_dict
 
@@ -161,6 +162,21 @@ MAX_FAILURE_FILES = 1000  # failures/run_NNNNN.toml written for the first this m
 SAMPLE_RUNS = 1_000_000
 
 
+@dataclass(frozen=True)
+class Tolerances:
+    """What a run must meet to count as a success (the campaign's flags: --max-speed-mps, ...)."""
+
+    max_speed_mps: float = option(0.5, "m/s", "success: touchdown relative speed at most this", low=0.0,
+                                  low_open=True, aliases=("--max-speed",))
+    max_angle_deg: float = option(5.0, "deg", "success: azimuth and elevation errors at most this", low=0.0,
+                                  high=180.0, low_open=True)
+    max_offset_m: float = option(0.5, "m", "success (the autopilot model): contact at most this from the deck's "
+                                           "centre", low=0.0, low_open=True, aliases=("--max-offset",))
+
+
+TOLERANCES = Tolerances()
+
+
 @dataclass
 class Campaign:
     """What a campaign came to: exact counts, rates, maxima and failures over every run; each sampled run's figures
@@ -173,9 +189,9 @@ class Campaign:
     envelope: Envelope
     seed: int
     runs: int
-    max_speed_mps: float
-    max_angle_rad: float
-    max_offset_m: float = 0.5
+    max_speed_mps: float = TOLERANCES.max_speed_mps
+    max_angle_rad: float = math.radians(TOLERANCES.max_angle_deg)
+    max_offset_m: float = TOLERANCES.max_offset_m
     sample_runs: int = SAMPLE_RUNS
     summaries: list[dict[str, Any]] | None = None
     stride: int = field(init=False)
@@ -267,8 +283,9 @@ def _progress(total: int, enabled: bool) -> Any:
 
 def run_campaign(base: scenarios.Scenario, runs: int, seed: int, envelope: Envelope | None = None, *,
                  jobs: int | None = None, backend: str = "threads", dask_address: str | None = None,
-                 progress: bool = True, max_speed_mps: float = 0.5, max_angle_rad: float = math.radians(5.0),
-                 max_offset_m: float = 0.5,
+                 progress: bool = True, max_speed_mps: float = TOLERANCES.max_speed_mps,
+                 max_angle_rad: float = math.radians(TOLERANCES.max_angle_deg),
+                 max_offset_m: float = TOLERANCES.max_offset_m,
                  on_result: Callable[[int, dict[str, Any]], None] | None = None,
                  runs_path: str | pathlib.Path | None = None, sample_runs: int = SAMPLE_RUNS) -> Campaign:
     """Runs `runs` randomized engagements around `base`; backends: "threads" (all cores) or "dask".

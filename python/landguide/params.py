@@ -307,15 +307,16 @@ class Option:
     choices: tuple[str, ...] = ()
     flag: bool = True
     kind: str = ""  # "" (the field's type), "hex" (bytes as hex digits), "pair" (two numbers "N,E")
+    aliases: tuple[str, ...] = ()  # older flags that still work (--max-speed for --max-speed-mps)
 
 
 def option(default: Any, unit: str = "", doc: str = "", low: float | None = None, high: float | None = None,
            low_open: bool = False, high_open: bool = False, choices: tuple[str, ...] = (), flag: bool = True,
-           kind: str = "") -> Any:
+           kind: str = "", aliases: tuple[str, ...] = ()) -> Any:
     """A dataclass field that is an option (see Option)."""
     import dataclasses
 
-    meta = Option(unit, doc, low, high, low_open, high_open, choices, flag, kind)
+    meta = Option(unit, doc, low, high, low_open, high_open, choices, flag, kind, aliases)
     return dataclasses.field(default=default, metadata={"option": meta})
 
 
@@ -371,13 +372,19 @@ def check_option(name: str, o: Option, value: Any) -> None:
         raise ParamError(f"must be {option_range_text(o)}{' ' + o.unit if o.unit else ''}, got {value!r}", name)
 
 
+def check_options(obj: Any) -> None:
+    """Raises ParamError naming the first of a dataclass's options out of its range or choices."""
+    for name, o, _default in options_of(type(obj)):
+        check_option(name, o, getattr(obj, name))
+
+
 def add_option_flags(parser: argparse.ArgumentParser, cls: Any, title: str, skip: tuple[str, ...] = ()) -> None:
     """The flags of a dataclass's options (dest: the field's name), in one group."""
     group = parser.add_argument_group(title)
     for name, o, default in options_of(cls):
         if not o.flag or name in skip:
             continue
-        flag = "--" + name.replace("_", "-")
+        flags = ["--" + name.replace("_", "-"), *o.aliases]
         words = f"{o.doc} ({'; '.join(x for x in (o.unit, option_range_text(o), f'default {default}') if x)})"
         words = words.replace("%", "%%")
         if isinstance(default, bool):
@@ -385,16 +392,16 @@ def add_option_flags(parser: argparse.ArgumentParser, cls: Any, title: str, skip
                 words = f"turns off: {o.doc}".replace("%", "%%")
                 group.add_argument("--no-" + name.replace("_", "-"), dest=name, action="store_false", help=words)
             else:
-                group.add_argument(flag, dest=name, action="store_true", help=words)
+                group.add_argument(*flags, dest=name, action="store_true", help=words)
         elif o.choices:
             words = f"{o.doc} (default {default})".replace("%", "%%")
-            group.add_argument(flag, dest=name, choices=o.choices, default=default, help=words)
+            group.add_argument(*flags, dest=name, choices=o.choices, default=default, help=words)
         elif o.kind == "pair":
-            group.add_argument(flag, dest=name, type=_pair, default=default, metavar="N,E", help=words)
+            group.add_argument(*flags, dest=name, type=_pair, default=default, metavar="N,E", help=words)
         else:
             kind: Any = int if isinstance(default, int) else float if isinstance(default, float) or o.unit else str
             shown = "N" if kind is int else o.unit or ("HEX" if o.kind == "hex" else "VALUE")
-            group.add_argument(flag, dest=name, type=kind, default=default, metavar=shown, help=words)
+            group.add_argument(*flags, dest=name, type=kind, default=default, metavar=shown, help=words)
 
 
 def _pair(text: str) -> tuple[float, float]:

@@ -66,6 +66,19 @@ def test_cli_montecarlo(tmp_path: pathlib.Path, capsys: pytest.CaptureFixture[st
     assert "16 runs, seed 2" in out and (tmp_path / "report.json").is_file()
 
 
+def test_cli_montecarlo_tolerances_are_declared_once_and_checked(tmp_path: pathlib.Path,
+                                                                  capsys: pytest.CaptureFixture[str]) -> None:
+    assert cli.main(["montecarlo", "--scenario", "paper-sitl-straight", "--runs", "4", "--max-speed", "0.3",
+                     "--max-offset-m", "0.2", "--out", str(tmp_path), "--no-progress"]) == 0
+    report = json.loads((tmp_path / "report.json").read_text())
+    assert report["tolerances"]["relative_speed_mps"] == 0.3
+    assert montecarlo.Campaign.__dataclass_fields__["max_offset_m"].default == montecarlo.TOLERANCES.max_offset_m
+    capsys.readouterr()
+    assert cli.main(["montecarlo", "--scenario", "paper-sitl-straight", "--max-speed", "-1", "--out",
+                     str(tmp_path)]) == 2
+    assert "max_speed_mps: must be positive" in capsys.readouterr().err
+
+
 def test_runs_stream_drawn_by_their_workers(tmp_path: pathlib.Path, monkeypatch: pytest.MonkeyPatch) -> None:
     """Issue 11, row 10: --runs 10^12 drew every scenario up front, printed nothing and grew toward out-of-memory.
     Now each run is drawn by its worker, at most 4 a worker are in flight, the summaries stream to runs.jsonl, and
