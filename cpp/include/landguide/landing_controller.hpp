@@ -17,6 +17,11 @@
 //   Aborted        the landing is given up (retries used up, a timeout, refused setpoints, a runaway): the caller
 //                  brakes and hands the vehicle back
 //
+// Each state is a mode with its own data and entry actions; a transition's state is its reason's row of the
+// transition table (kTransitions). Before a state's step the supervisors run, in one order (supervise() in
+// landing_controller.cpp): the position jump, the fixes (Hold), the estimate, the re-seed storm and the range's
+// growth; what a state sends passes the envelope (refuse_timeout_s of refusals: abort).
+//
 // Frames: local NED, metres, seconds on the caller's clock. Memory: everything by value, fixed-size Eigen; nothing
 // here allocates, and no call throws.
 #pragma once
@@ -316,75 +321,150 @@ class LandingController {
   LandingReason reason() const noexcept { return reason_; }
   const TargetEstimator& estimator() const noexcept { return estimator_; }
   const Guidance& guidance() const noexcept { return guidance_; }
-  const FinalApproach& final_approach() const noexcept { return final_; }
-  const Finish& finish() const noexcept { return finish_; }
+  const FinalApproach& final_approach() const noexcept { return final_approach_.line; }
+  const Finish& finish() const noexcept { return finish_.finish; }
   const TouchdownSummary& summary() const noexcept { return summary_; }
   //! The approach angles at r_xy = 1 m of the current approach, and when (the caller's clock) and where (led).
-  bool has_at_1m() const noexcept { return at_1m_; }
-  double at_1m_t_s() const noexcept { return at_1m_t_s_; }
-  const Eigen::Vector3d& at_1m_uav_pos_ned() const noexcept { return at_1m_pos_; }
-  int go_arounds() const noexcept { return go_arounds_; }
+  bool has_at_1m() const noexcept { return at_1m_.judged; }
+  double at_1m_t_s() const noexcept { return at_1m_.t_s; }
+  const Eigen::Vector3d& at_1m_uav_pos_ned() const noexcept { return at_1m_.uav_pos_ned; }
+  int go_arounds() const noexcept { return go_around_.count; }
   int reseeds() const noexcept { return reseeds_; }
   double start_s() const noexcept { return start_s_; }
 
  private:
-  void transition(LandingState to, LandingReason why, LandingOutput& out, const char* format, ...) noexcept;
+  struct Cycle;  // one step()'s measurement, clock and what it has found (landing_controller.cpp)
+  //! What a state's step did: sent the cycle's setpoint (or braked, or nothing in Done and Aborted), or switched
+  //! state, and the cycle goes on into the new one.
+  enum class Flow { Sent, Switched };
+
+  // -- The states, as ArduCopter's modes (init, run) and PX4's precision landing (switch_to_state_*, run_state_*):
+  // each its own data; switch_to() is the one way into a state, and enter() its entry actions. enter() may refuse
+  // (false: nothing changed), as ArduCopter's init(); step() runs the state's cycle. No state has an exit action.
+
+  //! Approach: the paper's guidance, its command flown (Section VI); and the record of the approaches flown.
+  struct ApproachMode {
+    double phase_switch_s = 0.0;  // since engage(); NaN: none yet
+    int stage_switches = 0;
+    double stage_switch_s[TouchdownSummary::kMaxStageSwitches] = {};
+    double v_p_max_mps = 0.0, v_p_dot_abs_max_mps2 = 0.0, alpha_p_dot_abs_max_rads = 0.0,
+           gamma_dot_abs_max_rads = 0.0;  // peaks of the commands flown
+    bool enter(LandingController& lc, Cycle& cy, LandingReason why) noexcept;
+    Flow step(LandingController& lc, Cycle& cy) noexcept;
+    Flow fly(LandingController& lc, Cycle& cy) noexcept;  // the law's command, stepped this cycle
+  };
+  //! FinalApproach: the deck-fixed line flown, the law's command recorded.
+  struct FinalApproachMode {
+    FinalApproach line;
+    bool enter(LandingController& lc, Cycle& cy, LandingReason why) noexcept;  // false: no line from here
+    Flow step(LandingController& lc, Cycle& cy) noexcept;
+    Flow fly(LandingController& lc, Cycle& cy) noexcept;  // the line, the law stepped this cycle
+  };
+  //! Finish: matching the deck and going down onto it.
+  struct FinishMode {
+    Finish finish;
+    double entered_s = 0.0;  // the caller's clock
+    bool enter(LandingController& lc, Cycle& cy, LandingReason why) noexcept;
+    Flow step(LandingController& lc, Cycle& cy) noexcept;
+  };
+  //! GoAround: out to the retry point, then the retry; with no retry left, a climb and the abort.
+  struct GoAroundMode {
+    int count = 0;           // go-arounds since engage()
+    double entered_s = 0.0;  // the caller's clock
+    bool enter(LandingController& lc, Cycle& cy, LandingReason why) noexcept;
+    Flow step(LandingController& lc, Cycle& cy) noexcept;
+  };
+  //! Hold: position held while the vehicle's fixes are stale (the fixes' supervisor enters it and leaves it).
+  struct HoldMode {
+    double entered_s = 0.0;  // the caller's clock
+    Eigen::Vector3d pos_ned = Eigen::Vector3d::Zero();
+    bool enter(LandingController& lc, Cycle& cy, LandingReason why) noexcept;
+    Flow step(LandingController& lc, Cycle& cy) noexcept;
+  };
+  //! Done and Aborted: nothing is sent.
+  struct EndedMode {
+    bool enter(LandingController&, Cycle&, LandingReason) noexcept { return true; }
+    Flow step(LandingController& lc, Cycle& cy) noexcept;
+  };
+
+  // -- The supervisors' own data (the order they run in: supervise()).
+  struct PositionJumpWatch {
+    bool has_last = false;
+    double last_t_s = 0.0;  // when the last measurement was taken (t_s - age_s)
+    Eigen::Vector3d last_pos_ned = Eigen::Vector3d::Zero();
+    Eigen::Vector3d last_vel_ned = Eigen::Vector3d::Zero();
+  };
+  struct RunawayWatch {
+    static constexpr int kRing = kReseedStormMax;
+    double reseed_t_s[kRing] = {};  // the re-seeds within reseed_storm_s, oldest first from `first`
+    int count = 0;
+    int first = 0;
+    double least_r_xy_m = 0.0;  // in the approach states since the last new approach
+    double last_r_xy_m = 0.0;
+  };
+  struct RefusalWatch {
+    bool refusing = false;
+    double since_s = 0.0;  // the first refusal in a row (the caller's clock)
+  };
+  //! The approach angles at r_xy = 1 m (Eq. desiredapproach's errors), of the current approach.
+  struct At1m {
+    bool judged = false;
+    double t_s = 0.0, zeta_error_rad = 0.0, theta_rad = 0.0;
+    Eigen::Vector3d uav_pos_ned = Eigen::Vector3d::Zero();
+  };
+
+  bool switch_to(LandingReason why, Cycle& cy, const char* format, ...) noexcept;
+  bool enter(LandingState to, LandingReason why, Cycle& cy) noexcept;
+  Flow run_state(Cycle& cy) noexcept;
+  void supervise(Cycle& cy) noexcept;
+  void watch_position_jump(Cycle& cy) noexcept;
+  void watch_fixes(Cycle& cy) noexcept;
+  void watch_estimate(Cycle& cy) noexcept;
+  bool observe_deck(Cycle& cy) noexcept;
+  void keep_reference(Cycle& cy) noexcept;
+  void watch_reseed_storm(Cycle& cy) noexcept;
+  void watch_range_growth(Cycle& cy) noexcept;
+  void remember_measurement(const UavMeasurement& uav) noexcept;
+  bool judge_approach(Cycle& cy) noexcept;
+  void step_law(Cycle& cy) noexcept;
+  void retry(Cycle& cy) noexcept;
   void steady(TargetEstimate& deck) noexcept;
   void new_approach(const TargetEstimate& deck, const UavMeasurement& uav) noexcept;
   void seed(const TargetEstimate& deck, const Eigen::Vector3d& pos, const Eigen::Vector3d& vel) noexcept;
-  Result reengage(const UavMeasurement& uav, LandingReason why, LandingOutput& out, const char* text) noexcept;
-  void retry(const UavMeasurement& uav, const Eigen::Vector3d& pos_c, const TargetEstimate& deck,
-             LandingOutput& out) noexcept;
-  bool begin_line(const TargetEstimate& deck, const Eigen::Vector3d& pos_c, const Eigen::Vector3d& vel,
-                  double min_speed_mps) noexcept;
-  void go_around(LandingReason why, LandingOutput& out, const char* text) noexcept;
-  bool offer(LandingOutput& out, SetpointKind kind, const Eigen::Vector3d& pos, const Eigen::Vector3d& vel,
-             const Eigen::Vector3d& acc) noexcept;
-  void line_setpoint(LandingOutput& out, const Eigen::Vector3d& pos, const Eigen::Vector3d& vel,
-                     const Eigen::Vector3d& acc, const Eigen::Vector3d& uav_pos_c, bool& sent) noexcept;
-  void refused(double t_s, const Eigen::Vector3d& pos, LandingOutput& out) noexcept;
-  void box(const UavMeasurement& uav, const Eigen::Vector3d& pos_c, const TargetEstimate& deck,
-           const EngagementState& meas, const VelocitySetpoint& measured_sp, double t_s) noexcept;
+  bool send(Cycle& cy, SetpointKind kind, const Eigen::Vector3d& pos, const Eigen::Vector3d& vel,
+            const Eigen::Vector3d& acc) noexcept;
+  bool send_deck_fixed(Cycle& cy, const Eigen::Vector3d& pos, const Eigen::Vector3d& vel,
+                       const Eigen::Vector3d& acc) noexcept;
+  void brake_refused(Cycle& cy) noexcept;
+  void box(const Cycle& cy) noexcept;
 
   LandingConfig config_;
   ConfigCheck check_;
   TargetEstimator estimator_;
   Guidance guidance_;
   XiPredictor xi_;
-  FinalApproach final_;
-  Finish finish_;
   LandingState state_ = LandingState::Idle;
   LandingReason reason_ = LandingReason::None;
   char text_[160] = {};
   double start_s_ = 0.0;
   double t_prev_s_ = 0.0;
-  VelocitySetpoint ref_;
+  VelocitySetpoint ref_;  // the reference: what the law integrates and what is sent (Section VI)
   Eigen::Vector3d ref_pos_ = Eigen::Vector3d::Zero();
-  double least_r_xy_ = 0.0;
-  double last_r_xy_ = 0.0;
   double low_and_wide_r_xy_m_ = 0.0;
-  bool at_1m_ = false;
-  double at_1m_t_s_ = 0.0;
-  double at_1m_zeta_error_ = 0.0;
-  double at_1m_theta_ = 0.0;
-  Eigen::Vector3d at_1m_pos_ = Eigen::Vector3d::Zero();
   bool has_orientation_ = false;  // the deck's orientation kept continuous at low speed (steady)
   double orientation_rad_ = 0.0;
-  double since_s_ = 0.0;          // when the Hold, Finish or GoAround began (the caller's clock)
-  Eigen::Vector3d hold_pos_ = Eigen::Vector3d::Zero();
-  bool refusing_ = false;
-  double refused_since_s_ = 0.0;
-  int go_arounds_ = 0;
   int reseeds_ = 0;
-  static constexpr int kReseedRing = kReseedStormMax;
-  double reseed_t_[kReseedRing] = {};
-  int reseed_count_ = 0;          // re-seeds held in the ring (the storm's window)
-  int reseed_first_ = 0;
-  double phase_switch_s_ = 0.0;   // since engage (NaN: none)
-  int stage_switches_ = 0;
-  double stage_switch_s_[TouchdownSummary::kMaxStageSwitches] = {};
-  double peaks_[4] = {};
+  At1m at_1m_;
   TouchdownSummary summary_;
+  ApproachMode approach_;
+  FinalApproachMode final_approach_;
+  FinishMode finish_;
+  GoAroundMode go_around_;
+  HoldMode hold_;
+  EndedMode ended_;
+  PositionJumpWatch jump_;
+  RunawayWatch runaway_;
+  RefusalWatch refusal_;
 };
 
 }  // namespace landguide
