@@ -7,7 +7,9 @@
 
 #include <cmath>
 #include <cstring>
+#include <functional>
 #include <limits>
+#include <set>
 #include <vector>
 
 #include "landguide/landguide.hpp"
@@ -40,6 +42,9 @@ struct Flight {
   double t = 0.0;
   bool fixes = true;  // the deck's fixes are sent (5 Hz)
   double tau_s = 0.4;
+  bool frozen = false;  // the UAV does not follow its setpoints
+  std::function<void(Flight&, const lg::LandingOutput&)> after_step;  // a test's own hand in the loop
+  std::set<lg::LandingReason> seen;
 
   explicit Flight(const lg::LandingConfig& c) : controller(c) {}
 
@@ -74,8 +79,14 @@ struct Flight {
       EXPECT_EQ(controller.step(m, out), lg::Result::Ok);
       for (int i = 0; i < out.transition_count; ++i) {
         transitions.push_back({t, out.transitions[i].state, out.transitions[i].reason});
+        seen.insert(out.transitions[i].reason);
+        // every transition enters its reason's state in the table
+        EXPECT_EQ(out.transitions[i].state, lg::transition_rule(out.transitions[i].reason).state)
+            << lg::transition_rule(out.transitions[i].reason).name;
       }
       if (out.state == lg::LandingState::Done || out.state == lg::LandingState::Aborted) return out.state;
+      if (after_step) after_step(*this, out);
+      if (frozen) continue;
       Eigen::Vector3d vel_sp = out.vel_ned, acc_sp = out.acc_ned;
       if (out.kind == lg::SetpointKind::Brake) {
         vel_sp = 0.5 * (out.pos_ned - pos);
@@ -174,7 +185,7 @@ TEST(LandingController, ARetryWithoutTheLineFliesTheGuidanceAgain) {
   c.retry_on_line = false;
   Flight f(c);
   ASSERT_EQ(f.fly(200.0), lg::LandingState::Aborted);
-  EXPECT_TRUE(f.went_through(lg::LandingState::Approach, lg::LandingReason::Retry));
+  EXPECT_TRUE(f.went_through(lg::LandingState::Approach, lg::LandingReason::RetryByGuidance));
   EXPECT_FALSE(f.went_through(lg::LandingState::FinalApproach, lg::LandingReason::Retry));
   c.retry_speed_mps = 0.0;
   EXPECT_STREQ(lg::validate_landing_config(c).field, "retry_speed_mps");
@@ -208,7 +219,7 @@ TEST(LandingController, ConfigNamesTheField) {
   lg::LandingConfig c;
   c.final_approach.shape = 0.5;
   lg::ConfigCheck check = lg::validate_landing_config(c);
-  EXPECT_STREQ(check.field, "final_approach");
+  EXPECT_STREQ(check.field, "final_approach.shape");
   EXPECT_NE(std::strstr(check.message, "final_approach.shape"), nullptr) << check.message;
   c = lg::LandingConfig{};
   c.reseed_m = -1.0;
@@ -218,7 +229,7 @@ TEST(LandingController, ConfigNamesTheField) {
   EXPECT_STREQ(lg::validate_landing_config(c).field, "target_timeout_s");
   c = lg::LandingConfig{};
   c.guidance.theta_des = 2.0;
-  EXPECT_STREQ(lg::validate_landing_config(c).field, "guidance");
+  EXPECT_STREQ(lg::validate_landing_config(c).field, "guidance.theta_des");
   lg::LandingController lc(c);
   EXPECT_FALSE(lc.ok());
   lg::UavMeasurement m;
@@ -247,4 +258,213 @@ TEST(LandingController, LowAndWideIsJudgedOnTheHeightTheUavWouldStopAt) {
       EXPECT_NE(std::strstr(out.text, "descending at 2.5 m/s"), nullptr) << out.text;
     }
   }
+}
+
+// -- the transition table and the states' entry actions
+
+TEST(LandingTransitions, EachReasonHasOneRowInItsOrder) {
+  ASSERT_EQ(lg::kTransitionCount, lg::ChoiceTable<lg::LandingReason>::count);
+  for (int i = 0; i < lg::kTransitionCount; ++i) {
+    const lg::TransitionRule& rule = lg::kTransitions[i];
+    EXPECT_EQ(static_cast<int>(rule.reason), i);
+    EXPECT_EQ(&lg::transition_rule(rule.reason), &rule);
+    // the kinds agree with the states: a go-around enters GoAround, an abort Aborted
+    if (rule.kind == lg::TransitionKind::GoAround) {
+      EXPECT_EQ(rule.state, lg::LandingState::GoAround) << rule.name;
+    }
+    if (rule.kind == lg::TransitionKind::Abort) {
+      EXPECT_EQ(rule.state, lg::LandingState::Aborted) << rule.name;
+    }
+  }
+  EXPECT_EQ(lg::transition_rule(lg::LandingReason::PositionJump).state, lg::LandingState::Aborted);
+  EXPECT_EQ(lg::transition_rule(lg::LandingReason::PositionJump).kind, lg::TransitionKind::Abort);
+  EXPECT_EQ(lg::transition_rule(lg::LandingReason::RetryByGuidance).state, lg::LandingState::Approach);
+  EXPECT_EQ(lg::transition_rule(static_cast<lg::LandingReason>(999)).reason, lg::LandingReason::None);
+}
+
+struct ReasonCase {
+  const char* name;
+  lg::LandingReason reason;
+  std::function<void(lg::LandingConfig&)> configure;
+  std::function<void(Flight&)> arrange;
+};
+
+class LandingReaches : public ::testing::TestWithParam<ReasonCase> {};
+
+TEST_P(LandingReaches, TheReasonAndItsTableState) {
+  const ReasonCase& rc = GetParam();
+  lg::LandingConfig c = paper_like(0.0);
+  if (rc.configure) rc.configure(c);
+  ASSERT_TRUE(lg::validate_landing_config(c).code == lg::Result::Ok) << lg::validate_landing_config(c).message;
+  Flight f(c);
+  f.deck.v = 2.0;
+  if (rc.arrange) rc.arrange(f);
+  f.fly(200.0);
+  EXPECT_TRUE(f.seen.count(rc.reason)) << rc.name;  // each transition's state is checked against the table in fly()
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Reasons, LandingReaches,
+    ::testing::Values(
+        ReasonCase{"AnglesOffAt1m", lg::LandingReason::AnglesOffAt1m, [](lg::LandingConfig& c) {
+                     c.go_around_angle_rad = 1e-4;
+                   }, nullptr},
+        ReasonCase{"TooFastAtBox", lg::LandingReason::TooFastAtBox, [](lg::LandingConfig& c) {
+                     c.final_approach_m = 0.0;
+                     c.final_approach.speed_mps = 0.005;
+                     c.max_touchdown_speed_mps = 0.01;
+                   }, nullptr},
+        ReasonCase{"RangeGrewAfterSwitch", lg::LandingReason::RangeGrewAfterSwitch, [](lg::LandingConfig& c) {
+                     c.phase2_max_r_xy_m = 1.0;
+                   }, nullptr},
+        ReasonCase{"FinishTimeout", lg::LandingReason::FinishTimeout, [](lg::LandingConfig& c) {
+                     c.finish_timeout_s = 0.05;
+                   }, nullptr},
+        ReasonCase{"GoAroundTimeout", lg::LandingReason::GoAroundTimeout, [](lg::LandingConfig& c) {
+                     c.go_around_height_m = 25.0;
+                     c.go_around_timeout_s = 0.5;
+                   }, nullptr},
+        ReasonCase{"LostLine", lg::LandingReason::LostLine, nullptr, [](Flight& f) {
+                     f.after_step = [](Flight& fl, const lg::LandingOutput& out) {
+                       if (out.state == lg::LandingState::FinalApproach && fl.controller.go_arounds() == 0) {
+                         fl.pos.y() += 0.05;  // pushed off the line, less than a position jump each cycle
+                       }
+                     };
+                   }},
+        ReasonCase{"ReseedStorm", lg::LandingReason::ReseedStorm, [](lg::LandingConfig& c) {
+                     c.reseed_m = 0.05;
+                     c.reseed_storm = 3;
+                   }, [](Flight& f) { f.frozen = true; }},
+        ReasonCase{"RangeGrowth", lg::LandingReason::RangeGrowth, [](lg::LandingConfig& c) {
+                     c.range_growth_m = 3.0;
+                   }, [](Flight& f) {
+                     f.frozen = true;
+                     f.deck.v = 8.0;
+                   }}),
+    [](const ::testing::TestParamInfo<ReasonCase>& param) { return std::string(param.param.name); });
+
+TEST(LandingController, ResumeReengagesOnceFromAnyFlyingState) {
+  Flight f(paper_like(0.0));
+  f.deck.v = 2.0;
+  f.after_step = [](Flight& fl, const lg::LandingOutput& out) {
+    if (fl.t > 3.0 && fl.controller.reseeds() == 0 && out.state == lg::LandingState::Approach) {
+      const lg::UavMeasurement m{fl.t, fl.pos, fl.vel, 0.0};
+      ASSERT_EQ(fl.controller.resume(m), lg::Result::Ok);
+      EXPECT_EQ(fl.controller.state(), lg::transition_rule(lg::LandingReason::Resumed).state);
+      EXPECT_EQ(fl.controller.reason(), lg::LandingReason::Resumed);
+    }
+  };
+  ASSERT_EQ(f.fly(200.0), lg::LandingState::Done);
+  EXPECT_EQ(f.controller.reseeds(), 1);  // the re-engagement counted once
+}
+
+TEST(LandingController, HoldIsEnteredOnceAndHoldsOnePoint) {
+  lg::LandingConfig c = paper_like(0.0);
+  Flight f(c);
+  f.deck.v = 2.0;
+  std::vector<Eigen::Vector3d> held;
+  f.after_step = [&held](Flight&, const lg::LandingOutput& out) {
+    if (out.state == lg::LandingState::Hold) {
+      EXPECT_EQ(out.kind, lg::SetpointKind::Brake);
+      held.push_back(out.pos_ned);
+    }
+  };
+  ASSERT_EQ(f.fly(200.0, 5.0, 8.0), lg::LandingState::Done);
+  int stale = 0, back = 0;
+  for (const Transition& tr : f.transitions) {
+    stale += tr.reason == lg::LandingReason::TargetStale;
+    back += tr.reason == lg::LandingReason::TargetBack;
+  }
+  EXPECT_EQ(stale, 1);
+  EXPECT_EQ(back, 1);
+  ASSERT_GT(held.size(), 60u);  // about 2 s of hold
+  for (const Eigen::Vector3d& p : held) EXPECT_EQ(p, held.front());  // the entry's point, taken once
+  EXPECT_LE(held.front().z(), -c.go_around_height_m);
+}
+
+TEST(LandingController, EachGoAroundCountsOnceAndATransitionRecordsOnce) {
+  lg::LandingConfig c = paper_like(0.0);
+  c.go_around_height_m = 25.0;
+  c.retries = 1;
+  Flight f(c);
+  ASSERT_EQ(f.fly(200.0), lg::LandingState::Aborted);
+  int entered = 0;
+  for (const Transition& tr : f.transitions) entered += tr.state == lg::LandingState::GoAround;
+  EXPECT_EQ(entered, 2);
+  EXPECT_EQ(f.controller.go_arounds(), entered);
+  EXPECT_EQ(f.controller.reason(), lg::LandingReason::RetriesUsedUp);
+  for (std::size_t i = 1; i < f.transitions.size(); ++i) {  // no state entered twice in a row
+    EXPECT_FALSE(f.transitions[i].state == f.transitions[i - 1].state &&
+                 f.transitions[i].t_s == f.transitions[i - 1].t_s);
+  }
+}
+
+// -- the position jump: the UAV's measurement farther than position_jump_m from where the last one put it
+
+namespace {
+
+struct JumpRig {
+  lg::LandingController lc;
+  lg::LandingOutput out;
+  Eigen::Vector3d vel{1.0, 0.0, 0.0};
+  explicit JumpRig(const lg::LandingConfig& c = lg::LandingConfig{}) : lc(c) {
+    lg::TargetFix fix;
+    fix.north_m = 30.0;
+    lc.add_fix(fix);
+    EXPECT_EQ(lc.engage(lg::UavMeasurement{0.0, Eigen::Vector3d(0.0, 0.0, -15.0), vel, 0.0}), lg::Result::Ok);
+  }
+  // one measurement taken at t (age 0), where the last one's velocity puts the UAV plus `off`
+  lg::LandingState at(double t, const Eigen::Vector3d& off) {
+    lg::TargetFix fix;
+    fix.received_s = t;
+    fix.north_m = 30.0;
+    lc.add_fix(fix);  // fresh fixes: no hold
+    const Eigen::Vector3d pos = Eigen::Vector3d(0.0, 0.0, -15.0) + vel * t + off;
+    EXPECT_EQ(lc.step(lg::UavMeasurement{t, pos, vel, 0.0}, out), lg::Result::Ok);
+    return out.state;
+  }
+};
+
+}  // namespace
+
+TEST(LandingPositionJump, AbortsAboveTheLimitWithinTheGap) {
+  JumpRig rig;
+  EXPECT_EQ(rig.at(0.02, Eigen::Vector3d::Zero()), lg::LandingState::Approach);
+  EXPECT_EQ(rig.at(0.04, Eigen::Vector3d(5.5, 0.0, 0.0)), lg::LandingState::Aborted);
+  EXPECT_EQ(rig.out.reason, lg::LandingReason::PositionJump);
+  ASSERT_EQ(rig.out.transition_count, 1);
+  EXPECT_EQ(rig.out.transitions[0].state, lg::transition_rule(lg::LandingReason::PositionJump).state);
+  EXPECT_EQ(rig.out.kind, lg::SetpointKind::None);
+  EXPECT_NE(std::strstr(rig.out.text, "jumped 5.5 m"), nullptr) << rig.out.text;
+}
+
+TEST(LandingPositionJump, NotBelowTheLimitNorAlongTheVelocity) {
+  JumpRig rig;
+  EXPECT_EQ(rig.at(0.02, Eigen::Vector3d(0.0, 4.5, 0.0)), lg::LandingState::Approach);  // 4.5 m < 5 m
+  // 0.4 s at 1 m/s from there: where the velocity puts it, no jump
+  EXPECT_EQ(rig.at(0.42, Eigen::Vector3d(0.0, 4.5, 0.0)), lg::LandingState::Approach);
+  lg::LandingConfig c;
+  c.position_jump_m = 10.0;
+  JumpRig wide(c);
+  EXPECT_EQ(wide.at(0.02, Eigen::Vector3d(0.0, 0.0, 7.0)), lg::LandingState::Approach);  // under its own limit
+}
+
+TEST(LandingPositionJump, NotAcrossALongerGap) {
+  JumpRig rig;
+  EXPECT_EQ(rig.at(0.6, Eigen::Vector3d(0.0, 8.0, 0.0)), lg::LandingState::Approach);  // 0.6 s > 0.5 s apart
+  EXPECT_EQ(rig.at(0.62, Eigen::Vector3d(0.0, 8.0, 0.0)), lg::LandingState::Approach);  // judged from the new one
+  EXPECT_EQ(rig.at(0.64, Eigen::Vector3d(0.0, 14.0, 0.0)), lg::LandingState::Aborted);
+}
+
+TEST(LandingPositionJump, TheSameMeasurementAgainIsNoJump) {
+  // a controller faster than the telemetry gets the same (older) measurement again: taken at t_s - age_s
+  JumpRig rig;
+  const Eigen::Vector3d pos(0.3, 0.0, -15.0);
+  lg::TargetFix fix;
+  fix.received_s = 0.3;
+  fix.north_m = 30.0;
+  rig.lc.add_fix(fix);
+  ASSERT_EQ(rig.lc.step(lg::UavMeasurement{0.3, pos, rig.vel, 0.0}, rig.out), lg::Result::Ok);
+  ASSERT_EQ(rig.lc.step(lg::UavMeasurement{0.32, pos, rig.vel, 0.02}, rig.out), lg::Result::Ok);
+  EXPECT_EQ(rig.out.state, lg::LandingState::Approach);
 }
