@@ -220,7 +220,7 @@ TEST(LandingController, ConfigNamesTheField) {
   c.final_approach.shape = 0.5;
   lg::ConfigCheck check = lg::validate_landing_config(c);
   EXPECT_STREQ(check.field, "final_approach.shape");
-  EXPECT_NE(std::strstr(check.message, "final_approach.shape"), nullptr) << check.message;
+  EXPECT_EQ(std::strncmp(check.message, "final_approach.shape", 20), 0) << check.message;
   c = lg::LandingConfig{};
   c.reseed_m = -1.0;
   EXPECT_STREQ(lg::validate_landing_config(c).field, "reseed_m");
