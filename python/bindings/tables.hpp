@@ -9,12 +9,13 @@
 
 #include <algorithm>
 #include <array>
+#include <memory>
 #include <optional>
 #include <string>
-#include <vector>
 #include <tuple>
 #include <type_traits>
 #include <utility>
+#include <vector>
 
 #include "landguide/landguide.hpp"
 
@@ -32,6 +33,15 @@ std::string fmt(double value);
 //! Raises ConfigError when check failed.
 inline void require(const ConfigCheck& check) {
   if (check.code != Result::Ok) raise_config_error(check);
+}
+
+//! The __init__(config) of a class built from a config: the config validated first (ConfigError names the field).
+template <typename Class, typename Config>
+auto checked_init(ConfigCheck (*validate)(const Config&) noexcept) {
+  return py::init([validate](const Config& config) {
+    require(validate(config));
+    return std::make_unique<Class>(config);
+  });
 }
 
 //! A field's docstring: its doc, unit, range and default, e.g. "damping ... (1/s; finite and >= 0; default 0.5)".
@@ -112,12 +122,15 @@ std::string repr_of(const T& value) {
   const py::object self = py::cast(value);
   std::string out = std::string(table.type_name) + "(";
   bool first = true;
-  const auto add = [&](const char* name) {
-    out += (first ? "" : ", ") + std::string(name) + "=" + py::repr(self.attr(name)).cast<std::string>();
+  // An enum's value as Scheme.TwoPhase (its str), not <Scheme.TwoPhase: 1>, so the repr reads as Python.
+  const auto add = [&](const char* name, bool choice) {
+    const py::object field = self.attr(name);
+    const py::str text = choice ? py::str(field) : py::repr(field);
+    out += (first ? "" : ", ") + std::string(name) + "=" + text.cast<std::string>();
     first = false;
   };
-  for (int i = 0; i < table.param_count; ++i) add(table.params[i].name);
-  for (int i = 0; i < table.sub_count; ++i) add(table.subs[i].name);
+  for (int i = 0; i < table.param_count; ++i) add(table.params[i].name, table.params[i].type == ParamType::Choice);
+  for (int i = 0; i < table.sub_count; ++i) add(table.subs[i].name, false);
   return out + ")";
 }
 

@@ -252,13 +252,13 @@ def section_params(section: Section) -> Iterator[tuple[str, lg.Param]]:
             yield path, p
 
 
-def add_flags(parser: argparse.ArgumentParser, sections: list[Section]) -> None:
-    """One flag per parameter of each section, named by its scenario key, in a group per section."""
+def add_flags(parser: argparse.ArgumentParser, sections: list[Section], scenario: bool = True) -> None:
+    """One flag per parameter of each section, named by its scenario key, in a group per section (scenario: the
+    flags are a scenario file's keys, over the file)."""
     added: set[str] = set()
     for section in sections:
-        group = parser.add_argument_group(f"[{section.key}] {section.table.type_name}",
-                                          f"{section.table.doc}: the scenario's [{section.key}] keys, over the "
-                                          "scenario file")
+        over = f": the scenario's [{section.key}] keys, over the scenario file" if scenario else ""
+        group = parser.add_argument_group(f"[{section.key}] {section.table.type_name}", section.table.doc + over)
         for path, param in section_params(section):
             key = f"{section.key}.{path}"
             if key in added:  # [simulation] t_max_s: the point mass's and the autopilot model's
@@ -307,20 +307,32 @@ class Option:
     choices: tuple[str, ...] = ()
     flag: bool = True
     kind: str = ""  # "" (the field's type), "hex" (bytes as hex digits), "pair" (two numbers "N,E")
+    aliases: tuple[str, ...] = ()  # older flags that still work (--max-speed for --max-speed-mps)
 
 
 def option(default: Any, unit: str = "", doc: str = "", low: float | None = None, high: float | None = None,
            low_open: bool = False, high_open: bool = False, choices: tuple[str, ...] = (), flag: bool = True,
-           kind: str = "", from_core: tuple[Any, str] | None = None) -> Any:
+           kind: str = "", aliases: tuple[str, ...] = ()) -> Any:
     """A dataclass field that is an option (see Option)."""
     import dataclasses
 
-    if from_core is not None:
-        core, name = from_core
-        p = next(q for q in core.table().params if q.name == name)
-        unit, doc = p.unit, p.doc
-    meta = Option(unit, doc, low, high, low_open, high_open, choices, flag, kind)
+    meta = Option(unit, doc, low, high, low_open, high_open, choices, flag, kind, aliases)
     return dataclasses.field(default=default, metadata={"option": meta})
+
+
+def core_option(core: Any, name: str) -> Any:
+    """An option that is a core table's parameter of the same name (the bridge's autopilot_reach is
+    LandingSimConfig's): its default, unit, range and doc are the table's, written nowhere else."""
+    p = next((q for q in core.table().params if q.name == name), None)
+    if p is None:
+        raise KeyError(f"{core.__name__} has no parameter {name!r}")
+    if p.type == lg.ParamType.Boolean:
+        return option(bool(p.default), p.unit, p.doc)
+    r = p.range
+    low = None if math.isinf(r.min) else r.min
+    high = None if math.isinf(r.max) else r.max
+    default = int(p.default) if p.type == lg.ParamType.Integer else p.default
+    return option(default, p.unit, p.doc, low, high, r.min_open, r.max_open)
 
 
 def options_of(cls: Any) -> list[tuple[str, Option, Any]]:
@@ -360,29 +372,36 @@ def check_option(name: str, o: Option, value: Any) -> None:
         raise ParamError(f"must be {option_range_text(o)}{' ' + o.unit if o.unit else ''}, got {value!r}", name)
 
 
+def check_options(obj: Any) -> None:
+    """Raises ParamError naming the first of a dataclass's options out of its range or choices."""
+    for name, o, _default in options_of(type(obj)):
+        check_option(name, o, getattr(obj, name))
+
+
 def add_option_flags(parser: argparse.ArgumentParser, cls: Any, title: str, skip: tuple[str, ...] = ()) -> None:
     """The flags of a dataclass's options (dest: the field's name), in one group."""
     group = parser.add_argument_group(title)
     for name, o, default in options_of(cls):
         if not o.flag or name in skip:
             continue
-        flag = "--" + name.replace("_", "-")
+        flags = ["--" + name.replace("_", "-"), *o.aliases]
         words = f"{o.doc} ({'; '.join(x for x in (o.unit, option_range_text(o), f'default {default}') if x)})"
         words = words.replace("%", "%%")
         if isinstance(default, bool):
             if default:
+                words = f"turns off: {o.doc}".replace("%", "%%")
                 group.add_argument("--no-" + name.replace("_", "-"), dest=name, action="store_false", help=words)
             else:
-                group.add_argument(flag, dest=name, action="store_true", help=words)
+                group.add_argument(*flags, dest=name, action="store_true", help=words)
         elif o.choices:
             words = f"{o.doc} (default {default})".replace("%", "%%")
-            group.add_argument(flag, dest=name, choices=o.choices, default=default, help=words)
+            group.add_argument(*flags, dest=name, choices=o.choices, default=default, help=words)
         elif o.kind == "pair":
-            group.add_argument(flag, dest=name, type=_pair, default=default, metavar="N,E", help=words)
+            group.add_argument(*flags, dest=name, type=_pair, default=default, metavar="N,E", help=words)
         else:
             kind: Any = int if isinstance(default, int) else float if isinstance(default, float) or o.unit else str
             shown = "N" if kind is int else o.unit or ("HEX" if o.kind == "hex" else "VALUE")
-            group.add_argument(flag, dest=name, type=kind, default=default, metavar=shown, help=words)
+            group.add_argument(*flags, dest=name, type=kind, default=default, metavar=shown, help=words)
 
 
 def _pair(text: str) -> tuple[float, float]:
@@ -429,7 +448,10 @@ def reference_markdown() -> str:
            "`[landing]` keys) `fly`. The command line wins over the scenario file, the scenario file over the "
            "default.", ""]
     for section in scenarios.sections():
-        out += [f"## [{section.key}]", "", f"{section.table.doc}.", ""]
+        title = f"[{section.key}]"
+        if section.key == "simulation":  # twice: the two models' own keys
+            title += " (point mass)" if section.table.type_name == "SimConfig" else " (autopilot model)"
+        out += [f"## {title}", "", f"{section.table.doc}.", ""]
         if section.key == "simulation":
             out += ["Besides `model` (`point-mass` or `autopilot`) and `seed` (the autopilot model's noise), the "
                     "keys of the model the scenario flies: the point mass's first, then the autopilot model's.", ""]

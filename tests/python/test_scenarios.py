@@ -34,7 +34,7 @@ def test_builtins_are_the_papers_twelve_and_their_landings() -> None:
 
 def test_paper_numbers_are_read_as_the_paper_writes_them() -> None:
     c = scenarios.builtin("paper-1phase-stationary").config
-    assert c.r_z0_m == -100 * math.sqrt(3) and c.psi0_rad == -math.pi / 3
+    assert c.initial.r_z0_m == -100 * math.sqrt(3) and c.initial.psi0_rad == -math.pi / 3
     assert c.guidance.zeta_des == math.pi and c.guidance.gains.k_1 == 0.1395
     sinus = scenarios.builtin("paper-sitl-sinusoid").config
     assert sinus.target.amplitude_rads == math.pi / 6 and sinus.target.omega_rads == math.pi / 4
@@ -177,6 +177,7 @@ def test_ctrl_c_stops_a_long_simulation(tmp_path: pathlib.Path) -> None:
     assert time.monotonic() - started < 10.0
 
 
+@pytest.mark.full
 @pytest.mark.parametrize("name", scenarios.builtin_names())
 def test_simulate_writes_json_csv_and_figures_for_every_builtin(tmp_path: pathlib.Path, name: str) -> None:
     code = cli.main(["simulate", "--scenario", name, "--json", str(tmp_path / "s.json"), "--csv",
