@@ -115,8 +115,8 @@ Result go_around_step(const GoAroundConfig& c, const TargetEstimate& deck, const
   v_h += f.vel_ned.head<2>() + deck.alpha_t_dot * Eigen::Vector2d(-rel_h.y(), rel_h.x());
   const double v_d = std::min(std::max(0.5 * err.z(), -1.5), 1.0);  // climbing at up to 1.5 m/s, down at up to 1
   vel_ned << v_h, v_d;
-  // The point's acceleration: the deck's, and its turn carrying rel_h (w' J q - w^2 q). Without it the UAV trailed
-  // a point on a tight circle (23 m, 15 deg/s) by the autopilot's lag, 2 m, and never came within 1 m of it.
+  // The point's acceleration: the deck's, and its turn carrying rel_h (w' J q - w^2 q). Without it the UAV trails a
+  // point on a tight circle by the autopilot's lag, metres, and never comes within the finish's reach of it.
   const double w = deck.alpha_t_dot;
   const Eigen::Vector2d a_h = f.acc_ned.head<2>() + deck.alpha_t_ddot * Eigen::Vector2d(-rel_h.y(), rel_h.x()) -
                               w * w * rel_h;
