@@ -23,8 +23,10 @@ import sys
 import tempfile
 import time
 
+import landguide as lg
 from landguide import scenarios
-from landguide.bridge.fly import Bridge, FlyOptions
+from landguide.bridge.fly import Bridge
+from landguide.bridge.options import FlyOptions
 from landguide.cli import stop_process
 
 ROOT = pathlib.Path(__file__).resolve().parents[1]
@@ -54,8 +56,9 @@ def main() -> int:
         with tempfile.TemporaryDirectory() as record:
             config = scenarios.builtin("paper-sitl-stationary").config.guidance
             config.theta_des = 0.005  # level with the far vehicle: the UAV stays low for the whole run
-            o = FlyOptions(connect=url, takeoff_alt_m=20.0, rate_hz=a.rate, timeout_s=a.minutes * 60.0,
-                           fence_radius_m=10_000.0, config=config, record_dir=record, figures=False,
+            o = FlyOptions(connect=url, takeoff=20.0, rate_hz=a.rate, timeout_s=a.minutes * 60.0,
+                           fence_radius_m=10_000.0, landing=lg.LandingConfig(guidance=config), record=record,
+                           figures=False,
                            realtime_priority=a.realtime_priority)
             bridge = Bridge(o)
             try:

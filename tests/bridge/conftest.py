@@ -23,8 +23,10 @@ os.environ.setdefault("MAVLINK20", "1")
 import pytest  # noqa: E402
 from pymavlink import mavutil  # noqa: E402
 
-from landguide import scenarios  # noqa: E402
-from landguide.bridge.fly import Bridge, FlightResult, FlyOptions  # noqa: E402
+import landguide as lg  # noqa: E402
+from landguide import params, scenarios  # noqa: E402
+from landguide.bridge.fly import Bridge, FlightResult  # noqa: E402
+from landguide.bridge.options import FlyOptions  # noqa: E402
 from landguide.cli import stop_process  # noqa: E402
 
 ROOT = pathlib.Path(__file__).resolve().parents[2]
@@ -217,12 +219,16 @@ def firmware_sim() -> Iterator[Callable[..., FirmwareSim]]:
 
 @pytest.fixture
 def fly(firmware_sim: Callable[..., FirmwareSim], tmp_path: pathlib.Path) -> Callable[..., Flight]:
-    """fly(target="paper-sitl-straight", sim_args=[...], faults=[(t_s, request)], **options): a take-off to 20 m and
-    a landing on the scenario's vehicle 20 m north of home, with its guidance configuration."""
+    """fly(target="paper-sitl-straight", sim_args=[...], faults=[(t_s, request)], guidance=..., landing={...},
+    **options): a take-off to 20 m and a landing on the scenario's vehicle 20 m north of home, with its guidance
+    configuration (or guidance), the landing's defaults with landing's keys over them (a scenario's [landing] table:
+    {"retries": 1, "final_approach": {"track_kd": 0}}), and the FlyOptions given."""
 
     def run(target: str = "paper-sitl-straight", sim_args: tuple[str, ...] = (), transport: str = "tcp",
             faults: tuple[tuple[float, dict[str, Any]], ...] = (), speedup: float = SPEEDUP,
-            source: Any = None, on_start: Callable[[FirmwareSim], Any] | None = None, **options: Any) -> Flight:
+            source: Any = None, on_start: Callable[[FirmwareSim], Any] | None = None,
+            guidance: lg.GuidanceConfig | None = None, landing: dict[str, Any] | None = None,
+            **options: Any) -> Flight:
         args = list(sim_args)
         if "--no-ship" not in args:
             args = ["--target", target, "--target-offset-m", "20,0", *args]
@@ -232,9 +238,12 @@ def fly(firmware_sim: Callable[..., FirmwareSim], tmp_path: pathlib.Path) -> Cal
         for t_s, request in faults:
             sim.at(t_s, lambda request=request: sim.control(**request))
         record = tmp_path / "record"
-        o = FlyOptions(connect=sim.url, speedup=speedup, takeoff_alt_m=20.0,
-                       config=scenarios.builtin(target).config.guidance, record_dir=str(record), figures=False)
+        config = lg.LandingConfig(guidance=guidance or scenarios.builtin(target).config.guidance)
+        params.set_fields(config, landing or {}, "landing", skip=("guidance",))
+        o = FlyOptions(connect=sim.url, speedup=speedup, takeoff=20.0, landing=config, record=str(record),
+                       figures=False)
         for key, value in options.items():
+            assert hasattr(o, key), f"FlyOptions has no {key}"
             setattr(o, key, value)
         bridge = Bridge(o, target=source)
         try:

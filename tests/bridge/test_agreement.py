@@ -19,7 +19,7 @@ import math
 
 import landguide as lg
 from landguide import scenarios, sim
-from landguide.bridge.fly import FlyOptions
+from landguide.bridge.options import FlyOptions
 
 BAND_SPEED_MPS = 0.08
 BAND_ANGLE_RAD = math.radians(6.0)
@@ -34,7 +34,7 @@ def test_the_simulator_and_the_bridge_on_firmware_sim_land_alike(fly) -> None:  
     scenario = scenarios.builtin(name)
     assert scenario.config.target.kind == lg.MotionKind.Straight  # its heading and speed do not change while the
     # bridge takes off, so the scenario's motion goes on from where the bridge engaged
-    r = sim.landing_from_engagement(flight.record, FlyOptions(config=scenario.config.guidance).landing_config(),
+    r = sim.landing_from_engagement(flight.record, FlyOptions(landing=lg.LandingConfig(guidance=scenario.config.guidance)).landing_config(),
                                     scenario.config.target)
     assert r.landed, r.transitions
     modelled = r.summary.as_dict()

@@ -14,8 +14,10 @@ import time
 import numpy as np
 import pytest
 
+import landguide as lg
 from landguide import scenarios
-from landguide.bridge.fly import Bridge, FlyOptions
+from landguide.bridge.fly import Bridge
+from landguide.bridge.options import FlyOptions
 
 
 CLI = [sys.executable, "-m", "landguide.cli"]
@@ -33,10 +35,10 @@ def test_demo_lands_and_writes_the_record(tmp_path) -> None:  # type: ignore[no-
 
 
 def test_fly_needs_takeoff_or_engage_and_names_bad_flags() -> None:
-    for args, text in ((["--connect", "tcp:127.0.0.1:1"], "--takeoff ALT_M or --engage"),
+    for args, text in ((["--connect", "tcp:127.0.0.1:1"], "--takeoff M or --engage"),
                        (["--connect", "tcp:127.0.0.1:1", "--takeoff", "5", "--target", "mqtt:x"], "--target"),
-                       (["--connect", "tcp:127.0.0.1:1", "--takeoff", "5", "--signing-key", "zz"], "--signing-key"),
-                       (["--connect", "tcp:127.0.0.1:1", "--takeoff", "500"], "takeoff_alt_m")):
+                       (["--connect", "tcp:127.0.0.1:1", "--takeoff", "5", "--signing-key", "zz"], "signing_key: "),
+                       (["--connect", "tcp:127.0.0.1:1", "--takeoff", "500"], "takeoff: must be at most")):
         out = subprocess.run([*CLI, "fly", *args], capture_output=True, text=True, timeout=60)
         assert out.returncode == 2 and text in out.stderr, (args, out.stderr)
 
@@ -105,7 +107,8 @@ def test_real_time_loop_keeps_its_rate_and_skips_what_it_missed(firmware_sim, tm
     priority = 10 if os.geteuid() == 0 else 0
     sim = firmware_sim("--target", "paper-sitl-stationary", "--target-offset-m", "20,0", speedup=1.0)
     config = scenarios.builtin("paper-sitl-stationary").config.guidance
-    o = FlyOptions(connect=sim.url, takeoff_alt_m=8.0, config=config, record_dir=str(tmp_path / "record"),
+    o = FlyOptions(connect=sim.url, takeoff=8.0, landing=lg.LandingConfig(guidance=config),
+                   record=str(tmp_path / "record"),
                    figures=False, timeout_s=20.0, realtime_priority=priority)
     bridge = Bridge(o)
     stall_at, stalled = (240, 480), []
@@ -161,7 +164,7 @@ def test_realtime_priority_out_of_range_or_refused_is_named(firmware_sim, tmp_pa
 
     monkeypatch.setattr(os, "sched_setscheduler", refuse)
     sim = firmware_sim("--target", "paper-sitl-stationary", "--target-offset-m", "20,0")
-    bridge = Bridge(FlyOptions(connect=sim.url, takeoff_alt_m=8.0, record_dir=str(tmp_path / "r"), figures=False,
+    bridge = Bridge(FlyOptions(connect=sim.url, takeoff=8.0, record=str(tmp_path / "r"), figures=False,
                                realtime_priority=10))
     try:
         result = bridge.fly()

@@ -11,7 +11,8 @@ import numpy as np
 import pytest
 
 import landguide as lg
-from landguide.bridge.fly import Bridge, FlyOptions
+from landguide.bridge.fly import Bridge
+from landguide.bridge.options import FlyOptions
 
 ML = None  # filled lazily: pymavlink's mavlink module
 FAULT_T_S = 25.0  # simulated seconds after boot: take-off done (about 14 s), the approach under way
@@ -31,7 +32,7 @@ def assert_handed_back_hovering(flight, min_alt_m: float = 3.0) -> None:  # type
 def test_stale_target_holds_then_resumes_and_lands(fly) -> None:  # type: ignore[no-untyped-def]
     flight = fly("paper-sitl-straight", faults=((FAULT_T_S, {"cmd": "target_outage", "duration_s": 2.5}),))
     assert flight.result.landed, flight.result.reason
-    assert flight.events("stale_target") and flight.events("resume")
+    assert flight.events("hold") and flight.events("resume")
     # While holding, the setpoints are a hold: zero velocity and acceleration.
     holds = [m for m in setpoints(flight.tlog()) if (m.vx, m.vy, m.vz, m.afx, m.afy, m.afz) == (0,) * 6]
     assert len(holds) > 20
@@ -156,7 +157,7 @@ def test_low_and_wide_goes_around_then_hands_back(fly) -> None:  # type: ignore[
     # around, retry once, hand back. (A shallow theta_des is not low and wide: the rule's range scales with
     # 1 / tan(theta_des), so a 3-degree approach flown on its line lands.)
     config = lg.GuidanceConfig(theta_des=math.pi / 4, zeta_des=0.0)
-    flight = fly("paper-sitl-straight", config=config, retries=1, go_around_height_m=25.0)
+    flight = fly("paper-sitl-straight", guidance=config, landing={"retries": 1, "go_around_height_m": 25.0})
     assert not flight.result.landed and "retries used up" in flight.result.reason
     assert len(flight.events("go_around")) == 2 and flight.events("retry")
     assert_handed_back_hovering(flight, min_alt_m=4.0)
@@ -343,7 +344,7 @@ def test_engage_refuses_a_vehicle_another_component_streams_to(fly, rival_stream
             rival.stream((0.5, 0.0, 0.0), 60.0, sim.speedup)
 
     try:
-        flight = fly("paper-sitl-straight", sim_args=("--udp", "127.0.0.1:0"), on_start=start, takeoff_alt_m=None,
+        flight = fly("paper-sitl-straight", sim_args=("--udp", "127.0.0.1:0"), on_start=start, takeoff=None,
                      engage=True)
     finally:
         for rival in rivals:
@@ -366,17 +367,21 @@ def test_engage_refuses_a_vehicle_another_component_streams_to(fly, rival_stream
 
 def test_non_finite_or_out_of_envelope_setpoints_are_never_sent(firmware_sim, tmp_path) -> None:  # type: ignore
     sim = firmware_sim("--no-ship")
-    bridge = Bridge(FlyOptions(connect=sim.url, speedup=3, record_dir=str(tmp_path)))
+    bridge = Bridge(FlyOptions(connect=sim.url, speedup=3, record=str(tmp_path)))
     try:
         bridge.setup()
         bridge.in_control = True
         z = np.zeros(3)
-        for pos, vel, acc in [(None, np.array([math.nan, 0, 0]), z), (np.array([0, 0, math.inf]), z, z),
-                              (None, np.array([30.0, 0, 0]), z), (None, np.array([0, 0, 9.0]), z),
-                              (None, z, np.array([50.0, 0, 0])), (np.array([5000.0, 0, -10]), z, z)]:
-            assert not bridge.send(pos, vel, acc)
-        assert bridge.not_sent == 6
-        assert bridge.refusal(None, np.array([1.0, 0, 0]), z) == ""
+        # The envelope (finite, the speeds, the acceleration) is the controller's (its offer; the Brake it sends
+        # instead: tests/python/test_landing_controller.py); the bridge refuses a non-finite position, one outside
+        # the fence, and anything while not in control.
+        for pos in (np.array([0, 0, math.inf]), np.array([math.nan, 0, -10]), np.array([5000.0, 0, -10])):
+            assert not bridge.send(pos, z, z)
+        assert bridge.refusal(np.array([5000.0, 0, -10])) == "position outside the geofence"
+        assert bridge.refusal(None) == "" and bridge.refusal(np.array([1.0, 0, -10])) == ""
+        bridge.in_control = False
+        assert not bridge.send(None, np.array([1.0, 0, 0]), z) and bridge.last_refusal == "not in control"
+        assert bridge.not_sent == 4
     finally:
         bridge.record.close()
         bridge.close()
@@ -393,7 +398,7 @@ def test_non_finite_or_out_of_envelope_setpoints_are_never_sent(firmware_sim, tm
 def test_guid_timeout_is_checked_and_set_only_with_consent(firmware_sim, tmp_path) -> None:  # type: ignore
     sim = firmware_sim("--no-ship")
     for consent, expect in ((None, "warning"), (0.5, "param")):
-        bridge = Bridge(FlyOptions(connect=sim.url, speedup=3, set_guid_timeout_s=consent))
+        bridge = Bridge(FlyOptions(connect=sim.url, speedup=3, set_guid_timeout=consent))
         try:
             bridge.setup()
             kinds = [e["kind"] for e in bridge.record.events if "GUID_TIMEOUT" in e["text"]]
@@ -422,8 +427,8 @@ def test_guid_options_bit4_is_set_only_with_consent_and_restored(firmware_sim, t
     finally:
         bridge.close()
     # With consent, for a whole flight (it ends without a target): bit 4 set, the user's bit kept, 1 put back after.
-    bridge = Bridge(FlyOptions(connect=sim.url, speedup=3, takeoff_alt_m=5.0, set_guid_no_pos_xy=True,
-                               record_dir=str(tmp_path / "f"), figures=False))
+    bridge = Bridge(FlyOptions(connect=sim.url, speedup=3, takeoff=5.0, set_guid_no_pos_xy=True,
+                               record=str(tmp_path / "f"), figures=False))
     try:
         result = bridge.fly()
         assert not result.landed
@@ -436,11 +441,11 @@ def test_guid_options_bit4_is_set_only_with_consent_and_restored(firmware_sim, t
 
 def test_signed_link(fly, firmware_sim) -> None:  # type: ignore[no-untyped-def]
     key = bytes(range(32))
-    flight = fly("paper-sitl-stationary", sim_args=("--signing-key", key.hex()), signing_key=key)
+    flight = fly("paper-sitl-stationary", sim_args=("--signing-key", key.hex()), signing_key=key.hex())
     assert flight.result.landed, flight.result.reason
     # Without the key nothing we send is accepted: the flight does not start.
     sim = firmware_sim("--no-ship", "--signing-key", key.hex())
-    bridge = Bridge(FlyOptions(connect=sim.url, speedup=3, takeoff_alt_m=10.0))
+    bridge = Bridge(FlyOptions(connect=sim.url, speedup=3, takeoff=10.0))
     try:
         result = bridge.fly()
     finally:
@@ -451,7 +456,7 @@ def test_signed_link(fly, firmware_sim) -> None:  # type: ignore[no-untyped-def]
         "the autopilot requires signing: its messages are signed and it answers no unsigned command (give its "
         "--signing-key)"), result.reason
     assert not sim.state()["armed"]
-    bridge = Bridge(FlyOptions(connect=sim.url, speedup=3, takeoff_alt_m=10.0, signing_key=bytes(32)))
+    bridge = Bridge(FlyOptions(connect=sim.url, speedup=3, takeoff=10.0, signing_key=bytes(32).hex()))
     started = time.monotonic()
     try:
         result = bridge.fly()

@@ -11,7 +11,7 @@ import numpy as np
 import pytest
 
 import landguide as lg
-from landguide.bridge.fly import FlyOptions
+from landguide.bridge.options import FlyOptions
 
 S = lg.LandingState
 R = lg.LandingReason
@@ -74,21 +74,27 @@ def test_go_around_retry_and_give_up_are_told_apart() -> None:
 
 
 def test_the_bridge_options_become_the_controller_s_config_field_by_field() -> None:
-    o = FlyOptions(go_around_angle_deg=12.0, retries=3, final_approach_m=3.5, rate_hz=50.0, touchdown_r_xy_m=0.25,
-                   config=lg.GuidanceConfig(theta_des=0.5, zeta_des=1.0, r_switch_m=9.0))
+    landing = lg.LandingConfig(go_around_angle_rad=math.radians(12.0), retries=3, final_approach_m=3.5,
+                               touchdown_r_xy_m=0.25,
+                               guidance=lg.GuidanceConfig(theta_des=0.5, zeta_des=1.0, r_switch_m=9.0))
+    o = FlyOptions(rate_hz=50.0, landing=landing)
     c = lg.LandingController(o.landing_config()).config
     assert c.go_around_angle_rad == pytest.approx(math.radians(12.0))
     assert (c.retries, c.final_approach_m, c.control_period_s) == (3, 3.5, 1 / 50)
+    assert o.landing.control_period_s == lg.LandingConfig().control_period_s  # the options' own left as given
     # the sub-configs' angles, switch range and box are the controller's own
     assert c.final_approach.theta_des == c.go_around.theta_des == 0.5
     assert c.final_approach.zeta_des == c.go_around.zeta_des == c.xi.zeta_des == 1.0
     assert c.xi.r_switch_m == 9.0 and c.final_approach.touchdown_r_xy_m == 0.25
-    o = FlyOptions(retry_on_line=False, retry_speed_mps=0.7, go_around_reach_share=0.5, go_around_min_back_m=3.0)
+    o = FlyOptions(landing=lg.LandingConfig(retry_on_line=False, retry_speed_mps=0.7))
+    o.landing.go_around.reach_share, o.landing.go_around.min_back_m = 0.5, 3.0
     c = lg.LandingController(o.landing_config()).config
     assert (c.retry_on_line, c.retry_speed_mps, c.go_around.reach_share, c.go_around.min_back_m) == (
         False, 0.7, 0.5, 3.0)
-    with pytest.raises(ValueError, match="min_back_m"):
-        FlyOptions(go_around_min_back_m=7.0).check()  # beyond go_around_back_m
+    o = FlyOptions()
+    o.landing.go_around.min_back_m = 7.0
+    with pytest.raises(ValueError, match="landing.go_around.min_back_m"):
+        o.check()  # beyond go_around.back_m
 
 
 def test_bad_configs_and_inputs_are_refused_by_name() -> None:
@@ -96,14 +102,14 @@ def test_bad_configs_and_inputs_are_refused_by_name() -> None:
     config.final_approach.shape = 0.5
     with pytest.raises(lg.ConfigError) as err:
         lg.LandingController(config)
-    assert err.value.field == "final_approach" and "final_approach.shape" in str(err.value)
+    assert err.value.field == "final_approach.shape" and "final_approach.shape" in str(err.value)
     with pytest.raises(lg.ConfigError) as err:
         lg.LandingController(lg.LandingConfig(reseed_storm=1000))
     assert err.value.field == "reseed_storm"
-    with pytest.raises(TypeError, match="no field bogus_m"):
+    with pytest.raises(TypeError, match="bogus_m"):
         lg.LandingConfig(bogus_m=1.0)
-    with pytest.raises(ValueError, match="reseed_storm"):
-        FlyOptions(reseed_storm=65).check()
+    with pytest.raises(ValueError, match="landing.reseed_storm"):
+        FlyOptions(landing=lg.LandingConfig(reseed_storm=65)).check()
     lc = lg.LandingController()
     with pytest.raises(RuntimeError, match="engage"):  # no fix of the vehicle yet
         lc.engage(lg.UavMeasurement(t_s=0.0, pos_ned=np.zeros(3), vel_ned=np.zeros(3)))
@@ -122,3 +128,16 @@ def test_a_uav_that_does_not_follow_is_a_runaway_the_controller_names() -> None:
     assert transitions[-1][1].reason == R.ReseedStorm and "3 re-seeds within 10 s" in transitions[-1][1].text
     lc, transitions = fly(lg.LandingConfig(range_growth_m=10.0), deck_speed_mps=3.0, frozen=True)
     assert transitions[-1][1].reason == R.RangeGrowth and "the range grew" in transitions[-1][1].text
+
+
+def test_the_setpoint_envelope_is_the_controller_s_a_setpoint_beyond_it_is_braked_not_offered() -> None:
+    """What the bridge sends is within the envelope (max_speed_mps, max_vertical_mps, max_accel_mps2, finite): the
+    controller's offer refuses the rest with its reason, brakes instead, and aborts after refuse_timeout_s."""
+    lc, transitions = fly(lg.LandingConfig(max_speed_mps=0.5), t_max_s=5.0, frozen=True)
+    assert transitions[-1][1].reason == R.SetpointRefused and "HorizontalSpeed" in transitions[-1][1].text
+    lc = lg.LandingController(lg.LandingConfig(max_accel_mps2=1e-3))
+    lc.add_fix(0.0, 20.0, 0.0, (3.0, 0.0), 0.0)
+    lc.engage(lg.UavMeasurement(t_s=0.0, pos_ned=np.array([0.0, 0.0, -15.0]), vel_ned=np.zeros(3)))
+    out = lc.step(lg.UavMeasurement(t_s=1 / 60, pos_ned=np.array([0.0, 0.0, -15.0]), vel_ned=np.zeros(3)))
+    assert out.kind == lg.SetpointKind.Brake and out.refusal == lg.Refusal.Acceleration
+    assert out.events & int(lg.LandingEvent.Refused) and np.all(out.vel_ned == 0)

@@ -15,7 +15,6 @@ import pytest
 
 import landguide as lg
 from landguide import cli, montecarlo, scenarios, sim
-from landguide.bridge.fly import FlyOptions
 
 
 @pytest.mark.parametrize("name", ["landing-stationary", "landing-straight", "landing-circle"])
@@ -32,7 +31,7 @@ def test_the_landing_builtins_land_softly_on_the_truth(name: str) -> None:
 
 def test_simulate_shows_the_controller_s_states(tmp_path: pathlib.Path, capsys: pytest.CaptureFixture[str]) -> None:
     out = tmp_path / "out"
-    assert cli.main(["simulate", "--scenario", "paper-sitl-straight", "--model", "autopilot", "--json",
+    assert cli.main(["simulate", "--scenario", "paper-sitl-straight", "--simulation.model", "autopilot", "--json",
                      str(out / "s.json"), "--csv", str(out / "t.csv"), "--plot", str(out / "fig")]) == 0
     text = capsys.readouterr().out
     assert "(autopilot model): Landed" in text and "FinalApproach" in text and "at the box (truth)" in text
@@ -56,13 +55,13 @@ def test_the_landing_and_autopilot_tables_are_the_core_s_configs_by_name() -> No
     s = _scenario(landing={"retries": 3, "final_approach": {"speed_mps": 0.15}}, autopilot={"wp_accel_mps2": 2.0},
                   simulation={"fix_latency_s": 0.2, "seed": 7})
     assert s.landing.retries == 3 and s.landing.final_approach.speed_mps == 0.15
-    assert s.autopilot.wp_accel_mps2 == 2.0 and s.links == {"fix_latency_s": 0.2} and s.seed == 7
-    c = sim.landing_sim_config(s)
+    assert s.autopilot.wp_accel_mps2 == 2.0
+    c = s.landing_sim
     assert c.fix_latency_s == 0.2 and c.seed == 7 and c.controller.retries == 3
-    assert c.uav_pos_ned[2] == s.config.r_z0_m  # the point mass's start
+    assert c.uav_pos_ned[2] == s.config.initial.r_z0_m  # the point mass's start
     for tables, key in [({"landing": {"bogus_m": 1.0}}, "landing.bogus_m"),
                         ({"landing": {"reseed_m": -1.0}}, "landing.reseed_m"),
-                        ({"landing": {"final_approach": {"shape": 0.5}}}, "landing.final_approach"),
+                        ({"landing": {"final_approach": {"shape": 0.5}}}, "landing.final_approach.shape"),
                         ({"landing": {"retries": 1.5}}, "landing.retries"),
                         ({"autopilot": {"wp_accel_mps2": 0.0}}, "autopilot.wp_accel_mps2"),
                         ({"simulation": {"model": "ideal"}}, "simulation.model")]:
@@ -70,7 +69,7 @@ def test_the_landing_and_autopilot_tables_are_the_core_s_configs_by_name() -> No
             _scenario(**tables)
         assert err.value.field == key, (key, str(err.value))
     point_mass = scenarios.builtin("paper-sitl-straight").data
-    with pytest.raises(scenarios.ScenarioError, match="only the autopilot model") as err:
+    with pytest.raises(scenarios.ScenarioError, match="autopilot model") as err:
         scenarios.from_dict({**point_mass, "simulation": {"fix_latency_s": 0.2}})
     assert err.value.field == "simulation.fix_latency_s"
 
@@ -124,8 +123,11 @@ def test_a_campaign_judges_the_deck_offset_too() -> None:
 
 
 def test_the_bridge_flies_the_scenario_s_landing_table() -> None:
-    o = FlyOptions(landing_table={"retries": 3, "final_approach": {"speed_mps": 0.15}})
+    args = cli._parser().parse_args(["fly", "--takeoff", "10", "--scenario", "landing-straight",
+                                     "--landing.retries", "3", "--landing.final_approach.speed_mps", "0.15"])
+    o = cli._fly_options(args)
     config = lg.LandingController(o.landing_config()).config
     assert config.retries == 3 and config.final_approach.speed_mps == 0.15
-    with pytest.raises(ValueError, match="landing.bogus"):
-        FlyOptions(landing_table={"bogus": 1}).check()
+    assert config.go_around_height_m == scenarios.builtin("landing-straight").landing.go_around_height_m
+    with pytest.raises(scenarios.ScenarioError, match="landing.bogus"):
+        _scenario(landing={"bogus": 1})

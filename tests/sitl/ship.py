@@ -23,7 +23,8 @@ sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
 from sitl_process import Sitl  # noqa: E402
 
 import landguide as lg  # noqa: E402
-from landguide.bridge.fly import Bridge, FlightResult, FlyOptions  # noqa: E402
+from landguide.bridge.fly import Bridge, FlightResult  # noqa: E402
+from landguide.bridge.options import FlyOptions  # noqa: E402
 
 ML = mavutil.mavlink
 SPEEDUP = float(os.environ.get("LANDGUIDE_SITL_SPEEDUP", "5"))
@@ -112,10 +113,11 @@ def fly_ship(record: pathlib.Path, psize_m: float = 200.0, speed_mps: float = 3.
     try:
         starter.start()
         config = lg.GuidanceConfig(zeta_des=zeta_des, theta_des=theta_des)
-        o = FlyOptions(connect=sitl.url, speedup=speedup, takeoff_alt_m=20.0, config=config,
-                       set_guid_timeout_s=0.5, record_dir=str(record), figures=False,
-                       hand_back_mode="BRAKE")  # SITL has no RC: LOITER at zero throttle would descend
+        o = FlyOptions(connect=sitl.url, speedup=speedup, takeoff=20.0, landing=lg.LandingConfig(guidance=config),
+                       set_guid_timeout=0.5, record=str(record), figures=False,
+                       hand_back="BRAKE")  # SITL has no RC: LOITER at zero throttle would descend
         for key, value in options.items():
+            assert hasattr(o, key), f"FlyOptions has no {key}"
             setattr(o, key, value)
         bridge = Bridge(o)
         try:

@@ -11,7 +11,8 @@ it does not ride on, it slides to a stop and the rover drives away, so the dista
 
 Both SITLs and the 60 Hz bridge share the machine: LANDGUIDE_SITL_ROVER_SPEEDUP (default 3) sets the speedup;
 LANDGUIDE_SITL_RECORD a folder to keep the flight's record in (summary.json, cycles.csv, session.tlog, rover.json);
-LANDGUIDE_SITL_FLY_OPTIONS a JSON object of FlyOptions fields to try (`{"final_track_kd": 0}`).
+LANDGUIDE_SITL_FLY_OPTIONS a JSON object of FlyOptions fields to try, its "landing" a [landing] table
+(`{"landing": {"final_approach": {"track_kd": 0}}}`).
 """
 
 from __future__ import annotations
@@ -32,8 +33,10 @@ sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import sitl_process  # noqa: E402
 from rover import ROUNDED_RECTANGLE, WEAVE, Rover, Sample, Truth, ne_m  # noqa: E402
 
-from landguide import scenarios  # noqa: E402
-from landguide.bridge.fly import Bridge, FlyOptions  # noqa: E402
+import landguide as lg  # noqa: E402
+from landguide import params, scenarios  # noqa: E402
+from landguide.bridge.fly import Bridge  # noqa: E402
+from landguide.bridge.options import FlyOptions  # noqa: E402
 from landguide.bridge.targets import MavlinkTarget  # noqa: E402
 
 WHY_NOT = sitl_process.missing("arducopter") or sitl_process.missing("ardurover")
@@ -177,10 +180,12 @@ def test_lands_on_a_driving_ardurover(tmp_path: pathlib.Path, route: str) -> Non
         copter = sitl_process.Sitl("arducopter", instance=COPTER_INSTANCE, speedup=SPEEDUP)
         config = scenarios.builtin("paper-sitl-circle").config.guidance
         config.zeta_des, config.theta_des = math.pi / 2, math.pi / 4
+        tried = json.loads(os.environ.get("LANDGUIDE_SITL_FLY_OPTIONS", "{}"))
+        landing = lg.LandingConfig(guidance=config)
+        params.set_fields(landing, tried.pop("landing", {}), "landing", skip=("guidance",))
         options = FlyOptions(connect=copter.url, target=f"mavlink:{rover.target_url}", target_sysid=rover.sysid,
-                             takeoff_alt_m=20.0, speedup=SPEEDUP, set_guid_timeout_s=0.5, set_guid_no_pos_xy=True,
-                             config=config, record_dir=str(record), figures=False, timeout_s=240.0,
-                             **json.loads(os.environ.get("LANDGUIDE_SITL_FLY_OPTIONS", "{}")))
+                             takeoff=20.0, speedup=SPEEDUP, set_guid_timeout=0.5, set_guid_no_pos_xy=True,
+                             landing=landing, record=str(record), figures=False, timeout_s=240.0, **tried)
         bridge = Bridge(options)  # its link boots the copter (SITL waits for SERIAL0)
         copter_truth = Truth(copter.url_serial2, sysid=1, speedup=SPEEDUP, name="copter")
         result = bridge.fly()

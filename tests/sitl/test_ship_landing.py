@@ -124,12 +124,12 @@ def test_the_simulator_s_autopilot_model_lands_as_sitl_does(ship_flight) -> None
     where the model's own noise is the reason)."""
     import landguide as lg
     from landguide import sim
-    from landguide.bridge.fly import FlyOptions
+    from landguide.bridge.options import FlyOptions
 
     flight = ship_flight(psize_m=200.0, speed_mps=0.0, zeta_des=math.pi / 2, theta_des=math.pi / 4)
     assert flight.result.landed, flight.result.reason
     heading = sim.engagement_from_record(flight.record)["alpha_t"]
-    modelled = sim.landing_from_engagement(flight.record, FlyOptions(config=flight.config).landing_config(),
+    modelled = sim.landing_from_engagement(flight.record, FlyOptions(landing=lg.LandingConfig(guidance=flight.config)).landing_config(),
                                            lg.TargetMotion(kind=lg.MotionKind.Stationary, heading_rad=heading))
     assert modelled.landed, modelled.transitions
     d = sim.touchdown_differences(flight.summary, modelled.summary.as_dict())

@@ -37,9 +37,10 @@ from __future__ import annotations
 
 import math
 import os
+import re
 import time
-from dataclasses import dataclass, field
-from typing import Any, Callable, TextIO
+from dataclasses import dataclass
+from typing import Any, Callable
 
 import numpy as np
 
@@ -48,6 +49,7 @@ from pymavlink import mavutil  # noqa: E402
 
 import landguide as lg  # noqa: E402
 from landguide.bridge.echo import SetpointEcho  # noqa: E402
+from landguide.bridge.options import FlyOptions  # noqa: E402
 from landguide.bridge.record import CYCLE_COLUMNS, FlightRecord  # noqa: E402
 from landguide.bridge.targets import BootClock, LocalFrame, TargetSource, onboard_heartbeat  # noqa: E402
 from landguide.bridge.truth import Truth  # noqa: E402
@@ -66,323 +68,19 @@ LAND_CONFIRM_S = 3.0  # --finish land: how long the HEARTBEAT may take to show L
 POS_VEL_ACCEL_MASK = 0b110000000000
 VEL_ACCEL_MASK = 0b110000000111
 GUID_NO_POS_XY = 1 << 4  # GUID_OPTIONS: Do not stabilize PositionXY (ArduCopter mode_guided.cpp, stabilizing_pos_NE)
-# The record's event kind for each of the controller's transitions (the rest: "state")
-EVENT_KINDS = {lg.LandingReason.Engaged: "engage", lg.LandingReason.FinalApproachRange: "final_approach",
-               lg.LandingReason.TouchdownBox: "touchdown", lg.LandingReason.Contact: "contact",
-               lg.LandingReason.Retry: "retry", lg.LandingReason.TargetStale: "stale_target",
-               lg.LandingReason.TargetBack: "resume", lg.LandingReason.Resumed: "resume",
-               **{r: "go_around" for r in (lg.LandingReason.AnglesOffAt1m, lg.LandingReason.TooFastAtBox,
-                                           lg.LandingReason.RangeGrewAfterSwitch, lg.LandingReason.LowAndWide,
-                                           lg.LandingReason.LostLine, lg.LandingReason.FinishTimeout)},
-               **{r: "abort" for r in (lg.LandingReason.RetriesUsedUp, lg.LandingReason.GoAroundTimeout,
-                                       lg.LandingReason.TargetTimeout, lg.LandingReason.SetpointRefused,
-                                       lg.LandingReason.RangeGrowth, lg.LandingReason.ReseedStorm,
-                                       lg.LandingReason.EstimateFailed)}}
 FORCE_DISARM = 21196  # MAV_CMD_COMPONENT_ARM_DISARM param2: disarm even in flight (used on the deck only)
+
+
+def event_kind(reason: lg.LandingReason) -> str:
+    """The record's event kind of a transition: its kind in the core's transition table (go_around, retry, hold,
+    resume, abort), and for the landing's own steps the state it enters (final_approach, finish, done)."""
+    rule = lg.transition_rule(reason)
+    name = rule.state.name if rule.kind == lg.TransitionKind.Landing else rule.kind.name
+    return re.sub(r"(?<!^)(?=[A-Z])", "_", name).lower()
 
 
 class BridgeError(RuntimeError):
     """The flight cannot start or go on (no heartbeat, arming refused, a parameter not confirmed, ...)."""
-
-
-@dataclass
-class FlyOptions:
-    connect: str = "tcp:127.0.0.1:5760"
-    target: str = "mavlink"               # see landguide.bridge.targets.target_source
-    target_sysid: int = 17
-    target_offset_m: tuple[float, float] = (20.0, 0.0)  # scenario target: start N,E of the local origin
-    target_rate_hz: float = 10.0          # scenario target: its report rate
-    target_latency_s: float = 0.0         # age of the target telemetry beyond the link's delay (0: SITL, firmware_sim)
-    target_turn_noise: float = 1.0        # the estimator's turn-snap noise (TargetEstimator.turn_snap_noise)
-    rate_hz: float = 60.0
-    # the guidance loop's thread under Linux's SCHED_FIFO at this priority, 1..99, for the flight (0: the normal
-    # scheduler). On this 2-core machine with two busy processes beside the bridge, the loop's p99 period error was
-    # 3.9-4.0 ms under the normal scheduler and 0.11-0.18 ms under SCHED_FIFO 10. Needs root or CAP_SYS_NICE
-    realtime_priority: int = 0
-    speedup: float = 1.0                  # firmware_sim or SITL faster than real time
-    takeoff_alt_m: float | None = None    # GUIDED, arm, take off to this height first
-    engage: bool = False                  # the vehicle already flies in GUIDED: engage it where it is
-    config: lg.GuidanceConfig = field(default_factory=lg.GuidanceConfig)
-    engage_speed_mps: float = 1.0
-    reseed_m: float = 2.0
-    law_position: str = "measured"        # the law's UAV position: "measured" or "reference" (its own path)
-    # phase 1's LOS azimuth xi set each cycle to the bearing the touchdown will need when phase 2 begins (the core's
-    # XiPredictor: the deck's predicted heading plus zeta_des), so phase 2 has a small swing left; off: the config's
-    # fixed xi (the paper's 0), which on SITL left phase 2 a swing of up to 140 deg inside 7.5 m
-    xi_follows_target: bool = True
-    # the law's accelerations kept within what ArduCopter's GUIDED mode gives its own corrections (its WP_ACC,
-    # WP_ACC_Z and lean-angle limit, read at start-up; see Bridge.read_reach), the rates scaled down together
-    autopilot_reach: bool = True
-    xi_min_closing_mps: float = 1.0       # the closing speed below which xi's time to the phase switch stops growing
-    xi_tau_s: float = 1.0                 # xi's smoothing time constant
-    xi_window_s: float = 8.0              # the headings xi's prediction is fitted to
-    # setpoints: velocity + acceleration throughout (default), or position + velocity + acceleration throughout (the
-    # law's integrated path, then the final approach's line); never a mix within a flight, since a switch of
-    # ArduCopter's GUIDED sub-mode re-initialises its position controller (see final_track_kp)
-    send_position: bool = False
-    # the final approach (0: off): below final_approach_m of horizontal range the bridge stops flying the law and
-    # flies a straight line to the deck along the desired approach direction (zeta_des, theta_des), in the deck's
-    # frame, closing at a speed that falls linearly with the distance to final_approach_speed_mps at the box
-    final_approach_m: float = 4.0
-    final_approach_speed_mps: float = 0.2
-    final_approach_shape: float = 3.0     # the offset from the line shrinks as (distance past the box)^shape
-    # the final approach's outer integral loop on the tracking error (1/s; 0: off): the position target leads the
-    # line by the integrated error between the line and the measured position, so a steady error the autopilot
-    # leaves (linear drag its velocity loop's integrator must hold off, a turning deck) is flown out
-    final_track_ki: float = 0.6
-    # the integral held within final_track_int_max_m (the steady error it flies out was at most 0.43 m in 26 landings
-    # on firmware_sim's sinusoid), and the final approach given up for a go-around when the UAV is more than
-    # final_lost_m from the line's point (at most 0.53 m in those landings, 1.0 on a retry entering at 0.8 m/s; one
-    # whose autopilot fell behind on the weave swung 8.8 m off with its integral wound up to 4.3 m, and was braked
-    # and handed back asking 24 m/s)
-    final_track_int_max_m: float = 0.75
-    final_lost_m: float = 1.5
-    # a linear drag, 1/s, added to every setpoint's acceleration, for an autopilot that adds a setpoint's
-    # acceleration as thrust (off by default). ArduCopter takes it as its trajectory's acceleration instead: on SITL,
-    # 1 m/s^2 more on a 5 m/s velocity setpoint flew 5.5 m/s, 3 m/s^2 ran away to 9.9 (firmware_sim's README), and
-    # its own velocity integrator holds the drag off
-    drag_ff_per_s: float = 0.0
-    # the final approach's proportional gain, 1/s, when the setpoints are velocity + acceleration (send_position
-    # False): the line's velocity plus this times the distance to the line's point, so the autopilot's GUIDED mode is
-    # never switched between its velocity and position sub-modes (a switch re-initialises ArduCopter's position
-    # controller with its velocity integrator holding the whole acceleration, and the UAV swung 0.35 m off the line)
-    final_track_kp: float = 1.0
-    # the final approach's damping, 1/s: this times the line's velocity less the UAV's measured one, added to the
-    # velocity sent (0: none). Without it the pull and the integral loop rang with the autopilot's lag (about 0.8 s
-    # from the velocity sent to the UAV's) after a turn's end (README)
-    final_track_kd: float = 0.5
-    # the final approach's feed-forward led by this (s; 0: none, the default), for the autopilot's lag from an
-    # acceleration setpoint to the UAV's acceleration (its attitude loop: 0.3-0.4 s on SITL): on the SITL rover's
-    # 10 deg/s turns the UAV fell 18 cm off the line without it, and 0.3 s brought three flights within 2.7 deg. The
-    # lead assumes the deck's turn steady over it, so it fades out as |alpha_t_ddot| grows to final_lead_fade_rads2
-    # (ungated, the demo's sinusoid on firmware_sim, 20-28 deg/s^2, landed 36-66 deg off in three flights of five).
-    # Off by default: on SITL's 200 m ship circle it widened the box azimuth to -5.3..+2.6 deg in five flights
-    final_lead_s: float = 0.0
-    final_lead_fade_rads2: float = math.radians(10.0)
-    # the final approach waits for the UAV on its line before the box: from final_hold_m to final_hold_min_m before
-    # the box (along the line) the line's point stops closing while the UAV is more than final_hold_err_m off it
-    # across the line (the error along the line changes only when the box is reached, not its angles), and goes on
-    # once it is within two thirds of that; the closing speed is eased out and in over final_hold_ease_s. At
-    # r = 0.42 m, 2.5 cm across is 3.4 deg. Not in the last final_hold_min_m, so the closing is steady again over
-    # its last 1.5 s: holds begun at 0.02-0.18 m were still easing out at the box (the steep 5 m/s corner 6-7 deg
-    # off), and ones let go at 0.15 m reached it at 0.26-0.31 m/s. A hold lasts final_hold_max_s at most in all
-    # (then the approach goes on, and says so). Off by default (final_hold_m 0): on the SITL rover's rectangle it
-    # brought the box azimuth within -0.4..+4.0 deg (without: +2.1..+5.2), but each release leaves the UAV behind
-    # its moving point again (ArduCopter's horizontal lag, 7 cm at 0.2 m/s, until the integral loop re-learns it):
-    # the touchdown speed rose from 0.19 to 0.23-0.31 m/s and the elevation fell to -5.8 deg. 0.6 m to try it
-    final_hold_m: float = 0.0
-    final_hold_min_m: float = 0.3
-    final_hold_err_m: float = 0.025
-    final_hold_ease_s: float = 0.5
-    final_hold_max_s: float = 8.0
-    # the UAV's measured position brought to the cycle's time (+ velocity x telemetry age, the age from the message's
-    # time_boot_ms), as the target's estimate is, so the relative position compares the two at one instant
-    # (LOCAL_POSITION_NED at 50 Hz read by a 60 Hz loop: the age runs 0-37 ms, up to 11 cm at 3 m/s, degrees at the
-    # box); used by the law, the final approach, the box and the summary (whose raw_* fields keep the raw values)
-    uav_lead: bool = True
-    # touchdown and the finish
-    touchdown_r_xy_m: float = 0.3
-    touchdown_r_z_m: float = 0.3
-    finish: str = "disarm"                # "disarm": match the deck and disarm on contact; "land": LAND mode
-    finish_descent_mps: float = 0.3
-    finish_timeout_s: float = 10.0
-    # go-around
-    max_touchdown_speed_mps: float = 0.5  # relative speed at the touchdown box above this: go around
-    go_around_angle_deg: float = 20.0     # approach angle errors at r_xy = 1 m above this: go around
-    go_around_height_m: float = 1.0       # lower than this above the deck ...
-    go_around_r_xy_m: float = 1.5         # ... while farther than this from it (scaled by 1/tan(theta_des) for an
-                                          # approach shallower than 45 deg, whose line is that far out): go around
-    # a go-around flies back out to a point on the approach's line and retries from there: go_around_back_m of
-    # horizontal range along zeta_des, at r * tan(theta_des) above the deck but at least go_around_climb_m, moving
-    # with the deck, at up to go_around_speed_mps relative (less below 2 m, where it climbs first); the retry begins
-    # within 1 m of it, and a go-around that has not reached it within go_around_timeout_s hands back. (Climbing
-    # straight up left the retry above the deck, inside the 1 m at which the angles are judged: it went around again)
-    go_around_climb_m: float = 5.0
-    go_around_back_m: float = 6.0
-    go_around_speed_mps: float = 3.0
-    go_around_timeout_s: float = 30.0
-    # on a tight turn the retry point comes in toward the deck (to go_around_min_back_m at most): riding at r from
-    # the deck asks r sqrt(w^4 + w'^2) more acceleration than the deck's, held to go_around_reach_share of the
-    # autopilot's horizontal reach (read_reach). 6 m out on the outside of a 10 m, 21 deg/s circle was not flyable
-    go_around_reach_share: float = 0.25
-    go_around_min_back_m: float = 2.5
-    retries: int = 1                      # go-arounds that retry; after them, hand back
-    # a retry flies the final approach down the approach's line from the retry point, closing at retry_speed_mps
-    # where it begins (False: the guidance again from the point; phase 2's swing that went around on a tight turn
-    # went around again from there: 2.3 % of 10,000 simulated landings on paper-sitl-circle's envelope)
-    retry_on_line: bool = True
-    retry_speed_mps: float = 1.0
-    phase2_max_r_xy_m: float = 20.0       # the range growing past this after the phase switch: go around
-    # runaway: the measured position jumping farther than the UAV can move between two reports (a GPS glitch or an
-    # EKF reset), reseed_storm re-seeds within reseed_storm_s (0: off; a landing over a UDP link at speedup 3
-    # re-seeded 10 times within 2 s and landed), or the range grown range_growth_m past the least it has been since
-    # the engagement: brake and hand back (the law would chase a position that is not the UAV's)
-    position_jump_m: float = 5.0
-    reseed_storm: int = 0
-    reseed_storm_s: float = 2.0
-    range_growth_m: float = 25.0
-    # failsafes
-    stale_uav_s: float = 0.5              # no LOCAL_POSITION_NED for this long: stop commanding
-    link_lost_s: float = 3.0              # no HEARTBEAT for this long: the link is lost
-    reconnect_timeout_s: float = 15.0     # no UAV data back within this: end the guidance ...
-    hand_back_window_s: float = 120.0     # ... and hand back if the link comes back within this
-    stale_target_s: float = 1.0           # no target fix for this long: hold position ...
-    target_timeout_s: float = 5.0         # ... and hand back when it goes on this long
-    fence_radius_m: float = 1000.0        # horizontal, around where the guidance engaged
-    fence_alt_max_m: float = 100.0        # above the local origin
-    max_speed_mps: float = 15.0           # the envelope of what is sent
-    max_vertical_mps: float = 5.0
-    max_accel_mps2: float = 20.0
-    hand_back_mode: str = "LOITER"
-    arm_timeout_s: float = 120.0          # --takeoff: keep trying to arm this long (Copter SITL: about 42 s)
-    timeout_s: float = 300.0
-    # link and record
-    set_guid_timeout_s: float | None = None  # the user's consent to set GUID_TIMEOUT to this
-    # the user's consent to set GUID_OPTIONS bit 4 (Do not stabilize PositionXY) for the flight, restored after. With
-    # the bit clear, ArduCopter integrates the velocities sent into a position target of its own and pulls toward it
-    # too, a second position loop stacked on the bridge's (the law closed on the measured position, the final
-    # approach's kp and ki). Measured on SITL, it depends on the deck: on the rover's turns the box azimuth was
-    # -6.5..+10 deg with the bit clear and -3.3..+5.3 with it set; on the ship's steady 200 m circle -4.2..+3.2
-    # clear and -2.8..-6.7 set (ArduCopter's own loop holds the drag off better there; BENCHMARKS.md)
-    set_guid_no_pos_xy: bool = False
-    signing_key: bytes | None = None
-    record_dir: str | None = None
-    figures: bool = True
-    status: TextIO | None = None          # the live one-line status (sys.stderr from the CLI)
-    source_system: int = 1
-    source_component: int = 191
-    # a scenario's [landing] table (the core's LandingConfig names, sub-tables final_approach, finish, go_around, xi,
-    # estimator), applied over the options above: `landguide fly --scenario` flies the landing the scenario's
-    # simulation does
-    landing_table: dict[str, Any] = field(default_factory=dict)
-
-    def check(self) -> None:
-        """Raises ValueError naming the first option that is out of range."""
-        positive = ("rate_hz", "speedup", "engage_speed_mps", "reseed_m", "touchdown_r_xy_m", "touchdown_r_z_m",
-                    "finish_descent_mps", "finish_timeout_s", "xi_min_closing_mps", "xi_tau_s", "xi_window_s",
-                    "phase2_max_r_xy_m", "final_lead_fade_rads2", "position_jump_m", "reseed_storm_s",
-                    "range_growth_m",
-                    "max_touchdown_speed_mps", "go_around_angle_deg",
-                    "go_around_height_m", "go_around_r_xy_m", "go_around_climb_m", "go_around_back_m",
-                    "go_around_speed_mps", "go_around_timeout_s", "final_track_int_max_m", "final_lost_m",
-                    "stale_uav_s", "link_lost_s",
-                    "reconnect_timeout_s", "hand_back_window_s", "stale_target_s", "target_timeout_s", "fence_radius_m",
-                    "fence_alt_max_m", "max_speed_mps", "max_vertical_mps", "max_accel_mps2", "timeout_s",
-                    "arm_timeout_s",
-                    "target_rate_hz")
-        for name in positive:
-            value = getattr(self, name)
-            if not (isinstance(value, (int, float)) and math.isfinite(value) and value > 0):
-                raise ValueError(f"{name} must be a finite number > 0, got {value!r}")
-        if not self.xi_window_s <= 100.0:  # the core's XiPredictor holds 100 s of headings
-            raise ValueError(f"xi_window_s must be within (0, 100] s, got {self.xi_window_s!r}")
-        if not (math.isfinite(self.target_latency_s) and 0 <= self.target_latency_s < 5):
-            raise ValueError(f"target_latency_s must be within 0..5 s, got {self.target_latency_s}")
-        if not (math.isfinite(self.target_turn_noise) and 0 < self.target_turn_noise <= 100):
-            raise ValueError(f"target_turn_noise must be within 0..100 (exclusive of 0), got {self.target_turn_noise}")
-        if self.takeoff_alt_m is not None and not (math.isfinite(self.takeoff_alt_m) and
-                                                   1.0 <= self.takeoff_alt_m <= self.fence_alt_max_m):
-            raise ValueError(f"takeoff_alt_m must be within 1..fence_alt_max_m, got {self.takeoff_alt_m}")
-        if self.takeoff_alt_m is not None and self.engage:
-            raise ValueError("takeoff_alt_m and engage exclude each other")
-        if not (math.isfinite(self.final_approach_m) and self.final_approach_m >= 0):
-            raise ValueError(f"final_approach_m must be a finite number >= 0, got {self.final_approach_m!r}")
-        if not (math.isfinite(self.final_approach_speed_mps) and
-                0 < self.final_approach_speed_mps < self.max_touchdown_speed_mps):
-            raise ValueError("final_approach_speed_mps must be within 0..max_touchdown_speed_mps, got "
-                             f"{self.final_approach_speed_mps!r}")
-        for name in ("final_approach_shape", "final_lead_s", "final_track_ki", "final_track_kd", "final_hold_m",
-                     "final_hold_min_m", "final_hold_err_m", "final_hold_ease_s", "final_hold_max_s"):
-            if not isinstance(getattr(self, name), (int, float)):
-                raise ValueError(f"{name} must be a number, got {getattr(self, name)!r}")
-        for name in ("final_track_kp", "drag_ff_per_s"):
-            value = getattr(self, name)
-            if not (isinstance(value, (int, float)) and math.isfinite(value) and value >= 0.0):
-                raise ValueError(f"{name} must be a finite number >= 0, got {value!r}")
-        if self.law_position not in ("measured", "reference"):
-            raise ValueError(f"law_position must be 'measured' or 'reference', got {self.law_position!r}")
-        if self.finish not in ("disarm", "land"):
-            raise ValueError(f"finish must be 'disarm' or 'land', got {self.finish!r}")
-        if self.hand_back_mode not in MODES or self.hand_back_mode == "GUIDED":
-            raise ValueError(f"hand_back_mode must be one of LOITER, BRAKE, RTL, LAND, got {self.hand_back_mode!r}")
-        if not (isinstance(self.realtime_priority, int) and 0 <= self.realtime_priority <= 99):
-            raise ValueError(f"realtime_priority must be an integer within 0..99, got {self.realtime_priority!r}")
-        if self.realtime_priority and not hasattr(os, "sched_setscheduler"):
-            raise ValueError("realtime_priority needs Linux's SCHED_FIFO, which this system does not have")
-        if self.retries < 0:
-            raise ValueError(f"retries must be >= 0, got {self.retries}")
-        if isinstance(self.reseed_storm, bool) or not isinstance(self.reseed_storm, int) or self.reseed_storm < 0:
-            raise ValueError(f"reseed_storm must be an integer >= 0 (0: off), got {self.reseed_storm!r}")
-        if self.set_guid_timeout_s is not None and not (0.1 <= self.set_guid_timeout_s <= 5.0):
-            raise ValueError(f"set_guid_timeout_s must be within 0.1..5 s, got {self.set_guid_timeout_s}")
-        if self.signing_key is not None and len(self.signing_key) != 32:
-            raise ValueError("signing_key must be 32 bytes (64 hex digits)")
-        check = lg.validate_config(self.config)
-        if check.field:
-            raise ValueError(f"config.{check.field}: {check.message}")
-        try:  # the core's final approach names its field; ours is final_<it> (its shape: final_approach_shape)
-            self.final_approach_config()
-        except lg.ConfigError as e:
-            core_field = {"shape": "approach_shape", "speed_mps": "approach_speed_mps"}.get(e.field, e.field)
-            raise ValueError(f"final_{core_field}: {e}") from None
-        check = lg.validate_landing_config(self.landing_config())  # the rest of the landing's, by the core's names
-        if check.field:
-            raise ValueError(f"{check.field}: {check.message}")
-
-    def landing_config(self) -> lg.LandingConfig:
-        """The core's LandingConfig from these options, and landing_table over them: the landing the bridge flies
-        (LandingController). ValueError names a bad key of the table."""
-        from landguide import scenarios
-
-        config = lg.LandingConfig(
-            guidance=self.config, estimator=lg.TargetEstimatorConfig(latency_s=self.target_latency_s,
-                                                                     turn_snap_noise=self.target_turn_noise),
-            final_approach=self.final_approach_config(), finish=self.finish_config(),
-            go_around=self.go_around_config(), xi=self.xi_predictor_config(), control_period_s=1.0 / self.rate_hz,
-            xi_follows_target=self.xi_follows_target, law_position_reference=self.law_position == "reference",
-            send_position=self.send_position, uav_lead=self.uav_lead, engage_speed_mps=self.engage_speed_mps,
-            reseed_m=self.reseed_m, final_approach_m=self.final_approach_m, final_track_kp=self.final_track_kp,
-            final_lost_m=self.final_lost_m, touchdown_r_xy_m=self.touchdown_r_xy_m,
-            touchdown_r_z_m=self.touchdown_r_z_m, max_touchdown_speed_mps=self.max_touchdown_speed_mps,
-            finish_timeout_s=self.finish_timeout_s, go_around_angle_rad=math.radians(self.go_around_angle_deg),
-            go_around_height_m=self.go_around_height_m, go_around_r_xy_m=self.go_around_r_xy_m,
-            go_around_timeout_s=self.go_around_timeout_s, retries=self.retries, retry_on_line=self.retry_on_line,
-            retry_speed_mps=self.retry_speed_mps, phase2_max_r_xy_m=self.phase2_max_r_xy_m,
-            stale_target_s=self.stale_target_s,
-            target_timeout_s=self.target_timeout_s, reseed_storm=self.reseed_storm,
-            reseed_storm_s=self.reseed_storm_s, range_growth_m=self.range_growth_m, max_speed_mps=self.max_speed_mps,
-            max_vertical_mps=self.max_vertical_mps, max_accel_mps2=self.max_accel_mps2)
-        return scenarios.landing_config(self.config, self.landing_table, base=config) if self.landing_table \
-            else config
-
-    def xi_predictor_config(self) -> lg.XiPredictorConfig:
-        """The core's XiPredictorConfig from these options (phase 1's xi when xi_follows_target)."""
-        return lg.XiPredictorConfig(zeta_des=self.config.zeta_des, r_switch_m=self.config.r_switch_m,
-                                    window_s=self.xi_window_s, min_closing_mps=self.xi_min_closing_mps,
-                                    tau_s=self.xi_tau_s)
-
-    def finish_config(self) -> lg.FinishConfig:
-        """The core's FinishConfig from these options."""
-        return lg.FinishConfig(descent_mps=self.finish_descent_mps)
-
-    def go_around_config(self) -> lg.GoAroundConfig:
-        """The core's GoAroundConfig from these options."""
-        return lg.GoAroundConfig(theta_des=self.config.theta_des, zeta_des=self.config.zeta_des,
-                                 back_m=self.go_around_back_m, climb_m=self.go_around_climb_m,
-                                 speed_mps=self.go_around_speed_mps, reach_share=self.go_around_reach_share,
-                                 min_back_m=self.go_around_min_back_m)
-
-    def final_approach_config(self) -> lg.FinalApproachConfig:
-        """The core's FinalApproachConfig from these options (validated: ConfigError names its field)."""
-        config = lg.FinalApproachConfig(
-            theta_des=self.config.theta_des, zeta_des=self.config.zeta_des, touchdown_r_xy_m=self.touchdown_r_xy_m,
-            touchdown_r_z_m=self.touchdown_r_z_m, speed_mps=self.final_approach_speed_mps,
-            shape=self.final_approach_shape, track_ki=self.final_track_ki, track_int_max_m=self.final_track_int_max_m,
-            track_kd=self.final_track_kd, lead_s=self.final_lead_s, lead_fade_rads2=self.final_lead_fade_rads2,
-            hold_m=self.final_hold_m, hold_min_m=self.final_hold_min_m, hold_err_m=self.final_hold_err_m,
-            hold_ease_s=self.final_hold_ease_s, hold_max_s=self.final_hold_max_s)
-        lg.FinalApproach(config)  # raises ConfigError naming the field
-        return config
 
 
 @dataclass
@@ -411,12 +109,12 @@ class Bridge:
             raise BridgeError(f"cannot open --connect {options.connect}: {e}") from e
         if options.signing_key is not None:
             # Sign what we send; accept unsigned only for RADIO_STATUS (as ArduPilot does).
-            self.m.setup_signing(options.signing_key, sign_outgoing=True,
+            self.m.setup_signing(options.signing_key_bytes(), sign_outgoing=True,
                                  allow_unsigned_callback=lambda _mav, msg_id: msg_id == ML.MAVLINK_MSG_ID_RADIO_STATUS)
         # The landing (the core's): the vehicle's estimator, the approach, the final approach, the finish, the
         # go-around and the hold. Fixes go in from the start; engaged when the guidance begins.
         self.controller = lg.LandingController(options.landing_config())
-        self.record = FlightRecord(options.record_dir, 1.0 / (options.rate_hz * options.speedup),
+        self.record = FlightRecord(options.record, 1.0 / (options.rate_hz * options.speedup),
                                    name=f"flight ({target.name})")
         self.record.attach(self.m)
         self.t0 = time.monotonic()
@@ -520,7 +218,7 @@ class Bridge:
                     # Where the last report and its velocity put the UAV now, against where this report puts it
                     # (not across an outage: a vehicle that braked meanwhile is not where its old velocity says).
                     step = float(np.linalg.norm(pos - (self.uav_pos + self.uav_vel * gap)))
-                    if step > self.o.position_jump_m:
+                    if step > self.o.landing.position_jump_m:
                         self.position_jump = (now, step)
                 self.uav_pos = pos
                 self.uav_vel = np.array(values[3:])
@@ -590,28 +288,20 @@ class Bridge:
         self.setting_param = None
         return self.params.get(name)
 
-    def refusal(self, pos_ned: np.ndarray | None, vel_ned: np.ndarray, accel_ned: np.ndarray) -> str:
-        """Why a setpoint may not be sent ('' when it may)."""
-        o = self.o
+    def refusal(self, pos_ned: np.ndarray | None) -> str:
+        """Why a setpoint may not be sent ('' when it may): the envelope of what is sent (finite, the speeds, the
+        acceleration) is the controller's (LandingController's offer); here the bridge's own: control, the fence."""
         if not self.in_control:
             return "not in control"
-        if not all(np.all(np.isfinite(v)) for v in [vel_ned, accel_ned] + ([pos_ned] if pos_ned is not None else [])):
-            return "non-finite setpoint"
-        if math.hypot(vel_ned[0], vel_ned[1]) > o.max_speed_mps:
-            return f"horizontal speed {math.hypot(vel_ned[0], vel_ned[1]):.1f} m/s > max_speed_mps"
-        if abs(vel_ned[2]) > o.max_vertical_mps:
-            return f"vertical speed {vel_ned[2]:.1f} m/s beyond max_vertical_mps"
-        if float(np.linalg.norm(accel_ned)) > o.max_accel_mps2:
-            return f"acceleration {float(np.linalg.norm(accel_ned)):.1f} m/s^2 > max_accel_mps2"
+        if pos_ned is not None and not np.all(np.isfinite(pos_ned)):
+            return "non-finite position"
         if pos_ned is not None and not self.inside_fence(pos_ned):
             return "position outside the geofence"
         return ""
 
     def send(self, pos_ned: np.ndarray | None, vel_ned: np.ndarray, accel_ned: np.ndarray) -> bool:
-        """One SET_POSITION_TARGET_LOCAL_NED; never a non-finite or out-of-envelope one (False: not sent).
-        The acceleration carries drag_ff_per_s x the commanded velocity (0 by default: see FlyOptions)."""
-        accel_ned = accel_ned + self.o.drag_ff_per_s * np.array([vel_ned[0], vel_ned[1], 0.0])
-        why = self.refusal(pos_ned, vel_ned, accel_ned)
+        """One SET_POSITION_TARGET_LOCAL_NED, unless refused (False: not sent)."""
+        why = self.refusal(pos_ned)
         if why:
             self.not_sent += 1
             self.last_refusal = why
@@ -667,10 +357,10 @@ class Bridge:
     def check_guid_timeout(self) -> None:
         """GUID_TIMEOUT is how long the autopilot keeps the last setpoint when the stream stops."""
         o = self.o
-        if o.set_guid_timeout_s is not None:
-            value = self.param("GUID_TIMEOUT", o.set_guid_timeout_s)
-            if value is None or abs(value - o.set_guid_timeout_s) > 1e-3:
-                raise BridgeError(f"GUID_TIMEOUT not confirmed at {o.set_guid_timeout_s} s (read back {value})")
+        if o.set_guid_timeout is not None:
+            value = self.param("GUID_TIMEOUT", o.set_guid_timeout)
+            if value is None or abs(value - o.set_guid_timeout) > 1e-3:
+                raise BridgeError(f"GUID_TIMEOUT not confirmed at {o.set_guid_timeout} s (read back {value})")
             self.record.event(0.0, "param", f"GUID_TIMEOUT set to {value:g} s")
             return
         value = self.param("GUID_TIMEOUT")
@@ -718,9 +408,9 @@ class Bridge:
         self.restore_params.clear()
 
     def read_reach(self) -> None:
-        """The accelerations ArduCopter's GUIDED mode gives its own corrections, from its parameters (4.8's names,
-        else the older ones): WP_ACC (WPNAV_ACCEL, cm/s^2) horizontally, WP_ACC_Z (WPNAV_ACCEL_Z) vertically, and no
-        more than 80 % of the lean-angle limit g tan(ATC_ANGLE_MAX) (ANGLE_MAX, cdeg) leaves for drag and margin."""
+        """The accelerations ArduCopter's GUIDED mode gives its own corrections (lg.autopilot_reach), from its
+        parameters (4.8's names, else the older ones): WP_ACC (WPNAV_ACCEL, cm/s^2), WP_ACC_Z (WPNAV_ACCEL_Z) and
+        ATC_ANGLE_MAX (ANGLE_MAX, cdeg)."""
         o = self.o
         if not o.autopilot_reach:
             return
@@ -735,10 +425,10 @@ class Bridge:
         acc_xy = first(("WP_ACC", 1.0), ("WPNAV_ACCEL", 0.01))
         acc_z = first(("WP_ACC_Z", 1.0), ("WPNAV_ACCEL_Z", 0.01))
         angle = first(("ATC_ANGLE_MAX", 1.0), ("ANGLE_MAX", 0.01))
-        lean = 0.8 * 9.80665 * math.tan(math.radians(min(angle, 80.0))) if angle is not None else None
-        limits = [v for v in (acc_xy, lean) if v is not None]
-        reach_xy = min(limits) if limits else math.inf
-        reach_z = acc_z if acc_z is not None else math.inf
+        nan = math.nan
+        reach = lg.autopilot_reach(nan if acc_xy is None else acc_xy, nan if acc_z is None else acc_z,
+                                   nan if angle is None else math.radians(angle))
+        reach_xy, reach_z = reach.xy_mps2, reach.z_mps2
         self.controller.set_reach(reach_xy, reach_z)
         self.record.event(0.0, "param", f"the law's accelerations within {reach_xy:.2f} m/s^2 horizontally "
                                         f"and {reach_z:.2f} vertically (WP_ACC {acc_xy}, WP_ACC_Z {acc_z}, "
@@ -837,8 +527,8 @@ class Bridge:
         try:
             normal_scheduler = self.enter_realtime()
             self.setup()
-            if self.o.takeoff_alt_m is not None:
-                self.take_off(self.o.takeoff_alt_m)
+            if self.o.takeoff is not None:
+                self.take_off(self.o.takeoff)
             elif self.o.engage:
                 if not self.wait_until(lambda: self.mode == GUIDED and self.armed and self.uav_pos is not None, 10):
                     raise BridgeError("--engage: the vehicle is not armed and flying in GUIDED")
@@ -859,7 +549,7 @@ class Bridge:
             if normal_scheduler is not None:
                 os.sched_setscheduler(0, *normal_scheduler)
             self.restore()
-            summary = self.record.write(result.summary, self.o.config, figures=self.o.figures)
+            summary = self.record.write(result.summary, self.o.landing.guidance, figures=self.o.figures)
             result.summary = summary
             if self.o.status is not None:
                 print(f"\nlandguide fly: {result.reason}", file=self.o.status)
@@ -908,11 +598,11 @@ class Bridge:
             rest = self.truth.on_deck(self.now() - 0.3)
         box, lc = self.controller.summary, self.controller
         if box.valid:
-            true.update(self.truth.touchdown(box.box_t_s, self.o.config.zeta_des, box.box_uav_pos_ned,
+            true.update(self.truth.touchdown(box.box_t_s, self.o.landing.guidance.zeta_des, box.box_uav_pos_ned,
                                              rest[1] if rest else None, box.box_deck_pos_ned) or {})
         if lc.has_at_1m:
             # The approach angles at 1 m on the truth too: there the autopilot's position error is degrees, not tens.
-            at_1m = self.truth.touchdown(lc.at_1m_t_s, self.o.config.zeta_des, lc.at_1m_uav_pos_ned) or {}
+            at_1m = self.truth.touchdown(lc.at_1m_t_s, self.o.landing.guidance.zeta_des, lc.at_1m_uav_pos_ned) or {}
             names = {"zeta_error_rad": "zeta_error_at_1m_rad", "theta_rad": "theta_at_1m_rad",
                      "uav_position_error_m": "uav_position_error_at_1m_m"}
             true.update({name: at_1m[key] for key, name in names.items() if key in at_1m})
@@ -942,15 +632,15 @@ class Bridge:
         return self.end(False, f"interrupted (Ctrl-C): braked and {self.handed_back(confirmed)}")
 
     def hand_back(self, why: str, confirm_s: float = 3.0) -> bool:
-        """Gives the vehicle to hand_back_mode whenever the bridge has it (its take-off or the guidance): SET_MODE,
+        """Gives the vehicle to hand_back whenever the bridge has it (its take-off or the guidance): SET_MODE,
         sent again each second until the HEARTBEAT shows the mode or confirm_s (simulated) pass. True when the mode
         shows, or when the bridge had nothing to hand back; the record's event says which."""
         if not (self.in_control or self.took_vehicle):
             return True
-        want = MODES[self.o.hand_back_mode]
+        want = MODES[self.o.hand_back]
         deadline = self.now() + confirm_s
         while True:
-            self.set_mode(self.o.hand_back_mode)
+            self.set_mode(self.o.hand_back)
             if self.wait_until(lambda: self.mode == want, 1.0) or self.now() >= deadline:
                 break
         confirmed = self.mode == want
@@ -962,8 +652,8 @@ class Bridge:
     def handed_back(self, confirmed: bool) -> str:
         """What a hand-back did, in words that tell the truth."""
         if confirmed:
-            return f"handed back in {self.o.hand_back_mode}"
-        return (f"hand-back to {self.o.hand_back_mode} NOT confirmed (the vehicle reports "
+            return f"handed back in {self.o.hand_back}"
+        return (f"hand-back to {self.o.hand_back} NOT confirmed (the vehicle reports "
                 f"{MODE_NAMES.get(self.mode, self.mode)}{'' if self.armed else ', disarmed'})")
 
     # ---- the landing: the core's LandingController, flown over MAVLink ----------------------------------------------
@@ -1164,10 +854,10 @@ class Bridge:
         """The controller's transitions and events into the record, each with its reason."""
         elapsed = out.elapsed_s
         for tr in out.transitions:
-            self.record.event(elapsed, EVENT_KINDS.get(tr.reason, "state"), tr.text, state=tr.state.name,
+            self.record.event(elapsed, event_kind(tr.reason), tr.text, state=tr.state.name,
                               reason=tr.reason.name)
         if out.events & int(lg.LandingEvent.Reseeded):
-            self.record.event(elapsed, "reseed", f"reference more than {self.o.reseed_m:g} m from the measured "
+            self.record.event(elapsed, "reseed", f"reference more than {self.o.landing.reseed_m:g} m from the measured "
                                                  "position: re-seeded")
         if out.events & int(lg.LandingEvent.FinalHold):
             self.hold_event(elapsed, out.line)
@@ -1274,7 +964,7 @@ class Bridge:
         line = f"t {t - self.start_s:6.1f} s  {what:18s}"
         if meas is not None:
             line += (f"  r_xy {meas.r_xy:6.2f} m  h {-meas.r_z:5.2f} m  zeta err "
-                     f"{math.degrees(lg.wrap_angle(meas.psi - meas.alpha_t - self.o.config.zeta_des)):6.1f} deg  "
+                     f"{math.degrees(lg.wrap_angle(meas.psi - meas.alpha_t - self.o.landing.guidance.zeta_des)):6.1f} deg  "
                      f"theta {math.degrees(math.atan2(-meas.r_z, meas.r_xy)):5.1f} deg")
         periods = self.record.timing.periods_s[-60:]
         if periods:

@@ -8,7 +8,7 @@ from __future__ import annotations
 import copy
 import math
 import os
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, fields
 from typing import Any, TextIO
 
 import landguide as lg
@@ -81,6 +81,10 @@ class FlyOptions:
         try:
             for name, meta, _default in options_of(FlyOptions):
                 check_option(name, meta, getattr(self, name))
+            for f in fields(FlyOptions):  # an int option's value is an integer
+                value = getattr(self, f.name)
+                if f.type == "int" and (isinstance(value, bool) or not isinstance(value, int)):
+                    raise ParamError(f"must be an integer, got {value!r}", f.name)
             if self.takeoff is not None and not self.takeoff <= self.fence_alt_max_m:
                 raise ParamError(f"must be at most fence_alt_max_m ({self.fence_alt_max_m:g} m), got {self.takeoff}",
                                  "takeoff")

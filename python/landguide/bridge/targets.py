@@ -288,9 +288,9 @@ class ScenarioTarget(TargetSource):
     def __init__(self, motion: lg.TargetMotion, offset_ne_m: tuple[float, float] = (20.0, 0.0),
                  rate_hz: float = 10.0, name: str = "scenario") -> None:
         super().__init__()
-        field, message = lg.validate_motion(motion)
-        if field:
-            raise ValueError(f"target.{field}: {message}")
+        check = lg.validate_target_motion(motion)
+        if check.code != lg.Result.Ok:
+            raise ValueError(f"target.{check.field}: {check.message}")
         if not (math.isfinite(rate_hz) and rate_hz > 0):
             raise ValueError(f"target rate_hz must be > 0, got {rate_hz}")
         self.name = f"scenario {name}"
