@@ -9,9 +9,8 @@ stays what was sent, the velocity gains acceleration x time, the position veloci
 without a setpoint the velocity and acceleration are zeroed (ModeGuided::velaccel_control_run).
 
 So, once the bridge streams, every report must be one of its recent setpoints moved on for at most the time since it
-was sent: the same acceleration (exactly: measured on SITL, 0 in 461 reports), the velocity within |a| (tau + 0.15 s)
-(tau: the time since it was sent; SITL's reports were 12 ms on at the median, 100 ms at most) and the position within
-|v| tau + |a| tau^2 / 2 of it. A report none of them explains, and that is not the timeout's zero (which needs
+was sent: the same acceleration (exactly), the velocity within |a| (tau + VEL_SLACK_S) (tau: the time since it was
+sent) and the position within |v| tau + |a| tau^2 / 2 of it. A report none of them explains, and that is not the timeout's zero (which needs
 GUID_TIMEOUT without a setpoint of ours arriving), is someone else's setpoint.
 
 Before the bridge sends, the reports must be one target moving on by itself: a change no time explains (a new
@@ -38,10 +37,10 @@ POS_VEL_ACCEL_ECHO = 0x0C00
 VEL_ACCEL_ECHO = 0x0C07
 POS_ECHO = 0x0DF8
 ACCEL_ECHO = 0x0C3F
-VEL_SLACK_S = 0.15      # time beyond tau the velocity may have moved on (SITL's largest: 0.10 s)
+VEL_SLACK_S = 0.15      # time beyond tau the velocity may have moved on
 VEL_TOL_MPS = 0.02      # float32 and cm/s rounding, with room
 POS_TOL_M = 0.05
-ACC_TOL_MPS2 = 1e-3     # float32 through Copter's cm/s^2 and back (measured: exact)
+ACC_TOL_MPS2 = 1e-3     # float32 through Copter's cm/s^2 and back
 ARRIVAL_S = 0.25        # a report sent this soon after our first setpoint may still show the target before it
 MISMATCHES = 2          # reports none of our setpoints explains, within MISMATCH_WINDOW_S: another commander
 MISMATCH_WINDOW_S = 3.0
@@ -66,8 +65,8 @@ class SetpointEcho:
     """Judges each POSITION_TARGET_LOCAL_NED against the setpoints the bridge sent (see the module's text); foreign
     says why another commander is flying the vehicle ('' while none is seen). Times are the bridge's clock (s). A
     report is judged against the setpoints sent before it was received, tau counted to its reception: that can only
-    allow more than the truth (its time_boot_ms on BootClock was up to 19 ms before the send of the setpoint it
-    showed, on SITL at 5x: too rough to order them)."""
+    allow more than the truth (its time_boot_ms on BootClock is too rough to order it against the send of the
+    setpoint it shows)."""
 
     def __init__(self, guid_timeout_s: float, window_s: float = 3.0) -> None:
         self.guid_timeout_s = guid_timeout_s

@@ -59,17 +59,15 @@ def onboard_heartbeat(link: Any) -> None:
 class BootClock:
     """One MAVLink system's clock (time_boot_ms) on the bridge's: sample times, not reception times.
 
-    The bridge takes its messages once a cycle, so a reception time is late by up to a period (16.7 ms: 5 cm at
-    3 m/s). The delay seen, received - sent, is the link's delay plus that wait; its lower envelope is the link's
-    shortest delay, which stays in the result (microseconds on UDP, about a millisecond on a serial link;
-    target_latency_s adds what is known beyond it). The envelope is a line, not a constant: the two clocks run at
-    rates that differ (crystals by 1e-5-1e-4; SITL by up to a few 1e-3 from its nominal speedup, 3.5e-3 measured at
-    5x), and a constant least delay tracks a clock that runs ahead only by the samples that happen to set a new least
-    one: the ship's 5 Hz fixes were then stamped with 5 ms of jitter, 11 ms against the UAV's own clock (6 cm at
-    5 m/s). So the least delay of each bin_s of the system's time is kept for window_s, and the line fitted through
-    those minima and lowered until none lies below it gives the stamp. It is refitted as each bin fills, leaving out
-    a bin far below the rest (on SITL one such bin, a burst of its lumpy speedup, once moved the UAV's stamps 15 ms
-    and not the deck's: 7 cm at 5 m/s); a sample that came in sooner than the line says keeps its reception time.
+    The bridge takes its messages once a cycle, so a reception time is late by up to a period. The delay seen,
+    received - sent, is the link's delay plus that wait; its lower envelope is the link's shortest delay, which stays
+    in the result (landing.estimator.latency_s adds what is known beyond it). The envelope is a line, not a constant:
+    the two clocks run at rates that differ (crystals; a simulator's speedup), and a constant least delay tracks a
+    clock that runs ahead only by the samples that happen to set a new least one, a jitter in the stamps. So the
+    least delay of each bin_s of the system's time is kept for window_s, and the line fitted through those minima and
+    lowered until none lies below it gives the stamp. It is refitted as each bin fills, leaving out
+    a bin far below the rest (a burst of a simulator's lumpy speedup: one such bin would move one system's stamps
+    and not the other's); a sample that came in sooner than the line says keeps its reception time.
     Until three bins are full: the least delay seen, allowed to creep up by drift_per_s. The clock starts again when
     the system's goes back (a reboot); a stamp that does not advance gives the reception time."""
 
