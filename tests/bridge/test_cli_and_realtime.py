@@ -112,7 +112,7 @@ def test_real_time_loop_keeps_its_rate_and_skips_what_it_missed(firmware_sim, tm
                    figures=False, timeout_s=20.0, realtime_priority=priority)
     bridge = Bridge(o)
     stall_at, stalled = (240, 480), []
-    drain = bridge.drain
+    drain = bridge.link.drain
 
     def stalling_drain() -> None:  # the guidance loop's cycles are counted by its timing's starts
         n = len(bridge.record.timing.starts_s)
@@ -121,7 +121,7 @@ def test_real_time_loop_keeps_its_rate_and_skips_what_it_missed(firmware_sim, tm
             time.sleep(0.055)
         drain()
 
-    bridge.drain = stalling_drain  # type: ignore[method-assign]
+    bridge.link.drain = stalling_drain  # type: ignore[method-assign]
     try:
         result = bridge.fly()
     finally:

@@ -12,6 +12,8 @@ import pytest
 
 import landguide as lg
 from landguide.bridge.fly import Bridge
+from landguide.bridge.link import Telemetry
+from landguide.bridge.supervisor import CONTINUE, Action, Supervisor
 from landguide.bridge.options import FlyOptions
 
 ML = None  # filled lazily: pymavlink's mavlink module
@@ -144,12 +146,18 @@ def test_a_gps_glitch_brakes_and_hands_back_at_once(fly, jump_m: float) -> None:
 def test_a_position_jump_is_named_as_a_runaway() -> None:
     """The bridge's own runaway check (the telemetry's): a jump in the reported position. The controller's (a re-seed
     storm, a growing range) are tests/python/test_landing_controller.py's."""
-    bridge = Bridge.__new__(Bridge)  # the check alone: no link
-    bridge.o = FlyOptions()
-    bridge.position_jump = None
-    assert bridge.runaway(11.0) == ""
-    bridge.position_jump = (11.0, 30.0)
-    assert "jumped 30.0 m" in bridge.runaway(11.0)
+    sup = Supervisor.__new__(Supervisor)  # the check alone: no link
+    sup.o = FlyOptions()
+    sup.position_jump = None
+    assert sup.runaway(11.0) == "" and sup.jump(11.0) == CONTINUE
+    previous = Telemetry(np.zeros(3), np.array([1.0, 0, 0]), 10.0)
+    sup.watch_position(previous, Telemetry(np.array([0.1, 0, 0]), np.zeros(3), 10.1), 10.1)  # where it was going
+    assert sup.position_jump is None
+    sup.watch_position(previous, Telemetry(np.array([30.1, 0, 0]), np.zeros(3), 10.1), 10.1)
+    assert sup.position_jump == (10.1, pytest.approx(30.0))
+    assert "jumped 30.0 m" in sup.runaway(11.0)
+    verdict = sup.jump(11.0)
+    assert verdict.action is Action.HAND_BACK and verdict.brake
 
 
 def test_low_and_wide_goes_around_then_hands_back(fly) -> None:  # type: ignore[no-untyped-def]
@@ -370,18 +378,19 @@ def test_non_finite_or_out_of_envelope_setpoints_are_never_sent(firmware_sim, tm
     bridge = Bridge(FlyOptions(connect=sim.url, speedup=3, record=str(tmp_path)))
     try:
         bridge.setup()
-        bridge.in_control = True
+        sup = bridge.supervisor
+        sup.in_control = True
         z = np.zeros(3)
         # The envelope (finite, the speeds, the acceleration) is the controller's (its offer; the Brake it sends
         # instead: tests/python/test_landing_controller.py); the bridge refuses a non-finite position, one outside
         # the fence, and anything while not in control.
         for pos in (np.array([0, 0, math.inf]), np.array([math.nan, 0, -10]), np.array([5000.0, 0, -10])):
-            assert not bridge.send(pos, z, z)
-        assert bridge.refusal(np.array([5000.0, 0, -10])) == "position outside the geofence"
-        assert bridge.refusal(None) == "" and bridge.refusal(np.array([1.0, 0, -10])) == ""
-        bridge.in_control = False
-        assert not bridge.send(None, np.array([1.0, 0, 0]), z) and bridge.last_refusal == "not in control"
-        assert bridge.not_sent == 4
+            assert not sup.send(pos, z, z)
+        assert sup.refusal(np.array([5000.0, 0, -10])) == "position outside the geofence"
+        assert sup.refusal(None) == "" and sup.refusal(np.array([1.0, 0, -10])) == ""
+        sup.in_control = False
+        assert not sup.send(None, np.array([1.0, 0, 0]), z) and sup.last_refusal == "not in control"
+        assert sup.not_sent == 4
     finally:
         bridge.record.close()
         bridge.close()
@@ -408,7 +417,7 @@ def test_guid_timeout_is_checked_and_set_only_with_consent(firmware_sim, tmp_pat
     bridge = Bridge(FlyOptions(connect=sim.url, speedup=3))
     try:
         bridge.setup()  # reads it back, and no warning now
-        assert bridge.params["GUID_TIMEOUT"] == pytest.approx(0.5)
+        assert bridge.link.params["GUID_TIMEOUT"] == pytest.approx(0.5)
         assert not [e for e in bridge.record.events if "GUID_TIMEOUT" in e["text"]]
     finally:
         bridge.close()
@@ -421,9 +430,8 @@ def test_guid_options_bit4_is_set_only_with_consent_and_restored(firmware_sim, t
         bridge.setup()  # no consent: read, reported, left as it is
         texts = [(e["kind"], e["text"]) for e in bridge.record.events if "GUID_OPTIONS" in e["text"]]
         assert len(texts) == 1 and texts[0][0] == "param" and "--set-guid-no-pos-xy" in texts[0][1]
-        assert bridge.param("GUID_OPTIONS") == 0
-        bridge.m.mav.param_set_send(1, 1, b"GUID_OPTIONS", 1.0, 9)  # another bit of the user's own, to keep
-        assert bridge.param("GUID_OPTIONS", 1.0) == 1
+        assert bridge.link.get_param("GUID_OPTIONS") == 0
+        assert bridge.link.set_param("GUID_OPTIONS", 1.0) == 1  # another bit of the user's own, to keep
     finally:
         bridge.close()
     # With consent, for a whole flight (it ends without a target): bit 4 set, the user's bit kept, 1 put back after.
@@ -434,7 +442,7 @@ def test_guid_options_bit4_is_set_only_with_consent_and_restored(firmware_sim, t
         assert not result.landed
         texts = [e["text"] for e in bridge.record.events if "GUID_OPTIONS" in e["text"]]
         assert texts[0].startswith("GUID_OPTIONS set to 17 for the flight") and texts[-1] == "GUID_OPTIONS restored to 1"
-        assert bridge.param("GUID_OPTIONS") == 1
+        assert bridge.link.get_param("GUID_OPTIONS") == 1
     finally:
         bridge.close()
 

@@ -112,7 +112,7 @@ def rover_figures(rover: Rover, bridge: Bridge, target: MavlinkTarget) -> dict[s
         truth_w = []
         ages = rows[:, col["target_age_s"]]
         for row in rows[::6]:
-            wall = bridge.t0 + (bridge.start_s + row[col["t_s"]]) / bridge.o.speedup
+            wall = bridge.clock.wall(bridge.start_s + row[col["t_s"]])
             if wall > rover.samples[-1].wall_s:
                 break
             tn, te = bridge.frame.to_local(*rover.at(wall))
@@ -201,7 +201,7 @@ def test_lands_on_a_driving_ardurover(tmp_path: pathlib.Path, route: str) -> Non
         assert isinstance(target, MavlinkTarget)
         s = result.summary
         # The truth: where the copter came to rest against where the rover's centre was when it touched down.
-        engage_wall = bridge.t0 + bridge.start_s / SPEEDUP
+        engage_wall = bridge.clock.wall(bridge.start_s)
         figures: dict[str, Any] = {"speedup": SPEEDUP, "flight_wall_s": round(end_wall - wall0, 1),
                                    "copter_clock_ratio": copter_truth.clock_ratio(engage_wall),
                                    "truth_clocks": clocks,

@@ -1,0 +1,370 @@
+"""The MAVLink link to the autopilot: what it reports (HEARTBEAT's mode and arming, LOCAL_POSITION_NED on the
+autopilot's clock, the local frame's origin from GLOBAL_POSITION_INT, a simulator's truth from SIM_STATE, the GUIDED
+target it flies into the SetpointEcho, PARAM_VALUE, STATUSTEXT, COMMAND_ACK), and typed calls with a timeout each:
+arm(), disarm(), take_off(), set_mode(), ensure_mode(), get_param(), set_param(), set_message_interval(), and the
+setpoints send_velocity(), send_position(), hold(). No command goes out as a raw tuple past this module.
+
+The autopilot's own names (its mode numbers, its parameters) are one Dialect: ArduCopter's today (ARDUCOPTER).
+
+Times are the bridge's Clock: simulated seconds when the autopilot runs faster than real time.
+"""
+
+from __future__ import annotations
+
+import math
+import os
+import time
+from dataclasses import dataclass, field
+from typing import Any, Callable, Mapping
+
+import numpy as np
+
+os.environ.setdefault("MAVLINK20", "1")
+from pymavlink import mavutil  # noqa: E402
+
+import landguide as lg  # noqa: E402
+from landguide.bridge.echo import SetpointEcho  # noqa: E402
+from landguide.bridge.targets import BootClock, LocalFrame, onboard_heartbeat  # noqa: E402
+from landguide.bridge.truth import Truth  # noqa: E402
+
+ML = mavutil.mavlink
+# SET_POSITION_TARGET type_mask: bits 0-2 ignore position, 3-5 velocity, 6-8 acceleration, 10 yaw, 11 yaw rate.
+POS_VEL_ACCEL_MASK = 0b110000000000
+VEL_ACCEL_MASK = 0b110000000111
+
+
+class BridgeError(RuntimeError):
+    """The flight cannot start or go on (no heartbeat, arming refused, a parameter not confirmed, ...)."""
+
+
+@dataclass(frozen=True)
+class Dialect:
+    """An autopilot's own names: its flight modes' numbers and the parameters the bridge reads or sets."""
+
+    name: str
+    modes: Mapping[str, int]
+    guided: str
+    land: str
+    guid_timeout: str  # how long the last setpoint is kept when the stream stops (s)
+    guid_options: str  # GUIDED's option bits
+    guid_no_pos_xy: int  # its bit: the autopilot adds no position loop of its own to velocity setpoints
+    # each limit of the reach, its parameter names in the order tried (newest first) with the scale to m/s^2 or deg
+    wp_accel: tuple[tuple[str, float], ...]
+    wp_accel_z: tuple[tuple[str, float], ...]
+    angle_max_deg: tuple[tuple[str, float], ...]
+    force_disarm: float  # MAV_CMD_COMPONENT_ARM_DISARM param2: disarm even in flight
+
+    def mode_number(self, name: str) -> int:
+        return self.modes[name]
+
+    def mode_name(self, number: int) -> str:
+        return next((name for name, n in self.modes.items() if n == number), str(number))
+
+
+ARDUCOPTER = Dialect(
+    name="ArduCopter",
+    modes={"STABILIZE": 0, "ALT_HOLD": 2, "GUIDED": 4, "LOITER": 5, "RTL": 6, "LAND": 9, "BRAKE": 17},
+    guided="GUIDED", land="LAND", guid_timeout="GUID_TIMEOUT", guid_options="GUID_OPTIONS",
+    guid_no_pos_xy=1 << 4,  # "Do not stabilize PositionXY" (ArduCopter mode_guided.cpp, stabilizing_pos_NE)
+    wp_accel=(("WP_ACC", 1.0), ("WPNAV_ACCEL", 0.01)),  # 4.8's name, then the older one (cm/s^2)
+    wp_accel_z=(("WP_ACC_Z", 1.0), ("WPNAV_ACCEL_Z", 0.01)),
+    angle_max_deg=(("ATC_ANGLE_MAX", 1.0), ("ANGLE_MAX", 0.01)),  # deg, then centidegrees
+    force_disarm=21196.0)
+
+
+class Clock:
+    """The bridge's clock: monotonic, speedup times faster than the wall's (an autopilot simulator's speedup)."""
+
+    def __init__(self, speedup: float = 1.0) -> None:
+        self.speedup = speedup
+        self.t0 = time.monotonic()
+
+    def now(self) -> float:
+        return (time.monotonic() - self.t0) * self.speedup
+
+    def sleep(self, sim_s: float) -> None:
+        time.sleep(max(0.0, sim_s) / self.speedup)
+
+    def wall(self, t_s: float) -> float:
+        """A time of this clock on time.monotonic."""
+        return self.t0 + t_s / self.speedup
+
+
+@dataclass
+class Telemetry:
+    """The UAV's newest LOCAL_POSITION_NED: position and velocity (local NED), when it was sent (the autopilot's
+    time_boot_ms on the bridge's clock, BootClock) and the same on the wall clock."""
+
+    pos: np.ndarray | None = None
+    vel: np.ndarray = field(default_factory=lambda: np.zeros(3))
+    time_s: float = -math.inf
+    wall_s: float = -math.inf
+
+    def measurement(self, t: float) -> lg.UavMeasurement:
+        """For the controller at the cycle's time t (its age: LandingConfig.uav_lead)."""
+        assert self.pos is not None
+        return lg.UavMeasurement(t_s=t, pos_ned=self.pos, vel_ned=self.vel, age_s=max(0.0, t - self.time_s))
+
+
+class Link:
+    """The connection to one autopilot (see the module's text). listen() adds a callable given every message (the
+    target source's); pollers are called after each drain (the bridge feeds the target's fixes there);
+    position_listeners are given each new LOCAL_POSITION_NED (the one before, the new one, the time it was read)."""
+
+    def __init__(self, connect: str, clock: Clock, *, source_system: int = 1, source_component: int = 191,
+                 signing_key: bytes | None = None, deck_sysid: int = 17, dialect: Dialect = ARDUCOPTER) -> None:
+        self.connect_text = connect
+        self.clock = clock
+        self.dialect = dialect
+        try:
+            self.connection = mavutil.mavlink_connection(connect, source_system=source_system,
+                                                         source_component=source_component, autoreconnect=True)
+        except (OSError, ValueError) as e:
+            raise BridgeError(f"cannot open --connect {connect}: {e}") from e
+        self.signing = signing_key is not None
+        if signing_key is not None:
+            # Sign what we send; accept unsigned only for RADIO_STATUS (as ArduPilot does).
+            self.connection.setup_signing(signing_key, sign_outgoing=True, allow_unsigned_callback=lambda _mav,
+                                          msg_id: msg_id == ML.MAVLINK_MSG_ID_RADIO_STATUS)
+        self.autopilot_signs = False  # its messages are signed and we have no key (connect() says)
+        self.uav = Telemetry()
+        self.uav_clock = BootClock()
+        self.truth = Truth(deck_sysid)  # SITL's SIM_STATE and the deck's own reports, to judge by
+        self.deck_clock = BootClock()
+        self.sim_state: tuple[Any, float] | None = None  # a SIM_STATE waiting for the LOCAL_POSITION_NED's stamp
+        self.frame: LocalFrame | None = None
+        self.heartbeat_time = -math.inf
+        self.mode = -1
+        self.armed = False
+        self.params: dict[str, float] = {}
+        # parameters watched for another system's change (ArduPilot tells every link of a set: PARAM_VALUE)
+        self.watched: dict[str, float] = {}
+        self.setting_param: str | None = None
+        self.foreign_param = ""
+        # Another component's GUIDED setpoints, seen in what the autopilot reports it flies (POSITION_TARGET_LOCAL_NED)
+        self.echo = SetpointEcho(guid_timeout_s=3.0)  # ArduCopter's default GUID_TIMEOUT until read at setup
+        self.acks: dict[int, int] = {}
+        self.texts: list[str] = []
+        self.listeners: list[Callable[[Any, float], None]] = []
+        self.pollers: list[Callable[[], None]] = []
+        self.position_listeners: list[Callable[[Telemetry, Telemetry, float], None]] = []
+        self.next_heartbeat_s = -math.inf
+
+    def close(self) -> None:
+        self.connection.close()
+
+    def now(self) -> float:
+        return self.clock.now()
+
+    # ---- what the autopilot reports --------------------------------------------------------------------------------
+    @property
+    def mode_name(self) -> str:
+        return self.dialect.mode_name(self.mode)
+
+    def in_mode(self, name: str) -> bool:
+        return self.mode == self.dialect.mode_number(name)
+
+    @property
+    def guided(self) -> bool:
+        return self.in_mode(self.dialect.guided)
+
+    def listen(self, listener: Callable[[Any, float], None]) -> None:
+        self.listeners.append(listener)
+
+    def drain(self) -> None:
+        """Takes every message waiting, without blocking (the loop never waits on a receive), then the pollers. Each
+        message is stamped with the time it was read: one that arrived while the loop was descheduled mid-drain is
+        never stamped earlier than it came (the setpoint watch would misjudge how long a target had been in force)."""
+        while (msg := self.connection.recv_match(blocking=False)) is not None:
+            self.handle(msg, self.now())
+        for poll in self.pollers:
+            poll()
+
+    def handle(self, msg: Any, now: float) -> None:
+        kind = msg.get_type()
+        if kind == "BAD_DATA":
+            return
+        for listener in self.listeners:
+            listener(msg, now)
+        if kind == "GLOBAL_POSITION_INT" and msg.get_srcSystem() == self.truth.deck_sysid:
+            self.truth.offer_deck(msg, self.deck_clock.local(msg.time_boot_ms, now), self.frame)
+        if msg.get_srcSystem() != self.connection.target_system or msg.get_srcComponent() != 1:
+            return
+        if self.sim_state is not None and kind != "LOCAL_POSITION_NED":  # no stamped partner: its reception time
+            self.truth.offer_sim_state(self.sim_state[0], self.sim_state[1], self.frame)
+            self.sim_state = None
+        if kind == "HEARTBEAT":
+            self.mode = int(msg.custom_mode)
+            self.armed = bool(msg.base_mode & ML.MAV_MODE_FLAG_SAFETY_ARMED)
+            self.heartbeat_time = now
+        elif kind == "LOCAL_POSITION_NED":
+            values = (msg.x, msg.y, msg.z, msg.vx, msg.vy, msg.vz)
+            if all(math.isfinite(v) for v in values):
+                previous = self.uav
+                when = self.uav_clock.local(msg.time_boot_ms, now)
+                self.uav = Telemetry(np.array(values[:3]), np.array(values[3:]), when, self.clock.wall(when))
+                for watch in self.position_listeners:
+                    watch(previous, self.uav, now)
+            if self.sim_state is not None:  # SITL sends SIM_STATE just before the LOCAL_POSITION_NED of its loop
+                self.truth.offer_sim_state(self.sim_state[0], self.uav_clock.local(msg.time_boot_ms, now), self.frame)
+                self.sim_state = None
+        elif kind == "GLOBAL_POSITION_INT" and self.uav.pos is not None and self.frame is None:
+            self.frame = LocalFrame.from_pair(msg.lat / 1e7, msg.lon / 1e7, self.uav.pos[0], self.uav.pos[1])
+            self.truth.set_origin_alt(msg.alt / 1000.0, float(self.uav.pos[2]))
+        elif kind == "SIM_STATE":
+            self.sim_state = (msg, now)
+        elif kind == "POSITION_TARGET_LOCAL_NED":
+            self.echo.offer(now, self.uav_clock.stamp(msg.time_boot_ms, now), msg)
+        elif kind == "COMMAND_ACK":
+            self.acks[int(msg.command)] = int(msg.result)
+        elif kind == "PARAM_VALUE":
+            name, value = msg.param_id.rstrip("\x00"), float(msg.param_value)
+            self.params[name] = value
+            known = self.watched.get(name)
+            if known is not None and name != self.setting_param and not self.foreign_param and \
+                    not abs(value - known) <= 1e-6 * max(1.0, abs(known)):
+                self.foreign_param = f"{name} changed from {known:g} to {value:g} by another system"
+        elif kind == "STATUSTEXT":
+            self.texts.append(msg.text)
+
+    def texts_since(self, n: int, prefixes: tuple[str, ...] = ("Arm", "PreArm")) -> str:
+        """The autopilot's newest text among those received after the n-th starting with one of prefixes (e.g.
+        'Arm: Need Position Estimate'), '' when it gave none."""
+        reasons = [t for t in self.texts[n:] if t.startswith(prefixes)]
+        return reasons[-1] if reasons else ""
+
+    def stale(self, t: float, link_lost_s: float, stale_uav_s: float) -> str:
+        """Why the link is stale at t ('' when it is not): no HEARTBEAT, or no LOCAL_POSITION_NED, for too long."""
+        if t - self.heartbeat_time > link_lost_s:
+            return "link lost (no HEARTBEAT)"
+        if t - self.uav.time_s > stale_uav_s:
+            return "stale UAV telemetry (no LOCAL_POSITION_NED)"
+        return ""
+
+    def watch_params(self, names: tuple[str, ...]) -> None:
+        """From now on a change of these parameters (as last read) by another system sets foreign_param."""
+        self.watched = {name: self.params[name] for name in names if name in self.params}
+
+    # ---- waiting -------------------------------------------------------------------------------------------------
+    def heartbeat(self) -> None:
+        onboard_heartbeat(self.connection)
+
+    def keep_heartbeat(self, t: float) -> None:
+        """Our HEARTBEAT once a second."""
+        if t >= self.next_heartbeat_s:
+            self.heartbeat()
+            self.next_heartbeat_s = t + 1.0
+
+    def wait_until(self, condition: Callable[[], bool], timeout_s: float) -> bool:
+        """Drains and heartbeats until condition() or timeout_s of the clock."""
+        deadline = self.now() + timeout_s
+        next_hb = -math.inf
+        while self.now() < deadline:
+            self.drain()
+            if self.now() >= next_hb:
+                self.heartbeat()
+                next_hb = self.now() + 1.0
+            if condition():
+                return True
+            time.sleep(0.005)
+        return False
+
+    def connect(self, timeout_s: float = 30.0) -> None:
+        """Waits for the autopilot's HEARTBEAT, sending ours (a UDP peer learns where we are from what we send)."""
+        for _ in range(int(timeout_s)):
+            self.heartbeat()
+            if self.connection.wait_heartbeat(timeout=1.0) is not None and self.connection.target_system != 0:
+                break
+        else:
+            signing = self.connection.mav.signing
+            if signing.badsig_count > 0:
+                raise BridgeError(f"heartbeats arrive on {self.connect_text} but fail the signature check "
+                                  f"({signing.badsig_count} messages rejected): --signing-key is not the autopilot's")
+            raise BridgeError(f"no heartbeat on {self.connect_text} within {timeout_s:g} s")
+        self.heartbeat_time = self.now()
+        self.heartbeat()  # ArduPilot routes other systems' messages only to links that have sent something
+        # Without a key the bridge still reads signed messages, but an autopilot that signs ignores unsigned commands
+        self.autopilot_signs = not self.signing and self.connection.mav.signing.sig_count > 0
+
+    # ---- commands --------------------------------------------------------------------------------------------------
+    def _command(self, command: int, params: tuple[float, ...], timeout_s: float) -> int | None:
+        """COMMAND_LONG and its COMMAND_ACK's result (None: no answer within timeout_s)."""
+        p = list(params) + [0.0] * (7 - len(params))
+        c = self.connection
+        c.mav.command_long_send(c.target_system, c.target_component, command, 0, *p)
+        self.acks.pop(command, None)
+        self.wait_until(lambda: command in self.acks, timeout_s)
+        return self.acks.pop(command, None)
+
+    def arm(self, timeout_s: float = 3.0) -> int | None:
+        """MAV_CMD_COMPONENT_ARM_DISARM, arm: its MAV_RESULT (None: no answer)."""
+        return self._command(ML.MAV_CMD_COMPONENT_ARM_DISARM, (1.0,), timeout_s)
+
+    def disarm(self, force: bool = False, timeout_s: float = 3.0) -> int | None:
+        """Disarm (force: even in flight, as on a moving deck the autopilot's landing detector would take seconds)."""
+        params = (0.0, self.dialect.force_disarm) if force else (0.0,)
+        return self._command(ML.MAV_CMD_COMPONENT_ARM_DISARM, params, timeout_s)
+
+    def take_off(self, alt_m: float, timeout_s: float = 3.0) -> int | None:
+        """MAV_CMD_NAV_TAKEOFF to alt_m above home; the autopilot's take-off target replaces the one in force."""
+        self.echo.restart(self.now())
+        return self._command(ML.MAV_CMD_NAV_TAKEOFF, (0, 0, 0, 0, 0, 0, alt_m), timeout_s)
+
+    def set_message_interval(self, msg_id: int, hz: float, timeout_s: float = 3.0) -> int | None:
+        """MAV_CMD_SET_MESSAGE_INTERVAL: msg_id streamed at hz on this link."""
+        return self._command(ML.MAV_CMD_SET_MESSAGE_INTERVAL, (msg_id, 1e6 / hz), timeout_s)
+
+    def set_mode(self, name: str) -> None:
+        """SET_MODE (unacknowledged: the HEARTBEAT shows it, ensure_mode waits for that)."""
+        self.echo.restart(self.now())  # the autopilot's target starts again with the mode
+        c = self.connection
+        c.mav.set_mode_send(c.target_system, ML.MAV_MODE_FLAG_CUSTOM_MODE_ENABLED, self.dialect.mode_number(name))
+
+    def ensure_mode(self, name: str, timeout_s: float = 3.0, resend_s: float = 1.0) -> bool:
+        """Sends the mode every resend_s until the HEARTBEAT shows it or timeout_s pass (Copter acknowledges a mode
+        set before it is ready, then starts in STABILIZE: only the heartbeat tells)."""
+        deadline = self.now() + timeout_s
+        while True:
+            self.set_mode(name)
+            if self.wait_until(lambda: self.in_mode(name), resend_s) or self.now() >= deadline:
+                break
+        return self.in_mode(name)
+
+    def get_param(self, name: str, timeout_s: float = 3.0) -> float | None:
+        """A parameter's value; None when the autopilot does not answer."""
+        self.params.pop(name, None)
+        c = self.connection
+        c.mav.param_request_read_send(c.target_system, c.target_component, name.encode(), -1)
+        self.wait_until(lambda: name in self.params, timeout_s)
+        return self.params.get(name)
+
+    def set_param(self, name: str, value: float, timeout_s: float = 3.0) -> float | None:
+        """Sets a parameter and returns the value the autopilot sent back (None: no answer)."""
+        self.params.pop(name, None)
+        self.setting_param = name
+        c = self.connection
+        c.mav.param_set_send(c.target_system, c.target_component, name.encode(), value, ML.MAV_PARAM_TYPE_REAL32)
+        self.wait_until(lambda: name in self.params, timeout_s)
+        self.setting_param = None
+        return self.params.get(name)
+
+    # ---- setpoints (SET_POSITION_TARGET_LOCAL_NED; never acknowledged: the SetpointEcho watches them) ----------
+    def _target(self, mask: int, pos: np.ndarray, vel: np.ndarray, acc: np.ndarray) -> None:
+        now = self.now()
+        c = self.connection
+        c.mav.set_position_target_local_ned_send(int(now * 1000) & 0xFFFFFFFF, c.target_system, c.target_component,
+                                                 ML.MAV_FRAME_LOCAL_NED, mask, *pos, *vel, *acc, 0, 0)
+        self.echo.sent(now, mask, pos, vel, acc)
+
+    def send_velocity(self, vel: np.ndarray, acc: np.ndarray) -> None:
+        self._target(VEL_ACCEL_MASK, np.zeros(3), vel, acc)
+
+    def send_position(self, pos: np.ndarray, vel: np.ndarray, acc: np.ndarray) -> None:
+        self._target(POS_VEL_ACCEL_MASK, pos, vel, acc)
+
+    def hold(self, pos: np.ndarray) -> None:
+        """Brake and hold a position (zero velocity and acceleration)."""
+        self._target(POS_VEL_ACCEL_MASK, pos, np.zeros(3), np.zeros(3))
+
+
+__all__ = ["ARDUCOPTER", "BridgeError", "Clock", "Dialect", "Link", "Telemetry"]
