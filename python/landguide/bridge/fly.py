@@ -22,7 +22,7 @@ from landguide.bridge.link import ML, BridgeError, Clock, Link
 from landguide.bridge.loop import GuidanceLoop, StatusLine, enter_realtime, event_kind, leave_realtime
 from landguide.bridge.options import FlyOptions
 from landguide.bridge.record import FlightRecord
-from landguide.bridge.supervisor import FlightResult, Supervisor, hand_back
+from landguide.bridge.supervisor import FlightResult, Supervisor, end, hand_back
 from landguide.bridge.targets import TargetSource
 
 # POSITION_TARGET_LOCAL_NED's rate (bridge/echo.py): 13 Hz beats against the 10, 20 and 50 Hz another commander would
@@ -299,11 +299,10 @@ class Bridge:
         except KeyboardInterrupt:
             result = self.interrupted()
         except BridgeError as e:
-            result = sup.end(False, str(e))
+            result = sup.conclude(end(str(e)))
         finally:
-            if result is None:  # an unexpected exception: still brake, hand back and record
-                sup.give_back(hand_back("internal error"))
-                result = sup.end(False, "internal error (see the traceback)")
+            if result is None:  # an unexpected exception: still hand back and record
+                result = sup.conclude(hand_back("internal error (see the traceback)"))
             leave_realtime(normal_scheduler)
             self.restore()
             result.summary = self.record.write(result.summary, self.o.landing.guidance, figures=self.o.figures)
@@ -316,16 +315,16 @@ class Bridge:
         brake and hand it back; the reason says which was done, and whether the autopilot confirmed it."""
         link, sup = self.link, self.supervisor
         if not (sup.in_control or sup.took_vehicle) or link.uav.pos is None:
-            return sup.end(False, "interrupted (Ctrl-C): the bridge did not have the vehicle")
+            return sup.conclude(end("interrupted (Ctrl-C): the bridge did not have the vehicle"))
         if not link.guided:
             sup.in_control = sup.took_vehicle = False
-            return sup.end(False, f"interrupted (Ctrl-C): the vehicle was already in {link.mode_name}, not the "
-                                  "bridge's")
+            return sup.conclude(end(f"interrupted (Ctrl-C): the vehicle was already in {link.mode_name}, not the "
+                                    "bridge's"))
         if not sup.in_control and link.armed and -link.uav.pos[2] < 1.0:
             link.disarm(timeout_s=3.0)
             if link.wait_until(lambda: not link.armed, 2.0):
                 sup.took_vehicle = False
-                return sup.end(False, "interrupted (Ctrl-C): disarmed on the ground")
+                return sup.conclude(end("interrupted (Ctrl-C): disarmed on the ground"))
             self.note("Ctrl-C: the autopilot refused to disarm (taking off): braking and handing back instead")
         sup.in_control = True
         for _ in range(2):  # and the verdict's own: three holds, one may be cut short

@@ -312,17 +312,17 @@ class Supervisor:
     def conclude(self, verdict: Verdict) -> FlightResult:
         """The flight's end on a verdict: handed back when it says so; nothing is commanded after."""
         if verdict.action is Action.HAND_BACK:
-            return self.end(False, self.give_back(verdict))
+            return self._result(False, self.give_back(verdict), {})
         self.in_control = False
-        return self.end(verdict.landed, verdict.reason, self.summary if verdict.summary else {})
+        return self._result(verdict.landed, verdict.reason, self.summary if verdict.summary else {})
 
-    def end(self, landed: bool, reason: str, summary: dict[str, Any] | None = None) -> FlightResult:
+    def _result(self, landed: bool, reason: str, summary: dict[str, Any]) -> FlightResult:
         """The flight's result: its reason and the summary the record writes."""
         elapsed = self.elapsed()
         estimator = self.controller.estimator
         link = self.link
         out = {"scenario": self.record.name, "landed": landed, "reason": reason, "time_s": elapsed,
-               **(summary or {}), "steps": len(self.record.rows), "go_arounds": self.controller.go_arounds,
+               **summary, "steps": len(self.record.rows), "go_arounds": self.controller.go_arounds,
                "reseeds": self.controller.reseeds, "setpoints_not_sent": self.not_sent,
                "target_source": self.target.name, "target_rejected": self.target.rejected + estimator.rejected,
                "target_last_error": self.target.last_error, "target_gated": estimator.gated,
