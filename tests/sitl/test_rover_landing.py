@@ -104,7 +104,7 @@ def rover_figures(rover: Rover, bridge: Bridge, target: MavlinkTarget) -> dict[s
     }
     # The estimator's deck against the truth at each cycle's time, in the copter's local frame.
     rows = bridge.record.table()
-    if len(rows) and bridge.frame is not None:
+    if len(rows) and bridge.link.frame is not None:
         from landguide.bridge.record import CYCLE_COLUMNS
 
         col = {n: i for i, n in enumerate(CYCLE_COLUMNS)}
@@ -115,7 +115,7 @@ def rover_figures(rover: Rover, bridge: Bridge, target: MavlinkTarget) -> dict[s
             wall = bridge.clock.wall(bridge.start_s + row[col["t_s"]])
             if wall > rover.samples[-1].wall_s:
                 break
-            tn, te = bridge.frame.to_local(*rover.at(wall))
+            tn, te = bridge.link.frame.to_local(*rover.at(wall))
             err.append(math.hypot(row[col["target_north_m"]] - tn, row[col["target_east_m"]] - te))
             near = min(rover.samples, key=lambda s: abs(s.wall_s - wall))
             speed = math.hypot(*near.vel_ned[:2])
@@ -141,7 +141,7 @@ def rover_figures(rover: Rover, bridge: Bridge, target: MavlinkTarget) -> dict[s
 def write_truth(path: pathlib.Path, rover: Rover, copter: Truth, engage_wall: float, bridge: Bridge) -> None:
     """Both simulators' truth on the copter's local frame, at the copter's samples: t_s (simulated, from the
     engagement), copter north, east, height, velocity; the rover's north, east there."""
-    frame = bridge.frame
+    frame = bridge.link.frame
     if frame is None or not copter.samples or not rover.samples:
         return
     ground = copter.samples[0].alt_m
