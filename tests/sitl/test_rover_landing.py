@@ -11,7 +11,8 @@ it does not ride on, it slides to a stop and the rover drives away, so the dista
 
 Both SITLs and the 60 Hz bridge share the machine: LANDGUIDE_SITL_ROVER_SPEEDUP (default 3) sets the speedup;
 LANDGUIDE_SITL_RECORD a folder to keep the flight's record in (summary.json, cycles.csv, session.tlog, rover.json);
-LANDGUIDE_SITL_FLY_OPTIONS a JSON object of FlyOptions fields to try (`{"final_track_kd": 0}`).
+LANDGUIDE_SITL_FLY_OPTIONS a JSON object of FlyOptions fields to try, its "landing" a [landing] table
+(`{"landing": {"final_approach": {"track_kd": 0}}}`).
 """
 
 from __future__ import annotations
@@ -32,8 +33,10 @@ sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import sitl_process  # noqa: E402
 from rover import ROUNDED_RECTANGLE, WEAVE, Rover, Sample, Truth, ne_m  # noqa: E402
 
-from landguide import scenarios  # noqa: E402
-from landguide.bridge.fly import Bridge, FlyOptions  # noqa: E402
+import landguide as lg  # noqa: E402
+from landguide import params, scenarios  # noqa: E402
+from landguide.bridge.fly import Bridge  # noqa: E402
+from landguide.bridge.options import FlyOptions  # noqa: E402
 from landguide.bridge.targets import MavlinkTarget  # noqa: E402
 
 WHY_NOT = sitl_process.missing("arducopter") or sitl_process.missing("ardurover")
@@ -101,7 +104,7 @@ def rover_figures(rover: Rover, bridge: Bridge, target: MavlinkTarget) -> dict[s
     }
     # The estimator's deck against the truth at each cycle's time, in the copter's local frame.
     rows = bridge.record.table()
-    if len(rows) and bridge.frame is not None:
+    if len(rows) and bridge.link.frame is not None:
         from landguide.bridge.record import CYCLE_COLUMNS
 
         col = {n: i for i, n in enumerate(CYCLE_COLUMNS)}
@@ -109,10 +112,10 @@ def rover_figures(rover: Rover, bridge: Bridge, target: MavlinkTarget) -> dict[s
         truth_w = []
         ages = rows[:, col["target_age_s"]]
         for row in rows[::6]:
-            wall = bridge.t0 + (bridge.start_s + row[col["t_s"]]) / bridge.o.speedup
+            wall = bridge.clock.wall(bridge.start_s + row[col["t_s"]])
             if wall > rover.samples[-1].wall_s:
                 break
-            tn, te = bridge.frame.to_local(*rover.at(wall))
+            tn, te = bridge.link.frame.to_local(*rover.at(wall))
             err.append(math.hypot(row[col["target_north_m"]] - tn, row[col["target_east_m"]] - te))
             near = min(rover.samples, key=lambda s: abs(s.wall_s - wall))
             speed = math.hypot(*near.vel_ned[:2])
@@ -138,7 +141,7 @@ def rover_figures(rover: Rover, bridge: Bridge, target: MavlinkTarget) -> dict[s
 def write_truth(path: pathlib.Path, rover: Rover, copter: Truth, engage_wall: float, bridge: Bridge) -> None:
     """Both simulators' truth on the copter's local frame, at the copter's samples: t_s (simulated, from the
     engagement), copter north, east, height, velocity; the rover's north, east there."""
-    frame = bridge.frame
+    frame = bridge.link.frame
     if frame is None or not copter.samples or not rover.samples:
         return
     ground = copter.samples[0].alt_m
@@ -177,10 +180,12 @@ def test_lands_on_a_driving_ardurover(tmp_path: pathlib.Path, route: str) -> Non
         copter = sitl_process.Sitl("arducopter", instance=COPTER_INSTANCE, speedup=SPEEDUP)
         config = scenarios.builtin("paper-sitl-circle").config.guidance
         config.zeta_des, config.theta_des = math.pi / 2, math.pi / 4
+        tried = json.loads(os.environ.get("LANDGUIDE_SITL_FLY_OPTIONS", "{}"))
+        landing = lg.LandingConfig(guidance=config)
+        params.set_fields(landing, tried.pop("landing", {}), "landing", skip=("guidance",))
         options = FlyOptions(connect=copter.url, target=f"mavlink:{rover.target_url}", target_sysid=rover.sysid,
-                             takeoff_alt_m=20.0, speedup=SPEEDUP, set_guid_timeout_s=0.5, set_guid_no_pos_xy=True,
-                             config=config, record_dir=str(record), figures=False, timeout_s=240.0,
-                             **json.loads(os.environ.get("LANDGUIDE_SITL_FLY_OPTIONS", "{}")))
+                             takeoff=20.0, speedup=SPEEDUP, set_guid_timeout=0.5, set_guid_no_pos_xy=True,
+                             landing=landing, record=str(record), figures=False, timeout_s=240.0, **tried)
         bridge = Bridge(options)  # its link boots the copter (SITL waits for SERIAL0)
         copter_truth = Truth(copter.url_serial2, sysid=1, speedup=SPEEDUP, name="copter")
         result = bridge.fly()
@@ -196,7 +201,7 @@ def test_lands_on_a_driving_ardurover(tmp_path: pathlib.Path, route: str) -> Non
         assert isinstance(target, MavlinkTarget)
         s = result.summary
         # The truth: where the copter came to rest against where the rover's centre was when it touched down.
-        engage_wall = bridge.t0 + bridge.start_s / SPEEDUP
+        engage_wall = bridge.clock.wall(bridge.start_s)
         figures: dict[str, Any] = {"speedup": SPEEDUP, "flight_wall_s": round(end_wall - wall0, 1),
                                    "copter_clock_ratio": copter_truth.clock_ratio(engage_wall),
                                    "truth_clocks": clocks,
