@@ -77,7 +77,7 @@ def test_finish_in_land_mode_is_judged_when_the_heartbeat_shows_it(fly) -> None:
     """Issue 11, row 4: with --finish land the next cycle still saw GUIDED (the HEARTBEAT is 1 Hz) and the bridge
     said "LAND left for GUIDED by another system", landed=false, while the vehicle landed in LAND. The bridge now
     waits for the HEARTBEAT to show LAND (sending it again each second) and reports the touchdown."""
-    flight = fly("paper-sitl-stationary", finish="land")
+    flight = fly("paper-sitl-stationary", finish_mode="land")
     assert flight.result.landed, flight.result.reason
     assert flight.result.reason == "touchdown in LAND mode: disarmed"
     assert not flight.final_state["armed"] and flight.final_state["mode_name"] == "LAND"

@@ -149,7 +149,7 @@ class GuidanceLoop:
         handing back when it has given up."""
         sup = self.supervisor
         state = out.state
-        if state == lg.LandingState.Finish and self.o.finish == "land" and out.transitioned:
+        if state == lg.LandingState.Finish and self.o.finish_mode == "land" and out.transitioned:
             sup.summary = self.controller.summary.as_dict()
             sup.begin_land(t)
             return CONTINUE
