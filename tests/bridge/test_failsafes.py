@@ -12,8 +12,6 @@ import pytest
 
 import landguide as lg
 from landguide.bridge.fly import Bridge
-from landguide.bridge.link import Telemetry
-from landguide.bridge.supervisor import CONTINUE, Action, Supervisor
 from landguide.bridge.options import FlyOptions
 
 ML = None  # filled lazily: pymavlink's mavlink module
@@ -129,8 +127,8 @@ def test_geofence_brakes_and_hands_back(fly) -> None:  # type: ignore[no-untyped
 def test_a_gps_glitch_brakes_and_hands_back_at_once(fly, jump_m: float) -> None:  # type: ignore[no-untyped-def]
     """Issue 11, row 2: a 30 m GPS jump during the approach gave 101 re-seeds, 478 refused setpoints and a UAV that
     ran about 970 m to the fence; 5 m gave 273 re-seeds and two go-arounds. A jump in the reported position beyond
-    what the UAV can move between two reports (position_jump_m, 5 m) is caught on the report itself: brake, hand
-    back, and say why, within a cycle or two."""
+    what the UAV can move between two reports (landing.position_jump_m, 5 m) is caught by the controller's first
+    supervisor (PositionJump: Aborted): brake, hand back, and say why, within a cycle or two."""
     flight = fly("paper-sitl-straight", faults=((FAULT_T_S, {"cmd": "gps_glitch", "north_m": jump_m,
                                                              "east_m": 0.0}),))
     assert not flight.result.landed and "position jumped" in flight.result.reason, flight.result.reason
@@ -141,23 +139,6 @@ def test_a_gps_glitch_brakes_and_hands_back_at_once(fly, jump_m: float) -> None:
     assert hand_back < FAULT_T_S - 13.0, flight.summary["events"][-5:]  # engaged ~14 s after boot: within ~1 s
     s = flight.final_state
     assert math.hypot(s["pos_ned"][0], s["pos_ned"][1]) < 60.0, s  # not run off toward the fence
-
-
-def test_a_position_jump_is_named_as_a_runaway() -> None:
-    """The bridge's own runaway check (the telemetry's): a jump in the reported position. The controller's (a re-seed
-    storm, a growing range) are tests/python/test_landing_controller.py's."""
-    sup = Supervisor.__new__(Supervisor)  # the check alone: no link
-    sup.o = FlyOptions()
-    sup.position_jump = None
-    assert sup.runaway(11.0) == "" and sup.jump(11.0) == CONTINUE
-    previous = Telemetry(np.zeros(3), np.array([1.0, 0, 0]), 10.0)
-    sup.watch_position(previous, Telemetry(np.array([0.1, 0, 0]), np.zeros(3), 10.1), 10.1)  # where it was going
-    assert sup.position_jump is None
-    sup.watch_position(previous, Telemetry(np.array([30.1, 0, 0]), np.zeros(3), 10.1), 10.1)
-    assert sup.position_jump == (10.1, pytest.approx(30.0))
-    assert "jumped 30.0 m" in sup.runaway(11.0)
-    verdict = sup.jump(11.0)
-    assert verdict.action is Action.HAND_BACK and verdict.brake
 
 
 def test_low_and_wide_goes_around_then_hands_back(fly) -> None:  # type: ignore[no-untyped-def]

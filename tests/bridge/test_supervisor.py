@@ -24,7 +24,6 @@ class FakeLink:
         self.echo = SimpleNamespace(foreign="", reports=1, stats=lambda: {})
         self.foreign_param = ""
         self.stale_why = ""
-        self.position_listeners: list[Any] = []
         self.modes_set: list[str] = []
         self.texts: list[str] = []
         self.t = 100.0
@@ -83,13 +82,9 @@ def test_a_hand_back_brakes_when_asked_and_says_what_it_did() -> None:
     assert [e["kind"] for e in events] == ["hand_back"] and not sup.in_control
 
 
-def test_telemetry_back_in_time_resumes_and_a_position_jump_hands_back() -> None:
+def test_telemetry_back_in_time_resumes() -> None:
     sup, link, events = supervisor()
     link.stale_why = "stale UAV telemetry (no LOCAL_POSITION_NED)"
     assert sup.check(100.0) == WAIT and events[-1]["kind"] == "stale_uav"
     link.stale_why = ""
     assert sup.check(101.0) == CONTINUE and events[-1]["kind"] == "resume" and sup.lost_since is None
-    sup.watch_position(Telemetry(np.zeros(3), np.zeros(3), 101.0), Telemetry(np.array([9.0, 0, 0]), np.zeros(3),
-                                                                              101.02), 101.02)
-    verdict = sup.check(101.1)
-    assert verdict.action is Action.HAND_BACK and verdict.brake and "jumped 9.0 m" in verdict.reason

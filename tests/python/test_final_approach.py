@@ -210,11 +210,15 @@ def test_bad_input_is_refused_naming_the_field() -> None:
     final.start(est, np.array([-3.0, 0, -3]), np.zeros(3))
     with pytest.raises(ValueError, match="negative dt_s"):
         final.step(est, np.zeros(3), np.zeros(3), -0.01)
-    from landguide.bridge.fly import FlyOptions
-    with pytest.raises(ValueError, match="final_approach_shape"):
-        FlyOptions(final_approach_shape=0.2).check()
-    with pytest.raises(ValueError, match="final_lead_s"):
-        FlyOptions(final_lead_s=2.0).check()
+    from landguide.bridge.options import FlyOptions
+    options = FlyOptions()
+    options.landing.final_approach.shape = 0.2
+    with pytest.raises(ValueError, match=r"^landing\.final_approach\.shape: "):
+        options.check()
+    options = FlyOptions()
+    options.landing.final_approach.lead_s = 2.0
+    with pytest.raises(ValueError, match=r"^landing\.final_approach\.lead_s: "):
+        options.check()
 
 
 def test_finish_goes_down_to_the_centre_and_its_rates_are_the_positions_derivatives() -> None:

@@ -197,7 +197,7 @@ def test_the_bridge_stamps_each_message_when_it_reads_it() -> None:
     gets the time it is read."""
     import time
 
-    from landguide.bridge.fly import Bridge
+    from landguide.bridge.link import Link
 
     class SlowLink:  # three messages, each read 50 ms after the one before
         left = 3
@@ -211,12 +211,9 @@ def test_the_bridge_stamps_each_message_when_it_reads_it() -> None:
             return object()
 
     t0, stamps = time.monotonic(), []
-    host = SimpleNamespace(m=SlowLink(), now=lambda: time.monotonic() - t0,
-                           handle=lambda msg, now: stamps.append((now, time.monotonic() - t0)),
-                           target=SimpleNamespace(poll=lambda now, frame: []), frame=None,
-                           controller=SimpleNamespace(estimator=SimpleNamespace(resets=0)), resets_reported=0,
-                           foreign_reported=0)
-    Bridge.drain(host)  # type: ignore[arg-type]
+    host = SimpleNamespace(connection=SlowLink(), now=lambda: time.monotonic() - t0, pollers=[],
+                           handle=lambda msg, now: stamps.append((now, time.monotonic() - t0)))
+    Link.drain(host)  # type: ignore[arg-type]
     assert len(stamps) == 3
     for stamp, handled in stamps:
         assert handled - 0.005 <= stamp <= handled  # read just now, not when the drain began

@@ -80,8 +80,11 @@ def test_bad_input_is_refused_naming_the_field() -> None:
     assert np.isfinite(xi.update(0.04, 0.1, 40.0, -3.0, 0.02))
 
 
-def test_the_bridge_names_its_own_option() -> None:
-    from landguide.bridge.fly import FlyOptions
-    with pytest.raises(ValueError, match="xi_window_s"):
-        FlyOptions(xi_window_s=120.0).check()
-    FlyOptions(xi_window_s=100.0).check()
+def test_the_bridge_names_the_landings_field() -> None:
+    from landguide.bridge.options import FlyOptions
+    options = FlyOptions()
+    options.landing.xi.window_s = 120.0
+    with pytest.raises(ValueError, match=r"^landing\.xi\.window_s: "):
+        options.check()
+    options.landing.xi.window_s = 100.0
+    options.check()

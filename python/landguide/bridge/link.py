@@ -108,8 +108,7 @@ class Telemetry:
 
 class Link:
     """The connection to one autopilot (see the module's text). listen() adds a callable given every message (the
-    target source's); pollers are called after each drain (the bridge feeds the target's fixes there);
-    position_listeners are given each new LOCAL_POSITION_NED (the one before, the new one, the time it was read)."""
+    target source's); pollers are called after each drain (the bridge feeds the target's fixes there)."""
 
     def __init__(self, connect: str, clock: Clock, *, source_system: int = 1, source_component: int = 191,
                  signing_key: bytes | None = None, deck_sysid: int = 17, dialect: Dialect = ARDUCOPTER) -> None:
@@ -147,7 +146,6 @@ class Link:
         self.texts: list[str] = []
         self.listeners: list[Callable[[Any, float], None]] = []
         self.pollers: list[Callable[[], None]] = []
-        self.position_listeners: list[Callable[[Telemetry, Telemetry, float], None]] = []
         self.next_heartbeat_s = -math.inf
 
     def close(self) -> None:
@@ -200,11 +198,8 @@ class Link:
         elif kind == "LOCAL_POSITION_NED":
             values = (msg.x, msg.y, msg.z, msg.vx, msg.vy, msg.vz)
             if all(math.isfinite(v) for v in values):
-                previous = self.uav
                 when = self.uav_clock.local(msg.time_boot_ms, now)
                 self.uav = Telemetry(np.array(values[:3]), np.array(values[3:]), when, self.clock.wall(when))
-                for watch in self.position_listeners:
-                    watch(previous, self.uav, now)
             if self.sim_state is not None:  # SITL sends SIM_STATE just before the LOCAL_POSITION_NED of its loop
                 self.truth.offer_sim_state(self.sim_state[0], self.uav_clock.local(msg.time_boot_ms, now), self.frame)
                 self.sim_state = None

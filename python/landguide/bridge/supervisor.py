@@ -9,10 +9,9 @@ Checked each cycle before the controller runs, in this order (the first that doe
    within reconnect_timeout_s, the landing resumes; not, the guidance ends, and the vehicle is handed back if the
    link returns within hand_back_window_s;
 5. the time limit: hand back;
-6. a position jump in the telemetry (landing.position_jump_m): brake and hand back;
-7. the geofence: brake and hand back.
-The controller's own supervisors (stale fixes, runaways, the setpoint envelope) end in its Aborted state, which the
-loop turns into a Verdict too; Ctrl-C and a flight that cannot start are the Bridge's (fly.py), through the same
+6. the geofence: brake and hand back.
+The controller's own supervisors (a position jump in the telemetry, stale fixes, the runaways, the setpoint
+envelope) end in its Aborted state, which the loop turns into a Verdict too (brake and hand back); Ctrl-C and a flight that cannot start are the Bridge's (fly.py), through the same
 hand-back and end.
 """
 
@@ -26,12 +25,11 @@ from typing import Any, Callable
 import numpy as np
 
 import landguide as lg
-from landguide.bridge.link import Link, Telemetry
+from landguide.bridge.link import Link
 from landguide.bridge.options import FlyOptions
 from landguide.bridge.record import FlightRecord
 from landguide.bridge.targets import TargetSource
 
-JUMP_GAP_MAX_S = 0.5  # position jumps are judged between reports at most this far apart (LOCAL_POSITION_NED at 50 Hz)
 LAND_CONFIRM_S = 3.0  # --finish land: how long the HEARTBEAT may take to show LAND (SET_MODE re-sent each second)
 LAND_TIMEOUT_S = 120.0  # --finish land: the touchdown within this
 HAND_BACK_CONFIRM_S = 3.0  # SET_MODE re-sent each second until the HEARTBEAT shows the mode, this long at most
@@ -94,7 +92,6 @@ class Supervisor:
         self.start_s = 0.0  # when the guidance engaged (the record's and the summary's times start there)
         self.summary: dict[str, Any] = {}  # the touchdown's, from the box on
         self.fence_centre = np.zeros(2)
-        self.position_jump: tuple[float, float] | None = None  # (time, m): the UAV's reported position jumped
         self.lost_since: float | None = None  # the link or the telemetry stale since
         self.land_since_s: float | None = None  # --finish land: when LAND was asked for
         self.land_sent_s = math.nan  # when SET_MODE LAND was last sent
@@ -104,8 +101,7 @@ class Supervisor:
         self.last_refusal = ""
         self.checks: tuple[Callable[[float], Verdict], ...] = (
             self.land_flying, self.mode_and_arming, self.another_commander, self.link_and_telemetry,
-            self.time_limit, self.jump, self.fence)
-        link.position_listeners.append(self.watch_position)
+            self.time_limit, self.fence)
 
     def elapsed(self, t: float | None = None) -> float:
         """Seconds since the guidance engaged (0 before)."""
@@ -116,7 +112,6 @@ class Supervisor:
         """The guidance holds the vehicle from here (only what happens under it counts)."""
         self.fence_centre = pos_ned[:2].copy()
         self.in_control, self.took_vehicle = True, False
-        self.position_jump = None
         self.lost_since = self.land_since_s = None
         self.land_shown = self.echo_missing_noted = False
         self.start_s = t
@@ -223,29 +218,6 @@ class Supervisor:
         if t - self.start_s > self.o.timeout_s:
             return hand_back(f"time limit {self.o.timeout_s:g} s")
         return CONTINUE
-
-    def watch_position(self, previous: Telemetry, new: Telemetry, now: float) -> None:
-        """Each LOCAL_POSITION_NED against where the last report and its velocity put the UAV now (not across an
-        outage: a vehicle that braked meanwhile is not where its old velocity says)."""
-        if previous.pos is None or self.position_jump is not None:
-            return
-        gap = new.time_s - previous.time_s
-        if 0.0 <= gap <= JUMP_GAP_MAX_S:
-            step = float(np.linalg.norm(new.pos - (previous.pos + previous.vel * gap)))
-            if step > self.o.landing.position_jump_m:
-                self.position_jump = (now, step)
-
-    def runaway(self, t: float) -> str:
-        """Why the flight is running away in the telemetry ('' when it is not): the UAV's reported position jumped
-        (landing.position_jump_m). The controller's own runaways (a re-seed storm, a growing range) abort it."""
-        if self.position_jump is not None:
-            return (f"the UAV's reported position jumped {self.position_jump[1]:.1f} m between two reports "
-                    "(a GPS glitch or an EKF reset?)")
-        return ""
-
-    def jump(self, t: float) -> Verdict:
-        why = self.runaway(t)
-        return hand_back(why, brake=True) if why else CONTINUE
 
     def fence(self, t: float) -> Verdict:
         pos = self.link.uav.pos
