@@ -66,7 +66,13 @@ def test_lands_on_a_udp_json_feed_through_hostile_datagrams(fly, ship_udp_feed) 
     s = flight.summary
     assert s["target_source"].startswith("udp json")
     assert s["target_gated"] >= 2, s  # the 300 m and 1e308 m fixes, not flown
-    assert s["target_estimator_resets"] == 0, s
+    # Once engaged the hostile fixes never restart the estimate. Before it (the take-off drains the feed between its
+    # own waits, not at the loop's 60 Hz) a drain late on a loaded machine stamps a burst of fixes late, and the
+    # gate may refuse them for its reset time: seen once in a full CI run, never alone.
+    events = s["events"]
+    engaged = next(i for i, e in enumerate(events) if e["kind"] == "engage")
+    restarts = [i for i, e in enumerate(events) if e["text"].startswith("target estimator restarted")]
+    assert all(i < engaged for i in restarts) and s["target_estimator_resets"] <= 1, events
     assert s["target_foreign_senders"] == ["127.0.0.2"], s
     assert s["target_rejected"] >= s["target_gated"] + 4, s
     assert s["relative_speed_mps"] < 0.5, s
