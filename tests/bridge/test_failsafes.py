@@ -141,6 +141,29 @@ def test_a_gps_glitch_brakes_and_hands_back_at_once(fly, jump_m: float) -> None:
     assert math.hypot(s["pos_ned"][0], s["pos_ned"][1]) < 60.0, s  # not run off toward the fence
 
 
+def test_a_bridge_held_up_between_waking_and_draining_sees_no_jump(fly, monkeypatch) -> None:  # type: ignore
+    """CI, 2026-12-22: the loaded machine held the bridge up about 0.4 s (wall) after a cycle had read its time and
+    before it read the link. The reports that came meanwhile were newer than the cycle's time; their age was clamped
+    to 0, so the controller judged 1.2 s of flight as 0.04 s apart: "position jumped 5.6 m", handed back. A cycle's
+    time is now read after its messages, so no report is newer than the cycle that uses it."""
+    from landguide.bridge import loop
+
+    wait, cycles = loop.Deadline.wait, [0]
+
+    def held_up(self):  # type: ignore[no-untyped-def]
+        out = wait(self)
+        cycles[0] += 1
+        if cycles[0] % 300 == 0:  # every 5 s of the landing: 0.5 s wall, 1.5 s simulated, about 6 m flown
+            time.sleep(0.5)
+        return out
+
+    monkeypatch.setattr(loop.Deadline, "wait", held_up)
+    flight = fly("paper-sitl-straight")
+    assert cycles[0] >= 300
+    assert flight.result.landed, (flight.result.reason, flight.summary["events"])
+    assert not flight.events("abort"), flight.events("abort")
+
+
 def test_low_and_wide_goes_around_then_hands_back(fly) -> None:  # type: ignore[no-untyped-def]
     # "Low" set above the whole flight (25 m) while the UAV is 20 m from the deck, well off a 45-degree line: go
     # around, retry once, hand back. (A shallow theta_des is not low and wide: the rule's range scales with

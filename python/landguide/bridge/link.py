@@ -101,9 +101,9 @@ class Telemetry:
     wall_s: float = -math.inf
 
     def measurement(self, t: float) -> lg.UavMeasurement:
-        """For the controller at the cycle's time t (its age: LandingConfig.uav_lead)."""
-        assert self.pos is not None
-        return lg.UavMeasurement(t_s=t, pos_ned=self.pos, vel_ned=self.vel, age_s=max(0.0, t - self.time_s))
+        """For the controller at the cycle's time t, read after the report came (its age: LandingConfig.uav_lead)."""
+        assert self.pos is not None and self.time_s <= t, (self.time_s, t)
+        return lg.UavMeasurement(t_s=t, pos_ned=self.pos, vel_ned=self.vel, age_s=t - self.time_s)
 
 
 class Link:

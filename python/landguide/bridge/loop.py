@@ -126,8 +126,11 @@ class GuidanceLoop:
         link.next_heartbeat_s = self.controller.start_s
         self.record.event(0.0, "engage", f"guidance engaged on {target_name}", state="Approach", reason="Engaged")
         while True:
-            t, late_s = self.deadline.wait()
+            _, late_s = self.deadline.wait()
             link.drain()
+            # The cycle's time is read after its messages, never before: a report stamped after the cycle's time (the
+            # bridge held up between waking and draining) would have its age clamped to 0 and look like a jump.
+            t = link.now()
             link.keep_heartbeat(t)
             verdict = sup.check(t)
             if verdict.action is Action.WAIT:
