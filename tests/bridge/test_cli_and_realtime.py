@@ -49,9 +49,11 @@ def _default_sigint() -> None:
     signal.signal(signal.SIGINT, signal.SIG_DFL)
 
 
-def _fly_and_interrupt(firmware_sim, tmp_path, ready, poll_s: float):  # type: ignore[no-untyped-def]
-    """`landguide fly` with a take-off to 20 m over firmware_sim, SIGINT once ready(sim state) holds (or after
-    120 s); returns the simulator, the fly process's output and the flight's summary.json."""
+def _fly_and_interrupt(firmware_sim, tmp_path, ready, poll_s: float,  # type: ignore[no-untyped-def]
+                       signals=((0.0, signal.SIGINT),)):
+    """`landguide fly` with a take-off to 20 m over firmware_sim, the signals (each after its delay, wall s) once
+    ready(sim state) holds (or after 120 s); returns the simulator, its state at the first signal and the flight's
+    summary.json."""
     sim = firmware_sim("--target", "paper-sitl-straight", "--target-offset-m", "20,0")
     fly = subprocess.Popen([*CLI, "fly", "--connect", sim.url, "--takeoff", "20", "--speedup", "3",
                             "--scenario", "paper-sitl-straight", "--record", str(tmp_path / "f"), "--quiet",
@@ -63,13 +65,18 @@ def _fly_and_interrupt(firmware_sim, tmp_path, ready, poll_s: float):  # type: i
             time.sleep(poll_s)
         state = sim.state()
         assert state["mode_name"] == "GUIDED", state
-        fly.send_signal(signal.SIGINT)
+        for delay_s, signum in signals:
+            time.sleep(delay_s)
+            fly.send_signal(signum)
         output, _ = fly.communicate(timeout=30)
     finally:
         if fly.poll() is None:
             fly.kill()
             fly.wait()
     assert fly.returncode == 1, output
+    assert any(line.startswith("not landed: ") for line in output.splitlines()), output  # the result line
+    for name in ("summary.json", "cycles.csv", "session.tlog"):
+        assert (tmp_path / "f" / name).is_file(), name
     return sim, state, json.loads((tmp_path / "f" / "summary.json").read_text())
 
 
@@ -79,6 +86,34 @@ def test_ctrl_c_brakes_and_hands_back(firmware_sim, tmp_path) -> None:  # type: 
     time.sleep(0.5)
     state = sim.state()
     assert state["mode_name"] == "LOITER" and state["armed"] and -state["pos_ned"][2] > 3.0
+
+
+@pytest.mark.parametrize("signum", [signal.SIGTERM, signal.SIGHUP])
+def test_sigterm_or_sighup_brakes_hands_back_and_writes_the_record(firmware_sim, tmp_path, signum) -> None:  # type: ignore[no-untyped-def]
+    """Issue 23, row 1: a service manager stops the bridge with SIGTERM (a closed terminal sends SIGHUP). It died
+    at once (rc -15), with no hand-back and no record, and the vehicle drifted on in GUIDED with nobody commanding
+    it. Now it brakes, hands back and writes the record, as Ctrl-C does."""
+    sim, _, s = _fly_and_interrupt(firmware_sim, tmp_path, lambda st: st["t_s"] >= 21.0, 0.1,
+                                   signals=((0.0, signum),))  # about 7 s after the engagement
+    name = signal.Signals(signum).name
+    assert s["reason"] == f"stopped by {name}: braked and handed back in LOITER", s["reason"]
+    assert s["events"][-1]["kind"] == "hand_back"
+    time.sleep(0.5)
+    state = sim.state()
+    assert state["mode_name"] == "LOITER" and state["armed"] and -state["pos_ned"][2] > 3.0
+
+
+def test_a_second_ctrl_c_does_not_cut_the_hand_back_short(firmware_sim, tmp_path) -> None:  # type: ignore[no-untyped-def]
+    """Issue 23, row 10: two SIGINTs 0.2 s apart handed back, but the second one escaped the hand-back and
+    summary.json said "internal error (see the traceback)" with no traceback, and no result line. The first stop
+    decides; a later signal is noted and the hand-back and the record go on."""
+    sim, _, s = _fly_and_interrupt(firmware_sim, tmp_path, lambda st: st["t_s"] >= 21.0, 0.1,
+                                   signals=((0.0, signal.SIGINT), (0.2, signal.SIGINT)))
+    assert s["reason"] == "interrupted (Ctrl-C): braked and handed back in LOITER", s["reason"]
+    notes = [e["text"] for e in s["events"] if e["kind"] == "note"]
+    assert any(text.startswith("SIGINT while stopping") for text in notes), notes
+    state = sim.state()
+    assert state["mode_name"] == "LOITER" and state["armed"], state
 
 
 @pytest.mark.parametrize("at_height_m", [0.05, 4.0])

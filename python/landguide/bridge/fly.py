@@ -8,14 +8,18 @@ vehicle's fixes and the UAV's telemetry and sends what it returns. The bridge is
   dialect (ArduCopter's mode numbers and parameter names) in one place;
 - supervisor.py: the failsafes in one ordered list, each returning a Verdict; the one hand-back and the one end;
 - loop.py: the deadline loop, one controller step a cycle, what its output asks of the autopilot, and the record;
-- this module: the wiring, the start (the autopilot's parameters, the take-off or the engagement), Ctrl-C, and the
-  touchdown judged again on a simulator's truth (landguide.bridge.truth; summary 'true'; nothing flies on it).
+- this module: the wiring, the start (the autopilot's parameters, the take-off or the engagement), the stop signals
+  (Ctrl-C, SIGTERM, SIGHUP), and the touchdown judged again on a simulator's truth (landguide.bridge.truth; summary
+  'true'; nothing flies on it).
 """
 
 from __future__ import annotations
 
 import math
-from typing import Any
+import signal
+import threading
+from types import FrameType
+from typing import Any, Callable
 
 import landguide as lg
 from landguide.bridge.link import ML, BridgeError, Clock, Link
@@ -31,6 +35,54 @@ ECHO_HZ = 13
 ENGAGE_WATCH_S = 1.0  # a vehicle the bridge did not take off: its GUIDED target watched this long before engaging
 STREAMS_HZ = ((ML.MAVLINK_MSG_ID_LOCAL_POSITION_NED, 50), (ML.MAVLINK_MSG_ID_GLOBAL_POSITION_INT, 10),
               (ML.MAVLINK_MSG_ID_POSITION_TARGET_LOCAL_NED, ECHO_HZ))
+
+
+class Stopped(BaseException):
+    """A signal asked the bridge to stop (not an Exception: nothing on the way catches it but Bridge.fly)."""
+
+    def __init__(self, signame: str) -> None:
+        super().__init__(signame)
+        self.signame = signame
+
+    @property
+    def reason(self) -> str:
+        return "interrupted (Ctrl-C)" if self.signame == "SIGINT" else f"stopped by {self.signame}"
+
+
+class StopSignals:
+    """While a flight runs, SIGINT, SIGTERM and SIGHUP (a service manager's stop, a closed terminal) stop it as
+    Ctrl-C does: the first raises Stopped where the bridge is; a later one, while it brakes, hands back and writes
+    the record, is noted and ignored, since cutting those short leaves the vehicle in GUIDED with nobody commanding
+    it. Installed only on the main thread (Python delivers signals there alone)."""
+
+    SIGNALS = (signal.SIGINT, signal.SIGTERM, signal.SIGHUP)
+
+    def __init__(self, note: Callable[[str], None]) -> None:
+        self.note = note
+        self.first: str | None = None
+        self.stopping = False  # from the first signal on, or once the flight ends: no more raising
+        self.previous: dict[int, Any] = {}
+
+    def __enter__(self) -> StopSignals:
+        if threading.current_thread() is threading.main_thread():
+            self.previous = {s: signal.signal(s, self.handle) for s in self.SIGNALS}
+        return self
+
+    def __exit__(self, *exc: object) -> None:
+        for s, handler in self.previous.items():
+            signal.signal(s, handler)
+
+    def handle(self, signum: int, _frame: FrameType | None) -> None:
+        name = signal.Signals(signum).name
+        if self.stopping:
+            self.note(f"{name} while stopping: ignored (the hand-back and the record go on)")
+            return
+        self.stopping, self.first = True, name
+        raise Stopped(name)
+
+    def hold(self) -> None:
+        """From here on (the flight is ending) a signal is noted, not raised."""
+        self.stopping = True
 
 
 class Bridge:
@@ -279,6 +331,10 @@ class Bridge:
     # ---- the flight ------------------------------------------------------------------------------------------------
     def fly(self) -> FlightResult:
         """The whole flight; the record is written however it ends."""
+        with StopSignals(self.note) as signals:
+            return self._fly(signals)
+
+    def _fly(self, signals: StopSignals) -> FlightResult:
         result: FlightResult | None = None
         normal_scheduler: tuple[int, Any] | None = None
         link, sup = self.link, self.supervisor
@@ -296,11 +352,17 @@ class Bridge:
             self.refuse_a_commanded_vehicle()
             result = self.loop.run(self.target.name)
             self.judge_on_truth(result)
-        except KeyboardInterrupt:
-            result = self.interrupted()
+        except Stopped as stop:
+            signals.hold()
+            result = self.interrupted(stop.reason)
+        except KeyboardInterrupt:  # off the main thread no handler is installed
+            signals.hold()
+            result = self.interrupted("interrupted (Ctrl-C)")
         except BridgeError as e:
+            signals.hold()
             result = sup.conclude(end(str(e)))
         finally:
+            signals.hold()
             if result is None:  # an unexpected exception: still hand back and record
                 result = sup.conclude(hand_back("internal error (see the traceback)"))
             leave_realtime(normal_scheduler)
@@ -310,26 +372,26 @@ class Bridge:
                 print(f"\nlandguide fly: {result.reason}", file=self.o.status)
         return result
 
-    def interrupted(self) -> FlightResult:
-        """Ctrl-C: whenever the bridge has the vehicle (its take-off or the guidance), disarm it on the ground or
-        brake and hand it back; the reason says which was done, and whether the autopilot confirmed it."""
+    def interrupted(self, why: str) -> FlightResult:
+        """Ctrl-C, SIGTERM or SIGHUP (why says which): whenever the bridge has the vehicle (its take-off or the
+        guidance), disarm it on the ground or brake and hand it back; the reason says which was done, and whether the
+        autopilot confirmed it."""
         link, sup = self.link, self.supervisor
         if not (sup.in_control or sup.took_vehicle) or link.uav.pos is None:
-            return sup.conclude(end("interrupted (Ctrl-C): the bridge did not have the vehicle"))
+            return sup.conclude(end(f"{why}: the bridge did not have the vehicle"))
         if not link.guided:
             sup.in_control = sup.took_vehicle = False
-            return sup.conclude(end(f"interrupted (Ctrl-C): the vehicle was already in {link.mode_name}, not the "
-                                    "bridge's"))
+            return sup.conclude(end(f"{why}: the vehicle was already in {link.mode_name}, not the bridge's"))
         if not sup.in_control and link.armed and -link.uav.pos[2] < 1.0:
             link.disarm(timeout_s=3.0)
             if link.wait_until(lambda: not link.armed, 2.0):
                 sup.took_vehicle = False
-                return sup.conclude(end("interrupted (Ctrl-C): disarmed on the ground"))
-            self.note("Ctrl-C: the autopilot refused to disarm (taking off): braking and handing back instead")
+                return sup.conclude(end(f"{why}: disarmed on the ground"))
+            self.note(f"{why}: the autopilot refused to disarm (taking off): braking and handing back instead")
         sup.in_control = True
         for _ in range(2):  # and the verdict's own: three holds, one may be cut short
             sup.hold(link.uav.pos)
-        return sup.conclude(hand_back("interrupted (Ctrl-C)", brake=True))
+        return sup.conclude(hand_back(why, brake=True))
 
     def judge_on_truth(self, result: FlightResult, settle_s: float = 3.0) -> None:
         """The touchdown figures again on the simulator's truth (summary 'true'), and the UAV's distance from the
