@@ -414,6 +414,8 @@ def _run_flight(options) -> int:  # type: ignore[no-untyped-def]
               f"{timing['missed_cycles']}, CPU {100 * timing['cpu_share_of_one_core']:.1f} % of one core")
     if options.record:
         print(f"  record: {options.record}/ (session.tlog, cycles.csv, summary.json, figures/)")
+    if s.get("record_errors"):
+        print(f"  record incomplete: {'; '.join(s['record_errors'])}")
     return 0 if result.landed else 1
 
 

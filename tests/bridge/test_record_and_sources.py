@@ -6,7 +6,10 @@ from __future__ import annotations
 import csv
 import json
 import math
+import resource
 import socket
+import subprocess
+import sys
 import threading
 import time
 
@@ -43,6 +46,32 @@ def test_the_record_of_a_landing(fly) -> None:  # type: ignore[no-untyped-def]
     assert sent >= sum(1 for r in rows[1:] if r[CYCLE_COLUMNS.index("sent")] == "1")
     stamps = [m._timestamp for m in messages]
     assert stamps == sorted(stamps)
+
+
+def test_a_full_disk_does_not_end_the_landing(firmware_sim, tmp_path) -> None:  # type: ignore[no-untyped-def]
+    """Issue 23, row 3: under `prlimit --fsize=150000` the tlog's EFBIG aborted the landing, and a second OSError from
+    closing the record gave a traceback and no summary. A logging failure must not end a landing: it flies on, says
+    so, and writes what can be written (each file here may hold 150 kB: the summary and figures fit, the tlog and
+    cycles.csv do not)."""
+    limit = 150_000
+
+    def small_files() -> None:
+        resource.setrlimit(resource.RLIMIT_FSIZE, (limit, limit))
+
+    sim = firmware_sim("--target", "paper-sitl-stationary", "--target-offset-m", "20,0")
+    out = subprocess.run([sys.executable, "-m", "landguide.cli", "fly", "--connect", sim.url, "--takeoff", "20",
+                          "--speedup", "3", "--scenario", "paper-sitl-stationary", "--record", str(tmp_path / "f"),
+                          "--quiet"], capture_output=True, text=True, timeout=300, preexec_fn=small_files)
+    assert out.returncode == 0, out.stdout + out.stderr
+    assert "Traceback" not in out.stderr, out.stderr
+    assert out.stdout.startswith("landed: touchdown"), out.stdout
+    assert "record incomplete: session.tlog" in out.stdout and "cycles.csv" in out.stdout, out.stdout
+    s = json.loads((tmp_path / "f" / "summary.json").read_text())
+    assert s["landed"]
+    errors = s["record_errors"]
+    assert [e.split(":")[0] for e in errors] == ["session.tlog", "cycles.csv"], errors
+    assert any(e["kind"] == "warning" and e["text"].startswith("session.tlog") for e in s["events"]), s["events"]
+    assert (tmp_path / "f" / "session.tlog").stat().st_size <= limit
 
 
 def test_lands_on_an_in_process_scenario_vehicle(fly) -> None:  # type: ignore[no-untyped-def]

@@ -112,10 +112,11 @@ class Bridge:
         self.controller = lg.LandingController(options.landing_config())
         self.record = FlightRecord(options.record, 1.0 / (options.rate_hz * options.speedup),
                                    name=f"flight ({target.name})")
-        self.record.attach(self.link.connection)
         self.status = StatusLine(options.status, options.speedup, options.landing.guidance.zeta_des)
         self.supervisor = Supervisor(options, self.link, self.controller, self.record, target, self.note)
         self.loop = GuidanceLoop(options, self.link, self.controller, self.supervisor, self.record, self.status)
+        self.record.on_error = self.record_failed
+        self.record.attach(self.link.connection)
         self.restore_params: dict[str, float] = {}  # set for the flight only (Bridge.restore)
         self.foreign_reported = 0  # foreign senders on the target's feed, noted so far
         self.resets_reported = 0  # target estimator restarts, noted so far
@@ -134,6 +135,12 @@ class Bridge:
     def note(self, text: str) -> None:
         """A line for the live status stream and the record's events."""
         self.record.event(self.supervisor.elapsed(), "note", text)
+        self.status.note(text)
+
+    def record_failed(self, error: str) -> None:
+        """A file of the record could not be written (a full disk): said at once; the landing flies on."""
+        text = f"{error}: the record goes on without it, the landing flies on"
+        self.record.event(self.supervisor.elapsed(), "warning", text)
         self.status.note(text)
 
     def feed_target(self) -> None:

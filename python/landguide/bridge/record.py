@@ -6,6 +6,9 @@
 - ``summary.json``: the fields of ``landguide simulate --json`` from the flight, plus the loop's timing statistics,
   the events (failsafes, go-arounds, warnings) and the target source's counts;
 - ``figures/``: the simulator's figures (landguide.figures) drawn from the flight.
+
+A full disk (or a file-size limit) never ends a flight: the file that failed stops, a warning says so at once, the
+landing flies on, and what can still be written is (summary.json lists what was not, ``record_errors``).
 """
 
 from __future__ import annotations
@@ -18,7 +21,7 @@ import struct
 import time
 from dataclasses import dataclass, field
 from types import SimpleNamespace
-from typing import Any
+from typing import Any, Callable
 
 import numpy as np
 
@@ -95,6 +98,57 @@ class LoopTiming:
         }
 
 
+class GuardedFile:
+    """A record's binary file that a write error (ENOSPC, EFBIG, EIO) cannot end a flight through: the first error is
+    kept and reported (on_error), the file closed, and later writes dropped."""
+
+    def __init__(self, path: pathlib.Path, on_error: Callable[[str], None]) -> None:
+        self.path = path
+        self.on_error = on_error
+        self.error = ""
+        self.file: Any = None
+        try:
+            self.file = open(path, "wb")
+        except OSError as err:
+            self._fail(err)
+
+    @property
+    def closed(self) -> bool:
+        return self.file is None
+
+    def write(self, data: bytes) -> None:
+        if self.file is not None:
+            try:
+                self.file.write(data)
+            except OSError as err:
+                self._fail(err)
+
+    def flush(self) -> None:
+        if self.file is not None:
+            try:
+                self.file.flush()
+            except OSError as err:
+                self._fail(err)
+
+    def close(self) -> None:
+        if self.file is not None:
+            try:
+                self.file.close()
+            except OSError as err:
+                self._fail(err)
+            self.file = None
+
+    def _fail(self, err: OSError) -> None:
+        self.error = f"{self.path.name}: {err.strerror or err}"
+        if self.file is not None:
+            try:
+                self.file.close()
+            except OSError:
+                pass  # the error that counts is the first, kept above
+            self.file = None
+        self.on_error(self.error)
+
+
 class FlightRecord:
     """Collects the flight and writes it into out_dir (None: nothing written, the summary is still built)."""
 
@@ -104,21 +158,28 @@ class FlightRecord:
         self.rows: list[list[float]] = []
         self.events: list[dict[str, Any]] = []
         self.timing = LoopTiming(nominal_period_s)
-        self.tlog: Any = None
+        self.tlog: GuardedFile | None = None
+        self.errors: list[str] = []  # each file that could not be written, and why
+        # called with each write error as it happens (the Bridge: a warning in the events and on the status line)
+        self.on_error: Callable[[str], None] = lambda text: None
         self._t0_us = time.time_ns() // 1000
         if self.out is not None:
             self.out.mkdir(parents=True, exist_ok=True)
+
+    def _failed(self, error: str) -> None:
+        self.errors.append(error)
+        self.on_error(error)
 
     # ---- the tlog ----------------------------------------------------------------------------------------------
     def attach(self, connection: Any) -> None:
         """Logs every message received (pymavlink's own logfile) and sent (a send callback) on a connection."""
         if self.out is None:
             return
-        connection.setup_logfile(str(self.out / "session.tlog"), "wb")
-        self.tlog = connection.logfile
+        self.tlog = GuardedFile(self.out / "session.tlog", self._failed)
+        connection.logfile = self.tlog  # pymavlink writes what it receives there (mavfile.setup_logfile's file)
 
         def sent(msg: Any) -> None:
-            if self.tlog is not None and not self.tlog.closed:
+            if self.tlog is not None:
                 self.tlog.write(struct.pack(">Q", time.time_ns() // 1000) + msg.get_msgbuf())
 
         connection.mav.set_send_callback(sent)
@@ -139,23 +200,35 @@ class FlightRecord:
 
     # ---- writing -----------------------------------------------------------------------------------------------
     def write(self, summary: dict[str, Any], guidance: lg.GuidanceConfig, figures: bool = True) -> dict[str, Any]:
+        """The files at the flight's end: cycles.csv, the figures, then summary.json, which lists any that failed
+        (record_errors; the returned summary too, even when summary.json itself could not be written)."""
         summary = {**summary, "loop_timing": self.timing.stats(), "events": self.events}
-        summary = _finite_or_none(summary)
         if self.out is None:
-            return summary
+            return _finite_or_none({**summary, "record_errors": self.errors})
         if self.tlog is not None:
             self.tlog.flush()
-        (self.out / "summary.json").write_text(json.dumps(summary, indent=2) + "\n")
-        with open(self.out / "cycles.csv", "w", newline="") as f:
-            writer = csv.writer(f)
-            writer.writerow(CYCLE_COLUMNS)
-            for row in self.rows:
-                writer.writerow([int(v) if name in _INT_COLUMNS else repr(float(v))
-                                 for name, v in zip(CYCLE_COLUMNS, row)])
+        try:
+            with open(self.out / "cycles.csv", "w", newline="") as f:
+                writer = csv.writer(f)
+                writer.writerow(CYCLE_COLUMNS)
+                for row in self.rows:
+                    writer.writerow([int(v) if name in _INT_COLUMNS else repr(float(v))
+                                     for name, v in zip(CYCLE_COLUMNS, row)])
+        except OSError as err:
+            self.errors.append(f"cycles.csv: {err.strerror or err}")
         if figures and len(self.rows) >= 2:
             from landguide import figures as figs
 
-            figs.plot_run(self.as_run(summary, guidance), self.out / "figures")
+            try:
+                figs.plot_run(self.as_run(summary, guidance), self.out / "figures")
+            except OSError as err:
+                self.errors.append(f"figures: {err.strerror or err}")
+        summary = _finite_or_none({**summary, "record_errors": list(self.errors)})
+        try:
+            (self.out / "summary.json").write_text(json.dumps(summary, indent=2) + "\n")
+        except OSError as err:
+            self.errors.append(f"summary.json: {err.strerror or err}")
+            summary["record_errors"] = list(self.errors)
         return summary
 
     def as_run(self, summary: dict[str, Any], guidance: lg.GuidanceConfig) -> Any:
@@ -187,7 +260,7 @@ class FlightRecord:
             records=records)
 
     def close(self) -> None:
-        if self.tlog is not None and not self.tlog.closed:
+        if self.tlog is not None:
             self.tlog.close()
 
 
