@@ -9,6 +9,7 @@ from __future__ import annotations
 import errno
 import os
 import socket
+import struct
 import termios
 import tty
 
@@ -91,6 +92,13 @@ class TcpServerLink(Link):
                 self._drop()
                 return
             del self._out[:sent]
+
+    def reset(self) -> None:
+        """The client's connection reset (RST, as a dropped NAT entry or a restarting autopilot gives); the server
+        keeps listening for the next."""
+        if self._client is not None:
+            self._client.setsockopt(socket.SOL_SOCKET, socket.SO_LINGER, struct.pack("ii", 1, 0))
+        self._drop()
 
     def _drop(self) -> None:
         if self._client is not None:

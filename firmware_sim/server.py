@@ -23,7 +23,7 @@ from pymavlink.dialects.v20 import ardupilotmega as mavlink2  # noqa: E402
 from firmware_sim.copter import (  # noqa: E402
     DEFAULT_PARAMS, FORCE_SET, GUIDED, IGNORE_ACC, IGNORE_POS, IGNORE_VEL, IGNORE_YAW, IGNORE_YAW_RATE, LAND, MODES,
     Copter, Target)
-from firmware_sim.links import Link  # noqa: E402
+from firmware_sim.links import Link, TcpServerLink  # noqa: E402
 from firmware_sim.ship import GroundVehicle  # noqa: E402
 
 EARTH_RADIUS_M = 6378137.0
@@ -458,6 +458,11 @@ class Server:
             return {"ok": True}
         if what == "reboot":
             self.reboot()
+            return {"ok": True}
+        if what == "tcp_reset":  # every TCP client's connection reset; the vehicle flies on
+            for peer in self.peers:
+                if isinstance(peer.link, TcpServerLink):
+                    peer.link.reset()
             return {"ok": True}
         return {"ok": False, "error": f"unknown cmd {what!r}"}
 

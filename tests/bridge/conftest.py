@@ -40,8 +40,12 @@ class FirmwareSim:
         self.speedup = speedup
         link = {"tcp": ["--tcp", "127.0.0.1:0"], "udp": ["--udp", "127.0.0.1:0"],
                 "serial": ["--serial", "pty", "--baud", "921600"]}[transport]
+        self.transport = transport
         self.cmd = [sys.executable, "-m", "firmware_sim", *link, "--control", "127.0.0.1:0", "--speedup",
                     f"{speedup:g}", "--ekf-delay-s", "2", "--duration-s", "600", *args]
+        self._start()
+
+    def _start(self) -> None:
         self.proc = subprocess.Popen(self.cmd, cwd=ROOT, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
         self.lines: list[str] = []
         found: dict[str, str] = {}
@@ -65,12 +69,28 @@ class FirmwareSim:
         self.ctl = socket.create_connection((host, int(port)), timeout=10)
         self.ctl_file = self.ctl.makefile("r")
         self.lock = threading.Lock()
-        if transport == "tcp":
+        if self.transport == "tcp":
             self.url = "tcp:" + found["tcp"]
-        elif transport == "udp":
+        elif self.transport == "udp":
             self.url = "udpout:" + found["udp"]
         else:
             self.url = found["serial"] + ",921600"
+
+    def kill_and_restart(self, down_s: float) -> None:
+        """kill -9, then the same simulator again on the same TCP port down_s (wall) later: an autopilot that
+        reboots, as its link sees it. The new one boots on the ground, disarmed."""
+        assert self.transport == "tcp"
+        self.proc.kill()
+        self.proc.wait()
+        self._drain.join(timeout=5)
+        assert self.proc.stdout is not None
+        self.proc.stdout.close()
+        self.ctl_file.close()
+        self.ctl.close()
+        time.sleep(down_s)
+        i = self.cmd.index("--tcp")
+        self.cmd[i + 1] = self.url[len("tcp:"):]
+        self._start()
 
     def _read(self) -> None:
         assert self.proc.stdout is not None

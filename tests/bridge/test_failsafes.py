@@ -164,6 +164,44 @@ def test_a_bridge_held_up_between_waking_and_draining_sees_no_jump(fly, monkeypa
     assert not flight.events("abort"), flight.events("abort")
 
 
+def test_an_autopilot_that_restarts_mid_flight_is_a_lost_link_not_a_crash(fly) -> None:  # type: ignore
+    """Issue 23, row 2: kill -9 firmware_sim at 22 s and start it again on the same port 3 s later: pymavlink's
+    reconnection raised ConnectionRefusedError inside send(): "internal error", "hand-back NOT confirmed", rc 1.
+    Now the transport's errors are a lost link: the bridge opens the link again, finds the autopilot restarted (on
+    the ground, disarmed) and ends: nothing of the flight is left to fly or hand back."""
+    restarted: list[float] = []
+
+    def restart(sim) -> None:  # type: ignore[no-untyped-def]
+        sim.at(22.0, lambda: (sim.kill_and_restart(3.0), restarted.append(time.time())))
+
+    flight = fly("paper-sitl-straight", on_start=restart)
+    assert restarted
+    assert not flight.result.landed
+    # Its HEARTBEAT (which has no clock) comes first: the restart shows as a vehicle disarmed in another mode.
+    assert flight.result.reason in ("control released: mode changed to STABILIZE (disarmed)",
+                                    "control released: the autopilot restarted (it reports STABILIZE, disarmed)"), \
+        flight.result.reason
+    notes = [e["text"] for e in flight.summary["events"] if e["kind"] == "note"]
+    assert any("open again" in text for text in notes), notes
+    state = flight.final_state
+    assert not state["armed"] and state["on_ground"], state
+    # Nothing was commanded to the new autopilot (the ship's stream may be asked for again: it restarted too).
+    after = [m for m in flight.tlog() if m._timestamp > restarted[0] and
+             (m.get_type() in ("SET_POSITION_TARGET_LOCAL_NED", "SET_MODE") or
+              m.get_type() == "COMMAND_LONG" and m.target_system == 1)]
+    assert not after, [m.to_dict() for m in after[:3]]
+
+
+def test_a_tcp_reset_mid_flight_reconnects_and_lands(fly) -> None:  # type: ignore[no-untyped-def]
+    """Issue 23, row 2: the TCP connection reset while the vehicle flies on (firmware_sim's tcp_reset): the bridge
+    opens it again within a second, the telemetry is back within reconnect_timeout_s, and the landing resumes."""
+    flight = fly("paper-sitl-straight", faults=((FAULT_T_S, {"cmd": "tcp_reset"}),))
+    assert flight.result.landed, (flight.result.reason, flight.summary["events"])
+    notes = [e["text"] for e in flight.summary["events"] if e["kind"] == "note"]
+    assert any("open again" in text for text in notes), notes
+    assert flight.events("resume"), flight.summary["events"]
+
+
 def test_low_and_wide_goes_around_then_hands_back(fly) -> None:  # type: ignore[no-untyped-def]
     # "Low" set above the whole flight (25 m) while the UAV is 20 m from the deck, well off a 45-degree line: go
     # around, retry once, hand back. (A shallow theta_des is not low and wide: the rule's range scales with

@@ -27,6 +27,7 @@ class FakeLink:
         self.modes_set: list[str] = []
         self.texts: list[str] = []
         self.t = 100.0
+        self.restarts = 0
 
     def now(self) -> float:
         return self.t

@@ -116,6 +116,7 @@ class Bridge:
         self.supervisor = Supervisor(options, self.link, self.controller, self.record, target, self.note)
         self.loop = GuidanceLoop(options, self.link, self.controller, self.supervisor, self.record, self.status)
         self.record.on_error = self.record_failed
+        self.link.on_transport = self.note
         self.record.attach(self.link.connection)
         self.restore_params: dict[str, float] = {}  # set for the flight only (Bridge.restore)
         self.foreign_reported = 0  # foreign senders on the target's feed, noted so far

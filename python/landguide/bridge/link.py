@@ -25,16 +25,13 @@ from pymavlink import mavutil  # noqa: E402
 import landguide as lg  # noqa: E402
 from landguide.bridge.echo import SetpointEcho  # noqa: E402
 from landguide.bridge.targets import BootClock, LocalFrame, onboard_heartbeat  # noqa: E402
+from landguide.bridge.transport import BridgeError, GuardedTransport, open_connection  # noqa: E402
 from landguide.bridge.truth import Truth  # noqa: E402
 
 ML = mavutil.mavlink
 # SET_POSITION_TARGET type_mask: bits 0-2 ignore position, 3-5 velocity, 6-8 acceleration, 10 yaw, 11 yaw rate.
 POS_VEL_ACCEL_MASK = 0b110000000000
 VEL_ACCEL_MASK = 0b110000000111
-
-
-class BridgeError(RuntimeError):
-    """The flight cannot start or go on (no heartbeat, arming refused, a parameter not confirmed, ...)."""
 
 
 @dataclass(frozen=True)
@@ -115,11 +112,12 @@ class Link:
         self.connect_text = connect
         self.clock = clock
         self.dialect = dialect
-        try:
-            self.connection = mavutil.mavlink_connection(connect, source_system=source_system,
-                                                         source_component=source_component, autoreconnect=True)
-        except (OSError, ValueError) as e:
-            raise BridgeError(f"cannot open --connect {connect}: {e}") from e
+        self.connection = open_connection(connect, "--connect", source_system=source_system,
+                                          source_component=source_component)
+        # A transport error is a lost link (the supervisor's), never a crash; note: where it is said (the Bridge's)
+        self.transport = GuardedTransport(self.connection, f"the autopilot's link {connect}",
+                                          lambda text: self.on_transport(text))
+        self.on_transport: Callable[[str], None] = lambda text: None
         self.signing = signing_key is not None
         if signing_key is not None:
             # Sign what we send; accept unsigned only for RADIO_STATUS (as ArduPilot does).
@@ -147,6 +145,8 @@ class Link:
         self.listeners: list[Callable[[Any, float], None]] = []
         self.pollers: list[Callable[[], None]] = []
         self.next_heartbeat_s = -math.inf
+        self.last_boot_ms = -math.inf  # the autopilot's newest time_boot_ms
+        self.restarts = 0  # times its clock went back (a reboot)
 
     def close(self) -> None:
         self.connection.close()
@@ -173,6 +173,10 @@ class Link:
         """Takes every message waiting, without blocking (the loop never waits on a receive), then the pollers. Each
         message is stamped with the time it was read: one that arrived while the loop was descheduled mid-drain is
         never stamped earlier than it came (the setpoint watch would misjudge how long a target had been in force)."""
+        reopened = self.transport.reopened
+        self.transport.poll()
+        if self.transport.reopened > reopened:
+            self.heartbeat()  # at once: a peer (ArduPilot, a UDP one) learns from what we send that we are there
         while (msg := self.connection.recv_match(blocking=False)) is not None:
             self.handle(msg, self.now())
         for poll in self.pollers:
@@ -188,6 +192,11 @@ class Link:
             self.truth.offer_deck(msg, self.deck_clock.local(msg.time_boot_ms, now), self.frame)
         if msg.get_srcSystem() != self.connection.target_system or msg.get_srcComponent() != 1:
             return
+        boot_ms = getattr(msg, "time_boot_ms", None)
+        if boot_ms is not None:
+            if boot_ms < self.last_boot_ms - 1000:  # its clock went back: the autopilot restarted
+                self.restarts += 1
+            self.last_boot_ms = boot_ms
         if self.sim_state is not None and kind != "LOCAL_POSITION_NED":  # no stamped partner: its reception time
             self.truth.offer_sim_state(self.sim_state[0], self.sim_state[1], self.frame)
             self.sim_state = None

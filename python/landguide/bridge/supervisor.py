@@ -3,7 +3,8 @@ and the one path that ends a flight.
 
 Checked each cycle before the controller runs, in this order (the first that does not say "continue" decides):
 1. LAND flying (--finish land): the bridge commands nothing and waits for the disarm;
-2. the mode and the arming: a mode changed by anyone else, or a disarm, releases control at once and for good;
+2. the mode and the arming: a mode changed by anyone else, a disarm, or an autopilot that restarted releases control
+   at once and for good;
 3. another commander (a watched parameter changed by another system, setpoints not the bridge's): hand back;
 4. the link and the UAV's telemetry: stale, the setpoints stop (the autopilot's GUID_TIMEOUT stops the vehicle); back
    within reconnect_timeout_s, the landing resumes; not, the guidance ends, and the vehicle is handed back if the
@@ -99,6 +100,7 @@ class Supervisor:
         self.echo_missing_noted = False
         self.not_sent = 0
         self.last_refusal = ""
+        self.restarts_at_engage = 0
         self.checks: tuple[Callable[[float], Verdict], ...] = (
             self.land_flying, self.mode_and_arming, self.another_commander, self.link_and_telemetry,
             self.time_limit, self.fence)
@@ -112,6 +114,7 @@ class Supervisor:
         """The guidance holds the vehicle from here (only what happens under it counts)."""
         self.fence_centre = pos_ned[:2].copy()
         self.in_control, self.took_vehicle = True, False
+        self.restarts_at_engage = self.link.restarts
         self.lost_since = self.land_since_s = None
         self.land_shown = self.echo_missing_noted = False
         self.start_s = t
@@ -157,12 +160,18 @@ class Supervisor:
         """Anyone else's mode change, or a disarm, ends our control for good."""
         link = self.link
         finishing = self.controller.state == lg.LandingState.Finish
+        if link.restarts > self.restarts_at_engage:  # a rebooted autopilot: nothing of the flight is left to fly
+            self.in_control = False
+            state = f"{link.mode_name}{'' if link.armed else ', disarmed'}"
+            self.record.event(self.elapsed(t), "release", f"the autopilot restarted ({state})")
+            return end(f"control released: the autopilot restarted (it reports {state})")
         if not link.guided:
             self.in_control = False
             if finishing and not link.armed:
                 return end("touchdown: disarmed on the deck", landed=True, summary=True)
-            self.record.event(self.elapsed(t), "release", f"mode changed to {link.mode_name} by another system")
-            return end(f"control released: mode changed to {link.mode_name}")
+            state = f"{link.mode_name}{'' if link.armed else ' (disarmed)'}"
+            self.record.event(self.elapsed(t), "release", f"mode changed to {state} by another system")
+            return end(f"control released: mode changed to {state}")
         if not link.armed:
             self.in_control = False
             return end("disarmed" + (" on the deck" if finishing else ""), landed=finishing, summary=finishing)

@@ -27,6 +27,7 @@ os.environ.setdefault("MAVLINK20", "1")
 from pymavlink import mavutil  # noqa: E402
 
 import landguide as lg  # noqa: E402
+from landguide.bridge.transport import GuardedTransport, open_connection  # noqa: E402
 
 EARTH_RADIUS_M = 6378137.0
 
@@ -195,9 +196,11 @@ class MavlinkTarget(TargetSource):
         self.pending: list[TargetFix] = []
         self.follow_target_seen = False
         self.clock = BootClock()
-        self.link = (mavutil.mavlink_connection(connect, source_system=source_system,
-                                                source_component=source_component, autoreconnect=True)
-                     if connect else None)
+        self.link = (open_connection(connect, "--target mavlink:", source_system=source_system,
+                                     source_component=source_component) if connect else None)
+        # its transport's errors are its outage (the controller holds on stale fixes), said in last_error
+        self.transport = (GuardedTransport(self.link, f"the vehicle's link {connect}", self._transport_changed)
+                          if self.link is not None else None)
         self._next_heartbeat_s = -math.inf
         # The rate request on the own link.
         self.rate_hz = rate_hz
@@ -264,8 +267,12 @@ class MavlinkTarget(TargetSource):
         self.rate_requests += 1
         self._next_ask_s = now_s + self.ask_every_s
 
+    def _transport_changed(self, text: str) -> None:
+        self.last_error = text
+
     def poll(self, now_s: float, frame: LocalFrame | None) -> list[TargetFix]:
-        if self.link is not None:
+        if self.link is not None and self.transport is not None:
+            self.transport.poll()
             if now_s >= self._next_heartbeat_s:  # ArduPilot forwards other systems' messages only to a talking link
                 onboard_heartbeat(self.link)
                 self._next_heartbeat_s = now_s + 1.0
