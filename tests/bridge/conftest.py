@@ -7,6 +7,7 @@ seconds from firmware_sim's boot. Every process started is stopped at the end of
 
 from __future__ import annotations
 
+import contextlib
 import json
 import os
 import pathlib
@@ -132,6 +133,72 @@ class FirmwareSim:
             self.proc.stdout.close()
 
 
+class LinkProxy:
+    """A MAVLink router's place between the bridge and firmware_sim's TCP link: forwards both ways, and puts what
+    toward_bridge() makes into the stream to the bridge every period_s (wall): another system's messages, malformed
+    or truncated frames. url is what the bridge connects to; stop() ends it."""
+
+    def __init__(self, upstream_url: str, toward_bridge: Callable[[], bytes] | None = None,
+                 period_s: float = 0.2) -> None:
+        host, _, port = upstream_url[len("tcp:"):].rpartition(":")
+        self.upstream = (host, int(port))
+        self.toward_bridge, self.period_s = toward_bridge, period_s
+        self.server = socket.create_server(("127.0.0.1", 0))
+        self.url = f"tcp:127.0.0.1:{self.server.getsockname()[1]}"
+        self.injected = 0  # bytes put in
+        self.running = True
+        self.thread = threading.Thread(target=self._run, daemon=True)
+        self.thread.start()
+
+    def _run(self) -> None:
+        import select
+
+        self.server.settimeout(30)
+        try:
+            bridge, _ = self.server.accept()
+        except OSError:
+            return
+        sim = socket.create_connection(self.upstream)
+        next_put = time.monotonic()
+        with bridge, sim, contextlib.suppress(OSError):  # either end closing ends the proxy
+            while self.running:
+                if self.toward_bridge is not None and time.monotonic() >= next_put:
+                    data = self.toward_bridge()
+                    bridge.sendall(data)
+                    self.injected += len(data)
+                    next_put += self.period_s
+                readable, _, _ = select.select([bridge, sim], [], [], 0.01)
+                for src in readable:
+                    data = src.recv(65536)
+                    if not data:
+                        return
+                    (sim if src is bridge else bridge).sendall(data)
+
+    def stop(self) -> None:
+        self.running = False
+        self.thread.join(timeout=5)
+        self.server.close()
+
+
+def _mavlink_from(sysid: int, component: int = 1) -> Any:
+    """A MAVLink2 encoder of another system's messages: .heartbeat_send(...) and the rest; .buf() takes what it made."""
+    out = bytearray()
+
+    class Sink:
+        def write(self, data: bytes) -> None:
+            out.extend(data)
+
+    mav = mavutil.mavlink.MAVLink(Sink(), srcSystem=sysid, srcComponent=component)
+
+    def buf() -> bytes:
+        data = bytes(out)
+        out.clear()
+        return data
+
+    mav.buf = buf
+    return mav
+
+
 class ShipUdpFeed:
     """firmware_sim's ship truth as a rover's computer would send it: UDP JSON fixes at 5 Hz simulated to a
     UdpJsonTarget's port. With hostile_from_k (a fix count), from then on: every 25th fix a bad fix (300 m off, or at
@@ -224,6 +291,28 @@ def ship_udp_feed() -> Iterator[Callable[..., ShipUdpFeed]]:
 
 
 @pytest.fixture
+def mavlink_from() -> Callable[..., Any]:
+    """mavlink_from(sysid, component=1): an encoder of another system's MAVLink2 messages (its .buf() takes them)."""
+    return _mavlink_from
+
+
+@pytest.fixture
+def link_proxy() -> Iterator[Callable[..., LinkProxy]]:
+    """link_proxy(sim, toward_bridge, period_s): a LinkProxy in front of sim's TCP link (stopped after the test)."""
+    started: list[LinkProxy] = []
+
+    def start(sim: FirmwareSim, toward_bridge: Callable[[], bytes] | None = None,
+              period_s: float = 0.2) -> LinkProxy:
+        proxy = LinkProxy(sim.url, toward_bridge, period_s)
+        started.append(proxy)
+        return proxy
+
+    yield start
+    for proxy in started:
+        proxy.stop()
+
+
+@pytest.fixture
 def firmware_sim() -> Iterator[Callable[..., FirmwareSim]]:
     started: list[FirmwareSim] = []
 
@@ -242,11 +331,13 @@ def fly(firmware_sim: Callable[..., FirmwareSim], tmp_path: pathlib.Path) -> Cal
     """fly(target="paper-sitl-straight", sim_args=[...], faults=[(t_s, request)], guidance=..., landing={...},
     **options): a take-off to 20 m and a landing on the scenario's vehicle 20 m north of home, with its guidance
     configuration (or guidance), the landing's defaults with landing's keys over them (a scenario's [landing] table:
-    {"retries": 1, "final_approach": {"track_kd": 0}}), and the FlyOptions given."""
+    {"retries": 1, "final_approach": {"track_kd": 0}}), and the FlyOptions given; via(sim) gives the URL the bridge
+    connects to (a LinkProxy in front of the simulator)."""
 
     def run(target: str = "paper-sitl-straight", sim_args: tuple[str, ...] = (), transport: str = "tcp",
             faults: tuple[tuple[float, dict[str, Any]], ...] = (), speedup: float = SPEEDUP,
             source: Any = None, on_start: Callable[[FirmwareSim], Any] | None = None,
+            via: Callable[[FirmwareSim], str] | None = None,
             guidance: lg.GuidanceConfig | None = None, landing: dict[str, Any] | None = None,
             **options: Any) -> Flight:
         args = list(sim_args)
@@ -260,7 +351,7 @@ def fly(firmware_sim: Callable[..., FirmwareSim], tmp_path: pathlib.Path) -> Cal
         record = tmp_path / "record"
         config = lg.LandingConfig(guidance=guidance or scenarios.builtin(target).config.guidance)
         params.set_fields(config, landing or {}, "landing", skip=("guidance",))
-        o = FlyOptions(connect=sim.url, speedup=speedup, takeoff=20.0, landing=config, record=str(record),
+        o = FlyOptions(connect=via(sim) if via is not None else sim.url, speedup=speedup, takeoff=20.0, landing=config, record=str(record),
                        figures=False)
         for key, value in options.items():
             assert hasattr(o, key), f"FlyOptions has no {key}"

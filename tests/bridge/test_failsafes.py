@@ -10,11 +10,13 @@ import time
 import numpy as np
 import pytest
 
+from pymavlink import mavutil
+
 import landguide as lg
 from landguide.bridge.fly import Bridge
 from landguide.bridge.options import FlyOptions
 
-ML = None  # filled lazily: pymavlink's mavlink module
+ML = mavutil.mavlink
 FAULT_T_S = 25.0  # simulated seconds after boot: take-off done (about 14 s), the approach under way
 GUIDED, LOITER = 4, 5
 
@@ -200,6 +202,34 @@ def test_a_tcp_reset_mid_flight_reconnects_and_lands(fly) -> None:  # type: igno
     notes = [e["text"] for e in flight.summary["events"] if e["kind"] == "note"]
     assert any("open again" in text for text in notes), notes
     assert flight.events("resume"), flight.summary["events"]
+
+
+def _second_autopilot(mavlink_from):  # type: ignore[no-untyped-def]
+    """HEARTBEATs of a second ArduCopter, sysid 2, which answers nothing else: from the link's first moment, so
+    they come before firmware_sim's own (sysid 1, once a second)."""
+    mav = mavlink_from(2)
+
+    def heartbeat() -> bytes:
+        mav.heartbeat_send(ML.MAV_TYPE_QUADROTOR, ML.MAV_AUTOPILOT_ARDUPILOTMEGA, 81, 4, ML.MAV_STATE_ACTIVE)
+        return mav.buf()
+
+    return heartbeat
+
+
+def test_two_autopilots_answering_are_refused_by_name(fly, link_proxy, mavlink_from) -> None:  # type: ignore
+    """Issue 23, row 4: a second autopilot's HEARTBEAT (sysid 2) came before sysid 1's; the bridge locked onto sysid
+    2, got no answers and tried to arm it for 120 s. Now two autopilots answering are refused, by name, at once."""
+    flight = fly("paper-sitl-straight", via=lambda sim: link_proxy(sim, _second_autopilot(mavlink_from)).url)
+    assert flight.result.reason.startswith("autopilots sysid 1, 2 answer on tcp:"), flight.result.reason
+    assert "--autopilot-sysid" in flight.result.reason
+    assert not flight.final_state["armed"]
+
+
+def test_the_autopilot_chosen_by_sysid_is_flown_and_the_other_named(fly, link_proxy, mavlink_from) -> None:  # type: ignore
+    flight = fly("paper-sitl-straight", via=lambda sim: link_proxy(sim, _second_autopilot(mavlink_from)).url, autopilot_sysid=1)
+    assert flight.result.landed, (flight.result.reason, flight.summary["events"])
+    warnings = [e["text"] for e in flight.events("warning")]
+    assert any(text.startswith("autopilot sysid 2 answers on") for text in warnings), warnings
 
 
 def test_low_and_wide_goes_around_then_hands_back(fly) -> None:  # type: ignore[no-untyped-def]

@@ -164,7 +164,10 @@ class Bridge:
     def setup(self) -> None:
         """The link up, the streams asked for, GUID_TIMEOUT and GUID_OPTIONS checked (set with consent), the reach."""
         link = self.link
-        link.connect()
+        for other in link.connect(self.o.autopilot_sysid):
+            self.record.event(0.0, "warning", f"autopilot sysid {other} answers on {self.o.connect} too: ignored "
+                                              f"(flying sysid {self.o.autopilot_sysid})")
+            self.status.note(f"autopilot sysid {other} answers too: ignored")
         for msg_id, hz in STREAMS_HZ:
             result = link.set_message_interval(msg_id, hz)
             if result is None and link.autopilot_signs:

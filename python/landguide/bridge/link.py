@@ -69,6 +69,17 @@ ARDUCOPTER = Dialect(
     force_disarm=21196.0)
 
 
+# After the first autopilot HEARTBEAT, how long connect() listens for another (simulated s: autopilots send one a second)
+ANSWER_WINDOW_S = 1.5
+
+
+def _is_autopilot(msg: Any) -> bool:
+    """A HEARTBEAT from a flight controller (not a ground station, a companion computer, a gimbal or a camera)."""
+    return (msg.autopilot != ML.MAV_AUTOPILOT_INVALID and msg.get_srcComponent() == ML.MAV_COMP_ID_AUTOPILOT1
+            and msg.type not in (ML.MAV_TYPE_GCS, ML.MAV_TYPE_ONBOARD_CONTROLLER, ML.MAV_TYPE_GIMBAL,
+                                 ML.MAV_TYPE_CAMERA, ML.MAV_TYPE_ADSB))
+
+
 class Clock:
     """The bridge's clock: monotonic, speedup times faster than the wall's (an autopilot simulator's speedup)."""
 
@@ -273,22 +284,41 @@ class Link:
             time.sleep(0.005)
         return False
 
-    def connect(self, timeout_s: float = 30.0) -> None:
-        """Waits for the autopilot's HEARTBEAT, sending ours (a UDP peer learns where we are from what we send)."""
-        for _ in range(int(timeout_s)):
-            self.heartbeat()
-            if self.connection.wait_heartbeat(timeout=1.0) is not None and self.connection.target_system != 0:
-                break
-        else:
+    def connect(self, sysid: int = 0, timeout_s: float = 30.0, listen_s: float = ANSWER_WINDOW_S) -> list[int]:
+        """Waits for the autopilot's HEARTBEAT, sending ours (a UDP peer learns where we are from what we send), and
+        locks onto it: sysid's (0: whichever answers, but then it must be the only one: the first HEARTBEAT is
+        followed by listen_s more of listening, and two autopilots are refused by name, since the one pymavlink
+        heard first may not be the one meant). Returns the other autopilots heard (ignored from here on)."""
+        heard: set[int] = set()  # autopilot sysids
+        deadline, first_s = self.now() + timeout_s, math.inf
+        next_hb = -math.inf
+        while self.now() < min(deadline, first_s + listen_s) and not (sysid and sysid in heard):
+            if self.now() >= next_hb:
+                self.heartbeat()
+                next_hb = self.now() + 1.0
+            msg = self.connection.recv_match(type="HEARTBEAT", blocking=True, timeout=0.1)
+            if msg is None or not _is_autopilot(msg) or (not sysid and msg.get_srcSystem() == self.truth.deck_sysid):
+                continue
+            heard.add(msg.get_srcSystem())
+            first_s = min(first_s, self.now())
+        chosen = sysid if sysid else (min(heard) if len(heard) == 1 else 0)
+        if not heard or (sysid and sysid not in heard):
             signing = self.connection.mav.signing
             if signing.badsig_count > 0:
                 raise BridgeError(f"heartbeats arrive on {self.connect_text} but fail the signature check "
                                   f"({signing.badsig_count} messages rejected): --signing-key is not the autopilot's")
-            raise BridgeError(f"no heartbeat on {self.connect_text} within {timeout_s:g} s")
+            others = f" (heard: sysid {', '.join(map(str, sorted(heard)))})" if heard else ""
+            raise BridgeError(f"no heartbeat from {'autopilot sysid %d' % sysid if sysid else 'an autopilot'} on "
+                              f"{self.connect_text} within {timeout_s:g} s{others}")
+        if not chosen:
+            raise BridgeError(f"autopilots sysid {', '.join(map(str, sorted(heard)))} answer on {self.connect_text}: "
+                              "say which to fly with --autopilot-sysid")
+        self.connection.target_system = chosen  # pymavlink locked onto the first HEARTBEAT it saw, maybe another's
         self.heartbeat_time = self.now()
         self.heartbeat()  # ArduPilot routes other systems' messages only to links that have sent something
         # Without a key the bridge still reads signed messages, but an autopilot that signs ignores unsigned commands
         self.autopilot_signs = not self.signing and self.connection.mav.signing.sig_count > 0
+        return sorted(s for s in heard if s != chosen)
 
     # ---- commands --------------------------------------------------------------------------------------------------
     def _command(self, command: int, params: tuple[float, ...], timeout_s: float) -> int | None:

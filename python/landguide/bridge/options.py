@@ -25,6 +25,8 @@ class FlyOptions:
     # the link
     connect: str = option("tcp:127.0.0.1:5760", doc="the autopilot's link: a pymavlink connection string "
                                                     "(tcp:HOST:PORT, udpin:0.0.0.0:14550, /dev/ttyACM0,921600)")
+    autopilot_sysid: int = option(0, doc="the autopilot to fly, by MAVLink system id (0: the one that answers; two "
+                                         "that answer are refused by name)", low=0, high=255)
     source_system: int = option(1, doc="the bridge's MAVLink system id", low=1, high=255)
     source_component: int = option(191, doc="its component id (191: an onboard computer)", low=1, high=255)
     signing_key: str | None = option(None, doc="MAVLink2 signing key, 64 hex digits", kind="hex")
