@@ -12,13 +12,14 @@
 from __future__ import annotations
 
 import argparse
+import contextlib
 import json
 import math
 import os
 import pathlib
 import subprocess
 import sys
-from typing import Any, Callable, Sequence
+from typing import Any, Callable, Iterator, Sequence
 
 import landguide as lg
 from landguide import params
@@ -56,7 +57,18 @@ def _int_in(lo: int, hi: int | None) -> Callable[[str], int]:
 
 
 class OutputError(Exception):
-    """An output path that cannot be written: named before anything runs, so no partial result is left behind."""
+    """An output path that cannot be written: named before anything runs, so no partial result is left behind; or
+    one that failed as it was written (a full disk, /dev/full, a file system that refuses), named then."""
+
+
+@contextlib.contextmanager
+def _writing(flag: str, path: str) -> Iterator[None]:
+    """An output's write: its OSError becomes one line naming the flag and the path (exit 2), before any result is
+    printed."""
+    try:
+        yield
+    except OSError as err:
+        raise OutputError(f"{flag} {path}: cannot be written ({err.strerror or err})") from None
 
 
 def _writable(path: str | None, is_dir: bool, what: str) -> None:
@@ -239,13 +251,16 @@ def _simulate(args: argparse.Namespace) -> int:
         raise
     summary = sim.summary_dict(run)
     if args.json:
-        sim.write_json(run, args.json)
+        with _writing("--json", args.json):
+            sim.write_json(run, args.json)
     if args.csv:
-        sim.write_csv(run, args.csv)
+        with _writing("--csv", args.csv):
+            sim.write_csv(run, args.csv)
     if args.plot:
         from landguide import figures
 
-        figures.plot_run(run, args.plot)
+        with _writing("--plot", args.plot):
+            figures.plot_run(run, args.plot)
     print(f"{summary['scenario']}: {summary['reason']} at t = {summary['time_s']:.2f} s")
     print(f"  r_xy {summary['r_xy_m']:.3f} m, r_z {summary['r_z_m']:+.3f} m, relative speed "
           f"{summary['relative_speed_mps']:.3f} m/s (vertical {summary['relative_vertical_speed_mps']:.3f})")
@@ -267,13 +282,16 @@ def _simulate_landing(args: argparse.Namespace, scenario: Any, record: bool) -> 
     if args.json:
         path = pathlib.Path(args.json)
         path.parent.mkdir(parents=True, exist_ok=True)
-        path.write_text(json.dumps(summary, indent=2) + "\n")
+        with _writing("--json", args.json):
+            path.write_text(json.dumps(summary, indent=2) + "\n")
     if args.csv:
-        sim.write_landing_csv(run, args.csv)
+        with _writing("--csv", args.csv):
+            sim.write_landing_csv(run, args.csv)
     if args.plot:
         from landguide import figures
 
-        figures.plot_landing(run, args.plot)
+        with _writing("--plot", args.plot):
+            figures.plot_landing(run, args.plot)
     print(f"{summary['scenario']} (autopilot model): {summary['reason']} at t = {summary['time_s']:.2f} s, "
           f"{summary['go_arounds']} go-around(s)")
     for tr in summary["transitions"]:
@@ -299,12 +317,14 @@ def _montecarlo(args: argparse.Namespace) -> int:
         print(f"landguide montecarlo: {args.runs} runs: the percentiles and histograms from every {every}th run "
               f"(counts, rates, maxima and failures from all); their summaries stream to {args.out}/runs.jsonl",
               file=sys.stderr)
-    campaign = montecarlo.run_campaign(base, args.runs, args.seed, envelope, jobs=args.jobs, backend=args.backend,
-                                       dask_address=args.dask_address, progress=not args.no_progress,
-                                       max_speed_mps=args.max_speed_mps,
-                                       max_angle_rad=math.radians(args.max_angle_deg), max_offset_m=args.max_offset_m,
-                                       runs_path=pathlib.Path(args.out) / "runs.jsonl")
-    report = montecarlo.write_outputs(campaign, args.out)
+    with _writing("--out", args.out):  # runs.jsonl streams during the campaign
+        campaign = montecarlo.run_campaign(base, args.runs, args.seed, envelope, jobs=args.jobs,
+                                           backend=args.backend, dask_address=args.dask_address,
+                                           progress=not args.no_progress, max_speed_mps=args.max_speed_mps,
+                                           max_angle_rad=math.radians(args.max_angle_deg),
+                                           max_offset_m=args.max_offset_m,
+                                           runs_path=pathlib.Path(args.out) / "runs.jsonl")
+        report = montecarlo.write_outputs(campaign, args.out)
     td = report["touchdown"]["relative_speed_mps"]
     print(f"{report['scenario']}: {report['runs']} runs, seed {report['seed']}: success "
           f"{100 * report['success_rate']:.1f} %, touchdown {100 * report['touchdown_rate']:.1f} %")

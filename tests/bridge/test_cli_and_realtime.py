@@ -38,9 +38,22 @@ def test_fly_needs_takeoff_or_engage_and_names_bad_flags() -> None:
     for args, text in ((["--connect", "tcp:127.0.0.1:1"], "--takeoff M or --engage"),
                        (["--connect", "tcp:127.0.0.1:1", "--takeoff", "5", "--target", "mqtt:x"], "--target"),
                        (["--connect", "tcp:127.0.0.1:1", "--takeoff", "5", "--signing-key", "zz"], "signing_key: "),
-                       (["--connect", "tcp:127.0.0.1:1", "--takeoff", "500"], "takeoff: must be at most")):
+                       (["--connect", "tcp:127.0.0.1:1", "--takeoff", "500"], "takeoff: must be at most"),
+                       # issue 23, rows 5 and 9: tracebacks and rc 1 before, or a silent hang
+                       (["--connect", "tcp:127.0.0.1:1", "--takeoff", "5", "--target", "mavlink:tcp:127.0.0.1:1"],
+                        "cannot open --target mavlink: tcp:127.0.0.1:1: "),
+                       (["--connect", "tcp:127.0.0.1:1", "--takeoff", "5", "--target", "mavlink:/dev/nonexist"],
+                        "cannot open --target mavlink: /dev/nonexist: "),
+                       (["--connect", "tcp:127.0.0.1:1", "--takeoff", "5", "--landing.retries",
+                         "99999999999999999999"], "landing.retries: "),
+                       (["--connect", "tcp:127.0.0.1:1", "--takeoff", "5", "--speedup", "1e-300"],
+                        "speedup: must be within"),
+                       (["--connect", "tcp:127.0.0.1:1", "--takeoff", "5", "--autopilot-sysid", "256"],
+                        "autopilot_sysid: "),
+                       (["--connect", "/dev/nonexist", "--takeoff", "5"], "cannot open --connect /dev/nonexist: ")):
         out = subprocess.run([*CLI, "fly", *args], capture_output=True, text=True, timeout=60)
         assert out.returncode == 2 and text in out.stderr, (args, out.stderr)
+        assert "Traceback" not in out.stderr and len(out.stderr.strip().splitlines()) == 1, (args, out.stderr)
 
 
 def _default_sigint() -> None:

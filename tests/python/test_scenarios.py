@@ -211,6 +211,18 @@ def test_cli_names_a_bad_path_in_one_line(argv: list[str], text: str, tmp_path: 
     assert text in err and "Traceback" not in err and len(err.strip().splitlines()) == 1, err
 
 
+@pytest.mark.parametrize("scenario", ["paper-sitl-circle", "landing-circle"])  # the point mass, the autopilot model
+@pytest.mark.parametrize("flag", ["--json", "--csv"])
+def test_cli_names_an_output_that_fails_as_it_is_written(scenario: str, flag: str,
+                                                          capsys: pytest.CaptureFixture[str]) -> None:
+    """Issue 23, row 11: /dev/full passes the check before the run and fails on the write: a traceback and rc 1.
+    Now one line naming the flag and the path, exit 2, and no result printed."""
+    assert cli.main(["simulate", "--scenario", scenario, flag, "/dev/full"]) == 2
+    out = capsys.readouterr()
+    assert f"{flag} /dev/full: cannot be written (No space left on device)" in out.err, out.err
+    assert "Traceback" not in out.err and len(out.err.strip().splitlines()) == 1 and not out.out, out
+
+
 @pytest.mark.parametrize("flag, value", [("--runs", "0"), ("--runs", "-5"), ("--runs", "1000000000000"),
                                          ("--jobs", "-1"), ("--jobs", "0"), ("--seed", "-1")])
 def test_montecarlo_counts_are_checked(flag: str, value: str, capsys: pytest.CaptureFixture[str]) -> None:

@@ -197,7 +197,7 @@ class MavlinkTarget(TargetSource):
         self.follow_target_seen = False
         self.clock = BootClock()
         self.link = (open_connection(connect, "--target mavlink:", source_system=source_system,
-                                     source_component=source_component) if connect else None)
+                                     source_component=source_component, retries=0) if connect else None)
         # its transport's errors are its outage (the controller holds on stale fixes), said in last_error
         self.transport = (GuardedTransport(self.link, f"the vehicle's link {connect}", self._transport_changed)
                           if self.link is not None else None)
