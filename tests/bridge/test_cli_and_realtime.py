@@ -129,6 +129,42 @@ def test_a_second_ctrl_c_does_not_cut_the_hand_back_short(firmware_sim, tmp_path
     assert state["mode_name"] == "LOITER" and state["armed"], state
 
 
+@pytest.mark.parametrize("restart_with", ["--takeoff", "--engage"])
+def test_a_bridge_restarted_mid_flight_does_not_fly_blind(firmware_sim, tmp_path, restart_with) -> None:  # type: ignore[no-untyped-def]
+    """Issue 23, the bridge as a service: it is killed (kill -9: a crash) 7 s into the landing, and its service
+    manager starts it again with the same command line. The new bridge finds the vehicle armed and flying in GUIDED,
+    nobody commanding it. With --takeoff it does not take off again nor fly a landing it did not start: it hands
+    the vehicle back (LOITER) and says why. With --engage it engages it where it is, on fresh fixes, and lands."""
+    sim = firmware_sim("--target", "paper-sitl-straight", "--target-offset-m", "20,0")
+    base = [*CLI, "fly", "--connect", sim.url, "--speedup", "3", "--scenario", "paper-sitl-straight", "--quiet",
+            "--no-figures"]
+    first = subprocess.Popen([*base, "--takeoff", "20", "--record", str(tmp_path / "first")],
+                             stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+    try:
+        deadline = time.monotonic() + 120
+        while time.monotonic() < deadline and sim.state()["t_s"] < 21.0:
+            time.sleep(0.1)
+        assert sim.state()["mode_name"] == "GUIDED"
+    finally:
+        first.kill()
+        first.communicate(timeout=30)
+    args = ["--takeoff", "20"] if restart_with == "--takeoff" else ["--engage"]
+    second = subprocess.run([*base, *args, "--record", str(tmp_path / "second")], capture_output=True, text=True,
+                            timeout=300)
+    s = json.loads((tmp_path / "second" / "summary.json").read_text())
+    state = sim.state()
+    if restart_with == "--takeoff":
+        assert second.returncode == 1, second.stdout + second.stderr
+        assert s["reason"].startswith("the vehicle is already flying in GUIDED"), s["reason"]
+        assert s["reason"].endswith("handed back in LOITER"), s["reason"]
+        assert state["mode_name"] == "LOITER" and state["armed"] and -state["pos_ned"][2] > 3.0, state
+        sent = [e for e in s["events"] if e["kind"] in ("takeoff", "engage", "armed")]
+        assert not sent, sent
+    else:
+        assert second.returncode == 0, second.stdout + second.stderr
+        assert s["landed"], s["reason"]
+
+
 @pytest.mark.parametrize("at_height_m", [0.05, 4.0])
 def test_ctrl_c_during_the_take_off_hands_back_and_says_so(firmware_sim, tmp_path, at_height_m) -> None:  # type: ignore[no-untyped-def]
     """Issue 11, row 3: Ctrl-C while the bridge's take-off climbs. The bridge armed the vehicle, so it hands it

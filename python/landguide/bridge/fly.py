@@ -310,6 +310,20 @@ class Bridge:
         if not climbing:
             self.abort_take_off(f"did not reach {alt_m:g} m within 90 s")
 
+    def refuse_a_flying_vehicle(self, airborne_m: float = 1.0) -> None:
+        """--takeoff finds the vehicle armed and flying (a bridge restarted mid-flight by its service manager, or a
+        pilot's flight): no take-off and no landing the bridge did not start. One in GUIDED has nobody commanding it
+        now, so it is handed back; one in another mode is left as it is. --engage lands it from where it is."""
+        link, sup = self.link, self.supervisor
+        link.wait_until(lambda: link.uav.pos is not None, 2.0)  # no position yet: on the ground, its EKF starting
+        if not (link.armed and link.uav.pos is not None and -link.uav.pos[2] > airborne_m):
+            return
+        why = f"the vehicle is already flying in {link.mode_name} ({-link.uav.pos[2]:.1f} m up): not taken off again"
+        if not link.guided:
+            raise BridgeError(f"{why}, and left in {link.mode_name}; --engage lands a vehicle flying in GUIDED")
+        sup.in_control = True  # nobody's in GUIDED: handed back rather than left there
+        raise BridgeError(sup.give_back(hand_back(f"{why}, nor its landing flown without --engage", joiner="; ")))
+
     def abort_take_off(self, why: str) -> None:
         """A take-off that cannot go on: disarm on the ground, hand back in the air; then raise."""
         link, sup = self.link, self.supervisor
@@ -353,6 +367,7 @@ class Bridge:
             normal_scheduler = enter_realtime(self.o.realtime_priority, self.record)
             self.setup()
             if self.o.takeoff is not None:
+                self.refuse_a_flying_vehicle()
                 self.take_off(self.o.takeoff)
             elif self.o.engage:
                 if not link.wait_until(lambda: link.guided and link.armed and link.uav.pos is not None, 10):
