@@ -134,45 +134,72 @@ class FirmwareSim:
 
 
 class LinkProxy:
-    """A MAVLink router's place between the bridge and firmware_sim's TCP link: forwards both ways, and puts what
-    toward_bridge() makes into the stream to the bridge every period_s (wall): another system's messages, malformed
-    or truncated frames. url is what the bridge connects to; stop() ends it."""
+    """A MAVLink router's place between the bridge and firmware_sim's TCP link: forwards both ways (again after
+    either side closes: an autopilot that restarts, a TCP reset), and puts in what an injector makes, every period_s
+    (wall), toward the bridge or the autopilot: another system's messages, malformed or truncated frames. url is
+    what the bridge connects to; stop() ends it."""
 
-    def __init__(self, upstream_url: str, toward_bridge: Callable[[], bytes] | None = None,
-                 period_s: float = 0.2) -> None:
+    def __init__(self, upstream_url: str) -> None:
         host, _, port = upstream_url[len("tcp:"):].rpartition(":")
         self.upstream = (host, int(port))
-        self.toward_bridge, self.period_s = toward_bridge, period_s
         self.server = socket.create_server(("127.0.0.1", 0))
+        self.server.settimeout(0.2)
         self.url = f"tcp:127.0.0.1:{self.server.getsockname()[1]}"
+        self.injectors: list[tuple[Callable[[], bytes], float, str, list[float]]] = []
+        self.lock = threading.Lock()
         self.injected = 0  # bytes put in
         self.running = True
         self.thread = threading.Thread(target=self._run, daemon=True)
         self.thread.start()
 
+    def inject(self, make: Callable[[], bytes], period_s: float, toward: str = "bridge") -> None:
+        """From now on, make()'s bytes every period_s toward "bridge" or "autopilot"."""
+        assert toward in ("bridge", "autopilot")
+        with self.lock:
+            self.injectors.append((make, period_s, toward, [time.monotonic()]))
+
     def _run(self) -> None:
+        while self.running:
+            try:
+                bridge, _ = self.server.accept()
+            except (socket.timeout, OSError):
+                continue
+            with bridge, contextlib.suppress(OSError):  # either end closing ends this session
+                sim = self._connect_upstream()
+                if sim is None:
+                    continue
+                with sim:
+                    self._forward(bridge, sim)
+
+    def _connect_upstream(self) -> socket.socket | None:
+        deadline = time.monotonic() + 10.0
+        while self.running and time.monotonic() < deadline:
+            try:
+                return socket.create_connection(self.upstream, timeout=1.0)
+            except OSError:
+                time.sleep(0.1)
+        return None
+
+    def _forward(self, bridge: socket.socket, sim: socket.socket) -> None:
         import select
 
-        self.server.settimeout(30)
-        try:
-            bridge, _ = self.server.accept()
-        except OSError:
-            return
-        sim = socket.create_connection(self.upstream)
-        next_put = time.monotonic()
-        with bridge, sim, contextlib.suppress(OSError):  # either end closing ends the proxy
-            while self.running:
-                if self.toward_bridge is not None and time.monotonic() >= next_put:
-                    data = self.toward_bridge()
-                    bridge.sendall(data)
-                    self.injected += len(data)
-                    next_put += self.period_s
-                readable, _, _ = select.select([bridge, sim], [], [], 0.01)
-                for src in readable:
-                    data = src.recv(65536)
-                    if not data:
-                        return
-                    (sim if src is bridge else bridge).sendall(data)
+        while self.running:
+            now, due = time.monotonic(), []
+            with self.lock:
+                for make, period, toward, next_at in self.injectors:
+                    if now >= next_at[0]:
+                        next_at[0] += period
+                        due.append((make, toward))
+            for make, toward in due:
+                data = make()
+                (bridge if toward == "bridge" else sim).sendall(data)
+                self.injected += len(data)
+            readable, _, _ = select.select([bridge, sim], [], [], 0.01)
+            for src in readable:
+                data = src.recv(65536)
+                if not data:
+                    return
+                (sim if src is bridge else bridge).sendall(data)
 
     def stop(self) -> None:
         self.running = False
@@ -298,12 +325,11 @@ def mavlink_from() -> Callable[..., Any]:
 
 @pytest.fixture
 def link_proxy() -> Iterator[Callable[..., LinkProxy]]:
-    """link_proxy(sim, toward_bridge, period_s): a LinkProxy in front of sim's TCP link (stopped after the test)."""
+    """link_proxy(sim): a LinkProxy in front of sim's TCP link (stopped after the test)."""
     started: list[LinkProxy] = []
 
-    def start(sim: FirmwareSim, toward_bridge: Callable[[], bytes] | None = None,
-              period_s: float = 0.2) -> LinkProxy:
-        proxy = LinkProxy(sim.url, toward_bridge, period_s)
+    def start(sim: FirmwareSim) -> LinkProxy:
+        proxy = LinkProxy(sim.url)
         started.append(proxy)
         return proxy
 

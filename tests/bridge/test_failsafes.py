@@ -216,17 +216,22 @@ def _second_autopilot(mavlink_from):  # type: ignore[no-untyped-def]
     return heartbeat
 
 
+def _with_second_autopilot(proxy, mavlink_from) -> str:  # type: ignore[no-untyped-def]
+    proxy.inject(_second_autopilot(mavlink_from), 0.2)
+    return proxy.url
+
+
 def test_two_autopilots_answering_are_refused_by_name(fly, link_proxy, mavlink_from) -> None:  # type: ignore
     """Issue 23, row 4: a second autopilot's HEARTBEAT (sysid 2) came before sysid 1's; the bridge locked onto sysid
     2, got no answers and tried to arm it for 120 s. Now two autopilots answering are refused, by name, at once."""
-    flight = fly("paper-sitl-straight", via=lambda sim: link_proxy(sim, _second_autopilot(mavlink_from)).url)
+    flight = fly("paper-sitl-straight", via=lambda sim: _with_second_autopilot(link_proxy(sim), mavlink_from))
     assert flight.result.reason.startswith("autopilots sysid 1, 2 answer on tcp:"), flight.result.reason
     assert "--autopilot-sysid" in flight.result.reason
     assert not flight.final_state["armed"]
 
 
 def test_the_autopilot_chosen_by_sysid_is_flown_and_the_other_named(fly, link_proxy, mavlink_from) -> None:  # type: ignore
-    flight = fly("paper-sitl-straight", via=lambda sim: link_proxy(sim, _second_autopilot(mavlink_from)).url, autopilot_sysid=1)
+    flight = fly("paper-sitl-straight", via=lambda sim: _with_second_autopilot(link_proxy(sim), mavlink_from), autopilot_sysid=1)
     assert flight.result.landed, (flight.result.reason, flight.summary["events"])
     warnings = [e["text"] for e in flight.events("warning")]
     assert any(text.startswith("autopilot sysid 2 answers on") for text in warnings), warnings
