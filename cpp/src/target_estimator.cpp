@@ -133,6 +133,24 @@ bool fix_finite(const TargetFix& f) noexcept {
   return finite;
 }
 
+// A finite fix's fields against what a vehicle can have: Used (in range) or the OutOfRange verdict naming them.
+FixVerdict fix_in_range(const TargetFix& f) noexcept {
+  constexpr double pos = TargetEstimator::kMaxFixPosition_m, speed = TargetEstimator::kMaxFixSpeed_mps;
+  if (std::abs(f.north_m) > pos || std::abs(f.east_m) > pos) return FixVerdict::PositionOutOfRange;
+  if (f.has_velocity && (std::abs(f.vel_north_mps) > speed || std::abs(f.vel_east_mps) > speed)) {
+    return FixVerdict::VelocityOutOfRange;
+  }
+  if (f.has_heading && std::abs(f.heading_rad) > TargetEstimator::kMaxFixHeading_rad) {
+    return FixVerdict::HeadingOutOfRange;
+  }
+  return FixVerdict::Used;
+}
+
+// A state and covariance the filter can go on from: finite, and the state within the envelope.
+bool sane(const State& x, const Cov& p) noexcept {
+  return x.allFinite() && p.allFinite() && x.cwiseAbs().maxCoeff() <= TargetEstimator::kStateEnvelope;
+}
+
 }  // namespace
 
 bool all_finite(const TargetEstimate& d) noexcept {
@@ -160,7 +178,7 @@ void TargetEstimator::reset() noexcept {
   last_measurement_s_ = -std::numeric_limits<double>::infinity();
   gated_run_ = false;
   gated_since_s_ = 0.0;
-  gated_ = resets_ = gap_restarts_ = rejected_ = 0;
+  gated_ = resets_ = gap_restarts_ = divergence_restarts_ = rejected_ = 0;
 }
 
 void TargetEstimator::predict(double dt, State& x, Cov& p) const noexcept {
@@ -202,6 +220,11 @@ FixVerdict TargetEstimator::update(const TargetFix& fix) noexcept {
     ++rejected_;
     return FixVerdict::NonFinite;
   }
+  const FixVerdict range = fix_in_range(fix);
+  if (range != FixVerdict::Used) {
+    ++rejected_;
+    return range;
+  }
   if (taken < t_s_) {
     ++rejected_;
     return FixVerdict::OutOfOrder;
@@ -218,6 +241,13 @@ FixVerdict TargetEstimator::update(const TargetFix& fix) noexcept {
   Measurement m;
   if (initialized_) {
     predict(taken - t_s_, x, p);
+    if (!sane(x, p)) {
+      ++divergence_restarts_;  // the prediction overflowed: nothing to judge the fix against
+      initialized_ = false;
+      verdict = FixVerdict::Restarted;
+    }
+  }
+  if (initialized_) {
     measure(fix, x, sigma_, config_, m);
     if (fails_gate(m, p)) {
       if (!gated_run_) {
@@ -255,6 +285,11 @@ FixVerdict TargetEstimator::update(const TargetFix& fix) noexcept {
   p_ = 0.5 * (p_ + p_.transpose()).eval();
   x_(3) = std::remainder(x_(3), kTwoPi);  // v may go negative: a vehicle backing up
   last_measurement_s_ = taken;
+  if (!sane(x_, p_)) {  // the update overflowed (an ill-conditioned covariance): start again from the fix
+    ++divergence_restarts_;
+    start(fix, taken);
+    return FixVerdict::Restarted;
+  }
   return verdict;
 }
 

@@ -31,9 +31,13 @@ void bind_target_estimator(py::module_& m) {
   bind_choice<FixVerdict>(m, "FixVerdict", "What the target estimator did with a fix (negative: not used).")
       .def_property_readonly("used", [](FixVerdict v) { return static_cast<int>(v) >= 0; }, "the fix was used");
   bind_struct<TargetEstimate>(m, "TargetEstimate", nullptr, true);
-  py::class_<TargetEstimator>(m, "TargetEstimator",
-                              "The ground vehicle's EKF (constant acceleration, constant turn jerk): fixes in, the "
-                              "law's target variables out, predicted to the guidance's time.")
+  py::class_<TargetEstimator> estimator(m, "TargetEstimator",
+                                        "The ground vehicle's EKF (constant acceleration, constant turn jerk): fixes "
+                                        "in, the law's target variables out, predicted to the guidance's time.");
+  estimator.attr("MAX_FIX_POSITION_M") = TargetEstimator::kMaxFixPosition_m;
+  estimator.attr("MAX_FIX_SPEED_MPS") = TargetEstimator::kMaxFixSpeed_mps;
+  estimator.attr("MAX_FIX_HEADING_RAD") = TargetEstimator::kMaxFixHeading_rad;
+  estimator
       .def(checked_init<TargetEstimator>(&validate_target_estimator_config),
            py::arg("config") = TargetEstimatorConfig{}, "Raises ConfigError (with .code and .field) on a bad config.")
       .def(
@@ -45,7 +49,9 @@ void bind_target_estimator(py::module_& m) {
           py::arg("received_s"), py::arg("north_m"), py::arg("east_m"), py::arg("vel_ne_mps") = py::none(),
           py::arg("heading_rad") = py::none(), py::arg("age_s") = py::none(),
           "One fix, received at received_s and taken age_s earlier (default: config.latency_s). The verdict's "
-          ".used says whether it was used; a bad fix is refused, never raised.")
+          ".used says whether it was used; a bad fix is refused, never raised: NonFinite, OutOfOrder, Gated, or "
+          "PositionOutOfRange, VelocityOutOfRange, HeadingOutOfRange past MAX_FIX_POSITION_M, MAX_FIX_SPEED_MPS, "
+          "MAX_FIX_HEADING_RAD.")
       .def(
           "at",
           [](const TargetEstimator& e, double t_s) {
@@ -78,6 +84,8 @@ void bind_target_estimator(py::module_& m) {
       .def_property_readonly("resets", &TargetEstimator::resets, "restarts after reset_after_s of gated fixes")
       .def_property_readonly("gap_restarts", &TargetEstimator::gap_restarts,
                              "restarts after a gap past max_prediction_s")
+      .def_property_readonly("divergence_restarts", &TargetEstimator::divergence_restarts,
+                             "restarts after the state or covariance went non-finite or left the state's envelope")
       .def_property_readonly("rejected", &TargetEstimator::rejected, "fixes not used, for any reason");
 }
 

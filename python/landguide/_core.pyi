@@ -2072,7 +2072,7 @@ class TargetEstimatorConfig:
     @property
     def accel_noise(self) -> float:
         """
-        spectral density of w_a (a' = w_a) (m/s^3/sqrt(Hz); finite and >= 0 m/s^3/sqrt(Hz); default 0.5)
+        spectral density of w_a (a' = w_a) (m/s^3/sqrt(Hz); within [0, 1e+06] m/s^3/sqrt(Hz); default 0.5)
         """
     @accel_noise.setter
     def accel_noise(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
@@ -2104,7 +2104,7 @@ class TargetEstimatorConfig:
     @property
     def heading_sigma_rad(self) -> float:
         """
-        a heading fix's 1-sigma noise (floored at 1e-4 rad) (rad; finite and >= 0 rad; default 0.02)
+        a heading fix's 1-sigma noise (floored at 1e-4 rad) (rad; within [0, 1e+06] rad; default 0.02)
         """
     @heading_sigma_rad.setter
     def heading_sigma_rad(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
@@ -2120,7 +2120,7 @@ class TargetEstimatorConfig:
     @property
     def max_prediction_s(self) -> float:
         """
-        the longest the model predicts across: a later fix restarts, at() refuses (s; positive and finite; default 10)
+        the longest the model predicts across: a later fix restarts, at() refuses (s; within (0, 60] s; default 10)
         """
     @max_prediction_s.setter
     def max_prediction_s(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
@@ -2128,7 +2128,7 @@ class TargetEstimatorConfig:
     @property
     def pos_sigma_m(self) -> float:
         """
-        a position fix's 1-sigma noise (floored at 1 mm) (m; finite and >= 0 m; default 0.1)
+        a position fix's 1-sigma noise (floored at 1 mm) (m; within [0, 1e+06] m; default 0.1)
         """
     @pos_sigma_m.setter
     def pos_sigma_m(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
@@ -2144,7 +2144,7 @@ class TargetEstimatorConfig:
     @property
     def turn_snap_noise(self) -> float:
         """
-        spectral density of w_w (omega_ddot' = w_w); lower (0.3) for a noisy heading (rad/s^4/sqrt(Hz); finite and >= 0 rad/s^4/sqrt(Hz); default 1)
+        spectral density of w_w (omega_ddot' = w_w); lower (0.3) for a noisy heading (rad/s^4/sqrt(Hz); within [0, 1e+06] rad/s^4/sqrt(Hz); default 1)
         """
     @turn_snap_noise.setter
     def turn_snap_noise(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
@@ -2152,7 +2152,7 @@ class TargetEstimatorConfig:
     @property
     def vel_sigma_mps(self) -> float:
         """
-        a velocity fix's 1-sigma noise (floored at 1 mm/s) (m/s; finite and >= 0 m/s; default 0.1)
+        a velocity fix's 1-sigma noise (floored at 1 mm/s) (m/s; within [0, 1e+06] m/s; default 0.1)
         """
     @vel_sigma_mps.setter
     def vel_sigma_mps(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
@@ -2176,14 +2176,23 @@ class FixVerdict:
       OutOfOrder : taken before a fix already used
     
       InvalidConfig : the estimator's config is invalid
+    
+      PositionOutOfRange : north_m or east_m beyond TargetEstimator::kMaxFixPosition_m (1e7 m)
+    
+      VelocityOutOfRange : vel_north_mps or vel_east_mps beyond TargetEstimator::kMaxFixSpeed_mps (1e3 m/s)
+    
+      HeadingOutOfRange : heading_rad beyond TargetEstimator::kMaxFixHeading_rad (1e6 rad) either way
     """
     Gated: typing.ClassVar[FixVerdict]
+    HeadingOutOfRange: typing.ClassVar[FixVerdict]
     InvalidConfig: typing.ClassVar[FixVerdict]
     NonFinite: typing.ClassVar[FixVerdict]
     OutOfOrder: typing.ClassVar[FixVerdict]
+    PositionOutOfRange: typing.ClassVar[FixVerdict]
     Restarted: typing.ClassVar[FixVerdict]
     Started: typing.ClassVar[FixVerdict]
     Used: typing.ClassVar[FixVerdict]
+    VelocityOutOfRange: typing.ClassVar[FixVerdict]
     __members__: typing.ClassVar[dict[str, FixVerdict]]
     @typing.overload
     def __eq__(self, other: FixVerdict) -> bool:
@@ -2292,6 +2301,9 @@ class TargetEstimator:
     """
     The ground vehicle's EKF (constant acceleration, constant turn jerk): fixes in, the law's target variables out, predicted to the guidance's time.
     """
+    MAX_FIX_HEADING_RAD: typing.ClassVar[float] = 1000000.0
+    MAX_FIX_POSITION_M: typing.ClassVar[float] = 10000000.0
+    MAX_FIX_SPEED_MPS: typing.ClassVar[float] = 1000.0
     def __init__(self, config: TargetEstimatorConfig = ...) -> None:
         """
         Raises ConfigError (with .code and .field) on a bad config.
@@ -2306,7 +2318,7 @@ class TargetEstimator:
         """
     def update(self, received_s: typing.SupportsFloat | typing.SupportsIndex, north_m: typing.SupportsFloat | typing.SupportsIndex, east_m: typing.SupportsFloat | typing.SupportsIndex, vel_ne_mps: typing.Annotated[collections.abc.Sequence[typing.SupportsFloat | typing.SupportsIndex], "FixedSize(2)"] | None = None, heading_rad: typing.SupportsFloat | typing.SupportsIndex | None = None, age_s: typing.SupportsFloat | typing.SupportsIndex | None = None) -> FixVerdict:
         """
-        One fix, received at received_s and taken age_s earlier (default: config.latency_s). The verdict's .used says whether it was used; a bad fix is refused, never raised.
+        One fix, received at received_s and taken age_s earlier (default: config.latency_s). The verdict's .used says whether it was used; a bad fix is refused, never raised: NonFinite, OutOfOrder, Gated, or PositionOutOfRange, VelocityOutOfRange, HeadingOutOfRange past MAX_FIX_POSITION_M, MAX_FIX_SPEED_MPS, MAX_FIX_HEADING_RAD.
         """
     @property
     def config(self) -> TargetEstimatorConfig:
@@ -2317,6 +2329,11 @@ class TargetEstimator:
     def covariance(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[8, 8]"]:
         """
         its covariance, a copy
+        """
+    @property
+    def divergence_restarts(self) -> int:
+        """
+        restarts after the state or covariance went non-finite or left the state's envelope
         """
     @property
     def gap_restarts(self) -> int:

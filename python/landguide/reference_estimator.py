@@ -18,7 +18,8 @@ filter updates the state with each measurement at the time it was taken (receive
 ``at(t)`` predicts it to the moment the guidance runs: the latency is compensated, not inherited.
 
 ``update`` returns the name of the core's ``FixVerdict`` ("Used", "Started", "Restarted", "Gated", "NonFinite",
-"OutOfOrder"); ``at`` returns a ``TargetEstimate`` with the core's fields.
+"OutOfOrder", "PositionOutOfRange", "VelocityOutOfRange", "HeadingOutOfRange"); ``at`` returns a ``TargetEstimate``
+with the core's fields.
 """
 
 from __future__ import annotations
@@ -29,6 +30,15 @@ from dataclasses import dataclass
 import numpy as np
 
 N_STATE = 8  # n, e, v, alpha, omega, a, omega_dot, omega_ddot
+
+# A fix beyond these is no vehicle's and is refused before it can overflow the filter (the core's bounds, which
+# tests/python/test_estimator.py holds these to): 10,000 km is no local frame; 1000 m/s is ArduCopter's own bound on
+# a velocity; an unwrapped heading counts turns, and at 1e6 rad a double still resolves 1e-10 rad (at 1e300 its
+# remainder modulo 2 pi is noise).
+MAX_FIX_POSITION_M = 1e7
+MAX_FIX_SPEED_MPS = 1e3
+MAX_FIX_HEADING_RAD = 1e6
+STATE_ENVELOPE = 1e9  # a state component past this is a diverged filter: it restarts
 
 
 @dataclass(frozen=True)
@@ -82,6 +92,11 @@ def _jacobian(x: np.ndarray) -> np.ndarray:
 GATE_CHI2 = {2: -2.0 * math.log(1e-6), 1: 4.8916 ** 2}
 
 
+def _sane(x: np.ndarray, p: np.ndarray) -> bool:
+    """A state and covariance the filter can go on from: finite, the state within STATE_ENVELOPE."""
+    return bool(np.isfinite(x).all() and np.isfinite(p).all() and np.abs(x).max() <= STATE_ENVELOPE)
+
+
 class ReferenceTargetEstimator:
     """An EKF of the constant-turn-jerk model above.
 
@@ -95,24 +110,29 @@ class ReferenceTargetEstimator:
     gated for reset_after_s, the vehicle is elsewhere than the filter thinks (or the feed moved it for good): the
     filter starts again from the newest fix (``resets`` counts it) rather than stay blind. A fix taken more than
     max_prediction_s after the state's time restarts it too (``gap_restarts``), and ``at`` refuses to predict
-    further than that: the model is not trusted across a longer gap.
+    further than that: the model is not trusted across a longer gap. A fix with a position, velocity or heading no
+    vehicle has (the MAX_FIX_* bounds) is refused by name, and a state or covariance that is no longer finite, or a
+    state past STATE_ENVELOPE, restarts the filter from the fix (``divergence_restarts``).
     """
 
     def __init__(self, *, latency_s: float = 0.0, accel_noise: float = 0.5, turn_snap_noise: float = 1.0,
                  pos_sigma_m: float = 0.1, vel_sigma_mps: float = 0.1, heading_sigma_rad: float = 0.02,
                  gate_pos_m: float = 3.0, gate_vel_mps: float = 3.0, gate_heading_rad: float = 0.8,
                  reset_after_s: float = 2.0, max_prediction_s: float = 10.0) -> None:
-        for name, value in (("latency_s", latency_s), ("accel_noise", accel_noise),
-                            ("turn_snap_noise", turn_snap_noise), ("pos_sigma_m", pos_sigma_m),
-                            ("vel_sigma_mps", vel_sigma_mps), ("heading_sigma_rad", heading_sigma_rad),
-                            ("gate_pos_m", gate_pos_m), ("gate_vel_mps", gate_vel_mps),
+        for name, value in (("latency_s", latency_s), ("gate_pos_m", gate_pos_m), ("gate_vel_mps", gate_vel_mps),
                             ("gate_heading_rad", gate_heading_rad), ("reset_after_s", reset_after_s)):
             if not (math.isfinite(value) and value >= 0.0):
                 raise ValueError(f"{name} must be finite and >= 0, got {value}")
-        if not (math.isfinite(max_prediction_s) and max_prediction_s > 0.0):
-            raise ValueError(f"max_prediction_s must be positive and finite, got {max_prediction_s}")
+        for name, value in (("accel_noise", accel_noise), ("turn_snap_noise", turn_snap_noise),
+                            ("pos_sigma_m", pos_sigma_m), ("vel_sigma_mps", vel_sigma_mps),
+                            ("heading_sigma_rad", heading_sigma_rad)):
+            if not 0.0 <= value <= 1e6:
+                raise ValueError(f"{name} must be within [0, 1e6], got {value}")
+        if not 0.0 < max_prediction_s <= 60.0:
+            raise ValueError(f"max_prediction_s must be within (0, 60] s, got {max_prediction_s}")
         self.max_prediction_s = max_prediction_s
         self.gap_restarts = 0  # restarts after a gap past max_prediction_s
+        self.divergence_restarts = 0  # restarts after the state or covariance went non-finite or left the envelope
         self.gate_floor = (gate_pos_m, gate_vel_mps, gate_heading_rad)
         self.reset_after_s = reset_after_s
         self.gated = 0  # fixes rejected by the innovation gate
@@ -137,7 +157,8 @@ class ReferenceTargetEstimator:
         if dt <= 0:
             return self.x, self.p
         f = np.eye(N_STATE) + _jacobian(self.x) * dt
-        p = f @ self.p @ f.T
+        with np.errstate(all="ignore"):  # an overflow is judged by the caller (_sane)
+            p = f @ self.p @ f.T
         # White noise on a' and omega_ddot': the integrated (discrete) noise of random walks on a and omega_ddot.
         for index, density in ((5, self.q[0]), (7, self.q[1])):
             p[index, index] += density * dt
@@ -166,7 +187,8 @@ class ReferenceTargetEstimator:
                heading_rad: float | None = None, age_s: float | None = None) -> str:
         """One measurement, received at received_s and taken age_s earlier (default: the latency_s given at
         construction). The verdict's name: "Used", "Started" or "Restarted" when used; "NonFinite", "OutOfOrder"
-        (older than one already used) or "Gated" when rejected."""
+        (older than one already used), "Gated", or "PositionOutOfRange", "VelocityOutOfRange", "HeadingOutOfRange"
+        (beyond MAX_FIX_POSITION_M, MAX_FIX_SPEED_MPS, MAX_FIX_HEADING_RAD) when rejected."""
         values = [received_s, north_m, east_m] + (list(vel_ne_mps) if vel_ne_mps is not None else []) + \
             ([heading_rad] if heading_rad is not None else [])
         if not all(math.isfinite(v) for v in values):
@@ -176,12 +198,20 @@ class ReferenceTargetEstimator:
         if not math.isfinite(taken):
             self.rejected += 1
             return "NonFinite"
+        out_of_range = self._out_of_range(north_m, east_m, vel_ne_mps, heading_rad)
+        if out_of_range is not None:
+            self.rejected += 1
+            return out_of_range
         if taken < self.t_s:
             self.rejected += 1
             return "OutOfOrder"
         verdict = "Used"
         if self.x is not None and taken - self.t_s > self.max_prediction_s:
             self.gap_restarts += 1  # the model is not trusted across the gap: start again from this fix
+            self.x = None
+            verdict = "Restarted"
+        if self.x is not None and not _sane(*self._predicted(taken - self.t_s)):
+            self.divergence_restarts += 1  # the prediction overflowed: nothing to judge the fix against
             self.x = None
             verdict = "Restarted"
         if self.x is not None and self._gated(taken, north_m, east_m, vel_ne_mps, heading_rad):
@@ -196,14 +226,7 @@ class ReferenceTargetEstimator:
             verdict = "Restarted"
         self.gated_since_s = None
         if self.x is None:
-            speed, heading = 0.0, heading_rad if heading_rad is not None else 0.0
-            if vel_ne_mps is not None:
-                speed = math.hypot(*vel_ne_mps)
-                if speed > 0.2:
-                    heading = math.atan2(vel_ne_mps[1], vel_ne_mps[0])
-            self.x = np.array([north_m, east_m, speed, heading, 0.0, 0.0, 0.0, 0.0])
-            self.p = np.diag([self.sigma[0] ** 2, self.sigma[0] ** 2, 1.0, 0.5, 0.1, 0.5, 0.05, 0.1])
-            self.t_s = self.last_measurement_s = taken
+            self._start(taken, north_m, east_m, vel_ne_mps, heading_rad)
             return verdict if verdict == "Restarted" else "Started"
         self.x, self.p = self._predicted(taken - self.t_s)
         self.t_s = taken
@@ -212,14 +235,47 @@ class ReferenceTargetEstimator:
         innovation = np.concatenate([residual for residual, _, _, _ in blocks])
         hm = np.vstack([h for _, h, _, _ in blocks])
         rm = np.diag(np.concatenate([np.full(len(residual), sigma ** 2) for residual, _, sigma, _ in blocks]))
-        s = hm @ self.p @ hm.T + rm
-        gain = self.p @ hm.T @ np.linalg.inv(s)
-        self.x = x + gain @ innovation
-        self.p = (np.eye(N_STATE) - gain @ hm) @ self.p
-        self.p = 0.5 * (self.p + self.p.T)
-        self.x[3] = math.remainder(self.x[3], 2 * math.pi)  # v may go negative: a vehicle backing up
+        with np.errstate(all="ignore"):  # an ill-conditioned covariance overflows: judged below
+            s = hm @ self.p @ hm.T + rm
+            try:
+                gain = self.p @ hm.T @ np.linalg.inv(s)
+            except np.linalg.LinAlgError:  # singular (Eigen's inverse gives inf or NaN: the same restart)
+                gain = np.full((N_STATE, len(innovation)), math.nan)
+            self.x = x + gain @ innovation
+            self.p = (np.eye(N_STATE) - gain @ hm) @ self.p
+            self.p = 0.5 * (self.p + self.p.T)
+        if math.isfinite(self.x[3]):  # (not finite: the restart below)
+            self.x[3] = math.remainder(self.x[3], 2 * math.pi)  # v may go negative: a vehicle backing up
         self.last_measurement_s = taken
+        if not _sane(self.x, self.p):  # the update overflowed: start again from the fix
+            self.divergence_restarts += 1
+            self._start(taken, north_m, east_m, vel_ne_mps, heading_rad)
+            return "Restarted"
         return verdict
+
+    def _start(self, taken: float, north_m: float, east_m: float, vel_ne_mps: tuple[float, float] | None,
+               heading_rad: float | None) -> None:
+        """The filter from this fix alone."""
+        speed, heading = 0.0, heading_rad if heading_rad is not None else 0.0
+        if vel_ne_mps is not None:
+            speed = math.hypot(*vel_ne_mps)
+            if speed > 0.2:
+                heading = math.atan2(vel_ne_mps[1], vel_ne_mps[0])
+        self.x = np.array([north_m, east_m, speed, heading, 0.0, 0.0, 0.0, 0.0])
+        self.p = np.diag([self.sigma[0] ** 2, self.sigma[0] ** 2, 1.0, 0.5, 0.1, 0.5, 0.05, 0.1])
+        self.t_s = self.last_measurement_s = taken
+
+    @staticmethod
+    def _out_of_range(north_m: float, east_m: float, vel_ne_mps: tuple[float, float] | None,
+                      heading_rad: float | None) -> str | None:
+        """The verdict refusing a field no vehicle has, or None."""
+        if abs(north_m) > MAX_FIX_POSITION_M or abs(east_m) > MAX_FIX_POSITION_M:
+            return "PositionOutOfRange"
+        if vel_ne_mps is not None and max(abs(vel_ne_mps[0]), abs(vel_ne_mps[1])) > MAX_FIX_SPEED_MPS:
+            return "VelocityOutOfRange"
+        if heading_rad is not None and abs(heading_rad) > MAX_FIX_HEADING_RAD:
+            return "HeadingOutOfRange"
+        return None
 
     def _gated(self, taken: float, north_m: float, east_m: float, vel_ne_mps: tuple[float, float] | None,
                heading_rad: float | None) -> bool:
@@ -229,9 +285,12 @@ class ReferenceTargetEstimator:
         for residual, h, sigma, floor in blocks:
             if not float(np.max(np.abs(residual))) > floor:
                 continue
-            s = h @ p @ h.T + sigma ** 2 * np.eye(len(residual))
             with np.errstate(all="ignore"):  # a residual of 1e308 overflows: an inf (or nan) NIS is gated too
-                nis = float(residual @ np.linalg.solve(s, residual))
+                s = h @ p @ h.T + sigma ** 2 * np.eye(len(residual))
+                try:
+                    nis = float(residual @ np.linalg.solve(s, residual))
+                except np.linalg.LinAlgError:
+                    nis = math.nan
             if not nis <= GATE_CHI2[len(residual)]:
                 return True
         return False

@@ -65,7 +65,7 @@ def test_lands_on_a_udp_json_feed_through_hostile_datagrams(fly, ship_udp_feed) 
     assert flight.result.landed, flight.result.reason
     s = flight.summary
     assert s["target_source"].startswith("udp json")
-    assert s["target_gated"] >= 2, s  # the 300 m and 1e308 m fixes, not flown
+    assert s["target_gated"] >= 2, s  # the 300 m fixes, not flown (the 1e308 m ones are out of range, not gated)
     # Once engaged the hostile fixes never restart the estimate. Before it (the take-off drains the feed between its
     # own waits, not at the loop's 60 Hz) a drain late on a loaded machine stamps a burst of fixes late, and the
     # gate may refuse them for its reset time: seen once in a full CI run, never alone.

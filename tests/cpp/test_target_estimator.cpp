@@ -5,6 +5,7 @@
 #include <Eigen/Eigenvalues>
 
 #include <cmath>
+#include <cstdint>
 #include <limits>
 
 #include "landguide/landguide.hpp"
@@ -128,13 +129,13 @@ TEST(TargetEstimator, GatesAGlitchAndRestartsAfterALastingJump) {
   glitch.north_m += 30.0;
   EXPECT_EQ(estimator.update(glitch), lg::FixVerdict::Gated);
   lg::TargetFix overflow = circle.fix(10.2, 0.0, true, true);
-  overflow.vel_north_mps = 1e308;
-  EXPECT_EQ(estimator.update(overflow), lg::FixVerdict::Gated);
+  overflow.vel_north_mps = 1e308;  // no vehicle's: refused before the gate
+  EXPECT_EQ(estimator.update(overflow), lg::FixVerdict::VelocityOutOfRange);
   lg::TargetFix wrong_heading = circle.fix(10.4, 0.0, false, true);
   wrong_heading.heading_rad += 2.0;
   EXPECT_EQ(estimator.update(wrong_heading), lg::FixVerdict::Gated);
   EXPECT_EQ(estimator.update(circle.fix(10.6, 0.0, true, true)), lg::FixVerdict::Used);  // the run is over
-  EXPECT_EQ(estimator.gated(), 3);
+  EXPECT_EQ(estimator.gated(), 2);
   // Moved 50 m for good: gated for reset_after_s (2 s at 5 Hz: ten fixes), then restarted at the new place.
   int first_used = -1;
   for (int k = 0; k < 20; ++k) {
@@ -154,6 +155,89 @@ TEST(TargetEstimator, GatesAGlitchAndRestartsAfterALastingJump) {
   // A gap past max_prediction_s restarts without a gate.
   EXPECT_EQ(estimator.update(circle.fix(30.0, 0.0, true, true)), lg::FixVerdict::Restarted);
   EXPECT_EQ(estimator.gap_restarts(), 1);
+}
+
+TEST(TargetEstimator, RefusesAFixNoVehicleHasByName) {
+  // Issue 23, row 6: a first fix 1e300 m East at -3.4e38 m/s started the filter, and 39 good fixes after it were
+  // Used while its state went NaN. And a heading of 1e300 rad, read modulo 2 pi (-0.72 rad), passed the gate.
+  lg::TargetEstimator estimator;
+  lg::TargetFix far;
+  far.east_m = 1e300;
+  far.has_velocity = true;
+  far.vel_north_mps = -3.4e38;
+  EXPECT_EQ(estimator.update(far), lg::FixVerdict::PositionOutOfRange);
+  far.east_m = 0.0;
+  EXPECT_EQ(estimator.update(far), lg::FixVerdict::VelocityOutOfRange);
+  far.vel_north_mps = 0.0;
+  far.has_heading = true;
+  far.heading_rad = 1e300;
+  EXPECT_EQ(estimator.update(far), lg::FixVerdict::HeadingOutOfRange);
+  far.heading_rad = -1e6 - 2.0 * lg::kPi;
+  EXPECT_EQ(estimator.update(far), lg::FixVerdict::HeadingOutOfRange);
+  EXPECT_FALSE(estimator.initialized());
+  EXPECT_EQ(estimator.rejected(), 4);
+  for (int k = 1; k < 40; ++k) {  // North at 3 m/s, 5 Hz
+    lg::TargetFix f;
+    f.received_s = 0.2 * k;
+    f.north_m = 0.6 * k;
+    f.has_velocity = true;
+    f.vel_north_mps = 3.0;
+    EXPECT_EQ(estimator.update(f), k == 1 ? lg::FixVerdict::Started : lg::FixVerdict::Used) << k;
+  }
+  lg::TargetEstimate e;
+  ASSERT_EQ(estimator.at(8.0, e), lg::Result::Ok);
+  EXPECT_TRUE(lg::all_finite(e));
+  EXPECT_NEAR(e.north_m, 24.0, 0.05);
+  EXPECT_TRUE(estimator.covariance().allFinite());
+  lg::TargetFix heading = lg::TargetFix{};
+  heading.received_s = 8.0;
+  heading.north_m = 24.0;
+  heading.has_heading = true;
+  heading.heading_rad = 2.0 * lg::kPi - 0.01;  // [0, 2 pi): 0.01 rad off North, a heading
+  EXPECT_EQ(estimator.update(heading), lg::FixVerdict::Used);
+  heading.heading_rad = 20.0 * lg::kPi + 0.01;  // unwrapped, ten turns on: a heading too
+  EXPECT_EQ(estimator.update(heading), lg::FixVerdict::Used);
+}
+
+TEST(TargetEstimator, NoFiniteFixLeavesItNonFinite) {
+  // Issue 23, row 6: hostile finite fixes (1e300, -3.4e38, 1e308, gaps of 1e300 s, ages of their own) in any
+  // order: the state and covariance stay finite, and at() gives finite fields or its own error.
+  // (tests/python/test_estimator.py's hypothesis property does this at random on both twins.)
+  const double hostile[] = {0.0, 1.0, -2.5, 1e300, -1e300, -3.4e38, 3.4e38, 1e308, -1e308, 1e7, -1e7,
+                            9.99e6, 999.0, -1e3, 1e6, 4.0 * lg::kPi, 1e-300, 5e-324, 123.456, -7.0, 0.2};
+  constexpr int kCount = static_cast<int>(sizeof(hostile) / sizeof(hostile[0]));
+  std::uint64_t seed = 20261214;
+  auto pick = [&]() {
+    seed = seed * 6364136223846793005ULL + 1442695040888963407ULL;
+    return hostile[(seed >> 33) % kCount];
+  };
+  for (int run = 0; run < 200; ++run) {
+    lg::TargetEstimator estimator;
+    double t = 0.0;
+    for (int k = 0; k < 40; ++k) {
+      lg::TargetFix f;
+      const double dt = (seed >> 20) % 3 == 0 ? pick() : 0.2;
+      t = std::isfinite(t + dt) ? t + dt : dt;
+      f.received_s = t;
+      f.north_m = (seed >> 24) % 2 != 0 ? pick() : 0.6 * k;
+      f.east_m = (seed >> 25) % 2 != 0 ? pick() : 0.0;
+      f.has_velocity = (seed >> 26) % 2 != 0;
+      f.vel_north_mps = (seed >> 27) % 2 != 0 ? pick() : 3.0;
+      f.vel_east_mps = pick();
+      f.has_heading = (seed >> 28) % 2 != 0;
+      f.heading_rad = pick();
+      f.has_age = (seed >> 29) % 4 == 0;
+      f.age_s = pick();
+      estimator.update(f);
+      ASSERT_TRUE(estimator.state().allFinite()) << run << " " << k;
+      ASSERT_TRUE(estimator.covariance().allFinite()) << run << " " << k;
+      lg::TargetEstimate e;
+      if (estimator.at(t, e) == lg::Result::Ok) {
+        ASSERT_TRUE(lg::all_finite(e)) << run << " " << k;
+      }
+      pick();
+    }
+  }
 }
 
 TEST(TargetEstimator, CovarianceStaysSymmetricAndPositive) {
@@ -190,5 +274,18 @@ TEST(TargetEstimator, ValidationNamesTheField) {
   lg::TargetEstimatorConfig zero_horizon;
   zero_horizon.max_prediction_s = 0.0;
   EXPECT_STREQ(lg::validate_target_estimator_config(zero_horizon).field, "max_prediction_s");
+  // Bounded where a larger value overflows the filter: 60 s of prediction at most (a longer one, 1e300 s, cast its
+  // RK4 step count to int: undefined), and noises whose squares stay far from overflow.
+  lg::TargetEstimatorConfig far_horizon;
+  far_horizon.max_prediction_s = 60.5;
+  EXPECT_STREQ(lg::validate_target_estimator_config(far_horizon).field, "max_prediction_s");
+  far_horizon.max_prediction_s = 60.0;
+  EXPECT_EQ(lg::validate_target_estimator_config(far_horizon).code, lg::Result::Ok);
+  lg::TargetEstimatorConfig loud;
+  loud.pos_sigma_m = 1e200;  // its square was inf in the covariance the filter starts from
+  EXPECT_STREQ(lg::validate_target_estimator_config(loud).field, "pos_sigma_m");
+  loud = lg::TargetEstimatorConfig{};
+  loud.accel_noise = 1e200;
+  EXPECT_STREQ(lg::validate_target_estimator_config(loud).field, "accel_noise");
   EXPECT_EQ(lg::validate_target_estimator_config(lg::TargetEstimatorConfig{}).code, lg::Result::Ok);
 }

@@ -6,9 +6,12 @@ true motion from the core's models. The model's Jacobians are checked against fi
 from __future__ import annotations
 
 import math
+import os
 
 import numpy as np
 import pytest
+from hypothesis import HealthCheck, given, settings
+from hypothesis import strategies as st
 
 import landguide as lg
 from landguide import reference_estimator as ref
@@ -144,8 +147,9 @@ def test_bad_measurements_are_rejected_without_corrupting_the_state(make) -> Non
 @TWINS
 def test_innovation_gate_rejects_a_jump_and_restarts_after_a_lasting_one(make) -> None:
     """Issue 11, row 11: one fix 300 m away, one at 1e308 m, one whose velocity is 1e308 m/s and one GPS-glitch jump
-    of 30 m are rejected and counted, and the estimate goes on as if they had not come; a jump that lasts
-    (reset_after_s of gated fixes) restarts the filter at the vehicle's new place instead of leaving it blind."""
+    of 30 m are rejected and counted (the two at 1e308 out of range, before the gate: issue 23), and the estimate
+    goes on as if they had not come; a jump that lasts (reset_after_s of gated fixes) restarts the filter at the
+    vehicle's new place instead of leaving it blind."""
     straight = lg.TargetMotion(kind=lg.MotionKind.Straight, speed_mps=3.0, heading_rad=0.4)
     samples, truth = telemetry(straight, 30.0, 5.0, np.random.default_rng(4), 0.05, 0.02, math.radians(0.5))
     est = make()
@@ -158,7 +162,7 @@ def test_innovation_gate_rejects_a_jump_and_restarts_after_a_lasting_one(make) -
             assert not used(est.update(t, n + dn, e + de, vel or (vn, ve), hd)), k
         else:
             assert used(est.update(t, n, e, (vn, ve), hd)), k
-    assert est.gated == 4 and est.rejected == 4 and est.resets == 0
+    assert est.gated == 2 and est.rejected == 4 and est.resets == 0
     got, want = est.at(20.0), clean.at(20.0)
     assert math.hypot(got.north_m - want.north_m, got.east_m - want.east_m) < 0.05
     assert abs(got.v_t - want.v_t) < 0.02
@@ -231,8 +235,8 @@ def run_twins(seed: int, resync: bool) -> tuple[float, set[str]]:
         v_ref = want.update(received, north, east, vel, hd, age)
         assert v_core.name == v_ref, (k, v_core, v_ref)
         verdicts.add(v_ref)
-        assert (got.gated, got.resets, got.gap_restarts, got.rejected) == \
-            (want.gated, want.resets, want.gap_restarts, want.rejected), k
+        assert (got.gated, got.resets, got.gap_restarts, got.divergence_restarts, got.rejected) == \
+            (want.gated, want.resets, want.gap_restarts, want.divergence_restarts, want.rejected), k
         if want.x is None:
             continue
         assert (got.t_s, got.last_measurement_s) == (want.t_s, want.last_measurement_s)
@@ -331,3 +335,105 @@ def test_core_refusals_are_errors_that_say_why() -> None:
     check = lg.validate_target_estimator_config(lg.TargetEstimatorConfig(reset_after_s=math.nan))
     assert (check.code, check.field) == (lg.Result.ErrorInvalidConfig, "reset_after_s")
     assert est.update(1.2, math.nan, 0.0) == lg.FixVerdict.NonFinite and not lg.FixVerdict.NonFinite.used
+
+
+def verdict_name(verdict) -> str:
+    """A verdict of either twin by name."""
+    return verdict if isinstance(verdict, str) else verdict.name
+
+
+def covariance(estimator) -> np.ndarray:
+    return np.asarray(estimator.covariance if hasattr(estimator, "covariance") else estimator.p)
+
+
+def state(estimator) -> np.ndarray | None:
+    if hasattr(estimator, "covariance"):
+        return np.asarray(estimator.state) if estimator.initialized else None
+    return estimator.x
+
+
+# The vehicle running North at 3 m/s, fixes at 5 Hz with its velocity.
+NORTH_FEED = [(0.2 * k, 0.6 * k, 0.0, (3.0, 0.0)) for k in range(1, 40)]
+
+
+@TWINS
+def test_a_fix_that_would_overflow_the_filter_is_refused_by_name(make) -> None:
+    """Issue 23, row 6: a first fix 1e300 m East moving at -3.4e38 m/s, then 39 good fixes. The core started from
+    it, called the good fixes Used and at(8) was NaN in every field, the covariance too. A position or velocity no
+    vehicle has is now refused by a verdict that names it, and the good fixes start the filter."""
+    est = make()
+    assert verdict_name(est.update(0.0, 0.0, 1e300, (-3.4e38, 0.0))) == "PositionOutOfRange"
+    assert verdict_name(est.update(0.0, 0.0, 0.0, (-3.4e38, 0.0))) == "VelocityOutOfRange"
+    assert verdict_name(est.update(0.0, -1e300, 0.0)) == "PositionOutOfRange"
+    assert not est.initialized and est.rejected == 3
+    verdicts = [verdict_name(est.update(*fix)) for fix in NORTH_FEED]
+    assert verdicts == ["Started"] + ["Used"] * 38
+    got = est.at(8.0)
+    assert all(math.isfinite(getattr(got, f)) for f in FIELDS), got
+    assert abs(got.north_m - 24.0) < 0.05 and abs(got.v_t - 3.0) < 0.02
+    assert np.isfinite(covariance(est)).all()
+    assert (lg.TargetEstimator.MAX_FIX_POSITION_M, lg.TargetEstimator.MAX_FIX_SPEED_MPS) == \
+        (ref.MAX_FIX_POSITION_M, ref.MAX_FIX_SPEED_MPS) == (1e7, 1e3)  # the twins' bounds are one
+
+
+@TWINS
+def test_a_heading_that_cannot_be_one_is_refused(make) -> None:
+    """Issue 23: a heading of 1e300 rad was read modulo 2 pi (-0.72 rad), passed the 0.8 rad heading gate against a
+    vehicle heading 0 and was flown; a feed mixing such fixes made the landing go around twice. A heading beyond
+    1e6 rad either way is refused, by name; one in [0, 2 pi) (the other convention) or unwrapped is used."""
+    est = make()
+    for k, (t, n, e, vel) in enumerate(NORTH_FEED[:20]):
+        assert used(est.update(t, n, e, vel, 0.0)), k
+    before = est.at(4.0)
+    for k, heading in enumerate((1e300, -1e300, 1e6 + 2 * math.pi, -3.4e38)):
+        t = 4.0 + 0.2 * k
+        assert verdict_name(est.update(t, 3.0 * t, 0.0, (3.0, 0.0), heading)) == "HeadingOutOfRange", heading
+    assert est.rejected == 4 and getattr(est, "gated", 0) == 0
+    assert [getattr(est.at(4.0), f) for f in FIELDS] == [getattr(before, f) for f in FIELDS]
+    assert used(est.update(5.0, 15.0, 0.0, (3.0, 0.0), 2 * math.pi - 0.01))  # [0, 2 pi): 0.01 rad off North
+    assert used(est.update(5.2, 15.6, 0.0, (3.0, 0.0), 20 * math.pi + 0.01))  # unwrapped: ten turns on
+    assert abs(est.at(5.2).alpha_t) < 0.01
+    assert lg.TargetEstimator.MAX_FIX_HEADING_RAD == ref.MAX_FIX_HEADING_RAD == 1e6
+
+
+LAW_FIELDS = FIELDS[1:-1]  # what the law reads (lg.all_finite's fields)
+FUZZ_EXAMPLES = int(os.environ.get("LANDGUIDE_FUZZ_EXAMPLES", "200"))
+HOSTILE = st.one_of(st.floats(allow_nan=False, allow_infinity=False), st.floats(-50.0, 50.0),
+                    st.sampled_from([0.0, 1e300, -1e300, -3.4e38, 3.4e38, 1e308, -1e308, 1e7, -1e7, 1e3, -1e3,
+                                     1e6, 4 * math.pi, 5e-324, 1e-300]))
+TIMES = st.one_of(st.floats(0.0, 1.0), st.floats(allow_nan=False, allow_infinity=False),
+                  st.sampled_from([0.0, 9.99, 10.0, 10.01, 59.9, 1e300, -1e300, 1e308]))
+HOSTILE_FIXES = st.lists(st.tuples(TIMES, HOSTILE, HOSTILE, st.none() | st.tuples(HOSTILE, HOSTILE),
+                                   st.none() | HOSTILE, st.none() | st.one_of(st.floats(0.0, 1.0), HOSTILE)),
+                         min_size=1, max_size=40)
+ESTIMATOR_CONFIGS = st.fixed_dictionaries({}, optional={
+    "latency_s": st.floats(0.0, 1e300), "accel_noise": st.floats(0.0, 1e6), "turn_snap_noise": st.floats(0.0, 1e6),
+    "pos_sigma_m": st.floats(0.0, 1e6), "vel_sigma_mps": st.floats(0.0, 1e6),
+    "heading_sigma_rad": st.floats(0.0, 1e6), "gate_pos_m": st.floats(0.0, 1e300),
+    "gate_vel_mps": st.floats(0.0, 1e300), "gate_heading_rad": st.floats(0.0, 1e300),
+    "reset_after_s": st.floats(0.0, 1e300), "max_prediction_s": st.floats(1e-3, 60.0)})
+
+
+@TWINS
+@settings(max_examples=FUZZ_EXAMPLES, deadline=None, database=None, derandomize=True,
+          suppress_health_check=[HealthCheck.too_slow, HealthCheck.data_too_large])
+@given(config=ESTIMATOR_CONFIGS, fixes=HOSTILE_FIXES, query=TIMES)
+def test_no_finite_fix_leaves_the_filter_non_finite(make, config: dict, fixes: list[tuple], query: float) -> None:
+    """Issue 23, row 6: whatever finite fixes come (1e300, -3.4e38, 1e308, gaps of 1e300 s, ages of their own), in any
+    valid config, the state and covariance stay finite after every fix, and at() gives finite fields or its own
+    refusal. (age_s is the caller's clocks' difference: 1e308 apart, it is not finite.) LANDGUIDE_FUZZ_EXAMPLES=20000
+    for a long run."""
+    est = make(**config)
+    t = 0.0
+    for k, (dt, north, east, vel, heading, age) in enumerate(fixes):
+        t = t + dt if math.isfinite(t + dt) else dt
+        est.update(t, north, east, vel, heading, age)
+        x = state(est)
+        if x is not None:
+            assert np.isfinite(x).all() and np.isfinite(covariance(est)).all(), (k, x, covariance(est))
+        for when in (t, t + query):
+            try:
+                got = est.at(when)
+            except (RuntimeError, ValueError):
+                continue
+            assert all(math.isfinite(getattr(got, f)) for f in LAW_FIELDS), (k, when, got)

@@ -11,7 +11,9 @@
 // paper got from finite differences (its Section VI names them as the source of its tracking errors). An extended
 // Kalman filter updates the state with each fix at the time it was taken (received time less its age), and at(t)
 // predicts it to the moment the guidance runs: the latency is compensated, not inherited. A fix whose innovation
-// fails a chi-square gate is not flown; fixes gated for reset_after_s restart the filter from the newest one.
+// fails a chi-square gate is not flown; fixes gated for reset_after_s restart the filter from the newest one. A fix
+// with a position, velocity or heading no vehicle has is refused by name; a state or covariance that is no longer
+// finite (or leaves kStateEnvelope) restarts the filter from the fix: no finite input leaves it non-finite.
 //
 // The twin is python/landguide/reference_estimator.py (numpy), line for line; tests/python/test_estimator.py holds
 // the two to 1e-9. Memory: everything by value, fixed-size Eigen; nothing here allocates, and no call throws.
@@ -28,18 +30,18 @@ namespace landguide {
 //! The estimator's tuning and its measurement model. The defaults are the bridge's.
 #define LANDGUIDE_TARGET_ESTIMATOR_CONFIG_PARAMS(P, S)                                                         \
   P(double, latency_s, 0.0, "s", range::non_negative(), "a fix's age at reception when it gives none")        \
-  P(double, accel_noise, 0.5, "m/s^3/sqrt(Hz)", range::non_negative(), "spectral density of w_a (a' = w_a)")   \
-  P(double, turn_snap_noise, 1.0, "rad/s^4/sqrt(Hz)", range::non_negative(),                                  \
+  P(double, accel_noise, 0.5, "m/s^3/sqrt(Hz)", range::closed(0.0, 1e6), "spectral density of w_a (a' = w_a)") \
+  P(double, turn_snap_noise, 1.0, "rad/s^4/sqrt(Hz)", range::closed(0.0, 1e6),                              \
     "spectral density of w_w (omega_ddot' = w_w); lower (0.3) for a noisy heading")                           \
-  P(double, pos_sigma_m, 0.1, "m", range::non_negative(), "a position fix's 1-sigma noise (floored at 1 mm)")  \
-  P(double, vel_sigma_mps, 0.1, "m/s", range::non_negative(), "a velocity fix's 1-sigma noise (floored at 1 mm/s)") \
-  P(double, heading_sigma_rad, 0.02, "rad", range::non_negative(),                                            \
+  P(double, pos_sigma_m, 0.1, "m", range::closed(0.0, 1e6), "a position fix's 1-sigma noise (floored at 1 mm)") \
+  P(double, vel_sigma_mps, 0.1, "m/s", range::closed(0.0, 1e6), "a velocity fix's 1-sigma noise (floored at 1 mm/s)") \
+  P(double, heading_sigma_rad, 0.02, "rad", range::closed(0.0, 1e6),                                          \
     "a heading fix's 1-sigma noise (floored at 1e-4 rad)")                                                    \
   P(double, gate_pos_m, 3.0, "m", range::non_negative(), "a position residual within this is never gated")    \
   P(double, gate_vel_mps, 3.0, "m/s", range::non_negative(), "a velocity residual within this is never gated") \
   P(double, gate_heading_rad, 0.8, "rad", range::non_negative(), "a heading residual within this is never gated") \
   P(double, reset_after_s, 2.0, "s", range::non_negative(), "fixes gated this long restart the filter from the newest") \
-  P(double, max_prediction_s, 10.0, "s", range::positive(),                                                   \
+  P(double, max_prediction_s, 10.0, "s", range::left_open(0.0, 60.0),                                        \
     "the longest the model predicts across: a later fix restarts, at() refuses")
 struct TargetEstimatorConfig {
   LANDGUIDE_DECLARE_PARAMS(LANDGUIDE_TARGET_ESTIMATOR_CONFIG_PARAMS)
@@ -72,7 +74,10 @@ struct TargetFix {
   V(Gated, -1, "its innovation failed the gate: a glitch, not flown")                                         \
   V(NonFinite, -2, "a field it gives is NaN or infinite")                                                     \
   V(OutOfOrder, -3, "taken before a fix already used")                                                        \
-  V(InvalidConfig, -4, "the estimator's config is invalid")
+  V(InvalidConfig, -4, "the estimator's config is invalid")                                                   \
+  V(PositionOutOfRange, -5, "north_m or east_m beyond TargetEstimator::kMaxFixPosition_m (1e7 m)")            \
+  V(VelocityOutOfRange, -6, "vel_north_mps or vel_east_mps beyond TargetEstimator::kMaxFixSpeed_mps (1e3 m/s)") \
+  V(HeadingOutOfRange, -7, "heading_rad beyond TargetEstimator::kMaxFixHeading_rad (1e6 rad) either way")
 enum class FixVerdict : int { LANDGUIDE_FIX_VERDICT_VALUES(LANDGUIDE_ENUM_VALUE_) };
 LANDGUIDE_DECLARE_CHOICE(FixVerdict, LANDGUIDE_FIX_VERDICT_VALUES)
 
@@ -99,6 +104,15 @@ bool all_finite(const TargetEstimate& estimate) noexcept;
 class TargetEstimator {
  public:
   static constexpr int kStates = 8;  //!< n, e, v, alpha, omega, a, omega_dot, omega_ddot
+  //! A fix beyond these is no vehicle's, refused (the OutOfRange verdicts) before it can overflow the filter.
+  static constexpr double kMaxFixPosition_m = 1e7;  //!< |north_m|, |east_m|: 10,000 km is no local frame
+  static constexpr double kMaxFixSpeed_mps = 1e3;   //!< |vel_*_mps|: ArduCopter's bound (sane_vel_or_acc_vector)
+  //! |heading_rad|: an unwrapped heading counts turns (the motion models' does), and at 1e6 rad (160,000 turns) a
+  //! double still resolves 1e-10 rad; at 1e300 its remainder modulo 2 pi is noise (read as -0.72 rad, it passed).
+  static constexpr double kMaxFixHeading_rad = 1e6;
+  //! A state component past this (m, m/s, rad, ...) is a diverged filter: it restarts. Within it and
+  //! max_prediction_s (at most 60 s), a prediction stays finite.
+  static constexpr double kStateEnvelope = 1e9;
   using StateVector = Eigen::Matrix<double, kStates, 1>;
   using Covariance = Eigen::Matrix<double, kStates, kStates>;
 
@@ -129,6 +143,8 @@ class TargetEstimator {
   std::int64_t gated() const noexcept { return gated_; }      //!< fixes refused by the gate
   std::int64_t resets() const noexcept { return resets_; }    //!< restarts after reset_after_s of gated fixes
   std::int64_t gap_restarts() const noexcept { return gap_restarts_; }  //!< restarts after a gap
+  //! restarts after the state or covariance went non-finite or left kStateEnvelope
+  std::int64_t divergence_restarts() const noexcept { return divergence_restarts_; }
   std::int64_t rejected() const noexcept { return rejected_; }  //!< fixes not used, for any reason
 
  private:
@@ -148,6 +164,7 @@ class TargetEstimator {
   std::int64_t gated_ = 0;
   std::int64_t resets_ = 0;
   std::int64_t gap_restarts_ = 0;
+  std::int64_t divergence_restarts_ = 0;
   std::int64_t rejected_ = 0;
 };
 
