@@ -237,11 +237,17 @@ void LandingController::remember_measurement(const UavMeasurement& uav) noexcept
   jump_.last_vel_ned = uav.vel_ned;
 }
 
+const char* non_finite_field(const UavMeasurement& uav) noexcept {
+  if (!std::isfinite(uav.t_s)) return "t_s";
+  if (!uav.pos_ned.allFinite()) return "pos_ned";
+  if (!uav.vel_ned.allFinite()) return "vel_ned";
+  if (!std::isfinite(uav.age_s)) return "age_s";
+  return nullptr;
+}
+
 Result LandingController::engage(const UavMeasurement& uav) noexcept {
   if (!ok()) return Result::ErrorInvalidConfig;
-  if (!std::isfinite(uav.t_s) || !uav.pos_ned.allFinite() || !uav.vel_ned.allFinite() || !std::isfinite(uav.age_s)) {
-    return Result::ErrorNonFiniteInput;
-  }
+  if (non_finite_field(uav) != nullptr) return Result::ErrorNonFiniteInput;
   LandingOutput ignored;
   Cycle cy(uav, ignored);
   const Result r = estimator_.at(uav.t_s, ignored.deck);
@@ -266,6 +272,7 @@ Result LandingController::engage(const UavMeasurement& uav) noexcept {
 
 Result LandingController::resume(const UavMeasurement& uav) noexcept {
   if (state_ == LandingState::Idle) return Result::ErrorNoMeasurement;
+  if (non_finite_field(uav) != nullptr) return Result::ErrorNonFiniteInput;  // it would seed the approach
   if (state_ == LandingState::Done || state_ == LandingState::Aborted) return Result::Ok;
   LandingOutput ignored;
   Cycle cy(uav, ignored);
@@ -772,9 +779,7 @@ Result LandingController::step(const UavMeasurement& uav, LandingOutput& out) no
   out.reference_pos_ned = ref_pos_;
   if (!ok()) return Result::ErrorInvalidConfig;
   if (state_ == LandingState::Idle) return Result::ErrorNoMeasurement;
-  if (!std::isfinite(uav.t_s) || !uav.pos_ned.allFinite() || !uav.vel_ned.allFinite() || !std::isfinite(uav.age_s)) {
-    return Result::ErrorNonFiniteInput;
-  }
+  if (non_finite_field(uav) != nullptr) return Result::ErrorNonFiniteInput;
   if (state_ == LandingState::Done || state_ == LandingState::Aborted) return Result::Ok;
   Cycle cy(uav, out);
   cy.dt = std::max(0.0, cy.t - t_prev_s_);

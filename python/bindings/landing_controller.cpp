@@ -3,6 +3,28 @@
 
 namespace lgpy {
 
+namespace {
+
+// ErrorNonFiniteInput as a ValueError naming the field (the core's non_finite_field), e.g.
+// "step: pos_ned must be finite, got [0, nan, 0]".
+[[noreturn]] void raise_non_finite(const char* call, const UavMeasurement& uav) {
+  const char* field = non_finite_field(uav);
+  std::string got;
+  if (field == nullptr) {
+    field = "the measurement";
+  } else if (std::string(field) == "t_s") {
+    got = fmt(uav.t_s);
+  } else if (std::string(field) == "age_s") {
+    got = fmt(uav.age_s);
+  } else {
+    const Eigen::Vector3d& v = std::string(field) == "pos_ned" ? uav.pos_ned : uav.vel_ned;
+    got = "[" + fmt(v.x()) + ", " + fmt(v.y()) + ", " + fmt(v.z()) + "]";
+  }
+  throw py::value_error(std::string(call) + ": " + field + " must be finite, got " + got);
+}
+
+}  // namespace
+
 void bind_landing_controller(py::module_& m) {
   bind_choice<LandingState>(m, "LandingState", "The landing controller's state.");
   bind_choice<TransitionKind>(m, "TransitionKind", "What a transition is: on toward the deck, a go-around, an abort, ...");
@@ -40,6 +62,16 @@ void bind_landing_controller(py::module_& m) {
       .def_readwrite("pos_ned", &UavMeasurement::pos_ned, "m")
       .def_readwrite("vel_ned", &UavMeasurement::vel_ned, "m/s")
       .def_readwrite("age_s", &UavMeasurement::age_s, "how old they are at t_s, s");
+
+  m.def(
+      "non_finite_field",
+      [](const UavMeasurement& uav) -> std::optional<std::string> {
+        const char* field = non_finite_field(uav);
+        return field == nullptr ? std::nullopt : std::optional<std::string>(field);
+      },
+      py::arg("uav"),
+      "The first field of a measurement that is not finite (t_s, pos_ned, vel_ned, age_s), or None: what engage, "
+      "resume and step refuse with a ValueError.");
 
   py::class_<TouchdownSummary>(m, "TouchdownSummary", "The touchdown figures at the box, on the measured state.")
       .def_readonly("valid", &TouchdownSummary::valid, "the box has been met")
@@ -155,28 +187,34 @@ void bind_landing_controller(py::module_& m) {
           "engage",
           [](LandingController& lc, const UavMeasurement& uav) {
             const Result r = lc.engage(uav);
-            if (r == Result::ErrorNonFiniteInput) throw py::value_error("engage: a non-finite measurement");
+            if (r == Result::ErrorNonFiniteInput) raise_non_finite("engage", uav);
             if (r != Result::Ok) throw std::runtime_error(std::string("engage: ") + result_message(r));
           },
-          py::arg("uav"), "Starts the landing where the UAV is. RuntimeError without an estimate of the vehicle.")
+          py::arg("uav"),
+          "Starts the landing where the UAV is. ValueError naming the field (t_s, pos_ned, vel_ned, age_s) of a "
+          "non-finite measurement; RuntimeError without an estimate of the vehicle.")
       .def(
           "resume",
           [](LandingController& lc, const UavMeasurement& uav) {
             const Result r = lc.resume(uav);
-            if (r == Result::ErrorNonFiniteInput) throw py::value_error("resume: a non-finite measurement");
+            if (r == Result::ErrorNonFiniteInput) raise_non_finite("resume", uav);
             if (r != Result::Ok) throw std::runtime_error(std::string("resume: ") + result_message(r));
           },
-          py::arg("uav"), "A new engagement after the caller's outage: Approach, reason Resumed.")
+          py::arg("uav"),
+          "A new engagement after the caller's outage: Approach, reason Resumed. ValueError naming the field of a "
+          "non-finite measurement (nothing changed); RuntimeError before engage or without an estimate.")
       .def(
           "step",
           [](LandingController& lc, const UavMeasurement& uav) {
             LandingOutput out;
             const Result r = lc.step(uav, out);
-            if (r == Result::ErrorNonFiniteInput) throw py::value_error("step: a non-finite measurement");
+            if (r == Result::ErrorNonFiniteInput) raise_non_finite("step", uav);
             if (r != Result::Ok) throw std::runtime_error(std::string("step: ") + result_message(r));
             return out;
           },
-          py::arg("uav"), "One cycle: the setpoint to send and the state.")
+          py::arg("uav"),
+          "One cycle: the setpoint to send and the state. ValueError naming the field (t_s, pos_ned, vel_ned, age_s) "
+          "of a non-finite measurement (nothing changed); RuntimeError before engage.")
       .def_property_readonly("config", &LandingController::config, "the config (the owned fields set)")
       .def_property_readonly("state", &LandingController::state)
       .def_property_readonly("reason", &LandingController::reason)

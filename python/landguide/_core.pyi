@@ -6,7 +6,7 @@ import collections.abc
 import numpy
 import numpy.typing
 import typing
-__all__: list[str] = ['AutopilotConfig', 'ChoiceValue', 'Command', 'CommandFlag', 'ConfigCheck', 'DeckSetpoint', 'EngagementState', 'FinalApproach', 'FinalApproachConfig', 'FinalHold', 'Finish', 'FinishConfig', 'FixVerdict', 'GainFactors', 'Gains', 'GoAroundConfig', 'Guidance', 'GuidanceConfig', 'HoldEvent', 'InitialConditions', 'Kinematics', 'LandingConfig', 'LandingController', 'LandingEvent', 'LandingOutput', 'LandingReason', 'LandingSim', 'LandingSimConfig', 'LandingSimResult', 'LandingSimStop', 'LandingState', 'LandingTransition', 'LawOutput', 'LawParams', 'Limits', 'LineSetpoint', 'MotionKind', 'MotionSegment', 'MultiStageRule', 'Param', 'ParamRange', 'ParamTable', 'ParamType', 'Reach', 'Refusal', 'Result', 'STATE_FIELDS', 'Scheme', 'SetpointKind', 'SimConfig', 'Simulator', 'SingularityGuards', 'StopReason', 'Summary', 'Surface', 'TRANSITIONS', 'TargetEstimate', 'TargetEstimator', 'TargetEstimatorConfig', 'TargetMotion', 'TargetRates', 'TargetState', 'TouchdownSummary', 'TransitionKind', 'TransitionRule', 'Tuning', 'UavMeasurement', 'VelocitySetpoint', 'XiPredictor', 'XiPredictorConfig', 'acceleration_ned', 'advance_target', 'approach_bearing', 'autopilot_reach', 'check_state', 'deck_frame', 'engagement_from_ned', 'evaluate_law', 'evaluate_law_batch', 'go_around_point', 'go_around_range', 'go_around_step', 'integrate_rates', 'k1_sufficient', 'k_equal_time', 'kinematics', 'matrices', 'odd_power', 'polar_from_velocity_ned', 'range_time_lower_bound', 'reaching_gain', 'reaching_time', 'result_message', 'select_gains', 'sliding_variables', 'target_initial', 'target_rates', 'transition_rule', 'turning_frame_to_ned', 'validate_autopilot_config', 'validate_config', 'validate_final_approach_config', 'validate_finish_config', 'validate_go_around_config', 'validate_landing_config', 'validate_landing_sim_config', 'validate_law_params', 'validate_sim_config', 'validate_target_estimator_config', 'validate_target_motion', 'validate_xi_predictor_config', 'velocity_ned', 'wrap_angle']
+__all__: list[str] = ['AutopilotConfig', 'ChoiceValue', 'Command', 'CommandFlag', 'ConfigCheck', 'DeckSetpoint', 'EngagementState', 'FinalApproach', 'FinalApproachConfig', 'FinalHold', 'Finish', 'FinishConfig', 'FixVerdict', 'GainFactors', 'Gains', 'GoAroundConfig', 'Guidance', 'GuidanceConfig', 'HoldEvent', 'InitialConditions', 'Kinematics', 'LandingConfig', 'LandingController', 'LandingEvent', 'LandingOutput', 'LandingReason', 'LandingSim', 'LandingSimConfig', 'LandingSimResult', 'LandingSimStop', 'LandingState', 'LandingTransition', 'LawOutput', 'LawParams', 'Limits', 'LineSetpoint', 'MotionKind', 'MotionSegment', 'MultiStageRule', 'Param', 'ParamRange', 'ParamTable', 'ParamType', 'Reach', 'Refusal', 'Result', 'STATE_FIELDS', 'Scheme', 'SetpointKind', 'SimConfig', 'Simulator', 'SingularityGuards', 'StopReason', 'Summary', 'Surface', 'TRANSITIONS', 'TargetEstimate', 'TargetEstimator', 'TargetEstimatorConfig', 'TargetMotion', 'TargetRates', 'TargetState', 'TouchdownSummary', 'TransitionKind', 'TransitionRule', 'Tuning', 'UavMeasurement', 'VelocitySetpoint', 'XiPredictor', 'XiPredictorConfig', 'acceleration_ned', 'advance_target', 'approach_bearing', 'autopilot_reach', 'check_state', 'deck_frame', 'engagement_from_ned', 'evaluate_law', 'evaluate_law_batch', 'go_around_point', 'go_around_range', 'go_around_step', 'integrate_rates', 'k1_sufficient', 'k_equal_time', 'kinematics', 'matrices', 'non_finite_field', 'odd_power', 'polar_from_velocity_ned', 'range_time_lower_bound', 'reaching_gain', 'reaching_time', 'result_message', 'select_gains', 'sliding_variables', 'target_initial', 'target_rates', 'transition_rule', 'turning_frame_to_ned', 'validate_autopilot_config', 'validate_config', 'validate_final_approach_config', 'validate_finish_config', 'validate_go_around_config', 'validate_landing_config', 'validate_landing_sim_config', 'validate_law_params', 'validate_sim_config', 'validate_target_estimator_config', 'validate_target_motion', 'validate_xi_predictor_config', 'velocity_ned', 'wrap_angle']
 class ParamType:
     """
     What a parameter holds.
@@ -4077,11 +4077,11 @@ class LandingController:
         """
     def engage(self, uav: UavMeasurement) -> None:
         """
-        Starts the landing where the UAV is. RuntimeError without an estimate of the vehicle.
+        Starts the landing where the UAV is. ValueError naming the field (t_s, pos_ned, vel_ned, age_s) of a non-finite measurement; RuntimeError without an estimate of the vehicle.
         """
     def resume(self, uav: UavMeasurement) -> None:
         """
-        A new engagement after the caller's outage: Approach, reason Resumed.
+        A new engagement after the caller's outage: Approach, reason Resumed. ValueError naming the field of a non-finite measurement (nothing changed); RuntimeError before engage or without an estimate.
         """
     def set_reach(self, reach_xy_mps2: typing.SupportsFloat | typing.SupportsIndex, reach_z_mps2: typing.SupportsFloat | typing.SupportsIndex) -> None:
         """
@@ -4089,7 +4089,7 @@ class LandingController:
         """
     def step(self, uav: UavMeasurement) -> LandingOutput:
         """
-        One cycle: the setpoint to send and the state.
+        One cycle: the setpoint to send and the state. ValueError naming the field (t_s, pos_ned, vel_ned, age_s) of a non-finite measurement (nothing changed); RuntimeError before engage.
         """
     @property
     def at_1m_t_s(self) -> float:
@@ -4961,6 +4961,10 @@ def kinematics(state: EngagementState) -> Kinematics:
 def matrices(state: EngagementState, params: LawParams) -> tuple[typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 3]"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]]:
     """
     (A, B) of A U = B, Eqs. (matrixformA), (matrixformAp), (matrixformB).
+    """
+def non_finite_field(uav: UavMeasurement) -> str | None:
+    """
+    The first field of a measurement that is not finite (t_s, pos_ned, vel_ned, age_s), or None: what engage, resume and step refuse with a ValueError.
     """
 def odd_power(s: typing.SupportsFloat | typing.SupportsIndex, n: typing.SupportsInt | typing.SupportsIndex, m: typing.SupportsInt | typing.SupportsIndex) -> float:
     """

@@ -215,6 +215,35 @@ TEST(LandingController, NeedsAFixToEngageAndFiniteMeasurements) {
   EXPECT_EQ(out.kind, lg::SetpointKind::None);
 }
 
+TEST(LandingController, ANonFiniteMeasurementIsRefusedByName) {
+  // Issue 23, row 7: engage(), resume() and step() refuse each field not finite, and non_finite_field names it
+  // (the bindings' ValueError says it); nothing changes (resume() seeded the approach from a NaN position).
+  const char* fields[] = {"t_s", "pos_ned", "vel_ned", "age_s"};
+  for (int i = 0; i < 4; ++i) {
+    for (const double bad : {std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::infinity(),
+                             -std::numeric_limits<double>::infinity()}) {
+      lg::UavMeasurement m;
+      m.t_s = 0.5;
+      double* members[] = {&m.t_s, &m.pos_ned.y(), &m.vel_ned.z(), &m.age_s};
+      *members[i] = bad;
+      EXPECT_STREQ(lg::non_finite_field(m), fields[i]);
+      lg::LandingController lc;
+      lg::TargetFix fix;
+      fix.north_m = 10.0;
+      lc.add_fix(fix);
+      EXPECT_EQ(lc.engage(m), lg::Result::ErrorNonFiniteInput) << fields[i];
+      EXPECT_EQ(lc.state(), lg::LandingState::Idle);
+      ASSERT_EQ(lc.engage(lg::UavMeasurement{}), lg::Result::Ok);
+      lg::LandingOutput out;
+      EXPECT_EQ(lc.step(m, out), lg::Result::ErrorNonFiniteInput) << fields[i];
+      EXPECT_EQ(out.kind, lg::SetpointKind::None);
+      EXPECT_EQ(lc.resume(m), lg::Result::ErrorNonFiniteInput) << fields[i];
+      EXPECT_EQ(lc.reason(), lg::LandingReason::Engaged);
+    }
+  }
+  EXPECT_EQ(lg::non_finite_field(lg::UavMeasurement{}), nullptr);
+}
+
 TEST(LandingController, ConfigNamesTheField) {
   lg::LandingConfig c;
   c.final_approach.shape = 0.5;

@@ -115,7 +115,7 @@ def test_bad_configs_and_inputs_are_refused_by_name() -> None:
         lc.engage(lg.UavMeasurement(t_s=0.0, pos_ned=np.zeros(3), vel_ned=np.zeros(3)))
     lc.add_fix(0.0, 10.0, 0.0)
     lc.engage(lg.UavMeasurement(t_s=0.0, pos_ned=np.zeros(3), vel_ned=np.zeros(3)))
-    with pytest.raises(ValueError, match="non-finite"):
+    with pytest.raises(ValueError, match="pos_ned must be finite"):
         lc.step(lg.UavMeasurement(t_s=0.1, pos_ned=np.array([math.nan, 0, 0]), vel_ned=np.zeros(3)))
     with pytest.raises(ValueError, match="reach"):
         lc.set_reach(0.0, 1.0)
@@ -141,3 +141,26 @@ def test_the_setpoint_envelope_is_the_controller_s_a_setpoint_beyond_it_is_brake
     out = lc.step(lg.UavMeasurement(t_s=1 / 60, pos_ned=np.array([0.0, 0.0, -15.0]), vel_ned=np.zeros(3)))
     assert out.kind == lg.SetpointKind.Brake and out.refusal == lg.Refusal.Acceleration
     assert out.events & int(lg.LandingEvent.Refused) and np.all(out.vel_ned == 0)
+
+
+@pytest.mark.parametrize("bad", [math.nan, math.inf, -math.inf], ids=["nan", "inf", "-inf"])
+@pytest.mark.parametrize("field", ["t_s", "pos_ned", "vel_ned", "age_s"])
+def test_a_non_finite_measurement_is_a_value_error_naming_the_field(field: str, bad: float) -> None:
+    """Issue 23, row 7: engage, resume and step refuse a measurement with a field not finite (the core's
+    ErrorNonFiniteInput, non_finite_field naming it) with a ValueError that names the field; nothing is changed
+    (resume took a NaN position and seeded the approach from it)."""
+    good = dict(t_s=0.5, pos_ned=np.zeros(3), vel_ned=np.zeros(3), age_s=0.0)
+    value = np.array([0.0, bad, 0.0]) if field in ("pos_ned", "vel_ned") else bad
+    measurement = lg.UavMeasurement(**dict(good, **{field: value}))
+    lc = lg.LandingController()
+    lc.add_fix(0.0, 10.0, 0.0)
+    with pytest.raises(ValueError, match=f"^engage: {field} must be finite, got .*{bad}"):
+        lc.engage(measurement)
+    assert lc.state == S.Idle
+    lc.engage(lg.UavMeasurement(**dict(good, t_s=0.0)))
+    for call in (lc.step, lc.resume):
+        with pytest.raises(ValueError, match=f"^{call.__name__}: {field} must be finite, got .*{bad}"):
+            call(measurement)
+        assert lc.state == S.Approach and lc.reason == R.Engaged
+    assert lc.step(lg.UavMeasurement(**good)).kind == lg.SetpointKind.Velocity
+    assert lg.non_finite_field(measurement) == field and lg.non_finite_field(lg.UavMeasurement(**good)) is None

@@ -235,6 +235,10 @@ struct UavMeasurement {
   double age_s = 0.0;                                 //!< how old they are at t_s, s (uav_lead)
 };
 
+//! The first field of a measurement that is not finite ("t_s", "pos_ned", "vel_ned", "age_s"), or nullptr: what
+//! engage(), resume() and step() refuse with ErrorNonFiniteInput (the bindings' ValueError names it).
+const char* non_finite_field(const UavMeasurement& uav) noexcept;
+
 //! The touchdown figures, taken at the box on the measured state (the fields of `landguide simulate --json`).
 struct TouchdownSummary {
   bool valid = false;                 //!< the box has been met
@@ -306,15 +310,16 @@ class LandingController {
   //! infinite; ErrorInvalidConfig otherwise (the old ones kept).
   Result set_reach(double reach_xy_mps2, double reach_z_mps2) noexcept;
 
-  //! Starts the landing where the UAV is: Approach. ErrorInvalidConfig, ErrorNonFiniteInput, or
+  //! Starts the landing where the UAV is: Approach. ErrorInvalidConfig, ErrorNonFiniteInput (non_finite_field), or
   //! ErrorNoMeasurement / ErrorStaleEstimate when the estimator has no state for uav.t_s.
   Result engage(const UavMeasurement& uav) noexcept;
 
-  //! A new engagement after the caller's own outage (its link): Approach, reason Resumed. As engage().
+  //! A new engagement after the caller's own outage (its link): Approach, reason Resumed. ErrorNoMeasurement
+  //! before engage(), ErrorNonFiniteInput for a non-finite measurement (nothing changed); Ok in Done and Aborted.
   Result resume(const UavMeasurement& uav) noexcept;
 
-  //! One cycle. ErrorNoMeasurement before engage(); ErrorNonFiniteInput for a non-finite measurement (out: kind
-  //! None, nothing changed). Done and Aborted are final: kind None.
+  //! One cycle. ErrorNoMeasurement before engage(); ErrorNonFiniteInput for a non-finite measurement
+  //! (non_finite_field names it; out: kind None, nothing changed). Done and Aborted are final: kind None.
   Result step(const UavMeasurement& uav, LandingOutput& out) noexcept;
 
   LandingState state() const noexcept { return state_; }
