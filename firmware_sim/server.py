@@ -54,6 +54,33 @@ def c_int32(x: float) -> int:
 # FAILS anyway).
 TAKEOFF_ALT_MAX_M = 10000.0
 FLT_MAX_CM = 3.4028234663852886e38 / 100.0  # a setpoint's largest magnitude Copter's cm floats hold
+SANE_VEL_MAX_MPS = 1000.0  # GCS_MAVLINK_Copter::sane_vel_or_acc_vector: a velocity component past it stops the copter
+# A gps_glitch farther than this is another place, not a glitch (and keeps the reported lat/lon in their int32 fields).
+GPS_GLITCH_MAX_M = 1e5
+CONTROL_LINE_MAX = 1 << 20  # a control line longer than this (no newline yet) is refused and dropped
+
+
+class ControlError(ValueError):
+    """A control request that cannot be carried out; its text names the field."""
+
+
+def control_number(request: dict[str, Any], key: str, default: float | None = None, lo: float = -math.inf,
+                   hi: float = math.inf) -> float:
+    """request[key] as a finite number within [lo, hi] (default when absent, unless None: required)."""
+    if key not in request:
+        if default is None:
+            raise ControlError(f"{key} is required")
+        return default
+    value = request[key]
+    if isinstance(value, bool) or not isinstance(value, (int, float)):
+        raise ControlError(f"{key} must be a number, got {str(value)[:40]!r}")
+    try:
+        number = float(value)
+    except OverflowError:  # an integer too long for a float
+        raise ControlError(f"{key} must be a finite number, got an integer of {len(str(value))} digits") from None
+    if not (math.isfinite(number) and lo <= number <= hi):
+        raise ControlError(f"{key} must be finite and within [{lo:g}, {hi:g}], got {number!r}")
+    return number
 
 
 @dataclass
@@ -386,14 +413,27 @@ class Server:
         if c.mode != GUIDED or msg.target_system not in (0, 1):
             return  # ignored outside GUIDED, silently (as Copter)
         frame, mask = int(msg.coordinate_frame), int(msg.type_mask) & ~FORCE_SET
-        pos = np.array([msg.x, msg.y, msg.z])
-        vel = np.array([msg.vx, msg.vy, msg.vz])
-        acc = np.array([msg.afx, msg.afy, msg.afz])
-        if not all(np.isfinite(v).all() for v in (pos, vel, acc)):
+        # Only what the mask uses is read, as Copter's handler (GCS_MAVLink_Copter.cpp) reads it.
+        zero = np.zeros(3)
+        pos = np.array([msg.x, msg.y, msg.z]) if (mask & IGNORE_POS) != IGNORE_POS else zero
+        vel = np.array([msg.vx, msg.vy, msg.vz]) if (mask & IGNORE_VEL) != IGNORE_VEL else zero
+        acc = np.array([msg.afx, msg.afy, msg.afz]) if (mask & IGNORE_ACC) != IGNORE_ACC else zero
+        yaw = float(msg.yaw) if not (mask & IGNORE_YAW) else 0.0
+        yaw_rate = float(msg.yaw_rate) if not (mask & IGNORE_YAW_RATE) else 0.0
+        # Copter's one check: a velocity with a NaN or a component past 1000 m/s (sane_vel_or_acc_vector) stops it
+        # (ModeGuided::init, as another frame does).
+        if (mask & IGNORE_VEL) != IGNORE_VEL and not float(np.max(np.abs(vel))) <= SANE_VEL_MAX_MPS:
+            c.set_target(Target(pos=c.pos.copy(), received_s=c.t_s))
             return
-        # Copter takes them in cm as floats (packet.vx * 100.0f): past FLT_MAX / 100 that is inf, and the setpoint
-        # is not followed (measured on SITL: a 3.4e38 m/s descent ignored, the copter held; a finite 30 m/s one
-        # flown down at up to 14.7 m/s, into the ground: GUIDED velocities are not held to WPNAV_SPEED_DN)
+        # Another field it uses not finite: not followed. Copter passes position, acceleration, yaw and yaw_rate on
+        # unchecked (not measured on SITL); a NaN heading cannot be flown here (the true yaw became NaN and
+        # firmware_sim exited), so it is refused.
+        if not (all(np.isfinite(v).all() for v in (pos, vel, acc)) and math.isfinite(yaw) and math.isfinite(yaw_rate)):
+            return
+        # Copter takes them in cm as floats (packet.x * 100.0f): past FLT_MAX / 100 that is inf, and the setpoint
+        # is not followed (measured on SITL: a 3.4e38 m/s descent ignored, the copter held, as the velocity check
+        # above has it; a finite 30 m/s one flown down at up to 14.7 m/s, into the ground: GUIDED velocities are not
+        # held to WPNAV_SPEED_DN)
         if any(float(np.max(np.abs(v))) > FLT_MAX_CM for v in (pos, vel, acc)):
             return
         if frame in (mavlink2.MAV_FRAME_BODY_NED, mavlink2.MAV_FRAME_BODY_OFFSET_NED):
@@ -410,14 +450,23 @@ class Server:
         target = Target(frame=frame, type_mask=mask, pos=pos if (mask & IGNORE_POS) != IGNORE_POS else c.pos.copy(),
                         vel=vel if (mask & IGNORE_VEL) != IGNORE_VEL else np.zeros(3),
                         acc=acc if (mask & IGNORE_ACC) != IGNORE_ACC else np.zeros(3),
-                        yaw=float(msg.yaw), yaw_rate=float(msg.yaw_rate), received_s=c.t_s)
+                        yaw=yaw, yaw_rate=yaw_rate, received_s=c.t_s)
         if (mask & IGNORE_POS) == IGNORE_POS and (mask & IGNORE_VEL) == IGNORE_VEL and \
                 (mask & IGNORE_ACC) == IGNORE_ACC and (mask & IGNORE_YAW) and (mask & IGNORE_YAW_RATE):
             return  # nothing to follow
         c.set_target(target)
 
     # ---- control channel ------------------------------------------------------------------------------------
-    def control(self, request: dict[str, Any]) -> dict[str, Any]:
+    def control(self, request: Any) -> dict[str, Any]:
+        """One control request; an error reply (naming the field) for one that is not a request or cannot be done."""
+        if not isinstance(request, dict):
+            return {"ok": False, "error": f"a request is a JSON object, got {type(request).__name__}"}
+        try:
+            return self._control(request)
+        except (ValueError, KeyError, TypeError) as err:
+            return {"ok": False, "error": str(err)}
+
+    def _control(self, request: dict[str, Any]) -> dict[str, Any]:
         c, f = self.copter, self.config.faults
         what = request.get("cmd")
         if what == "state":
@@ -431,20 +480,16 @@ class Server:
                            ship_heading_rad=self.ship.heading_rad)
             return out
         if what == "fault":
-            name, value = request.get("name"), float(request.get("value", 0.0))
-            if name not in ("loss", "latency_ms", "corrupt"):
-                return {"ok": False, "error": f"unknown fault {name!r}: loss, latency_ms or corrupt"}
-            setattr(f, name, value)
+            name = request.get("name")
+            highest = {"loss": 1.0, "corrupt": 1.0, "latency_ms": 3.6e6}  # fractions; an hour
+            if not isinstance(name, str) or name not in highest:
+                return {"ok": False, "error": f"unknown fault {str(name)[:40]!r}: loss, latency_ms or corrupt"}
+            setattr(f, name, control_number(request, "value", 0.0, 0.0, highest[name]))
             return {"ok": True}
-        if what == "link_outage":
-            f.link_outage_until_s = self.t_s + float(request["duration_s"])
-            return {"ok": True, "until_s": f.link_outage_until_s}
-        if what == "target_outage":
-            f.target_outage_until_s = self.t_s + float(request["duration_s"])
-            return {"ok": True, "until_s": f.target_outage_until_s}
-        if what == "position_outage":
-            f.position_outage_until_s = self.t_s + float(request["duration_s"])
-            return {"ok": True, "until_s": f.position_outage_until_s}
+        if what in ("link_outage", "target_outage", "position_outage"):
+            until_s = self.t_s + control_number(request, "duration_s", None, 0.0)
+            setattr(f, f"{what}_until_s", until_s)
+            return {"ok": True, "until_s": until_s}
         if what == "pilot_mode":
             # The pilot's mode switch (an RC channel): the mode changes whoever is commanding.
             name = str(request.get("mode", ""))
@@ -454,12 +499,14 @@ class Server:
             self.statustext(f"Mode {name} (pilot)")
             return {"ok": True, "mode": c.mode}
         if what == "gps_glitch":
-            f.gps_offset_ned = np.array([float(request.get("north_m", 0.0)), float(request.get("east_m", 0.0)), 0.0])
+            north, east = (control_number(request, key, 0.0, -GPS_GLITCH_MAX_M, GPS_GLITCH_MAX_M)
+                           for key in ("north_m", "east_m"))
+            f.gps_offset_ned = np.array([north, east, 0.0])
             return {"ok": True}
         if what == "reboot":
             self.reboot()
             return {"ok": True}
-        return {"ok": False, "error": f"unknown cmd {what!r}"}
+        return {"ok": False, "error": f"unknown cmd {str(what)[:40]!r}"}
 
     def reboot(self, down_s: float = 2.0) -> None:
         self.rebooting = True
@@ -486,14 +533,24 @@ class Server:
                 self.control_clients.remove((client, buf))
                 continue
             buf += chunk
+            replies = []
             while b"\n" in buf:
                 line, _, rest = bytes(buf).partition(b"\n")
                 buf[:] = rest
                 try:
-                    reply = self.control(json.loads(line))
-                except (ValueError, KeyError, TypeError) as err:
-                    reply = {"ok": False, "error": str(err)}
-                client.sendall((json.dumps(reply) + "\n").encode())
+                    request = json.loads(line)
+                except (ValueError, RecursionError) as err:  # bad UTF-8 or JSON, a number too long, nesting too deep
+                    replies.append({"ok": False, "error": f"not JSON: {type(err).__name__}: {str(err)[:80]}"})
+                    continue
+                replies.append(self.control(request))
+            if len(buf) > CONTROL_LINE_MAX:
+                buf.clear()
+                replies.append({"ok": False, "error": f"a line longer than {CONTROL_LINE_MAX} bytes: dropped"})
+            try:
+                for reply in replies:
+                    client.sendall((json.dumps(reply) + "\n").encode())
+            except OSError:  # the client went away: it is closed at its next read
+                pass
 
     # ---- the loop -----------------------------------------------------------------------------------------------
     def announce(self) -> None:
@@ -507,7 +564,11 @@ class Server:
         """One physics step of PHYSICS_DT_S simulated seconds, with its I/O."""
         f = self.config.faults
         while self.config.scheduled and self.config.scheduled[0][0] <= self.t_s:
-            self.control(self.config.scheduled.pop(0)[1])  # faults given as flags, at their simulated time
+            request = self.config.scheduled.pop(0)[1]  # faults given as flags, at their simulated time
+            reply = self.control(request)
+            if not reply.get("ok"):
+                print(f"firmware_sim: {request['cmd']} at {self.t_s:.2f} s refused: {reply['error']}", file=sys.stderr,
+                      flush=True)
         for peer in self.peers:
             data = peer.link.poll()
             if getattr(peer.link, "new_client", False):

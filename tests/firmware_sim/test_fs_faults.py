@@ -3,6 +3,7 @@ GPS glitch, reboot."""
 
 from __future__ import annotations
 
+import json
 import math
 import time
 
@@ -193,3 +194,39 @@ def test_reboot(sim, ml, consts):
     assert sim.set_mode(consts.GUIDED)
     sim.sleep(sim.ekf_delay + 0.5)
     assert sim.command(ml.MAV_CMD_COMPONENT_ARM_DISARM, 1) == consts.ACCEPTED
+
+
+def test_control_lines_that_are_not_a_request_get_an_error_and_the_server_goes_on(sim):
+    """Issue 23, row 8: the control lines [1], 5, "x" and 100,000 ['s made firmware_sim exit (AttributeError,
+    RecursionError), and a gps_glitch of 1e308 m (OverflowError). Each gets an error reply naming what is wrong, and
+    the server goes on; a glitch must be finite and within 100 km, a duration finite and >= 0, a fault's value within
+    its range."""
+    sock = sim.ctl.sock
+    replies = []
+    for line in (b"[1]", b"5", b'"x"', b"[" * 100_000, b"\xff\xfe", b"{",
+                 b'{"cmd": "gps_glitch", "north_m": 1e308}', b'{"cmd": "gps_glitch", "east_m": "x"}',
+                 b'{"cmd": "gps_glitch", "north_m": NaN}', b'{"cmd": "gps_glitch", "east_m": -1e5, "north_m": 1e400}',
+                 b'{"cmd": "gps_glitch", "north_m": true}', b'{"cmd": "link_outage", "duration_s": NaN}',
+                 b'{"cmd": "target_outage", "duration_s": -1}', b'{"cmd": "position_outage"}',
+                 b'{"cmd": "fault", "name": "loss", "value": 2}',
+                 b'{"cmd": "fault", "name": "latency_ms", "value": Infinity}',
+                 b'{"cmd": ["state"]}'):
+        sock.sendall(line + b"\n")
+        while b"\n" not in sim.ctl.buf:
+            chunk = sock.recv(65536)
+            assert chunk, f"the control channel closed after {line[:40]!r}\n{sim.output()}"
+            sim.ctl.buf += chunk
+        answer, sim.ctl.buf = sim.ctl.buf.split(b"\n", 1)
+        replies.append((line[:40], json.loads(answer)))
+    assert all(reply.get("ok") is False and reply.get("error") for _, reply in replies), replies
+    errors = [reply["error"] for _, reply in replies]
+    assert all("JSON object" in e for e in errors[:3]), errors
+    for e, field in zip(errors[6:16], ["north_m", "east_m", "north_m", "north_m", "north_m", "duration_s",
+                                        "duration_s", "duration_s", "value", "value"]):
+        assert field in e, (field, e)
+    st = sim.state()  # still serving, its position untouched
+    assert st["ok"] and all(math.isfinite(x) for x in st["pos_ned"]), st
+    sim.check_alive()
+    sim.ctl.ok(cmd="gps_glitch", north_m=1e5, east_m=-1e5)  # the bound itself is a glitch
+    sim.sleep(0.5)
+    sim.check_alive()

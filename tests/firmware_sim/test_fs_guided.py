@@ -262,3 +262,38 @@ def test_a_setpoint_past_copters_cm_floats_is_not_followed_and_a_fast_one_is(hov
     # SITL from the first setpoint: 0.56 m/s down at 0.7 s, 1.44 at 1.5, 3.5 at 2.3, 8.9 at 3.1, 14.7 at 5.5;
     # firmware_sim 0.68 at 0.8, 1.52 at 1.6, 3.03 at 2.2, 3.93 at 2.4
     assert 2.5 < max(p.vz for _, p in samples) < 6.0
+
+
+def test_a_setpoint_with_a_non_finite_yaw_it_uses_is_not_followed(hover, consts):
+    """Issue 23, row 8: a velocity setpoint with yaw_rate = inf (not masked) and one with a NaN yaw used made the true
+    yaw NaN and firmware_sim exit (ValueError). A setpoint with a yaw or yaw rate it uses not finite is not followed
+    (Copter passes them on unchecked: ours), and the copter holds; a non-finite field the mask ignores is not read
+    (Copter's handler reads only what the mask uses), and the setpoint is flown."""
+    sim = hover
+    yaw0 = sim.state()["yaw_rad"]
+    for mask, bad in ((consts.MASK_VEL_YAWRATE, dict(yaw_rate=math.inf)), (consts.MASK_VEL_YAW, dict(yaw=math.nan)),
+                      (consts.MASK_VEL_YAWRATE, dict(yaw_rate=-math.inf)), (consts.MASK_VEL_YAW, dict(yaw=math.inf))):
+        sim.run(1.5, tick=lambda t, mask=mask, bad=bad: sim.setpoint(1, mask, vel=(0.0, 2.0, 0.0), **bad))
+        st = sim.state()
+        assert math.isfinite(st["yaw_rad"]) and abs(math.remainder(st["yaw_rad"] - yaw0, 2 * math.pi)) < 0.05, st
+        assert math.hypot(*st["vel_ned"][:2]) < 0.3, (mask, bad, st)
+    sim.run(3.0, tick=lambda t: sim.setpoint(1, consts.MASK_VEL, vel=(0.0, 2.0, 0.0), yaw=math.nan,
+                                             yaw_rate=math.nan, pos=(math.nan, math.nan, math.nan)))
+    st = sim.state()
+    assert st["vel_ned"][1] > 1.5 and math.isfinite(st["yaw_rad"]), st
+    sim.check_alive()
+
+
+@pytest.mark.parametrize("vel", [(math.nan, 0.0, 0.0), (0.0, 1500.0, 0.0)], ids=["nan", "1500"])
+def test_a_velocity_copter_finds_insane_stops_it(hover, consts, vel):
+    """Issue 23, row 8, from Copter's handler (GCS_MAVLink_Copter.cpp, sane_vel_or_acc_vector): a used velocity
+    with a NaN or a component beyond 1000 m/s re-initialises GUIDED, which stops the copter; firmware_sim ignored it
+    and flew on along the last setpoint (and flew 1500 m/s as a fast one)."""
+    sim = hover
+    sim.run(4.0, tick=lambda t: sim.setpoint(1, consts.MASK_VEL, vel=(2.0, 0.0, 0.0)))
+    assert sim.state()["vel_ned"][0] > 1.7
+    sim.run(1.5, tick=lambda t: sim.setpoint(1, consts.MASK_VEL, vel=vel))
+    st = sim.state()
+    assert math.hypot(*st["vel_ned"][:2]) < 1.0, st  # braking (ignored: 2 m/s on until GUID_TIMEOUT, 3 s)
+    sim.sleep(3.0)
+    assert math.hypot(*sim.state()["vel_ned"][:2]) < 0.2
