@@ -44,6 +44,8 @@ class ShipStarter(threading.Thread):
         self.stream = stream
         self.streamed_from: float | None = None  # time.time() of the first streamed setpoint (the tlog's clock)
         self.started_at: float | None = None
+        self.mode, self.armed = -1, False  # the copter's, from its HEARTBEAT on this link
+        self.pos_ned: tuple[float, float, float] | None = None  # its LOCAL_POSITION_NED
         self.stop_event = threading.Event()
         self.error = ""
 
@@ -75,12 +77,20 @@ class ShipStarter(threading.Thread):
                                                              *self.stream[1], 0, 0, 0, 0, 0)
                     next_setpoint = time.monotonic() + 0.1 / SPEEDUP
                 wait_s = 0.2 if self.stream is None else 0.02 / SPEEDUP
-                msg = m.recv_match(type=["LOCAL_POSITION_NED", "COMMAND_ACK"], blocking=True, timeout=wait_s)
+                msg = m.recv_match(type=["LOCAL_POSITION_NED", "COMMAND_ACK", "HEARTBEAT"], blocking=True,
+                                   timeout=wait_s)
                 if msg is None:
+                    continue
+                if msg.get_type() == "HEARTBEAT":
+                    if msg.get_srcSystem() == 1 and msg.get_srcComponent() == 1:
+                        self.mode = int(msg.custom_mode)
+                        self.armed = bool(msg.base_mode & ML.MAV_MODE_FLAG_SAFETY_ARMED)
                     continue
                 if msg.get_type() == "COMMAND_ACK":
                     asked = asked or msg.command == ML.MAV_CMD_SET_MESSAGE_INTERVAL
-                elif self.started_at is None and -msg.z > self.start_alt_m:
+                    continue
+                self.pos_ned = (msg.x, msg.y, msg.z)
+                if self.started_at is None and -msg.z > self.start_alt_m:
                     m.mav.param_set_send(1, 1, b"SIM_SHIP_SPEED", self.speed_mps, ML.MAV_PARAM_TYPE_REAL32)
                     self.started_at = time.monotonic()
         finally:
