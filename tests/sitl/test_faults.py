@@ -6,6 +6,7 @@ from __future__ import annotations
 
 import json
 import pathlib
+import re
 import signal
 import subprocess
 import sys
@@ -70,7 +71,8 @@ def test_a_gps_glitch_is_caught_not_flown(ship_flight) -> None:  # type: ignore[
     flight = ship_flight(psize_m=200.0, speed_mps=3.0, rewrite=(7.0 / SPEEDUP, "SIM_GPS1_GLTCH_X", GLITCH_LAT_DEG))
     events = [(e["t_s"], e["kind"], e["text"]) for e in flight.summary["events"] if e["kind"] not in ("note", "param")]
     assert not flight.result.landed, events
-    assert flight.result.reason.startswith("the UAV's measured position jumped 2"), (flight.result.reason, events)
+    jumped = re.match(r"the UAV's measured position jumped ([0-9.]+) m", flight.result.reason)
+    assert jumped and 20.0 < float(jumped.group(1)) < 40.0, (flight.result.reason, events)
     assert flight.result.reason.endswith("braked and handed back in BRAKE"), flight.result.reason
     abort = next(t for t, kind, _ in events if kind == "abort")
     hand_back = next(t for t, kind, _ in events if kind == "hand_back")
