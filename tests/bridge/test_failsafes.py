@@ -237,6 +237,29 @@ def test_the_autopilot_chosen_by_sysid_is_flown_and_the_other_named(fly, link_pr
     assert any(text.startswith("autopilot sysid 2 answers on") for text in warnings), warnings
 
 
+def test_a_hand_back_that_finds_the_link_down_waits_for_it(fly) -> None:  # type: ignore[no-untyped-def]
+    """The fault campaign, seeds 34 and 53 (2026-12-22): a stop (SIGHUP) or another commander while the link was out
+    ended in "hand-back to LOITER NOT confirmed (the vehicle reports GUIDED)": the vehicle left armed in GUIDED with
+    nobody commanding it. A hand-back that cannot reach the vehicle is tried again when the link returns (within
+    hand_back_window_s), and nothing else is sent meanwhile."""
+    import os
+    import signal
+
+    def stop_during_the_outage(sim) -> None:  # type: ignore[no-untyped-def]
+        sim.at(FAULT_T_S + 1.0, lambda: os.kill(os.getpid(), signal.SIGTERM))
+
+    previous = signal.signal(signal.SIGTERM, lambda *_: None)  # a signal after the flight must not end the run
+    try:
+        flight = fly("paper-sitl-straight", faults=((FAULT_T_S, {"cmd": "link_outage", "duration_s": 6.0}),),
+                     on_start=stop_during_the_outage)
+    finally:
+        signal.signal(signal.SIGTERM, previous)
+    assert flight.result.reason == "stopped by SIGTERM: braked and handed back in LOITER", flight.result.reason
+    notes = [e["text"] for e in flight.events("note")]
+    assert any(text.startswith("hand-back to LOITER not confirmed: no HEARTBEAT") for text in notes), notes
+    assert_handed_back_hovering(flight)
+
+
 def test_low_and_wide_goes_around_then_hands_back(fly) -> None:  # type: ignore[no-untyped-def]
     # "Low" set above the whole flight (25 m) while the UAV is 20 m from the deck, well off a 45-degree line: go
     # around, retry once, hand back. (A shallow theta_des is not low and wide: the rule's range scales with

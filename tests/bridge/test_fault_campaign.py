@@ -12,7 +12,8 @@ messages.
 The invariants:
 - every setpoint sent is finite, within the envelope (max_speed_mps) and inside the fence;
 - none is sent after a hand-back, nor after the autopilot reports a mode other than GUIDED (another commander);
-- no other commander is reported unless there is one; one streaming for 8 s is reported;
+- no other commander is reported unless there is one; one streaming for 8 s is reported (or the flight ends
+  otherwise: a link outage hides it);
 - the flight ends for a stated reason (never an internal error): landed, or with the vehicle handed back (or
   released, or disarmed), never armed in GUIDED without a commander; a stop signal ends it as a stop; a full disk
   is listed in record_errors and does not end it.
@@ -233,8 +234,8 @@ def check_invariants(flight: Any, fence_radius_m: float, max_speed_mps: float,
     accused = [e["text"] for e in flight.summary["events"] if e["kind"] == "foreign_commander"]
     if "second_commander" not in fired:
         broken += [f"another commander reported, and there is none: {text}" for text in accused]
-    elif not accused and _went_on_after(flight, driver, "second_commander", 8.0):
-        broken.append("a second commander streamed setpoints for 8 s and the bridge did not notice")
+    elif not accused and flight.result.landed and _went_on_after(flight, driver, "second_commander", 8.0):
+        broken.append("a second commander streamed setpoints for 8 s and the bridge landed without noticing")
     state = flight.final_state
     if state["armed"] and state["mode_name"] == "GUIDED" and not flight.result.landed:
         broken.append(f"the flight ended ({reason}) with the vehicle armed in GUIDED, no commander")

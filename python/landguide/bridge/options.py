@@ -65,7 +65,8 @@ class FlyOptions:
     reconnect_timeout_s: float = option(15.0, "s", "no UAV data back within this: the guidance ends ...", low=0.0,
                                         low_open=True)
     hand_back_window_s: float = option(120.0, "s", "... and the vehicle is handed back if the link returns within "
-                                                   "this", low=0.0, low_open=True)
+                                                   "this (so is one whose hand-back found the link down)", low=0.0,
+                                       low_open=True)
     fence_radius_m: float = option(1000.0, "m", "the geofence, horizontally around where the guidance engaged",
                                    low=0.0, low_open=True)
     fence_alt_max_m: float = option(100.0, "m", "the geofence's ceiling above the local origin", low=0.0,

@@ -280,9 +280,29 @@ class Supervisor:
             confirmed = True
         else:
             confirmed = self.link.ensure_mode(mode, HAND_BACK_CONFIRM_S)
+            if not confirmed and self.link.now() - self.link.heartbeat_time > HAND_BACK_CONFIRM_S:
+                confirmed = self.hand_back_when_the_link_returns(mode)
             self.record.event(self.elapsed(), "hand_back", f"{verdict.reason}: {self.handed_back(confirmed)}")
             self.in_control = self.took_vehicle = False
         return f"{verdict.reason}{verdict.joiner}{braked}{self.handed_back(confirmed)}"
+
+    def hand_back_when_the_link_returns(self, mode: str) -> bool:
+        """The hand-back could not reach the vehicle (no HEARTBEAT while it was tried): left so, the vehicle would stay
+        in GUIDED with nobody commanding it; so it is tried again whenever the link returns within
+        hand_back_window_s, and nothing else is sent meanwhile."""
+        link, window_s = self.link, self.o.hand_back_window_s
+        self.note(f"hand-back to {mode} not confirmed: no HEARTBEAT; trying again when the link returns (for up to "
+                  f"{window_s:g} s)")
+        deadline = link.now() + window_s
+        while link.now() < deadline:
+            heard = link.heartbeat_time
+            if not link.wait_until(lambda: link.heartbeat_time > heard, deadline - link.now()):
+                return False
+            if not (link.guided and link.armed):
+                return False  # someone else has it now (or it is down): the reason says what it reports
+            if link.ensure_mode(mode, HAND_BACK_CONFIRM_S):
+                return True
+        return False
 
     def handed_back(self, confirmed: bool) -> str:
         if confirmed:
