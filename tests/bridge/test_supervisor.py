@@ -50,7 +50,8 @@ def supervisor() -> tuple[Supervisor, FakeLink, list[dict[str, Any]]]:
     record = SimpleNamespace(event=lambda t, kind, text, **_: events.append({"kind": kind, "text": text}), rows=[],
                              name="test")
     controller = SimpleNamespace(state=lg.LandingState.Approach, estimator=SimpleNamespace(rejected=0, gated=0,
-                                                                                         resets=0),
+                                                                                         resets=0,
+                                                                                         divergence_restarts=0),
                                  go_arounds=0, reseeds=0, resume=lambda m: None)
     target = SimpleNamespace(name="fake", rejected=0, last_error="")
     sup = Supervisor(FlyOptions(timeout_s=50.0), link, controller, record, target,  # type: ignore[arg-type]

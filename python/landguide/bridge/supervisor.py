@@ -328,6 +328,7 @@ class Supervisor:
                "target_source": self.target.name, "target_rejected": self.target.rejected + estimator.rejected,
                "target_last_error": self.target.last_error, "target_gated": estimator.gated,
                "target_estimator_resets": estimator.resets,
+               "target_estimator_divergence_restarts": estimator.divergence_restarts,
                "target_foreign_senders": sorted(getattr(self.target, "foreign_senders", ())),
                "setpoint_echo": link.echo.stats(),
                "autopilot_texts": link.texts[-20:]}
