@@ -212,6 +212,7 @@ def test_the_bridge_stamps_each_message_when_it_reads_it() -> None:
 
     t0, stamps = time.monotonic(), []
     host = SimpleNamespace(connection=SlowLink(), now=lambda: time.monotonic() - t0, pollers=[],
+                           transport=SimpleNamespace(reopened=0, poll=lambda: None),
                            handle=lambda msg, now: stamps.append((now, time.monotonic() - t0)))
     Link.drain(host)  # type: ignore[arg-type]
     assert len(stamps) == 3
