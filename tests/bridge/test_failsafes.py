@@ -260,6 +260,29 @@ def test_a_hand_back_that_finds_the_link_down_waits_for_it(fly) -> None:  # type
     assert_handed_back_hovering(flight)
 
 
+@pytest.mark.parametrize("at_s, duration_s", [(16.6, 13.53), (FAULT_T_S, 12.0)])
+def test_a_link_outage_past_the_estimator_s_horizon(fly, at_s: float, duration_s: float) -> None:  # type: ignore
+    """The fault campaign, seed 140 (2026-12-22): a 13.5 s link outage just before the engagement left the vehicle's
+    newest fix older than the estimator's max_prediction_s (10 s), and LandingController.engage raised: an internal
+    error. Mid-flight the same outage made resume raise when the UAV's telemetry came back before the ship's next
+    fix. The bridge now engages, or resumes, only once the estimate is there again: within reconnect_timeout_s the
+    landing goes on; an engagement that cannot be made hands back the vehicle the bridge took off."""
+    flight = fly("paper-sitl-stationary", faults=((at_s, {"cmd": "link_outage", "duration_s": duration_s}),))
+    assert "internal error" not in flight.result.reason, flight.result.reason
+    assert flight.result.landed, (flight.result.reason, [e for e in flight.summary["events"] if e["kind"] != "param"])
+
+
+def test_no_target_after_the_take_off_hands_the_vehicle_back(fly) -> None:  # type: ignore[no-untyped-def]
+    """A flight that cannot start after the bridge's own take-off (here: a UDP feed that never sends) ended with the
+    vehicle left hovering in GUIDED, nobody commanding it; it is the bridge's, so it is handed back."""
+    from landguide.bridge.targets import UdpJsonTarget
+
+    flight = fly("paper-sitl-straight", source=UdpJsonTarget("127.0.0.1", 0))
+    assert flight.result.reason.startswith("no target (udp"), flight.result.reason
+    assert flight.result.reason.endswith("within 20 s: handed back in LOITER"), flight.result.reason
+    assert_handed_back_hovering(flight)
+
+
 def test_low_and_wide_goes_around_then_hands_back(fly) -> None:  # type: ignore[no-untyped-def]
     # "Low" set above the whole flight (25 m) while the UAV is 20 m from the deck, well off a 45-degree line: go
     # around, retry once, hand back. (A shallow theta_des is not low and wide: the rule's range scales with

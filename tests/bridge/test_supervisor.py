@@ -51,7 +51,8 @@ def supervisor() -> tuple[Supervisor, FakeLink, list[dict[str, Any]]]:
                              name="test")
     controller = SimpleNamespace(state=lg.LandingState.Approach, estimator=SimpleNamespace(rejected=0, gated=0,
                                                                                          resets=0,
-                                                                                         divergence_restarts=0),
+                                                                                         divergence_restarts=0,
+                                                                                         at=lambda t: None),
                                  go_arounds=0, reseeds=0, resume=lambda m: None)
     target = SimpleNamespace(name="fake", rejected=0, last_error="")
     sup = Supervisor(FlyOptions(timeout_s=50.0), link, controller, record, target,  # type: ignore[arg-type]

@@ -372,7 +372,7 @@ class Bridge:
             elif self.o.engage:
                 if not link.wait_until(lambda: link.guided and link.armed and link.uav.pos is not None, 10):
                     raise BridgeError("--engage: the vehicle is not armed and flying in GUIDED")
-            if not link.wait_until(lambda: self.controller.estimator.initialized and link.uav.pos is not None, 20):
+            if not link.wait_until(lambda: not sup.estimate_missing(link.now()) and link.uav.pos is not None, 20):
                 raise BridgeError(f"no target ({self.target.name}: {self.target.last_error or 'nothing'}) or UAV "
                                   "telemetry within 20 s")
             self.refuse_a_commanded_vehicle()
@@ -386,7 +386,8 @@ class Bridge:
             result = self.interrupted("interrupted (Ctrl-C)")
         except BridgeError as e:
             signals.hold()
-            result = sup.conclude(end(str(e)))
+            # after the bridge's take-off (or with the guidance), the vehicle is its own to hand back
+            result = sup.conclude(hand_back(str(e)) if sup.took_vehicle or sup.in_control else end(str(e)))
         finally:
             signals.hold()
             if result is None:  # an unexpected exception: still hand back and record

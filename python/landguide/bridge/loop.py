@@ -120,7 +120,11 @@ class GuidanceLoop:
     def run(self, target_name: str) -> FlightResult:
         link, sup = self.link, self.supervisor
         assert link.uav.pos is not None
-        self.controller.engage(link.uav.measurement(link.now()))
+        t = link.now()
+        missing = sup.estimate_missing(t)
+        if missing:  # the vehicle's fixes stopped after the wait for them (a link outage): no landing to start
+            raise BridgeError(f"no estimate of the vehicle to engage on ({missing})")
+        self.controller.engage(link.uav.measurement(t))
         sup.engage(self.controller.start_s, link.uav.pos)
         self.deadline.start(self.controller.start_s)
         link.next_heartbeat_s = self.controller.start_s

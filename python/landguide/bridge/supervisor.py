@@ -196,6 +196,9 @@ class Supervisor:
         new engagement from where the vehicle is."""
         o, link = self.o, self.link
         why = link.stale(t, o.link_lost_s, o.stale_uav_s)
+        if not why and self.lost_since is not None:  # back: the landing resumes once the vehicle's estimate is too
+            missing = self.estimate_missing(t)
+            why = f"UAV telemetry back, no estimate of the vehicle yet ({missing})" if missing else ""
         if not why:
             if self.lost_since is not None:
                 self.controller.resume(link.uav.measurement(t))
@@ -222,6 +225,15 @@ class Supervisor:
         self.in_control = False
         return end(f"{lost}: setpoints stopped, the autopilot's GUID_TIMEOUT brakes the vehicle; the link did not come "
                    f"back within {o.hand_back_window_s:g} s to hand it back")
+
+    def estimate_missing(self, t: float) -> str:
+        """Why the controller has no estimate of the vehicle at t ('' when it has one): an engagement or a resumption
+        needs it (after an outage past the estimator's max_prediction_s, until the vehicle's next fix)."""
+        try:
+            self.controller.estimator.at(t)
+        except RuntimeError as err:
+            return str(err)
+        return ""
 
     def time_limit(self, t: float) -> Verdict:
         if t - self.start_s > self.o.timeout_s:
