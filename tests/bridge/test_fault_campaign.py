@@ -35,6 +35,7 @@ import os
 import random
 import resource
 import signal
+import threading
 import time
 from typing import Any, Callable
 
@@ -146,6 +147,8 @@ class FaultDriver:
         self.fired: list[tuple[str, float]] = []  # (kind, sim time)
         self.fsize = resource.getrlimit(resource.RLIMIT_FSIZE)
         self.record: Any = None
+        self.lock = threading.Lock()
+        self.stopped = False  # the flight is over: a fault whose time comes later is not begun (it would outlive it)
 
     def start(self, sim: Any, proxy: Any, record: Any) -> None:
         self.record = record
@@ -153,6 +156,11 @@ class FaultDriver:
             sim.at(t, lambda fault=fault, t=t: self.begin(sim, proxy, fault, t))
 
     def begin(self, sim: Any, proxy: Any, fault: dict[str, Any], t: float) -> None:
+        with self.lock:
+            if not self.stopped:
+                self._begin(sim, proxy, fault, t)
+
+    def _begin(self, sim: Any, proxy: Any, fault: dict[str, Any], t: float) -> None:
         kind, rng = fault["cmd"], random.Random(fault["seed"])
         self.fired.append((kind, t))
         if kind in ("sigterm", "sighup"):
@@ -191,7 +199,9 @@ class FaultDriver:
             proxy.inject(absurd_deck(rng, mav, mav.buf), 0.1)
 
     def stop(self) -> None:
-        resource.setrlimit(resource.RLIMIT_FSIZE, self.fsize)
+        with self.lock:
+            self.stopped = True
+            resource.setrlimit(resource.RLIMIT_FSIZE, self.fsize)
 
     def kinds(self) -> set[str]:
         return {kind for kind, _ in self.fired}

@@ -310,6 +310,8 @@ class Supervisor:
             heard = link.heartbeat_time
             if not link.wait_until(lambda: link.heartbeat_time > heard, deadline - link.now()):
                 return False
+            if link.in_mode(mode):
+                return True  # the first SET_MODE got through; its HEARTBEAT came late
             if not (link.guided and link.armed):
                 return False  # someone else has it now (or it is down): the reason says what it reports
             if link.ensure_mode(mode, HAND_BACK_CONFIRM_S):
