@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import argparse
+import math
 import sys
 
 import numpy as np
@@ -17,6 +18,12 @@ def host_port(text: str) -> tuple[str, int]:
     if not host or not port.isdigit():
         raise argparse.ArgumentTypeError(f"expected HOST:PORT, got {text!r}")
     return host, int(port)
+
+
+# The numeric flags' ranges (the control channel's own: docs/firmware_sim.md); speedup and the rate must be > 0.
+FLAG_BOUNDS = {"speedup": (1e-3, 1000.0), "ekf_delay_s": (0.0, 3600.0), "ship_rate_hz": (0.1, 100.0),
+               "gps_noise_m": (0.0, 1000.0), "gps_latency_ms": (0.0, 3.6e6), "loss": (0.0, 1.0),
+               "latency_ms": (0.0, 3.6e6), "corrupt": (0.0, 1.0), "duration_s": (0.0, 1e9)}
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -55,6 +62,10 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--control", type=host_port, help="JSON-lines control channel HOST:PORT for tests")
     p.add_argument("--duration-s", type=float, help="exit after this many wall seconds")
     a = p.parse_args(argv)
+    for name, (low, high) in FLAG_BOUNDS.items():  # refused by name: a NaN or an absurd value would fly on silently
+        value = getattr(a, name)
+        if value is not None and not (math.isfinite(value) and low <= value <= high):
+            p.error(f"--{name.replace('_', '-')} must be within [{low:g}, {high:g}], got {value}")
 
     links = []
     if a.tcp or not (a.udp or a.serial):

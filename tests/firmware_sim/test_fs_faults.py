@@ -5,7 +5,11 @@ from __future__ import annotations
 
 import json
 import math
+import subprocess
+import sys
 import time
+
+import pytest
 
 
 def count(sim, msg_type, seconds, src=1, tick=None):
@@ -230,3 +234,12 @@ def test_control_lines_that_are_not_a_request_get_an_error_and_the_server_goes_o
     sim.ctl.ok(cmd="gps_glitch", north_m=1e5, east_m=-1e5)  # the bound itself is a glitch
     sim.sleep(0.5)
     sim.check_alive()
+
+
+@pytest.mark.parametrize("flag, value", [("--loss", "nan"), ("--corrupt", "1.5"), ("--latency-ms", "-1"),
+                                         ("--speedup", "0"), ("--gps-noise-m", "inf"), ("--ship-rate-hz", "0")])
+def test_a_fault_flag_out_of_range_is_refused_by_name(flag: str, value: str) -> None:
+    """Issue 23, row 8 (the flags): `--loss nan` was taken, and the link then dropped nothing or everything."""
+    out = subprocess.run([sys.executable, "-m", "firmware_sim", flag, value, "--duration-s", "1"],
+                         capture_output=True, text=True, timeout=60)
+    assert out.returncode == 2 and f"{flag} must be within" in out.stderr, out.stderr
