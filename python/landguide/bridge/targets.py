@@ -271,8 +271,9 @@ class MavlinkTarget(TargetSource):
         self.last_error = text
 
     def poll(self, now_s: float, frame: LocalFrame | None) -> list[TargetFix]:
-        if self.link is not None and self.transport is not None:
-            self.transport.poll()
+        if self.link is not None:
+            if self.transport is not None:
+                self.transport.poll()
             if now_s >= self._next_heartbeat_s:  # ArduPilot forwards other systems' messages only to a talking link
                 onboard_heartbeat(self.link)
                 self._next_heartbeat_s = now_s + 1.0
