@@ -99,6 +99,7 @@ constexpr StateMask mask(LandingState s) noexcept { return 1u << static_cast<int
 constexpr StateMask kApproachStates = mask(LandingState::Approach) | mask(LandingState::FinalApproach);
 constexpr StateMask kFlying = kApproachStates | mask(LandingState::Finish) | mask(LandingState::GoAround) |
                               mask(LandingState::Hold);
+constexpr StateMask kFinalStates = mask(LandingState::FinalApproach) | mask(LandingState::Finish);
 constexpr bool watches(StateMask m, LandingState s) noexcept { return (m & mask(s)) != 0; }
 
 // A position jump is judged only between measurements at most this far apart: across a longer gap (an outage) the
@@ -292,6 +293,7 @@ void LandingController::supervise(Cycle& cy) noexcept {
   //   1. position jump   flying          the UAV's measurement jumped: abort (PositionJump)
   //   2. fixes           flying          no fix for stale_target_s: Hold (TargetStale); fixes back: TargetBack
   //   3. estimate        flying but Hold the vehicle at t, the engagement measured (EstimateFailed)
+  //   3b. relative fix   final approach, finish: relative fixes lost beyond relative_blind_m (RelativeFixLost)
   //   4. reference       approach states re-seeded when more than reseed_m from the UAV
   //   5. re-seed storm   approach states reseed_storm re-seeds within reseed_storm_s: abort (ReseedStorm)
   //   6. range growth    approach states the range range_growth_m past its least: abort (RangeGrowth)
@@ -300,6 +302,7 @@ void LandingController::supervise(Cycle& cy) noexcept {
   if (watches(kFlying, state_)) watch_position_jump(cy);
   if (watches(kFlying, state_)) watch_fixes(cy);
   if (watches(kFlying & ~mask(LandingState::Hold), state_)) watch_estimate(cy);
+  if (watches(kFinalStates, state_)) watch_relative_fix(cy);
   if (watches(kApproachStates, state_)) keep_reference(cy);
   if (watches(kApproachStates, state_)) watch_reseed_storm(cy);
   if (watches(kApproachStates, state_)) watch_range_growth(cy);
@@ -355,6 +358,18 @@ void LandingController::watch_estimate(Cycle& cy) noexcept {
   cy.out.measured = engagement_from_ned(cy.pos_c, cy.measured_sp, cy.target, deck.v_t, deck.alpha_t, cy.rates);
   cy.frame = deck_frame(deck);
   cy.measured = true;
+}
+
+void LandingController::watch_relative_fix(Cycle& cy) noexcept {
+  // A landing that has had a relative fix (a camera, RTK) relies on it for the last metres: lost beyond the
+  // camera's blind range, go around; within it, fly on (beta, estimated while it lasted, corrects the absolute fixes).
+  if (!(config_.relative_timeout_s > 0.0) || estimator_.relative_used() == 0 || !cy.measured) return;
+  const double age_s = cy.t - estimator_.last_relative_s();
+  if (age_s <= config_.relative_timeout_s) return;
+  const double range_m = (cy.pos_c - cy.target).norm();
+  if (range_m <= config_.relative_blind_m) return;
+  switch_to(LandingReason::RelativeFixLost, cy, "no relative fix for %.2f s at %.1f m from the deck: going around",
+            age_s, range_m);
 }
 
 void LandingController::keep_reference(Cycle& cy) noexcept {

@@ -169,11 +169,14 @@ void bind_landing_controller(py::module_& m) {
       .def(
           "add_fix",
           [](LandingController& lc, double received_s, double north_m, double east_m, OptionalVelocity vel_ne_mps,
-             std::optional<double> heading_rad, std::optional<double> age_s) {
-            return lc.add_fix(make_fix(received_s, north_m, east_m, vel_ne_mps, heading_rad, age_s));
+             std::optional<double> heading_rad, std::optional<double> age_s, bool relative,
+             std::optional<double> pos_sigma_m) {
+            return lc.add_fix(
+                make_fix(received_s, north_m, east_m, vel_ne_mps, heading_rad, age_s, relative, pos_sigma_m));
           },
           py::arg("received_s"), py::arg("north_m"), py::arg("east_m"), py::arg("vel_ne_mps") = py::none(),
-          py::arg("heading_rad") = py::none(), py::arg("age_s") = py::none(),
+          py::arg("heading_rad") = py::none(), py::arg("age_s") = py::none(), py::arg("relative") = false,
+          py::arg("pos_sigma_m") = py::none(),
           "One vehicle fix, as TargetEstimator.update; returns its FixVerdict.")
       .def(
           "set_reach",

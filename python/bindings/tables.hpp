@@ -189,7 +189,8 @@ py::class_<T> bind_config(py::module_& m, const char* name, ConfigCheck (*valida
 //! A vehicle fix from its parts, as TargetEstimator.update and LandingController.add_fix take them.
 using OptionalVelocity = std::optional<std::array<double, 2>>;
 TargetFix make_fix(double received_s, double north_m, double east_m, OptionalVelocity vel_ne_mps,
-                   std::optional<double> heading_rad, std::optional<double> age_s);
+                   std::optional<double> heading_rad, std::optional<double> age_s, bool relative,
+                   std::optional<double> pos_sigma_m);
 
 //! An engagement state as a row of STATE_FIELDS (law.cpp).
 void state_row(const EngagementState& state, double* out);

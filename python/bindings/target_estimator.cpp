@@ -4,7 +4,8 @@
 namespace lgpy {
 
 TargetFix make_fix(double received_s, double north_m, double east_m, OptionalVelocity vel_ne_mps,
-                   std::optional<double> heading_rad, std::optional<double> age_s) {
+                   std::optional<double> heading_rad, std::optional<double> age_s, bool relative,
+                   std::optional<double> pos_sigma_m) {
   TargetFix f;
   f.received_s = received_s;
   f.north_m = north_m;
@@ -22,6 +23,11 @@ TargetFix make_fix(double received_s, double north_m, double east_m, OptionalVel
     f.has_age = true;
     f.age_s = *age_s;
   }
+  f.relative = relative;
+  if (pos_sigma_m) {
+    f.has_pos_sigma = true;
+    f.pos_sigma_m = *pos_sigma_m;
+  }
   return f;
 }
 
@@ -37,21 +43,26 @@ void bind_target_estimator(py::module_& m) {
   estimator.attr("MAX_FIX_POSITION_M") = TargetEstimator::kMaxFixPosition_m;
   estimator.attr("MAX_FIX_SPEED_MPS") = TargetEstimator::kMaxFixSpeed_mps;
   estimator.attr("MAX_FIX_HEADING_RAD") = TargetEstimator::kMaxFixHeading_rad;
+  estimator.attr("MAX_FIX_SIGMA_M") = TargetEstimator::kMaxFixSigma_m;
   estimator
       .def(checked_init<TargetEstimator>(&validate_target_estimator_config),
            py::arg("config") = TargetEstimatorConfig{}, "Raises ConfigError (with .code and .field) on a bad config.")
       .def(
           "update",
           [](TargetEstimator& e, double received_s, double north_m, double east_m, OptionalVelocity vel_ne_mps,
-             std::optional<double> heading_rad, std::optional<double> age_s) {
-            return e.update(make_fix(received_s, north_m, east_m, vel_ne_mps, heading_rad, age_s));
+             std::optional<double> heading_rad, std::optional<double> age_s, bool relative,
+             std::optional<double> pos_sigma_m) {
+            return e.update(
+                make_fix(received_s, north_m, east_m, vel_ne_mps, heading_rad, age_s, relative, pos_sigma_m));
           },
           py::arg("received_s"), py::arg("north_m"), py::arg("east_m"), py::arg("vel_ne_mps") = py::none(),
-          py::arg("heading_rad") = py::none(), py::arg("age_s") = py::none(),
-          "One fix, received at received_s and taken age_s earlier (default: config.latency_s). The verdict's "
-          ".used says whether it was used; a bad fix is refused, never raised: NonFinite, OutOfOrder, Gated, or "
-          "PositionOutOfRange, VelocityOutOfRange, HeadingOutOfRange past MAX_FIX_POSITION_M, MAX_FIX_SPEED_MPS, "
-          "MAX_FIX_HEADING_RAD.")
+          py::arg("heading_rad") = py::none(), py::arg("age_s") = py::none(), py::arg("relative") = false,
+          py::arg("pos_sigma_m") = py::none(),
+          "One fix, received at received_s and taken age_s earlier (default: config.latency_s). relative: a relative "
+          "fix (the vector UAV->deck added to the UAV's measured position when it was taken); pos_sigma_m: its own "
+          "1-sigma position noise. The verdict's .used says whether it was used; a bad fix is refused, never "
+          "raised: NonFinite, OutOfOrder, Gated, or PositionOutOfRange, VelocityOutOfRange, HeadingOutOfRange, "
+          "SigmaOutOfRange past MAX_FIX_POSITION_M, MAX_FIX_SPEED_MPS, MAX_FIX_HEADING_RAD, MAX_FIX_SIGMA_M.")
       .def(
           "at",
           [](const TargetEstimator& e, double t_s) {
@@ -75,10 +86,10 @@ void bind_target_estimator(py::module_& m) {
       .def_property_readonly("reset_after_s", [](const TargetEstimator& e) { return e.config().reset_after_s; },
                              "config.reset_after_s")
       .def_property_readonly(
-          "state", [](const TargetEstimator& e) { return Eigen::Matrix<double, 8, 1>(e.state()); },
-          "the state (n, e, v, alpha, omega, a, omega_dot, omega_ddot) at t_s, a copy")
+          "state", [](const TargetEstimator& e) { return TargetEstimator::StateVector(e.state()); },
+          "the state (n, e, v, alpha, omega, a, omega_dot, omega_ddot, beta_n, beta_e) at t_s, a copy")
       .def_property_readonly(
-          "covariance", [](const TargetEstimator& e) { return Eigen::Matrix<double, 8, 8>(e.covariance()); },
+          "covariance", [](const TargetEstimator& e) { return TargetEstimator::Covariance(e.covariance()); },
           "its covariance, a copy")
       .def_property_readonly("gated", &TargetEstimator::gated, "fixes refused by the innovation gate")
       .def_property_readonly("resets", &TargetEstimator::resets, "restarts after reset_after_s of gated fixes")
@@ -86,7 +97,10 @@ void bind_target_estimator(py::module_& m) {
                              "restarts after a gap past max_prediction_s")
       .def_property_readonly("divergence_restarts", &TargetEstimator::divergence_restarts,
                              "restarts after the state or covariance went non-finite or left the state's envelope")
-      .def_property_readonly("rejected", &TargetEstimator::rejected, "fixes not used, for any reason");
+      .def_property_readonly("rejected", &TargetEstimator::rejected, "fixes not used, for any reason")
+      .def_property_readonly("relative_used", &TargetEstimator::relative_used, "relative fixes used")
+      .def_property_readonly("last_relative_s", &TargetEstimator::last_relative_s,
+                             "when the newest relative fix used was taken, s (-inf before one)");
 }
 
 }  // namespace lgpy

@@ -2063,7 +2063,7 @@ class TargetEstimatorConfig:
         ...
     def __deepcopy__(self, memo: dict) -> TargetEstimatorConfig:
         ...
-    def __init__(self, *, latency_s: typing.SupportsFloat | typing.SupportsIndex = 0.0, accel_noise: typing.SupportsFloat | typing.SupportsIndex = 0.5, turn_snap_noise: typing.SupportsFloat | typing.SupportsIndex = 1.0, pos_sigma_m: typing.SupportsFloat | typing.SupportsIndex = 0.1, vel_sigma_mps: typing.SupportsFloat | typing.SupportsIndex = 0.1, heading_sigma_rad: typing.SupportsFloat | typing.SupportsIndex = 0.02, gate_pos_m: typing.SupportsFloat | typing.SupportsIndex = 3.0, gate_vel_mps: typing.SupportsFloat | typing.SupportsIndex = 3.0, gate_heading_rad: typing.SupportsFloat | typing.SupportsIndex = 0.8, reset_after_s: typing.SupportsFloat | typing.SupportsIndex = 2.0, max_prediction_s: typing.SupportsFloat | typing.SupportsIndex = 10.0) -> None:
+    def __init__(self, *, latency_s: typing.SupportsFloat | typing.SupportsIndex = 0.0, accel_noise: typing.SupportsFloat | typing.SupportsIndex = 0.5, turn_snap_noise: typing.SupportsFloat | typing.SupportsIndex = 1.0, pos_sigma_m: typing.SupportsFloat | typing.SupportsIndex = 0.1, vel_sigma_mps: typing.SupportsFloat | typing.SupportsIndex = 0.1, heading_sigma_rad: typing.SupportsFloat | typing.SupportsIndex = 0.02, gate_pos_m: typing.SupportsFloat | typing.SupportsIndex = 3.0, gate_vel_mps: typing.SupportsFloat | typing.SupportsIndex = 3.0, gate_heading_rad: typing.SupportsFloat | typing.SupportsIndex = 0.8, reset_after_s: typing.SupportsFloat | typing.SupportsIndex = 2.0, max_prediction_s: typing.SupportsFloat | typing.SupportsIndex = 10.0, bias_sigma_m: typing.SupportsFloat | typing.SupportsIndex = 0.0, bias_tau_s: typing.SupportsFloat | typing.SupportsIndex = 60.0, relative_pos_sigma_m: typing.SupportsFloat | typing.SupportsIndex = 0.05) -> None:
         """
         Keyword arguments set fields; the rest keep their defaults.
         """
@@ -2076,6 +2076,22 @@ class TargetEstimatorConfig:
         """
     @accel_noise.setter
     def accel_noise(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def bias_sigma_m(self) -> float:
+        """
+        beta's steady 1-sigma per axis: the deck receiver's error less the UAV's (0: none modelled; ~2 m for two uncorrected GNSS receivers) (m; within [0, 1000] m; default 0)
+        """
+    @bias_sigma_m.setter
+    def bias_sigma_m(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def bias_tau_s(self) -> float:
+        """
+        beta's time constant (the receivers' errors wander) (s; within [1, 100000] s; default 60)
+        """
+    @bias_tau_s.setter
+    def bias_tau_s(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def gate_heading_rad(self) -> float:
@@ -2134,6 +2150,14 @@ class TargetEstimatorConfig:
     def pos_sigma_m(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
+    def relative_pos_sigma_m(self) -> float:
+        """
+        a relative fix's 1-sigma noise when it gives none (floored at 1 mm) (m; within [0, 1e+06] m; default 0.05)
+        """
+    @relative_pos_sigma_m.setter
+    def relative_pos_sigma_m(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
     def reset_after_s(self) -> float:
         """
         fixes gated this long restart the filter from the newest (s; finite and >= 0 s; default 2)
@@ -2182,6 +2206,8 @@ class FixVerdict:
       VelocityOutOfRange : vel_north_mps or vel_east_mps beyond TargetEstimator::kMaxFixSpeed_mps (1e3 m/s)
     
       HeadingOutOfRange : heading_rad beyond TargetEstimator::kMaxFixHeading_rad (1e6 rad) either way
+    
+      SigmaOutOfRange : pos_sigma_m negative or beyond TargetEstimator::kMaxFixSigma_m (1e6 m)
     """
     Gated: typing.ClassVar[FixVerdict]
     HeadingOutOfRange: typing.ClassVar[FixVerdict]
@@ -2190,6 +2216,7 @@ class FixVerdict:
     OutOfOrder: typing.ClassVar[FixVerdict]
     PositionOutOfRange: typing.ClassVar[FixVerdict]
     Restarted: typing.ClassVar[FixVerdict]
+    SigmaOutOfRange: typing.ClassVar[FixVerdict]
     Started: typing.ClassVar[FixVerdict]
     Used: typing.ClassVar[FixVerdict]
     VelocityOutOfRange: typing.ClassVar[FixVerdict]
@@ -2246,7 +2273,7 @@ class TargetEstimate:
         ...
     def __deepcopy__(self, memo: dict) -> TargetEstimate:
         ...
-    def __init__(self, *, t_s: typing.SupportsFloat | typing.SupportsIndex = 0.0, north_m: typing.SupportsFloat | typing.SupportsIndex = 0.0, east_m: typing.SupportsFloat | typing.SupportsIndex = 0.0, v_t: typing.SupportsFloat | typing.SupportsIndex = 0.0, alpha_t: typing.SupportsFloat | typing.SupportsIndex = 0.0, v_t_dot: typing.SupportsFloat | typing.SupportsIndex = 0.0, alpha_t_dot: typing.SupportsFloat | typing.SupportsIndex = 0.0, alpha_t_ddot: typing.SupportsFloat | typing.SupportsIndex = 0.0, age_s: typing.SupportsFloat | typing.SupportsIndex = 0.0) -> None:
+    def __init__(self, *, t_s: typing.SupportsFloat | typing.SupportsIndex = 0.0, north_m: typing.SupportsFloat | typing.SupportsIndex = 0.0, east_m: typing.SupportsFloat | typing.SupportsIndex = 0.0, v_t: typing.SupportsFloat | typing.SupportsIndex = 0.0, alpha_t: typing.SupportsFloat | typing.SupportsIndex = 0.0, v_t_dot: typing.SupportsFloat | typing.SupportsIndex = 0.0, alpha_t_dot: typing.SupportsFloat | typing.SupportsIndex = 0.0, alpha_t_ddot: typing.SupportsFloat | typing.SupportsIndex = 0.0, age_s: typing.SupportsFloat | typing.SupportsIndex = 0.0, bias_north_m: typing.SupportsFloat | typing.SupportsIndex = 0.0, bias_east_m: typing.SupportsFloat | typing.SupportsIndex = 0.0, relative_age_s: typing.SupportsFloat | typing.SupportsIndex = 0.0) -> None:
         """
         Keyword arguments set fields; the rest keep their defaults.
         """
@@ -2273,6 +2300,16 @@ class TargetEstimate:
         heading rate (rad/s)
         """
     @property
+    def bias_east_m(self) -> float:
+        """
+        beta East (m)
+        """
+    @property
+    def bias_north_m(self) -> float:
+        """
+        beta North: the deck's absolute fixes less its position (m)
+        """
+    @property
     def east_m(self) -> float:
         """
         position East (m)
@@ -2281,6 +2318,11 @@ class TargetEstimate:
     def north_m(self) -> float:
         """
         position North (m)
+        """
+    @property
+    def relative_age_s(self) -> float:
+        """
+        time since the newest relative fix used was taken (inf: none) (s)
         """
     @property
     def t_s(self) -> float:
@@ -2303,6 +2345,7 @@ class TargetEstimator:
     """
     MAX_FIX_HEADING_RAD: typing.ClassVar[float] = 1000000.0
     MAX_FIX_POSITION_M: typing.ClassVar[float] = 10000000.0
+    MAX_FIX_SIGMA_M: typing.ClassVar[float] = 1000000.0
     MAX_FIX_SPEED_MPS: typing.ClassVar[float] = 1000.0
     def __init__(self, config: TargetEstimatorConfig = ...) -> None:
         """
@@ -2316,9 +2359,9 @@ class TargetEstimator:
         """
         Forget every fix (the counters too).
         """
-    def update(self, received_s: typing.SupportsFloat | typing.SupportsIndex, north_m: typing.SupportsFloat | typing.SupportsIndex, east_m: typing.SupportsFloat | typing.SupportsIndex, vel_ne_mps: typing.Annotated[collections.abc.Sequence[typing.SupportsFloat | typing.SupportsIndex], "FixedSize(2)"] | None = None, heading_rad: typing.SupportsFloat | typing.SupportsIndex | None = None, age_s: typing.SupportsFloat | typing.SupportsIndex | None = None) -> FixVerdict:
+    def update(self, received_s: typing.SupportsFloat | typing.SupportsIndex, north_m: typing.SupportsFloat | typing.SupportsIndex, east_m: typing.SupportsFloat | typing.SupportsIndex, vel_ne_mps: typing.Annotated[collections.abc.Sequence[typing.SupportsFloat | typing.SupportsIndex], "FixedSize(2)"] | None = None, heading_rad: typing.SupportsFloat | typing.SupportsIndex | None = None, age_s: typing.SupportsFloat | typing.SupportsIndex | None = None, relative: bool = False, pos_sigma_m: typing.SupportsFloat | typing.SupportsIndex | None = None) -> FixVerdict:
         """
-        One fix, received at received_s and taken age_s earlier (default: config.latency_s). The verdict's .used says whether it was used; a bad fix is refused, never raised: NonFinite, OutOfOrder, Gated, or PositionOutOfRange, VelocityOutOfRange, HeadingOutOfRange past MAX_FIX_POSITION_M, MAX_FIX_SPEED_MPS, MAX_FIX_HEADING_RAD.
+        One fix, received at received_s and taken age_s earlier (default: config.latency_s). relative: a relative fix (the vector UAV->deck added to the UAV's measured position when it was taken); pos_sigma_m: its own 1-sigma position noise. The verdict's .used says whether it was used; a bad fix is refused, never raised: NonFinite, OutOfOrder, Gated, or PositionOutOfRange, VelocityOutOfRange, HeadingOutOfRange, SigmaOutOfRange past MAX_FIX_POSITION_M, MAX_FIX_SPEED_MPS, MAX_FIX_HEADING_RAD, MAX_FIX_SIGMA_M.
         """
     @property
     def config(self) -> TargetEstimatorConfig:
@@ -2326,7 +2369,7 @@ class TargetEstimator:
         the config
         """
     @property
-    def covariance(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[8, 8]"]:
+    def covariance(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[10, 10]"]:
         """
         its covariance, a copy
         """
@@ -2356,6 +2399,11 @@ class TargetEstimator:
         when the newest fix used was taken, s (-inf before one)
         """
     @property
+    def last_relative_s(self) -> float:
+        """
+        when the newest relative fix used was taken, s (-inf before one)
+        """
+    @property
     def latency_s(self) -> float:
         """
         config.latency_s
@@ -2364,6 +2412,11 @@ class TargetEstimator:
     def rejected(self) -> int:
         """
         fixes not used, for any reason
+        """
+    @property
+    def relative_used(self) -> int:
+        """
+        relative fixes used
         """
     @property
     def reset_after_s(self) -> float:
@@ -2376,9 +2429,9 @@ class TargetEstimator:
         restarts after reset_after_s of gated fixes
         """
     @property
-    def state(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[8, 1]"]:
+    def state(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[10, 1]"]:
         """
-        the state (n, e, v, alpha, omega, a, omega_dot, omega_ddot) at t_s, a copy
+        the state (n, e, v, alpha, omega, a, omega_dot, omega_ddot, beta_n, beta_e) at t_s, a copy
         """
     @property
     def t_s(self) -> float:
@@ -3179,6 +3232,8 @@ class LandingReason:
       RetryByGuidance : the retry point reached: the guidance again (retry_on_line off, or the point off the line)
     
       PositionJump : the UAV's measured position jumped position_jump_m from where its last one put it (a GPS glitch, an EKF reset)
+    
+      RelativeFixLost : no relative fix for relative_timeout_s in the final approach or finish, farther than relative_blind_m
     """
     AnglesOffAt1m: typing.ClassVar[LandingReason]
     Contact: typing.ClassVar[LandingReason]
@@ -3193,6 +3248,7 @@ class LandingReason:
     PositionJump: typing.ClassVar[LandingReason]
     RangeGrewAfterSwitch: typing.ClassVar[LandingReason]
     RangeGrowth: typing.ClassVar[LandingReason]
+    RelativeFixLost: typing.ClassVar[LandingReason]
     ReseedStorm: typing.ClassVar[LandingReason]
     Resumed: typing.ClassVar[LandingReason]
     RetriesUsedUp: typing.ClassVar[LandingReason]
@@ -3508,7 +3564,7 @@ class LandingConfig:
         ...
     def __deepcopy__(self, memo: dict) -> LandingConfig:
         ...
-    def __init__(self, *, control_period_s: typing.SupportsFloat | typing.SupportsIndex = 0.016666666666666666, xi_follows_target: bool = True, law_position_reference: bool = False, send_position: bool = False, uav_lead: bool = True, engage_speed_mps: typing.SupportsFloat | typing.SupportsIndex = 1.0, reseed_m: typing.SupportsFloat | typing.SupportsIndex = 2.0, reach_xy_mps2: typing.SupportsFloat | typing.SupportsIndex = ..., reach_z_mps2: typing.SupportsFloat | typing.SupportsIndex = ..., drag_ff_per_s: typing.SupportsFloat | typing.SupportsIndex = 0.0, final_approach_m: typing.SupportsFloat | typing.SupportsIndex = 4.0, final_track_kp: typing.SupportsFloat | typing.SupportsIndex = 1.0, final_lost_m: typing.SupportsFloat | typing.SupportsIndex = 1.5, touchdown_r_xy_m: typing.SupportsFloat | typing.SupportsIndex = 0.3, touchdown_r_z_m: typing.SupportsFloat | typing.SupportsIndex = 0.3, max_touchdown_speed_mps: typing.SupportsFloat | typing.SupportsIndex = 0.5, finish_timeout_s: typing.SupportsFloat | typing.SupportsIndex = 10.0, go_around_angle_rad: typing.SupportsFloat | typing.SupportsIndex = 0.3490658503988659, go_around_height_m: typing.SupportsFloat | typing.SupportsIndex = 1.0, go_around_r_xy_m: typing.SupportsFloat | typing.SupportsIndex = 1.5, go_around_timeout_s: typing.SupportsFloat | typing.SupportsIndex = 30.0, retries: typing.SupportsInt | typing.SupportsIndex = 1, retry_on_line: bool = True, retry_speed_mps: typing.SupportsFloat | typing.SupportsIndex = 1.0, phase2_max_r_xy_m: typing.SupportsFloat | typing.SupportsIndex = 20.0, stale_target_s: typing.SupportsFloat | typing.SupportsIndex = 1.0, target_timeout_s: typing.SupportsFloat | typing.SupportsIndex = 5.0, refuse_timeout_s: typing.SupportsFloat | typing.SupportsIndex = 1.0, reseed_storm: typing.SupportsInt | typing.SupportsIndex = 0, reseed_storm_s: typing.SupportsFloat | typing.SupportsIndex = 2.0, range_growth_m: typing.SupportsFloat | typing.SupportsIndex = 25.0, position_jump_m: typing.SupportsFloat | typing.SupportsIndex = 5.0, max_speed_mps: typing.SupportsFloat | typing.SupportsIndex = 15.0, max_vertical_mps: typing.SupportsFloat | typing.SupportsIndex = 5.0, max_accel_mps2: typing.SupportsFloat | typing.SupportsIndex = 20.0, guidance: GuidanceConfig = ..., estimator: TargetEstimatorConfig = ..., final_approach: FinalApproachConfig = ..., finish: FinishConfig = ..., go_around: GoAroundConfig = ..., xi: XiPredictorConfig = ...) -> None:
+    def __init__(self, *, control_period_s: typing.SupportsFloat | typing.SupportsIndex = 0.016666666666666666, xi_follows_target: bool = True, law_position_reference: bool = False, send_position: bool = False, uav_lead: bool = True, engage_speed_mps: typing.SupportsFloat | typing.SupportsIndex = 1.0, reseed_m: typing.SupportsFloat | typing.SupportsIndex = 2.0, reach_xy_mps2: typing.SupportsFloat | typing.SupportsIndex = ..., reach_z_mps2: typing.SupportsFloat | typing.SupportsIndex = ..., drag_ff_per_s: typing.SupportsFloat | typing.SupportsIndex = 0.0, final_approach_m: typing.SupportsFloat | typing.SupportsIndex = 4.0, final_track_kp: typing.SupportsFloat | typing.SupportsIndex = 1.0, final_lost_m: typing.SupportsFloat | typing.SupportsIndex = 1.5, touchdown_r_xy_m: typing.SupportsFloat | typing.SupportsIndex = 0.3, touchdown_r_z_m: typing.SupportsFloat | typing.SupportsIndex = 0.3, max_touchdown_speed_mps: typing.SupportsFloat | typing.SupportsIndex = 0.5, finish_timeout_s: typing.SupportsFloat | typing.SupportsIndex = 10.0, go_around_angle_rad: typing.SupportsFloat | typing.SupportsIndex = 0.3490658503988659, go_around_height_m: typing.SupportsFloat | typing.SupportsIndex = 1.0, go_around_r_xy_m: typing.SupportsFloat | typing.SupportsIndex = 1.5, go_around_timeout_s: typing.SupportsFloat | typing.SupportsIndex = 30.0, retries: typing.SupportsInt | typing.SupportsIndex = 1, retry_on_line: bool = True, retry_speed_mps: typing.SupportsFloat | typing.SupportsIndex = 1.0, phase2_max_r_xy_m: typing.SupportsFloat | typing.SupportsIndex = 20.0, stale_target_s: typing.SupportsFloat | typing.SupportsIndex = 1.0, target_timeout_s: typing.SupportsFloat | typing.SupportsIndex = 5.0, refuse_timeout_s: typing.SupportsFloat | typing.SupportsIndex = 1.0, reseed_storm: typing.SupportsInt | typing.SupportsIndex = 0, reseed_storm_s: typing.SupportsFloat | typing.SupportsIndex = 2.0, range_growth_m: typing.SupportsFloat | typing.SupportsIndex = 25.0, relative_timeout_s: typing.SupportsFloat | typing.SupportsIndex = 1.0, relative_blind_m: typing.SupportsFloat | typing.SupportsIndex = 1.0, position_jump_m: typing.SupportsFloat | typing.SupportsIndex = 5.0, max_speed_mps: typing.SupportsFloat | typing.SupportsIndex = 15.0, max_vertical_mps: typing.SupportsFloat | typing.SupportsIndex = 5.0, max_accel_mps2: typing.SupportsFloat | typing.SupportsIndex = 20.0, guidance: GuidanceConfig = ..., estimator: TargetEstimatorConfig = ..., final_approach: FinalApproachConfig = ..., finish: FinishConfig = ..., go_around: GoAroundConfig = ..., xi: XiPredictorConfig = ...) -> None:
         """
         Keyword arguments set fields; the rest keep their defaults.
         """
@@ -3729,6 +3785,22 @@ class LandingConfig:
         """
     @refuse_timeout_s.setter
     def refuse_timeout_s(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def relative_blind_m(self) -> float:
+        """
+        within this of the deck (3-D) a lost relative fix is flown on: the estimated bias corrects the absolute fixes (m; finite and >= 0 m; default 1)
+        """
+    @relative_blind_m.setter
+    def relative_blind_m(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def relative_timeout_s(self) -> float:
+        """
+        once a relative fix was used: none for this long in FinalApproach or Finish, beyond relative_blind_m: go around (0: off) (s; finite and >= 0 s; default 1)
+        """
+    @relative_timeout_s.setter
+    def relative_timeout_s(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def reseed_m(self) -> float:
@@ -4071,7 +4143,7 @@ class LandingController:
         """
         None: LandingConfig()'s defaults. Raises ConfigError (with .code and .field) on a bad config.
         """
-    def add_fix(self, received_s: typing.SupportsFloat | typing.SupportsIndex, north_m: typing.SupportsFloat | typing.SupportsIndex, east_m: typing.SupportsFloat | typing.SupportsIndex, vel_ne_mps: typing.Annotated[collections.abc.Sequence[typing.SupportsFloat | typing.SupportsIndex], "FixedSize(2)"] | None = None, heading_rad: typing.SupportsFloat | typing.SupportsIndex | None = None, age_s: typing.SupportsFloat | typing.SupportsIndex | None = None) -> FixVerdict:
+    def add_fix(self, received_s: typing.SupportsFloat | typing.SupportsIndex, north_m: typing.SupportsFloat | typing.SupportsIndex, east_m: typing.SupportsFloat | typing.SupportsIndex, vel_ne_mps: typing.Annotated[collections.abc.Sequence[typing.SupportsFloat | typing.SupportsIndex], "FixedSize(2)"] | None = None, heading_rad: typing.SupportsFloat | typing.SupportsIndex | None = None, age_s: typing.SupportsFloat | typing.SupportsIndex | None = None, relative: bool = False, pos_sigma_m: typing.SupportsFloat | typing.SupportsIndex | None = None) -> FixVerdict:
         """
         One vehicle fix, as TargetEstimator.update; returns its FixVerdict.
         """

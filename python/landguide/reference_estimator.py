@@ -8,6 +8,12 @@ with speed v and heading alpha,
 
     n' = v cos(alpha),  e' = v sin(alpha),  v' = a,  alpha' = omega,  omega' = omega_dot,  omega_dot' = omega_ddot,
     a' = w_a,  omega_ddot' = w_w           (w_a, w_w white noise)
+    beta' = -beta / bias_tau_s + w_b       (a first-order Gauss-Markov pair, steady sigma bias_sigma_m)
+
+The position is the deck's in the UAV's measured frame: a relative fix (a camera, an IR beacon, an RTK moving
+baseline: the vector UAV->deck added to the UAV's measured position) measures it as it is, an absolute fix (the deck's
+own GNSS) measures it plus beta, the deck receiver's error less the UAV's. Relative fixes estimate beta; the absolute
+fixes, which still give the velocity and heading, go on corrected by it (bias_sigma_m 0: no beta, the filter as it was).
 
 so it carries the law's v_t, alpha_t, v_t_dot = a, alpha_t_dot = omega and alpha_t_ddot = omega_dot, which the paper
 got from finite differences (its Section VI names that as the source of its tracking errors). The turn-jerk state
@@ -18,7 +24,8 @@ filter updates the state with each measurement at the time it was taken (receive
 ``at(t)`` predicts it to the moment the guidance runs: the latency is compensated, not inherited.
 
 ``update`` returns the name of the core's ``FixVerdict`` ("Used", "Started", "Restarted", "Gated", "NonFinite",
-"OutOfOrder", "PositionOutOfRange", "VelocityOutOfRange", "HeadingOutOfRange"); ``at`` returns a ``TargetEstimate``
+"OutOfOrder", "PositionOutOfRange", "VelocityOutOfRange", "HeadingOutOfRange", "SigmaOutOfRange"); ``at`` returns a
+``TargetEstimate``
 with the core's fields.
 """
 
@@ -29,7 +36,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
-N_STATE = 8  # n, e, v, alpha, omega, a, omega_dot, omega_ddot
+N_STATE = 10  # n, e, v, alpha, omega, a, omega_dot, omega_ddot, beta_n, beta_e
+BIAS = 8  # beta's first index
 
 # A fix beyond these is no vehicle's and is refused before it can overflow the filter (the core's bounds, which
 # tests/python/test_estimator.py holds these to): 10,000 km is no local frame; 1000 m/s is ArduCopter's own bound on
@@ -38,6 +46,7 @@ N_STATE = 8  # n, e, v, alpha, omega, a, omega_dot, omega_ddot
 MAX_FIX_POSITION_M = 1e7
 MAX_FIX_SPEED_MPS = 1e3
 MAX_FIX_HEADING_RAD = 1e6
+MAX_FIX_SIGMA_M = 1e6  # a fix's own pos_sigma_m
 STATE_ENVELOPE = 1e9  # a state component past this is a diverged filter: it restarts
 
 
@@ -55,15 +64,19 @@ class TargetEstimate:
     alpha_t_dot: float
     alpha_t_ddot: float
     age_s: float  # time since the newest measurement was taken
+    bias_north_m: float  # beta: the deck's absolute fixes less its position
+    bias_east_m: float
+    relative_age_s: float  # time since the newest relative fix used was taken (inf: none)
 
 
 def _f(x: np.ndarray) -> np.ndarray:
     v, alpha = x[2], x[3]
-    return np.array([v * math.cos(alpha), v * math.sin(alpha), x[5], x[4], x[6], 0.0, x[7], 0.0])
+    return np.array([v * math.cos(alpha), v * math.sin(alpha), x[5], x[4], x[6], 0.0, x[7], 0.0, 0.0, 0.0])
 
 
-def _propagate(x: np.ndarray, dt: float) -> np.ndarray:
-    """RK4 over dt (split so that no step exceeds 0.05 s)."""
+def _propagate(x: np.ndarray, dt: float, bias_tau_s: float = 60.0) -> np.ndarray:
+    """RK4 over dt (split so that no step exceeds 0.05 s); beta decays exactly, by exp(-dt / bias_tau_s)."""
+    decay = math.exp(-abs(dt) / bias_tau_s)
     steps = max(1, int(math.ceil(abs(dt) / 0.05)))
     h = dt / steps
     for _ in range(steps):
@@ -72,6 +85,8 @@ def _propagate(x: np.ndarray, dt: float) -> np.ndarray:
         k3 = _f(x + h / 2 * k2)
         k4 = _f(x + h * k3)
         x = x + h / 6 * (k1 + 2 * k2 + 2 * k3 + k4)
+    x = x.copy()
+    x[BIAS:] *= decay
     return x
 
 
@@ -118,16 +133,25 @@ class ReferenceTargetEstimator:
     def __init__(self, *, latency_s: float = 0.0, accel_noise: float = 0.5, turn_snap_noise: float = 1.0,
                  pos_sigma_m: float = 0.1, vel_sigma_mps: float = 0.1, heading_sigma_rad: float = 0.02,
                  gate_pos_m: float = 3.0, gate_vel_mps: float = 3.0, gate_heading_rad: float = 0.8,
-                 reset_after_s: float = 2.0, max_prediction_s: float = 10.0) -> None:
+                 reset_after_s: float = 2.0, max_prediction_s: float = 10.0, bias_sigma_m: float = 0.0,
+                 bias_tau_s: float = 60.0, relative_pos_sigma_m: float = 0.05) -> None:
         for name, value in (("latency_s", latency_s), ("gate_pos_m", gate_pos_m), ("gate_vel_mps", gate_vel_mps),
                             ("gate_heading_rad", gate_heading_rad), ("reset_after_s", reset_after_s)):
             if not (math.isfinite(value) and value >= 0.0):
                 raise ValueError(f"{name} must be finite and >= 0, got {value}")
         for name, value in (("accel_noise", accel_noise), ("turn_snap_noise", turn_snap_noise),
                             ("pos_sigma_m", pos_sigma_m), ("vel_sigma_mps", vel_sigma_mps),
-                            ("heading_sigma_rad", heading_sigma_rad)):
+                            ("heading_sigma_rad", heading_sigma_rad), ("relative_pos_sigma_m", relative_pos_sigma_m)):
             if not 0.0 <= value <= 1e6:
                 raise ValueError(f"{name} must be within [0, 1e6], got {value}")
+        if not 0.0 <= bias_sigma_m <= 1e3:
+            raise ValueError(f"bias_sigma_m must be within [0, 1e3] m, got {bias_sigma_m}")
+        if not 1.0 <= bias_tau_s <= 1e5:
+            raise ValueError(f"bias_tau_s must be within [1, 1e5] s, got {bias_tau_s}")
+        self.bias_sigma_m, self.bias_tau_s = bias_sigma_m, bias_tau_s
+        self.relative_sigma_m = max(relative_pos_sigma_m, 1e-3)
+        self.relative_used = 0  # relative fixes used
+        self.last_relative_s = -math.inf
         if not 0.0 < max_prediction_s <= 60.0:
             raise ValueError(f"max_prediction_s must be within (0, 60] s, got {max_prediction_s}")
         self.max_prediction_s = max_prediction_s
@@ -157,19 +181,35 @@ class ReferenceTargetEstimator:
         if dt <= 0:
             return self.x, self.p
         f = np.eye(N_STATE) + _jacobian(self.x) * dt
+        decay = math.exp(-dt / self.bias_tau_s)
+        f[BIAS, BIAS] = f[BIAS + 1, BIAS + 1] = decay  # beta's, exact
         with np.errstate(all="ignore"):  # an overflow is judged by the caller (_sane)
             p = f @ self.p @ f.T
         # White noise on a' and omega_ddot': the integrated (discrete) noise of random walks on a and omega_ddot.
         for index, density in ((5, self.q[0]), (7, self.q[1])):
             p[index, index] += density * dt
-        return _propagate(self.x, dt), p
+        # beta's: what keeps its steady variance at bias_sigma_m^2.
+        for index in (BIAS, BIAS + 1):
+            p[index, index] += self.bias_sigma_m ** 2 * (1.0 - decay * decay)
+        return _propagate(self.x, dt, self.bias_tau_s), p
+
+    def _pos_sigma(self, relative: bool, pos_sigma_m: float | None) -> float:
+        """A fix's position 1-sigma: its own, else the config's for its kind; floored."""
+        if pos_sigma_m is not None:
+            return max(pos_sigma_m, 1e-3)
+        return self.relative_sigma_m if relative else self.sigma[0]
 
     def _measurement(self, x: np.ndarray, north_m: float, east_m: float, vel_ne_mps: tuple[float, float] | None,
-                     heading_rad: float | None) -> list[tuple[np.ndarray, np.ndarray, float, float]]:
-        """The fix against the state x, as blocks (residual, H, 1-sigma noise, gate floor): position, then velocity
-        and heading where the fix has them."""
+                     heading_rad: float | None, relative: bool = False,
+                     pos_sigma_m: float | None = None) -> list[tuple[np.ndarray, np.ndarray, float, float]]:
+        """The fix against the state x, as blocks (residual, H, 1-sigma noise, gate floor): position (an absolute
+        fix's plus beta), then velocity and heading where the fix has them."""
         v, a = x[2], x[3]
-        blocks = [(np.array([north_m - x[0], east_m - x[1]]), np.eye(2, N_STATE), self.sigma[0], self.gate_floor[0])]
+        bias = 0.0 if relative else 1.0
+        h_pos = np.eye(2, N_STATE)
+        h_pos[0, BIAS], h_pos[1, BIAS + 1] = bias, bias
+        blocks = [(np.array([north_m - (x[0] + bias * x[BIAS]), east_m - (x[1] + bias * x[BIAS + 1])]), h_pos,
+                   self._pos_sigma(relative, pos_sigma_m), self.gate_floor[0])]
         if vel_ne_mps is not None:
             h = np.zeros((2, N_STATE))
             h[0, 2], h[0, 3] = math.cos(a), -v * math.sin(a)
@@ -184,13 +224,16 @@ class ReferenceTargetEstimator:
         return blocks
 
     def update(self, received_s: float, north_m: float, east_m: float, vel_ne_mps: tuple[float, float] | None = None,
-               heading_rad: float | None = None, age_s: float | None = None) -> str:
+               heading_rad: float | None = None, age_s: float | None = None, relative: bool = False,
+               pos_sigma_m: float | None = None) -> str:
         """One measurement, received at received_s and taken age_s earlier (default: the latency_s given at
-        construction). The verdict's name: "Used", "Started" or "Restarted" when used; "NonFinite", "OutOfOrder"
-        (older than one already used), "Gated", or "PositionOutOfRange", "VelocityOutOfRange", "HeadingOutOfRange"
-        (beyond MAX_FIX_POSITION_M, MAX_FIX_SPEED_MPS, MAX_FIX_HEADING_RAD) when rejected."""
+        construction); relative: the vector UAV->deck added to the UAV's measured position; pos_sigma_m: its own
+        position 1-sigma. The verdict's name: "Used", "Started" or "Restarted" when used; "NonFinite", "OutOfOrder"
+        (older than one already used), "Gated", or "PositionOutOfRange", "VelocityOutOfRange", "HeadingOutOfRange",
+        "SigmaOutOfRange" (beyond MAX_FIX_POSITION_M, MAX_FIX_SPEED_MPS, MAX_FIX_HEADING_RAD, MAX_FIX_SIGMA_M) when
+        rejected."""
         values = [received_s, north_m, east_m] + (list(vel_ne_mps) if vel_ne_mps is not None else []) + \
-            ([heading_rad] if heading_rad is not None else [])
+            ([heading_rad] if heading_rad is not None else []) + ([pos_sigma_m] if pos_sigma_m is not None else [])
         if not all(math.isfinite(v) for v in values):
             self.rejected += 1
             return "NonFinite"
@@ -198,23 +241,22 @@ class ReferenceTargetEstimator:
         if not math.isfinite(taken):
             self.rejected += 1
             return "NonFinite"
-        out_of_range = self._out_of_range(north_m, east_m, vel_ne_mps, heading_rad)
+        out_of_range = self._out_of_range(north_m, east_m, vel_ne_mps, heading_rad, pos_sigma_m)
         if out_of_range is not None:
             self.rejected += 1
             return out_of_range
         if taken < self.t_s:
             self.rejected += 1
             return "OutOfOrder"
-        verdict = "Used"
-        if self.x is not None and taken - self.t_s > self.max_prediction_s:
+        verdict, restart, keep_bias = "Used", self.x is None, False
+        fix = (north_m, east_m, vel_ne_mps, heading_rad, relative, pos_sigma_m)
+        if not restart and taken - self.t_s > self.max_prediction_s:
             self.gap_restarts += 1  # the model is not trusted across the gap: start again from this fix
-            self.x = None
-            verdict = "Restarted"
-        if self.x is not None and not _sane(*self._predicted(taken - self.t_s)):
+            restart, keep_bias, verdict = True, True, "Restarted"  # beta kept: the receivers did not change
+        if not restart and not _sane(*self._predicted(taken - self.t_s)):
             self.divergence_restarts += 1  # the prediction overflowed: nothing to judge the fix against
-            self.x = None
-            verdict = "Restarted"
-        if self.x is not None and self._gated(taken, north_m, east_m, vel_ne_mps, heading_rad):
+            restart, verdict = True, "Restarted"
+        if not restart and self._gated(taken, *fix):
             if self.gated_since_s is None:
                 self.gated_since_s = taken
             if taken - self.gated_since_s < self.reset_after_s:
@@ -222,16 +264,15 @@ class ReferenceTargetEstimator:
                 self.rejected += 1
                 return "Gated"
             self.resets += 1  # gated for reset_after_s: start again from this fix
-            self.x = None
-            verdict = "Restarted"
+            restart, keep_bias, verdict = True, True, "Restarted"
         self.gated_since_s = None
-        if self.x is None:
-            self._start(taken, north_m, east_m, vel_ne_mps, heading_rad)
+        if restart:
+            self._start(taken, *fix, keep_bias=keep_bias)
             return verdict if verdict == "Restarted" else "Started"
         self.x, self.p = self._predicted(taken - self.t_s)
         self.t_s = taken
         x = self.x
-        blocks = self._measurement(x, north_m, east_m, vel_ne_mps, heading_rad)
+        blocks = self._measurement(x, *fix)
         innovation = np.concatenate([residual for residual, _, _, _ in blocks])
         hm = np.vstack([h for _, h, _, _ in blocks])
         rm = np.diag(np.concatenate([np.full(len(residual), sigma ** 2) for residual, _, sigma, _ in blocks]))
@@ -249,25 +290,48 @@ class ReferenceTargetEstimator:
         self.last_measurement_s = taken
         if not _sane(self.x, self.p):  # the update overflowed: start again from the fix
             self.divergence_restarts += 1
-            self._start(taken, north_m, east_m, vel_ne_mps, heading_rad)
+            self._start(taken, *fix, keep_bias=False)
             return "Restarted"
+        if relative:
+            self.last_relative_s = taken
+            self.relative_used += 1
         return verdict
 
     def _start(self, taken: float, north_m: float, east_m: float, vel_ne_mps: tuple[float, float] | None,
-               heading_rad: float | None) -> None:
-        """The filter from this fix alone."""
+               heading_rad: float | None, relative: bool, pos_sigma_m: float | None, keep_bias: bool) -> None:
+        """The filter from this fix alone; beta kept (predicted to the fix) across a restart for a gap or the gate,
+        else its prior."""
+        prior = self.bias_sigma_m ** 2
+        beta, p_beta = np.zeros(2), prior * np.eye(2)
+        if keep_bias and self.x is not None and taken >= self.t_s and _sane(self.x, self.p):
+            decay = math.exp(-(taken - self.t_s) / self.bias_tau_s)
+            kept = decay * self.x[BIAS:]
+            kept_p = decay * decay * self.p[BIAS:, BIAS:] + prior * (1.0 - decay * decay) * np.eye(2)
+            if np.isfinite(kept).all() and np.isfinite(kept_p).all() and np.abs(kept).max() <= STATE_ENVELOPE:
+                beta, p_beta = kept, kept_p
         speed, heading = 0.0, heading_rad if heading_rad is not None else 0.0
         if vel_ne_mps is not None:
             speed = math.hypot(*vel_ne_mps)
             if speed > 0.2:
                 heading = math.atan2(vel_ne_mps[1], vel_ne_mps[0])
-        self.x = np.array([north_m, east_m, speed, heading, 0.0, 0.0, 0.0, 0.0])
-        self.p = np.diag([self.sigma[0] ** 2, self.sigma[0] ** 2, 1.0, 0.5, 0.1, 0.5, 0.05, 0.1])
+        # An absolute fix puts the position at the fix less beta: its variance has beta's in it, and the two correlate.
+        bias = 0.0 if relative else 1.0
+        self.x = np.array([north_m - bias * beta[0], east_m - bias * beta[1], speed, heading, 0.0, 0.0, 0.0, 0.0,
+                           beta[0], beta[1]])
+        s2 = self._pos_sigma(relative, pos_sigma_m) ** 2
+        self.p = np.diag([s2, s2, 1.0, 0.5, 0.1, 0.5, 0.05, 0.1, 0.0, 0.0])
+        self.p[:2, :2] += bias * p_beta
+        self.p[:2, BIAS:] = -bias * p_beta
+        self.p[BIAS:, :2] = -bias * p_beta
+        self.p[BIAS:, BIAS:] = p_beta
         self.t_s = self.last_measurement_s = taken
+        if relative:
+            self.last_relative_s = taken
+            self.relative_used += 1
 
     @staticmethod
     def _out_of_range(north_m: float, east_m: float, vel_ne_mps: tuple[float, float] | None,
-                      heading_rad: float | None) -> str | None:
+                      heading_rad: float | None, pos_sigma_m: float | None = None) -> str | None:
         """The verdict refusing a field no vehicle has, or None."""
         if abs(north_m) > MAX_FIX_POSITION_M or abs(east_m) > MAX_FIX_POSITION_M:
             return "PositionOutOfRange"
@@ -275,13 +339,15 @@ class ReferenceTargetEstimator:
             return "VelocityOutOfRange"
         if heading_rad is not None and abs(heading_rad) > MAX_FIX_HEADING_RAD:
             return "HeadingOutOfRange"
+        if pos_sigma_m is not None and not 0.0 <= pos_sigma_m <= MAX_FIX_SIGMA_M:
+            return "SigmaOutOfRange"
         return None
 
     def _gated(self, taken: float, north_m: float, east_m: float, vel_ne_mps: tuple[float, float] | None,
-               heading_rad: float | None) -> bool:
+               heading_rad: float | None, relative: bool = False, pos_sigma_m: float | None = None) -> bool:
         """Whether the fix fails the innovation gate against the state predicted to its time (nothing is changed)."""
         x, p = self._predicted(taken - self.t_s)
-        blocks = self._measurement(x, north_m, east_m, vel_ne_mps, heading_rad)
+        blocks = self._measurement(x, north_m, east_m, vel_ne_mps, heading_rad, relative, pos_sigma_m)
         for residual, h, sigma, floor in blocks:
             if not float(np.max(np.abs(residual))) > floor:
                 continue
@@ -304,11 +370,12 @@ class ReferenceTargetEstimator:
             raise ValueError(f"t_s must be finite, got {t_s}")
         if t_s - self.t_s > self.max_prediction_s:
             raise RuntimeError(f"the newest fix is older than max_prediction_s ({self.max_prediction_s:g} s)")
-        x = _propagate(self.x, t_s - self.t_s) if t_s > self.t_s else self.x
+        x = _propagate(self.x, t_s - self.t_s, self.bias_tau_s) if t_s > self.t_s else self.x
         v, alpha, v_dot = float(x[2]), float(x[3]), float(x[5])
         if v < -0.05:  # clearly backing up: the law's v_t >= 0 along the direction of motion
             v, alpha, v_dot = -v, alpha + math.pi, -v_dot
         return TargetEstimate(t_s=t_s, north_m=float(x[0]), east_m=float(x[1]), v_t=max(v, 0.0),
                               alpha_t=math.remainder(alpha, 2 * math.pi), v_t_dot=v_dot,
                               alpha_t_dot=float(x[4]), alpha_t_ddot=float(x[6]),
-                              age_s=t_s - self.last_measurement_s)
+                              age_s=t_s - self.last_measurement_s, bias_north_m=float(x[BIAS]),
+                              bias_east_m=float(x[BIAS + 1]), relative_age_s=t_s - self.last_relative_s)

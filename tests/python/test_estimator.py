@@ -28,7 +28,8 @@ def used(verdict) -> bool:
 
 
 TWINS = pytest.mark.parametrize("make", [core, ref.ReferenceTargetEstimator], ids=["core", "reference"])
-FIELDS = ("t_s", "north_m", "east_m", "v_t", "alpha_t", "v_t_dot", "alpha_t_dot", "alpha_t_ddot", "age_s")
+FIELDS = ("t_s", "north_m", "east_m", "v_t", "alpha_t", "v_t_dot", "alpha_t_dot", "alpha_t_ddot", "age_s",
+          "bias_north_m", "bias_east_m", "relative_age_s")
 
 
 def telemetry(motion: lg.TargetMotion, duration_s: float, rate_hz: float, rng: np.random.Generator,
@@ -213,6 +214,8 @@ def random_fixes(rng: np.random.Generator, count: int) -> list[tuple]:
 def assert_estimates_match(a, b, tol: float, where) -> None:
     for name in FIELDS:
         x, y = getattr(a, name), getattr(b, name)
+        if x == y:  # relative_age_s is inf before a relative fix
+            continue
         bound = tol * max(1.0, abs(y))
         if name == "alpha_t":  # [-pi, pi]: the two ends are one heading
             assert abs(math.remainder(x - y, 2 * math.pi)) <= bound, (where, name, x, y)
@@ -220,26 +223,50 @@ def assert_estimates_match(a, b, tol: float, where) -> None:
             assert abs(x - y) <= bound, (where, name, x, y)
 
 
-def run_twins(seed: int, resync: bool) -> tuple[float, set[str]]:
+def with_relative_fixes(rng: np.random.Generator, fixes: list[tuple]) -> list[tuple]:
+    """The stream with a receiver bias on its absolute fixes (wandering, about 2 m) and a third of the fixes made
+    relative (no bias), some with a sigma of their own, a few with one no sensor gives (negative, NaN, 1e7)."""
+    out, bias = [], np.array([1.5, -1.0])
+    for received, north, east, vel, hd, age in fixes:
+        bias = 0.98 * bias + rng.normal(0, 0.1, 2)
+        relative = bool(rng.random() < 0.35)
+        sigma = float(rng.uniform(0.01, 0.3)) if rng.random() < 0.5 else None
+        if rng.random() < 0.02:
+            sigma = float(rng.choice([-0.1, math.nan, 1e7]))
+        if not relative:
+            north, east = north + bias[0], east + bias[1]
+        out.append((received, north, east, vel, hd, age, relative, sigma))
+    return out
+
+
+def run_twins(seed: int, resync: bool, relative: bool = False) -> tuple[float, set[str]]:
     """Feeds one random stream to both twins; after each fix compares verdicts, counters, state, covariance and an
     estimate up to 0.5 s ahead. With resync the reference then takes the core's state and covariance, so that each
-    comparison is of one update from the same (random) state; without, rounding accumulates over the stream.
+    comparison is of one update from the same (random) state; without, rounding accumulates over the stream. With
+    relative, the receivers' bias is modelled and the stream mixes relative fixes in (with_relative_fixes).
     Returns the largest state difference (relative to the state's size) and the verdicts seen."""
     rng = np.random.default_rng(seed)
     fields = dict(latency_s=0.1, accel_noise=float(rng.uniform(0.2, 1.0)), turn_snap_noise=float(rng.uniform(0.3, 2)),
                   pos_sigma_m=0.05, vel_sigma_mps=0.05, heading_sigma_rad=0.02)
+    fixes = [fix + (False, None) for fix in random_fixes(rng, 400)]
+    if relative:
+        fields.update(bias_sigma_m=float(rng.uniform(0.5, 3.0)), bias_tau_s=float(rng.uniform(5.0, 120.0)),
+                      relative_pos_sigma_m=0.03)
+        fixes = with_relative_fixes(rng, [fix[:6] for fix in fixes])
     got, want = core(**fields), ref.ReferenceTargetEstimator(**fields)
     verdicts, worst = set(), 0.0
-    for k, (received, north, east, vel, hd, age) in enumerate(random_fixes(rng, 400)):
-        v_core = got.update(received, north, east, vel, hd, age)
-        v_ref = want.update(received, north, east, vel, hd, age)
+    for k, (received, north, east, vel, hd, age, rel, sigma) in enumerate(fixes):
+        v_core = got.update(received, north, east, vel, hd, age, rel, sigma)
+        v_ref = want.update(received, north, east, vel, hd, age, rel, sigma)
         assert v_core.name == v_ref, (k, v_core, v_ref)
         verdicts.add(v_ref)
-        assert (got.gated, got.resets, got.gap_restarts, got.divergence_restarts, got.rejected) == \
-            (want.gated, want.resets, want.gap_restarts, want.divergence_restarts, want.rejected), k
+        assert (got.gated, got.resets, got.gap_restarts, got.divergence_restarts, got.rejected, got.relative_used) == \
+            (want.gated, want.resets, want.gap_restarts, want.divergence_restarts, want.rejected,
+             want.relative_used), k
         if want.x is None:
             continue
-        assert (got.t_s, got.last_measurement_s) == (want.t_s, want.last_measurement_s)
+        assert (got.t_s, got.last_measurement_s, got.last_relative_s) == \
+            (want.t_s, want.last_measurement_s, want.last_relative_s)
         scale = 1.0 + np.abs(want.x).max()
         worst = max(worst, float(np.abs(got.state - want.x).max()) / scale)
         if resync:
@@ -255,6 +282,17 @@ def run_twins(seed: int, resync: bool) -> tuple[float, set[str]]:
         if resync:
             want.x, want.p = np.array(got.state), np.array(got.covariance)
     return worst, verdicts
+
+
+@pytest.mark.parametrize("seed", range(8))
+def test_core_matches_the_reference_with_relative_fixes_and_the_bias(seed: int) -> None:
+    """Issue 24: the same, with beta modelled and relative fixes (some with their own sigma) among absolute ones
+    that carry a wandering bias: the same verdicts (SigmaOutOfRange too), counters, state and covariance to 1e-9."""
+    worst, verdicts = run_twins(seed, resync=True, relative=True)
+    assert {"Started", "Used", "Gated", "Restarted", "SigmaOutOfRange"} <= verdicts, verdicts
+    assert worst < 1e-9
+    worst, _ = run_twins(seed, resync=False, relative=True)
+    assert worst < 1e-8, worst  # rounding accumulated over 400 fixes (1.4e-9 at worst over these seeds)
 
 
 @pytest.mark.parametrize("seed", range(12))
@@ -299,7 +337,7 @@ def test_model_jacobians_match_finite_differences() -> None:
 def test_rk4_prediction_converges_at_fourth_order() -> None:
     """The prediction's RK4 (0.05 s steps) on a turning, accelerating state against a much finer integration:
     halving the step cuts the error about sixteen times."""
-    x = np.array([0.0, 0.0, 3.0, 0.2, 0.4, 0.5, -0.3, 0.2])
+    x = np.array([0.0, 0.0, 3.0, 0.2, 0.4, 0.5, -0.3, 0.2, 0.0, 0.0])  # beta 0: its decay is apart, exact
 
     def rk4(x: np.ndarray, dt: float, steps: int) -> np.ndarray:
         h = dt / steps
@@ -317,7 +355,7 @@ def test_rk4_prediction_converges_at_fourth_order() -> None:
     np.testing.assert_allclose(ref._propagate(x, 4.0), rk4(x, 4.0, 80), rtol=0, atol=1e-13)  # 80 steps of 0.05 s
     got = core()
     got.update(0.0, 0.0, 0.0, (3.0 * math.cos(0.2), 3.0 * math.sin(0.2)), 0.2)
-    assert abs(got.at(4.0).north_m - ref._propagate(np.array([0, 0, 3.0, 0.2, 0, 0, 0, 0.0]), 4.0)[0]) < 1e-12
+    assert abs(got.at(4.0).north_m - ref._propagate(np.array([0, 0, 3.0, 0.2, 0, 0, 0, 0, 0, 0.0]), 4.0)[0]) < 1e-12
 
 
 def test_core_refusals_are_errors_that_say_why() -> None:
@@ -369,7 +407,7 @@ def test_a_fix_that_would_overflow_the_filter_is_refused_by_name(make) -> None:
     verdicts = [verdict_name(est.update(*fix)) for fix in NORTH_FEED]
     assert verdicts == ["Started"] + ["Used"] * 38
     got = est.at(8.0)
-    assert all(math.isfinite(getattr(got, f)) for f in FIELDS), got
+    assert all(math.isfinite(getattr(got, f)) for f in FIELDS if f != "relative_age_s"), got  # inf: none yet
     assert abs(got.north_m - 24.0) < 0.05 and abs(got.v_t - 3.0) < 0.02
     assert np.isfinite(covariance(est)).all()
     assert (lg.TargetEstimator.MAX_FIX_POSITION_M, lg.TargetEstimator.MAX_FIX_SPEED_MPS) == \
@@ -396,7 +434,7 @@ def test_a_heading_that_cannot_be_one_is_refused(make) -> None:
     assert lg.TargetEstimator.MAX_FIX_HEADING_RAD == ref.MAX_FIX_HEADING_RAD == 1e6
 
 
-LAW_FIELDS = FIELDS[1:-1]  # what the law reads (lg.all_finite's fields)
+LAW_FIELDS = FIELDS[1:8]  # what the law reads (lg.all_finite's fields)
 FUZZ_EXAMPLES = int(os.environ.get("LANDGUIDE_FUZZ_EXAMPLES", "200"))
 HOSTILE = st.one_of(st.floats(allow_nan=False, allow_infinity=False), st.floats(-50.0, 50.0),
                     st.sampled_from([0.0, 1e300, -1e300, -3.4e38, 3.4e38, 1e308, -1e308, 1e7, -1e7, 1e3, -1e3,
@@ -437,3 +475,56 @@ def test_no_finite_fix_leaves_the_filter_non_finite(make, config: dict, fixes: l
             except (RuntimeError, ValueError):
                 continue
             assert all(math.isfinite(getattr(got, f)) for f in LAW_FIELDS), (k, when, got)
+
+
+@TWINS
+def test_relative_fixes_estimate_the_receivers_bias_and_it_corrects_the_absolute_fixes(make) -> None:
+    """Issue 24: the deck running North at 3 m/s; its GNSS fixes (5 Hz) 2.0 m North and 1.5 m West of where the
+    UAV's frame has it; a camera's relative fixes (25 Hz, 3 cm) for 20 s, then none. With beta modelled the
+    estimate sits on the relative fixes (within 5 cm), beta reads the bias, and 10 s after the last relative fix the
+    absolute fixes alone still put the deck within 15 cm. Without beta (bias_sigma_m 0) the estimate goes back to
+    the absolute fixes' error, 2.5 m, once the relative fixes stop."""
+    rng = np.random.default_rng(3)
+    bias = np.array([2.0, -1.5])
+
+    def fly(est, relative_until_s: float, end_s: float) -> None:
+        for k in range(int(end_s * 25) + 1):
+            t = k / 25.0
+            truth = np.array([3.0 * t, 0.0])
+            if k % 5 == 0:
+                fix = truth + bias + rng.normal(0, 0.05, 2)
+                est.update(t + 0.1, fix[0], fix[1], (3.0, 0.0), 0.0, 0.1)
+            if t <= relative_until_s:
+                fix = truth + rng.normal(0, 0.03, 2)
+                est.update(t + 0.08, fix[0], fix[1], None, None, 0.08, True, 0.03)
+
+    est = make(bias_sigma_m=2.0, bias_tau_s=60.0, accel_noise=0.05, turn_snap_noise=0.05)
+    fly(est, 20.0, 20.0)
+    got = est.at(20.1)
+    assert math.hypot(got.north_m - 3.0 * 20.1, got.east_m) < 0.05, got
+    assert math.hypot(got.bias_north_m - bias[0], got.bias_east_m - bias[1]) < 0.1, got
+    assert abs(got.relative_age_s - 0.1) < 1e-9 and getattr(est, "relative_used") > 490  # of 501
+    est = make(bias_sigma_m=2.0, bias_tau_s=60.0, accel_noise=0.05, turn_snap_noise=0.05)
+    fly(est, 20.0, 30.0)
+    got = est.at(30.1)
+    assert math.hypot(got.north_m - 3.0 * 30.1, got.east_m) < 0.15, got
+    assert got.relative_age_s > 10.0
+    unmodelled = make(accel_noise=0.05, turn_snap_noise=0.05)
+    fly(unmodelled, 20.0, 30.0)
+    got = unmodelled.at(30.1)
+    assert math.hypot(got.north_m - 3.0 * 30.1, got.east_m) > 2.0, got
+
+
+@TWINS
+def test_a_relative_fix_with_a_sigma_no_sensor_gives_is_refused(make) -> None:
+    """A relative fix's own sigma negative, NaN or past MAX_FIX_SIGMA_M is refused by name (NonFinite for NaN);
+    the filter is untouched and starts from the next good one."""
+    est = make(bias_sigma_m=2.0)
+    assert verdict_name(est.update(0.0, 1.0, 2.0, None, None, 0.0, True, -0.1)) == "SigmaOutOfRange"
+    assert verdict_name(est.update(0.0, 1.0, 2.0, None, None, 0.0, True, 1e7)) == "SigmaOutOfRange"
+    assert verdict_name(est.update(0.0, 1.0, 2.0, None, None, 0.0, True, math.nan)) == "NonFinite"
+    assert not est.initialized and est.rejected == 3
+    assert verdict_name(est.update(0.1, 1.0, 2.0, None, None, 0.0, True, 0.02)) == "Started"
+    got = est.at(0.1)
+    assert (got.north_m, got.east_m, got.bias_north_m, got.relative_age_s) == (1.0, 2.0, 0.0, 0.0)
+    assert lg.TargetEstimator.MAX_FIX_SIGMA_M == ref.MAX_FIX_SIGMA_M == 1e6

@@ -21,19 +21,28 @@ Transitions = list[tuple[float, lg.LandingTransition]]
 
 
 def fly(config: lg.LandingConfig, deck_speed_mps: float = 3.0, t_max_s: float = 200.0, tau_s: float = 0.4,
-        frozen: bool = False) -> tuple[lg.LandingController, Transitions]:
+        frozen: bool = False, bias_ne_m: tuple[float, float] = (0.0, 0.0),
+        camera_until_m: float | None = None) -> tuple[lg.LandingController, Transitions]:
     """A landing on a deck running North at deck_speed_mps from (20, 0), the UAV 15 m up at the origin, flown by a
-    first-order velocity follower (the acceleration fed forward; frozen: a UAV that does not move), fixes at 5 Hz."""
+    first-order velocity follower (the acceleration fed forward; frozen: a UAV that does not move), fixes at 5 Hz
+    (off by bias_ne_m: the receivers' error); with camera_until_m, relative fixes at 30 Hz (exact) until the UAV
+    first comes within that range of the deck (3-D)."""
     lc = lg.LandingController(config)
     pos, vel = np.array([0.0, 0.0, -15.0]), np.zeros(3)
     dt = 1.0 / 60.0
-    lc.add_fix(0.0, 20.0, 0.0, (deck_speed_mps, 0.0), 0.0)
+    lc.add_fix(0.0, 20.0 + bias_ne_m[0], bias_ne_m[1], (deck_speed_mps, 0.0), 0.0)
     lc.engage(lg.UavMeasurement(t_s=0.0, pos_ned=pos, vel_ned=vel))
     transitions: Transitions = []
+    camera = camera_until_m is not None
     for k in range(1, int(t_max_s / dt)):
         t = k * dt
+        deck = np.array([20.0 + deck_speed_mps * t, 0.0, 0.0])
         if k % 12 == 0:
-            lc.add_fix(t, 20.0 + deck_speed_mps * t, 0.0, (deck_speed_mps, 0.0), 0.0)
+            lc.add_fix(t, deck[0] + bias_ne_m[0], deck[1] + bias_ne_m[1], (deck_speed_mps, 0.0), 0.0)
+        if camera and camera_until_m is not None and np.linalg.norm(deck - pos) < camera_until_m:
+            camera = False
+        if camera and k % 2 == 0:
+            lc.add_fix(t, deck[0], deck[1], None, None, 0.0, True, 0.01)
         out = lc.step(lg.UavMeasurement(t_s=t, pos_ned=pos, vel_ned=vel))
         transitions += [(t, tr) for tr in out.transitions]
         if out.state in (S.Done, S.Aborted):
@@ -62,6 +71,29 @@ def test_a_landing_reports_each_transition_with_its_reason_and_the_simulator_s_s
     assert abs(summary["zeta_error_rad"]) < math.radians(5) and abs(summary["theta_error_rad"]) < math.radians(5)
     assert summary["phase_switch_time_s"] is not None and "zeta_error_at_1m_rad" in summary
     assert lc.go_arounds == 0 and lc.estimator.initialized
+
+
+GNSS_BIAS_NE_M = (1.2, -0.9)  # the deck's fixes against the UAV's frame: 1.5 m
+
+
+def test_a_relative_fix_lost_beyond_the_blind_range_goes_around_within_it_is_flown_on() -> None:
+    """Issue 24: the deck's fixes 1.5 m off, a camera's relative fixes from the start. Lost 3 m from the deck (in
+    the final approach, beyond relative_blind_m 1 m): a go-around named RelativeFixLost, 1 s after the last one.
+    Lost at 0.8 m (the camera's minimum range): flown on to the deck, which the estimated bias still puts right:
+    the UAV comes down within 10 cm of the deck's centre (the absolute fixes alone would put it 1.5 m off)."""
+    config = lg.LandingConfig(guidance=lg.GuidanceConfig(theta_des=math.pi / 4, zeta_des=math.pi / 2),
+                              estimator=lg.TargetEstimatorConfig(bias_sigma_m=2.0), retries=0)
+    lc, transitions = fly(config, bias_ne_m=GNSS_BIAS_NE_M, camera_until_m=3.0)
+    seen = [(tr.state, tr.reason) for _, tr in transitions]
+    assert seen[:2] == [(S.FinalApproach, R.FinalApproachRange), (S.GoAround, R.RelativeFixLost)], seen
+    assert "no relative fix for 1.0" in transitions[1][1].text
+    lc, transitions = fly(config, bias_ne_m=GNSS_BIAS_NE_M, camera_until_m=0.8)
+    seen = [(tr.state, tr.reason) for _, tr in transitions]
+    assert seen == [(S.FinalApproach, R.FinalApproachRange), (S.Finish, R.TouchdownBox), (S.Done, R.Contact)], seen
+    t_done = transitions[-1][0]
+    deck = lc.estimator.at(t_done)
+    assert math.hypot(deck.bias_north_m - GNSS_BIAS_NE_M[0], deck.bias_east_m - GNSS_BIAS_NE_M[1]) < 0.1, deck
+    assert math.hypot(deck.north_m - (20.0 + 3.0 * t_done), deck.east_m) < 0.1, deck
 
 
 def test_go_around_retry_and_give_up_are_told_apart() -> None:

@@ -91,7 +91,9 @@ LANDGUIDE_DECLARE_CHOICE(TransitionKind, LANDGUIDE_TRANSITION_KIND_VALUES)
   R(RetryByGuidance, 22, Approach, Retry,                                                                     \
     "the retry point reached: the guidance again (retry_on_line off, or the point off the line)")               \
   R(PositionJump, 23, Aborted, Abort,                                                                         \
-    "the UAV's measured position jumped position_jump_m from where its last one put it (a GPS glitch, an EKF reset)")
+    "the UAV's measured position jumped position_jump_m from where its last one put it (a GPS glitch, an EKF reset)") \
+  R(RelativeFixLost, 24, GoAround, GoAround,                                                                  \
+    "no relative fix for relative_timeout_s in the final approach or finish, farther than relative_blind_m")
 #define LANDGUIDE_REASON_ENUM_(name, value, state, kind, doc) name = value,
 enum class LandingReason : int { LANDGUIDE_LANDING_REASON_ROWS(LANDGUIDE_REASON_ENUM_) };
 #define LANDGUIDE_REASON_CHOICE_(name, value, state, kind, doc) ::landguide::ChoiceValue{#name, value, doc},
@@ -199,6 +201,10 @@ constexpr int kReseedStormMax = 64;  //!< LandingConfig::reseed_storm at most (t
   P(int, reseed_storm, 0, "", range::closed(0.0, kReseedStormMax), "this many re-seeds within reseed_storm_s: abort (0: off)") \
   P(double, reseed_storm_s, 2.0, "s", range::positive(), "the re-seed storm's window")                        \
   P(double, range_growth_m, 25.0, "m", range::positive(), "the range grown this far past its least in the approach: abort") \
+  P(double, relative_timeout_s, 1.0, "s", range::non_negative(),                                              \
+    "once a relative fix was used: none for this long in FinalApproach or Finish, beyond relative_blind_m: go around (0: off)") \
+  P(double, relative_blind_m, 1.0, "m", range::non_negative(),                                                \
+    "within this of the deck (3-D) a lost relative fix is flown on: the estimated bias corrects the absolute fixes") \
   P(double, position_jump_m, 5.0, "m", range::positive(),                                                     \
     "the UAV's measured position this far from where its last one and its velocity put it: abort")            \
   P(double, max_speed_mps, 15.0, "m/s", range::positive(), "the envelope of what is sent: horizontal speed")  \
@@ -425,6 +431,7 @@ class LandingController {
   void watch_position_jump(Cycle& cy) noexcept;
   void watch_fixes(Cycle& cy) noexcept;
   void watch_estimate(Cycle& cy) noexcept;
+  void watch_relative_fix(Cycle& cy) noexcept;
   bool observe_deck(Cycle& cy) noexcept;
   void keep_reference(Cycle& cy) noexcept;
   void watch_reseed_storm(Cycle& cy) noexcept;

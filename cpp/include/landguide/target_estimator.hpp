@@ -6,6 +6,13 @@
 //
 //     n' = v cos(alpha),  e' = v sin(alpha),  v' = a,  alpha' = omega,  omega' = omega_dot,
 //     omega_dot' = omega_ddot,  a' = w_a,  omega_ddot' = w_w          (w_a, w_w white noise)
+//     beta' = -beta / bias_tau_s + w_b                                 (first-order Gauss-Markov, sigma bias_sigma_m)
+//
+// The position (n, e) is the deck's in the caller's frame: the UAV's own measured frame, so that a relative fix (a
+// camera, an IR beacon, an RTK moving baseline: the vector UAV->deck added to the UAV's measured position) measures
+// it as it is; an absolute fix (the deck's own GNSS) measures n + beta_n, e + beta_e, beta being the deck receiver's
+// error less the UAV's. With relative fixes beta is estimated and the absolute fixes, which still give the velocity
+// and heading, go on corrected between them; without, beta stays a prior (bias_sigma_m 0: none, the filter as it was).
 //
 // so it carries the law's v_t, alpha_t, v_t_dot = a, alpha_t_dot = omega and alpha_t_ddot = omega_dot, which the
 // paper got from finite differences (its Section VI names them as the source of its tracking errors). An extended
@@ -42,7 +49,13 @@ namespace landguide {
   P(double, gate_heading_rad, 0.8, "rad", range::non_negative(), "a heading residual within this is never gated") \
   P(double, reset_after_s, 2.0, "s", range::non_negative(), "fixes gated this long restart the filter from the newest") \
   P(double, max_prediction_s, 10.0, "s", range::left_open(0.0, 60.0),                                        \
-    "the longest the model predicts across: a later fix restarts, at() refuses")
+    "the longest the model predicts across: a later fix restarts, at() refuses")                            \
+  P(double, bias_sigma_m, 0.0, "m", range::closed(0.0, 1e3),                                                  \
+    "beta's steady 1-sigma per axis: the deck receiver's error less the UAV's (0: none modelled; ~2 m for two "  \
+    "uncorrected GNSS receivers)")                                                                            \
+  P(double, bias_tau_s, 60.0, "s", range::closed(1.0, 1e5), "beta's time constant (the receivers' errors wander)") \
+  P(double, relative_pos_sigma_m, 0.05, "m", range::closed(0.0, 1e6),                                         \
+    "a relative fix's 1-sigma noise when it gives none (floored at 1 mm)")
 struct TargetEstimatorConfig {
   LANDGUIDE_DECLARE_PARAMS(LANDGUIDE_TARGET_ESTIMATOR_CONFIG_PARAMS)
 };
@@ -64,6 +77,11 @@ struct TargetFix {
   double heading_rad = 0.0;    //!< heading, bearing from North, rad
   bool has_age = false;        //!< age_s is given (else the config's latency_s)
   double age_s = 0.0;          //!< how long before received_s it was taken, s
+  //! A relative fix: north_m, east_m are the vector UAV->deck as measured (a camera, an IR beacon, an RTK moving
+  //! baseline) added to the UAV's measured position when the fix was taken; no receiver bias in it.
+  bool relative = false;
+  bool has_pos_sigma = false;  //!< pos_sigma_m is given (else pos_sigma_m or relative_pos_sigma_m of the config)
+  double pos_sigma_m = 0.0;    //!< this fix's 1-sigma position noise, m (a camera's grows with range)
 };
 
 //! What the estimator did with a fix. Negative: not used.
@@ -77,7 +95,8 @@ struct TargetFix {
   V(InvalidConfig, -4, "the estimator's config is invalid")                                                   \
   V(PositionOutOfRange, -5, "north_m or east_m beyond TargetEstimator::kMaxFixPosition_m (1e7 m)")            \
   V(VelocityOutOfRange, -6, "vel_north_mps or vel_east_mps beyond TargetEstimator::kMaxFixSpeed_mps (1e3 m/s)") \
-  V(HeadingOutOfRange, -7, "heading_rad beyond TargetEstimator::kMaxFixHeading_rad (1e6 rad) either way")
+  V(HeadingOutOfRange, -7, "heading_rad beyond TargetEstimator::kMaxFixHeading_rad (1e6 rad) either way")     \
+  V(SigmaOutOfRange, -8, "pos_sigma_m negative or beyond TargetEstimator::kMaxFixSigma_m (1e6 m)")
 enum class FixVerdict : int { LANDGUIDE_FIX_VERDICT_VALUES(LANDGUIDE_ENUM_VALUE_) };
 LANDGUIDE_DECLARE_CHOICE(FixVerdict, LANDGUIDE_FIX_VERDICT_VALUES)
 
@@ -91,7 +110,10 @@ LANDGUIDE_DECLARE_CHOICE(FixVerdict, LANDGUIDE_FIX_VERDICT_VALUES)
   P(double, v_t_dot, 0.0, "m/s^2", range::any(), "speed rate")                                                \
   P(double, alpha_t_dot, 0.0, "rad/s", range::any(), "heading rate")                                          \
   P(double, alpha_t_ddot, 0.0, "rad/s^2", range::any(), "heading acceleration")                               \
-  P(double, age_s, 0.0, "s", range::any(), "time since the newest fix used was taken")
+  P(double, age_s, 0.0, "s", range::any(), "time since the newest fix used was taken")                       \
+  P(double, bias_north_m, 0.0, "m", range::any(), "beta North: the deck's absolute fixes less its position")   \
+  P(double, bias_east_m, 0.0, "m", range::any(), "beta East")                                                 \
+  P(double, relative_age_s, 0.0, "s", range::any(), "time since the newest relative fix used was taken (inf: none)")
 struct TargetEstimate {
   LANDGUIDE_DECLARE_PARAMS(LANDGUIDE_TARGET_ESTIMATE_FIELDS)
 };
@@ -103,13 +125,14 @@ bool all_finite(const TargetEstimate& estimate) noexcept;
 //! The EKF of the constant-turn-jerk model above.
 class TargetEstimator {
  public:
-  static constexpr int kStates = 8;  //!< n, e, v, alpha, omega, a, omega_dot, omega_ddot
+  static constexpr int kStates = 10;  //!< n, e, v, alpha, omega, a, omega_dot, omega_ddot, beta_n, beta_e
   //! A fix beyond these is no vehicle's, refused (the OutOfRange verdicts) before it can overflow the filter.
   static constexpr double kMaxFixPosition_m = 1e7;  //!< |north_m|, |east_m|: 10,000 km is no local frame
   static constexpr double kMaxFixSpeed_mps = 1e3;   //!< |vel_*_mps|: ArduCopter's bound (sane_vel_or_acc_vector)
   //! |heading_rad|: an unwrapped heading counts turns (the motion models' does), and at 1e6 rad (160,000 turns) a
   //! double still resolves 1e-10 rad; at 1e300 its remainder modulo 2 pi is noise (read as -0.72 rad, it passed).
   static constexpr double kMaxFixHeading_rad = 1e6;
+  static constexpr double kMaxFixSigma_m = 1e6;  //!< a fix's pos_sigma_m
   //! A state component past this (m, m/s, rad, ...) is a diverged filter: it restarts. Within it and
   //! max_prediction_s (at most 60 s), a prediction stays finite.
   static constexpr double kStateEnvelope = 1e9;
@@ -119,7 +142,7 @@ class TargetEstimator {
   //! Validates and stores the config (check ok() or config_check()).
   explicit TargetEstimator(const TargetEstimatorConfig& config = TargetEstimatorConfig{}) noexcept;
 
-  //! One fix. Never throws, allocates nothing.
+  //! One fix (absolute or relative). Never throws, allocates nothing.
   FixVerdict update(const TargetFix& fix) noexcept;
 
   //! The state predicted to t_s (forward only: an earlier t_s gives the state at its own time). Ok, or
@@ -138,6 +161,9 @@ class TargetEstimator {
   double t_s() const noexcept { return t_s_; }
   //! When the newest fix used was taken, s (-inf before one).
   double last_measurement_s() const noexcept { return last_measurement_s_; }
+  //! When the newest relative fix used was taken, s (-inf before one).
+  double last_relative_s() const noexcept { return last_relative_s_; }
+  std::int64_t relative_used() const noexcept { return relative_used_; }  //!< relative fixes used
   const StateVector& state() const noexcept { return x_; }
   const Covariance& covariance() const noexcept { return p_; }
   std::int64_t gated() const noexcept { return gated_; }      //!< fixes refused by the gate
@@ -148,8 +174,9 @@ class TargetEstimator {
   std::int64_t rejected() const noexcept { return rejected_; }  //!< fixes not used, for any reason
 
  private:
-  void start(const TargetFix& fix, double taken_s) noexcept;
+  void start(const TargetFix& fix, double taken_s, bool keep_bias) noexcept;
   void predict(double dt_s, StateVector& x, Covariance& p) const noexcept;
+  double pos_sigma(const TargetFix& fix) const noexcept;  // the fix's position 1-sigma, floored
 
   TargetEstimatorConfig config_;
   ConfigCheck check_;
@@ -159,6 +186,7 @@ class TargetEstimator {
   bool initialized_ = false;
   double t_s_;
   double last_measurement_s_;
+  double last_relative_s_;
   bool gated_run_ = false;      // the fixes since gated_since_s_ were all gated
   double gated_since_s_ = 0.0;  // when the current run of gated fixes began (taken time), s
   std::int64_t gated_ = 0;
@@ -166,6 +194,7 @@ class TargetEstimator {
   std::int64_t gap_restarts_ = 0;
   std::int64_t divergence_restarts_ = 0;
   std::int64_t rejected_ = 0;
+  std::int64_t relative_used_ = 0;
 };
 
 }  // namespace landguide
