@@ -38,8 +38,9 @@ class ShipStarter(threading.Thread):
 
     def __init__(self, url: str, speed_mps: float, start_alt_m: float = 18.0,
                  rewrite: tuple[float, str, float] | None = None,
-                 stream: tuple[float, tuple[float, float, float]] | None = None) -> None:
+                 stream: tuple[float, tuple[float, float, float]] | None = None, hook: Any = None) -> None:
         super().__init__(daemon=True)
+        self.hook = hook  # sensors.SitlSensors (or None): sees this link's messages, sends on it
         self.url, self.speed_mps, self.start_alt_m, self.rewrite = url, speed_mps, start_alt_m, rewrite
         self.stream = stream
         self.streamed_from: float | None = None  # time.time() of the first streamed setpoint (the tlog's clock)
@@ -77,10 +78,18 @@ class ShipStarter(threading.Thread):
                                                              *self.stream[1], 0, 0, 0, 0, 0)
                     next_setpoint = time.monotonic() + 0.1 / SPEEDUP
                 wait_s = 0.2 if self.stream is None else 0.02 / SPEEDUP
-                msg = m.recv_match(type=["LOCAL_POSITION_NED", "COMMAND_ACK", "HEARTBEAT"], blocking=True,
-                                   timeout=wait_s)
+                types = ["LOCAL_POSITION_NED", "COMMAND_ACK", "HEARTBEAT"]
+                if self.hook is not None:
+                    self.hook.tick(m)
+                    wait_s = min(wait_s, self.hook.wait_s)
+                    types += self.hook.types
+                msg = m.recv_match(type=types, blocking=True, timeout=wait_s)
                 if msg is None:
                     continue
+                if self.hook is not None:
+                    self.hook.offer(m, msg)
+                    if msg.get_type() in self.hook.types and msg.get_type() != "HEARTBEAT":
+                        continue
                 if msg.get_type() == "HEARTBEAT":
                     if msg.get_srcSystem() == 1 and msg.get_srcComponent() == 1:
                         self.mode = int(msg.custom_mode)
@@ -105,6 +114,7 @@ class ShipFlight:
     config: lg.GuidanceConfig
     speedup: float = SPEEDUP
     streamed_from: float | None = None  # ShipStarter.streamed_from
+    hook: Any = None  # the ShipStarter's hook (sensors.SitlSensors), after the flight
 
     @property
     def summary(self) -> dict[str, Any]:
@@ -114,12 +124,14 @@ class ShipFlight:
 def fly_ship(record: pathlib.Path, psize_m: float = 200.0, speed_mps: float = 3.0, zeta_des: float = math.pi / 2,
              theta_des: float = math.pi / 4, speedup: float = SPEEDUP,
              rewrite: tuple[float, str, float] | None = None,
-             stream: tuple[float, tuple[float, float, float]] | None = None, **options: Any) -> ShipFlight:
+             stream: tuple[float, tuple[float, float, float]] | None = None, hook: Any = None,
+             sitl_params: dict[str, float] | None = None, **options: Any) -> ShipFlight:
     """One SITL, one take-off to 20 m and one landing on its ship; the flight's record under record (rewrite,
-    stream: see ShipStarter)."""
+    stream, hook: see ShipStarter; sitl_params: more of SITL's parameters at boot)."""
     sitl = Sitl("arducopter", instance=0, speedup=speedup,
-                params={"SIM_SHIP_ENABLE": 1, "SIM_SHIP_SPEED": 0, "SIM_SHIP_PSIZE": psize_m, "SIM_SHIP_OFS_X": 20})
-    starter = ShipStarter(sitl.url_serial2, speed_mps, rewrite=rewrite, stream=stream)
+                params={"SIM_SHIP_ENABLE": 1, "SIM_SHIP_SPEED": 0, "SIM_SHIP_PSIZE": psize_m, "SIM_SHIP_OFS_X": 20,
+                        **(sitl_params or {})})
+    starter = ShipStarter(sitl.url_serial2, speed_mps, rewrite=rewrite, stream=stream, hook=hook)
     try:
         starter.start()
         config = lg.GuidanceConfig(zeta_des=zeta_des, theta_des=theta_des)
@@ -134,8 +146,10 @@ def fly_ship(record: pathlib.Path, psize_m: float = 200.0, speed_mps: float = 3.
             result = bridge.fly()
         finally:
             bridge.close()
-        return ShipFlight(result, record, config, speedup, starter.streamed_from)
+        return ShipFlight(result, record, config, speedup, starter.streamed_from, hook)
     finally:
+        if hook is not None:
+            hook.close()
         starter.stop_event.set()
         starter.join(timeout=5)
         sitl.stop()

@@ -1,0 +1,64 @@
+"""Issue 24 on real ArduCopter SITL: the ship landing with both vehicles' GNSS errors and a downward camera's relative
+fix, and a ground station on the link that sees the landing (tests/sitl/sensors.py: the errors and the camera,
+test-side, from SITL's truth, with the models LandingSim and firmware_sim fly).
+
+- The copter's receiver wanders (a Gauss-Markov bias of 1.5 m per axis and 60 s, put on SITL's GPS as
+  SIM_GPS1_GLTCH), as does the deck's (its own 1.5 m and 60 s on the ship's reports, relayed to the bridge's target
+  link): the two disagree by about 2 m, which no differencing of absolute positions lands through.
+- The camera (lg.CameraConfig's defaults: 25 Hz, 75 ms, a 120 deg cone, 1-30 m, 1 cm + 0.5 % of range) sends
+  LANDING_TARGET in BODY_FRD to the bridge's own link; the estimator (bias_sigma_m 2 m) estimates the receivers' bias.
+- Judged on SITL's truth (SIM_STATE, the ship's own reports on the autopilot's link): the copter riding the deck
+  within 0.15 m of its centre after the disarm (the issue's figure), the box met slowly, the true angles at 1 m within
+  10 deg. Judged in what a ground station on SERIAL2 received: the bridge's STATUSTEXT at each transition, routed by
+  ArduCopter, and its NAMED_VALUE_FLOAT figures.
+"""
+
+from __future__ import annotations
+
+import math
+import pathlib
+import sys
+
+sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
+from sensors import SitlSensors  # noqa: E402
+from ship import SPEEDUP  # noqa: E402
+
+import landguide as lg  # noqa: E402
+
+MAX_CONTACT_OFFSET_M = 0.15  # the issue's figure, on the truth
+MAX_SPEED_MPS = 0.3
+MAX_ANGLE_RAD = math.radians(5.0)
+MAX_TRUE_ANGLE_AT_1M_RAD = math.radians(10.0)
+RECEIVER = lg.GnssErrorConfig(bias_sigma_m=1.5, bias_tau_s=60.0)
+
+
+def test_lands_within_15_cm_on_the_ship_with_both_receivers_wandering_and_the_camera(ship_flight) -> None:  # type: ignore
+    sensors = SitlSensors(SPEEDUP, gnss=RECEIVER, deck_gnss=RECEIVER, camera=lg.CameraConfig(), seed=24)
+    guidance = lg.GuidanceConfig(zeta_des=math.pi / 2, theta_des=math.pi / 4)
+    landing = lg.LandingConfig(guidance=guidance, estimator=lg.TargetEstimatorConfig(bias_sigma_m=2.0))
+    flight = ship_flight(psize_m=200.0, speed_mps=3.0, hook=sensors, landing=landing,
+                         target=sensors.target_url, landing_target=sensors.camera_url)
+    s = flight.summary
+    events = [(e["t_s"], e["kind"], e["text"]) for e in s["events"] if e["kind"] not in ("note", "param")]
+    print(f"GPS glitches put on SITL: {len(sensors.glitches)}, last {sensors.glitches[-1:]}; deck errors last "
+          f"{sensors.deck_errors[-1:]}; camera frames {sensors.frames}, LANDING_TARGET sent {sensors.landing_targets}")
+    assert flight.result.landed, (flight.result.reason, events)
+    # the errors were there: the receivers disagreed by metres, and the camera's fixes were flown
+    (_, un, ue), (_, dn, de) = sensors.glitches[-1], sensors.deck_errors[-1]
+    assert len(sensors.glitches) > 100 and math.hypot(un - dn, ue - de) > 0.5, (sensors.glitches[-1:],
+                                                                                sensors.deck_errors[-1:])
+    assert sensors.frames["Measured"] > 200 and sensors.landing_targets > 200, sensors.frames
+    true = s["true"]
+    print(f"on deck {true['deck_offset_after_disarm_m']:.3f} m; true box {true['r_xy_m']:.3f} m "
+          f"{true['relative_speed_mps']:.2f} m/s; est box zeta {math.degrees(s['zeta_error_rad']):.1f} deg")
+    assert s["relative_speed_mps"] < MAX_SPEED_MPS and true["relative_speed_mps"] < MAX_SPEED_MPS, true
+    assert true["relative_vertical_speed_mps"] < MAX_SPEED_MPS, true
+    assert abs(s["zeta_error_rad"]) < MAX_ANGLE_RAD and abs(s["theta_rad"] - math.pi / 4) < MAX_ANGLE_RAD, s
+    assert abs(true["zeta_error_at_1m_rad"]) < MAX_TRUE_ANGLE_AT_1M_RAD, true
+    assert abs(true["theta_at_1m_rad"] - math.pi / 4) < MAX_TRUE_ANGLE_AT_1M_RAD, true
+    assert true["deck_offset_after_disarm_m"] < MAX_CONTACT_OFFSET_M, true
+    # a ground station on the link (SERIAL2) received the landing, routed by ArduCopter from the bridge (1, 191)
+    texts = [text for _, _, text in sensors.statustexts]
+    assert any("FinalApproach" in t for t in texts) and any("Finish" in t for t in texts), texts
+    assert any("Done" in t for t in texts), texts
+    assert sum(sensors.named_values.values()) > 20, sensors.named_values
