@@ -68,6 +68,8 @@ class SitlSensors:
     camera: lg.CameraConfig | None = None
     seed: int = 1
     gnss_period_s: float = 0.5  # vehicle time between SIM_GPS1_GLTCH updates
+    gnss_ramp_s: float = 20.0  # the copter's error faded in over this (on the ground: SITL arms after ~40 s), so that
+    # the EKF is not handed its first draw (metres) as one step
     types: list[str] = field(default_factory=lambda: ["SIM_STATE", "GLOBAL_POSITION_INT", "ATTITUDE", "HEARTBEAT",
                                                       "STATUSTEXT", "NAMED_VALUE_FLOAT"])
 
@@ -115,7 +117,7 @@ class SitlSensors:
             self.asked = True
         if self.uav_error is not None and t >= self.next_gnss_s and self.lat0 is not None:
             self.next_gnss_s = t + self.gnss_period_s
-            e = np.asarray(self.uav_error.sample(t))
+            e = np.asarray(self.uav_error.sample(t)) * min(1.0, t / self.gnss_ramp_s)
             self.glitches.append((t, float(e[0]), float(e[1])))
             lon_scale = M_PER_DEG_LAT * math.cos(math.radians(self.lat0))
             m.mav.param_set_send(1, 1, b"SIM_GPS1_GLTCH_X", e[0] / M_PER_DEG_LAT, ML.MAV_PARAM_TYPE_REAL32)
