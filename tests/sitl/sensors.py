@@ -103,6 +103,7 @@ class SitlSensors:
         self.landing_targets = 0
         self.statustexts: list[tuple[int, int, str]] = []  # (sysid, compid, text)
         self.named_values: dict[str, int] = {}
+        self.errors_at_done: tuple[np.ndarray, np.ndarray] | None = None  # (copter's, deck's) at the bridge's Done
 
     def now(self) -> float:
         """Vehicle time since the hook began, s."""
@@ -132,6 +133,9 @@ class SitlSensors:
         kind, src = msg.get_type(), msg.get_srcSystem()
         if kind == "STATUSTEXT" and src == 1 and msg.get_srcComponent() != 1:
             self.statustexts.append((src, msg.get_srcComponent(), msg.text))
+            if "Done" in msg.text and self.errors_at_done is None:
+                self.errors_at_done = (np.array(self.glitches[-1][1:]) if self.glitches else np.zeros(2),
+                                       np.array(self.deck_errors[-1][1:]) if self.deck_errors else np.zeros(2))
         elif kind == "NAMED_VALUE_FLOAT" and src == 1:
             self.named_values[msg.name] = self.named_values.get(msg.name, 0) + 1
         elif src == SHIP_SYSID:

@@ -67,8 +67,9 @@ def test_lands_within_15_cm_on_the_ship_with_both_receivers_wandering_and_the_ca
 def test_without_a_relative_fix_the_landing_is_off_by_the_receivers_disagreement(ship_flight) -> None:  # type: ignore
     """The baseline: the same two wandering receivers and no camera. The landing is flown on the difference of two
     absolute positions, so the copter comes down where the deck's receiver says the deck is, as the copter's receiver
-    sees it: off the deck's centre by the two errors' difference then (within 0.3 m), not within 0.15 m
-    (BENCHMARKS.md, "GNSS errors": the measured offsets)."""
+    sees it: off the deck's centre by about the two errors' difference at the contact (within 0.5 m: the autopilot's
+    EKF smooths its receiver's error, and both wander through the finish), not within 0.15 m (BENCHMARKS.md, "GNSS
+    errors": the measured offsets)."""
     sensors = SitlSensors(SPEEDUP, gnss=RECEIVER, deck_gnss=RECEIVER, camera=None, seed=24)
     guidance = lg.GuidanceConfig(zeta_des=math.pi / 2, theta_des=math.pi / 4)
     flight = ship_flight(psize_m=200.0, speed_mps=3.0, hook=sensors, landing=lg.LandingConfig(guidance=guidance),
@@ -76,9 +77,10 @@ def test_without_a_relative_fix_the_landing_is_off_by_the_receivers_disagreement
     s = flight.summary
     events = [(e["t_s"], e["kind"], e["text"]) for e in s["events"] if e["kind"] not in ("note", "param")]
     assert flight.result.landed, (flight.result.reason, events)
-    (_, un, ue), (_, dn, de) = sensors.glitches[-1], sensors.deck_errors[-1]
-    disagreement_m = math.hypot(un - dn, ue - de)
+    assert sensors.errors_at_done is not None, sensors.statustexts
+    uav_error, deck_error = sensors.errors_at_done
+    disagreement_m = float(math.hypot(*(deck_error - uav_error)))
     offset_m = s["true"]["deck_offset_after_disarm_m"]
-    print(f"baseline: receivers {disagreement_m:.2f} m apart at the end, on deck {offset_m:.2f} m off its centre")
-    assert abs(offset_m - disagreement_m) < 0.3, (offset_m, disagreement_m)
+    print(f"baseline: receivers {disagreement_m:.2f} m apart at the contact, on deck {offset_m:.2f} m off its centre")
+    assert abs(offset_m - disagreement_m) < 0.5, (offset_m, disagreement_m)
     assert disagreement_m < MAX_CONTACT_OFFSET_M or offset_m > MAX_CONTACT_OFFSET_M, (offset_m, disagreement_m)
