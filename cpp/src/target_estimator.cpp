@@ -21,19 +21,37 @@ constexpr double kMaxRk4Step_s = 0.05;
 const double kGateChi2Two = -2.0 * std::log(1e-6);
 constexpr double kGateChi2One = 4.8916 * 4.8916;
 
-constexpr int kBias = 8;  // beta_n, beta_e: the last two states
+constexpr int kBias = 8;   // beta_n, beta_e
+constexpr int kDrift = 10; // u_n, u_e
 
-// The motion's right-hand side (the header's equations; beta decays apart, exactly: propagate()).
+// The motion's right-hand side (the header's equations; the linear beta and u apart, exactly: Linear).
 State model_rate(const State& x) noexcept {
   const double v = x(2), alpha = x(3);
-  State f;
-  f << v * std::cos(alpha), v * std::sin(alpha), x(5), x(4), x(6), 0.0, x(7), 0.0, 0.0, 0.0;
+  State f = State::Zero();
+  f.head<8>() << v * std::cos(alpha), v * std::sin(alpha), x(5), x(4), x(6), 0.0, x(7), 0.0;
   return f;
 }
 
-// RK4 over dt, split so that no step exceeds 0.05 s; beta times exp(-dt / tau).
-State propagate(State x, double dt, double bias_tau_s) noexcept {
-  const double decay = std::exp(-std::abs(dt) / bias_tau_s);
+// The exact transition of the linear part over dt: n' += u, beta' = -beta / bias_tau_s - u, u' = -u / drift_tau_s.
+struct Linear {
+  double bias_decay, drift_decay;  // beta from beta, u from u
+  double bias_from_drift;          // beta from u: -(e^(-b dt) - e^(-a dt)) / (a - b), a = 1/bias_tau, b = 1/drift_tau
+  double pos_from_drift;           // n from u: (1 - e^(-b dt)) / b
+};
+Linear linear(double dt, const TargetEstimatorConfig& c) noexcept {
+  const double a = 1.0 / c.bias_tau_s, b = 1.0 / c.drift_tau_s;
+  Linear l;
+  l.bias_decay = std::exp(-a * dt);
+  l.drift_decay = std::exp(-b * dt);
+  l.bias_from_drift = std::abs(a - b) > 1e-12 ? -(l.drift_decay - l.bias_decay) / (a - b) : -dt * l.bias_decay;
+  l.pos_from_drift = (1.0 - l.drift_decay) / b;
+  return l;
+}
+
+// RK4 of the motion over dt, split so that no step exceeds 0.05 s; then beta and u, exactly.
+State propagate(State x, double dt, const TargetEstimatorConfig& c) noexcept {
+  const Linear l = linear(dt, c);
+  const Eigen::Vector2d drift = x.segment<2>(kDrift);
   const int steps = std::max(1, static_cast<int>(std::ceil(std::abs(dt) / kMaxRk4Step_s)));
   const double h = dt / steps;
   for (int i = 0; i < steps; ++i) {
@@ -43,7 +61,9 @@ State propagate(State x, double dt, double bias_tau_s) noexcept {
     const State k4 = model_rate(x + h * k3);
     x = x + h / 6 * (k1 + 2 * k2 + 2 * k3 + k4);
   }
-  x.segment<2>(kBias) *= decay;
+  x.head<2>() += l.pos_from_drift * drift;
+  x.segment<2>(kBias) = l.bias_decay * x.segment<2>(kBias) + l.bias_from_drift * drift;
+  x.segment<2>(kDrift) = l.drift_decay * drift;
   return x;
 }
 
@@ -196,18 +216,26 @@ void TargetEstimator::reset() noexcept {
 
 void TargetEstimator::predict(double dt, State& x, Cov& p) const noexcept {
   if (!(dt > 0.0)) return;
-  Cov f = Cov::Identity() + model_jacobian(x) * dt;  // first order, at the state before the step
-  const double decay = std::exp(-dt / config_.bias_tau_s);
-  f(kBias, kBias) = f(kBias + 1, kBias + 1) = decay;  // beta's, exact
+  Cov f = Cov::Identity() + model_jacobian(x) * dt;  // the motion's first order, at the state before the step
+  const Linear l = linear(dt, config_);                // beta's and u's exact
+  for (int i = 0; i < 2; ++i) {
+    f(i, kDrift + i) = l.pos_from_drift;
+    f(kBias + i, kBias + i) = l.bias_decay;
+    f(kBias + i, kDrift + i) = l.bias_from_drift;
+    f(kDrift + i, kDrift + i) = l.drift_decay;
+  }
   p = f * p * f.transpose();
   // White noise on a' and omega_ddot': the integrated (discrete) noise of random walks on a and omega_ddot.
   p(5, 5) += config_.accel_noise * config_.accel_noise * dt;
   p(7, 7) += config_.turn_snap_noise * config_.turn_snap_noise * dt;
-  // beta's: what keeps its steady variance at bias_sigma_m^2.
-  const double bias_q = config_.bias_sigma_m * config_.bias_sigma_m * (1.0 - decay * decay);
-  p(kBias, kBias) += bias_q;
-  p(kBias + 1, kBias + 1) += bias_q;
-  x = propagate(x, dt, config_.bias_tau_s);
+  // beta's and u's: what keeps their steady variances at bias_sigma_m^2 and drift_sigma_mps^2.
+  const double bias_q = config_.bias_sigma_m * config_.bias_sigma_m * (1.0 - l.bias_decay * l.bias_decay);
+  const double drift_q = config_.drift_sigma_mps * config_.drift_sigma_mps * (1.0 - l.drift_decay * l.drift_decay);
+  for (int i = 0; i < 2; ++i) {
+    p(kBias + i, kBias + i) += bias_q;
+    p(kDrift + i, kDrift + i) += drift_q;
+  }
+  x = propagate(x, dt, config_);
 }
 
 double TargetEstimator::pos_sigma(const TargetFix& fix) const noexcept {
@@ -216,20 +244,35 @@ double TargetEstimator::pos_sigma(const TargetFix& fix) const noexcept {
 }
 
 void TargetEstimator::start(const TargetFix& fix, double taken_s, bool keep_bias) noexcept {
-  // beta: kept across a restart of the motion (the receivers did not change), predicted to the fix; else the prior.
-  const double prior = config_.bias_sigma_m * config_.bias_sigma_m;
-  Eigen::Vector2d beta = Eigen::Vector2d::Zero();
-  Eigen::Matrix2d p_beta = prior * Eigen::Matrix2d::Identity();
+  // beta and u: kept across a restart of the motion (the receivers did not change), predicted to the fix; else
+  // their priors.
+  using Vector4 = Eigen::Matrix<double, 4, 1>;
+  using Matrix4 = Eigen::Matrix<double, 4, 4>;
+  Vector4 prior = Vector4::Zero();
+  prior << config_.bias_sigma_m, config_.bias_sigma_m, config_.drift_sigma_mps, config_.drift_sigma_mps;
+  prior = prior.cwiseProduct(prior);
+  Vector4 kept_x = Vector4::Zero();  // beta_n, beta_e, u_n, u_e
+  Matrix4 kept_p = prior.asDiagonal();
   if (keep_bias && taken_s >= t_s_ && sane(x_, p_)) {
-    const double decay = std::exp(-(taken_s - t_s_) / config_.bias_tau_s);
-    const Eigen::Vector2d kept = decay * x_.segment<2>(kBias);
-    const Eigen::Matrix2d kept_p = decay * decay * p_.block<2, 2>(kBias, kBias) +
-                                   prior * (1.0 - decay * decay) * Eigen::Matrix2d::Identity();
-    if (kept.allFinite() && kept_p.allFinite() && kept.cwiseAbs().maxCoeff() <= kStateEnvelope) {
-      beta = kept;
-      p_beta = kept_p;
+    const Linear l = linear(taken_s - t_s_, config_);
+    Matrix4 f = Matrix4::Zero();
+    Vector4 q = Vector4::Zero();
+    for (int i = 0; i < 2; ++i) {
+      f(i, i) = l.bias_decay;
+      f(i, 2 + i) = l.bias_from_drift;
+      f(2 + i, 2 + i) = l.drift_decay;
+      q(i) = prior(i) * (1.0 - l.bias_decay * l.bias_decay);
+      q(2 + i) = prior(2 + i) * (1.0 - l.drift_decay * l.drift_decay);
+    }
+    const Vector4 x4 = f * x_.segment<4>(kBias);
+    const Matrix4 p4 = f * p_.block<4, 4>(kBias, kBias) * f.transpose() + Matrix4(q.asDiagonal());
+    if (x4.allFinite() && p4.allFinite() && x4.cwiseAbs().maxCoeff() <= kStateEnvelope) {
+      kept_x = x4;
+      kept_p = p4;
     }
   }
+  const Eigen::Vector2d beta = kept_x.head<2>();
+  const Eigen::Matrix2d p_beta = kept_p.topLeftCorner<2, 2>();
   double speed = 0.0;
   double heading = fix.has_heading ? fix.heading_rad : 0.0;
   if (fix.has_velocity) {
@@ -238,15 +281,17 @@ void TargetEstimator::start(const TargetFix& fix, double taken_s, bool keep_bias
   }
   // An absolute fix puts the position at the fix less beta: its variance has beta's in it, and the two correlate.
   const double bias = fix.relative ? 0.0 : 1.0;
-  x_ << fix.north_m - bias * beta(0), fix.east_m - bias * beta(1), speed, heading, 0.0, 0.0, 0.0, 0.0, beta(0),
-      beta(1);
+  x_ << fix.north_m - bias * beta(0), fix.east_m - bias * beta(1), speed, heading, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
+      0.0, 0.0;
+  x_.segment<4>(kBias) = kept_x;
   const double s = pos_sigma(fix), s2 = s * s;
   p_.setZero();
-  p_.diagonal() << s2, s2, 1.0, 0.5, 0.1, 0.5, 0.05, 0.1, 0.0, 0.0;
+  p_.diagonal().head<8>() << s2, s2, 1.0, 0.5, 0.1, 0.5, 0.05, 0.1;
+  p_.block<4, 4>(kBias, kBias) = kept_p;
+  // the position is the fix less beta: its rows are beta's, negated
   p_.block<2, 2>(0, 0) += bias * p_beta;
-  p_.block<2, 2>(0, kBias) = -bias * p_beta;
-  p_.block<2, 2>(kBias, 0) = -bias * p_beta;
-  p_.block<2, 2>(kBias, kBias) = p_beta;
+  p_.block<2, 4>(0, kBias) = -bias * kept_p.topRows<2>();
+  p_.block<4, 2>(kBias, 0) = -bias * kept_p.leftCols<2>();
   t_s_ = last_measurement_s_ = taken_s;
   if (fix.relative) {
     last_relative_s_ = taken_s;
@@ -355,7 +400,7 @@ Result TargetEstimator::at(double t_s, TargetEstimate& out) const noexcept {
   if (!initialized_) return Result::ErrorNoMeasurement;
   if (!std::isfinite(t_s)) return Result::ErrorNonFiniteInput;
   if (t_s - t_s_ > config_.max_prediction_s) return Result::ErrorStaleEstimate;
-  const State x = t_s > t_s_ ? propagate(x_, t_s - t_s_, config_.bias_tau_s) : x_;
+  const State x = t_s > t_s_ ? propagate(x_, t_s - t_s_, config_) : x_;
   double v = x(2), alpha = x(3), v_dot = x(5);
   if (v < -0.05) {  // clearly backing up: the law's v_t >= 0 along the direction of motion
     v = -v;
@@ -373,6 +418,8 @@ Result TargetEstimator::at(double t_s, TargetEstimate& out) const noexcept {
   out.age_s = t_s - last_measurement_s_;
   out.bias_north_m = x(kBias);
   out.bias_east_m = x(kBias + 1);
+  out.drift_north_mps = x(kDrift);
+  out.drift_east_mps = x(kDrift + 1);
   out.relative_age_s = t_s - last_relative_s_;  // inf before a relative fix
   return Result::Ok;
 }

@@ -87,7 +87,7 @@ void bind_target_estimator(py::module_& m) {
                              "config.reset_after_s")
       .def_property_readonly(
           "state", [](const TargetEstimator& e) { return TargetEstimator::StateVector(e.state()); },
-          "the state (n, e, v, alpha, omega, a, omega_dot, omega_ddot, beta_n, beta_e) at t_s, a copy")
+          "the state (n, e, v, alpha, omega, a, omega_dot, omega_ddot, beta_n, beta_e, u_n, u_e) at t_s, a copy")
       .def_property_readonly(
           "covariance", [](const TargetEstimator& e) { return TargetEstimator::Covariance(e.covariance()); },
           "its covariance, a copy")

@@ -8,12 +8,16 @@ with speed v and heading alpha,
 
     n' = v cos(alpha),  e' = v sin(alpha),  v' = a,  alpha' = omega,  omega' = omega_dot,  omega_dot' = omega_ddot,
     a' = w_a,  omega_ddot' = w_w           (w_a, w_w white noise)
-    beta' = -beta / bias_tau_s + w_b       (a first-order Gauss-Markov pair, steady sigma bias_sigma_m)
+    n' = ... + u_n,  e' = ... + u_e        (the UAV's frame drifting: u)
+    beta' = -beta / bias_tau_s - u + w_b   (a first-order Gauss-Markov pair, steady sigma bias_sigma_m)
+    u' = -u / drift_tau_s + w_u            (a first-order Gauss-Markov pair, steady sigma drift_sigma_mps)
 
 The position is the deck's in the UAV's measured frame: a relative fix (a camera, an IR beacon, an RTK moving
 baseline: the vector UAV->deck added to the UAV's measured position) measures it as it is, an absolute fix (the deck's
 own GNSS) measures it plus beta, the deck receiver's error less the UAV's. Relative fixes estimate beta; the absolute
 fixes, which still give the velocity and heading, go on corrected by it (bias_sigma_m 0: no beta, the filter as it was).
+The UAV's frame moves as its receiver's error does (u, that error's rate): the deck moves in it at its velocity plus
+u, which the deck's velocity fixes (the world's) do not carry and the relative fixes do (drift_sigma_mps 0: no u).
 
 so it carries the law's v_t, alpha_t, v_t_dot = a, alpha_t_dot = omega and alpha_t_ddot = omega_dot, which the paper
 got from finite differences (its Section VI names that as the source of its tracking errors). The turn-jerk state
@@ -36,8 +40,9 @@ from dataclasses import dataclass
 
 import numpy as np
 
-N_STATE = 10  # n, e, v, alpha, omega, a, omega_dot, omega_ddot, beta_n, beta_e
+N_STATE = 12  # n, e, v, alpha, omega, a, omega_dot, omega_ddot, beta_n, beta_e, u_n, u_e
 BIAS = 8  # beta's first index
+DRIFT = 10  # u's
 
 # A fix beyond these is no vehicle's and is refused before it can overflow the filter (the core's bounds, which
 # tests/python/test_estimator.py holds these to): 10,000 km is no local frame; 1000 m/s is ArduCopter's own bound on
@@ -66,17 +71,29 @@ class TargetEstimate:
     age_s: float  # time since the newest measurement was taken
     bias_north_m: float  # beta: the deck's absolute fixes less its position
     bias_east_m: float
+    drift_north_mps: float  # u: the UAV's frame's drift
+    drift_east_mps: float
     relative_age_s: float  # time since the newest relative fix used was taken (inf: none)
 
 
 def _f(x: np.ndarray) -> np.ndarray:
     v, alpha = x[2], x[3]
-    return np.array([v * math.cos(alpha), v * math.sin(alpha), x[5], x[4], x[6], 0.0, x[7], 0.0, 0.0, 0.0])
+    return np.array([v * math.cos(alpha), v * math.sin(alpha), x[5], x[4], x[6], 0.0, x[7], 0.0, 0.0, 0.0, 0.0, 0.0])
 
 
-def _propagate(x: np.ndarray, dt: float, bias_tau_s: float = 60.0) -> np.ndarray:
-    """RK4 over dt (split so that no step exceeds 0.05 s); beta decays exactly, by exp(-dt / bias_tau_s)."""
-    decay = math.exp(-abs(dt) / bias_tau_s)
+def _linear(dt: float, bias_tau_s: float, drift_tau_s: float) -> tuple[float, float, float, float]:
+    """The exact transition over dt of n' += u, beta' = -beta / bias_tau_s - u, u' = -u / drift_tau_s: beta from beta,
+    u from u, beta from u, n from u."""
+    a, b = 1.0 / bias_tau_s, 1.0 / drift_tau_s
+    bias_decay, drift_decay = math.exp(-a * dt), math.exp(-b * dt)
+    bias_from_drift = -(drift_decay - bias_decay) / (a - b) if abs(a - b) > 1e-12 else -dt * bias_decay
+    return bias_decay, drift_decay, bias_from_drift, (1.0 - drift_decay) / b
+
+
+def _propagate(x: np.ndarray, dt: float, bias_tau_s: float = 60.0, drift_tau_s: float = 5.0) -> np.ndarray:
+    """RK4 of the motion over dt (split so that no step exceeds 0.05 s); then beta and u, exactly (_linear)."""
+    bias_decay, drift_decay, bias_from_drift, pos_from_drift = _linear(dt, bias_tau_s, drift_tau_s)
+    drift = x[DRIFT:].copy()
     steps = max(1, int(math.ceil(abs(dt) / 0.05)))
     h = dt / steps
     for _ in range(steps):
@@ -86,7 +103,9 @@ def _propagate(x: np.ndarray, dt: float, bias_tau_s: float = 60.0) -> np.ndarray
         k4 = _f(x + h * k3)
         x = x + h / 6 * (k1 + 2 * k2 + 2 * k3 + k4)
     x = x.copy()
-    x[BIAS:] *= decay
+    x[:2] += pos_from_drift * drift
+    x[BIAS:DRIFT] = bias_decay * x[BIAS:DRIFT] + bias_from_drift * drift
+    x[DRIFT:] = drift_decay * drift
     return x
 
 
@@ -134,7 +153,8 @@ class ReferenceTargetEstimator:
                  pos_sigma_m: float = 0.1, vel_sigma_mps: float = 0.1, heading_sigma_rad: float = 0.02,
                  gate_pos_m: float = 3.0, gate_vel_mps: float = 3.0, gate_heading_rad: float = 0.8,
                  reset_after_s: float = 2.0, max_prediction_s: float = 10.0, bias_sigma_m: float = 0.0,
-                 bias_tau_s: float = 60.0, relative_pos_sigma_m: float = 0.05) -> None:
+                 bias_tau_s: float = 60.0, drift_sigma_mps: float = 0.0, drift_tau_s: float = 5.0,
+                 relative_pos_sigma_m: float = 0.05) -> None:
         for name, value in (("latency_s", latency_s), ("gate_pos_m", gate_pos_m), ("gate_vel_mps", gate_vel_mps),
                             ("gate_heading_rad", gate_heading_rad), ("reset_after_s", reset_after_s)):
             if not (math.isfinite(value) and value >= 0.0):
@@ -148,7 +168,12 @@ class ReferenceTargetEstimator:
             raise ValueError(f"bias_sigma_m must be within [0, 1e3] m, got {bias_sigma_m}")
         if not 1.0 <= bias_tau_s <= 1e5:
             raise ValueError(f"bias_tau_s must be within [1, 1e5] s, got {bias_tau_s}")
+        if not 0.0 <= drift_sigma_mps <= 1e3:
+            raise ValueError(f"drift_sigma_mps must be within [0, 1e3] m/s, got {drift_sigma_mps}")
+        if not 0.1 <= drift_tau_s <= 1e5:
+            raise ValueError(f"drift_tau_s must be within [0.1, 1e5] s, got {drift_tau_s}")
         self.bias_sigma_m, self.bias_tau_s = bias_sigma_m, bias_tau_s
+        self.drift_sigma_mps, self.drift_tau_s = drift_sigma_mps, drift_tau_s
         self.relative_sigma_m = max(relative_pos_sigma_m, 1e-3)
         self.relative_used = 0  # relative fixes used
         self.last_relative_s = -math.inf
@@ -180,18 +205,23 @@ class ReferenceTargetEstimator:
         assert self.x is not None
         if dt <= 0:
             return self.x, self.p
-        f = np.eye(N_STATE) + _jacobian(self.x) * dt
-        decay = math.exp(-dt / self.bias_tau_s)
-        f[BIAS, BIAS] = f[BIAS + 1, BIAS + 1] = decay  # beta's, exact
+        f = np.eye(N_STATE) + _jacobian(self.x) * dt  # the motion's first order
+        bias_decay, drift_decay, bias_from_drift, pos_from_drift = _linear(dt, self.bias_tau_s, self.drift_tau_s)
+        for i in range(2):  # beta's and u's, exact
+            f[i, DRIFT + i] = pos_from_drift
+            f[BIAS + i, BIAS + i] = bias_decay
+            f[BIAS + i, DRIFT + i] = bias_from_drift
+            f[DRIFT + i, DRIFT + i] = drift_decay
         with np.errstate(all="ignore"):  # an overflow is judged by the caller (_sane)
             p = f @ self.p @ f.T
         # White noise on a' and omega_ddot': the integrated (discrete) noise of random walks on a and omega_ddot.
         for index, density in ((5, self.q[0]), (7, self.q[1])):
             p[index, index] += density * dt
-        # beta's: what keeps its steady variance at bias_sigma_m^2.
-        for index in (BIAS, BIAS + 1):
-            p[index, index] += self.bias_sigma_m ** 2 * (1.0 - decay * decay)
-        return _propagate(self.x, dt, self.bias_tau_s), p
+        # beta's and u's: what keeps their steady variances at bias_sigma_m^2 and drift_sigma_mps^2.
+        for i in range(2):
+            p[BIAS + i, BIAS + i] += self.bias_sigma_m ** 2 * (1.0 - bias_decay * bias_decay)
+            p[DRIFT + i, DRIFT + i] += self.drift_sigma_mps ** 2 * (1.0 - drift_decay * drift_decay)
+        return _propagate(self.x, dt, self.bias_tau_s, self.drift_tau_s), p
 
     def _pos_sigma(self, relative: bool, pos_sigma_m: float | None) -> float:
         """A fix's position 1-sigma: its own, else the config's for its kind; floored."""
@@ -299,16 +329,23 @@ class ReferenceTargetEstimator:
 
     def _start(self, taken: float, north_m: float, east_m: float, vel_ne_mps: tuple[float, float] | None,
                heading_rad: float | None, relative: bool, pos_sigma_m: float | None, keep_bias: bool) -> None:
-        """The filter from this fix alone; beta kept (predicted to the fix) across a restart for a gap or the gate,
-        else its prior."""
-        prior = self.bias_sigma_m ** 2
-        beta, p_beta = np.zeros(2), prior * np.eye(2)
+        """The filter from this fix alone; beta and u kept (predicted to the fix) across a restart for a gap or the
+        gate, else their priors."""
+        prior = np.array([self.bias_sigma_m, self.bias_sigma_m, self.drift_sigma_mps, self.drift_sigma_mps]) ** 2
+        kept_x, kept_p = np.zeros(4), np.diag(prior)
         if keep_bias and self.x is not None and taken >= self.t_s and _sane(self.x, self.p):
-            decay = math.exp(-(taken - self.t_s) / self.bias_tau_s)
-            kept = decay * self.x[BIAS:]
-            kept_p = decay * decay * self.p[BIAS:, BIAS:] + prior * (1.0 - decay * decay) * np.eye(2)
-            if np.isfinite(kept).all() and np.isfinite(kept_p).all() and np.abs(kept).max() <= STATE_ENVELOPE:
-                beta, p_beta = kept, kept_p
+            bias_decay, drift_decay, bias_from_drift, _ = _linear(taken - self.t_s, self.bias_tau_s, self.drift_tau_s)
+            f = np.zeros((4, 4))
+            q = np.zeros(4)
+            for i in range(2):
+                f[i, i], f[i, 2 + i], f[2 + i, 2 + i] = bias_decay, bias_from_drift, drift_decay
+                q[i] = prior[i] * (1.0 - bias_decay * bias_decay)
+                q[2 + i] = prior[2 + i] * (1.0 - drift_decay * drift_decay)
+            x4 = f @ self.x[BIAS:]
+            p4 = f @ self.p[BIAS:, BIAS:] @ f.T + np.diag(q)
+            if np.isfinite(x4).all() and np.isfinite(p4).all() and np.abs(x4).max() <= STATE_ENVELOPE:
+                kept_x, kept_p = x4, p4
+        beta, p_beta = kept_x[:2], kept_p[:2, :2]
         speed, heading = 0.0, heading_rad if heading_rad is not None else 0.0
         if vel_ne_mps is not None:
             speed = math.hypot(*vel_ne_mps)
@@ -316,14 +353,15 @@ class ReferenceTargetEstimator:
                 heading = math.atan2(vel_ne_mps[1], vel_ne_mps[0])
         # An absolute fix puts the position at the fix less beta: its variance has beta's in it, and the two correlate.
         bias = 0.0 if relative else 1.0
-        self.x = np.array([north_m - bias * beta[0], east_m - bias * beta[1], speed, heading, 0.0, 0.0, 0.0, 0.0,
-                           beta[0], beta[1]])
+        self.x = np.concatenate([[north_m - bias * beta[0], east_m - bias * beta[1], speed, heading, 0.0, 0.0, 0.0,
+                                  0.0], kept_x])
         s2 = self._pos_sigma(relative, pos_sigma_m) ** 2
-        self.p = np.diag([s2, s2, 1.0, 0.5, 0.1, 0.5, 0.05, 0.1, 0.0, 0.0])
+        self.p = np.diag([s2, s2, 1.0, 0.5, 0.1, 0.5, 0.05, 0.1, 0.0, 0.0, 0.0, 0.0])
+        self.p[BIAS:, BIAS:] = kept_p
+        # the position is the fix less beta: its rows are beta's, negated
         self.p[:2, :2] += bias * p_beta
-        self.p[:2, BIAS:] = -bias * p_beta
-        self.p[BIAS:, :2] = -bias * p_beta
-        self.p[BIAS:, BIAS:] = p_beta
+        self.p[:2, BIAS:] = -bias * kept_p[:2, :]
+        self.p[BIAS:, :2] = -bias * kept_p[:, :2]
         self.t_s = self.last_measurement_s = taken
         if relative:
             self.last_relative_s = taken
@@ -370,7 +408,7 @@ class ReferenceTargetEstimator:
             raise ValueError(f"t_s must be finite, got {t_s}")
         if t_s - self.t_s > self.max_prediction_s:
             raise RuntimeError(f"the newest fix is older than max_prediction_s ({self.max_prediction_s:g} s)")
-        x = _propagate(self.x, t_s - self.t_s, self.bias_tau_s) if t_s > self.t_s else self.x
+        x = _propagate(self.x, t_s - self.t_s, self.bias_tau_s, self.drift_tau_s) if t_s > self.t_s else self.x
         v, alpha, v_dot = float(x[2]), float(x[3]), float(x[5])
         if v < -0.05:  # clearly backing up: the law's v_t >= 0 along the direction of motion
             v, alpha, v_dot = -v, alpha + math.pi, -v_dot
@@ -378,4 +416,5 @@ class ReferenceTargetEstimator:
                               alpha_t=math.remainder(alpha, 2 * math.pi), v_t_dot=v_dot,
                               alpha_t_dot=float(x[4]), alpha_t_ddot=float(x[6]),
                               age_s=t_s - self.last_measurement_s, bias_north_m=float(x[BIAS]),
-                              bias_east_m=float(x[BIAS + 1]), relative_age_s=t_s - self.last_relative_s)
+                              bias_east_m=float(x[BIAS + 1]), drift_north_mps=float(x[DRIFT]),
+                              drift_east_mps=float(x[DRIFT + 1]), relative_age_s=t_s - self.last_relative_s)

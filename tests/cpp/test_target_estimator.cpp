@@ -241,12 +241,13 @@ TEST(TargetEstimator, NoFiniteFixLeavesItNonFinite) {
 }
 
 TEST(TargetEstimator, CovarianceStaysSymmetricAndPositive) {
-  // Without beta (bias_sigma_m 0) its rows stay zero: the motion's block is positive. With beta and relative fixes
-  // among the absolute ones (every fourth), the whole covariance is.
+  // Without beta and u (bias_sigma_m, drift_sigma_mps 0) their rows stay zero: the motion's block is positive. With
+  // them and relative fixes among the absolute ones (every fourth), the whole covariance is.
   const Circle circle{4.0, 0.3, 0.0};
   for (const double bias_sigma_m : {0.0, 2.0}) {
     lg::TargetEstimatorConfig config;
     config.bias_sigma_m = bias_sigma_m;
+    config.drift_sigma_mps = bias_sigma_m > 0.0 ? 0.1 : 0.0;
     lg::TargetEstimator estimator(config);
     for (int k = 0; k < 3000; ++k) {
       lg::TargetFix fix = circle.fix(0.1 * k, 0.0, k % 2 == 0, k % 3 == 0);
@@ -260,7 +261,7 @@ TEST(TargetEstimator, CovarianceStaysSymmetricAndPositive) {
     const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(block);
     EXPECT_GT(eig.eigenvalues().minCoeff(), 0.0) << bias_sigma_m;
     if (bias_sigma_m == 0.0) {
-      EXPECT_EQ(p.bottomRows(2).cwiseAbs().maxCoeff(), 0.0);
+      EXPECT_EQ(p.bottomRows(4).cwiseAbs().maxCoeff(), 0.0);
     }
   }
 }
@@ -268,14 +269,15 @@ TEST(TargetEstimator, CovarianceStaysSymmetricAndPositive) {
 TEST(TargetEstimator, ValidationNamesTheField) {
   const char* fields[] = {"latency_s", "accel_noise", "turn_snap_noise", "pos_sigma_m", "vel_sigma_mps",
                           "heading_sigma_rad", "gate_pos_m", "gate_vel_mps", "gate_heading_rad", "reset_after_s",
-                          "max_prediction_s", "bias_sigma_m", "bias_tau_s", "relative_pos_sigma_m"};
-  for (int i = 0; i < 14; ++i) {
+                          "max_prediction_s", "bias_sigma_m", "bias_tau_s", "drift_sigma_mps", "drift_tau_s",
+                          "relative_pos_sigma_m"};
+  for (int i = 0; i < 16; ++i) {
     for (const double bad : {-1.0, std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::infinity()}) {
       lg::TargetEstimatorConfig c;
       double* members[] = {&c.latency_s,     &c.accel_noise,  &c.turn_snap_noise,  &c.pos_sigma_m,
                            &c.vel_sigma_mps, &c.heading_sigma_rad, &c.gate_pos_m, &c.gate_vel_mps,
                            &c.gate_heading_rad, &c.reset_after_s, &c.max_prediction_s, &c.bias_sigma_m,
-                           &c.bias_tau_s, &c.relative_pos_sigma_m};
+                           &c.bias_tau_s, &c.drift_sigma_mps, &c.drift_tau_s, &c.relative_pos_sigma_m};
       *members[i] = bad;
       const lg::ConfigCheck check = lg::validate_target_estimator_config(c);
       EXPECT_EQ(check.code, lg::Result::ErrorInvalidConfig) << fields[i];

@@ -6,13 +6,18 @@
 //
 //     n' = v cos(alpha),  e' = v sin(alpha),  v' = a,  alpha' = omega,  omega' = omega_dot,
 //     omega_dot' = omega_ddot,  a' = w_a,  omega_ddot' = w_w          (w_a, w_w white noise)
-//     beta' = -beta / bias_tau_s + w_b                                 (first-order Gauss-Markov, sigma bias_sigma_m)
+//     n' = ... + u_n,  e' = ... + u_e                                  (the UAV's frame drifting: u)
+//     beta' = -beta / bias_tau_s - u + w_b                             (Gauss-Markov, steady sigma bias_sigma_m)
+//     u' = -u / drift_tau_s + w_u                                      (Gauss-Markov, steady sigma drift_sigma_mps)
 //
 // The position (n, e) is the deck's in the caller's frame: the UAV's own measured frame, so that a relative fix (a
 // camera, an IR beacon, an RTK moving baseline: the vector UAV->deck added to the UAV's measured position) measures
 // it as it is; an absolute fix (the deck's own GNSS) measures n + beta_n, e + beta_e, beta being the deck receiver's
 // error less the UAV's. With relative fixes beta is estimated and the absolute fixes, which still give the velocity
 // and heading, go on corrected between them; without, beta stays a prior (bias_sigma_m 0: none, the filter as it was).
+// The UAV's frame moves as its receiver's error does (u, the rate of that error): the deck moves in it at its own
+// velocity plus u, which the velocity fixes (the deck's, the world's) do not carry and the relative fixes do; u moves
+// beta the other way. drift_sigma_mps 0: none.
 //
 // so it carries the law's v_t, alpha_t, v_t_dot = a, alpha_t_dot = omega and alpha_t_ddot = omega_dot, which the
 // paper got from finite differences (its Section VI names them as the source of its tracking errors). An extended
@@ -54,6 +59,9 @@ namespace landguide {
     "beta's steady 1-sigma per axis: the deck receiver's error less the UAV's (0: none modelled; ~2 m for two "  \
     "uncorrected GNSS receivers)")                                                                            \
   P(double, bias_tau_s, 60.0, "s", range::closed(1.0, 1e5), "beta's time constant (the receivers' errors wander)") \
+  P(double, drift_sigma_mps, 0.0, "m/s", range::closed(0.0, 1e3),                                             \
+    "u's steady 1-sigma per axis: the rate of the UAV's receiver error, its frame's drift (0: none modelled)")  \
+  P(double, drift_tau_s, 5.0, "s", range::closed(0.1, 1e5), "u's time constant")                              \
   P(double, relative_pos_sigma_m, 0.05, "m", range::closed(0.0, 1e6),                                         \
     "a relative fix's 1-sigma noise when it gives none (floored at 1 mm)")
 struct TargetEstimatorConfig {
@@ -113,6 +121,8 @@ LANDGUIDE_DECLARE_CHOICE(FixVerdict, LANDGUIDE_FIX_VERDICT_VALUES)
   P(double, age_s, 0.0, "s", range::any(), "time since the newest fix used was taken")                       \
   P(double, bias_north_m, 0.0, "m", range::any(), "beta North: the deck's absolute fixes less its position")   \
   P(double, bias_east_m, 0.0, "m", range::any(), "beta East")                                                 \
+  P(double, drift_north_mps, 0.0, "m/s", range::any(), "u North: the UAV's frame's drift")                     \
+  P(double, drift_east_mps, 0.0, "m/s", range::any(), "u East")                                               \
   P(double, relative_age_s, 0.0, "s", range::any(), "time since the newest relative fix used was taken (inf: none)")
 struct TargetEstimate {
   LANDGUIDE_DECLARE_PARAMS(LANDGUIDE_TARGET_ESTIMATE_FIELDS)
@@ -125,7 +135,8 @@ bool all_finite(const TargetEstimate& estimate) noexcept;
 //! The EKF of the constant-turn-jerk model above.
 class TargetEstimator {
  public:
-  static constexpr int kStates = 10;  //!< n, e, v, alpha, omega, a, omega_dot, omega_ddot, beta_n, beta_e
+  //! n, e, v, alpha, omega, a, omega_dot, omega_ddot, beta_n, beta_e, u_n, u_e
+  static constexpr int kStates = 12;
   //! A fix beyond these is no vehicle's, refused (the OutOfRange verdicts) before it can overflow the filter.
   static constexpr double kMaxFixPosition_m = 1e7;  //!< |north_m|, |east_m|: 10,000 km is no local frame
   static constexpr double kMaxFixSpeed_mps = 1e3;   //!< |vel_*_mps|: ArduCopter's bound (sane_vel_or_acc_vector)
