@@ -18,7 +18,8 @@ add_library(landguide_core STATIC
   src/xi_predictor.cpp
   src/landing_controller.cpp
   src/autopilot_model.cpp
-  src/landing_sim.cpp)
+  src/landing_sim.cpp
+  src/sensors.cpp)
 add_library(landguide::core ALIAS landguide_core)
 set_target_properties(landguide_core PROPERTIES EXPORT_NAME core OUTPUT_NAME landguide)
 target_include_directories(landguide_core PUBLIC

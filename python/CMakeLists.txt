@@ -18,6 +18,7 @@ pybind11_add_module(_core MODULE
   bindings/xi_predictor.cpp
   bindings/landing_controller.cpp
   bindings/autopilot_model.cpp
-  bindings/landing_sim.cpp)
+  bindings/landing_sim.cpp
+  bindings/sensors.cpp)
 target_link_libraries(_core PRIVATE landguide::core)
 install(TARGETS _core LIBRARY DESTINATION landguide COMPONENT python)

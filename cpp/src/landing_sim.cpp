@@ -34,6 +34,14 @@ Vector2d deck_offset(const TargetState& s, const Vector3d& p) noexcept {
   return Vector2d(c * dn + sn * de, -sn * dn + c * de);
 }
 
+// A sensor's own seed from the run's (SplitMix64 of seed and stream): each sensor draws from its own generator.
+std::uint64_t sensor_seed(std::uint64_t seed, std::uint64_t stream) noexcept {
+  std::uint64_t z = seed + stream * 0x9E3779B97F4A7C15ull;
+  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+  z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+  return z ^ (z >> 31);
+}
+
 }  // namespace
 
 ConfigCheck validate_landing_sim_config(const LandingSimConfig& given) noexcept {
@@ -43,6 +51,8 @@ ConfigCheck validate_landing_sim_config(const LandingSimConfig& given) noexcept 
   v.nested("controller", validate_landing_config(c.controller));
   v.nested("autopilot", validate_autopilot_config(c.autopilot));
   v.nested("target", validate_target_motion(c.target));
+  v.nested("deck_gnss", validate_gnss_error_config(c.deck_gnss));
+  v.nested("uav_gnss", validate_gnss_error_config(c.uav_gnss));
   v.params(c);
   if (!c.uav_pos_ned.allFinite()) v.fail("uav_pos_ned", "uav_pos_ned must be finite");
   if (!c.uav_vel_ned.allFinite()) v.fail("uav_vel_ned", "uav_vel_ned must be finite");
@@ -69,7 +79,9 @@ LandingSim::LandingSim(const LandingSimConfig& config) noexcept
       check_(validate_landing_sim_config(config)),
       controller_(config_.controller),
       autopilot_(config_.autopilot),
-      rng_(config.seed) {
+      rng_(config.seed),
+      deck_gnss_(config_.deck_gnss, sensor_seed(config.seed, 1)),
+      uav_gnss_(config_.uav_gnss, sensor_seed(config.seed, 2)) {
   if (!ok()) {
     stop(LandingSimStop::InvalidConfig);
     return;
@@ -129,6 +141,10 @@ void LandingSim::take_fix(double t_s, const TargetState& s) noexcept {
   f.received_s = t_s + c.fix_latency_s;
   f.north_m = s.north_m + normal(c.fix_pos_sigma_m);
   f.east_m = s.east_m + normal(c.fix_pos_sigma_m);
+  Vector3d gnss = Vector3d::Zero();
+  deck_gnss_.sample(t_s, gnss);  // the deck receiver's error (zero unless configured)
+  f.north_m += gnss.x();
+  f.east_m += gnss.y();
   const Vector3d v = deck_velocity(s);
   const double vn = v.x() + normal(c.fix_vel_sigma_mps);
   const double ve = v.y() + normal(c.fix_vel_sigma_mps);
@@ -148,6 +164,9 @@ void LandingSim::sample_uav() noexcept {
   s.t_s = t_phys_s_;
   for (int i = 0; i < 3; ++i) s.pos_ned(i) = uav_pos_(i) + normal(c.uav_pos_sigma_m);
   for (int i = 0; i < 3; ++i) s.vel_ned(i) = uav_vel_(i) + normal(c.uav_vel_sigma_mps);
+  Vector3d gnss = Vector3d::Zero();
+  uav_gnss_.sample(t_phys_s_, gnss);  // the UAV receiver's error, its autopilot's frame (zero unless configured)
+  s.pos_ned += gnss;
   tel_next_ = (tel_next_ + 1) % kRing;
   tel_count_ = std::min(tel_count_ + 1, kRing);
 }
@@ -254,6 +273,8 @@ void LandingSim::stop(LandingSimStop why) noexcept {
   result_.go_arounds = controller_.go_arounds();
   result_.reseeds = controller_.reseeds();
   result_.summary = controller_.summary();
+  result_.bias_true_north_m = deck_gnss_.bias_ned().x() - uav_gnss_.bias_ned().x();
+  result_.bias_true_east_m = deck_gnss_.bias_ned().y() - uav_gnss_.bias_ned().y();
 }
 
 LandingSimStop LandingSim::step() noexcept {
@@ -315,7 +336,7 @@ LandingSimStop LandingSim::step() noexcept {
   if (out_.kind != SetpointKind::None) {
     AutopilotSetpoint sp;
     sp.kind = out_.kind;
-    sp.pos_ned = out_.pos_ned;
+    sp.pos_ned = out_.pos_ned - uav_gnss_.bias_ned();  // the autopilot flies its own (biased) frame
     sp.vel_ned = out_.vel_ned;
     sp.acc_ned = out_.acc_ned;
     sp.t_s = autopilot_.time_s();

@@ -43,6 +43,10 @@ void bind_landing_sim(py::module_& m) {
   landing_sim_result.def_readonly("done_offset_m", &LandingSimResult::done_offset_m);
   landing_sim_result.def_readonly("min_height_m", &LandingSimResult::min_height_m);
   landing_sim_result.def_readonly("max_speed_mps", &LandingSimResult::max_speed_mps);
+  // the sensors (issue 24)
+  landing_sim_result.def_readonly("bias_true_north_m", &LandingSimResult::bias_true_north_m,
+                                  "the deck receiver's GNSS bias less the UAV's, North, at the stop, m");
+  landing_sim_result.def_readonly("bias_true_east_m", &LandingSimResult::bias_true_east_m, "... East, m");
   landing_sim_result.def_readonly("transition_count", &LandingSimResult::transition_count);
   landing_sim_result.def_readonly("transitions_total", &LandingSimResult::transitions_total);
   landing_sim_result.def_property_readonly(

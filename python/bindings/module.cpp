@@ -19,6 +19,7 @@ PYBIND11_MODULE(_core, m) {
   lgpy::bind_finish(m);
   lgpy::bind_xi_predictor(m);
   lgpy::bind_landing_controller(m);
+  lgpy::bind_sensors(m);
   lgpy::bind_autopilot_model(m);
   lgpy::bind_landing_sim(m);
 }

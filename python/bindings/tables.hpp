@@ -210,5 +210,6 @@ void bind_xi_predictor(py::module_& m);
 void bind_landing_controller(py::module_& m);
 void bind_autopilot_model(py::module_& m);
 void bind_landing_sim(py::module_& m);
+void bind_sensors(py::module_& m);
 
 }  // namespace lgpy

@@ -6,7 +6,7 @@ import collections.abc
 import numpy
 import numpy.typing
 import typing
-__all__: list[str] = ['AutopilotConfig', 'ChoiceValue', 'Command', 'CommandFlag', 'ConfigCheck', 'DeckSetpoint', 'EngagementState', 'FinalApproach', 'FinalApproachConfig', 'FinalHold', 'Finish', 'FinishConfig', 'FixVerdict', 'GainFactors', 'Gains', 'GoAroundConfig', 'Guidance', 'GuidanceConfig', 'HoldEvent', 'InitialConditions', 'Kinematics', 'LandingConfig', 'LandingController', 'LandingEvent', 'LandingOutput', 'LandingReason', 'LandingSim', 'LandingSimConfig', 'LandingSimResult', 'LandingSimStop', 'LandingState', 'LandingTransition', 'LawOutput', 'LawParams', 'Limits', 'LineSetpoint', 'MotionKind', 'MotionSegment', 'MultiStageRule', 'Param', 'ParamRange', 'ParamTable', 'ParamType', 'Reach', 'Refusal', 'Result', 'STATE_FIELDS', 'Scheme', 'SetpointKind', 'SimConfig', 'Simulator', 'SingularityGuards', 'StopReason', 'Summary', 'Surface', 'TRANSITIONS', 'TargetEstimate', 'TargetEstimator', 'TargetEstimatorConfig', 'TargetMotion', 'TargetRates', 'TargetState', 'TouchdownSummary', 'TransitionKind', 'TransitionRule', 'Tuning', 'UavMeasurement', 'VelocitySetpoint', 'XiPredictor', 'XiPredictorConfig', 'acceleration_ned', 'advance_target', 'approach_bearing', 'autopilot_reach', 'check_state', 'deck_frame', 'engagement_from_ned', 'evaluate_law', 'evaluate_law_batch', 'go_around_point', 'go_around_range', 'go_around_step', 'integrate_rates', 'k1_sufficient', 'k_equal_time', 'kinematics', 'matrices', 'non_finite_field', 'odd_power', 'polar_from_velocity_ned', 'range_time_lower_bound', 'reaching_gain', 'reaching_time', 'result_message', 'select_gains', 'sliding_variables', 'target_initial', 'target_rates', 'transition_rule', 'turning_frame_to_ned', 'validate_autopilot_config', 'validate_config', 'validate_final_approach_config', 'validate_finish_config', 'validate_go_around_config', 'validate_landing_config', 'validate_landing_sim_config', 'validate_law_params', 'validate_sim_config', 'validate_target_estimator_config', 'validate_target_motion', 'validate_xi_predictor_config', 'velocity_ned', 'wrap_angle']
+__all__: list[str] = ['AutopilotConfig', 'Camera', 'CameraConfig', 'ChoiceValue', 'Command', 'CommandFlag', 'ConfigCheck', 'DeckSetpoint', 'EngagementState', 'FinalApproach', 'FinalApproachConfig', 'FinalHold', 'Finish', 'FinishConfig', 'FixVerdict', 'GainFactors', 'Gains', 'GnssError', 'GnssErrorConfig', 'GoAroundConfig', 'Guidance', 'GuidanceConfig', 'HoldEvent', 'InitialConditions', 'Kinematics', 'LandingConfig', 'LandingController', 'LandingEvent', 'LandingOutput', 'LandingReason', 'LandingSim', 'LandingSimConfig', 'LandingSimResult', 'LandingSimStop', 'LandingState', 'LandingTransition', 'LawOutput', 'LawParams', 'Limits', 'LineSetpoint', 'MotionKind', 'MotionSegment', 'MultiStageRule', 'Param', 'ParamRange', 'ParamTable', 'ParamType', 'Reach', 'Refusal', 'RelativeMeasurement', 'Result', 'RtkBaseline', 'RtkBaselineConfig', 'STATE_FIELDS', 'Scheme', 'SensorStatus', 'SetpointKind', 'SimConfig', 'Simulator', 'SingularityGuards', 'StopReason', 'Summary', 'Surface', 'TRANSITIONS', 'TargetEstimate', 'TargetEstimator', 'TargetEstimatorConfig', 'TargetMotion', 'TargetRates', 'TargetState', 'TouchdownSummary', 'TransitionKind', 'TransitionRule', 'Tuning', 'UavMeasurement', 'VelocitySetpoint', 'XiPredictor', 'XiPredictorConfig', 'acceleration_ned', 'advance_target', 'approach_bearing', 'autopilot_reach', 'body_down_axis', 'body_down_axis_from_thrust', 'check_state', 'deck_frame', 'engagement_from_ned', 'evaluate_law', 'evaluate_law_batch', 'go_around_point', 'go_around_range', 'go_around_step', 'integrate_rates', 'k1_sufficient', 'k_equal_time', 'kinematics', 'matrices', 'non_finite_field', 'odd_power', 'polar_from_velocity_ned', 'range_time_lower_bound', 'reaching_gain', 'reaching_time', 'result_message', 'select_gains', 'sliding_variables', 'target_initial', 'target_rates', 'transition_rule', 'turning_frame_to_ned', 'validate_autopilot_config', 'validate_camera_config', 'validate_config', 'validate_final_approach_config', 'validate_finish_config', 'validate_gnss_error_config', 'validate_go_around_config', 'validate_landing_config', 'validate_landing_sim_config', 'validate_law_params', 'validate_rtk_baseline_config', 'validate_sim_config', 'validate_target_estimator_config', 'validate_target_motion', 'validate_xi_predictor_config', 'velocity_ned', 'wrap_angle']
 class ParamType:
     """
     What a parameter holds.
@@ -4148,6 +4148,455 @@ class LandingController:
         """
         the touchdown figures (valid once at the box)
         """
+class GnssErrorConfig:
+    """
+    a GNSS receiver's position error: a Gauss-Markov bias and white noise
+    """
+    @staticmethod
+    def table() -> ParamTable:
+        """
+        The table this struct is declared in: its fields' names, units, ranges, defaults and docs.
+        """
+    def __copy__(self) -> GnssErrorConfig:
+        ...
+    def __deepcopy__(self, memo: dict) -> GnssErrorConfig:
+        ...
+    def __init__(self, *, bias_sigma_m: typing.SupportsFloat | typing.SupportsIndex = 0.0, bias_tau_s: typing.SupportsFloat | typing.SupportsIndex = 60.0, bias_sigma_d_m: typing.SupportsFloat | typing.SupportsIndex = 0.0, white_sigma_m: typing.SupportsFloat | typing.SupportsIndex = 0.0, white_sigma_d_m: typing.SupportsFloat | typing.SupportsIndex = 0.0, smoothing_tau_s: typing.SupportsFloat | typing.SupportsIndex = 0.0) -> None:
+        """
+        Keyword arguments set fields; the rest keep their defaults.
+        """
+    def __repr__(self) -> str:
+        ...
+    @property
+    def bias_sigma_d_m(self) -> float:
+        """
+        the bias's steady 1-sigma, Down (0: none) (m; within [0, 1000] m; default 0)
+        """
+    @bias_sigma_d_m.setter
+    def bias_sigma_d_m(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def bias_sigma_m(self) -> float:
+        """
+        the bias's steady 1-sigma, North and East each (0: none) (m; within [0, 1000] m; default 0)
+        """
+    @bias_sigma_m.setter
+    def bias_sigma_m(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def bias_tau_s(self) -> float:
+        """
+        its time constant (first-order Gauss-Markov) (s; within (0, 1e+06] s; default 60)
+        """
+    @bias_tau_s.setter
+    def bias_tau_s(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def smoothing_tau_s(self) -> float:
+        """
+        the bias as a filter reports it (an autopilot's EKF): low-passed with this time constant (0: raw) (s; within [0, 10000] s; default 0)
+        """
+    @smoothing_tau_s.setter
+    def smoothing_tau_s(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def white_sigma_d_m(self) -> float:
+        """
+        ... Down (m; within [0, 1000] m; default 0)
+        """
+    @white_sigma_d_m.setter
+    def white_sigma_d_m(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def white_sigma_m(self) -> float:
+        """
+        white noise on each fix, 1-sigma, North and East each (m; within [0, 1000] m; default 0)
+        """
+    @white_sigma_m.setter
+    def white_sigma_m(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+class CameraConfig:
+    """
+    a downward camera's fix of the deck: rate, latency, view, ranges, noise
+    """
+    @staticmethod
+    def table() -> ParamTable:
+        """
+        The table this struct is declared in: its fields' names, units, ranges, defaults and docs.
+        """
+    def __copy__(self) -> CameraConfig:
+        ...
+    def __deepcopy__(self, memo: dict) -> CameraConfig:
+        ...
+    def __init__(self, *, rate_hz: typing.SupportsFloat | typing.SupportsIndex = 25.0, latency_s: typing.SupportsFloat | typing.SupportsIndex = 0.075, fov_half_angle_rad: typing.SupportsFloat | typing.SupportsIndex = 1.0471975511965976, stabilised: bool = False, min_range_m: typing.SupportsFloat | typing.SupportsIndex = 1.0, max_range_m: typing.SupportsFloat | typing.SupportsIndex = 30.0, noise_sigma_m: typing.SupportsFloat | typing.SupportsIndex = 0.01, noise_per_m: typing.SupportsFloat | typing.SupportsIndex = 0.005, dropout: typing.SupportsFloat | typing.SupportsIndex = 0.0) -> None:
+        """
+        Keyword arguments set fields; the rest keep their defaults.
+        """
+    def __repr__(self) -> str:
+        ...
+    @property
+    def dropout(self) -> float:
+        """
+        the probability a frame with the marker in view gives no fix (within [0, 1]; default 0)
+        """
+    @dropout.setter
+    def dropout(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def fov_half_angle_rad(self) -> float:
+        """
+        the view: a cone about the camera's axis of this half-angle (60 deg: a 120 deg lens) (rad; within (0, pi/2) rad; default 1.0472)
+        """
+    @fov_half_angle_rad.setter
+    def fov_half_angle_rad(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def latency_s(self) -> float:
+        """
+        from a frame to its measurement's reception (s; within [0, 2] s; default 0.075)
+        """
+    @latency_s.setter
+    def latency_s(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def max_range_m(self) -> float:
+        """
+        no fix farther than this (the marker too small) (m; positive and finite; default 30)
+        """
+    @max_range_m.setter
+    def max_range_m(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def min_range_m(self) -> float:
+        """
+        no fix nearer than this (the marker fills the view) (m; finite and >= 0 m; default 1)
+        """
+    @min_range_m.setter
+    def min_range_m(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def noise_per_m(self) -> float:
+        """
+        ... growing by this per metre of range (m/m; within [0, 1] m/m; default 0.005)
+        """
+    @noise_per_m.setter
+    def noise_per_m(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def noise_sigma_m(self) -> float:
+        """
+        1-sigma noise per axis at zero range (m; within [0, 100] m; default 0.01)
+        """
+    @noise_sigma_m.setter
+    def noise_sigma_m(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def rate_hz(self) -> float:
+        """
+        frames per second (Hz; within [0.1, 1000] Hz; default 25)
+        """
+    @rate_hz.setter
+    def rate_hz(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def stabilised(self) -> bool:
+        """
+        the axis held straight down (a gimbal); else the UAV's body down axis (default false)
+        """
+    @stabilised.setter
+    def stabilised(self, arg0: bool) -> None:
+        ...
+class RtkBaselineConfig:
+    """
+    an RTK moving-baseline vector: rate, latency, noise, fix losses
+    """
+    @staticmethod
+    def table() -> ParamTable:
+        """
+        The table this struct is declared in: its fields' names, units, ranges, defaults and docs.
+        """
+    def __copy__(self) -> RtkBaselineConfig:
+        ...
+    def __deepcopy__(self, memo: dict) -> RtkBaselineConfig:
+        ...
+    def __init__(self, *, rate_hz: typing.SupportsFloat | typing.SupportsIndex = 5.0, latency_s: typing.SupportsFloat | typing.SupportsIndex = 0.1, sigma_m: typing.SupportsFloat | typing.SupportsIndex = 0.02, sigma_d_m: typing.SupportsFloat | typing.SupportsIndex = 0.04, max_baseline_m: typing.SupportsFloat | typing.SupportsIndex = 1000.0, loss_rate_per_s: typing.SupportsFloat | typing.SupportsIndex = 0.0, loss_mean_s: typing.SupportsFloat | typing.SupportsIndex = 2.0) -> None:
+        """
+        Keyword arguments set fields; the rest keep their defaults.
+        """
+    def __repr__(self) -> str:
+        ...
+    @property
+    def latency_s(self) -> float:
+        """
+        from a vector's epoch to its reception (s; within [0, 2] s; default 0.1)
+        """
+    @latency_s.setter
+    def latency_s(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def loss_mean_s(self) -> float:
+        """
+        a loss's mean duration (exponential) (s; within (0, 10000] s; default 2)
+        """
+    @loss_mean_s.setter
+    def loss_mean_s(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def loss_rate_per_s(self) -> float:
+        """
+        fix losses begin at this rate (0: none) (1/s; within [0, 100] 1/s; default 0)
+        """
+    @loss_rate_per_s.setter
+    def loss_rate_per_s(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def max_baseline_m(self) -> float:
+        """
+        no fix on a longer baseline (m; positive and finite; default 1000)
+        """
+    @max_baseline_m.setter
+    def max_baseline_m(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def rate_hz(self) -> float:
+        """
+        vectors per second (Hz; within [0.1, 100] Hz; default 5)
+        """
+    @rate_hz.setter
+    def rate_hz(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def sigma_d_m(self) -> float:
+        """
+        ... Down (m; within [0, 100] m; default 0.04)
+        """
+    @sigma_d_m.setter
+    def sigma_d_m(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def sigma_m(self) -> float:
+        """
+        1-sigma noise, North and East each (m; within [0, 100] m; default 0.02)
+        """
+    @sigma_m.setter
+    def sigma_m(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+class SensorStatus:
+    """
+    What a relative sensor's sample() came to.
+    
+    Members:
+    
+      Measured : a measurement (the output is set)
+    
+      NotDue : no frame or epoch is due yet (before next_sample_s())
+    
+      OutOfView : the deck is outside the camera's cone
+    
+      TooNear : nearer than min_range_m
+    
+      TooFar : farther than max_range_m (the camera's) or max_baseline_m (the RTK's)
+    
+      Dropout : the frame gave no fix (dropout)
+    
+      FixLost : the RTK's fix is lost
+    
+      NonFiniteInput : t_s, the vector or the axis is NaN or infinite (or the axis zero)
+    
+      InvalidConfig : the sensor's config is invalid
+    """
+    Dropout: typing.ClassVar[SensorStatus]
+    FixLost: typing.ClassVar[SensorStatus]
+    InvalidConfig: typing.ClassVar[SensorStatus]
+    Measured: typing.ClassVar[SensorStatus]
+    NonFiniteInput: typing.ClassVar[SensorStatus]
+    NotDue: typing.ClassVar[SensorStatus]
+    OutOfView: typing.ClassVar[SensorStatus]
+    TooFar: typing.ClassVar[SensorStatus]
+    TooNear: typing.ClassVar[SensorStatus]
+    __members__: typing.ClassVar[dict[str, SensorStatus]]
+    @typing.overload
+    def __eq__(self, other: SensorStatus) -> bool:
+        ...
+    @typing.overload
+    def __eq__(self, other: typing.Any) -> bool:
+        ...
+    def __getstate__(self) -> int:
+        ...
+    def __hash__(self) -> int:
+        ...
+    def __index__(self) -> int:
+        ...
+    def __init__(self, value: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __int__(self) -> int:
+        ...
+    @typing.overload
+    def __ne__(self, other: SensorStatus) -> bool:
+        ...
+    @typing.overload
+    def __ne__(self, other: typing.Any) -> bool:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, state: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __str__(self) -> str:
+        ...
+    @property
+    def name(self) -> str:
+        ...
+    @property
+    def value(self) -> int:
+        ...
+class RelativeMeasurement:
+    """
+    A relative sensor's measurement of the vector from the UAV to the deck.
+    """
+    def __repr__(self) -> str:
+        ...
+    @property
+    def age_s(self) -> float:
+        """
+        its age at reception (the sensor's latency), s
+        """
+    @property
+    def received_s(self) -> float:
+        """
+        taken_s + latency_s: deliver it then, s
+        """
+    @property
+    def rel_ned_m(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
+        """
+        measured UAV -> deck, NED, m
+        """
+    @property
+    def sigma_d_m(self) -> float:
+        """
+        ... Down, m
+        """
+    @property
+    def sigma_m(self) -> float:
+        """
+        its 1-sigma noise, North and East each, m
+        """
+    @property
+    def taken_s(self) -> float:
+        """
+        the frame's or epoch's time, s
+        """
+class GnssError:
+    """
+    A GNSS receiver's position error: a first-order Gauss-Markov bias and white noise.
+    """
+    def __init__(self, config: GnssErrorConfig = ..., seed: typing.SupportsInt | typing.SupportsIndex = 1) -> None:
+        """
+        Raises ConfigError (with .field) on a bad config.
+        """
+    def reset(self, seed: typing.SupportsInt | typing.SupportsIndex) -> None:
+        """
+        Start again from seed.
+        """
+    def sample(self, t_s: typing.SupportsFloat | typing.SupportsIndex) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
+        """
+        The error (NED, m) of a fix taken at t_s: the bias advanced to t_s exactly, plus white noise. A t_s before the last leaves the bias where it is. ValueError for a non-finite t_s.
+        """
+    @property
+    def bias_ned(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
+        """
+        the bias at the last sample as the fixes carry it (smoothed; NED, m)
+        """
+    @property
+    def config(self) -> GnssErrorConfig:
+        """
+        the config
+        """
+    @property
+    def raw_bias_ned(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
+        """
+        the Gauss-Markov bias before the smoothing (NED, m)
+        """
+    @property
+    def t_s(self) -> float:
+        """
+        the last sample's time, s (-inf before one)
+        """
+class Camera:
+    """
+    A downward camera's fix of the deck: rate, latency, a cone of view about its axis, ranges, noise growing with range.
+    """
+    def __init__(self, config: CameraConfig = ..., seed: typing.SupportsInt | typing.SupportsIndex = 1) -> None:
+        """
+        Raises ConfigError (with .field) on a bad config.
+        """
+    def reset(self, seed: typing.SupportsInt | typing.SupportsIndex) -> None:
+        """
+        Start again from seed.
+        """
+    def sample(self, t_s: typing.SupportsFloat | typing.SupportsIndex, rel_ned_m: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"], body_down_ned: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"] | None = None) -> typing.Any:
+        """
+        A frame at t_s when one is due, of the true vector UAV -> deck (NED, m), the UAV's body down axis body_down_ned (None: level). The RelativeMeasurement, or None (last_status says why). ValueError for a non-finite input.
+        """
+    def sigma_at(self, range_m: typing.SupportsFloat | typing.SupportsIndex) -> float:
+        """
+        the per-axis 1-sigma at a range, m
+        """
+    @property
+    def config(self) -> CameraConfig:
+        """
+        the config
+        """
+    @property
+    def last_status(self) -> SensorStatus:
+        """
+        the last sample()'s SensorStatus
+        """
+    @property
+    def next_sample_s(self) -> float:
+        """
+        when the next frame is due, s
+        """
+class RtkBaseline:
+    """
+    An RTK moving-baseline vector UAV -> deck: rate, latency, cm noise, fix losses.
+    """
+    def __init__(self, config: RtkBaselineConfig = ..., seed: typing.SupportsInt | typing.SupportsIndex = 1) -> None:
+        """
+        Raises ConfigError (with .field) on a bad config.
+        """
+    def reset(self, seed: typing.SupportsInt | typing.SupportsIndex) -> None:
+        """
+        Start again from seed.
+        """
+    def sample(self, t_s: typing.SupportsFloat | typing.SupportsIndex, rel_ned_m: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"]) -> typing.Any:
+        """
+        An epoch at t_s when one is due, of the true vector UAV -> deck (NED, m): the RelativeMeasurement, or None (last_status says why). ValueError for a non-finite input.
+        """
+    @property
+    def config(self) -> RtkBaselineConfig:
+        """
+        the config
+        """
+    @property
+    def last_status(self) -> SensorStatus:
+        """
+        the last sample()'s SensorStatus
+        """
+    @property
+    def lost(self) -> bool:
+        """
+        the fix is lost now
+        """
+    @property
+    def lost_until_s(self) -> float:
+        """
+        ... until then, s
+        """
+    @property
+    def next_sample_s(self) -> float:
+        """
+        when the next epoch is due, s
+        """
 class AutopilotConfig:
     """
     ArduCopter's GUIDED in the air and SITL's airframe, as the simulator's autopilot model
@@ -4580,6 +5029,14 @@ class LandingSimConfig:
     def controller(self, arg0: LandingConfig) -> None:
         ...
     @property
+    def deck_gnss(self) -> GnssErrorConfig:
+        """
+        the deck's receiver: its error on each fix's position, beyond fix_pos_sigma_m
+        """
+    @deck_gnss.setter
+    def deck_gnss(self, arg0: GnssErrorConfig) -> None:
+        ...
+    @property
     def deck_size_m(self) -> float:
         """
         the deck's side (firmware_sim's SIM_SHIP_DSIZE) (m; positive and finite; default 10)
@@ -4692,6 +5149,14 @@ class LandingSimConfig:
     def target_north_m(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
+    def uav_gnss(self) -> GnssErrorConfig:
+        """
+        the UAV's: its error on the telemetry's position, beyond uav_pos_sigma_m (the autopilot's frame)
+        """
+    @uav_gnss.setter
+    def uav_gnss(self, arg0: GnssErrorConfig) -> None:
+        ...
+    @property
     def uav_latency_s(self) -> float:
         """
         from its time to its reception (s; finite and >= 0 s; default 0.03)
@@ -4743,6 +5208,16 @@ class LandingSimResult:
     """
     What a closed-loop landing came to.
     """
+    @property
+    def bias_true_east_m(self) -> float:
+        """
+        ... East, m
+        """
+    @property
+    def bias_true_north_m(self) -> float:
+        """
+        the deck receiver's GNSS bias less the UAV's, North, at the stop, m
+        """
     @property
     def box_height_m(self) -> float:
         ...
@@ -4909,6 +5384,14 @@ def autopilot_reach(wp_accel_mps2: typing.SupportsFloat | typing.SupportsIndex, 
     """
     The accelerations an ArduCopter's GUIDED mode gives its own corrections: WP_ACC and 80 % of the lean limit horizontally, WP_ACC_Z vertically (an argument not positive and finite is not known: NaN).
     """
+def body_down_axis(roll_rad: typing.SupportsFloat | typing.SupportsIndex, pitch_rad: typing.SupportsFloat | typing.SupportsIndex, yaw_rad: typing.SupportsFloat | typing.SupportsIndex = 0.0) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
+    """
+    The UAV's body down axis in NED from its Euler angles (ZYX, as MAVLink's ATTITUDE).
+    """
+def body_down_axis_from_thrust(thrust_acc_ned: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"]) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
+    """
+    The body down axis from the thrust's acceleration (NED, gravity excluded; its horizontal part g tan(tilt)).
+    """
 def check_state(state: EngagementState, guards: SingularityGuards = ...) -> Result:
     """
     Result of checking a state against its domain and the singularity guards.
@@ -5018,6 +5501,10 @@ def validate_autopilot_config(config: AutopilotConfig) -> ConfigCheck:
     """
     Validates a AutopilotConfig; names the first bad field (dotted: 'final_approach.shape').
     """
+def validate_camera_config(config: CameraConfig) -> ConfigCheck:
+    """
+    Validates a CameraConfig; names the first bad field (dotted: 'final_approach.shape').
+    """
 def validate_config(config: GuidanceConfig) -> ConfigCheck:
     """
     Validates a GuidanceConfig; names the first bad field (dotted: 'final_approach.shape').
@@ -5029,6 +5516,10 @@ def validate_final_approach_config(config: FinalApproachConfig) -> ConfigCheck:
 def validate_finish_config(config: FinishConfig) -> ConfigCheck:
     """
     Validates a FinishConfig; names the first bad field (dotted: 'final_approach.shape').
+    """
+def validate_gnss_error_config(config: GnssErrorConfig) -> ConfigCheck:
+    """
+    Validates a GnssErrorConfig; names the first bad field (dotted: 'final_approach.shape').
     """
 def validate_go_around_config(config: GoAroundConfig) -> ConfigCheck:
     """
@@ -5045,6 +5536,10 @@ def validate_landing_sim_config(config: LandingSimConfig) -> ConfigCheck:
 def validate_law_params(params: LawParams) -> ConfigCheck:
     """
     Validates the parameters of a law evaluation; names the first bad field.
+    """
+def validate_rtk_baseline_config(config: RtkBaselineConfig) -> ConfigCheck:
+    """
+    Validates a RtkBaselineConfig; names the first bad field (dotted: 'final_approach.shape').
     """
 def validate_sim_config(config: SimConfig) -> ConfigCheck:
     """

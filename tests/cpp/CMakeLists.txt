@@ -11,7 +11,8 @@ add_executable(landguide_tests
   test_target_estimator.cpp
   test_final_approach.cpp
   test_landing_controller.cpp
-  test_landing_sim.cpp)
+  test_landing_sim.cpp
+  test_sensors.cpp)
 target_link_libraries(landguide_tests PRIVATE landguide::core GTest::gtest_main landguide_warnings)
 target_compile_definitions(landguide_tests PRIVATE LANDGUIDE_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
 gtest_discover_tests(landguide_tests DISCOVERY_MODE PRE_TEST)

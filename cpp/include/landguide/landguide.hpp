@@ -14,6 +14,7 @@
 #include "landguide/law.hpp"
 #include "landguide/motion.hpp"
 #include "landguide/result.hpp"
+#include "landguide/sensors.hpp"
 #include "landguide/setpoint.hpp"
 #include "landguide/simulator.hpp"
 #include "landguide/target_estimator.hpp"

@@ -18,10 +18,16 @@
 // vehicle at z = 0; a UAV coming down onto it stops there and rides with it (the autopilot model no longer flown),
 // which is what the controller's contact test sees.
 //
+// The sensors (sensors.hpp; each off by default, so the runs are those of before them bit for bit):
+// - deck_gnss: the deck receiver's error (a Gauss-Markov bias and white noise) added to each fix's position at its
+//   time; uav_gnss: the UAV's added to the telemetry's position. The UAV's bias is its autopilot's frame too: a
+//   setpoint's position is flown where the autopilot's (biased) estimate puts it (pos_ned less the bias now);
+// Each sensor draws from its own generator seeded from the run's seed: turning one on leaves the others' draws.
+//
 // The truth (no noise, no latency) gives the touchdown figures: at the touchdown box, at the controller's instant
 // (interpolated between physics steps; TouchdownSummary has the same on the measurements), and at the touch, at its
 // physics step. Deterministic: one seed (std::mt19937_64) gives the same run, bit for bit. Memory: everything by
-// value (a LandingSim is about 37 kB); nothing allocates, nothing throws.
+// value (a LandingSim is about 42 kB); nothing allocates, nothing throws.
 #pragma once
 
 #include <Eigen/Core>
@@ -31,6 +37,7 @@
 #include "landguide/autopilot_model.hpp"
 #include "landguide/landing_controller.hpp"
 #include "landguide/motion.hpp"
+#include "landguide/sensors.hpp"
 
 namespace landguide {
 
@@ -65,7 +72,13 @@ inline constexpr int kLandingSimInFlight = 64;
   P(double, uav_vel_sigma_mps, 0.01, "m/s", range::non_negative(), "... velocity (each axis)")                \
   P(double, below_deck_m, 0.3, "m", range::positive(), "a UAV this far below the deck's height (off the deck): stopped") \
   P(double, contact_timeout_s, 2.0, "s", range::positive(), "on the deck this long without the controller's Done: stopped") \
-  P(double, t_max_s, 300.0, "s", range::left_open(0.0, 1e5), "the run's time limit")
+  P(double, t_max_s, 300.0, "s", range::left_open(0.0, 1e5), "the run's time limit")                        \
+  LANDGUIDE_LANDING_SIM_SENSOR_PARAMS(P, S)
+// The sensors (issue 24, sensors.hpp), each off by default: the receivers' GNSS errors (none) and the relative
+// sources (not flown).
+#define LANDGUIDE_LANDING_SIM_SENSOR_PARAMS(P, S)                                                              \
+  S(GnssErrorConfig, deck_gnss, "the deck's receiver: its error on each fix's position, beyond fix_pos_sigma_m") \
+  S(GnssErrorConfig, uav_gnss, "the UAV's: its error on the telemetry's position, beyond uav_pos_sigma_m (the autopilot's frame)")
 struct LandingSimConfig {
   LANDGUIDE_DECLARE_PARAMS(LANDGUIDE_LANDING_SIM_CONFIG_PARAMS)
   // The start and the noise's seed: the run's, not parameters (a scenario's [initial], its simulation.seed).
@@ -141,6 +154,9 @@ struct LandingSimResult {
   int transition_count = 0;
   int transitions_total = 0;
   LandingSimTransition transitions[kMaxTransitions];
+  // the sensors (issue 24): relative fixes, and the deck-minus-UAV GNSS bias at the stop
+  double bias_true_north_m = 0.0;                   //!< the deck receiver's bias less the UAV's, North, at the stop, m
+  double bias_true_east_m = 0.0;                    //!< ... East, m
 };
 
 //! The closed-loop landing. Build from a config (validated: check ok()), then step() or run().
@@ -216,6 +232,9 @@ class LandingSim {
   Telemetry telemetry_[kRing]; // taken (a ring of the newest)
   int tel_next_ = 0, tel_count_ = 0;
   double last_box_t_s_ = -1.0;
+  // the sensors (issue 24)
+  GnssError deck_gnss_;
+  GnssError uav_gnss_;
 };
 
 }  // namespace landguide
