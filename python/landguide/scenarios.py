@@ -61,7 +61,7 @@ def sections() -> list[Section]:
     return [Section("guidance", lg.GuidanceConfig.table()), Section("initial", lg.InitialConditions.table()),
             Section("target", lg.TargetMotion.table()),
             Section("simulation", lg.SimConfig.table(), own_only=True),
-            Section("simulation", lg.LandingSimConfig.table(), own_only=True),
+            Section("simulation", lg.LandingSimConfig.table(), skip=("controller", "autopilot", "target")),
             Section("landing", lg.LandingConfig.table(), skip=("guidance",)),
             Section("autopilot", lg.AutopilotConfig.table())]
 
