@@ -53,6 +53,8 @@ ConfigCheck validate_landing_sim_config(const LandingSimConfig& given) noexcept 
   v.nested("target", validate_target_motion(c.target));
   v.nested("deck_gnss", validate_gnss_error_config(c.deck_gnss));
   v.nested("uav_gnss", validate_gnss_error_config(c.uav_gnss));
+  v.nested("camera", validate_camera_config(c.camera));
+  v.nested("rtk", validate_rtk_baseline_config(c.rtk));
   v.params(c);
   if (!c.uav_pos_ned.allFinite()) v.fail("uav_pos_ned", "uav_pos_ned must be finite");
   if (!c.uav_vel_ned.allFinite()) v.fail("uav_vel_ned", "uav_vel_ned must be finite");
@@ -71,6 +73,23 @@ ConfigCheck validate_landing_sim_config(const LandingSimConfig& given) noexcept 
              kLandingSimInFlight - 4, in_flight);
     }
   }
+  if (!v.failed()) {
+    // the relative measurements in flight, and the telemetry kept back to their time (the ring's span)
+    const double in_flight = (c.camera_fixes ? c.camera.latency_s * c.camera.rate_hz : 0.0) +
+                             (c.rtk_fixes ? c.rtk.latency_s * c.rtk.rate_hz : 0.0);
+    const double tel_hz = std::min(c.uav_rate_hz, 1.0 / c.physics_dt_s);
+    if (in_flight > kLandingSimInFlight - 4) {
+      v.fail(c.camera_fixes ? "camera.latency_s" : "rtk.latency_s",
+             "the relative measurements in flight (latency_s x rate_hz, camera and RTK) must be at most %d, got %g",
+             kLandingSimInFlight - 4, in_flight);
+    } else if (c.camera_fixes && (c.camera.latency_s + c.uav_latency_s) * tel_hz > kLandingSimInFlight - 4) {
+      v.fail("camera.latency_s", "camera.latency_s + uav_latency_s must be within the telemetry kept (%g s), got %g",
+             (kLandingSimInFlight - 4) / tel_hz, c.camera.latency_s + c.uav_latency_s);
+    } else if (c.rtk_fixes && (c.rtk.latency_s + c.uav_latency_s) * tel_hz > kLandingSimInFlight - 4) {
+      v.fail("rtk.latency_s", "rtk.latency_s + uav_latency_s must be within the telemetry kept (%g s), got %g",
+             (kLandingSimInFlight - 4) / tel_hz, c.rtk.latency_s + c.uav_latency_s);
+    }
+  }
   return check;
 }
 
@@ -81,7 +100,9 @@ LandingSim::LandingSim(const LandingSimConfig& config) noexcept
       autopilot_(config_.autopilot),
       rng_(config.seed),
       deck_gnss_(config_.deck_gnss, sensor_seed(config.seed, 1)),
-      uav_gnss_(config_.uav_gnss, sensor_seed(config.seed, 2)) {
+      uav_gnss_(config_.uav_gnss, sensor_seed(config.seed, 2)),
+      camera_(config_.camera, sensor_seed(config.seed, 3)),
+      rtk_(config_.rtk, sensor_seed(config.seed, 4)) {
   if (!ok()) {
     stop(LandingSimStop::InvalidConfig);
     return;
@@ -213,6 +234,7 @@ void LandingSim::physics_step() noexcept {
     uav_pos_ = Vector3d(target_.north_m + r.x(), target_.east_m + r.y(), 0.0);
     uav_vel_ = deck_velocity(target_) + Vector3d(-w * r.y(), w * r.x(), 0.0);
   }
+  if (c.camera_fixes || c.rtk_fixes) sample_relative(t0, t1, before);
   ++physics_n_;
   t_phys_s_ = t1;
   result_.min_height_m = std::min(result_.min_height_m, -uav_pos_.z());
@@ -275,6 +297,9 @@ void LandingSim::stop(LandingSimStop why) noexcept {
   result_.summary = controller_.summary();
   result_.bias_true_north_m = deck_gnss_.bias_ned().x() - uav_gnss_.bias_ned().x();
   result_.bias_true_east_m = deck_gnss_.bias_ned().y() - uav_gnss_.bias_ned().y();
+  result_.relative_used = static_cast<long>(controller_.estimator().relative_used());
+  result_.bias_est_north_m = out_.deck.bias_north_m;
+  result_.bias_est_east_m = out_.deck.bias_east_m;
 }
 
 LandingSimStop LandingSim::step() noexcept {
@@ -289,12 +314,7 @@ LandingSimStop LandingSim::step() noexcept {
     stop(LandingSimStop::BelowDeck);
     return result_.stop;
   }
-  // the fixes received by now, in order
-  while (fix_count_ > 0 && fixes_[fix_first_].received_s <= t + kEps) {
-    controller_.add_fix(fixes_[fix_first_]);
-    fix_first_ = (fix_first_ + 1) % kRing;
-    --fix_count_;
-  }
+  deliver_fixes(t);
   // the newest telemetry received by now
   const Telemetry* tel = nullptr;
   for (int k = 1; k <= tel_count_; ++k) {
@@ -348,6 +368,113 @@ LandingSimStop LandingSim::step() noexcept {
   }
   if (t >= c.t_max_s - kEps) stop(LandingSimStop::TimeLimit);
   return result_.stop;
+}
+
+// ---- the sensors (issue 24) -----------------------------------------------------------------------------------
+
+void LandingSim::sample_relative(double t0, double t1, const TargetState& before) noexcept {
+  // the frames and epochs due within (t0, t1], of the truth at their time: the UAV between its physics instants
+  // (linearly; prev_ holds t0's), the deck on its own trajectory
+  const LandingSimConfig& c = config_;
+  const Vector3d axis = body_down_axis_from_thrust(autopilot_.thrust_acc_ned());
+  const auto truth_rel = [&](double tf) {
+    const double a = t1 - t0 > 0.0 ? (tf - t0) / (t1 - t0) : 1.0;
+    const Vector3d uav = prev_.uav_pos + a * (uav_pos_ - prev_.uav_pos);
+    const TargetState deck = t1 - tf < kEps ? target_ : advance_target(c.target, before, t0, std::max(tf - t0, 0.0));
+    return Vector3d(deck.north_m - uav.x(), deck.east_m - uav.y(), -uav.z());
+  };
+  RelativeMeasurement m;
+  for (int guard = 0; c.camera_fixes && guard < kRing; ++guard) {
+    const double tf = std::max(camera_.next_sample_s(), 0.0);
+    if (tf > t1 + kEps) break;
+    const SensorStatus s = camera_.sample(tf, truth_rel(tf), axis, m);
+    ++result_.camera_frames;
+    if (s == SensorStatus::Measured) {
+      ++result_.camera_measured;
+      push_relative(m);
+    }
+  }
+  for (int guard = 0; c.rtk_fixes && guard < kRing; ++guard) {
+    const double tf = std::max(rtk_.next_sample_s(), 0.0);
+    if (tf > t1 + kEps) break;
+    if (rtk_.sample(tf, truth_rel(tf), m) == SensorStatus::Measured) {
+      ++result_.rtk_measured;
+      push_relative(m);
+    }
+  }
+}
+
+void LandingSim::push_relative(const RelativeMeasurement& m) noexcept {
+  if (rel_count_ >= kRing) {  // never with a validated latency: the oldest dropped
+    for (int i = 1; i < rel_count_; ++i) rel_[i - 1] = rel_[i];
+    --rel_count_;
+  }
+  int at = rel_count_;  // in the order taken (the camera's and the RTK's interleaved)
+  while (at > 0 && rel_[at - 1].taken_s > m.taken_s) {
+    rel_[at] = rel_[at - 1];
+    --at;
+  }
+  rel_[at] = m;
+  ++rel_count_;
+}
+
+Vector3d LandingSim::uav_measured_at(double t, double now) const noexcept {
+  // the telemetry received by now (taken at most now - uav_latency_s): the two samples about t, interpolated; past
+  // the newest, it and its velocity; before the oldest kept, the oldest
+  const double latest = now - config_.uav_latency_s + kEps;
+  const Telemetry* newer = nullptr;
+  for (int k = 1; k <= tel_count_; ++k) {
+    const Telemetry& s = telemetry_[(tel_next_ + kRing - k) % kRing];
+    if (s.t_s > latest) continue;
+    if (s.t_s <= t) {
+      if (newer == nullptr) return s.pos_ned + (t - s.t_s) * s.vel_ned;
+      const double a = newer->t_s - s.t_s > 0.0 ? (t - s.t_s) / (newer->t_s - s.t_s) : 0.0;
+      return s.pos_ned + a * (newer->pos_ned - s.pos_ned);
+    }
+    newer = &s;
+  }
+  return newer != nullptr ? newer->pos_ned : telemetry_[(tel_next_ + kRing - 1) % kRing].pos_ned;
+}
+
+TargetFix LandingSim::relative_fix(const RelativeMeasurement& m, double now) const noexcept {
+  const Vector3d uav = uav_measured_at(m.taken_s, now);
+  TargetFix f;
+  f.received_s = m.received_s;
+  f.north_m = uav.x() + m.rel_ned_m.x();
+  f.east_m = uav.y() + m.rel_ned_m.y();
+  f.has_age = true;
+  f.age_s = m.received_s - m.taken_s;
+  f.relative = true;
+  f.has_pos_sigma = true;
+  f.pos_sigma_m = m.sigma_m;
+  return f;
+}
+
+void LandingSim::deliver_fixes(double t) noexcept {
+  // the fixes received by now, absolute and relative, in the order taken
+  int rel_used = 0;
+  for (;;) {
+    const bool abs_due = fix_count_ > 0 && fixes_[fix_first_].received_s <= t + kEps;
+    const bool rel_due = rel_used < rel_count_ && rel_[rel_used].received_s <= t + kEps;
+    if (!abs_due && !rel_due) break;
+    const TargetFix& a = fixes_[fix_first_];
+    const bool take_abs = abs_due && (!rel_due || a.received_s - a.age_s <= rel_[rel_used].taken_s);
+    if (take_abs) {
+      controller_.add_fix(a);
+      fix_first_ = (fix_first_ + 1) % kRing;
+      --fix_count_;
+    } else {
+      controller_.add_fix(relative_fix(rel_[rel_used], t));
+      ++rel_used;
+      ++result_.relative_fixes;
+    }
+  }
+  // the relative ones not due stay, in order (a later-taken one may be due before an earlier one of the other
+  // source: it waits for it, as a receiver's queue would not, but the estimator takes fixes in the order taken)
+  if (rel_used > 0) {
+    for (int i = rel_used; i < rel_count_; ++i) rel_[i - rel_used] = rel_[i];
+    rel_count_ -= rel_used;
+  }
 }
 
 LandingSimStop LandingSim::run() noexcept {

@@ -44,6 +44,17 @@ void bind_landing_sim(py::module_& m) {
   landing_sim_result.def_readonly("min_height_m", &LandingSimResult::min_height_m);
   landing_sim_result.def_readonly("max_speed_mps", &LandingSimResult::max_speed_mps);
   // the sensors (issue 24)
+  landing_sim_result.def_readonly("relative_fixes", &LandingSimResult::relative_fixes,
+                                  "relative fixes given to the controller (camera and RTK)");
+  landing_sim_result.def_readonly("camera_frames", &LandingSimResult::camera_frames, "the camera's frames taken");
+  landing_sim_result.def_readonly("camera_measured", &LandingSimResult::camera_measured,
+                                  "... that measured the deck");
+  landing_sim_result.def_readonly("rtk_measured", &LandingSimResult::rtk_measured, "the RTK's vectors measured");
+  landing_sim_result.def_readonly("relative_used", &LandingSimResult::relative_used,
+                                  "relative fixes the controller's estimator used");
+  landing_sim_result.def_readonly("bias_est_north_m", &LandingSimResult::bias_est_north_m,
+                                  "the estimator's beta at the stop (its last cycle), North, m");
+  landing_sim_result.def_readonly("bias_est_east_m", &LandingSimResult::bias_est_east_m, "... East, m");
   landing_sim_result.def_readonly("bias_true_north_m", &LandingSimResult::bias_true_north_m,
                                   "the deck receiver's GNSS bias less the UAV's, North, at the stop, m");
   landing_sim_result.def_readonly("bias_true_east_m", &LandingSimResult::bias_true_east_m, "... East, m");

@@ -5077,6 +5077,22 @@ class LandingSimConfig:
     def below_deck_m(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
+    def camera(self) -> CameraConfig:
+        """
+        the downward camera (body-fixed: tilted with the autopilot model's thrust)
+        """
+    @camera.setter
+    def camera(self, arg0: CameraConfig) -> None:
+        ...
+    @property
+    def camera_fixes(self) -> bool:
+        """
+        the downward camera's relative fixes given to the controller (default false)
+        """
+    @camera_fixes.setter
+    def camera_fixes(self, arg0: bool) -> None:
+        ...
+    @property
     def contact_timeout_s(self) -> float:
         """
         on the deck this long without the controller's Done: stopped (s; positive and finite; default 2)
@@ -5181,6 +5197,22 @@ class LandingSimConfig:
     def physics_dt_s(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
+    def rtk(self) -> RtkBaselineConfig:
+        """
+        the RTK moving baseline
+        """
+    @rtk.setter
+    def rtk(self, arg0: RtkBaselineConfig) -> None:
+        ...
+    @property
+    def rtk_fixes(self) -> bool:
+        """
+        the RTK moving baseline's relative fixes given to the controller (default false)
+        """
+    @rtk_fixes.setter
+    def rtk_fixes(self, arg0: bool) -> None:
+        ...
+    @property
     def seed(self) -> int:
         """
         the noise's seed
@@ -5281,6 +5313,16 @@ class LandingSimResult:
     What a closed-loop landing came to.
     """
     @property
+    def bias_est_east_m(self) -> float:
+        """
+        ... East, m
+        """
+    @property
+    def bias_est_north_m(self) -> float:
+        """
+        the estimator's beta at the stop (its last cycle), North, m
+        """
+    @property
     def bias_true_east_m(self) -> float:
         """
         ... East, m
@@ -5317,6 +5359,16 @@ class LandingSimResult:
     @property
     def box_zeta_error_rad(self) -> float:
         ...
+    @property
+    def camera_frames(self) -> int:
+        """
+        the camera's frames taken
+        """
+    @property
+    def camera_measured(self) -> int:
+        """
+        ... that measured the deck
+        """
     @property
     def contact_offset_m(self) -> float:
         ...
@@ -5362,8 +5414,23 @@ class LandingSimResult:
         its last transition's
         """
     @property
+    def relative_fixes(self) -> int:
+        """
+        relative fixes given to the controller (camera and RTK)
+        """
+    @property
+    def relative_used(self) -> int:
+        """
+        relative fixes the controller's estimator used
+        """
+    @property
     def reseeds(self) -> int:
         ...
+    @property
+    def rtk_measured(self) -> int:
+        """
+        the RTK's vectors measured
+        """
     @property
     def state(self) -> LandingState:
         """

@@ -153,7 +153,7 @@ def run_drawn(base: Mapping[str, Any], envelope: Envelope, seed: int, run: int) 
 # The per-run figures a report and its histograms are made of, kept as one float64 column each (90 bytes a run with
 # the landed flag and the reason); the touchdown's and the peaks'.
 _TOUCHDOWN_KEYS = ("relative_speed_mps", "r_xy_dot_mps", "r_z_dot_mps", "zeta_error_rad", "theta_error_rad",
-                   "alpha_error_rad", "time_s")
+                   "alpha_error_rad", "time_s", "contact_offset_m")
 _PEAK_KEYS = ("v_p_max_mps", "v_p_dot_abs_max_mps2", "alpha_p_dot_abs_max_rads", "gamma_dot_abs_max_rads")
 MAX_FAILURE_FILES = 1000  # failures/run_NNNNN.toml written for the first this many failures (the report counts all)
 # The percentiles and histograms come from every run up to this many, beyond it from every k-th run (runs are
@@ -222,6 +222,8 @@ class Campaign:
         self.landed_count += landed
         self.reason_counts[s["reason"]] = self.reason_counts.get(s["reason"], 0) + 1
         for key in _PEAK_KEYS + (_TOUCHDOWN_KEYS if landed else ()):
+            if s.get(key) is None:  # contact_offset_m: the autopilot model's alone
+                continue
             value = abs(float(s[key]))
             if not value <= self.maxima.get(key, -math.inf):
                 self.maxima[key] = value
@@ -236,7 +238,7 @@ class Campaign:
         if run % self.stride == 0:
             i = run // self.stride
             for key, column in self.columns.items():
-                column[i] = math.nan if s[key] is None else s[key]
+                column[i] = math.nan if s.get(key) is None else s[key]
             self.landed[i] = landed
 
     def scenario_data(self, run: int) -> dict[str, Any]:
@@ -250,10 +252,11 @@ class Campaign:
         runs = self.runs
 
         def stats(values: np.ndarray, key: str) -> dict[str, float] | None:
-            v = np.abs(values)
+            v = np.abs(values[~np.isnan(values)])
             if v.size == 0:
                 return None
-            return {"p50": float(np.percentile(v, 50)), "p95": float(np.percentile(v, 95)), "max": self.maxima[key]}
+            return {"p50": float(np.percentile(v, 50)), "p95": float(np.percentile(v, 95)),
+                    "p99": float(np.percentile(v, 99)), "max": self.maxima[key]}
 
         failures = sorted((entry[1:] for entry in self._failures))
         return {

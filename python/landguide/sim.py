@@ -105,6 +105,8 @@ def landing_summary_dict(run: LandingRun) -> dict[str, Any]:
         "contact_offset_m": r.contact_offset_m if r.contact_valid else None,
         "contact_relative_speed_mps": r.contact_relative_speed_mps if r.contact_valid else None,
         "go_arounds": r.go_arounds, "reseeds": r.reseeds, "steps": r.control_steps,
+        "relative_fixes": r.relative_fixes, "relative_used": r.relative_used,
+        "bias_est_ne_m": [r.bias_est_north_m, r.bias_est_east_m], "bias_true_ne_m": [r.bias_true_north_m, r.bias_true_east_m],
         "controller": s,
         "transitions": [{"t_s": t, "state": state.name, "reason": reason.name, "text": text}
                         for t, state, reason, text in r.transitions],

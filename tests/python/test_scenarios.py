@@ -21,7 +21,7 @@ from landguide.scenarios import ScenarioError
 
 def test_builtins_are_the_papers_twelve_and_their_landings() -> None:
     names = scenarios.builtin_names()
-    assert len(names) == 17
+    assert len(names) == 18
     for kind in ("stationary", "straight", "circle", "sinusoid"):
         for table in ("1phase", "2phase", "sitl"):
             assert f"paper-{table}-{kind}" in names

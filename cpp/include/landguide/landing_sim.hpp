@@ -22,12 +22,18 @@
 // - deck_gnss: the deck receiver's error (a Gauss-Markov bias and white noise) added to each fix's position at its
 //   time; uav_gnss: the UAV's added to the telemetry's position. The UAV's bias is its autopilot's frame too: a
 //   setpoint's position is flown where the autopilot's (biased) estimate puts it (pos_ned less the bias now);
+// - camera_fixes: the downward camera (CameraConfig: frames at its rate on the simulator's clock, of the truth at
+//   the frame's time, its axis the autopilot model's body down axis from its thrust unless stabilised), and
+//   rtk_fixes: the RTK moving baseline. Each measurement, at its reception, becomes a relative fix (relative, its
+//   sigma as pos_sigma_m, age = its latency): the measured vector plus the UAV's position at the measurement's time
+//   as the controller knows it, interpolated in the telemetry received by then (extrapolated on the newest's
+//   velocity past it), as the bridge does. Within a cycle the fixes go to the controller in the order taken.
 // Each sensor draws from its own generator seeded from the run's seed: turning one on leaves the others' draws.
 //
 // The truth (no noise, no latency) gives the touchdown figures: at the touchdown box, at the controller's instant
 // (interpolated between physics steps; TouchdownSummary has the same on the measurements), and at the touch, at its
 // physics step. Deterministic: one seed (std::mt19937_64) gives the same run, bit for bit. Memory: everything by
-// value (a LandingSim is about 42 kB); nothing allocates, nothing throws.
+// value (a LandingSim is about 51 kB); nothing allocates, nothing throws.
 #pragma once
 
 #include <Eigen/Core>
@@ -78,7 +84,11 @@ inline constexpr int kLandingSimInFlight = 64;
 // sources (not flown).
 #define LANDGUIDE_LANDING_SIM_SENSOR_PARAMS(P, S)                                                              \
   S(GnssErrorConfig, deck_gnss, "the deck's receiver: its error on each fix's position, beyond fix_pos_sigma_m") \
-  S(GnssErrorConfig, uav_gnss, "the UAV's: its error on the telemetry's position, beyond uav_pos_sigma_m (the autopilot's frame)")
+  S(GnssErrorConfig, uav_gnss, "the UAV's: its error on the telemetry's position, beyond uav_pos_sigma_m (the autopilot's frame)") \
+  P(bool, camera_fixes, false, "", range::any(), "the downward camera's relative fixes given to the controller") \
+  S(CameraConfig, camera, "the downward camera (body-fixed: tilted with the autopilot model's thrust)")        \
+  P(bool, rtk_fixes, false, "", range::any(), "the RTK moving baseline's relative fixes given to the controller") \
+  S(RtkBaselineConfig, rtk, "the RTK moving baseline")
 struct LandingSimConfig {
   LANDGUIDE_DECLARE_PARAMS(LANDGUIDE_LANDING_SIM_CONFIG_PARAMS)
   // The start and the noise's seed: the run's, not parameters (a scenario's [initial], its simulation.seed).
@@ -155,6 +165,13 @@ struct LandingSimResult {
   int transitions_total = 0;
   LandingSimTransition transitions[kMaxTransitions];
   // the sensors (issue 24): relative fixes, and the deck-minus-UAV GNSS bias at the stop
+  int relative_fixes = 0;                           //!< relative fixes given to the controller (camera and RTK)
+  int camera_frames = 0;                            //!< the camera's frames taken (in view or not)
+  int camera_measured = 0;                          //!< ... that measured the deck
+  int rtk_measured = 0;                             //!< the RTK's vectors measured
+  long relative_used = 0;                           //!< relative fixes the controller's estimator used
+  double bias_est_north_m = 0.0;                    //!< the estimator's beta (TargetEstimate::bias_north_m), at the stop, m
+  double bias_est_east_m = 0.0;                     //!< ... East, m
   double bias_true_north_m = 0.0;                   //!< the deck receiver's bias less the UAV's, North, at the stop, m
   double bias_true_east_m = 0.0;                    //!< ... East, m
 };
@@ -205,6 +222,12 @@ class LandingSim {
   void record_transition(double t_s, const LandingTransition& transition) noexcept;
   void truth_at_box(double t_s) noexcept;
   double normal(double sigma) noexcept;
+  // the sensors (issue 24)
+  void sample_relative(double t0_s, double t1_s, const TargetState& before) noexcept;
+  void push_relative(const RelativeMeasurement& m) noexcept;
+  Eigen::Vector3d uav_measured_at(double t_s, double now_s) const noexcept;
+  TargetFix relative_fix(const RelativeMeasurement& m, double now_s) const noexcept;
+  void deliver_fixes(double t_s) noexcept;
 
   LandingSimConfig config_;
   ConfigCheck check_;
@@ -235,6 +258,10 @@ class LandingSim {
   // the sensors (issue 24)
   GnssError deck_gnss_;
   GnssError uav_gnss_;
+  Camera camera_;
+  RtkBaseline rtk_;
+  RelativeMeasurement rel_[kRing];  // measured, not yet received, in the order taken
+  int rel_count_ = 0;
 };
 
 }  // namespace landguide
