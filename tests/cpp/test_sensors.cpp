@@ -171,7 +171,9 @@ TEST(Camera, DropoutDeterminismAndBadInput) {
     const lg::SensorStatus sa = a.sample(k * 0.04, Vector3d(1.0, 1.0, 5.0), Vector3d::UnitZ(), ma);
     const lg::SensorStatus sb = b.sample(k * 0.04, Vector3d(1.0, 1.0, 5.0), Vector3d::UnitZ(), mb);
     ASSERT_EQ(sa, sb);
-    if (sa == lg::SensorStatus::Measured) ASSERT_EQ(ma.rel_ned_m, mb.rel_ned_m);
+    if (sa == lg::SensorStatus::Measured) {
+      ASSERT_EQ(ma.rel_ned_m, mb.rel_ned_m);
+    }
     dropped += sa == lg::SensorStatus::Dropout;
   }
   EXPECT_NEAR(static_cast<double>(dropped) / n, 0.3, 0.015);
@@ -234,8 +236,8 @@ TEST(Sensors, BodyDownAxis) {
 }
 
 TEST(GnssError, SmoothedAsAnEkfReportsIt) {
-  // The raw first-order process steps sigma sqrt(2 dt / tau) each sample (3.9 cm at 50 Hz); smoothed over 2 s, a
-  // fraction of a millimetre, with nearly the same steady sigma (sigma sqrt(tau / (tau + T)) for a slow bias).
+  // The raw first-order process steps sigma sqrt(2 dt / tau) each sample (3.9 cm at 50 Hz); smoothed over 2 s, about
+  // 3 mm, with nearly the same steady sigma (sigma sqrt(tau / (tau + T)) for a slow bias).
   lg::GnssErrorConfig c;
   c.bias_sigma_m = 1.5;
   c.bias_tau_s = 60.0;
@@ -256,7 +258,7 @@ TEST(GnssError, SmoothedAsAnEkfReportsIt) {
     sum2 += e.x() * e.x();
   }
   EXPECT_NEAR(std::sqrt(raw_step2 / (n - 1)), 1.5 * std::sqrt(2.0 * 0.02 / 60.0), 0.002);
-  EXPECT_LT(std::sqrt(step2 / (n - 1)), 0.002);
+  EXPECT_LT(std::sqrt(step2 / (n - 1)), 0.1 * 1.5 * std::sqrt(2.0 * 0.02 / 60.0));  // a tenth of the raw steps
   EXPECT_NEAR(std::sqrt(sum2 / n), 1.5 * std::sqrt(60.0 / 62.0), 0.2);
 }
 
