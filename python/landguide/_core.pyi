@@ -2063,7 +2063,7 @@ class TargetEstimatorConfig:
         ...
     def __deepcopy__(self, memo: dict) -> TargetEstimatorConfig:
         ...
-    def __init__(self, *, latency_s: typing.SupportsFloat | typing.SupportsIndex = 0.0, accel_noise: typing.SupportsFloat | typing.SupportsIndex = 0.5, turn_snap_noise: typing.SupportsFloat | typing.SupportsIndex = 1.0, pos_sigma_m: typing.SupportsFloat | typing.SupportsIndex = 0.1, vel_sigma_mps: typing.SupportsFloat | typing.SupportsIndex = 0.1, heading_sigma_rad: typing.SupportsFloat | typing.SupportsIndex = 0.02, gate_pos_m: typing.SupportsFloat | typing.SupportsIndex = 3.0, gate_vel_mps: typing.SupportsFloat | typing.SupportsIndex = 3.0, gate_heading_rad: typing.SupportsFloat | typing.SupportsIndex = 0.8, reset_after_s: typing.SupportsFloat | typing.SupportsIndex = 2.0, max_prediction_s: typing.SupportsFloat | typing.SupportsIndex = 10.0, bias_sigma_m: typing.SupportsFloat | typing.SupportsIndex = 0.0, bias_tau_s: typing.SupportsFloat | typing.SupportsIndex = 60.0, relative_pos_sigma_m: typing.SupportsFloat | typing.SupportsIndex = 0.05) -> None:
+    def __init__(self, *, latency_s: typing.SupportsFloat | typing.SupportsIndex = 0.0, accel_noise: typing.SupportsFloat | typing.SupportsIndex = 0.5, turn_snap_noise: typing.SupportsFloat | typing.SupportsIndex = 1.0, pos_sigma_m: typing.SupportsFloat | typing.SupportsIndex = 0.1, vel_sigma_mps: typing.SupportsFloat | typing.SupportsIndex = 0.1, heading_sigma_rad: typing.SupportsFloat | typing.SupportsIndex = 0.02, gate_pos_m: typing.SupportsFloat | typing.SupportsIndex = 3.0, gate_vel_mps: typing.SupportsFloat | typing.SupportsIndex = 3.0, gate_heading_rad: typing.SupportsFloat | typing.SupportsIndex = 0.8, reset_after_s: typing.SupportsFloat | typing.SupportsIndex = 2.0, max_prediction_s: typing.SupportsFloat | typing.SupportsIndex = 10.0, bias_sigma_m: typing.SupportsFloat | typing.SupportsIndex = 0.0, bias_tau_s: typing.SupportsFloat | typing.SupportsIndex = 60.0, drift_sigma_mps: typing.SupportsFloat | typing.SupportsIndex = 0.0, drift_tau_s: typing.SupportsFloat | typing.SupportsIndex = 5.0, relative_pos_sigma_m: typing.SupportsFloat | typing.SupportsIndex = 0.05) -> None:
         """
         Keyword arguments set fields; the rest keep their defaults.
         """
@@ -2092,6 +2092,22 @@ class TargetEstimatorConfig:
         """
     @bias_tau_s.setter
     def bias_tau_s(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def drift_sigma_mps(self) -> float:
+        """
+        u's steady 1-sigma per axis: the rate of the UAV's receiver error, its frame's drift (0: none modelled) (m/s; within [0, 1000] m/s; default 0)
+        """
+    @drift_sigma_mps.setter
+    def drift_sigma_mps(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def drift_tau_s(self) -> float:
+        """
+        u's time constant (s; within [0.1, 100000] s; default 5)
+        """
+    @drift_tau_s.setter
+    def drift_tau_s(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def gate_heading_rad(self) -> float:
@@ -2273,7 +2289,7 @@ class TargetEstimate:
         ...
     def __deepcopy__(self, memo: dict) -> TargetEstimate:
         ...
-    def __init__(self, *, t_s: typing.SupportsFloat | typing.SupportsIndex = 0.0, north_m: typing.SupportsFloat | typing.SupportsIndex = 0.0, east_m: typing.SupportsFloat | typing.SupportsIndex = 0.0, v_t: typing.SupportsFloat | typing.SupportsIndex = 0.0, alpha_t: typing.SupportsFloat | typing.SupportsIndex = 0.0, v_t_dot: typing.SupportsFloat | typing.SupportsIndex = 0.0, alpha_t_dot: typing.SupportsFloat | typing.SupportsIndex = 0.0, alpha_t_ddot: typing.SupportsFloat | typing.SupportsIndex = 0.0, age_s: typing.SupportsFloat | typing.SupportsIndex = 0.0, bias_north_m: typing.SupportsFloat | typing.SupportsIndex = 0.0, bias_east_m: typing.SupportsFloat | typing.SupportsIndex = 0.0, relative_age_s: typing.SupportsFloat | typing.SupportsIndex = 0.0) -> None:
+    def __init__(self, *, t_s: typing.SupportsFloat | typing.SupportsIndex = 0.0, north_m: typing.SupportsFloat | typing.SupportsIndex = 0.0, east_m: typing.SupportsFloat | typing.SupportsIndex = 0.0, v_t: typing.SupportsFloat | typing.SupportsIndex = 0.0, alpha_t: typing.SupportsFloat | typing.SupportsIndex = 0.0, v_t_dot: typing.SupportsFloat | typing.SupportsIndex = 0.0, alpha_t_dot: typing.SupportsFloat | typing.SupportsIndex = 0.0, alpha_t_ddot: typing.SupportsFloat | typing.SupportsIndex = 0.0, age_s: typing.SupportsFloat | typing.SupportsIndex = 0.0, bias_north_m: typing.SupportsFloat | typing.SupportsIndex = 0.0, bias_east_m: typing.SupportsFloat | typing.SupportsIndex = 0.0, drift_north_mps: typing.SupportsFloat | typing.SupportsIndex = 0.0, drift_east_mps: typing.SupportsFloat | typing.SupportsIndex = 0.0, relative_age_s: typing.SupportsFloat | typing.SupportsIndex = 0.0) -> None:
         """
         Keyword arguments set fields; the rest keep their defaults.
         """
@@ -2308,6 +2324,16 @@ class TargetEstimate:
     def bias_north_m(self) -> float:
         """
         beta North: the deck's absolute fixes less its position (m)
+        """
+    @property
+    def drift_east_mps(self) -> float:
+        """
+        u East (m/s)
+        """
+    @property
+    def drift_north_mps(self) -> float:
+        """
+        u North: the UAV's frame's drift (m/s)
         """
     @property
     def east_m(self) -> float:
@@ -2369,7 +2395,7 @@ class TargetEstimator:
         the config
         """
     @property
-    def covariance(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[10, 10]"]:
+    def covariance(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[12, 12]"]:
         """
         its covariance, a copy
         """
@@ -2429,9 +2455,9 @@ class TargetEstimator:
         restarts after reset_after_s of gated fixes
         """
     @property
-    def state(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[10, 1]"]:
+    def state(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[12, 1]"]:
         """
-        the state (n, e, v, alpha, omega, a, omega_dot, omega_ddot, beta_n, beta_e) at t_s, a copy
+        the state (n, e, v, alpha, omega, a, omega_dot, omega_ddot, beta_n, beta_e, u_n, u_e) at t_s, a copy
         """
     @property
     def t_s(self) -> float:
