@@ -4,9 +4,13 @@ test-side, from SITL's truth, with the models LandingSim and firmware_sim fly).
 
 - The copter's receiver wanders (a Gauss-Markov bias of 1.5 m per axis and 60 s, put on SITL's GPS as
   SIM_GPS1_GLTCH), as does the deck's (its own 1.5 m and 60 s on the ship's reports, relayed to the bridge's target
-  link): the two disagree by about 2 m, which no differencing of absolute positions lands through.
-- The camera (lg.CameraConfig's defaults: 25 Hz, 75 ms, a 120 deg cone, 1-30 m, 1 cm + 0.5 % of range) sends
-  LANDING_TARGET in BODY_FRD to the bridge's own link; the estimator (bias_sigma_m 2 m) estimates the receivers' bias.
+  link): the two disagree by about 2 m, which no differencing of absolute positions lands through. Both are smoothed
+  over 10 s (GnssErrorConfig.smoothing_tau_s): a raw first-order process steps metres per second at 5 Hz, which no
+  carrier-smoothed receiver does; smoothed, it wanders at about 6 cm/s.
+- The camera (lg.CameraConfig's defaults: 25 Hz, 75 ms, 1-30 m, 1 cm + 0.5 % of range, its 120 deg cone on a
+  gimbal: body-fixed, the deck 45 deg off nadir leaves it as the copter tilts) sends LANDING_TARGET in BODY_FRD to
+  the bridge's own link; the estimator models the receivers' relative bias (bias_sigma_m 2.1 m) and the copter's
+  frame drifting with its receiver (drift_sigma_mps 0.06 m/s, drift_tau_s 10 s).
 - Judged on SITL's truth (SIM_STATE, the ship's own reports on the autopilot's link): the copter riding the deck
   within 0.15 m of its centre after the disarm (the issue's figure), the box met slowly, the true angles at 1 m within
   10 deg. Judged in what a ground station on SERIAL2 received: the bridge's STATUSTEXT at each transition, routed by
@@ -29,13 +33,15 @@ MAX_CONTACT_OFFSET_M = 0.15  # the issue's figure, on the truth
 MAX_SPEED_MPS = 0.3
 MAX_ANGLE_RAD = math.radians(5.0)
 MAX_TRUE_ANGLE_AT_1M_RAD = math.radians(10.0)
-RECEIVER = lg.GnssErrorConfig(bias_sigma_m=1.5, bias_tau_s=60.0)
+RECEIVER = lg.GnssErrorConfig(bias_sigma_m=1.5, bias_tau_s=60.0, smoothing_tau_s=10.0)
+CAMERA = lg.CameraConfig(stabilised=True)
+ESTIMATOR = lg.TargetEstimatorConfig(bias_sigma_m=2.1, drift_sigma_mps=0.06, drift_tau_s=10.0)
 
 
 def test_lands_within_15_cm_on_the_ship_with_both_receivers_wandering_and_the_camera(ship_flight) -> None:  # type: ignore
-    sensors = SitlSensors(SPEEDUP, gnss=RECEIVER, deck_gnss=RECEIVER, camera=lg.CameraConfig(), seed=24)
+    sensors = SitlSensors(SPEEDUP, gnss=RECEIVER, deck_gnss=RECEIVER, camera=CAMERA, seed=24)
     guidance = lg.GuidanceConfig(zeta_des=math.pi / 2, theta_des=math.pi / 4)
-    landing = lg.LandingConfig(guidance=guidance, estimator=lg.TargetEstimatorConfig(bias_sigma_m=2.0))
+    landing = lg.LandingConfig(guidance=guidance, estimator=ESTIMATOR)
     flight = ship_flight(psize_m=200.0, speed_mps=3.0, hook=sensors, landing=landing,
                          target=sensors.target_url, landing_target=sensors.camera_url)
     s = flight.summary
