@@ -76,7 +76,8 @@ class SitlSensors:
     def __post_init__(self) -> None:
         self.wait_s = 0.002
         self.t0 = time.monotonic()
-        self.asked = False
+        self.seen_sim_state = False
+        self.next_ask = 0.0  # monotonic time of the next SET_MESSAGE_INTERVAL for SIM_STATE
         self.lat0: float | None = None  # the ship's first latitude (the GLTCH longitude scale), deg
         self.uav_error = lg.GnssError(self.gnss, self.seed) if self.gnss is not None else None
         self.deck_error = lg.GnssError(self.deck_gnss, self.seed + 1) if self.deck_gnss is not None else None
@@ -101,6 +102,7 @@ class SitlSensors:
         self.deck_errors: list[tuple[float, float, float]] = []  # (t, north m, east m) on the relayed reports
         self.frames = {status.name: 0 for status in lg.SensorStatus.__members__.values()}
         self.landing_targets = 0
+        self.frame_log: list[tuple[float, str, float, float]] = []  # (t, status, range m, off nadir deg) per frame
         self.statustexts: list[tuple[int, int, str]] = []  # (sysid, compid, text)
         self.named_values: dict[str, int] = {}
         self.errors_at_done: tuple[np.ndarray, np.ndarray] | None = None  # (copter's, deck's) at the bridge's Done
@@ -112,10 +114,11 @@ class SitlSensors:
     # -- the ShipStarter's calls
     def tick(self, m: Any) -> None:
         t = self.now()
-        if not self.asked and self.cam is not None:
+        if not self.seen_sim_state and self.cam is not None and time.monotonic() >= self.next_ask:
+            # asked until seen: SITL boots only once the bridge connects, and drops what came before
             m.mav.command_long_send(1, 1, ML.MAV_CMD_SET_MESSAGE_INTERVAL, 0, ML.MAVLINK_MSG_ID_SIM_STATE, 2e4, 0, 0,
                                     0, 0, 0)
-            self.asked = True
+            self.next_ask = time.monotonic() + 1.0
         if self.uav_error is not None and t >= self.next_gnss_s and self.lat0 is not None:
             self.next_gnss_s = t + self.gnss_period_s
             e = np.asarray(self.uav_error.sample(t)) * min(1.0, t / self.gnss_ramp_s)
@@ -141,6 +144,7 @@ class SitlSensors:
         elif src == SHIP_SYSID:
             self.ship_message(msg)
         elif kind == "SIM_STATE" and src == 1 and self.cam is not None:
+            self.seen_sim_state = True
             self.frame(msg)
 
     def ship_message(self, msg: Any) -> None:
@@ -177,6 +181,9 @@ class SitlSensors:
         rot = body_to_ned(sim.roll, sim.pitch, sim.yaw)
         m = self.cam.sample(t, rel, rot[:, 2])
         self.frames[self.cam.last_status.name] += 1
+        if self.cam.last_status != lg.SensorStatus.NotDue:
+            self.frame_log.append((t, self.cam.last_status.name, float(np.linalg.norm(rel)),
+                                   math.degrees(math.atan2(math.hypot(rel[0], rel[1]), rel[2]))))
         if m is None:
             return
         body = rot.T @ np.asarray(m.rel_ned_m)

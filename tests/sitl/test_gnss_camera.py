@@ -7,8 +7,8 @@ test-side, from SITL's truth, with the models LandingSim and firmware_sim fly).
   link): the two disagree by about 2 m, which no differencing of absolute positions lands through. Both are smoothed
   over 10 s (GnssErrorConfig.smoothing_tau_s): a raw first-order process steps metres per second at 5 Hz, which no
   carrier-smoothed receiver does; smoothed, it wanders at about 6 cm/s.
-- The camera (lg.CameraConfig's defaults: 25 Hz, 75 ms, 1-30 m, 1 cm + 0.5 % of range, its 120 deg cone on a
-  gimbal: body-fixed, the deck 45 deg off nadir leaves it as the copter tilts) sends LANDING_TARGET in BODY_FRD to
+- The camera (lg.CameraConfig's defaults: 25 Hz, 75 ms, 30 m, 1 cm + 0.5 % of range, but seeing down to 0.3 m and
+  its 120 deg cone on a gimbal: body-fixed, the deck 45 deg off nadir leaves it as the copter tilts) sends LANDING_TARGET in BODY_FRD to
   the bridge's own link; the estimator models the receivers' relative bias (bias_sigma_m 2.1 m) and the copter's
   frame drifting with its receiver (drift_sigma_mps 0.06 m/s, drift_tau_s 10 s).
 - Judged on SITL's truth (SIM_STATE, the ship's own reports on the autopilot's link): the copter riding the deck
@@ -34,8 +34,11 @@ MAX_SPEED_MPS = 0.3
 MAX_ANGLE_RAD = math.radians(5.0)
 MAX_TRUE_ANGLE_AT_1M_RAD = math.radians(10.0)
 RECEIVER = lg.GnssErrorConfig(bias_sigma_m=1.5, bias_tau_s=60.0, smoothing_tau_s=10.0)
-CAMERA = lg.CameraConfig(stabilised=True)
-ESTIMATOR = lg.TargetEstimatorConfig(bias_sigma_m=2.1, drift_sigma_mps=0.06, drift_tau_s=10.0)
+CAMERA = lg.CameraConfig(stabilised=True, min_range_m=0.3)  # a nested fiducial marker: seen down to 0.3 m
+# The ship's speed and turn change slowly: the bridge's defaults (accel_noise 0.5, turn_snap_noise 1, for the rover's
+# sharp turns) let each of 25 camera fixes a second swing the speed +-0.3 m/s, and the line was lost (2026-12-22).
+ESTIMATOR = lg.TargetEstimatorConfig(bias_sigma_m=2.1, drift_sigma_mps=0.06, drift_tau_s=10.0, accel_noise=0.02,
+                                     turn_snap_noise=0.01)
 
 
 def test_lands_within_15_cm_on_the_ship_with_both_receivers_wandering_and_the_camera(ship_flight) -> None:  # type: ignore
@@ -56,7 +59,9 @@ def test_lands_within_15_cm_on_the_ship_with_both_receivers_wandering_and_the_ca
     assert sensors.frames["Measured"] > 200 and sensors.landing_targets > 200, sensors.frames
     true = s["true"]
     print(f"on deck {true['deck_offset_after_disarm_m']:.3f} m; true box {true['r_xy_m']:.3f} m "
-          f"{true['relative_speed_mps']:.2f} m/s; est box zeta {math.degrees(s['zeta_error_rad']):.1f} deg")
+          f"{true['relative_speed_mps']:.2f} m/s (est {s['relative_speed_mps']:.2f}); est box zeta "
+          f"{math.degrees(s['zeta_error_rad']):.1f} deg theta {math.degrees(s['theta_rad']):.1f} deg")
+    assert true["deck_offset_after_disarm_m"] < MAX_CONTACT_OFFSET_M, true
     assert s["relative_speed_mps"] < MAX_SPEED_MPS and true["relative_speed_mps"] < MAX_SPEED_MPS, true
     assert true["relative_vertical_speed_mps"] < MAX_SPEED_MPS, true
     assert abs(s["zeta_error_rad"]) < MAX_ANGLE_RAD and abs(s["theta_rad"] - math.pi / 4) < MAX_ANGLE_RAD, s
