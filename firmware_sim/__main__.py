@@ -23,7 +23,8 @@ def host_port(text: str) -> tuple[str, int]:
 # The numeric flags' ranges (the control channel's own: docs/firmware_sim.md); speedup and the rate must be > 0.
 FLAG_BOUNDS = {"speedup": (1e-3, 1000.0), "ekf_delay_s": (0.0, 3600.0), "ship_rate_hz": (0.1, 100.0),
                "gps_noise_m": (0.0, 1000.0), "gps_latency_ms": (0.0, 3.6e6), "loss": (0.0, 1.0),
-               "latency_ms": (0.0, 3.6e6), "corrupt": (0.0, 1.0), "duration_s": (0.0, 1e9)}
+               "latency_ms": (0.0, 3.6e6), "corrupt": (0.0, 1.0), "duration_s": (0.0, 1e9),
+               "wind_turb": (0.0, 20.0)}
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -44,7 +45,9 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--ship-sysid", type=int, default=17)
     p.add_argument("--ship-rate-hz", type=float, default=5.0, help="rate of its GLOBAL_POSITION_INT and ATTITUDE")
     p.add_argument("--follow-target", action="store_true", help="it also sends FOLLOW_TARGET")
-    p.add_argument("--wind", default="0,0", help="wind N,E in m/s (the velocity loop's integrator cancels it)")
+    p.add_argument("--wind", default="0,0", help="wind N,E in m/s, where it blows to: SIM_WIND_SPD and SIM_WIND_DIR at "
+                                               "boot (SITL's profile: full strength at SIM_WIND_T_ALT 60 m, less below)")
+    p.add_argument("--wind-turb", type=float, default=0.0, help="SIM_WIND_TURB at boot, m/s: SITL's turbulence")
     p.add_argument("--gps-noise-m", type=float, default=0.0, help="1-sigma of the reported position's random walk")
     p.add_argument("--gps-latency-ms", type=float, default=0.0, help="age of the reported position")
     p.add_argument("--loss", type=float, default=0.0, help="fraction of outgoing messages dropped")
@@ -95,9 +98,12 @@ def main(argv: list[str] | None = None) -> int:
         else:
             ship = GroundVehicle.sitl_ship(offset_ned=offset)
     wind = parse_pair(a.wind, "--wind")
+    if not all(math.isfinite(w) and abs(w) <= 100.0 for w in wind):
+        p.error(f"--wind must be two numbers N,E within [-100, 100] m/s, got {a.wind}")
     config = Config(links=links, speedup=a.speedup, seed=a.seed, ekf_delay_s=a.ekf_delay_s, home=(lat, lon, alt, yaw),
                     ground_vehicle=ship, ship_sysid=a.ship_sysid, ship_rate_hz=a.ship_rate_hz,
                     follow_target=a.follow_target, wind_ned=np.array([wind[0], wind[1], 0.0]),
+                    wind_turb_mps=a.wind_turb,
                     gps_noise_m=a.gps_noise_m, gps_latency_ms=a.gps_latency_ms, signing_key=key, control=a.control,
                     duration_s=a.duration_s, faults=Faults(loss=a.loss, latency_ms=a.latency_ms, corrupt=a.corrupt))
     for text in a.link_outage:

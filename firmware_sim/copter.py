@@ -12,8 +12,9 @@ What it models and how (docs/firmware_sim.md), each 10 ms step:
 - the airframe: the tilt follows the horizontal acceleration target through AC_AttitudeControl's command model
   (attitude_command_model: ATC_INPUT_TC, ATC_ACCEL_R_MAX) and a short rate-loop lag (SIM_ATT_TC); the vertical
   acceleration target goes through AC_PosControl's acceleration PID (PSC_ACCZ_P/I) to a throttle, and the thrust
-  follows it (SIM_THR_TC) on a thrust curve with SITL's hover throttle and expo; horizontally the drag of SITL's
-  copter frame acts: rotor momentum drag SIM_DRAG_MCOEF (wind - v) and body drag 0.5 rho |v| v / SIM_DRAG_BCOEF;
+  follows it (SIM_THR_TC) on a thrust curve with SITL's hover throttle and expo; the drag of SITL's copter frame
+  acts on the air-relative velocity: rotor momentum drag SIM_DRAG_MCOEF (wind - v) and body drag
+  0.5 rho |v| v / SIM_DRAG_BCOEF; the wind is SITL's (Wind: SIM_WIND_SPD, _DIR, _DIR_Z, _TURB, _T, _TC);
 - take-off as Copter's: motors spool up (MOT_SPOOL_TIME), the throttle slews up (TKOFF_SLEW_TIME) until the vehicle
   lifts, then the climb is shaped to the take-off altitude (WPNAV_SPEED_UP, WPNAV_ACCEL_Z, PSC_JERK_Z);
 - ground contact (a landed vehicle on the deck rides with it).
@@ -87,8 +88,15 @@ DEFAULT_PARAMS: dict[str, float] = {
     "SIM_DRAG_BCOEF": 17.2,    # kg/m^2: the body drag's ballistic coefficient, 0.5 rho v^2 / B (SITL's copter's)
     "SIM_ATT_TC": 0.02,        # s: the tilt's lag behind the attitude target (rate loop, motors)
     "SIM_THR_TC": 0.05,        # s: the motors' thrust lag behind the throttle
-    "SIM_WIND_SPD": 0.0,       # m/s
-    "SIM_WIND_DIR": 0.0,       # deg, the direction the wind comes from
+    "SIM_WIND_SPD": 0.0,       # m/s: the mean wind (SITL's SIM_*: SITL.cpp, SIMState.cpp update_simulated_wind)
+    "SIM_WIND_DIR": 180.0,     # deg, the direction the wind comes FROM (SITL's default 180)
+    "SIM_WIND_DIR_Z": 0.0,     # deg, its elevation (90: a pure updraft)
+    "SIM_WIND_TURB": 0.0,      # m/s: the turbulence's standard deviation (SIM_Aircraft.cpp update_wind)
+    "SIM_WIND_TC": 5.0,        # s: a changed SIM_WIND_SPD/DIR/DIR_Z slews in with this time constant
+    "SIM_WIND_T": 0.0,         # the profile with height: 0 square law below SIM_WIND_T_ALT, 1 none, 2 linear
+    "SIM_WIND_T_ALT": 60.0,    # m: full strength at and above this height
+    "SIM_WIND_T_COEF": 0.01,   # linear profile: + (height - SIM_WIND_T_ALT) x this, m/s
+    "SIM_RATE_HZ": 1200.0,     # Hz: SITL's physics rate, at which the turbulence's filter runs
     "SIM_GPS_NOISE": 0.0,      # m, 1-sigma of the reported position's random walk
     "SIM_SHIP_ENABLE": 1.0,
     "SIM_SHIP_SPEED": 3.0,     # m/s (the default ground vehicle)
@@ -111,6 +119,104 @@ def _lift_accel(throttle: float, hover: float) -> float:
     def thrust(t: float) -> float:
         return (1 - _EXPO) * t + _EXPO * t * t
     return G * (thrust(throttle) / thrust(hover) - 1.0)
+
+
+class Wind:
+    """SITL's wind, as the C++ AutopilotModel has it (its twin, draw for draw): the mean wind SIM_WIND_SPD from
+    SIM_WIND_DIR / SIM_WIND_DIR_Z on SIM_WIND_T's profile with height (SIMState.cpp update_simulated_wind; a changed
+    parameter slews in with SIM_WIND_TC as there), and SIM_WIND_TURB's turbulence (SIM_Aircraft.cpp update_wind):
+    once a SITL physics step (SIM_RATE_HZ) a new azimuth and an IIR y = 0.98 y + 0.02 x 10 SIM_WIND_TURB N(0, 1) on
+    the horizontal and the vertical speed. The draws: SplitMix64 and SITL's polar Box-Muller (Aircraft::rand_normal),
+    seeded with the simulator's seed (SITL's own rand() stream is unseeded and shared with its sensors)."""
+
+    IIR = 0.98
+    MASK = (1 << 64) - 1
+
+    def __init__(self, params: dict[str, float], seed: int = 0) -> None:
+        self.params = params
+        self.state = seed & self.MASK
+        self.cached: float | None = None
+        self.turb_h = self.turb_v = 0.0
+        self.active = (params["SIM_WIND_SPD"], params["SIM_WIND_DIR"], params["SIM_WIND_DIR_Z"])
+
+    def uniform(self) -> float:
+        self.state = (self.state + 0x9E3779B97F4A7C15) & self.MASK
+        z = self.state
+        z = ((z ^ (z >> 30)) * 0xBF58476D1CE4E5B9) & self.MASK
+        z = ((z ^ (z >> 27)) * 0x94D049BB133111EB) & self.MASK
+        z ^= z >> 31
+        return float(z >> 11) * (1.0 / 9007199254740992.0)
+
+    def normal(self) -> float:
+        if self.cached is not None:
+            n, self.cached = self.cached, None
+            return n
+        while True:
+            x = 2.0 * self.uniform() - 1.0
+            y = 2.0 * self.uniform() - 1.0
+            r = x * x + y * y
+            if not (r == 0.0 or r > 1.0):
+                break
+        d = math.sqrt(-2.0 * math.log(r) / r)
+        self.cached = y * d
+        return x * d
+
+    def slew(self, dt: float) -> None:
+        """SIMState::update_simulated_wind's low-pass of the parameters towards their set values."""
+        p = self.params
+        alpha = dt / (dt + max(p["SIM_WIND_TC"], 0.1) / (2 * math.pi))  # calc_lowpass_alpha_dt(dt, 1 / tc)
+        spd, direction, dir_z = self.active
+        spd += (p["SIM_WIND_SPD"] - spd) * alpha
+        direction += math.remainder(p["SIM_WIND_DIR"] - direction, 360.0) * alpha
+        dir_z += (p["SIM_WIND_DIR_Z"] - dir_z) * alpha
+        self.active = (spd, math.remainder(direction, 360.0), dir_z)
+
+    def mean(self, height_m: float) -> tuple[float, float, float]:
+        """The mean wind at a height above home, where it blows to, NED m/s."""
+        p = self.params
+        spd, direction, dir_z = self.active
+        h = max(height_m, 0.0)
+        kind, alt = int(p["SIM_WIND_T"]), p["SIM_WIND_T_ALT"]
+        if kind == 0:
+            if h < alt:
+                spd *= math.sqrt(h / alt)
+        elif kind == 2:
+            spd += (h - alt) * p["SIM_WIND_T_COEF"]
+        spd = max(spd, 0.0)
+        d, z = math.radians(direction), math.radians(dir_z)
+        return (-spd * (math.cos(d) * math.cos(z)), -spd * (math.sin(d) * math.cos(z)), -spd * math.sin(z))
+
+    def drag(self, vel: np.ndarray, height_m: float, dt: float, turbulent: bool = True) -> np.ndarray:
+        """The drag over a step of dt: on the mean wind, or averaged over the turbulence's physics steps."""
+        p = self.params
+        mean = self.mean(height_m)
+        turb = 10.0 * p["SIM_WIND_TURB"]
+        if not (turb > 0.0 and turbulent):
+            return _drag(p, vel, mean)
+        n = max(1, round(dt * p["SIM_RATE_HZ"]))
+        total = np.zeros(3)
+        for _ in range(n):
+            azimuth = 2.0 * math.pi * self.uniform()
+            self.turb_h = self.turb_h * self.IIR + turb * self.normal() * (1.0 - self.IIR)
+            self.turb_v = self.turb_v * self.IIR + turb * self.normal() * (1.0 - self.IIR)
+            total = total + _drag(p, vel, (mean[0] - math.cos(azimuth) * self.turb_h,
+                                           mean[1] - math.sin(azimuth) * self.turb_h, mean[2] - self.turb_v))
+        return total / n
+
+
+def _drag(params: dict[str, float], vel: np.ndarray, wind: tuple[float, float, float]) -> np.ndarray:
+    """The drag, as SITL's multicopter frame has it, on the air-relative velocity: rotor momentum drag
+    SIM_DRAG_MCOEF (1/s) times it, and a body drag 0.5 rho v^2 / SIM_DRAG_BCOEF (the ballistic coefficient, kg/m^2;
+    0: none), horizontally on the airspeed's magnitude, vertically per axis (SIM_Frame.cpp drag_bf.z)."""
+    air = (wind[0] - float(vel[0]), wind[1] - float(vel[1]), wind[2] - float(vel[2]))
+    m = params["SIM_DRAG_MCOEF"]
+    d = [m * air[0], m * air[1], m * air[2]]
+    bcoef = params["SIM_DRAG_BCOEF"]
+    if bcoef > 0:
+        k = 0.5 * 1.225 / bcoef
+        h = math.hypot(air[0], air[1])
+        d = [d[0] + k * h * air[0], d[1] + k * h * air[1], d[2] + k * abs(air[2]) * air[2]]
+    return np.array(d)
 
 
 @dataclass
@@ -142,9 +248,10 @@ class Target:
 class Copter:
     """The vehicle's state and its controllers; step(dt) advances it."""
 
-    def __init__(self, params: dict[str, float], rng: np.random.Generator) -> None:
+    def __init__(self, params: dict[str, float], rng: np.random.Generator, seed: int = 0) -> None:
         self.params = params
         self.rng = rng
+        self.wind = Wind(params, seed)
         self.reset()
 
     def reset(self) -> None:
@@ -433,9 +540,10 @@ class Copter:
             self.takeoff_phase = "climb"   # land_complete cleared: the position controller takes over
         self._landed_logic(dt)
 
-    def step(self, dt: float, wind_ned: np.ndarray, deck_vel_ned: np.ndarray | None, ground_d: float = 0.0) -> None:
+    def step(self, dt: float, deck_vel_ned: np.ndarray | None, ground_d: float = 0.0) -> None:
         """Advances dt seconds. deck_vel_ned: the deck's velocity when the vehicle is over the deck, else None."""
         self.t_s += dt
+        self.wind.slew(dt)
         self.psc.start_loop()
         ground = deck_vel_ned if deck_vel_ned is not None else np.zeros(3)
         taking_off = self.armed and self.mode == GUIDED and self.submode == "takeoff" and self.takeoff_alt_m is not None
@@ -457,7 +565,7 @@ class Copter:
         self.throttle += (self.psc.throttle_in - self.throttle) * dt / (max(self.params["SIM_THR_TC"], 0.0) + dt)
         az = -_lift_accel(self.throttle, self.params["MOT_THST_HOVER"])
         self.acc = np.array([G * math.tan(self.att[0]), G * math.tan(self.att[1]), az])
-        drag = self._drag(wind_ned)
+        drag = self.wind.drag(self.vel, -float(self.pos[2]), dt, turbulent=not self.on_ground)
         self.vel = self.vel + (self.acc + drag) * dt
         self.pos = self.pos + self.vel * dt
         self._yaw(dt)
@@ -472,17 +580,6 @@ class Copter:
         elif self.pos[2] < ground_d - 0.05:
             self.on_ground = False
         self._landed_logic(dt)
-
-    def _drag(self, wind_ned: np.ndarray) -> np.ndarray:
-        """Horizontal drag, as SITL's multicopter frame has it: rotor momentum drag SIM_DRAG_MCOEF (1/s) times the
-        airspeed, and a body drag 0.5 rho v^2 / SIM_DRAG_BCOEF (the ballistic coefficient, kg/m^2; 0: none)."""
-        air = wind_ned - self.vel
-        air[2] = 0.0
-        drag = self.params["SIM_DRAG_MCOEF"] * air
-        bcoef = self.params["SIM_DRAG_BCOEF"]
-        if bcoef > 0:
-            drag += 0.5 * 1.225 / bcoef * math.hypot(air[0], air[1]) * air
-        return drag
 
     def _yaw(self, dt: float) -> None:
         """Face the direction of travel (WP_YAW_BEHAVIOR 2) unless the target gives yaw or a yaw rate."""

@@ -108,7 +108,8 @@ class Config:
     ship_sysid: int = 17
     ship_rate_hz: float = 5.0
     follow_target: bool = False
-    wind_ned: np.ndarray = field(default_factory=lambda: np.zeros(3))
+    wind_ned: np.ndarray = field(default_factory=lambda: np.zeros(3))  # SIM_WIND_SPD / SIM_WIND_DIR at boot
+    wind_turb_mps: float = 0.0  # SIM_WIND_TURB at boot
     gps_noise_m: float = 0.0
     gps_latency_ms: float = 0.0
     signing_key: bytes | None = None
@@ -178,7 +179,12 @@ class Server:
         self.params["SIM_SPEEDUP"] = config.speedup
         self.params["SIM_SHIP_SYSID"] = float(config.ship_sysid)
         self.params["SIM_GPS_NOISE"] = config.gps_noise_m
-        self.copter = Copter(self.params, self.rng)
+        north, east = float(config.wind_ned[0]), float(config.wind_ned[1])
+        if north != 0.0 or east != 0.0:  # the wind's velocity as SITL's parameters: its speed, where it comes from
+            self.params["SIM_WIND_SPD"] = math.hypot(north, east)
+            self.params["SIM_WIND_DIR"] = math.degrees(math.atan2(-east, -north)) % 360.0
+        self.params["SIM_WIND_TURB"] = config.wind_turb_mps
+        self.copter = Copter(self.params, self.rng, seed=config.seed)
         self.ship = config.ground_vehicle
         self.peers = [Peer(self, link, i) for i, link in enumerate(config.links)]
         self.t_s = 0.0
@@ -599,7 +605,7 @@ class Server:
             deck = None
             if self.ship is not None and self.ship.over_deck(self.copter.pos):
                 deck = self.ship.vel_ned
-            self.copter.step(PHYSICS_DT_S, self.config.wind_ned, deck)
+            self.copter.step(PHYSICS_DT_S, deck)
             if self.config.gps_noise_m > 0:
                 self.gps_walk = 0.98 * self.gps_walk + self.rng.normal(0.0, self.config.gps_noise_m * 0.2, 3)
             self.history.append((self.t_s, self.copter.pos.copy(), self.copter.vel.copy()))

@@ -267,14 +267,96 @@ double AutopilotModel::lift_mps2(double throttle) const noexcept {
   return kG * (thrust_curve(throttle, e) / thrust_curve(config_.mot_thst_hover, e) - 1.0);
 }
 
-Vector3d AutopilotModel::drag(const Vector3d& vel) const noexcept {
-  // Horizontal: rotor momentum drag and body drag on the airspeed.
-  Vector3d air(config_.wind_north_mps - vel.x(), config_.wind_east_mps - vel.y(), 0.0);
+Vector3d AutopilotModel::mean_wind_ned(double height_m) const noexcept {
+  // SIMState.cpp update_simulated_wind: SIM_WIND_SPD scaled by SIM_WIND_T's profile at the height above ground,
+  // never negative; SIM_Aircraft.cpp update_wind: the vector it comes from (SIM_WIND_DIR, SIM_WIND_DIR_Z), negated.
+  const AutopilotConfig& c = config_;
+  const double h = std::max(height_m, 0.0);
+  double speed = c.sim_wind_spd_mps;
+  if (c.sim_wind_t == WindProfile::SquareLaw) {
+    if (h < c.sim_wind_t_alt_m) speed *= std::sqrt(h / c.sim_wind_t_alt_m);
+  } else if (c.sim_wind_t == WindProfile::Linear) {
+    speed += (h - c.sim_wind_t_alt_m) * c.sim_wind_t_coef;
+  }
+  speed = std::max(speed, 0.0);
+  return -speed * Vector3d(std::cos(c.sim_wind_dir_rad) * std::cos(c.sim_wind_dir_z_rad),
+                           std::sin(c.sim_wind_dir_rad) * std::cos(c.sim_wind_dir_z_rad),
+                           std::sin(c.sim_wind_dir_z_rad));
+}
+
+Vector3d AutopilotModel::drag(const Vector3d& vel, const Vector3d& wind) const noexcept {
+  // SITL's frame on the air-relative velocity: rotor momentum drag and body drag; horizontally on the airspeed's
+  // magnitude, vertically per axis (SIM_Frame.cpp's drag_bf.z, SIM_Motor.cpp's momentum_drag.z).
+  const Vector3d air = wind - vel;
   Vector3d d = config_.sim_drag_mcoef_per_s * air;
   if (config_.sim_drag_bcoef_kgm2 > 0.0) {
-    d += 0.5 * config_.air_density_kgm3 / config_.sim_drag_bcoef_kgm2 * std::hypot(air.x(), air.y()) * air;
+    const double k = 0.5 * config_.air_density_kgm3 / config_.sim_drag_bcoef_kgm2;
+    const double h = std::hypot(air.x(), air.y());
+    d += Vector3d(k * h * air.x(), k * h * air.y(), k * std::abs(air.z()) * air.z());
   }
   return d;
+}
+
+void AutopilotModel::seed_turbulence(std::uint64_t seed) noexcept {
+  rng_state_ = seed;
+  has_normal_cached_ = false;
+  normal_cached_ = 0.0;
+  turb_h_ = turb_v_ = 0.0;
+}
+
+double AutopilotModel::uniform() noexcept {
+  // SplitMix64 (firmware_sim/copter.py's Turbulence: the same draws); 53 bits to [0, 1)
+  rng_state_ += 0x9E3779B97F4A7C15ULL;
+  std::uint64_t z = rng_state_;
+  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ULL;
+  z = (z ^ (z >> 27)) * 0x94D049BB133111EBULL;
+  z ^= z >> 31;
+  return static_cast<double>(z >> 11) * (1.0 / 9007199254740992.0);
+}
+
+double AutopilotModel::normal() noexcept {
+  // Aircraft::rand_normal: the polar Box-Muller, its second value kept for the next call
+  if (has_normal_cached_) {
+    has_normal_cached_ = false;
+    return normal_cached_;
+  }
+  double x, y, r;
+  do {
+    x = 2.0 * uniform() - 1.0;
+    y = 2.0 * uniform() - 1.0;
+    r = x * x + y * y;
+  } while (r == 0.0 || r > 1.0);
+  const double d = std::sqrt(-2.0 * std::log(r) / r);
+  normal_cached_ = y * d;
+  has_normal_cached_ = true;
+  return x * d;
+}
+
+Vector3d AutopilotModel::flown_drag(double dt) noexcept {
+  // The drag over one step. Without turbulence the wind is the mean at the vehicle's height. With it, SITL's
+  // update_wind once a physics step (SIM_RATE_HZ): the azimuth drawn anew (SITL adds 2 rand() degrees, which
+  // leaves it uniform), each speed through the IIR y = 0.98 y + (1 - 0.98) 10 SIM_WIND_TURB N(0, 1) (standard
+  // deviation SIM_WIND_TURB); the drag averaged over those sub-steps, the vehicle's velocity held.
+  const AutopilotConfig& c = config_;
+  const Vector3d mean = mean_wind_ned(-pos_.z());
+  if (!(c.sim_wind_turb_mps > 0.0)) {
+    wind_ = mean;
+    return drag(vel_, mean);
+  }
+  constexpr double kIir = 0.98;
+  const double turb = 10.0 * c.sim_wind_turb_mps;
+  const int n = std::max(1, static_cast<int>(std::lround(dt * c.sim_rate_hz)));
+  Vector3d sum_drag = Vector3d::Zero(), sum_wind = Vector3d::Zero();
+  for (int i = 0; i < n; ++i) {
+    const double azimuth = 2.0 * kPi * uniform();
+    turb_h_ = turb_h_ * kIir + turb * normal() * (1.0 - kIir);
+    turb_v_ = turb_v_ * kIir + turb * normal() * (1.0 - kIir);
+    const Vector3d wind = mean - Vector3d(std::cos(azimuth) * turb_h_, std::sin(azimuth) * turb_h_, turb_v_);
+    sum_drag += drag(vel_, wind);
+    sum_wind += wind;
+  }
+  wind_ = sum_wind / n;
+  return sum_drag / n;
 }
 
 void AutopilotModel::reset(const Vector3d& pos, const Vector3d& vel, double t_s) noexcept {
@@ -283,14 +365,15 @@ void AutopilotModel::reset(const Vector3d& pos, const Vector3d& vel, double t_s)
   pos_ = pos;
   vel_ = vel;
   // Trimmed: the tilt holds the drag at this velocity off (within the lean limit), thrust at hover.
-  Vector2d trim = -drag(vel).head<2>();
+  wind_ = mean_wind_ned(-pos.z());
+  Vector2d trim = -drag(vel, wind_).head<2>();
   limit_length(trim, accel_max_lean_mps2());
   for (int i = 0; i < 2; ++i) {
     att_[i] = att_target_[i] = std::atan2(trim(i), kG);
     att_rate_[i] = att_accel_[i] = 0.0;
   }
   acc_ = Vector3d(kG * std::tan(att_[0]), kG * std::tan(att_[1]), 0.0);
-  drag_ = drag(vel);
+  drag_ = drag(vel, wind_);
   throttle_ = throttle_in_ = config_.mot_thst_hover;
   submode_ = SetpointKind::Velocity;
   target_pos_ = pos;
@@ -577,7 +660,7 @@ void AutopilotModel::step(double dt) noexcept {
   // thrust's above gravity
   throttle_ += (throttle_in_ - throttle_) * dt / (std::max(config_.sim_thr_tc_s, 0.0) + dt);
   acc_ = Vector3d(kG * std::tan(att_[0]), kG * std::tan(att_[1]), -lift_mps2(throttle_));
-  drag_ = drag(vel_);
+  drag_ = flown_drag(dt);
   vel_ += (acc_ + drag_) * dt;
   pos_ += vel_ * dt;
 }

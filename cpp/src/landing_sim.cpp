@@ -77,6 +77,7 @@ LandingSim::LandingSim(const LandingSimConfig& config) noexcept
   const LandingSimConfig& c = config_;
   target_ = target_initial(c.target, c.target_north_m, c.target_east_m);
   autopilot_.reset(c.uav_pos_ned, c.uav_vel_ned, 0.0);
+  autopilot_.seed_turbulence(c.seed);  // its own generator (SplitMix64): the gusts replay with the seed too
   uav_pos_ = c.uav_pos_ned;
   uav_vel_ = c.uav_vel_ned;
   prev_ = Truth{0.0, uav_pos_, uav_vel_, target_};

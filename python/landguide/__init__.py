@@ -8,6 +8,7 @@ from __future__ import annotations
 
 from landguide._core import (
     AutopilotConfig,
+    AutopilotModel,
     ChoiceValue,
     Command,
     CommandFlag,
@@ -75,6 +76,7 @@ from landguide._core import (
     Tuning,
     UavMeasurement,
     VelocitySetpoint,
+    WindProfile,
     XiPredictor,
     XiPredictorConfig,
     acceleration_ned,
@@ -127,6 +129,7 @@ from landguide._errors import ConfigError, LandguideError
 
 __all__ = [
     "AutopilotConfig",
+    "AutopilotModel",
     "ChoiceValue",
     "Command",
     "CommandFlag",
@@ -196,6 +199,7 @@ __all__ = [
     "Tuning",
     "UavMeasurement",
     "VelocitySetpoint",
+    "WindProfile",
     "XiPredictor",
     "XiPredictorConfig",
     "acceleration_ned",

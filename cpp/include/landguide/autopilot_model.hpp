@@ -15,19 +15,35 @@
 // - the airframe: the tilt follows the acceleration target through the attitude command model (ATC_INPUT_TC,
 //   ATC_ACCEL_R_MAX) and the rate loop's lag (SIM_ATT_TC); vertically the acceleration PID (PSC_ACCZ_P/I) gives a
 //   throttle, the thrust follows it (SIM_THR_TC) on SITL's thrust curve (MOT_THST_HOVER, MOT_THST_EXPO); SITL's
-//   drag: rotor momentum drag SIM_DRAG_MCOEF (wind - v) and body drag 0.5 rho |v| v / SIM_DRAG_BCOEF, horizontal.
+//   drag on the air-relative velocity (SIM_Frame.cpp, SIM_Motor.cpp): rotor momentum drag SIM_DRAG_MCOEF (wind - v)
+//   and body drag 0.5 rho |v| v / SIM_DRAG_BCOEF, horizontally and (per axis, as SITL's body z) vertically;
+// - SITL's wind (SIM_Aircraft.cpp update_wind, SIMState.cpp update_simulated_wind): SIM_WIND_SPD from SIM_WIND_DIR
+//   (and SIM_WIND_DIR_Z) scaled with height by SIM_WIND_T's profile, plus SIM_WIND_TURB's turbulence: a first-order
+//   IIR (0.98) on Gaussian draws at SITL's physics rate (SIM_RATE_HZ, 1200 Hz: sub-steps of the drag), horizontally
+//   along an azimuth drawn anew each physics step; the draws from a generator the caller seeds (seed_turbulence).
 // Left out (not flown in a landing's air phase): take-off, the ground, modes other than GUIDED, yaw, position-only and
-// acceleration-only setpoints, the EKF (the controllers see the true state).
+// acceleration-only setpoints, the EKF (the controllers see the true state); of SITL's wind: SIM_WIND_TC's slew of a
+// changed wind (the config is fixed for a run), thermals, and SITL's own random stream (rand(), shared with its
+// sensor noise: the turbulence agrees in its statistics, not draw for draw).
 //
 // Frame: local NED, m, m/s, s. Memory: everything by value, fixed-size Eigen; nothing allocates, nothing throws.
 #pragma once
 
 #include <Eigen/Core>
+#include <cstdint>
 
 #include "landguide/guidance.hpp"
 #include "landguide/landing_controller.hpp"
 
 namespace landguide {
+
+//! SIM_WIND_T: how SITL scales SIM_WIND_SPD with the height above ground h (SIMState.cpp update_simulated_wind).
+#define LANDGUIDE_WIND_PROFILE_VALUES(V)                                                                      \
+  V(SquareLaw, 0, "below SIM_WIND_T_ALT: x sqrt(h / SIM_WIND_T_ALT) (SITL's default)")                        \
+  V(NoProfile, 1, "the same at every height")                                                                  \
+  V(Linear, 2, "+ (h - SIM_WIND_T_ALT) x SIM_WIND_T_COEF, at least 0")
+enum class WindProfile : int { LANDGUIDE_WIND_PROFILE_VALUES(LANDGUIDE_ENUM_VALUE_) };
+LANDGUIDE_DECLARE_CHOICE(WindProfile, LANDGUIDE_WIND_PROFILE_VALUES)
 
 //! ArduCopter's parameters the model flies with, and SITL's airframe. Defaults: firmware_sim's DEFAULT_PARAMS
 //! (ArduCopter 4.8's names in brackets where they changed).
@@ -66,8 +82,17 @@ namespace landguide {
   P(double, sim_drag_mcoef_per_s, 0.25, "1/s", range::non_negative(), "SIM_DRAG_MCOEF: rotor momentum drag")  \
   P(double, sim_drag_bcoef_kgm2, 17.2, "kg/m^2", range::non_negative(), "SIM_DRAG_BCOEF: body drag's ballistic coefficient (0: none)") \
   P(double, air_density_kgm3, 1.225, "kg/m^3", range::non_negative(), "rho of the body drag")                 \
-  P(double, wind_north_mps, 0.0, "m/s", range::finite(), "the wind's velocity (where it blows to), North")    \
-  P(double, wind_east_mps, 0.0, "m/s", range::finite(), "... East")
+  P(double, sim_wind_spd_mps, 0.0, "m/s", range::closed(0.0, 100.0, "[0, 100] m/s"), "SIM_WIND_SPD: the mean wind's speed (at sim_wind_t_alt_m and above with SITL's profile)") \
+  P(double, sim_wind_dir_rad, kPi, "rad", range::closed(-2.0 * kPi, 2.0 * kPi, "[-360, 360] deg"),            \
+    "SIM_WIND_DIR: the direction the wind comes FROM, clockwise from North (SITL: deg, default 180)")         \
+  P(double, sim_wind_dir_z_rad, 0.0, "rad", range::closed(-kPi / 2, kPi / 2, "[-90, 90] deg"),                \
+    "SIM_WIND_DIR_Z: the wind's elevation (90 deg: a pure updraft)")                                         \
+  P(double, sim_wind_turb_mps, 0.0, "m/s", range::closed(0.0, 20.0, "[0, 20] m/s"),                           \
+    "SIM_WIND_TURB: the turbulence's standard deviation, horizontal and vertical (0: none)")                    \
+  P(WindProfile, sim_wind_t, WindProfile::SquareLaw, "", range::any(), "SIM_WIND_T: the mean wind's profile with height") \
+  P(double, sim_wind_t_alt_m, 60.0, "m", range::positive(), "SIM_WIND_T_ALT: the height of full strength (SquareLaw, Linear)") \
+  P(double, sim_wind_t_coef, 0.01, "1/s", range::finite(), "SIM_WIND_T_COEF: Linear: (height - sim_wind_t_alt_m) x this, m/s") \
+  P(double, sim_rate_hz, 1200.0, "Hz", range::closed(100.0, 10000.0), "SIM_RATE_HZ: SITL's physics rate, the turbulence's (its IIR runs per physics step)")
 struct AutopilotConfig {
   LANDGUIDE_DECLARE_PARAMS(LANDGUIDE_AUTOPILOT_CONFIG_PARAMS)
 };
@@ -109,6 +134,13 @@ class AutopilotModel {
   //! Advances dt_s (in (0, 0.1] s; else nothing happens): one loop of the controllers and the airframe.
   void step(double dt_s = kDefaultDt) noexcept;
 
+  //! Seeds the turbulence's draws (and zeroes its filters): the same seed, the same gusts. Unseeded: seed 0.
+  void seed_turbulence(std::uint64_t seed) noexcept;
+  //! The mean wind (no turbulence) at a height above ground (NED z = 0), where it blows to, NED, m/s.
+  Eigen::Vector3d mean_wind_ned(double height_m) const noexcept;
+  //! The wind the last step flew in (the mean and the turbulence, averaged over its physics sub-steps), m/s.
+  const Eigen::Vector3d& wind_ned() const noexcept { return wind_; }
+
   double time_s() const noexcept { return t_s_; }
   const Eigen::Vector3d& pos_ned() const noexcept { return pos_; }
   const Eigen::Vector3d& vel_ned() const noexcept { return vel_; }
@@ -148,7 +180,10 @@ class AutopilotModel {
   void d_update_controller(double dt) noexcept;
   void guided(double dt) noexcept;
   void tilt(const Eigen::Vector2d& accel_ne, double dt) noexcept;
-  Eigen::Vector3d drag(const Eigen::Vector3d& vel) const noexcept;
+  Eigen::Vector3d drag(const Eigen::Vector3d& vel, const Eigen::Vector3d& wind) const noexcept;
+  Eigen::Vector3d flown_drag(double dt) noexcept;  // over a step: the turbulence's sub-steps
+  double uniform() noexcept;                       // the turbulence's draws: [0, 1), and N(0, 1) (SITL's polar
+  double normal() noexcept;                        // Box-Muller, Aircraft::rand_normal)
   double lift_mps2(double throttle) const noexcept;
 
   AutopilotConfig config_;
@@ -198,6 +233,13 @@ class AutopilotModel {
   bool v_d_reset_ = true;
   double a_d_error_ = 0.0, a_d_integrator_ = 0.0;
   bool a_d_reset_ = true;
+  // the wind: SITL's turbulence filters (Aircraft::turbulence_horizontal_speed, _vertical_speed), the draws'
+  // generator (SplitMix64) and the polar method's second value, the last step's wind
+  double turb_h_ = 0.0, turb_v_ = 0.0;
+  std::uint64_t rng_state_ = 0;
+  double normal_cached_ = 0.0;
+  bool has_normal_cached_ = false;
+  Eigen::Vector3d wind_ = Eigen::Vector3d::Zero();
 };
 
 }  // namespace landguide
