@@ -5,8 +5,10 @@ and backend; each failure is written as a scenario file that ``landguide simulat
 exactly. Runs go to a thread pool on all cores (the core's simulator releases the GIL), or to a Dask cluster
 (``backend="dask"``, optional: ``pip install "dask[distributed]"``) to scale past one machine.
 
-An envelope file is TOML with the tables [initial] and [target] of a scenario; each key is ``[low, high]`` (drawn
-uniformly) or a single value (fixed); ``target.kind`` may be a list of kinds to choose from::
+An envelope file is TOML with the tables [initial], [target] and (the autopilot model's runs) [autopilot] of a
+scenario; each key is ``[low, high]`` (drawn uniformly) or a single value (fixed); ``target.kind`` may be a list of
+kinds to choose from; a built-in envelope (envelopes/NAME.toml in the package, e.g. landing-circle-wind: SITL's wind
+0-10 m/s from any direction, turbulence 0-3 m/s) is named without its path::
 
     [initial]
     r_xy0_m = [15.0, 30.0]
@@ -43,6 +45,9 @@ _INITIAL_KEYS = tuple(p.name for p in lg.InitialConditions.table().params)
 _TARGET_KEYS = tuple(p.name for p in lg.TargetMotion.table().params
                      if p.type == lg.ParamType.Real and p.name != "speed_max_mps")
 _KIND = next(p for p in lg.TargetMotion.table().params if p.name == "kind")
+# ... and the autopilot model's numbers (the wind: sim_wind_spd_mps, sim_wind_dir_rad, sim_wind_turb_mps, ...)
+_AUTOPILOT_KEYS = tuple(p.name for p in lg.AutopilotConfig.table().params if p.type == lg.ParamType.Real)
+_TABLES = ("initial", "target", "autopilot")
 
 
 @dataclass
@@ -77,8 +82,15 @@ def default_envelope(base: scenarios.Scenario) -> Envelope:
     return Envelope(ranges=ranges)
 
 
+def builtin_envelopes() -> list[str]:
+    return sorted(p.name[:-5] for p in (scenarios.resources.files("landguide") / "envelopes").iterdir()
+                  if p.name.endswith(".toml"))
+
+
 def load_envelope(path: str | pathlib.Path) -> Envelope:
-    """Reads an envelope file; errors name the key."""
+    """Reads an envelope file, or a built-in envelope by name; errors name the key."""
+    if isinstance(path, str) and not path.endswith(".toml") and path in builtin_envelopes():
+        path = pathlib.Path(str(scenarios.resources.files("landguide") / "envelopes" / f"{path}.toml"))
     source = str(path)
     try:
         text = pathlib.Path(path).read_text(encoding="utf-8")
@@ -88,11 +100,11 @@ def load_envelope(path: str | pathlib.Path) -> Envelope:
         data = scenarios.tomllib.loads(text)
     except (scenarios.tomllib.TOMLDecodeError, RecursionError) as err:
         raise ScenarioError(f"not valid TOML ({str(err)[:120]})", "file", source) from None
-    unknown = sorted(set(data) - {"initial", "target"})
+    unknown = sorted(set(data) - set(_TABLES))
     if unknown:
-        raise ScenarioError("unknown table; an envelope has [initial] and [target]", unknown[0], source)
-    allowed = {"initial": _INITIAL_KEYS, "target": _TARGET_KEYS + ("kind",)}
-    ranges: dict[str, dict[str, tuple[float, float]]] = {"initial": {}, "target": {}}
+        raise ScenarioError("unknown table; an envelope has [initial], [target] and [autopilot]", unknown[0], source)
+    allowed = {"initial": _INITIAL_KEYS, "target": _TARGET_KEYS + ("kind",), "autopilot": _AUTOPILOT_KEYS}
+    ranges: dict[str, dict[str, tuple[float, float]]] = {"initial": {}, "target": {}, "autopilot": {}}
     kinds: list[str] = []
     for table, keys in allowed.items():
         for key, value in data.get(table, {}).items():
@@ -124,7 +136,9 @@ def draw(base: Mapping[str, Any], envelope: Envelope, seed: int, run: int) -> di
     data = copy.deepcopy(dict(base))
     data["name"] = f"{data.get('name', 'scenario')}-mc{seed}-{run}"
     data["description"] = f"Monte-Carlo run {run} of seed {seed} around {base.get('name', 'a scenario')}"
-    for table in ("initial", "target"):
+    for table in _TABLES:
+        if table == "autopilot" and not envelope.ranges.get(table):
+            continue  # left as the scenario has it (absent or not)
         section = dict(data.get(table, {}))
         for key, (low, high) in sorted(envelope.ranges.get(table, {}).items()):
             section[key] = float(rng.uniform(low, high)) if high > low else float(low)

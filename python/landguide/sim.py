@@ -220,14 +220,17 @@ def engagement_from_record(record_dir: str | pathlib.Path) -> dict[str, Any]:
 
 
 def landing_from_engagement(record_dir: str | pathlib.Path, controller: lg.LandingConfig, target: lg.TargetMotion,
-                            seed: int = 1) -> lg.LandingSimResult:
+                            seed: int = 1, autopilot: lg.AutopilotConfig | None = None) -> lg.LandingSimResult:
     """The autopilot model's landing from where a flight of the bridge engaged (engagement_from_record), with the
-    landing it flew (controller) and the vehicle's motion from there (target): the two flights' touchdowns can then
-    be compared (tests/bridge/test_agreement.py, tests/sitl)."""
+    landing it flew (controller), the vehicle's motion from there (target) and the autopilot (default: the model's
+    defaults, still air; e.g. SITL's wind: sim_wind_*): the two flights' touchdowns can then be compared
+    (tests/bridge/test_agreement.py, tests/sitl). The seed seeds the fixes' noise and the turbulence."""
     e = engagement_from_record(record_dir)
     config = lg.LandingSimConfig(controller=controller, target=target, uav_pos_ned=e["uav_pos_ned"],
                                  uav_vel_ned=e["uav_vel_ned"], target_north_m=e["target_north_m"],
                                  target_east_m=e["target_east_m"], seed=seed)
+    if autopilot is not None:
+        config.autopilot = autopilot
     check = lg.validate_landing_sim_config(config)
     if check.code != lg.Result.Ok:
         raise lg.ConfigError(check.message, int(check.code), check.field)

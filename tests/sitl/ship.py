@@ -114,11 +114,13 @@ class ShipFlight:
 def fly_ship(record: pathlib.Path, psize_m: float = 200.0, speed_mps: float = 3.0, zeta_des: float = math.pi / 2,
              theta_des: float = math.pi / 4, speedup: float = SPEEDUP,
              rewrite: tuple[float, str, float] | None = None,
-             stream: tuple[float, tuple[float, float, float]] | None = None, **options: Any) -> ShipFlight:
+             stream: tuple[float, tuple[float, float, float]] | None = None,
+             sim_params: dict[str, float] | None = None, **options: Any) -> ShipFlight:
     """One SITL, one take-off to 20 m and one landing on its ship; the flight's record under record (rewrite,
-    stream: see ShipStarter)."""
+    stream: see ShipStarter; sim_params: more of SITL's parameters at boot, e.g. SIM_WIND_SPD)."""
     sitl = Sitl("arducopter", instance=0, speedup=speedup,
-                params={"SIM_SHIP_ENABLE": 1, "SIM_SHIP_SPEED": 0, "SIM_SHIP_PSIZE": psize_m, "SIM_SHIP_OFS_X": 20})
+                params={"SIM_SHIP_ENABLE": 1, "SIM_SHIP_SPEED": 0, "SIM_SHIP_PSIZE": psize_m, "SIM_SHIP_OFS_X": 20,
+                        **(sim_params or {})})
     starter = ShipStarter(sitl.url_serial2, speed_mps, rewrite=rewrite, stream=stream)
     try:
         starter.start()
