@@ -259,6 +259,7 @@ class Copter:
         self.pos = np.zeros(3)
         self.vel = np.zeros(3)
         self.acc = np.zeros(3)          # the thrust's acceleration (tilt horizontally, thrust - g vertically)
+        self.drag = np.zeros(3)         # the drag's, over the last step (in the air)
         self.att = [0.0, 0.0]           # actual tilt, rad, about the N and E axes (tan(att) g = acceleration)
         self.att_target = [0.0, 0.0]    # the attitude controller's target tilt, its rate and acceleration
         self.att_rate = [0.0, 0.0]
@@ -360,7 +361,7 @@ class Copter:
         psc.NE_set_correction_speed_accel(speed, accel)
         psc.D_set_max_speed_accel(dn, up, accel_z)
         psc.D_set_correction_speed_accel(dn, up, accel_z)
-        psc.update_estimates(_v3(self.pos), _v3(self.vel), _v3(self.acc))
+        psc.update_estimates(_v3(self.pos), _v3(self.vel), self._acc_est())
         psc.D_init_controller()
         psc.NE_init_controller()
 
@@ -501,6 +502,7 @@ class Copter:
         controllers start from there (make_safe_ground_handling)."""
         self.vel = ground.copy()
         self.acc = np.array([0.0, 0.0, -thrust_up])
+        self.drag = np.zeros(3)
         self._level()
         self.psc.throttle_in = self.throttle
         self.pos = self.pos + self.vel * dt
@@ -533,7 +535,7 @@ class Copter:
         self.pos = self.pos + self.vel * dt
         self.acc = np.array([0.0, 0.0, -lift])
         self.psc.throttle_in = self.throttle
-        self.psc.update_estimates(_v3(self.pos), _v3(self.vel), _v3(self.acc))
+        self.psc.update_estimates(_v3(self.pos), _v3(self.vel), self._acc_est())
         self.psc.NE_relax_velocity_controller()
         self.psc.D_init_controller()
         if -self.vel[2] >= 0.1 * self.psc.vel_max_up or self.throttle >= 0.9:
@@ -557,7 +559,7 @@ class Copter:
             self._landed_logic(dt)
             return
 
-        self.psc.update_estimates(_v3(self.pos), _v3(self.vel), _v3(self.acc))
+        self.psc.update_estimates(_v3(self.pos), _v3(self.vel), self._acc_est())
         (an, ae), _ = self._run_mode()
         self._tilt((an, ae), dt)
         # the throttle (the acceleration controller's) through the motors' lag to thrust; tilt and angle boost
@@ -565,7 +567,7 @@ class Copter:
         self.throttle += (self.psc.throttle_in - self.throttle) * dt / (max(self.params["SIM_THR_TC"], 0.0) + dt)
         az = -_lift_accel(self.throttle, self.params["MOT_THST_HOVER"])
         self.acc = np.array([G * math.tan(self.att[0]), G * math.tan(self.att[1]), az])
-        drag = self.wind.drag(self.vel, -float(self.pos[2]), dt, turbulent=not self.on_ground)
+        drag = self.drag = self.wind.drag(self.vel, -float(self.pos[2]), dt, turbulent=not self.on_ground)
         self.vel = self.vel + (self.acc + drag) * dt
         self.pos = self.pos + self.vel * dt
         self._yaw(dt)
@@ -577,9 +579,15 @@ class Copter:
             self.vel = ground.copy()
             self.on_ground = True
             self.acc = np.zeros(3)
+            self.drag = np.zeros(3)
         elif self.pos[2] < ground_d - 0.05:
             self.on_ground = False
         self._landed_logic(dt)
+
+    def _acc_est(self) -> tuple[float, float, float]:
+        """The acceleration estimate the controllers see: horizontally the lean angles' (lean_angles_to_accel),
+        vertically the IMU's, the thrust's and the drag's (the vertical acceleration PID's measurement)."""
+        return float(self.acc[0]), float(self.acc[1]), float(self.acc[2] + self.drag[2])
 
     def _yaw(self, dt: float) -> None:
         """Face the direction of travel (WP_YAW_BEHAVIOR 2) unless the target gives yaw or a yaw rate."""

@@ -430,11 +430,13 @@ void AutopilotModel::d_init_controller() noexcept {
   pos_desired_d_ = pos_.z();
   vel_target_d_ = vel_desired_d_ = vel_.z();
   v_d_reset_ = true;
-  accel_target_d_ = clamp(acc_.z(), -accel_max_d_, accel_max_d_);
+  // the vertical acceleration as the IMU measures it: the thrust's and the drag's
+  const double accel_d = acc_.z() + drag_.z();
+  accel_target_d_ = clamp(accel_d, -accel_max_d_, accel_max_d_);
   accel_desired_d_ = accel_target_d_;
   // the acceleration PID's I term set to give the current throttle
   a_d_reset_ = true;
-  a_d_integrator_ = -(throttle_in_ - config_.mot_thst_hover) - config_.psc_acc_z_p * (accel_target_d_ - acc_.z());
+  a_d_integrator_ = -(throttle_in_ - config_.mot_thst_hover) - config_.psc_acc_z_p * (accel_target_d_ - accel_d);
 }
 
 void AutopilotModel::advance_ne(double dt) noexcept {
@@ -548,9 +550,9 @@ void AutopilotModel::d_update_controller(double dt) noexcept {
   const double imax = std::max(c.psc_acc_z_imax, hover);
   if (a_d_reset_) {
     a_d_reset_ = false;
-    a_d_error_ = accel_target_d_ - acc_.z();
+    a_d_error_ = accel_target_d_ - (acc_.z() + drag_.z());  // the IMU's: the thrust's and the drag's
   } else {
-    a_d_error_ += lowpass_alpha(dt, c.psc_acc_z_filt_hz) * ((accel_target_d_ - acc_.z()) - a_d_error_);
+    a_d_error_ += lowpass_alpha(dt, c.psc_acc_z_filt_hz) * ((accel_target_d_ - (acc_.z() + drag_.z())) - a_d_error_);
   }
   if (c.psc_acc_z_i != 0.0) {
     a_d_integrator_ = clamp(a_d_integrator_ + a_d_error_ * c.psc_acc_z_i * dt, -imax, imax);

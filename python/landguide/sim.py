@@ -225,6 +225,15 @@ def landing_from_engagement(record_dir: str | pathlib.Path, controller: lg.Landi
     landing it flew (controller), the vehicle's motion from there (target) and the autopilot (default: the model's
     defaults, still air; e.g. SITL's wind: sim_wind_*): the two flights' touchdowns can then be compared
     (tests/bridge/test_agreement.py, tests/sitl). The seed seeds the fixes' noise and the turbulence."""
+    landing = landing_sim_from_engagement(record_dir, controller, target, seed, autopilot)
+    landing.run()
+    return landing.result
+
+
+def landing_sim_from_engagement(record_dir: str | pathlib.Path, controller: lg.LandingConfig,
+                                target: lg.TargetMotion, seed: int = 1,
+                                autopilot: lg.AutopilotConfig | None = None) -> lg.LandingSim:
+    """landing_from_engagement's LandingSim, not yet run (to step it)."""
     e = engagement_from_record(record_dir)
     config = lg.LandingSimConfig(controller=controller, target=target, uav_pos_ned=e["uav_pos_ned"],
                                  uav_vel_ned=e["uav_vel_ned"], target_north_m=e["target_north_m"],
@@ -234,9 +243,7 @@ def landing_from_engagement(record_dir: str | pathlib.Path, controller: lg.Landi
     check = lg.validate_landing_sim_config(config)
     if check.code != lg.Result.Ok:
         raise lg.ConfigError(check.message, int(check.code), check.field)
-    landing = lg.LandingSim(config)
-    landing.run()
-    return landing.result
+    return lg.LandingSim(config)
 
 
 def touchdown_differences(flown: dict[str, Any], modelled: dict[str, Any]) -> dict[str, float]:

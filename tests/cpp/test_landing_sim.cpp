@@ -194,7 +194,8 @@ TEST(AutopilotModel, IgnoresNonFiniteSetpointsAndKeepsOnNone) {
 // The same setpoint streams flown by firmware_sim (firmware_sim/copter.py's Copter in GUIDED, airborne, trimmed as
 // reset() does, set_target before each 10 ms step: tests/python/test_autopilot_model.py's airborne_copter): its
 // positions and velocities, printed with 17 digits. The port agrees to the last bits (up to 1e-14 m over 20 s on
-// these and on a turn with acceleration feed-forward). The descent's since the drag acts vertically too (issue 24);
+// these and on a turn with acceleration feed-forward). The descent's since the drag acts vertically too and the
+// vertical acceleration loop measures it, as the IMU does (issue 24);
 // the wind's cases are test_autopilot_model.py's, both twins live.
 TEST(AutopilotModel, AgreesWithFirmwareSim) {
   struct Check {
@@ -245,8 +246,8 @@ TEST(AutopilotModel, AgreesWithFirmwareSim) {
   {  // a descent: (2, 0, 2) m/s (past WPNAV_SPEED_DN: the overspeed gain) for 8 s, then 0.5 m/s down
     lg::AutopilotModel m;
     m.reset(Vector3d(0, 0, -60), Vector3d::Zero());
-    const Check checks[] = {{1199, {16.132249667161577, 0, -43.398122529737044}, {-0.010251367096892901, 0, 0.50661738237047693}},
-                            {1999, {16.002241375516473, 0, -39.39235603260839}, {-0.0010932452118901383, 0, 0.50000125704932452}}};
+    const Check checks[] = {{1199, {16.132249667161577, 0, -43.368671461473383}, {-0.010251367096892901, 0, 0.50434496670035023}},
+                            {1999, {16.002241375516473, 0, -39.365574719936355}, {-0.0010932452118901383, 0, 0.5000004393716565}}};
     int k = 0;
     for (const Check& c : checks) {
       for (; k < c.steps; ++k) {

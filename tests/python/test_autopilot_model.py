@@ -50,6 +50,7 @@ def airborne_copter(params: dict[str, float], pos: tuple[float, float, float], s
     c.att = [math.atan2(trim[0], G), math.atan2(trim[1], G)]
     c.att_target = list(c.att)
     c.acc = np.array([G * math.tan(c.att[0]), G * math.tan(c.att[1]), 0.0])
+    c.drag = drag
     c.throttle = c.psc.throttle_in = p["MOT_THST_HOVER"]
     c.target = Target(type_mask=IGNORE_POS | IGNORE_YAW | IGNORE_YAW_RATE, received_s=0.0)
     c.submode = "velaccel"

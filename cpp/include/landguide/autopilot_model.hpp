@@ -82,12 +82,12 @@ LANDGUIDE_DECLARE_CHOICE(WindProfile, LANDGUIDE_WIND_PROFILE_VALUES)
   P(double, sim_drag_mcoef_per_s, 0.25, "1/s", range::non_negative(), "SIM_DRAG_MCOEF: rotor momentum drag")  \
   P(double, sim_drag_bcoef_kgm2, 17.2, "kg/m^2", range::non_negative(), "SIM_DRAG_BCOEF: body drag's ballistic coefficient (0: none)") \
   P(double, air_density_kgm3, 1.225, "kg/m^3", range::non_negative(), "rho of the body drag")                 \
-  P(double, sim_wind_spd_mps, 0.0, "m/s", range::closed(0.0, 100.0, "[0, 100] m/s"), "SIM_WIND_SPD: the mean wind's speed (at sim_wind_t_alt_m and above with SITL's profile)") \
-  P(double, sim_wind_dir_rad, kPi, "rad", range::closed(-2.0 * kPi, 2.0 * kPi, "[-360, 360] deg"),            \
+  P(double, sim_wind_spd_mps, 0.0, "m/s", range::closed(0.0, 100.0), "SIM_WIND_SPD: the mean wind's speed (at sim_wind_t_alt_m and above with SITL's profile)") \
+  P(double, sim_wind_dir_rad, kPi, "rad", range::closed(-2.0 * kPi, 2.0 * kPi, "[-2 pi, 2 pi]"),            \
     "SIM_WIND_DIR: the direction the wind comes FROM, clockwise from North (SITL: deg, default 180)")         \
-  P(double, sim_wind_dir_z_rad, 0.0, "rad", range::closed(-kPi / 2, kPi / 2, "[-90, 90] deg"),                \
+  P(double, sim_wind_dir_z_rad, 0.0, "rad", range::closed(-kPi / 2, kPi / 2, "[-pi/2, pi/2]"),                \
     "SIM_WIND_DIR_Z: the wind's elevation (90 deg: a pure updraft)")                                         \
-  P(double, sim_wind_turb_mps, 0.0, "m/s", range::closed(0.0, 20.0, "[0, 20] m/s"),                           \
+  P(double, sim_wind_turb_mps, 0.0, "m/s", range::closed(0.0, 20.0),                           \
     "SIM_WIND_TURB: the turbulence's standard deviation, horizontal and vertical (0: none)")                    \
   P(WindProfile, sim_wind_t, WindProfile::SquareLaw, "", range::any(), "SIM_WIND_T: the mean wind's profile with height") \
   P(double, sim_wind_t_alt_m, 60.0, "m", range::positive(), "SIM_WIND_T_ALT: the height of full strength (SquareLaw, Linear)") \

@@ -1,0 +1,108 @@
+"""Issue 24: landing on real ArduCopter SITL's ship in SITL's own wind, and the simulator's autopilot model in the
+same wind against it.
+
+SITL's wind (libraries/SITL/SIM_Aircraft.cpp update_wind, libraries/AP_HAL/SIMState.cpp update_simulated_wind):
+SIM_WIND_SPD from SIM_WIND_DIR (where it comes from) on SIM_WIND_T's square-law profile (full strength at 60 m:
+5.8 m/s at the 20 m take-off height of SIM_WIND_SPD 10, 0 at the deck) and SIM_WIND_TURB's turbulence (standard
+deviation SIM_WIND_TURB, 41 ms correlation, at every height). From 225 deg (the south-west): across the first
+approach, with the ship turning under it (a wind from ahead of the ship, 45 deg, was flown too: the copter could not
+close on a ship running into a 5.8 m/s wind at ANGLE_MAX 30 deg: "the range grew", see docs/sitl.md).
+
+- The ship (200 m circle, 3 m/s) in SIM_WIND_SPD 10, SIM_WIND_TURB 3: held to the still-air ship tests' figures
+  (test_ship_landing.assert_landed).
+- Agreement in wind: the stationary ship's landing, and the model (LandingSim in the same wind) flown from where the
+  bridge engaged with ten turbulence seeds. SITL's turbulence is its own random stream (rand(), unseeded, shared with
+  its sensors): the model agrees in distribution, not draw for draw, so SITL's one landing is held to the model's ten
+  (its relative speed and angles within their range widened by the bands below), the times within 15 %, and the
+  buffeting itself: the standard deviation of the vertical velocity about its 1 s running mean, from 15 m to 0.5 m
+  above the deck. SITL buffets more than the model: 0.066-0.070 m/s in two flights against the model's 0.047-0.055
+  (the model flies SITL's turbulence draw for draw in its statistics, and the drag on it; what it leaves out, e.g.
+  SITL's rotor inflow, its IMU and EKF filtering before the acceleration loop, lets ArduCopter reject less of it);
+  held to 0.8-2 times the model's (without the turbulence the model's is 0.006 m/s). Measured: docs/sitl.md,
+  BENCHMARKS.md "Wind (issue 24)".
+"""
+
+from __future__ import annotations
+
+import csv
+import math
+import statistics
+
+import numpy as np
+
+import landguide as lg
+from landguide import sim
+from landguide.bridge.options import FlyOptions
+from test_ship_landing import assert_landed
+
+WIND = {"SIM_WIND_SPD": 10.0, "SIM_WIND_DIR": 225.0, "SIM_WIND_TURB": 3.0}
+BAND_SPEED_MPS = 0.1
+BAND_ANGLE_RAD = math.radians(3.0)
+BAND_TIME = 0.15
+BUFFETING_RATIO = (0.8, 2.0)  # SITL's over the model's: measured 1.35 (0.066 / 0.049 m/s), see the docstring
+SEEDS = range(1, 11)
+
+
+def model_autopilot() -> lg.AutopilotConfig:
+    return lg.AutopilotConfig(sim_wind_spd_mps=WIND["SIM_WIND_SPD"], sim_wind_dir_rad=math.radians(WIND["SIM_WIND_DIR"]),
+                              sim_wind_turb_mps=WIND["SIM_WIND_TURB"])
+
+
+def buffeting(t_s: list[float], vd_mps: list[float]) -> float:
+    """The vertical buffeting: the standard deviation of the vertical velocity about its 1 s running mean."""
+    t, v = np.array(t_s), np.array(vd_mps)
+    return float(np.std([v[i] - v[np.abs(t - t[i]) < 0.5].mean() for i in range(len(t))]))
+
+
+def sitl_buffeting(record) -> float:  # type: ignore[no-untyped-def]
+    """SITL's, on the EKF's velocity the bridge flew by (SIM_STATE's truth gave the same within 1 %), in the air
+    between 15 m and 0.5 m above the deck, engaged."""
+    t, v = [], []
+    with open(record / "cycles.csv", encoding="utf-8") as f:
+        for r in csv.DictReader(f):
+            if r["uav_down_m"] and r["state"] and int(r["state"]) >= 1 and 0.5 < -float(r["uav_down_m"]) < 15.0:
+                t.append(float(r["t_s"]))
+                v.append(float(r["uav_vd_mps"]))
+    return buffeting(t, v)
+
+
+def test_lands_on_the_sitl_ship_in_wind_and_turbulence(ship_flight) -> None:  # type: ignore[no-untyped-def]
+    flight = ship_flight(psize_m=200.0, speed_mps=3.0, zeta_des=math.pi / 2, theta_des=math.pi / 4, sim_params=WIND)
+    print(f"SITL's ship in wind: {flight.summary['relative_speed_mps']:.3f} m/s, "
+          f"azimuth {math.degrees(flight.summary['zeta_error_rad']):+.2f} deg, true {flight.summary['true']}")
+    assert_landed(flight, math.pi / 4)
+
+
+def test_the_simulator_s_autopilot_model_lands_as_sitl_does_in_wind(ship_flight) -> None:  # type: ignore
+    flight = ship_flight(psize_m=200.0, speed_mps=0.0, zeta_des=math.pi / 2, theta_des=math.pi / 4, sim_params=WIND)
+    assert flight.result.landed, flight.result.reason
+    s = flight.summary
+    heading = sim.engagement_from_record(flight.record)["alpha_t"]
+    controller = FlyOptions(landing=lg.LandingConfig(guidance=flight.config)).landing_config()
+    target = lg.TargetMotion(kind=lg.MotionKind.Stationary, heading_rad=heading)
+    modelled, shakes = [], []
+    for seed in SEEDS:
+        landing = sim.landing_sim_from_engagement(flight.record, controller, target, seed, model_autopilot())
+        t, v = [], []
+        while landing.step() == lg.LandingSimStop.Running:
+            if 0.5 < -landing.uav_pos_ned[2] < 15.0:
+                t.append(landing.time_s)
+                v.append(float(landing.uav_vel_ned[2]))
+        assert landing.result.landed, (seed, landing.result.transitions)
+        modelled.append(landing.result.summary.as_dict())
+        shakes.append(buffeting(t, v))
+    theta_des = math.pi / 4
+    figures = {
+        "relative_speed_mps": (s["relative_speed_mps"], [m["relative_speed_mps"] for m in modelled], BAND_SPEED_MPS),
+        "zeta_error_rad": (s["zeta_error_rad"], [m["zeta_error_rad"] for m in modelled], BAND_ANGLE_RAD),
+        "theta_error_rad": (s["theta_rad"] - theta_des, [m["theta_rad"] - theta_des for m in modelled], BAND_ANGLE_RAD),
+    }
+    flown_shake = sitl_buffeting(flight.record)
+    model_shake = statistics.mean(shakes)
+    time_ratio = statistics.median(m["touchdown_time_s"] for m in modelled) / s["touchdown_time_s"]
+    print(f"SITL vs the model in wind: {({k: (v[0], min(v[1]), max(v[1])) for k, v in figures.items()})}, "
+          f"buffeting {flown_shake} vs {model_shake}, time ratio {time_ratio:.3f}")  # shown with pytest -s
+    for key, (flown, model, band) in figures.items():
+        assert min(model) - band <= flown <= max(model) + band, (key, flown, model)
+    assert abs(time_ratio - 1.0) < BAND_TIME, time_ratio
+    assert BUFFETING_RATIO[0] < flown_shake / model_shake < BUFFETING_RATIO[1], (flown_shake, model_shake)
