@@ -6,7 +6,7 @@ import collections.abc
 import numpy
 import numpy.typing
 import typing
-__all__: list[str] = ['AutopilotConfig', 'ChoiceValue', 'Command', 'CommandFlag', 'ConfigCheck', 'DeckSetpoint', 'EngagementState', 'FinalApproach', 'FinalApproachConfig', 'FinalHold', 'Finish', 'FinishConfig', 'FixVerdict', 'GainFactors', 'Gains', 'GoAroundConfig', 'Guidance', 'GuidanceConfig', 'HoldEvent', 'InitialConditions', 'Kinematics', 'LandingConfig', 'LandingController', 'LandingEvent', 'LandingOutput', 'LandingReason', 'LandingSim', 'LandingSimConfig', 'LandingSimResult', 'LandingSimStop', 'LandingState', 'LandingTransition', 'LawOutput', 'LawParams', 'Limits', 'LineSetpoint', 'MotionKind', 'MotionSegment', 'MultiStageRule', 'Param', 'ParamRange', 'ParamTable', 'ParamType', 'Reach', 'Refusal', 'Result', 'STATE_FIELDS', 'Scheme', 'SetpointKind', 'SimConfig', 'Simulator', 'SingularityGuards', 'StopReason', 'Summary', 'Surface', 'TRANSITIONS', 'TargetEstimate', 'TargetEstimator', 'TargetEstimatorConfig', 'TargetMotion', 'TargetRates', 'TargetState', 'TouchdownSummary', 'TransitionKind', 'TransitionRule', 'Tuning', 'UavMeasurement', 'VelocitySetpoint', 'XiPredictor', 'XiPredictorConfig', 'acceleration_ned', 'advance_target', 'approach_bearing', 'autopilot_reach', 'check_state', 'deck_frame', 'engagement_from_ned', 'evaluate_law', 'evaluate_law_batch', 'go_around_point', 'go_around_range', 'go_around_step', 'integrate_rates', 'k1_sufficient', 'k_equal_time', 'kinematics', 'matrices', 'non_finite_field', 'odd_power', 'polar_from_velocity_ned', 'range_time_lower_bound', 'reaching_gain', 'reaching_time', 'result_message', 'select_gains', 'sliding_variables', 'target_initial', 'target_rates', 'transition_rule', 'turning_frame_to_ned', 'validate_autopilot_config', 'validate_config', 'validate_final_approach_config', 'validate_finish_config', 'validate_go_around_config', 'validate_landing_config', 'validate_landing_sim_config', 'validate_law_params', 'validate_sim_config', 'validate_target_estimator_config', 'validate_target_motion', 'validate_xi_predictor_config', 'velocity_ned', 'wrap_angle']
+__all__: list[str] = ['AutopilotConfig', 'AutopilotModel', 'ChoiceValue', 'Command', 'CommandFlag', 'ConfigCheck', 'DeckSetpoint', 'EngagementState', 'FinalApproach', 'FinalApproachConfig', 'FinalHold', 'Finish', 'FinishConfig', 'FixVerdict', 'GainFactors', 'Gains', 'GoAroundConfig', 'Guidance', 'GuidanceConfig', 'HoldEvent', 'InitialConditions', 'Kinematics', 'LandingConfig', 'LandingController', 'LandingEvent', 'LandingOutput', 'LandingReason', 'LandingSim', 'LandingSimConfig', 'LandingSimResult', 'LandingSimStop', 'LandingState', 'LandingTransition', 'LawOutput', 'LawParams', 'Limits', 'LineSetpoint', 'MotionKind', 'MotionSegment', 'MultiStageRule', 'Param', 'ParamRange', 'ParamTable', 'ParamType', 'Reach', 'Refusal', 'Result', 'STATE_FIELDS', 'Scheme', 'SetpointKind', 'SimConfig', 'Simulator', 'SingularityGuards', 'StopReason', 'Summary', 'Surface', 'TRANSITIONS', 'TargetEstimate', 'TargetEstimator', 'TargetEstimatorConfig', 'TargetMotion', 'TargetRates', 'TargetState', 'TouchdownSummary', 'TransitionKind', 'TransitionRule', 'Tuning', 'UavMeasurement', 'VelocitySetpoint', 'WindProfile', 'XiPredictor', 'XiPredictorConfig', 'acceleration_ned', 'advance_target', 'approach_bearing', 'autopilot_reach', 'check_state', 'deck_frame', 'engagement_from_ned', 'evaluate_law', 'evaluate_law_batch', 'go_around_point', 'go_around_range', 'go_around_step', 'integrate_rates', 'k1_sufficient', 'k_equal_time', 'kinematics', 'matrices', 'non_finite_field', 'odd_power', 'polar_from_velocity_ned', 'range_time_lower_bound', 'reaching_gain', 'reaching_time', 'result_message', 'select_gains', 'sliding_variables', 'target_initial', 'target_rates', 'transition_rule', 'turning_frame_to_ned', 'validate_autopilot_config', 'validate_config', 'validate_final_approach_config', 'validate_finish_config', 'validate_go_around_config', 'validate_landing_config', 'validate_landing_sim_config', 'validate_law_params', 'validate_sim_config', 'validate_target_estimator_config', 'validate_target_motion', 'validate_xi_predictor_config', 'velocity_ned', 'wrap_angle']
 class ParamType:
     """
     What a parameter holds.
@@ -4148,6 +4148,56 @@ class LandingController:
         """
         the touchdown figures (valid once at the box)
         """
+class WindProfile:
+    """
+    SIM_WIND_T: how SITL's mean wind varies with height.
+    
+    Members:
+    
+      SquareLaw : below SIM_WIND_T_ALT: x sqrt(h / SIM_WIND_T_ALT) (SITL's default)
+    
+      NoProfile : the same at every height
+    
+      Linear : + (h - SIM_WIND_T_ALT) x SIM_WIND_T_COEF, at least 0
+    """
+    Linear: typing.ClassVar[WindProfile]
+    NoProfile: typing.ClassVar[WindProfile]
+    SquareLaw: typing.ClassVar[WindProfile]
+    __members__: typing.ClassVar[dict[str, WindProfile]]
+    @typing.overload
+    def __eq__(self, other: WindProfile) -> bool:
+        ...
+    @typing.overload
+    def __eq__(self, other: typing.Any) -> bool:
+        ...
+    def __getstate__(self) -> int:
+        ...
+    def __hash__(self) -> int:
+        ...
+    def __index__(self) -> int:
+        ...
+    def __init__(self, value: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __int__(self) -> int:
+        ...
+    @typing.overload
+    def __ne__(self, other: WindProfile) -> bool:
+        ...
+    @typing.overload
+    def __ne__(self, other: typing.Any) -> bool:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, state: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __str__(self) -> str:
+        ...
+    @property
+    def name(self) -> str:
+        ...
+    @property
+    def value(self) -> int:
+        ...
 class AutopilotConfig:
     """
     ArduCopter's GUIDED in the air and SITL's airframe, as the simulator's autopilot model
@@ -4161,7 +4211,7 @@ class AutopilotConfig:
         ...
     def __deepcopy__(self, memo: dict) -> AutopilotConfig:
         ...
-    def __init__(self, *, guid_timeout_s: typing.SupportsFloat | typing.SupportsIndex = 3.0, guid_no_position_xy: bool = False, guid_no_velocity_xy: bool = False, wp_speed_mps: typing.SupportsFloat | typing.SupportsIndex = 10.0, wp_speed_up_mps: typing.SupportsFloat | typing.SupportsIndex = 2.5, wp_speed_dn_mps: typing.SupportsFloat | typing.SupportsIndex = 1.5, wp_accel_mps2: typing.SupportsFloat | typing.SupportsIndex = 2.5, wp_accel_z_mps2: typing.SupportsFloat | typing.SupportsIndex = 1.0, psc_pos_xy_p: typing.SupportsFloat | typing.SupportsIndex = 1.0, psc_vel_xy_p: typing.SupportsFloat | typing.SupportsIndex = 2.0, psc_vel_xy_i: typing.SupportsFloat | typing.SupportsIndex = 1.0, psc_vel_xy_d: typing.SupportsFloat | typing.SupportsIndex = 0.25, psc_vel_xy_imax_mps2: typing.SupportsFloat | typing.SupportsIndex = 10.0, psc_vel_xy_filt_hz: typing.SupportsFloat | typing.SupportsIndex = 5.0, psc_pos_z_p: typing.SupportsFloat | typing.SupportsIndex = 1.0, psc_vel_z_p: typing.SupportsFloat | typing.SupportsIndex = 5.0, psc_vel_z_filt_hz: typing.SupportsFloat | typing.SupportsIndex = 5.0, psc_acc_z_p: typing.SupportsFloat | typing.SupportsIndex = 0.05, psc_acc_z_i: typing.SupportsFloat | typing.SupportsIndex = 0.1, psc_acc_z_imax: typing.SupportsFloat | typing.SupportsIndex = 0.8, psc_acc_z_filt_hz: typing.SupportsFloat | typing.SupportsIndex = 20.0, psc_jerk_xy_mps3: typing.SupportsFloat | typing.SupportsIndex = 5.0, psc_jerk_z_mps3: typing.SupportsFloat | typing.SupportsIndex = 5.0, angle_max_rad: typing.SupportsFloat | typing.SupportsIndex = 0.5235987755982988, atc_input_tc_s: typing.SupportsFloat | typing.SupportsIndex = 0.15, atc_accel_max_radss: typing.SupportsFloat | typing.SupportsIndex = 19.198621771937624, mot_thst_hover: typing.SupportsFloat | typing.SupportsIndex = 0.39, mot_thst_expo: typing.SupportsFloat | typing.SupportsIndex = 0.65, sim_att_tc_s: typing.SupportsFloat | typing.SupportsIndex = 0.02, sim_thr_tc_s: typing.SupportsFloat | typing.SupportsIndex = 0.05, sim_drag_mcoef_per_s: typing.SupportsFloat | typing.SupportsIndex = 0.25, sim_drag_bcoef_kgm2: typing.SupportsFloat | typing.SupportsIndex = 17.2, air_density_kgm3: typing.SupportsFloat | typing.SupportsIndex = 1.225, wind_north_mps: typing.SupportsFloat | typing.SupportsIndex = 0.0, wind_east_mps: typing.SupportsFloat | typing.SupportsIndex = 0.0) -> None:
+    def __init__(self, *, guid_timeout_s: typing.SupportsFloat | typing.SupportsIndex = 3.0, guid_no_position_xy: bool = False, guid_no_velocity_xy: bool = False, wp_speed_mps: typing.SupportsFloat | typing.SupportsIndex = 10.0, wp_speed_up_mps: typing.SupportsFloat | typing.SupportsIndex = 2.5, wp_speed_dn_mps: typing.SupportsFloat | typing.SupportsIndex = 1.5, wp_accel_mps2: typing.SupportsFloat | typing.SupportsIndex = 2.5, wp_accel_z_mps2: typing.SupportsFloat | typing.SupportsIndex = 1.0, psc_pos_xy_p: typing.SupportsFloat | typing.SupportsIndex = 1.0, psc_vel_xy_p: typing.SupportsFloat | typing.SupportsIndex = 2.0, psc_vel_xy_i: typing.SupportsFloat | typing.SupportsIndex = 1.0, psc_vel_xy_d: typing.SupportsFloat | typing.SupportsIndex = 0.25, psc_vel_xy_imax_mps2: typing.SupportsFloat | typing.SupportsIndex = 10.0, psc_vel_xy_filt_hz: typing.SupportsFloat | typing.SupportsIndex = 5.0, psc_pos_z_p: typing.SupportsFloat | typing.SupportsIndex = 1.0, psc_vel_z_p: typing.SupportsFloat | typing.SupportsIndex = 5.0, psc_vel_z_filt_hz: typing.SupportsFloat | typing.SupportsIndex = 5.0, psc_acc_z_p: typing.SupportsFloat | typing.SupportsIndex = 0.05, psc_acc_z_i: typing.SupportsFloat | typing.SupportsIndex = 0.1, psc_acc_z_imax: typing.SupportsFloat | typing.SupportsIndex = 0.8, psc_acc_z_filt_hz: typing.SupportsFloat | typing.SupportsIndex = 20.0, psc_jerk_xy_mps3: typing.SupportsFloat | typing.SupportsIndex = 5.0, psc_jerk_z_mps3: typing.SupportsFloat | typing.SupportsIndex = 5.0, angle_max_rad: typing.SupportsFloat | typing.SupportsIndex = 0.5235987755982988, atc_input_tc_s: typing.SupportsFloat | typing.SupportsIndex = 0.15, atc_accel_max_radss: typing.SupportsFloat | typing.SupportsIndex = 19.198621771937624, mot_thst_hover: typing.SupportsFloat | typing.SupportsIndex = 0.39, mot_thst_expo: typing.SupportsFloat | typing.SupportsIndex = 0.65, sim_att_tc_s: typing.SupportsFloat | typing.SupportsIndex = 0.02, sim_thr_tc_s: typing.SupportsFloat | typing.SupportsIndex = 0.05, sim_drag_mcoef_per_s: typing.SupportsFloat | typing.SupportsIndex = 0.25, sim_drag_bcoef_kgm2: typing.SupportsFloat | typing.SupportsIndex = 17.2, air_density_kgm3: typing.SupportsFloat | typing.SupportsIndex = 1.225, sim_wind_spd_mps: typing.SupportsFloat | typing.SupportsIndex = 0.0, sim_wind_dir_rad: typing.SupportsFloat | typing.SupportsIndex = 3.141592653589793, sim_wind_dir_z_rad: typing.SupportsFloat | typing.SupportsIndex = 0.0, sim_wind_turb_mps: typing.SupportsFloat | typing.SupportsIndex = 0.0, sim_wind_t: WindProfile = WindProfile.SquareLaw, sim_wind_t_alt_m: typing.SupportsFloat | typing.SupportsIndex = 60.0, sim_wind_t_coef: typing.SupportsFloat | typing.SupportsIndex = 0.01, sim_rate_hz: typing.SupportsFloat | typing.SupportsIndex = 1200.0) -> None:
         """
         Keyword arguments set fields; the rest keep their defaults.
         """
@@ -4384,6 +4434,14 @@ class AutopilotConfig:
     def sim_drag_mcoef_per_s(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
+    def sim_rate_hz(self) -> float:
+        """
+        SIM_RATE_HZ: SITL's physics rate, the turbulence's (its IIR runs per physics step) (Hz; within [100, 10000] Hz; default 1200)
+        """
+    @sim_rate_hz.setter
+    def sim_rate_hz(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
     def sim_thr_tc_s(self) -> float:
         """
         SIM_THR_TC: the thrust's lag behind the throttle (s; finite and >= 0 s; default 0.05)
@@ -4392,20 +4450,60 @@ class AutopilotConfig:
     def sim_thr_tc_s(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
-    def wind_east_mps(self) -> float:
+    def sim_wind_dir_rad(self) -> float:
         """
-        ... East (m/s; finite; default 0)
+        SIM_WIND_DIR: the direction the wind comes FROM, clockwise from North (SITL: deg, default 180) (rad; within [-2 pi, 2 pi] rad; default 3.14159)
         """
-    @wind_east_mps.setter
-    def wind_east_mps(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    @sim_wind_dir_rad.setter
+    def sim_wind_dir_rad(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
-    def wind_north_mps(self) -> float:
+    def sim_wind_dir_z_rad(self) -> float:
         """
-        the wind's velocity (where it blows to), North (m/s; finite; default 0)
+        SIM_WIND_DIR_Z: the wind's elevation (90 deg: a pure updraft) (rad; within [-pi/2, pi/2] rad; default 0)
         """
-    @wind_north_mps.setter
-    def wind_north_mps(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    @sim_wind_dir_z_rad.setter
+    def sim_wind_dir_z_rad(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def sim_wind_spd_mps(self) -> float:
+        """
+        SIM_WIND_SPD: the mean wind's speed (at sim_wind_t_alt_m and above with SITL's profile) (m/s; within [0, 100] m/s; default 0)
+        """
+    @sim_wind_spd_mps.setter
+    def sim_wind_spd_mps(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def sim_wind_t(self) -> WindProfile:
+        """
+        SIM_WIND_T: the mean wind's profile with height (default SquareLaw)
+        """
+    @sim_wind_t.setter
+    def sim_wind_t(self, arg0: WindProfile) -> None:
+        ...
+    @property
+    def sim_wind_t_alt_m(self) -> float:
+        """
+        SIM_WIND_T_ALT: the height of full strength (SquareLaw, Linear) (m; positive and finite; default 60)
+        """
+    @sim_wind_t_alt_m.setter
+    def sim_wind_t_alt_m(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def sim_wind_t_coef(self) -> float:
+        """
+        SIM_WIND_T_COEF: Linear: (height - sim_wind_t_alt_m) x this, m/s (1/s; finite; default 0.01)
+        """
+    @sim_wind_t_coef.setter
+    def sim_wind_t_coef(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def sim_wind_turb_mps(self) -> float:
+        """
+        SIM_WIND_TURB: the turbulence's standard deviation, horizontal and vertical (0: none) (m/s; within [0, 20] m/s; default 0)
+        """
+    @sim_wind_turb_mps.setter
+    def sim_wind_turb_mps(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def wp_accel_mps2(self) -> float:
@@ -4446,6 +4544,48 @@ class AutopilotConfig:
         """
     @wp_speed_up_mps.setter
     def wp_speed_up_mps(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+class AutopilotModel:
+    """
+    ArduCopter's GUIDED in the air and SITL's airframe (C++).
+    """
+    def __init__(self, config: AutopilotConfig = ...) -> None:
+        ...
+    def mean_wind_ned(self, height_m: typing.SupportsFloat | typing.SupportsIndex) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
+        ...
+    def reset(self, pos_ned: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"], vel_ned: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"], t_s: typing.SupportsFloat | typing.SupportsIndex = 0.0) -> None:
+        """
+        Flying at pos_ned with vel_ned, trimmed, GUIDED holding vel_ned.
+        """
+    def seed_turbulence(self, seed: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def set_position_velocity(self, pos_ned: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"], vel_ned: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"]) -> bool:
+        """
+        A position + velocity setpoint received now.
+        """
+    def set_velocity(self, vel_ned: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"], acc_ned: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"] = ...) -> bool:
+        """
+        A velocity (+ acceleration) setpoint received now.
+        """
+    def step(self, dt_s: typing.SupportsFloat | typing.SupportsIndex = 0.01) -> None:
+        ...
+    @property
+    def acc_ned(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
+        ...
+    @property
+    def ok(self) -> bool:
+        ...
+    @property
+    def pos_ned(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
+        ...
+    @property
+    def time_s(self) -> float:
+        ...
+    @property
+    def vel_ned(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
+        ...
+    @property
+    def wind_ned(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
         ...
 class LandingSimStop:
     """

@@ -12,7 +12,7 @@ import sys
 import tempfile
 
 STUB = pathlib.Path(__file__).resolve().parents[1] / "landguide" / "_core.pyi"
-ENUMS = "Surface|Scheme|Tuning|Result|CommandFlag|MotionKind|StopReason|FixVerdict:landguide._core"
+ENUMS = "Surface|Scheme|Tuning|Result|CommandFlag|MotionKind|WindProfile|StopReason|FixVerdict:landguide._core"
 
 
 def generate() -> str:
