@@ -79,7 +79,7 @@ def test_lands_on_the_sitl_ship_in_wind_and_turbulence(ship_flight) -> None:  # 
     vertical 0.08-0.35), azimuth -5.8 to +5.9 deg, elevation -4.0 to +5.6 deg on the estimate. So: what the turbulence
     cannot explain fails (not landed, a go-around, off the deck, a wrong deck estimate, speeds from 0.45 m/s, angles
     from 7.5 deg); a flight within those but short of the still-air figures is an expected failure, with its figures."""
-    flight = ship_flight(psize_m=200.0, speed_mps=3.0, zeta_des=math.pi / 2, theta_des=math.pi / 4, sim_params=WIND)
+    flight = ship_flight(psize_m=200.0, speed_mps=3.0, zeta_des=math.pi / 2, theta_des=math.pi / 4, sitl_params=WIND)
     s, true = flight.summary, flight.summary["true"]
     figures = (f"{s['relative_speed_mps']:.3f} m/s (vertical {s['relative_vertical_speed_mps']:.3f}), azimuth "
                f"{math.degrees(s['zeta_error_rad']):+.1f} deg, elevation {math.degrees(s['theta_rad'] - math.pi / 4):+.1f} "
@@ -98,7 +98,7 @@ def test_lands_on_the_sitl_ship_in_wind_and_turbulence(ship_flight) -> None:  # 
 
 
 def test_the_simulator_s_autopilot_model_lands_as_sitl_does_in_wind(ship_flight) -> None:  # type: ignore
-    flight = ship_flight(psize_m=200.0, speed_mps=0.0, zeta_des=math.pi / 2, theta_des=math.pi / 4, sim_params=WIND)
+    flight = ship_flight(psize_m=200.0, speed_mps=0.0, zeta_des=math.pi / 2, theta_des=math.pi / 4, sitl_params=WIND)
     assert flight.result.landed, flight.result.reason
     s = flight.summary
     heading = sim.engagement_from_record(flight.record)["alpha_t"]
