@@ -9,7 +9,7 @@ approach, with the ship turning under it (a wind from ahead of the ship, 45 deg,
 close on a ship running into a 5.8 m/s wind at ANGLE_MAX 30 deg: "the range grew", see docs/sitl.md).
 
 - The ship (200 m circle, 3 m/s) in SIM_WIND_SPD 10, SIM_WIND_TURB 3: held to the still-air ship tests' figures
-  (test_ship_landing.assert_landed), which SITL's turbulence alone takes it past in five flights of seven: see the
+  (test_ship_landing.assert_landed), which SITL's turbulence alone takes it past in six flights of eight: see the
   test.
 - Agreement in wind: the stationary ship's landing, and the model (LandingSim in the same wind) flown from where the
   bridge engaged with ten turbulence seeds. SITL's turbulence is its own random stream (rand(), unseeded, shared with
@@ -20,7 +20,7 @@ close on a ship running into a 5.8 m/s wind at ANGLE_MAX 30 deg: "the range grew
   (the model flies SITL's turbulence draw for draw in its statistics, and the drag on it; what it leaves out, e.g.
   SITL's rotor inflow, its IMU and EKF filtering before the acceleration loop, lets ArduCopter reject less of it);
   held to 0.8-2 times the model's (without the turbulence the model's is 0.006 m/s). Its angles at the box spread
-  wider than the model's: in two flights azimuth -1.0 and -6.2 deg, elevation +3.0 and -8.1 deg, against the
+  wider than the model's: in three flights azimuth -1.0, -6.2, +0.2 deg, elevation +3.0, -8.1, +6.3 deg, against the
   model's ten within -3.3 to +5.4 and -6.0 to +2.9 deg (and -3.0 to +4.7, -2.0 to +0.6): held to their range +-8 deg.
   Measured: docs/sitl.md, BENCHMARKS.md "Wind (issue 24)".
 """
@@ -74,7 +74,7 @@ def sitl_buffeting(record) -> float:  # type: ignore[no-untyped-def]
 
 def test_lands_on_the_sitl_ship_in_wind_and_turbulence(ship_flight) -> None:  # type: ignore[no-untyped-def]
     """Held to the still-air figures (test_ship_landing.assert_landed). SITL's turbulence at 3 m/s buffets the copter
-    by about their size at the box: in seven flights (2026-12-22) every one landed without a go-around, on the deck, the
+    by about their size at the box: in eight flights (2026-12-22) every one landed without a go-around, on the deck, the
     truth at the box within 0.5 m, but only two met all the still-air figures: relative speed 0.18-0.40 m/s (the
     vertical 0.08-0.35), azimuth -5.8 to +5.9 deg, elevation -4.0 to +5.6 deg on the estimate. So: what the turbulence
     cannot explain fails (not landed, a go-around, off the deck, a wrong deck estimate, speeds from 0.45 m/s, angles
