@@ -8,6 +8,7 @@ from __future__ import annotations
 
 from landguide._core import (
     AutopilotConfig,
+    AutopilotModel,
     Camera,
     CameraConfig,
     ChoiceValue,
@@ -83,6 +84,7 @@ from landguide._core import (
     Tuning,
     UavMeasurement,
     VelocitySetpoint,
+    WindProfile,
     XiPredictor,
     XiPredictorConfig,
     acceleration_ned,
@@ -140,6 +142,7 @@ from landguide._errors import ConfigError, LandguideError
 
 __all__ = [
     "AutopilotConfig",
+    "AutopilotModel",
     "Camera",
     "CameraConfig",
     "ChoiceValue",
@@ -217,6 +220,7 @@ __all__ = [
     "Tuning",
     "UavMeasurement",
     "VelocitySetpoint",
+    "WindProfile",
     "XiPredictor",
     "XiPredictorConfig",
     "acceleration_ned",
