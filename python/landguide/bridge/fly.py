@@ -27,6 +27,8 @@ from landguide.bridge.loop import GuidanceLoop, StatusLine, enter_realtime, even
 from landguide.bridge.options import FlyOptions
 from landguide.bridge.record import FlightRecord
 from landguide.bridge.supervisor import FlightResult, Supervisor, end, hand_back
+from landguide.bridge.gcs import SEVERITY, GroundStation
+from landguide.bridge.relative import RelativeSource, relative_sources
 from landguide.bridge.targets import TargetSource
 
 # POSITION_TARGET_LOCAL_NED's rate (bridge/echo.py): 13 Hz beats against the 10, 20 and 50 Hz another commander would
@@ -99,14 +101,25 @@ class Bridge:
         self.target = target
         self.clock = Clock(options.speedup)
         try:
+            # the relative fixes' sources (camera, IR beacon, RTK baseline), each on its link or the autopilot's
+            self.relative: list[RelativeSource] = relative_sources(options)
+        except BaseException:
+            target.close()
+            raise
+        try:
             self.link = Link(options.connect, self.clock, source_system=options.source_system,
                              source_component=options.source_component,
                              signing_key=None if options.signing_key is None else options.signing_key_bytes(),
                              deck_sysid=options.target_sysid)
         except BridgeError:
             target.close()
+            for source in self.relative:
+                source.close()
             raise
         self.link.listen(lambda msg, now: self.target.offer(msg, now, self.link.frame))
+        for source in self.relative:
+            source.attach(self.link)
+            self.link.listen(lambda msg, now, source=source: source.offer(msg, now, self.link.frame))
         self.link.pollers.append(self.feed_target)
         # The landing (the core's): fixes go in from the start; engaged when the guidance begins.
         self.controller = lg.LandingController(options.landing_config())
@@ -114,7 +127,12 @@ class Bridge:
                                    name=f"flight ({target.name})")
         self.status = StatusLine(options.status, options.speedup, options.landing.guidance.zeta_des)
         self.supervisor = Supervisor(options, self.link, self.controller, self.record, target, self.note)
-        self.loop = GuidanceLoop(options, self.link, self.controller, self.supervisor, self.record, self.status)
+        guidance = options.landing.guidance
+        self.gcs = GroundStation(self.link.connection, options.gcs_text, options.gcs_values_hz, guidance.zeta_des,
+                                 guidance.theta_des)
+        self.supervisor.relative = self.relative
+        self.loop = GuidanceLoop(options, self.link, self.controller, self.supervisor, self.record, self.status,
+                                 self.gcs)
         self.record.on_error = self.record_failed
         self.link.on_transport = self.note
         self.record.attach(self.link.connection)
@@ -126,6 +144,8 @@ class Bridge:
         """Closes the link, the target source and the record's files."""
         self.record.close()
         self.target.close()
+        for source in self.relative:
+            source.close()
         self.link.close()
 
     @property
@@ -150,6 +170,10 @@ class Bridge:
         estimator = self.controller.estimator
         for fix in self.target.poll(now, self.link.frame):
             self.controller.add_fix(fix.time_s, fix.north_m, fix.east_m, fix.vel_ne_mps, fix.heading_rad, fix.age_s)
+        for source in self.relative:
+            for fix in source.poll(now, self.link.frame):
+                self.controller.add_fix(fix.time_s, fix.north_m, fix.east_m, fix.vel_ne_mps, fix.heading_rad,
+                                        fix.age_s, relative=True, pos_sigma_m=fix.pos_sigma_m)
         if estimator.resets > self.resets_reported:  # the fixes stayed gated: the estimate starts again
             self.note(f"target estimator restarted: its fixes failed the innovation gate for "
                       f"{estimator.reset_after_s:.1f} s (the vehicle, or its feed, moved)")
@@ -168,7 +192,13 @@ class Bridge:
             self.record.event(0.0, "warning", f"autopilot sysid {other} answers on {self.o.connect} too: ignored "
                                               f"(flying sysid {self.o.autopilot_sysid})")
             self.status.note(f"autopilot sysid {other} answers too: ignored")
-        for msg_id, hz in STREAMS_HZ:
+        streams = STREAMS_HZ
+        if any(source.needs_attitude for source in self.relative):  # a body frame's vector is rotated by it
+            streams += ((ML.MAVLINK_MSG_ID_ATTITUDE, 50),)
+        if self.relative and not self.o.landing.estimator.bias_sigma_m > 0:
+            self.record.event(0.0, "warning", "a relative source with landing.estimator.bias_sigma_m 0: the deck's "
+                                              "absolute fixes are taken to have no bias against the UAV's")
+        for msg_id, hz in streams:
             result = link.set_message_interval(msg_id, hz)
             if result is None and link.autopilot_signs:
                 raise BridgeError("the autopilot requires signing: its messages are signed and it answers no unsigned "
@@ -394,6 +424,9 @@ class Bridge:
                 result = sup.conclude(hand_back("internal error (see the traceback)"))
             leave_realtime(normal_scheduler)
             self.restore()
+            # the end, to the ground station too: a hand-back or an end that is not a landing is the bridge's abort
+            self.gcs.statustext(SEVERITY[lg.TransitionKind.Landing if result.landed else lg.TransitionKind.Abort],
+                                f"landguide: {result.reason}")
             result.summary = self.record.write(result.summary, self.o.landing.guidance, figures=self.o.figures)
             if self.o.status is not None:
                 print(f"\nlandguide fly: {result.reason}", file=self.o.status)

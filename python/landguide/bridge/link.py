@@ -24,6 +24,7 @@ from pymavlink import mavutil  # noqa: E402
 
 import landguide as lg  # noqa: E402
 from landguide.bridge.echo import SetpointEcho  # noqa: E402
+from landguide.bridge.relative import UavHistory  # noqa: E402
 from landguide.bridge.targets import BootClock, LocalFrame, onboard_heartbeat  # noqa: E402
 from landguide.bridge.transport import BridgeError, GuardedTransport, open_connection  # noqa: E402
 from landguide.bridge.truth import Truth  # noqa: E402
@@ -137,6 +138,7 @@ class Link:
         self.autopilot_signs = False  # its messages are signed and we have no key (connect() says)
         self.uav = Telemetry()
         self.uav_clock = BootClock()
+        self.history = UavHistory()  # the UAV's measured positions and attitudes, for relative fixes
         self.truth = Truth(deck_sysid)  # SITL's SIM_STATE and the deck's own reports, to judge by
         self.deck_clock = BootClock()
         self.sim_state: tuple[Any, float] | None = None  # a SIM_STATE waiting for the LOCAL_POSITION_NED's stamp
@@ -220,12 +222,17 @@ class Link:
             if all(math.isfinite(v) for v in values):
                 when = self.uav_clock.local(msg.time_boot_ms, now)
                 self.uav = Telemetry(np.array(values[:3]), np.array(values[3:]), when, self.clock.wall(when))
+                self.history.add_position(when, self.uav.pos, self.uav.vel)
             if self.sim_state is not None:  # SITL sends SIM_STATE just before the LOCAL_POSITION_NED of its loop
                 self.truth.offer_sim_state(self.sim_state[0], self.uav_clock.local(msg.time_boot_ms, now), self.frame)
                 self.sim_state = None
         elif kind == "GLOBAL_POSITION_INT" and self.uav.pos is not None and self.frame is None:
             self.frame = LocalFrame.from_pair(msg.lat / 1e7, msg.lon / 1e7, self.uav.pos[0], self.uav.pos[1])
             self.truth.set_origin_alt(msg.alt / 1000.0, float(self.uav.pos[2]))
+        elif kind == "ATTITUDE":
+            values = (msg.roll, msg.pitch, msg.yaw)
+            if all(math.isfinite(v) for v in values):
+                self.history.add_attitude(self.uav_clock.stamp(msg.time_boot_ms, now), *values)
         elif kind == "SIM_STATE":
             self.sim_state = (msg, now)
         elif kind == "POSITION_TARGET_LOCAL_NED":

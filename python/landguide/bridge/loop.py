@@ -14,6 +14,7 @@ from typing import Any, TextIO
 import numpy as np
 
 import landguide as lg
+from landguide.bridge.gcs import SEVERITY, GroundStation
 from landguide.bridge.link import BridgeError, Clock, Link
 from landguide.bridge.options import FlyOptions
 from landguide.bridge.record import CYCLE_COLUMNS, FlightRecord
@@ -106,8 +107,9 @@ class GuidanceLoop:
     """The landing, cycle by cycle (see the module's text)."""
 
     def __init__(self, options: FlyOptions, link: Link, controller: lg.LandingController, supervisor: Supervisor,
-                 record: FlightRecord, status: StatusLine) -> None:
+                 record: FlightRecord, status: StatusLine, gcs: GroundStation | None = None) -> None:
         self.o = options
+        self.gcs = gcs
         self.link = link
         self.controller = controller
         self.supervisor = supervisor
@@ -129,6 +131,8 @@ class GuidanceLoop:
         self.deadline.start(self.controller.start_s)
         link.next_heartbeat_s = self.controller.start_s
         self.record.event(0.0, "engage", f"guidance engaged on {target_name}", state="Approach", reason="Engaged")
+        if self.gcs is not None:
+            self.gcs.statustext(SEVERITY[lg.TransitionKind.Landing], f"landguide: Approach (Engaged): on {target_name}")
         while True:
             _, late_s = self.deadline.wait()
             link.drain()
@@ -143,6 +147,8 @@ class GuidanceLoop:
                 return sup.conclude(verdict)
             out = self.controller.step(link.uav.measurement(t))
             self.note_events(out)
+            if self.gcs is not None:
+                self.gcs.values(t, int(1000 * sup.elapsed(t)), out, link.uav.vel)
             verdict = self.act(out, t)
             if verdict.action is not Action.CONTINUE:
                 return sup.conclude(verdict)
@@ -192,6 +198,8 @@ class GuidanceLoop:
         elapsed = out.elapsed_s
         for tr in out.transitions:
             self.record.event(elapsed, event_kind(tr.reason), tr.text, state=tr.state.name, reason=tr.reason.name)
+            if self.gcs is not None:
+                self.gcs.transition(tr)
         if out.events & int(lg.LandingEvent.Reseeded):
             self.record.event(elapsed, "reseed", f"reference more than {self.o.landing.reseed_m:g} m from the "
                                                  "measured position: re-seeded")
@@ -216,6 +224,16 @@ class GuidanceLoop:
         if text is not None:
             self.record.event(elapsed, "final_hold", text)
 
+    def relative_columns(self, deck: lg.TargetEstimate) -> list[float]:
+        """The relative fixes' columns of cycles.csv (record.CYCLE_COLUMNS' last five)."""
+        self.supervisor.last_deck = deck
+        estimator = self.controller.estimator
+        used = estimator.relative_used() if hasattr(estimator, "relative_used") else 0
+        refused = sum(sum(source.refused.values()) for source in self.supervisor.relative)
+        age = getattr(deck, "relative_age_s", math.inf)
+        return [used, refused, getattr(deck, "bias_north_m", math.nan), getattr(deck, "bias_east_m", math.nan),
+                age if math.isfinite(age) else math.nan]
+
     def record_cycle(self, out: lg.LandingOutput, late_s: float) -> None:
         """One row of cycles.csv."""
         uav = self.link.uav
@@ -232,7 +250,8 @@ class GuidanceLoop:
                cmd.phase, cmd.stage, int(cmd.status), int(cmd.flags), *out.vel_ned, *out.acc_ned, int(self.sent),
                timing.periods_s[-1] if timing.periods_s else math.nan, max(late_s, 0.0),
                time.monotonic() - uav.wall_s,
-               *(line.err_deck if out.has_line else nan3), *(line.integral_deck if out.has_line else nan3)]
+               *(line.err_deck if out.has_line else nan3), *(line.integral_deck if out.has_line else nan3),
+               *self.relative_columns(deck)]
         assert len(row) == len(CYCLE_COLUMNS)
         self.record.cycle(row)
 

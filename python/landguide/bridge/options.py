@@ -44,6 +44,38 @@ class FlyOptions:
                                                                     "origin", kind="pair")
     target_rate_hz: float = option(10.0, "Hz", "scenario target: its report rate", low=0.0, high=100.0,
                                    low_open=True)
+    # the relative sources (bridge/relative.py): each '' (none), 'link' (on the autopilot's link) or a URL of its own
+    landing_target: str = option("", doc="LANDING_TARGET of a camera or IR beacon, a relative fix: link (another "
+                                         "component's on the autopilot's link, e.g. MAV_COMP_ID_CAMERA, routed by "
+                                         "the autopilot) or a pymavlink URL of its own (udpout:HOST:PORT)")
+    landing_target_sysid: int = option(0, doc="LANDING_TARGET only from this system (0: any)", low=0, high=255)
+    landing_target_compid: int = option(0, doc="LANDING_TARGET only from this component (0: any but the "
+                                               "autopilot's, whose own is its estimate, not a measurement)",
+                                        low=0, high=255)
+    landing_target_sigma_m: float = option(0.01, "m", "LANDING_TARGET's 1-sigma position error at zero range",
+                                           low=0.0, high=100.0, low_open=True)
+    landing_target_sigma_per_m: float = option(0.005, "m/m", "... and its growth with the target's distance",
+                                               low=0.0, high=1.0)
+    landing_target_latency_s: float = option(0.075, "s", "the camera's latency, frame to message (ArduPilot's "
+                                                         "PLND_LAG): a LANDING_TARGET is that much older than sent",
+                                             low=0.0, high=2.0)
+    rtk: str = option("", doc="GPS_RTK / GPS2_RTK moving baseline (NED) of an RTK receiver pair, deck and UAV, a "
+                              "relative fix: link (on the autopilot's link) or a pymavlink URL of its own")
+    rtk_sysid: int = option(0, doc="GPS_RTK only from this system (0: any)", low=0, high=255)
+    rtk_base: str = option("deck", doc="where the moving base antenna is (the baseline runs from it to the rover's)",
+                           choices=("deck", "uav"))
+    rtk_sigma_m: float = option(0.02, "m", "the baseline's 1-sigma when GPS_RTK's accuracy is 0", low=0.0,
+                                high=1.0, low_open=True)
+    rtk_latency_s: float = option(0.1, "s", "the RTK pair's latency, epoch to message: a GPS_RTK is that much "
+                                            "older than sent", low=0.0, high=2.0)
+    rtk_fixed_only: bool = option(True, doc="refuse a baseline with more than one integer ambiguity hypothesis "
+                                            "(a float solution)")
+    relative_max_range_m: float = option(100.0, "m", "a relative fix farther than this is refused", low=0.0,
+                                         high=10000.0, low_open=True)
+    # the ground station on the link
+    gcs_text: bool = option(True, doc="STATUSTEXT to the ground station at each transition (state and reason)")
+    gcs_values_hz: float = option(4.0, "Hz", "NAMED_VALUE_FLOAT key figures to the ground station at this rate "
+                                             "(0: none)", low=0.0, high=50.0)
     # the flight
     takeoff: float | None = option(None, "m", "GUIDED, arm and take off to this height first", low=1.0,
                                    high=1000.0)

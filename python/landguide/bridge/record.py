@@ -39,9 +39,12 @@ CYCLE_COLUMNS = (
        "period_wall_s", "late_wall_s", "telemetry_to_setpoint_wall_s",
        # the final approach, in the deck's frame (x forward, y right, z down): the line's point minus the UAV (the
        # tracking error its integral loop flies out) and that loop's integral; NaN before the final approach
-       "final_err_x_m", "final_err_y_m", "final_err_z_m", "final_int_x_m", "final_int_y_m", "final_int_z_m"]
+       "final_err_x_m", "final_err_y_m", "final_err_z_m", "final_int_x_m", "final_int_y_m", "final_int_z_m",
+       # the relative fixes (camera, RTK baseline): used by the estimator so far, refused by their sources so far,
+       # the estimated bias of the deck's receiver against the UAV's, and the newest relative fix's age (NaN: none)
+       "relative_used", "relative_refused", "bias_north_m", "bias_east_m", "relative_age_s"]
 )
-_INT_COLUMNS = {"mode", "state", "phase", "stage", "status", "flags", "sent"}
+_INT_COLUMNS = {"mode", "state", "phase", "stage", "status", "flags", "sent", "relative_used", "relative_refused"}
 
 
 def _ms(values: list[float] | np.ndarray, q: float | None = None) -> float | None:

@@ -87,6 +87,8 @@ class Supervisor:
         self.controller = controller
         self.record = record
         self.target = target
+        self.relative: list[Any] = []  # the relative sources (bridge/relative.py), set by the Bridge
+        self.last_deck: Any = None  # the deck's estimate of the last cycle (its bias, with relative fixes)
         self.note = note
         self.in_control = False
         self.took_vehicle = False  # armed by the bridge's take-off, and not yet handed back or disarmed
@@ -331,6 +333,19 @@ class Supervisor:
         self.in_control = False
         return self._result(verdict.landed, verdict.reason, self.summary if verdict.summary else {})
 
+    def relative_summary(self) -> dict[str, Any]:
+        """The relative sources' counts (fixes made, refused by reason) and the estimator's relative fixes used and
+        its bias at the end."""
+        estimator = self.controller.estimator
+        out: dict[str, Any] = {"sources": [source.stats() for source in self.relative]}
+        if hasattr(estimator, "relative_used"):
+            out["used"] = int(estimator.relative_used())
+            state = self.last_deck
+            if state is not None and hasattr(state, "bias_north_m"):
+                out.update(bias_north_m=state.bias_north_m, bias_east_m=state.bias_east_m)
+        out["refused"] = sum(sum(source.refused.values()) for source in self.relative)
+        return out
+
     def _result(self, landed: bool, reason: str, summary: dict[str, Any]) -> FlightResult:
         """The flight's result: its reason and the summary the record writes."""
         elapsed = self.elapsed()
@@ -345,6 +360,7 @@ class Supervisor:
                "target_estimator_divergence_restarts": estimator.divergence_restarts,
                "target_foreign_senders": sorted(getattr(self.target, "foreign_senders", ())),
                "setpoint_echo": link.echo.stats(),
+               "relative": self.relative_summary(),
                "autopilot_texts": link.texts[-20:]}
         return FlightResult(landed=landed, reason=reason, time_s=elapsed, summary=out)
 

@@ -148,6 +148,9 @@ class TargetFix:
     vel_ne_mps: tuple[float, float] | None = None
     heading_rad: float | None = None
     age_s: float | None = None  # how old the fix was at time_s; None: the estimator's configured latency
+    # a relative fix (bridge/relative.py): the UAV's measured position plus a measured vector UAV->deck
+    relative: bool = False
+    pos_sigma_m: float | None = None  # its own 1-sigma position noise, m (None: the estimator's configured one)
 
 
 class TargetSource:
