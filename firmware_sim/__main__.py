@@ -8,7 +8,10 @@ import sys
 
 import numpy as np
 
+import landguide as lg
+
 from firmware_sim.links import SerialLink, TcpServerLink, UdpLink
+from firmware_sim.sensors import CAMERA_FORMATS, SensorConfig
 from firmware_sim.server import Config, Faults, Server, parse_pair
 from firmware_sim.ship import GroundVehicle
 
@@ -28,7 +31,9 @@ FLAG_BOUNDS = {"speedup": (1e-3, 1000.0), "ekf_delay_s": (0.0, 3600.0), "ship_ra
 
 def main(argv: list[str] | None = None) -> int:
     p = argparse.ArgumentParser(prog="python -m firmware_sim", description=__doc__)
-    p.add_argument("--tcp", type=host_port, help="TCP server HOST:PORT (default 127.0.0.1:5760 when no link given)")
+    p.add_argument("--tcp", type=host_port, action="append", default=[],
+                   help="TCP server HOST:PORT (default 127.0.0.1:5760 when no link given); repeatable, one link each "
+                        "(SITL's SERIAL0, 1, 2: a ground station beside the bridge)")
     p.add_argument("--udp", type=host_port, help="UDP HOST:PORT to listen on (replies to the last sender)")
     p.add_argument("--serial", help="serial device, or 'pty' for a pseudo-terminal pair (its device is printed)")
     p.add_argument("--baud", type=int, default=57600, help="serial baud rate; its byte budget is enforced")
@@ -60,6 +65,21 @@ def main(argv: list[str] | None = None) -> int:
                    help="reboot at simulated time T (repeatable)")
     p.add_argument("--signing-key", help="MAVLink2 signing key, 64 hex digits: unsigned messages are then rejected")
     p.add_argument("--control", type=host_port, help="JSON-lines control channel HOST:PORT for tests")
+    g = p.add_argument_group("sensors", "computed from the truth with the core's models (docs/firmware_sim.md)")
+    g.add_argument("--camera", metavar="WHERE", help="a downward camera's LANDING_TARGET: 'autopilot' (from "
+                                                     "component 100 on the autopilot's links, as routed) or "
+                                                     "udp:HOST:PORT (a port of its own)")
+    g.add_argument("--camera-format", choices=CAMERA_FORMATS, default="angles",
+                   help="angles + distance or x/y/z in BODY_FRD (ArduPilot's), or the deck's position in LOCAL_NED "
+                        "(PX4's)")
+    g.add_argument("--rtk", metavar="WHERE", help="an RTK moving baseline's GPS_RTK (base on the deck): 'autopilot' "
+                                                  "or udp:HOST:PORT")
+    from landguide import params
+
+    sections = [params.Section("gnss", lg.GnssErrorConfig.table()),
+                params.Section("ship_gnss", lg.GnssErrorConfig.table()),
+                params.Section("camera", lg.CameraConfig.table()), params.Section("rtk", lg.RtkBaselineConfig.table())]
+    params.add_flags(p, sections, scenario=False)
     p.add_argument("--duration-s", type=float, help="exit after this many wall seconds")
     a = p.parse_args(argv)
     for name, (low, high) in FLAG_BOUNDS.items():  # refused by name: a NaN or an absurd value would fly on silently
@@ -67,9 +87,32 @@ def main(argv: list[str] | None = None) -> int:
         if value is not None and not (math.isfinite(value) and low <= value <= high):
             p.error(f"--{name.replace('_', '-')} must be within [{low:g}, {high:g}], got {value}")
 
+    sensors = None
+    given = params.overrides(a)
+    if given or a.camera or a.rtk:
+        configs: dict[str, object] = {"gnss": lg.GnssErrorConfig(), "ship_gnss": lg.GnssErrorConfig(),
+                                      "camera": lg.CameraConfig(), "rtk": lg.RtkBaselineConfig()}
+        try:
+            for key, config in configs.items():
+                params.set_fields(config, given.get(key, {}), key)
+        except params.ParamError as err:
+            p.error(str(err))
+        validate = {"gnss": lg.validate_gnss_error_config, "ship_gnss": lg.validate_gnss_error_config,
+                    "camera": lg.validate_camera_config, "rtk": lg.validate_rtk_baseline_config}
+        for key, config in configs.items():
+            check = validate[key](config)
+            if check.code != lg.Result.Ok:
+                p.error(f"--{key}.{check.field}: {check.message}")
+        for flag, where in (("--camera", a.camera), ("--rtk", a.rtk)):
+            if where is not None and where != "autopilot" and not where.startswith("udp:"):
+                p.error(f"{flag} must be autopilot or udp:HOST:PORT, got {where!r}")
+        sensors = SensorConfig(gnss=configs["gnss"], ship_gnss=configs["ship_gnss"],  # type: ignore[arg-type]
+                               camera=configs["camera"] if a.camera else None,  # type: ignore[arg-type]
+                               camera_where=a.camera or "autopilot", camera_format=a.camera_format,
+                               rtk=configs["rtk"] if a.rtk else None,  # type: ignore[arg-type]
+                               rtk_where=a.rtk or "autopilot")
     links = []
-    if a.tcp or not (a.udp or a.serial):
-        host, port = a.tcp or ("127.0.0.1", 5760)
+    for host, port in a.tcp or ([] if (a.udp or a.serial) else [("127.0.0.1", 5760)]):
         links.append(TcpServerLink(host, port))
     if a.udp:
         links.append(UdpLink(*a.udp))
@@ -99,7 +142,8 @@ def main(argv: list[str] | None = None) -> int:
                     ground_vehicle=ship, ship_sysid=a.ship_sysid, ship_rate_hz=a.ship_rate_hz,
                     follow_target=a.follow_target, wind_ned=np.array([wind[0], wind[1], 0.0]),
                     gps_noise_m=a.gps_noise_m, gps_latency_ms=a.gps_latency_ms, signing_key=key, control=a.control,
-                    duration_s=a.duration_s, faults=Faults(loss=a.loss, latency_ms=a.latency_ms, corrupt=a.corrupt))
+                    duration_s=a.duration_s, faults=Faults(loss=a.loss, latency_ms=a.latency_ms, corrupt=a.corrupt),
+                    sensors=sensors)
     for text in a.link_outage:
         start, duration = parse_pair(text, "--link-outage")
         config.scheduled.append((start, {"cmd": "link_outage", "duration_s": duration}))

@@ -24,6 +24,7 @@ from firmware_sim.copter import (  # noqa: E402
     DEFAULT_PARAMS, FORCE_SET, GUIDED, IGNORE_ACC, IGNORE_POS, IGNORE_VEL, IGNORE_YAW, IGNORE_YAW_RATE, LAND, MODES,
     Copter, Target)
 from firmware_sim.links import Link, TcpServerLink  # noqa: E402
+from firmware_sim.sensors import SensorConfig, Sensors  # noqa: E402
 from firmware_sim.ship import GroundVehicle  # noqa: E402
 
 EARTH_RADIUS_M = 6378137.0
@@ -116,6 +117,7 @@ class Config:
     duration_s: float | None = None
     faults: Faults = field(default_factory=Faults)
     scheduled: list[tuple[float, dict[str, Any]]] = field(default_factory=list)  # (sim time, control request)
+    sensors: SensorConfig | None = None  # GNSS errors, the camera, the RTK baseline (firmware_sim/sensors.py)
 
 
 class Outbox:
@@ -156,9 +158,10 @@ class Peer:
         self.parser.robust_parsing = True
         self.vehicle = mavlink2.MAVLink(self.out, srcSystem=1, srcComponent=1)
         self.ship = mavlink2.MAVLink(self.out, srcSystem=server.config.ship_sysid, srcComponent=1)
+        self.camera = mavlink2.MAVLink(self.out, srcSystem=1, srcComponent=100)  # MAV_COMP_ID_CAMERA, routed
         key = server.config.signing_key
         if key is not None:
-            for mav in (self.parser, self.vehicle, self.ship):
+            for mav in (self.parser, self.vehicle, self.ship, self.camera):
                 mav.signing.secret_key = key
                 mav.signing.link_id = link_id
                 mav.signing.sign_outgoing = True
@@ -167,6 +170,7 @@ class Peer:
             self.parser.signing.allow_unsigned_callback = lambda mav, msg_id: msg_id == mavlink2.MAVLINK_MSG_ID_RADIO_STATUS
         self.intervals: dict[int, list[float]] = {}  # msgid -> [interval_s, next_due_s]
         self.heard = False  # ArduPilot forwards other systems' messages only to a link that has sent something
+        self.routes: set[tuple[int, int]] = set()  # (sysid, compid) heard on this link (MAVLink_routing's routes)
         self.next_heartbeat_s = 0.0
 
 
@@ -180,6 +184,8 @@ class Server:
         self.params["SIM_GPS_NOISE"] = config.gps_noise_m
         self.copter = Copter(self.params, self.rng)
         self.ship = config.ground_vehicle
+        self.sensors = Sensors(config.sensors, config.seed) if config.sensors is not None else None
+        self.forwarded = 0  # messages routed from one link to another
         self.peers = [Peer(self, link, i) for i, link in enumerate(config.links)]
         self.t_s = 0.0
         self.boot_s = 0.0
@@ -221,7 +227,19 @@ class Server:
             if t <= self.t_s - latency:
                 pos, vel = p, v
                 break
-        return pos + self.gps_walk + self.config.faults.gps_offset_ned, vel
+        return pos + self.gps_walk + self.config.faults.gps_offset_ned + self.gnss_error(), vel
+
+    def gnss_error(self) -> np.ndarray:
+        """The GNSS receiver's error on the reported position (sensors.py's Gauss-Markov bias), NED."""
+        return self.sensors.gnss_error_ned if self.sensors is not None else np.zeros(3)
+
+    def attitude(self) -> tuple[float, float, float]:
+        """Roll, pitch, yaw as ATTITUDE reports them: the tilt from the horizontal acceleration (a multirotor leans
+        into it)."""
+        c = self.copter
+        fwd = c.acc[0] * math.cos(c.yaw) + c.acc[1] * math.sin(c.yaw)
+        right = -c.acc[0] * math.sin(c.yaw) + c.acc[1] * math.cos(c.yaw)
+        return math.atan2(right, 9.80665), -math.atan2(fwd, 9.80665), c.yaw
 
     def to_global(self, ned: np.ndarray) -> tuple[int, int, int, int]:
         lat0, lon0, alt0, _ = self.config.home
@@ -253,11 +271,8 @@ class Server:
             hdg = int(math.degrees(c.yaw) % 360 * 100)
             mav.global_position_int_send(self.boot_ms, lat, lon, alt, rel, *(int(100 * x) for x in vel), hdg)
         elif msg_id == mavlink2.MAVLINK_MSG_ID_ATTITUDE:
-            # Tilt from the horizontal acceleration (a multirotor leans into it).
-            fwd = c.acc[0] * math.cos(c.yaw) + c.acc[1] * math.sin(c.yaw)
-            right = -c.acc[0] * math.sin(c.yaw) + c.acc[1] * math.cos(c.yaw)
-            mav.attitude_send(self.boot_ms, math.atan2(right, 9.80665), -math.atan2(fwd, 9.80665), c.yaw, 0, 0,
-                              c.yaw_rate)
+            roll, pitch, yaw = self.attitude()
+            mav.attitude_send(self.boot_ms, roll, pitch, yaw, 0, 0, c.yaw_rate)
         elif msg_id == mavlink2.MAVLINK_MSG_ID_VFR_HUD:
             speed = math.hypot(vel[0], vel[1])
             mav.vfr_hud_send(speed, speed, int(math.degrees(c.yaw) % 360), 50 if c.armed else 0, -pos[2], -vel[2])
@@ -301,7 +316,7 @@ class Server:
             mav.heartbeat_send(mavlink2.MAV_TYPE_SURFACE_BOAT, mavlink2.MAV_AUTOPILOT_INVALID, 0, 0,
                                mavlink2.MAV_STATE_ACTIVE)
             return
-        pos, vel = g.pos_ned, g.vel_ned
+        pos, vel = g.pos_ned + (self.sensors.ship_error_ned if self.sensors is not None else 0.0), g.vel_ned
         lat, lon, alt, rel = self.to_global(pos)
         hdg = int(math.degrees(g.heading_rad) % 360 * 100)
         mav.global_position_int_send(self.boot_ms, lat, lon, alt, rel, int(100 * vel[0]), int(100 * vel[1]), 0, hdg)
@@ -315,6 +330,45 @@ class Server:
         peer.vehicle.command_ack_send(command, result)
 
     # ---- MAVLink in ----------------------------------------------------------------------------------------------
+    def route(self, peer: Peer, msg: Any) -> None:
+        """Another component's or system's message forwarded to the other links as ArduPilot's MAVLink_routing does
+        (check_and_forward, forward, handle_heartbeat): the route to its sender learnt on this link; a HEARTBEAT to
+        every other connected link not known as that sender's; RADIO and RADIO_STATUS not at all; a broadcast (no
+        target, or target system 0) to every other link with a route; one for another system to the links with a
+        route to it. Its bytes as received (a signature too)."""
+        if msg.get_type() == "BAD_DATA":
+            return
+        sysid, compid = msg.get_srcSystem(), msg.get_srcComponent()
+        if (sysid, compid) == (1, 1):  # our own, looped back
+            return
+        if sysid != 0 and (sysid, compid) != (1, 0):
+            peer.routes.add((sysid, compid))
+        kind = msg.get_type()
+        if kind in ("RADIO", "RADIO_STATUS"):
+            return
+        data = msg.get_msgbuf()
+        if kind == "HEARTBEAT":
+            for other in self.peers:
+                if other is not peer and other.link.connected and (sysid, compid) not in other.routes:
+                    other.out.write(data)
+                    self.forwarded += 1
+            return
+        target_system = getattr(msg, "target_system", 0)
+        target_component = getattr(msg, "target_component", 0)
+        broadcast_system = target_system == 0
+        broadcast_component = target_component == 0
+        match_system = broadcast_system or target_system == 1
+        if match_system and not broadcast_system and not broadcast_component and target_component == 1:
+            return  # for the autopilot alone
+        for other in self.peers:
+            if other is peer:
+                continue
+            if any(broadcast_system or (target_system == r_sys and (broadcast_component or target_component == r_comp
+                                                                      or not match_system))
+                   for r_sys, r_comp in other.routes):
+                other.out.write(data)
+                self.forwarded += 1
+
     def handle(self, peer: Peer, msg: Any) -> None:
         kind = msg.get_type()
         if kind == "BAD_DATA":
@@ -443,7 +497,10 @@ class Server:
         if frame in (mavlink2.MAV_FRAME_LOCAL_OFFSET_NED, mavlink2.MAV_FRAME_BODY_NED,
                      mavlink2.MAV_FRAME_BODY_OFFSET_NED):
             pos = c.pos + pos
-        elif frame != mavlink2.MAV_FRAME_LOCAL_NED:
+        elif frame == mavlink2.MAV_FRAME_LOCAL_NED:
+            # A position in the EKF's frame: its estimate is flown to it, so the truth to it less the GNSS error.
+            pos = pos - self.gnss_error()
+        else:
             # Another frame: Copter stops and holds position.
             c.set_target(Target(pos=c.pos.copy(), received_s=c.t_s))
             return
@@ -478,7 +535,18 @@ class Server:
             if self.ship is not None:
                 out.update(ship_pos_ned=self.ship.pos_ned.tolist(), ship_vel_ned=self.ship.vel_ned.tolist(),
                            ship_heading_rad=self.ship.heading_rad)
+            if self.sensors is not None:
+                out.update(self.sensors.state())
+            out["forwarded"] = self.forwarded
             return out
+        if what == "sensor":  # a sensor switched off or on: camera, rtk, gnss, ship_gnss
+            if self.sensors is None:
+                return {"ok": False, "error": "no sensors configured (--camera, --rtk, --gnss.*)"}
+            on = request.get("on")
+            if not isinstance(on, bool):
+                return {"ok": False, "error": f"on must be true or false, got {str(on)[:40]!r}"}
+            self.sensors.switch(str(request.get("name", ""))[:40], on)
+            return {"ok": True}
         if what == "fault":
             name = request.get("name")
             highest = {"loss": 1.0, "corrupt": 1.0, "latency_ms": 3.6e6}  # fractions; an hour
@@ -561,6 +629,9 @@ class Server:
     def announce(self) -> None:
         for peer in self.peers:
             print(f"firmware_sim: {peer.link.name}", flush=True)
+        if self.sensors is not None:
+            for name, link in self.sensors.links():
+                print(f"firmware_sim: {name}:{link.name}", flush=True)
         if self.control_server is not None:
             host, port = self.control_server.getsockname()
             print(f"firmware_sim: control:{host}:{port}", flush=True)
@@ -579,9 +650,11 @@ class Server:
             if getattr(peer.link, "new_client", False):
                 peer.link.new_client = False  # type: ignore[attr-defined]
                 peer.heard = False
+                peer.routes.clear()
             if not data or self.t_s < f.link_outage_until_s or self.rebooting:
                 continue
             for msg in peer.parser.parse_buffer(data) or []:
+                self.route(peer, msg)
                 self.handle(peer, msg)
         self._poll_control()
 
@@ -606,6 +679,8 @@ class Server:
         if self.ship is not None:
             self.ship.advance(self.t_s, PHYSICS_DT_S)
         self.t_s += PHYSICS_DT_S
+        if self.sensors is not None and not self.rebooting:
+            self.sensors.step(self)
 
         if self.rebooting:
             for peer in self.peers:
@@ -638,6 +713,8 @@ class Server:
                     self.send_ship(peer, "heartbeat")
             if self.t_s >= self.next_ship_s:
                 self.next_ship_s += 1.0 / self.config.ship_rate_hz
+                if self.sensors is not None:
+                    self.sensors.ship_report_error(self.t_s)
                 for peer in listeners:
                     self.send_ship(peer, "state")
         for peer in self.peers:

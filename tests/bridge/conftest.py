@@ -50,6 +50,7 @@ class FirmwareSim:
         self.proc = subprocess.Popen(self.cmd, cwd=ROOT, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
         self.lines: list[str] = []
         found: dict[str, str] = {}
+        self.tcp_urls: list[str] = []  # every TCP link's URL (--tcp repeated: a ground station's beside the bridge's)
         deadline = time.monotonic() + 20
         assert self.proc.stdout is not None
         while "control" not in found and time.monotonic() < deadline:  # the links are printed before it
@@ -59,7 +60,9 @@ class FirmwareSim:
             self.lines.append(line.rstrip())
             if line.startswith("firmware_sim: "):
                 kind, _, rest = line[len("firmware_sim: "):].strip().partition(":")
-                found[kind] = rest
+                found.setdefault(kind, rest)  # the first link of a kind is the bridge's
+                if kind == "tcp":
+                    self.tcp_urls.append("tcp:" + rest)
         if "control" not in found:
             self.stop()
             raise RuntimeError("firmware_sim did not start:\n" + "\n".join(self.lines))
@@ -278,6 +281,71 @@ class ShipUdpFeed:
                 time.sleep(0.2 / self.speedup)
 
 
+class GroundStation:
+    """A ground station on another of firmware_sim's links (its second --tcp): heartbeats as a GCS (sysid 255), and
+    keeps what the bridge (sysid 1, component 191) sends it through the autopilot's routing: the STATUSTEXT texts,
+    MAVLink2 chunks joined, with their severities, and the NAMED_VALUE_FLOAT values by name. attach(sim) starts it."""
+
+    def __init__(self, link_index: int = 1, bridge: tuple[int, int] = (1, 191)) -> None:
+        self.link_index, self.bridge = link_index, bridge
+        self.texts: list[tuple[int, str]] = []
+        self.values: dict[str, list[float]] = {}
+        self.stopping = threading.Event()
+        self.thread = threading.Thread(target=self._run, daemon=True)
+        self.url = ""
+        self._chunks: dict[int, list[str]] = {}
+
+    def attach(self, sim: FirmwareSim) -> None:
+        self.url = sim.tcp_urls[self.link_index]
+        self.thread.start()
+
+    def stop(self) -> None:
+        self.stopping.set()
+        if self.thread.is_alive():
+            self.thread.join(timeout=2)
+
+    def _take(self, msg: Any) -> None:
+        if (msg.get_srcSystem(), msg.get_srcComponent()) != self.bridge:
+            return
+        if msg.get_type() == "NAMED_VALUE_FLOAT":
+            self.values.setdefault(msg.name, []).append(msg.value)
+        elif msg.get_type() == "STATUSTEXT":
+            if msg.id == 0:
+                self.texts.append((msg.severity, msg.text))
+                return
+            parts = self._chunks.setdefault(msg.id, [])
+            parts.append(msg.text)
+            if len(msg.text) < 50:  # its NUL: the last chunk
+                self.texts.append((msg.severity, "".join(self._chunks.pop(msg.id))))
+
+    def _run(self) -> None:
+        conn = mavutil.mavlink_connection(self.url, source_system=255, source_component=190, retries=5)
+        next_hb = 0.0
+        try:
+            while not self.stopping.is_set():
+                if time.monotonic() >= next_hb:
+                    conn.mav.heartbeat_send(mavutil.mavlink.MAV_TYPE_GCS, mavutil.mavlink.MAV_AUTOPILOT_INVALID,
+                                            0, 0, 0)
+                    next_hb = time.monotonic() + 0.3
+                try:
+                    msg = conn.recv_match(blocking=True, timeout=0.05)
+                except OSError:
+                    return
+                if msg is not None and msg.get_type() != "BAD_DATA":
+                    self._take(msg)
+        finally:
+            conn.close()
+
+
+@pytest.fixture
+def ground_station() -> Iterator[GroundStation]:
+    """A GroundStation on firmware_sim's second TCP link (give the simulator "--tcp", "127.0.0.1:0"; attach it in
+    on_start); stopped at the end of the test."""
+    station = GroundStation()
+    yield station
+    station.stop()
+
+
 @dataclass
 class Flight:
     result: FlightResult
@@ -358,12 +426,12 @@ def fly(firmware_sim: Callable[..., FirmwareSim], tmp_path: pathlib.Path) -> Cal
     **options): a take-off to 20 m and a landing on the scenario's vehicle 20 m north of home, with its guidance
     configuration (or guidance), the landing's defaults with landing's keys over them (a scenario's [landing] table:
     {"retries": 1, "final_approach": {"track_kd": 0}}), and the FlyOptions given; via(sim) gives the URL the bridge
-    connects to (a LinkProxy in front of the simulator)."""
+    connects to (a LinkProxy in front of the simulator); on_bridge(bridge) is called before it flies."""
 
     def run(target: str = "paper-sitl-straight", sim_args: tuple[str, ...] = (), transport: str = "tcp",
             faults: tuple[tuple[float, dict[str, Any]], ...] = (), speedup: float = SPEEDUP,
             source: Any = None, on_start: Callable[[FirmwareSim], Any] | None = None,
-            via: Callable[[FirmwareSim], str] | None = None,
+            via: Callable[[FirmwareSim], str] | None = None, on_bridge: Callable[[Bridge], Any] | None = None,
             guidance: lg.GuidanceConfig | None = None, landing: dict[str, Any] | None = None,
             **options: Any) -> Flight:
         args = list(sim_args)
@@ -383,6 +451,8 @@ def fly(firmware_sim: Callable[..., FirmwareSim], tmp_path: pathlib.Path) -> Cal
             assert hasattr(o, key), f"FlyOptions has no {key}"
             setattr(o, key, value)
         bridge = Bridge(o, target=source)
+        if on_bridge is not None:
+            on_bridge(bridge)
         try:
             result = bridge.fly()
         finally:

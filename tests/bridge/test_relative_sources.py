@@ -14,6 +14,7 @@ os.environ.setdefault("MAVLINK20", "1")
 from pymavlink.dialects.v20 import ardupilotmega as mavlink2  # noqa: E402
 
 from landguide.bridge.relative import LandingTargetSource, RtkBaselineSource, UavHistory, body_to_ned  # noqa: E402
+from landguide.bridge.targets import TargetFix  # noqa: E402
 
 ML = mavlink2
 Q = [1.0, 0.0, 0.0, 0.0]
@@ -55,7 +56,7 @@ def camera(uav: Uav, **kw: object) -> LandingTargetSource:
     return source
 
 
-def one_fix(source: LandingTargetSource | RtkBaselineSource, msg: object, now_s: float = 3.0):  # type: ignore[no-untyped-def]
+def one_fix(source: LandingTargetSource | RtkBaselineSource, msg: object, now_s: float = 3.0) -> TargetFix:
     source.offer(msg, now_s, None)
     fixes = source.poll(now_s, None)
     assert len(fixes) == 1, (source.refused, source.last_error)

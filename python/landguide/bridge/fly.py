@@ -119,7 +119,7 @@ class Bridge:
         self.link.listen(lambda msg, now: self.target.offer(msg, now, self.link.frame))
         for source in self.relative:
             source.attach(self.link)
-            self.link.listen(lambda msg, now, source=source: source.offer(msg, now, self.link.frame))
+            self.link.listen(self.offer_to(source))
         self.link.pollers.append(self.feed_target)
         # The landing (the core's): fixes go in from the start; engaged when the guidance begins.
         self.controller = lg.LandingController(options.landing_config())
@@ -139,6 +139,10 @@ class Bridge:
         self.restore_params: dict[str, float] = {}  # set for the flight only (Bridge.restore)
         self.foreign_reported = 0  # foreign senders on the target's feed, noted so far
         self.resets_reported = 0  # target estimator restarts, noted so far
+
+    def offer_to(self, source: RelativeSource) -> Callable[[Any, float], None]:
+        """The autopilot link's listener that gives a relative source its messages."""
+        return lambda msg, now: source.offer(msg, now, self.link.frame)
 
     def close(self) -> None:
         """Closes the link, the target source and the record's files."""
@@ -192,7 +196,7 @@ class Bridge:
             self.record.event(0.0, "warning", f"autopilot sysid {other} answers on {self.o.connect} too: ignored "
                                               f"(flying sysid {self.o.autopilot_sysid})")
             self.status.note(f"autopilot sysid {other} answers too: ignored")
-        streams = STREAMS_HZ
+        streams: tuple[tuple[int, int], ...] = STREAMS_HZ
         if any(source.needs_attitude for source in self.relative):  # a body frame's vector is rotated by it
             streams += ((ML.MAVLINK_MSG_ID_ATTITUDE, 50),)
         if self.relative and not self.o.landing.estimator.bias_sigma_m > 0:

@@ -221,8 +221,9 @@ class Link:
             values = (msg.x, msg.y, msg.z, msg.vx, msg.vy, msg.vz)
             if all(math.isfinite(v) for v in values):
                 when = self.uav_clock.local(msg.time_boot_ms, now)
-                self.uav = Telemetry(np.array(values[:3]), np.array(values[3:]), when, self.clock.wall(when))
-                self.history.add_position(when, self.uav.pos, self.uav.vel)
+                pos, vel = np.array(values[:3]), np.array(values[3:])
+                self.uav = Telemetry(pos, vel, when, self.clock.wall(when))
+                self.history.add_position(when, pos, vel)
             if self.sim_state is not None:  # SITL sends SIM_STATE just before the LOCAL_POSITION_NED of its loop
                 self.truth.offer_sim_state(self.sim_state[0], self.uav_clock.local(msg.time_boot_ms, now), self.frame)
                 self.sim_state = None
@@ -230,9 +231,9 @@ class Link:
             self.frame = LocalFrame.from_pair(msg.lat / 1e7, msg.lon / 1e7, self.uav.pos[0], self.uav.pos[1])
             self.truth.set_origin_alt(msg.alt / 1000.0, float(self.uav.pos[2]))
         elif kind == "ATTITUDE":
-            values = (msg.roll, msg.pitch, msg.yaw)
-            if all(math.isfinite(v) for v in values):
-                self.history.add_attitude(self.uav_clock.stamp(msg.time_boot_ms, now), *values)
+            roll, pitch, yaw = float(msg.roll), float(msg.pitch), float(msg.yaw)
+            if all(math.isfinite(v) for v in (roll, pitch, yaw)):
+                self.history.add_attitude(self.uav_clock.stamp(msg.time_boot_ms, now), roll, pitch, yaw)
         elif kind == "SIM_STATE":
             self.sim_state = (msg, now)
         elif kind == "POSITION_TARGET_LOCAL_NED":

@@ -47,7 +47,8 @@ class UavHistory:
     def add_position(self, t_s: float, pos: np.ndarray, vel: np.ndarray) -> None:
         if self.pos and t_s < self.pos[-1][0]:  # the autopilot's clock went back (a reboot): a new history
             self.pos.clear()
-        self.pos.append((t_s, *map(float, pos), *map(float, vel)))
+        self.pos.append((t_s, float(pos[0]), float(pos[1]), float(pos[2]), float(vel[0]), float(vel[1]),
+                         float(vel[2])))
         while self.pos and self.pos[0][0] < t_s - self.keep_s:
             self.pos.popleft()
 
@@ -194,8 +195,8 @@ class LandingTargetSource(RelativeSource):
               ML.MAV_FRAME_LOCAL_NED: "LOCAL_NED", ML.MAV_FRAME_LOCAL_OFFSET_NED: "LOCAL_OFFSET_NED"}
 
     def __init__(self, connect: str | None = None, *, sysid: int = 0, compid: int = 0, autopilot_compid: int = 1,
-                 sigma_m: float = 0.01, sigma_per_m: float = 0.005, latency_s: float = 0.075, max_range_m: float = 100.0,
-                 source_system: int = 1, source_component: int = 191) -> None:
+                 sigma_m: float = 0.01, sigma_per_m: float = 0.005, latency_s: float = 0.075,
+                 max_range_m: float = 100.0, source_system: int = 1, source_component: int = 191) -> None:
         super().__init__(connect, source_system, source_component, max_range_m)
         self.sysid, self.compid, self.autopilot_compid = sysid, compid, autopilot_compid
         self.sigma_m, self.sigma_per_m, self.latency_s = sigma_m, sigma_per_m, latency_s
