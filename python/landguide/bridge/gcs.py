@@ -88,7 +88,7 @@ class GroundStation:
         figures["lg_vrel"] = math.sqrt(sum(v * v for v in rel))
         figures["lg_zetaerr"] = math.degrees(lg.wrap_angle(meas.psi - meas.alpha_t - self.zeta_des))
         figures["lg_theterr"] = math.degrees(math.atan2(-meas.r_z, meas.r_xy) - self.theta_des)
-        if hasattr(deck, "bias_north_m"):  # the estimator's relative-fix bias (the core's TargetEstimate)
+        if math.isfinite(deck.relative_age_s):  # with relative fixes: the estimated bias between the receivers
             figures["lg_biasN"], figures["lg_biasE"] = deck.bias_north_m, deck.bias_east_m
         for name, value in figures.items():
             if math.isfinite(value):

@@ -227,11 +227,9 @@ class GuidanceLoop:
     def relative_columns(self, deck: lg.TargetEstimate) -> list[float]:
         """The relative fixes' columns of cycles.csv (record.CYCLE_COLUMNS' last five)."""
         self.supervisor.last_deck = deck
-        estimator = self.controller.estimator
-        used = estimator.relative_used() if hasattr(estimator, "relative_used") else 0
         refused = sum(sum(source.refused.values()) for source in self.supervisor.relative)
-        age = getattr(deck, "relative_age_s", math.inf)
-        return [used, refused, getattr(deck, "bias_north_m", math.nan), getattr(deck, "bias_east_m", math.nan),
+        age = deck.relative_age_s
+        return [self.controller.estimator.relative_used, refused, deck.bias_north_m, deck.bias_east_m,
                 age if math.isfinite(age) else math.nan]
 
     def record_cycle(self, out: lg.LandingOutput, late_s: float) -> None:

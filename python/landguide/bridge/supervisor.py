@@ -338,11 +338,9 @@ class Supervisor:
         its bias at the end."""
         estimator = self.controller.estimator
         out: dict[str, Any] = {"sources": [source.stats() for source in self.relative]}
-        if hasattr(estimator, "relative_used"):
-            out["used"] = int(estimator.relative_used())
-            state = self.last_deck
-            if state is not None and hasattr(state, "bias_north_m"):
-                out.update(bias_north_m=state.bias_north_m, bias_east_m=state.bias_east_m)
+        out["used"] = estimator.relative_used
+        if self.last_deck is not None:
+            out.update(bias_north_m=self.last_deck.bias_north_m, bias_east_m=self.last_deck.bias_east_m)
         out["refused"] = sum(sum(source.refused.values()) for source in self.relative)
         return out
 
