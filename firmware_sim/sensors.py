@@ -157,6 +157,10 @@ class Sensors:
         rel = np.asarray(m.rel_ned_m, dtype=float)
         time_usec = int(1e6 * (m.taken_s - server.boot_s))
         fmt = self.config.camera_format
+        stabilised = self.camera is not None and self.camera.config.stabilised
+        if stabilised:  # a gimbal holds it level: its axes are the yaw's alone (MAV_FRAME_LOCAL_FRD)
+            rot = body_to_ned(0.0, 0.0, server.attitude()[2])
+        frame = mavlink2.MAV_FRAME_LOCAL_FRD if stabilised else mavlink2.MAV_FRAME_BODY_FRD
         body = rot.T @ rel
         distance = float(np.linalg.norm(rel))
         q = [1.0, 0.0, 0.0, 0.0]
@@ -167,12 +171,12 @@ class Sensors:
                                                        0.0, 0.0, x, y, z, q, VISION, 1)
         if fmt == "body_frd":
             x, y, z = (float(v) for v in body)
-            return lambda mav: mav.landing_target_send(time_usec, 0, mavlink2.MAV_FRAME_BODY_FRD, 0.0, 0.0, distance,
-                                                       0.0, 0.0, x, y, z, q, VISION, 1)
+            return lambda mav: mav.landing_target_send(time_usec, 0, frame, 0.0, 0.0, distance, 0.0, 0.0, x, y, z, q,
+                                                       VISION, 1)
         # angles: ArduPilot's convention (AC_PrecLand_MAVLink: the unit vector (-tan(angle_y), tan(angle_x), 1))
         angle_x = math.atan2(body[1], body[2])
         angle_y = math.atan2(-body[0], body[2])
-        return lambda mav: mav.landing_target_send(time_usec, 0, mavlink2.MAV_FRAME_BODY_FRD, angle_x, angle_y,
+        return lambda mav: mav.landing_target_send(time_usec, 0, frame, angle_x, angle_y,
                                                    distance, 0.0, 0.0, 0.0, 0.0, 0.0, q, VISION, 0)
 
     def _gps_rtk(self, server: Any, m: Any) -> Callable[[Any], None]:

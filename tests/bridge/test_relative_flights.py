@@ -20,8 +20,15 @@ import landguide as lg
 
 TARGET = "paper-sitl-straight"
 SEED = ("--seed", "3")  # a draw whose biases differ by more than a metre (asserted: the test tests something)
-BIASES = ("--gnss.bias_sigma_m", "1.5", "--ship_gnss.bias_sigma_m", "1.5", *SEED)
-LANDING = {"estimator": {"bias_sigma_m": 2.1}}  # 1.5 * sqrt(2): the receivers' relative error
+# GNSS as it is (the scenario landing-circle-gnss's receivers): a wandering 1.5 m bias each (Gauss-Markov, 60 s),
+# the deck's fixes with 0.2 m of white noise, the UAV's telemetry its EKF's (the bias smoothed over 2 s, 2 cm)
+BIASES = ("--gnss.bias_sigma_m", "1.5", "--gnss.smoothing_tau_s", "2", "--gnss.white_sigma_m", "0.02",
+          "--ship_gnss.bias_sigma_m", "1.5", "--ship_gnss.white_sigma_m", "0.2", *SEED)
+# beta's sigma 1.5 * sqrt(2), the receivers' relative error; the deck's fixes' own noise; the deck's motion noise
+# between the core's defaults (a rover's sharp turns: the 25 Hz fixes' noise flew into the line, LostLine) and the
+# ship scenario's 0.02 (too stiff to follow the deck in the UAV's frame, which wanders with the UAV's receiver:
+# 0.23 m off at contact)
+LANDING = {"estimator": {"bias_sigma_m": 2.1, "pos_sigma_m": 0.2, "accel_noise": 0.1, "turn_snap_noise": 0.1}}
 MAX_OFFSET_M = 0.15
 
 
@@ -50,42 +57,65 @@ def assert_relative_landing(flight, source_kind: str) -> None:  # type: ignore[n
     beta = true_bias(flight)
     assert np.linalg.norm(beta) > 1.0, beta  # without the relative fixes the deck would be that far off
     offset = contact_offset(flight)
+    print(f"contact offset with {source_kind}: {offset:.3f} m (|beta| {np.linalg.norm(beta):.3f} m, estimated "
+          f"{math.hypot(s['relative']['bias_north_m'], s['relative']['bias_east_m']):.3f} m)")
     assert offset < MAX_OFFSET_M, (offset, beta, s["relative"])
     rel = s["relative"]
     assert rel["used"] > 20, rel
     (source,) = rel["sources"]
     assert source["source"].startswith(source_kind) and source["fixes"] >= rel["used"]
-    # the estimated bias, the filter's beta, near the truth's at the end
-    assert math.hypot(rel["bias_north_m"] - beta[0], rel["bias_east_m"] - beta[1]) < 0.3, (rel, beta)
+    # the estimated bias, the filter's beta, near the truth's at the end: beta wanders 0.4 m/sqrt(s) and the deck's
+    # fixes carry 0.2 m of noise at 5 Hz, so the filter's own 1-sigma is about 0.2 m per axis
+    assert math.hypot(rel["bias_north_m"] - beta[0], rel["bias_east_m"] - beta[1]) < 0.6, (rel, beta)
 
 
-def test_lands_on_the_cameras_landing_target_through_both_gnss_biases(  # type: ignore[no-untyped-def]
-        fly, ground_station) -> None:
-    """The camera (the core's Camera: body-fixed, 60 deg half-angle, blind within 1 m, 25 Hz, 75 ms late) sends
-    angles + distance in BODY_FRD as another component on the autopilot's link; the bridge rotates them by ATTITUDE.
-    Within the camera's 1 m the landing holds on (relative_blind_m) on the bias-corrected absolute fixes. A ground
-    station on the autopilot's second link sees the landing's texts and figures."""
-    flight = fly(TARGET, sim_args=(*BIASES, "--camera", "autopilot", "--tcp", "127.0.0.1:0"),
-                 on_start=ground_station.attach, landing=LANDING, landing_target="link")
+# The camera: the core's Camera on a gimbal (its axis held down, so the deck stays in its 60-degree cone through the
+# final approach's tilts; it then reports in MAV_FRAME_LOCAL_FRD), a nested marker seen down to 0.3 m (the model's
+# default 1 m left the last metres to the absolute fixes, whose receiver's bias wanders 0.3 m/sqrt(s): 0.38 m off);
+# its fixes' 1-sigma for the estimator 5 cm + 2 cm/m, more than its 1 cm + 0.5 cm/m of pixel noise since the
+# attitude and the timing add theirs (at that, 25 Hz of fixes flew their noise into the line: LostLine)
+CAMERA = ("--camera", "autopilot", "--camera.stabilised", "true", "--camera.min_range_m", "0.3")
+CAMERA_OPTIONS = {"landing_target": "link", "landing_target_sigma_m": 0.05, "landing_target_sigma_per_m": 0.02}
+
+
+def test_lands_on_the_cameras_landing_target_through_both_gnss_biases(fly) -> None:  # type: ignore[no-untyped-def]
+    """The camera (25 Hz, 75 ms late) sends angles + distance as another component on the autopilot's link (as
+    routed from a camera on another port); the bridge turns them by the UAV's yaw (LOCAL_FRD)."""
+    flight = fly(TARGET, sim_args=(*BIASES, *CAMERA), landing=LANDING, **CAMERA_OPTIONS)
     assert_relative_landing(flight, "landing_target")
+
+
+def test_without_a_relative_source_the_biases_put_the_contact_off_the_centre(  # type: ignore[no-untyped-def]
+        fly) -> None:
+    """The same draw of the two biases without a relative source: the landing lands on the deck's reports, which are
+    off by beta in the UAV's frame, so the contact is about |beta| from the centre: what the relative fixes remove."""
+    flight = fly(TARGET, sim_args=BIASES)
+    assert flight.result.landed, flight.result.reason
+    beta = true_bias(flight)
+    offset = contact_offset(flight)
+    print(f"contact offset without a relative source: {offset:.3f} m (|beta| {np.linalg.norm(beta):.3f} m)")
+    assert offset > 0.5 * np.linalg.norm(beta) > 0.5
+
+
+def test_lands_on_the_rtk_baseline_through_both_gnss_biases(  # type: ignore[no-untyped-def]
+        fly, ground_station) -> None:
+    """The core's RtkBaseline (5 Hz, 2 cm, 100 ms late) as GPS_RTK on a UDP port of its own, the base on the deck.
+    A ground station on the autopilot's second link sees the landing's texts and figures (routed by it)."""
+    port = free_udp_port()
+    flight = fly(TARGET, sim_args=(*BIASES, "--rtk", f"udp:127.0.0.1:{port}", "--tcp", "127.0.0.1:0"),
+                 on_start=ground_station.attach, landing=LANDING, rtk=f"udpout:127.0.0.1:{port}")
+    assert_relative_landing(flight, "rtk")
     # the ground station: a text per transition, with its state and reason, and the key figures
     texts = [text for _, text in ground_station.texts]
     assert any("Approach (Engaged)" in t for t in texts), texts
     for state in ("FinalApproach", "Finish", "Done"):
         assert any(t.startswith(f"landguide: {state} (") for t in texts), (state, texts)
-    assert any("touchdown" in t for t in texts), texts
+    assert any(t.startswith("landguide: touchdown") for t in texts), texts
+    assert any(len(t) > 50 for t in texts)  # sent in chunks, joined again
     assert all(sev == mavutil.mavlink.MAV_SEVERITY_NOTICE for sev, t in ground_station.texts if "FinalApproach" in t)
     assert {"lg_rxy", "lg_h", "lg_vrel", "lg_zetaerr", "lg_theterr", "lg_biasN", "lg_biasE"} <= set(
         ground_station.values), ground_station.values.keys()
     assert min(ground_station.values["lg_rxy"]) < 0.5 < max(ground_station.values["lg_rxy"])
-
-
-def test_lands_on_the_rtk_baseline_through_both_gnss_biases(fly) -> None:  # type: ignore[no-untyped-def]
-    """The core's RtkBaseline (5 Hz, 2 cm, 100 ms late) as GPS_RTK on a UDP port of its own, the base on the deck."""
-    port = free_udp_port()
-    flight = fly(TARGET, sim_args=(*BIASES, "--rtk", f"udp:127.0.0.1:{port}"), landing=LANDING,
-                 rtk=f"udpout:127.0.0.1:{port}")
-    assert_relative_landing(flight, "rtk")
 
 
 def test_the_camera_lost_in_the_final_approach_goes_around(fly) -> None:  # type: ignore[no-untyped-def]
@@ -108,8 +138,8 @@ def test_the_camera_lost_in_the_final_approach_goes_around(fly) -> None:  # type
         threading.Thread(target=run, daemon=True).start()
 
     watched: dict[str, object] = {}
-    flight = fly(TARGET, sim_args=(*BIASES, "--camera", "autopilot"), on_start=lambda sim: watched.update(sim=sim),
-                 on_bridge=watch, landing={**LANDING, "retries": 0}, landing_target="link")
+    flight = fly(TARGET, sim_args=(*BIASES, *CAMERA), on_start=lambda sim: watched.update(sim=sim),
+                 on_bridge=watch, landing={**LANDING, "retries": 0}, **CAMERA_OPTIONS)
     assert "t" in switched
     s = flight.summary
     assert not flight.result.landed, flight.result.reason

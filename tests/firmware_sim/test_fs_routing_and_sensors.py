@@ -93,11 +93,11 @@ def test_the_rtk_baseline_and_the_gnss_bias(fsim) -> None:
     """GPS_RTK on its own UDP port: NED, base on the deck (deck -> copter), within its noise of the truth; the
     copter's reported position carries its GNSS bias, the control channel says how much."""
     sim = fsim("--rtk", "udp:127.0.0.1:0", "--rtk.sigma_m", "0", "--rtk.sigma_d_m", "0", "--rtk.latency_s", "0",
-               "--gnss.bias_sigma_m", "2", "--target", "paper-sitl-stationary", "--target-offset-m", "5,1")
+               "--gnss.bias_sigma_m", "2", "--gnss.bias_tau_s", "1e5", "--target", "paper-sitl-stationary",
+               "--target-offset-m", "5,1")  # a bias that stays put while the test reads it
     url = sim._wait_line("rtk:")
-    rtk = mavutil.mavlink_connection("udpout:" + url, source_system=1, source_component=191)
+    rtk = mavutil.mavlink_connection("udpout:" + url.removeprefix("udp:"), source_system=1, source_component=191)
     try:
-        sim.request(32, 20)  # LOCAL_POSITION_NED
         got = [m for m in drain(rtk, 1.0) if m.get_type() == "GPS_RTK"]
         assert got and got[-1].baseline_coords_type == 1 and got[-1].iar_num_hypotheses == 1
         st = sim.state()
@@ -106,6 +106,7 @@ def test_the_rtk_baseline_and_the_gnss_bias(fsim) -> None:
         assert np.allclose(baseline, true, atol=0.05), (baseline, true)
         bias = np.array(st["gnss_error_ned"])
         assert np.linalg.norm(bias[:2]) > 0.1  # drawn from its steady distribution, 2 m per axis
+        sim.request(32, 20)  # LOCAL_POSITION_NED
         local = sim.wait("LOCAL_POSITION_NED", 2.0)
         st = sim.state()
         reported = np.array([local.x, local.y, local.z])

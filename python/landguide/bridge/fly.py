@@ -15,6 +15,8 @@ vehicle's fixes and the UAV's telemetry and sends what it returns. The bridge is
 
 from __future__ import annotations
 
+import heapq
+import itertools
 import math
 import signal
 import threading
@@ -29,11 +31,14 @@ from landguide.bridge.record import FlightRecord
 from landguide.bridge.supervisor import FlightResult, Supervisor, end, hand_back
 from landguide.bridge.gcs import SEVERITY, GroundStation
 from landguide.bridge.relative import RelativeSource, relative_sources
-from landguide.bridge.targets import TargetSource
+from landguide.bridge.targets import TargetFix, TargetSource
 
 # POSITION_TARGET_LOCAL_NED's rate (bridge/echo.py): 13 Hz beats against the 10, 20 and 50 Hz another commander would
 # likely stream at; at 10 Hz a 10 Hz stream's setpoints were seen by every report or by none, as their phases fell
 ECHO_HZ = 13
+# With relative sources a fix waits for the older ones still on their way: their latency, and this for the link's
+# jitter and the bridge's wait for its next drain (a 60 Hz cycle)
+REORDER_MARGIN_S = 0.05
 ENGAGE_WATCH_S = 1.0  # a vehicle the bridge did not take off: its GUIDED target watched this long before engaging
 STREAMS_HZ = ((ML.MAVLINK_MSG_ID_LOCAL_POSITION_NED, 50), (ML.MAVLINK_MSG_ID_GLOBAL_POSITION_INT, 10),
               (ML.MAVLINK_MSG_ID_POSITION_TARGET_LOCAL_NED, ECHO_HZ))
@@ -138,7 +143,15 @@ class Bridge:
         self.record.attach(self.link.connection)
         self.restore_params: dict[str, float] = {}  # set for the flight only (Bridge.restore)
         self.foreign_reported = 0  # foreign senders on the target's feed, noted so far
+        # with relative sources, the fixes in the order they were taken (feed_target): waiting, by taken time
+        self.waiting: list[tuple[float, int, TargetFix]] = []
+        self.fix_order = itertools.count()
+        self.reorder_s = max((source.latency_s for source in self.relative), default=0.0) + REORDER_MARGIN_S
         self.resets_reported = 0  # target estimator restarts, noted so far
+
+    def add_fix(self, fix: TargetFix) -> None:
+        self.controller.add_fix(fix.time_s, fix.north_m, fix.east_m, fix.vel_ne_mps, fix.heading_rad, fix.age_s,
+                                relative=fix.relative, pos_sigma_m=fix.pos_sigma_m)
 
     def offer_to(self, source: RelativeSource) -> Callable[[Any, float], None]:
         """The autopilot link's listener that gives a relative source its messages."""
@@ -172,12 +185,22 @@ class Bridge:
         """After each drain: the target's fixes into the controller; its restarts and foreign senders noted once."""
         now = self.link.now()
         estimator = self.controller.estimator
-        for fix in self.target.poll(now, self.link.frame):
-            self.controller.add_fix(fix.time_s, fix.north_m, fix.east_m, fix.vel_ne_mps, fix.heading_rad, fix.age_s)
-        for source in self.relative:
-            for fix in source.poll(now, self.link.frame):
-                self.controller.add_fix(fix.time_s, fix.north_m, fix.east_m, fix.vel_ne_mps, fix.heading_rad,
-                                        fix.age_s, relative=True, pos_sigma_m=fix.pos_sigma_m)
+        fixes = self.target.poll(now, self.link.frame)
+        if not self.relative:
+            for fix in fixes:
+                self.add_fix(fix)
+        else:
+            # The estimator takes fixes in the order they were taken and refuses an older one (OutOfOrder): a
+            # camera's 75 ms late frames and the deck's reports interleave, so every fix waits until none taken
+            # before it can still come (the sources' longest latency and a margin), then goes in by its time.
+            for source in self.relative:
+                fixes += source.poll(now, self.link.frame)
+            latency = self.controller.config.estimator.latency_s
+            for fix in fixes:
+                taken = fix.time_s - (fix.age_s if fix.age_s is not None else latency)
+                heapq.heappush(self.waiting, (taken, next(self.fix_order), fix))
+            while self.waiting and self.waiting[0][0] <= now - self.reorder_s:
+                self.add_fix(heapq.heappop(self.waiting)[2])
         if estimator.resets > self.resets_reported:  # the fixes stayed gated: the estimate starts again
             self.note(f"target estimator restarted: its fixes failed the innovation gate for "
                       f"{estimator.reset_after_s:.1f} s (the vehicle, or its feed, moved)")

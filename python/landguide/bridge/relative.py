@@ -102,6 +102,7 @@ class RelativeSource(TargetSource):
 
     kind = "relative"
     needs_attitude = False
+    latency_s = 0.0  # how much older than sent its measurements are
 
     def __init__(self, connect: str | None, source_system: int, source_component: int, max_range_m: float) -> None:
         super().__init__()
