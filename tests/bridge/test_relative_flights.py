@@ -80,11 +80,30 @@ CAMERA = ("--camera", "autopilot", "--camera.stabilised", "true", "--camera.min_
 CAMERA_OPTIONS = {"landing_target": "link", "landing_target_sigma_m": 0.05, "landing_target_sigma_per_m": 0.02}
 
 
-def test_lands_on_the_cameras_landing_target_through_both_gnss_biases(fly) -> None:  # type: ignore[no-untyped-def]
+def test_lands_on_the_cameras_landing_target_through_both_gnss_biases(  # type: ignore[no-untyped-def]
+        fly, ground_station) -> None:
     """The camera (25 Hz, 75 ms late) sends angles + distance as another component on the autopilot's link (as
-    routed from a camera on another port); the bridge turns them by the UAV's yaw (LOCAL_FRD)."""
-    flight = fly(TARGET, sim_args=(*BIASES, *CAMERA), landing=LANDING, **CAMERA_OPTIONS)
+    routed from a camera on another port); the bridge turns them by the UAV's yaw (LOCAL_FRD). A ground station on
+    the autopilot's second link sees the landing's texts and figures (routed by it)."""
+    flight = fly(TARGET, sim_args=(*BIASES, *CAMERA, "--tcp", "127.0.0.1:0"), on_start=ground_station.attach,
+                 landing=LANDING, **CAMERA_OPTIONS)
     assert_relative_landing(flight, "landing_target")
+    # the ground station: a text per transition, with its state and reason, and the key figures (the flight's last
+    # text, sent as it ended, given a moment to arrive)
+    deadline = time.monotonic() + 3.0
+    while time.monotonic() < deadline and not any(t.startswith("landguide: touchdown")
+                                                   for _, t in ground_station.texts):
+        time.sleep(0.05)
+    texts = [text for _, text in ground_station.texts]
+    assert any("Approach (Engaged)" in t for t in texts), texts
+    for state in ("FinalApproach", "Finish", "Done"):
+        assert any(t.startswith(f"landguide: {state} (") for t in texts), (state, texts)
+    assert any(t.startswith("landguide: touchdown") for t in texts), texts
+    assert any(len(t) > 50 for t in texts)  # sent in chunks, joined again
+    assert all(sev == mavutil.mavlink.MAV_SEVERITY_NOTICE for sev, t in ground_station.texts if "FinalApproach" in t)
+    assert {"lg_rxy", "lg_h", "lg_vrel", "lg_zetaerr", "lg_theterr", "lg_biasN", "lg_biasE"} <= set(
+        ground_station.values), ground_station.values.keys()
+    assert min(ground_station.values["lg_rxy"]) < 0.5 < max(ground_station.values["lg_rxy"])
 
 
 def test_without_a_relative_source_the_biases_put_the_contact_off_the_centre(  # type: ignore[no-untyped-def]
@@ -99,25 +118,12 @@ def test_without_a_relative_source_the_biases_put_the_contact_off_the_centre(  #
     assert offset > 0.5 * np.linalg.norm(beta) > 0.5
 
 
-def test_lands_on_the_rtk_baseline_through_both_gnss_biases(  # type: ignore[no-untyped-def]
-        fly, ground_station) -> None:
-    """The core's RtkBaseline (5 Hz, 2 cm, 100 ms late) as GPS_RTK on a UDP port of its own, the base on the deck.
-    A ground station on the autopilot's second link sees the landing's texts and figures (routed by it)."""
+def test_lands_on_the_rtk_baseline_through_both_gnss_biases(fly) -> None:  # type: ignore[no-untyped-def]
+    """The core's RtkBaseline (5 Hz, 2 cm, 100 ms late) as GPS_RTK on a UDP port of its own, the base on the deck."""
     port = free_udp_port()
-    flight = fly(TARGET, sim_args=(*BIASES, "--rtk", f"udp:127.0.0.1:{port}", "--tcp", "127.0.0.1:0"),
-                 on_start=ground_station.attach, landing=LANDING, rtk=f"udpout:127.0.0.1:{port}")
+    flight = fly(TARGET, sim_args=(*BIASES, "--rtk", f"udp:127.0.0.1:{port}"), landing=LANDING,
+                 rtk=f"udpout:127.0.0.1:{port}")
     assert_relative_landing(flight, "rtk")
-    # the ground station: a text per transition, with its state and reason, and the key figures
-    texts = [text for _, text in ground_station.texts]
-    assert any("Approach (Engaged)" in t for t in texts), texts
-    for state in ("FinalApproach", "Finish", "Done"):
-        assert any(t.startswith(f"landguide: {state} (") for t in texts), (state, texts)
-    assert any(t.startswith("landguide: touchdown") for t in texts), texts
-    assert any(len(t) > 50 for t in texts)  # sent in chunks, joined again
-    assert all(sev == mavutil.mavlink.MAV_SEVERITY_NOTICE for sev, t in ground_station.texts if "FinalApproach" in t)
-    assert {"lg_rxy", "lg_h", "lg_vrel", "lg_zetaerr", "lg_theterr", "lg_biasN", "lg_biasE"} <= set(
-        ground_station.values), ground_station.values.keys()
-    assert min(ground_station.values["lg_rxy"]) < 0.5 < max(ground_station.values["lg_rxy"])
 
 
 def test_the_camera_lost_in_the_final_approach_goes_around(fly) -> None:  # type: ignore[no-untyped-def]
