@@ -36,6 +36,7 @@ os.environ.setdefault("MAVLINK20", "1")
 from pymavlink import mavutil  # noqa: E402
 
 import landguide as lg  # noqa: E402
+from firmware_sim.sensors import body_to_ned  # noqa: E402  (the sensor side's, apart from the bridge's)
 
 ML = mavutil.mavlink
 M_PER_DEG_LAT = 111_319.49  # a degree of latitude on SIM_GPS's sphere, m (its offsets are degrees)
@@ -46,15 +47,6 @@ def free_udp_port() -> int:
     with socket.socket(socket.AF_INET, socket.SOCK_DGRAM) as s:
         s.bind(("127.0.0.1", 0))
         return int(s.getsockname()[1])
-
-
-def body_to_ned(roll: float, pitch: float, yaw: float) -> np.ndarray:
-    """Body FRD to NED, ZYX Euler angles (as SIM_STATE's)."""
-    cr, sr, cp, sp, cy, sy = (math.cos(roll), math.sin(roll), math.cos(pitch), math.sin(pitch), math.cos(yaw),
-                              math.sin(yaw))
-    return np.array([[cp * cy, sr * sp * cy - cr * sy, cr * sp * cy + sr * sy],
-                     [cp * sy, sr * sp * sy + cr * cy, cr * sp * sy - sr * cy],
-                     [-sp, sr * cp, cr * cp]])
 
 
 @dataclass
