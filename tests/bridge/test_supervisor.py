@@ -52,6 +52,7 @@ def supervisor() -> tuple[Supervisor, FakeLink, list[dict[str, Any]]]:
     controller = SimpleNamespace(state=lg.LandingState.Approach, estimator=SimpleNamespace(rejected=0, gated=0,
                                                                                          resets=0,
                                                                                          divergence_restarts=0,
+                                                                                         relative_used=0,
                                                                                          at=lambda t: None),
                                  go_arounds=0, reseeds=0, resume=lambda m: None)
     target = SimpleNamespace(name="fake", rejected=0, last_error="")
