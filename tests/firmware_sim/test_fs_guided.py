@@ -292,8 +292,11 @@ def test_a_velocity_copter_finds_insane_stops_it(hover, consts, vel):
     sim = hover
     sim.run(4.0, tick=lambda t: sim.setpoint(1, consts.MASK_VEL, vel=(2.0, 0.0, 0.0)))
     assert sim.state()["vel_ned"][0] > 1.7
-    sim.run(1.5, tick=lambda t: sim.setpoint(1, consts.MASK_VEL, vel=vel))
-    st = sim.state()
-    assert math.hypot(*st["vel_ned"][:2]) < 1.0, st  # braking (ignored: 2 m/s on until GUID_TIMEOUT, 3 s)
+    # Braking from 2 m/s takes about a second; ignored, 2 m/s would hold until GUID_TIMEOUT (3 s). The wait runs on
+    # the copter's own reports, so a loaded machine delaying the first insane setpoint doesn't fail it.
+    slowed = sim.run(2.5, tick=lambda t: sim.setpoint(1, consts.MASK_VEL, vel=vel),
+                     until=lambda m: (m.get_type() == "LOCAL_POSITION_NED" and m.get_srcSystem() == 1
+                                      and math.hypot(m.vx, m.vy) < 1.0))
+    assert slowed is not None, sim.state()  # still at speed 2.5 s on: the setpoint was obeyed or ignored
     sim.sleep(3.0)
     assert math.hypot(*sim.state()["vel_ned"][:2]) < 0.2
