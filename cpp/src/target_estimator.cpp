@@ -203,15 +203,12 @@ TargetEstimator::TargetEstimator(const TargetEstimatorConfig& config) noexcept
 }
 
 void TargetEstimator::reset() noexcept {
-  x_.setZero();
-  p_.setIdentity();
-  initialized_ = false;
-  t_s_ = -std::numeric_limits<double>::infinity();
-  last_measurement_s_ = -std::numeric_limits<double>::infinity();
-  last_relative_s_ = -std::numeric_limits<double>::infinity();
-  gated_run_ = false;
-  gated_since_s_ = 0.0;
-  gated_ = resets_ = gap_restarts_ = divergence_restarts_ = rejected_ = relative_used_ = 0;
+  constexpr double kNever = -std::numeric_limits<double>::infinity();
+  filter_ = Filter{};
+  filter_.t_s = filter_.last_measurement_s = filter_.last_relative_s = kNever;
+  kept_first_ = kept_count_ = 0;
+  dropped_taken_s_ = kNever;
+  refused_ = reordered_ = 0;
 }
 
 void TargetEstimator::predict(double dt, State& x, Cov& p) const noexcept {
@@ -246,6 +243,7 @@ double TargetEstimator::pos_sigma(const TargetFix& fix) const noexcept {
 void TargetEstimator::start(const TargetFix& fix, double taken_s, bool keep_bias) noexcept {
   // beta and u: kept across a restart of the motion (the receivers did not change), predicted to the fix; else
   // their priors.
+  Filter& f = filter_;
   using Vector4 = Eigen::Matrix<double, 4, 1>;
   using Matrix4 = Eigen::Matrix<double, 4, 4>;
   Vector4 prior = Vector4::Zero();
@@ -253,19 +251,19 @@ void TargetEstimator::start(const TargetFix& fix, double taken_s, bool keep_bias
   prior = prior.cwiseProduct(prior);
   Vector4 kept_x = Vector4::Zero();  // beta_n, beta_e, u_n, u_e
   Matrix4 kept_p = prior.asDiagonal();
-  if (keep_bias && taken_s >= t_s_ && sane(x_, p_)) {
-    const Linear l = linear(taken_s - t_s_, config_);
-    Matrix4 f = Matrix4::Zero();
+  if (keep_bias && taken_s >= f.t_s && sane(f.x, f.p)) {
+    const Linear l = linear(taken_s - f.t_s, config_);
+    Matrix4 m = Matrix4::Zero();
     Vector4 q = Vector4::Zero();
     for (int i = 0; i < 2; ++i) {
-      f(i, i) = l.bias_decay;
-      f(i, 2 + i) = l.bias_from_drift;
-      f(2 + i, 2 + i) = l.drift_decay;
+      m(i, i) = l.bias_decay;
+      m(i, 2 + i) = l.bias_from_drift;
+      m(2 + i, 2 + i) = l.drift_decay;
       q(i) = prior(i) * (1.0 - l.bias_decay * l.bias_decay);
       q(2 + i) = prior(2 + i) * (1.0 - l.drift_decay * l.drift_decay);
     }
-    const Vector4 x4 = f * x_.segment<4>(kBias);
-    const Matrix4 p4 = f * p_.block<4, 4>(kBias, kBias) * f.transpose() + Matrix4(q.asDiagonal());
+    const Vector4 x4 = m * f.x.segment<4>(kBias);
+    const Matrix4 p4 = m * f.p.block<4, 4>(kBias, kBias) * m.transpose() + Matrix4(q.asDiagonal());
     if (x4.allFinite() && p4.allFinite() && x4.cwiseAbs().maxCoeff() <= kStateEnvelope) {
       kept_x = x4;
       kept_p = p4;
@@ -281,115 +279,162 @@ void TargetEstimator::start(const TargetFix& fix, double taken_s, bool keep_bias
   }
   // An absolute fix puts the position at the fix less beta: its variance has beta's in it, and the two correlate.
   const double bias = fix.relative ? 0.0 : 1.0;
-  x_ << fix.north_m - bias * beta(0), fix.east_m - bias * beta(1), speed, heading, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
+  f.x << fix.north_m - bias * beta(0), fix.east_m - bias * beta(1), speed, heading, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0,
       0.0, 0.0;
-  x_.segment<4>(kBias) = kept_x;
+  f.x.segment<4>(kBias) = kept_x;
   const double s = pos_sigma(fix), s2 = s * s;
-  p_.setZero();
-  p_.diagonal().head<8>() << s2, s2, 1.0, 0.5, 0.1, 0.5, 0.05, 0.1;
-  p_.block<4, 4>(kBias, kBias) = kept_p;
+  f.p.setZero();
+  f.p.diagonal().head<8>() << s2, s2, 1.0, 0.5, 0.1, 0.5, 0.05, 0.1;
+  f.p.block<4, 4>(kBias, kBias) = kept_p;
   // the position is the fix less beta: its rows are beta's, negated
-  p_.block<2, 2>(0, 0) += bias * p_beta;
-  p_.block<2, 4>(0, kBias) = -bias * kept_p.topRows<2>();
-  p_.block<4, 2>(kBias, 0) = -bias * kept_p.leftCols<2>();
-  t_s_ = last_measurement_s_ = taken_s;
+  f.p.block<2, 2>(0, 0) += bias * p_beta;
+  f.p.block<2, 4>(0, kBias) = -bias * kept_p.topRows<2>();
+  f.p.block<4, 2>(kBias, 0) = -bias * kept_p.leftCols<2>();
+  f.t_s = f.last_measurement_s = taken_s;
   if (fix.relative) {
-    last_relative_s_ = taken_s;
-    ++relative_used_;
+    f.last_relative_s = taken_s;
+    ++f.relative_used;
   }
-  initialized_ = true;
+  f.initialized = true;
 }
 
 FixVerdict TargetEstimator::update(const TargetFix& fix) noexcept {
   if (!ok()) {
-    ++rejected_;
+    ++refused_;
     return FixVerdict::InvalidConfig;
   }
   if (!fix_finite(fix)) {
-    ++rejected_;
+    ++refused_;
     return FixVerdict::NonFinite;
   }
   const double taken = fix.received_s - (fix.has_age ? fix.age_s : config_.latency_s);
   if (!std::isfinite(taken)) {
-    ++rejected_;
+    ++refused_;
     return FixVerdict::NonFinite;
   }
   const FixVerdict range = fix_in_range(fix);
   if (range != FixVerdict::Used) {
-    ++rejected_;
+    ++refused_;
     return range;
   }
-  if (taken < t_s_) {
-    ++rejected_;
+  const double newest = kept_count_ > 0 ? kept_[(kept_first_ + kept_count_ - 1) % kReplayFixes].taken_s : filter_.t_s;
+  if (taken < newest) return replay(fix, taken);
+  return fuse(fix, taken);
+}
+
+FixVerdict TargetEstimator::fuse(const TargetFix& fix, double taken_s) noexcept {
+  if (config_.reorder_window_s > 0.0) {  // kept, with the filter before it, for a replay
+    if (kept_count_ == kReplayFixes) {
+      dropped_taken_s_ = kept_[kept_first_].taken_s;
+      kept_first_ = (kept_first_ + 1) % kReplayFixes;
+      --kept_count_;
+    }
+    Kept& k = kept_[(kept_first_ + kept_count_) % kReplayFixes];
+    k.fix = fix;
+    k.taken_s = taken_s;
+    k.before = filter_;
+    ++kept_count_;
+  }
+  return apply(fix, taken_s);
+}
+
+FixVerdict TargetEstimator::replay(const TargetFix& fix, double taken_s) noexcept {
+  // the first kept fix taken after this one: the filter goes back to before it, then takes this one and the rest
+  int first = 0;
+  while (first < kept_count_ && kept_[(kept_first_ + first) % kReplayFixes].taken_s <= taken_s) ++first;
+  const double newest = kept_count_ > 0 ? kept_[(kept_first_ + kept_count_ - 1) % kReplayFixes].taken_s : filter_.t_s;
+  if (kept_count_ == 0 || newest - taken_s > config_.reorder_window_s || taken_s < dropped_taken_s_) {
+    ++refused_;
+    return FixVerdict::OutOfOrder;
+  }
+  TargetFix later[kReplayFixes];
+  double later_taken[kReplayFixes];
+  const int count = kept_count_ - first;
+  for (int i = 0; i < count; ++i) {
+    const Kept& k = kept_[(kept_first_ + first + i) % kReplayFixes];
+    later[i] = k.fix;
+    later_taken[i] = k.taken_s;
+  }
+  filter_ = kept_[(kept_first_ + first) % kReplayFixes].before;
+  kept_count_ = first;
+  ++reordered_;
+  const FixVerdict verdict = fuse(fix, taken_s);
+  for (int i = 0; i < count; ++i) fuse(later[i], later_taken[i]);
+  return verdict;
+}
+
+FixVerdict TargetEstimator::apply(const TargetFix& fix, double taken) noexcept {
+  Filter& f = filter_;
+  if (taken < f.t_s) {  // reorder_window_s 0: nothing kept to replay
+    ++refused_;
     return FixVerdict::OutOfOrder;
   }
   FixVerdict verdict = FixVerdict::Used;
   bool keep_bias = false;  // a restart for a gap or the gate keeps beta: the receivers did not change
-  if (initialized_ && taken - t_s_ > config_.max_prediction_s) {
-    ++gap_restarts_;  // the model is not trusted across the gap: start again from this fix
-    initialized_ = false;
+  if (f.initialized && taken - f.t_s > config_.max_prediction_s) {
+    ++f.gap_restarts;  // the model is not trusted across the gap: start again from this fix
+    f.initialized = false;
     keep_bias = true;
     verdict = FixVerdict::Restarted;
   }
   // The state and covariance predicted to the fix's time, and the fix against them: judged by the gate, then used.
-  State x = x_;
-  Cov p = p_;
+  State x = f.x;
+  Cov p = f.p;
   Measurement m;
-  if (initialized_) {
-    predict(taken - t_s_, x, p);
+  if (f.initialized) {
+    predict(taken - f.t_s, x, p);
     if (!sane(x, p)) {
-      ++divergence_restarts_;  // the prediction overflowed: nothing to judge the fix against
-      initialized_ = false;
+      ++f.divergence_restarts;  // the prediction overflowed: nothing to judge the fix against
+      f.initialized = false;
       verdict = FixVerdict::Restarted;
     }
   }
-  if (initialized_) {
+  if (f.initialized) {
     measure(fix, x, pos_sigma(fix), sigma_, config_, m);
     if (fails_gate(m, p)) {
-      if (!gated_run_) {
-        gated_run_ = true;
-        gated_since_s_ = taken;
+      if (!f.gated_run) {
+        f.gated_run = true;
+        f.gated_since_s = taken;
       }
-      if (taken - gated_since_s_ < config_.reset_after_s) {
-        ++gated_;
-        ++rejected_;
+      if (taken - f.gated_since_s < config_.reset_after_s) {
+        ++f.gated;
         return FixVerdict::Gated;
       }
-      ++resets_;  // gated for reset_after_s: start again from this fix
-      initialized_ = false;
+      ++f.resets;  // gated for reset_after_s: start again from this fix
+      f.initialized = false;
       keep_bias = true;
       verdict = FixVerdict::Restarted;
     }
   }
-  gated_run_ = false;
-  if (!initialized_) {
+  f.gated_run = false;
+  if (!f.initialized) {
     start(fix, taken, keep_bias);
     return verdict == FixVerdict::Restarted ? verdict : FixVerdict::Started;
   }
-  x_ = x;
-  p_ = p;
-  t_s_ = taken;
+  f.x = x;
+  f.p = p;
+  f.t_s = taken;
   const int rows = static_cast<int>(m.residual.size());
   Rows noise(rows);
   for (int b = 0; b < m.block_count; ++b) {
     noise.segment(m.blocks[b].first, m.blocks[b].rows).setConstant(m.blocks[b].sigma * m.blocks[b].sigma);
   }
-  RowsS s = m.h * p_ * m.h.transpose();
+  RowsS s = m.h * f.p * m.h.transpose();
   s.diagonal() += noise;
-  const Eigen::Matrix<double, kN, Eigen::Dynamic, 0, kN, kMaxRows> gain = p_ * m.h.transpose() * s.inverse();
-  x_ += gain * m.residual;
-  p_ = (Cov::Identity() - gain * m.h) * p_;
-  p_ = 0.5 * (p_ + p_.transpose()).eval();
-  x_(3) = std::remainder(x_(3), kTwoPi);  // v may go negative: a vehicle backing up
-  last_measurement_s_ = taken;
-  if (!sane(x_, p_)) {  // the update overflowed (an ill-conditioned covariance): start again from the fix
-    ++divergence_restarts_;
+  const Eigen::Matrix<double, kN, Eigen::Dynamic, 0, kN, kMaxRows> gain = f.p * m.h.transpose() * s.inverse();
+  f.x += gain * m.residual;
+  f.p = (Cov::Identity() - gain * m.h) * f.p;
+  f.p = 0.5 * (f.p + f.p.transpose()).eval();
+  f.x(3) = std::remainder(f.x(3), kTwoPi);  // v may go negative: a vehicle backing up
+  f.last_measurement_s = taken;
+  if (!sane(f.x, f.p)) {  // the update overflowed (an ill-conditioned covariance): start again from the fix
+    ++f.divergence_restarts;
     start(fix, taken, false);
     return FixVerdict::Restarted;
   }
   if (fix.relative) {
-    last_relative_s_ = taken;
-    ++relative_used_;
+    f.last_relative_s = taken;
+    ++f.relative_used;
   }
   return verdict;
 }
@@ -397,10 +442,10 @@ FixVerdict TargetEstimator::update(const TargetFix& fix) noexcept {
 Result TargetEstimator::at(double t_s, TargetEstimate& out) const noexcept {
   out = TargetEstimate{};
   if (!ok()) return Result::ErrorInvalidConfig;
-  if (!initialized_) return Result::ErrorNoMeasurement;
+  if (!filter_.initialized) return Result::ErrorNoMeasurement;
   if (!std::isfinite(t_s)) return Result::ErrorNonFiniteInput;
-  if (t_s - t_s_ > config_.max_prediction_s) return Result::ErrorStaleEstimate;
-  const State x = t_s > t_s_ ? propagate(x_, t_s - t_s_, config_) : x_;
+  if (t_s - filter_.t_s > config_.max_prediction_s) return Result::ErrorStaleEstimate;
+  const State x = t_s > filter_.t_s ? propagate(filter_.x, t_s - filter_.t_s, config_) : filter_.x;
   double v = x(2), alpha = x(3), v_dot = x(5);
   if (v < -0.05) {  // clearly backing up: the law's v_t >= 0 along the direction of motion
     v = -v;
@@ -415,12 +460,12 @@ Result TargetEstimator::at(double t_s, TargetEstimate& out) const noexcept {
   out.v_t_dot = v_dot;
   out.alpha_t_dot = x(4);
   out.alpha_t_ddot = x(6);
-  out.age_s = t_s - last_measurement_s_;
+  out.age_s = t_s - filter_.last_measurement_s;
   out.bias_north_m = x(kBias);
   out.bias_east_m = x(kBias + 1);
   out.drift_north_mps = x(kDrift);
   out.drift_east_mps = x(kDrift + 1);
-  out.relative_age_s = t_s - last_relative_s_;  // inf before a relative fix
+  out.relative_age_s = t_s - filter_.last_relative_s;  // inf before a relative fix
   return Result::Ok;
 }
 

@@ -44,6 +44,7 @@ void bind_target_estimator(py::module_& m) {
   estimator.attr("MAX_FIX_SPEED_MPS") = TargetEstimator::kMaxFixSpeed_mps;
   estimator.attr("MAX_FIX_HEADING_RAD") = TargetEstimator::kMaxFixHeading_rad;
   estimator.attr("MAX_FIX_SIGMA_M") = TargetEstimator::kMaxFixSigma_m;
+  estimator.attr("REPLAY_FIXES") = TargetEstimator::kReplayFixes;
   estimator
       .def(checked_init<TargetEstimator>(&validate_target_estimator_config),
            py::arg("config") = TargetEstimatorConfig{}, "Raises ConfigError (with .code and .field) on a bad config.")
@@ -98,6 +99,8 @@ void bind_target_estimator(py::module_& m) {
       .def_property_readonly("divergence_restarts", &TargetEstimator::divergence_restarts,
                              "restarts after the state or covariance went non-finite or left the state's envelope")
       .def_property_readonly("rejected", &TargetEstimator::rejected, "fixes not used, for any reason")
+      .def_property_readonly("reordered", &TargetEstimator::reordered,
+                             "fixes fused out of the order received, in their place (a replay each)")
       .def_property_readonly("relative_used", &TargetEstimator::relative_used, "relative fixes used")
       .def_property_readonly("last_relative_s", &TargetEstimator::last_relative_s,
                              "when the newest relative fix used was taken, s (-inf before one)");

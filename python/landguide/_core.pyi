@@ -2063,7 +2063,7 @@ class TargetEstimatorConfig:
         ...
     def __deepcopy__(self, memo: dict) -> TargetEstimatorConfig:
         ...
-    def __init__(self, *, latency_s: typing.SupportsFloat | typing.SupportsIndex = 0.0, accel_noise: typing.SupportsFloat | typing.SupportsIndex = 0.5, turn_snap_noise: typing.SupportsFloat | typing.SupportsIndex = 1.0, pos_sigma_m: typing.SupportsFloat | typing.SupportsIndex = 0.1, vel_sigma_mps: typing.SupportsFloat | typing.SupportsIndex = 0.1, heading_sigma_rad: typing.SupportsFloat | typing.SupportsIndex = 0.02, gate_pos_m: typing.SupportsFloat | typing.SupportsIndex = 3.0, gate_vel_mps: typing.SupportsFloat | typing.SupportsIndex = 3.0, gate_heading_rad: typing.SupportsFloat | typing.SupportsIndex = 0.8, reset_after_s: typing.SupportsFloat | typing.SupportsIndex = 2.0, max_prediction_s: typing.SupportsFloat | typing.SupportsIndex = 10.0, bias_sigma_m: typing.SupportsFloat | typing.SupportsIndex = 0.0, bias_tau_s: typing.SupportsFloat | typing.SupportsIndex = 60.0, drift_sigma_mps: typing.SupportsFloat | typing.SupportsIndex = 0.0, drift_tau_s: typing.SupportsFloat | typing.SupportsIndex = 5.0, relative_pos_sigma_m: typing.SupportsFloat | typing.SupportsIndex = 0.05) -> None:
+    def __init__(self, *, latency_s: typing.SupportsFloat | typing.SupportsIndex = 0.0, accel_noise: typing.SupportsFloat | typing.SupportsIndex = 0.5, turn_snap_noise: typing.SupportsFloat | typing.SupportsIndex = 1.0, pos_sigma_m: typing.SupportsFloat | typing.SupportsIndex = 0.1, vel_sigma_mps: typing.SupportsFloat | typing.SupportsIndex = 0.1, heading_sigma_rad: typing.SupportsFloat | typing.SupportsIndex = 0.02, gate_pos_m: typing.SupportsFloat | typing.SupportsIndex = 3.0, gate_vel_mps: typing.SupportsFloat | typing.SupportsIndex = 3.0, gate_heading_rad: typing.SupportsFloat | typing.SupportsIndex = 0.8, reset_after_s: typing.SupportsFloat | typing.SupportsIndex = 2.0, max_prediction_s: typing.SupportsFloat | typing.SupportsIndex = 10.0, bias_sigma_m: typing.SupportsFloat | typing.SupportsIndex = 0.0, bias_tau_s: typing.SupportsFloat | typing.SupportsIndex = 60.0, drift_sigma_mps: typing.SupportsFloat | typing.SupportsIndex = 0.0, drift_tau_s: typing.SupportsFloat | typing.SupportsIndex = 5.0, relative_pos_sigma_m: typing.SupportsFloat | typing.SupportsIndex = 0.05, reorder_window_s: typing.SupportsFloat | typing.SupportsIndex = 0.5) -> None:
         """
         Keyword arguments set fields; the rest keep their defaults.
         """
@@ -2174,6 +2174,14 @@ class TargetEstimatorConfig:
     def relative_pos_sigma_m(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
+    def reorder_window_s(self) -> float:
+        """
+        a fix taken up to this long before the newest is fused in its place, the later ones replayed (at most TargetEstimator::kReplayFixes of them); older: OutOfOrder (0: every older fix) (s; within [0, 10] s; default 0.5)
+        """
+    @reorder_window_s.setter
+    def reorder_window_s(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
     def reset_after_s(self) -> float:
         """
         fixes gated this long restart the filter from the newest (s; finite and >= 0 s; default 2)
@@ -2213,7 +2221,7 @@ class FixVerdict:
     
       NonFinite : a field it gives is NaN or infinite
     
-      OutOfOrder : taken before a fix already used
+      OutOfOrder : taken before a fix already used, beyond reorder_window_s or kReplayFixes
     
       InvalidConfig : the estimator's config is invalid
     
@@ -2373,6 +2381,7 @@ class TargetEstimator:
     MAX_FIX_POSITION_M: typing.ClassVar[float] = 10000000.0
     MAX_FIX_SIGMA_M: typing.ClassVar[float] = 1000000.0
     MAX_FIX_SPEED_MPS: typing.ClassVar[float] = 1000.0
+    REPLAY_FIXES: typing.ClassVar[int] = 16
     def __init__(self, config: TargetEstimatorConfig = ...) -> None:
         """
         Raises ConfigError (with .code and .field) on a bad config.
@@ -2443,6 +2452,11 @@ class TargetEstimator:
     def relative_used(self) -> int:
         """
         relative fixes used
+        """
+    @property
+    def reordered(self) -> int:
+        """
+        fixes fused out of the order received, in their place (a replay each)
         """
     @property
     def reset_after_s(self) -> float:

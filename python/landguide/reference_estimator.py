@@ -25,7 +25,10 @@ is what lets alpha_t_ddot follow a weaving vehicle (the paper's sinusoid) at 5 H
 omega_dot a random walk instead, the final approach's feed-forward on the sinusoid erred by twice as much (0.17 vs
 0.13 m/s^2 RMS, 1.4 m from the deck centre, noiseless fixes; 0.45 vs 0.25 m/s^2 with 5 cm of noise). An extended Kalman
 filter updates the state with each measurement at the time it was taken (receive time minus the latency), and
-``at(t)`` predicts it to the moment the guidance runs: the latency is compensated, not inherited.
+``at(t)`` predicts it to the moment the guidance runs: the latency is compensated, not inherited. A fix taken up to
+reorder_window_s before the newest (sources of different latencies deliver them out of the order taken) is put in
+its place: the filter goes back to before the first fix taken after it (each of the last REPLAY_FIXES fixes is kept
+with the filter before it) and takes it and the rest again, so that it ends as the in-order filter would.
 
 ``update`` returns the name of the core's ``FixVerdict`` ("Used", "Started", "Restarted", "Gated", "NonFinite",
 "OutOfOrder", "PositionOutOfRange", "VelocityOutOfRange", "HeadingOutOfRange", "SigmaOutOfRange"); ``at`` returns a
@@ -53,6 +56,10 @@ MAX_FIX_SPEED_MPS = 1e3
 MAX_FIX_HEADING_RAD = 1e6
 MAX_FIX_SIGMA_M = 1e6  # a fix's own pos_sigma_m
 STATE_ENVELOPE = 1e9  # a state component past this is a diverged filter: it restarts
+REPLAY_FIXES = 16  # the fixes kept for a replay, each with the filter before it (the core's kReplayFixes)
+# What a fix changes, and a replay restores.
+_FILTER = ("x", "p", "t_s", "last_measurement_s", "last_relative_s", "gated_since_s", "gated", "resets",
+           "gap_restarts", "divergence_restarts", "relative_used")
 
 
 @dataclass(frozen=True)
@@ -154,7 +161,7 @@ class ReferenceTargetEstimator:
                  gate_pos_m: float = 3.0, gate_vel_mps: float = 3.0, gate_heading_rad: float = 0.8,
                  reset_after_s: float = 2.0, max_prediction_s: float = 10.0, bias_sigma_m: float = 0.0,
                  bias_tau_s: float = 60.0, drift_sigma_mps: float = 0.0, drift_tau_s: float = 5.0,
-                 relative_pos_sigma_m: float = 0.05) -> None:
+                 relative_pos_sigma_m: float = 0.05, reorder_window_s: float = 0.5) -> None:
         for name, value in (("latency_s", latency_s), ("gate_pos_m", gate_pos_m), ("gate_vel_mps", gate_vel_mps),
                             ("gate_heading_rad", gate_heading_rad), ("reset_after_s", reset_after_s)):
             if not (math.isfinite(value) and value >= 0.0):
@@ -180,6 +187,12 @@ class ReferenceTargetEstimator:
         if not 0.0 < max_prediction_s <= 60.0:
             raise ValueError(f"max_prediction_s must be within (0, 60] s, got {max_prediction_s}")
         self.max_prediction_s = max_prediction_s
+        if not 0.0 <= reorder_window_s <= 10.0:
+            raise ValueError(f"reorder_window_s must be within [0, 10] s, got {reorder_window_s}")
+        self.reorder_window_s = reorder_window_s
+        self._kept: list[tuple[float, tuple, dict]] = []  # (taken, the fix, the filter before it), in the order taken
+        self._dropped_taken_s = -math.inf  # when the newest fix dropped from _kept was taken
+        self.reordered = 0  # fixes fused out of order (a replay each)
         self.gap_restarts = 0  # restarts after a gap past max_prediction_s
         self.divergence_restarts = 0  # restarts after the state or covariance went non-finite or left the envelope
         self.gate_floor = (gate_pos_m, gate_vel_mps, gate_heading_rad)
@@ -194,11 +207,16 @@ class ReferenceTargetEstimator:
         self.p = np.eye(N_STATE)
         self.t_s = -math.inf
         self.last_measurement_s = -math.inf
-        self.rejected = 0
+        self._refused = 0  # refused before the filter: NonFinite, the ranges, OutOfOrder
 
     @property
     def initialized(self) -> bool:
         return self.x is not None
+
+    @property
+    def rejected(self) -> int:
+        """Fixes not used, for any reason (as the in-order filter's, after a replay)."""
+        return self._refused + self.gated
 
     def _predicted(self, dt: float) -> tuple[np.ndarray, np.ndarray]:
         """The state and its covariance predicted dt ahead (nothing is changed)."""
@@ -259,27 +277,64 @@ class ReferenceTargetEstimator:
         """One measurement, received at received_s and taken age_s earlier (default: the latency_s given at
         construction); relative: the vector UAV->deck added to the UAV's measured position; pos_sigma_m: its own
         position 1-sigma. The verdict's name: "Used", "Started" or "Restarted" when used; "NonFinite", "OutOfOrder"
-        (older than one already used), "Gated", or "PositionOutOfRange", "VelocityOutOfRange", "HeadingOutOfRange",
+        (older than one already used by more than reorder_window_s, or than the fixes kept), "Gated", or "PositionOutOfRange", "VelocityOutOfRange", "HeadingOutOfRange",
         "SigmaOutOfRange" (beyond MAX_FIX_POSITION_M, MAX_FIX_SPEED_MPS, MAX_FIX_HEADING_RAD, MAX_FIX_SIGMA_M) when
         rejected."""
         values = [received_s, north_m, east_m] + (list(vel_ne_mps) if vel_ne_mps is not None else []) + \
             ([heading_rad] if heading_rad is not None else []) + ([pos_sigma_m] if pos_sigma_m is not None else [])
         if not all(math.isfinite(v) for v in values):
-            self.rejected += 1
+            self._refused += 1
             return "NonFinite"
         taken = received_s - (self.latency_s if age_s is None else age_s)
         if not math.isfinite(taken):
-            self.rejected += 1
+            self._refused += 1
             return "NonFinite"
         out_of_range = self._out_of_range(north_m, east_m, vel_ne_mps, heading_rad, pos_sigma_m)
         if out_of_range is not None:
-            self.rejected += 1
+            self._refused += 1
             return out_of_range
-        if taken < self.t_s:
-            self.rejected += 1
-            return "OutOfOrder"
-        verdict, restart, keep_bias = "Used", self.x is None, False
         fix = (north_m, east_m, vel_ne_mps, heading_rad, relative, pos_sigma_m)
+        if taken < (self._kept[-1][0] if self._kept else self.t_s):
+            return self._replay(taken, fix)
+        return self._fuse(taken, fix)
+
+    def _filter(self) -> dict:
+        kept = {name: getattr(self, name) for name in _FILTER}
+        kept.update(x=None if self.x is None else self.x.copy(), p=self.p.copy())
+        return kept
+
+    def _fuse(self, taken: float, fix: tuple) -> str:
+        """The filter's step, the fix kept (with the filter before it) for a replay."""
+        if self.reorder_window_s > 0.0:
+            if len(self._kept) == REPLAY_FIXES:
+                self._dropped_taken_s = self._kept.pop(0)[0]
+            self._kept.append((taken, fix, self._filter()))
+        return self._apply(taken, fix)
+
+    def _replay(self, taken: float, fix: tuple) -> str:
+        """A fix taken before the newest: put in its place, the later ones taken again; or OutOfOrder."""
+        newest = self._kept[-1][0] if self._kept else self.t_s
+        if not self._kept or newest - taken > self.reorder_window_s or taken < self._dropped_taken_s:
+            self._refused += 1
+            return "OutOfOrder"
+        first = next(i for i, (t, _, _) in enumerate(self._kept) if t > taken)
+        later = self._kept[first:]
+        for name, value in later[0][2].items():
+            setattr(self, name, value.copy() if isinstance(value, np.ndarray) else value)
+        del self._kept[first:]
+        self.reordered += 1
+        verdict = self._fuse(taken, fix)
+        for t, f, _ in later:
+            self._fuse(t, f)
+        return verdict
+
+    def _apply(self, taken: float, fix: tuple) -> str:
+        """The filter's step alone."""
+        if taken < self.t_s:  # reorder_window_s 0: nothing kept to replay
+            self._refused += 1
+            return "OutOfOrder"
+        relative = fix[4]
+        verdict, restart, keep_bias = "Used", self.x is None, False
         if not restart and taken - self.t_s > self.max_prediction_s:
             self.gap_restarts += 1  # the model is not trusted across the gap: start again from this fix
             restart, keep_bias, verdict = True, True, "Restarted"  # beta kept: the receivers did not change
@@ -291,7 +346,6 @@ class ReferenceTargetEstimator:
                 self.gated_since_s = taken
             if taken - self.gated_since_s < self.reset_after_s:
                 self.gated += 1
-                self.rejected += 1
                 return "Gated"
             self.resets += 1  # gated for reset_after_s: start again from this fix
             restart, keep_bias, verdict = True, True, "Restarted"

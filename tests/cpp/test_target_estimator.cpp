@@ -4,9 +4,12 @@
 
 #include <Eigen/Eigenvalues>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <utility>
+#include <vector>
 
 #include "landguide/landguide.hpp"
 
@@ -107,7 +110,7 @@ TEST(TargetEstimator, RefusesBadFixesWithoutTouchingTheState) {
   inf_age.has_age = true;
   inf_age.age_s = std::numeric_limits<double>::infinity();
   EXPECT_EQ(estimator.update(inf_age), lg::FixVerdict::NonFinite);
-  EXPECT_EQ(estimator.update(circle.fix(0.5, 0.0, true, true)), lg::FixVerdict::OutOfOrder);
+  EXPECT_EQ(estimator.update(circle.fix(0.4, 0.0, true, true)), lg::FixVerdict::OutOfOrder);  // past the window
   lg::TargetFix unused_nan = circle.fix(1.4, 0.0, false, false);
   unused_nan.vel_north_mps = std::numeric_limits<double>::quiet_NaN();  // not given: not read
   EXPECT_EQ(estimator.update(unused_nan), lg::FixVerdict::Used);
@@ -119,6 +122,71 @@ TEST(TargetEstimator, RefusesBadFixesWithoutTouchingTheState) {
   estimator.reset();
   EXPECT_FALSE(estimator.initialized());
   EXPECT_EQ(estimator.rejected(), 0);
+}
+
+// A camera at 25 Hz, 75 ms late, with the deck's own fixes at 5 Hz, 250 ms late, with relative fixes and beta on,
+// in the order received: the filter ends exactly where the one fed in the order taken does.
+TEST(TargetEstimator, FusesFixesOutOfOrderAsTheInOrderFilterDoes) {
+  const Circle circle;
+  lg::TargetEstimatorConfig config;
+  config.bias_sigma_m = 2.0;
+  config.drift_sigma_mps = 0.05;
+  std::vector<std::pair<double, lg::TargetFix>> fixes;  // (received, fix)
+  for (int k = 0; k < 250; ++k) {
+    lg::TargetFix camera = circle.fix(0.04 * k, 0.075, false, false);
+    camera.relative = true;
+    camera.has_age = true;
+    camera.age_s = 0.075;
+    fixes.emplace_back(camera.received_s, camera);
+  }
+  for (int k = 0; k < 50; ++k) {
+    lg::TargetFix deck = circle.fix(0.2 * k + 0.01, 0.25, true, true);
+    deck.north_m += 1.5;  // the receivers' disagreement
+    deck.has_age = true;
+    deck.age_s = 0.25;
+    fixes.emplace_back(deck.received_s, deck);
+  }
+  auto taken = [](const lg::TargetFix& f) { return f.received_s - f.age_s; };
+  std::vector<lg::TargetFix> in_order, as_received;
+  std::stable_sort(fixes.begin(), fixes.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+  for (const auto& [received, f] : fixes) as_received.push_back(f);
+  in_order = as_received;
+  std::stable_sort(in_order.begin(), in_order.end(),
+                   [&](const auto& a, const auto& b) { return taken(a) < taken(b); });
+  ASSERT_NE(in_order.size(), 0u);
+  lg::TargetEstimator sorted(config), received(config);
+  for (const auto& f : in_order) EXPECT_GE(static_cast<int>(sorted.update(f)), 0);
+  for (const auto& f : as_received) EXPECT_NE(received.update(f), lg::FixVerdict::OutOfOrder);
+  EXPECT_GT(received.reordered(), 40);  // every deck fix arrived after camera fixes taken later
+  EXPECT_EQ(received.state(), sorted.state());
+  EXPECT_EQ(received.covariance(), sorted.covariance());
+  EXPECT_EQ(received.t_s(), sorted.t_s());
+  EXPECT_EQ(received.relative_used(), sorted.relative_used());
+  EXPECT_EQ(received.rejected(), sorted.rejected());
+  EXPECT_EQ(received.gated(), sorted.gated());
+}
+
+TEST(TargetEstimator, RefusesAFixOlderThanTheWindowOrTheFixesKept) {
+  const Circle circle;
+  lg::TargetEstimatorConfig config;
+  config.reorder_window_s = 2.0;
+  lg::TargetEstimator estimator(config);
+  for (int k = 0; k <= lg::TargetEstimator::kReplayFixes; ++k) {
+    EXPECT_GE(static_cast<int>(estimator.update(circle.fix(0.1 * k, 0.0, true, true))), 0);
+  }
+  // 17 fixes, 16 kept: the first (at 0 s) was dropped, so one taken before it can't be put in its place
+  const lg::TargetEstimator::StateVector x = estimator.state();
+  EXPECT_EQ(estimator.update(circle.fix(-0.05, 0.0, true, true)), lg::FixVerdict::OutOfOrder);
+  EXPECT_EQ(estimator.state(), x);
+  EXPECT_EQ(estimator.update(circle.fix(0.05, 0.0, true, true)), lg::FixVerdict::Used);
+  EXPECT_EQ(estimator.reordered(), 1);
+  EXPECT_EQ(estimator.rejected(), 1);
+  // reorder_window_s 0: every older fix refused, as before the window
+  config.reorder_window_s = 0.0;
+  lg::TargetEstimator strict(config);
+  EXPECT_EQ(strict.update(circle.fix(1.0, 0.0, true, true)), lg::FixVerdict::Started);
+  EXPECT_EQ(strict.update(circle.fix(0.99, 0.0, true, true)), lg::FixVerdict::OutOfOrder);
+  EXPECT_EQ(strict.reordered(), 0);
 }
 
 TEST(TargetEstimator, GatesAGlitchAndRestartsAfterALastingJump) {

@@ -137,7 +137,7 @@ def test_bad_measurements_are_rejected_without_corrupting_the_state(make) -> Non
     before = est.at(1.0)
     assert not used(est.update(1.2, math.nan, 5.0, (3.0, 0.0), 0.0))
     assert not used(est.update(1.3, 10.0, 5.0, (math.inf, 0.0), 0.0))
-    assert not used(est.update(0.5, 10.0, 5.0, (3.0, 0.0), 0.0))  # older than what was used
+    assert not used(est.update(0.4, 10.0, 5.0, (3.0, 0.0), 0.0))  # taken before the one used, past reorder_window_s
     assert est.rejected == 3 and [getattr(est.at(1.0), f) for f in FIELDS] == [getattr(before, f) for f in FIELDS]
     with pytest.raises(RuntimeError):
         make().at(0.0)
@@ -261,9 +261,9 @@ def run_twins(seed: int, resync: bool, relative: bool = False) -> tuple[float, s
         v_ref = want.update(received, north, east, vel, hd, age, rel, sigma)
         assert v_core.name == v_ref, (k, v_core, v_ref)
         verdicts.add(v_ref)
-        assert (got.gated, got.resets, got.gap_restarts, got.divergence_restarts, got.rejected, got.relative_used) == \
-            (want.gated, want.resets, want.gap_restarts, want.divergence_restarts, want.rejected,
-             want.relative_used), k
+        assert (got.gated, got.resets, got.gap_restarts, got.divergence_restarts, got.rejected, got.relative_used,
+                got.reordered) == (want.gated, want.resets, want.gap_restarts, want.divergence_restarts, want.rejected,
+                                   want.relative_used, want.reordered), k
         if want.x is None:
             continue
         assert (got.t_s, got.last_measurement_s, got.last_relative_s) == \
@@ -563,3 +563,44 @@ def test_the_uav_s_frame_drifting_is_estimated_and_carried_through_a_blind_stret
     assert math.hypot(got.drift_north_mps - drift[0], got.drift_east_mps - drift[1]) < 0.03, got  # 0.023
     assert error_m < 0.1, error_m
     assert fly(make(**tuning)) > 0.25
+
+
+@TWINS
+def test_fixes_out_of_order_end_where_the_in_order_filter_does(make) -> None:
+    """A camera (25 Hz, 75 ms late, relative) and the deck's receiver (5 Hz, 250 ms late, 1.5 m off) on a turning
+    deck: fed as received, every deck fix arrives after camera fixes taken later, and is put in its place (the later
+    ones replayed); the filter ends exactly where the one fed in the order taken does. Older than reorder_window_s,
+    or than the REPLAY_FIXES kept: OutOfOrder, the state untouched."""
+    fixes = []  # (received, taken, args)
+    for k in range(250):
+        t = 0.04 * k
+        fixes.append((t + 0.075, t, dict(north_m=30 * math.sin(0.1 * t), east_m=30 * (1 - math.cos(0.1 * t)),
+                                         age_s=0.075, relative=True)))
+    for k in range(50):
+        t = 0.2 * k + 0.01
+        fixes.append((t + 0.25, t, dict(north_m=30 * math.sin(0.1 * t) + 1.5, east_m=30 * (1 - math.cos(0.1 * t)),
+                                        vel_ne_mps=(3 * math.cos(0.1 * t), 3 * math.sin(0.1 * t)),
+                                        heading_rad=0.1 * t, age_s=0.25)))
+    config = dict(bias_sigma_m=2.0, drift_sigma_mps=0.05)
+    in_order, as_received = make(**config), make(**config)
+    for received, _, args in sorted(fixes, key=lambda f: f[1]):
+        assert used(in_order.update(received, **args))
+    for received, _, args in sorted(fixes, key=lambda f: f[0]):
+        assert used(as_received.update(received, **args))
+    assert as_received.reordered == 50 and in_order.reordered == 0  # each deck fix after camera fixes taken later
+    state = np.array(in_order.state if hasattr(in_order, "state") else in_order.x)
+    got = np.array(as_received.state if hasattr(as_received, "state") else as_received.x)
+    np.testing.assert_array_equal(got, state)
+    assert (as_received.t_s, as_received.relative_used, as_received.rejected) == \
+        (in_order.t_s, in_order.relative_used, in_order.rejected)
+    # past the window, or older than the kept fixes: refused, nothing moved
+    before = got.copy()
+    assert not used(as_received.update(10.5, 0.0, 0.0, age_s=1.0, relative=True))  # 0.54 s before the newest
+    est = make(reorder_window_s=5.0)
+    for k in range(ref.REPLAY_FIXES + 1):
+        assert used(est.update(0.1 * k, 0.0, 0.3 * k, age_s=0.0, relative=True))
+    assert not used(est.update(-0.05, 0.0, 0.0, age_s=0.0, relative=True))  # the first kept was dropped
+    assert as_received.rejected == 1 and est.rejected == 1 and est.reordered == 0
+    np.testing.assert_array_equal(np.array(as_received.state if hasattr(as_received, "state") else as_received.x),
+                                  before)
+    assert lg.TargetEstimator.REPLAY_FIXES == ref.REPLAY_FIXES == 16

@@ -22,7 +22,10 @@
 // so it carries the law's v_t, alpha_t, v_t_dot = a, alpha_t_dot = omega and alpha_t_ddot = omega_dot, which the
 // paper got from finite differences (its Section VI names them as the source of its tracking errors). An extended
 // Kalman filter updates the state with each fix at the time it was taken (received time less its age), and at(t)
-// predicts it to the moment the guidance runs: the latency is compensated, not inherited. A fix whose innovation
+// predicts it to the moment the guidance runs: the latency is compensated, not inherited. Sources of different
+// latencies (a camera's 75 ms, a telemetry radio's 200 ms) deliver fixes out of the order taken: one taken within
+// reorder_window_s of the newest is put in its place and the fixes after it replayed from the filter as it was
+// before them (each fix's filter is kept, kReplayFixes of them), so the result is the in-order filter's. A fix whose innovation
 // fails a chi-square gate is not flown; fixes gated for reset_after_s restart the filter from the newest one. A fix
 // with a position, velocity or heading no vehicle has is refused by name; a state or covariance that is no longer
 // finite (or leaves kStateEnvelope) restarts the filter from the fix: no finite input leaves it non-finite.
@@ -63,7 +66,10 @@ namespace landguide {
     "u's steady 1-sigma per axis: the rate of the UAV's receiver error, its frame's drift (0: none modelled)")  \
   P(double, drift_tau_s, 5.0, "s", range::closed(0.1, 1e5), "u's time constant")                              \
   P(double, relative_pos_sigma_m, 0.05, "m", range::closed(0.0, 1e6),                                         \
-    "a relative fix's 1-sigma noise when it gives none (floored at 1 mm)")
+    "a relative fix's 1-sigma noise when it gives none (floored at 1 mm)")                                   \
+  P(double, reorder_window_s, 0.5, "s", range::closed(0.0, 10.0),                                             \
+    "a fix taken up to this long before the newest is fused in its place, the later ones replayed (at most "   \
+    "TargetEstimator::kReplayFixes of them); older: OutOfOrder (0: every older fix)")
 struct TargetEstimatorConfig {
   LANDGUIDE_DECLARE_PARAMS(LANDGUIDE_TARGET_ESTIMATOR_CONFIG_PARAMS)
 };
@@ -99,7 +105,7 @@ struct TargetFix {
   V(Restarted, 2, "gated for reset_after_s, or after a gap past max_prediction_s: starts again from it")      \
   V(Gated, -1, "its innovation failed the gate: a glitch, not flown")                                         \
   V(NonFinite, -2, "a field it gives is NaN or infinite")                                                     \
-  V(OutOfOrder, -3, "taken before a fix already used")                                                        \
+  V(OutOfOrder, -3, "taken before a fix already used, beyond reorder_window_s or kReplayFixes")                                                        \
   V(InvalidConfig, -4, "the estimator's config is invalid")                                                   \
   V(PositionOutOfRange, -5, "north_m or east_m beyond TargetEstimator::kMaxFixPosition_m (1e7 m)")            \
   V(VelocityOutOfRange, -6, "vel_north_mps or vel_east_mps beyond TargetEstimator::kMaxFixSpeed_mps (1e3 m/s)") \
@@ -147,6 +153,9 @@ class TargetEstimator {
   //! A state component past this (m, m/s, rad, ...) is a diverged filter: it restarts. Within it and
   //! max_prediction_s (at most 60 s), a prediction stays finite.
   static constexpr double kStateEnvelope = 1e9;
+  //! The fixes kept for a replay (each with the filter as it was before it): a 25 Hz camera and 10 Hz fixes over
+  //! 0.45 s. An out-of-order fix older than the oldest kept is OutOfOrder.
+  static constexpr int kReplayFixes = 16;
   using StateVector = Eigen::Matrix<double, kStates, 1>;
   using Covariance = Eigen::Matrix<double, kStates, kStates>;
 
@@ -167,24 +176,52 @@ class TargetEstimator {
   const TargetEstimatorConfig& config() const noexcept { return config_; }
   const ConfigCheck& config_check() const noexcept { return check_; }
   bool ok() const noexcept { return check_.code == Result::Ok; }
-  bool initialized() const noexcept { return initialized_; }
+  bool initialized() const noexcept { return filter_.initialized; }
   //! The time the state is at: the newest fix used, s (-inf before one).
-  double t_s() const noexcept { return t_s_; }
+  double t_s() const noexcept { return filter_.t_s; }
   //! When the newest fix used was taken, s (-inf before one).
-  double last_measurement_s() const noexcept { return last_measurement_s_; }
+  double last_measurement_s() const noexcept { return filter_.last_measurement_s; }
   //! When the newest relative fix used was taken, s (-inf before one).
-  double last_relative_s() const noexcept { return last_relative_s_; }
-  std::int64_t relative_used() const noexcept { return relative_used_; }  //!< relative fixes used
-  const StateVector& state() const noexcept { return x_; }
-  const Covariance& covariance() const noexcept { return p_; }
-  std::int64_t gated() const noexcept { return gated_; }      //!< fixes refused by the gate
-  std::int64_t resets() const noexcept { return resets_; }    //!< restarts after reset_after_s of gated fixes
-  std::int64_t gap_restarts() const noexcept { return gap_restarts_; }  //!< restarts after a gap
+  double last_relative_s() const noexcept { return filter_.last_relative_s; }
+  std::int64_t relative_used() const noexcept { return filter_.relative_used; }  //!< relative fixes used
+  const StateVector& state() const noexcept { return filter_.x; }
+  const Covariance& covariance() const noexcept { return filter_.p; }
+  std::int64_t gated() const noexcept { return filter_.gated; }      //!< fixes refused by the gate
+  std::int64_t resets() const noexcept { return filter_.resets; }    //!< restarts after reset_after_s of gated fixes
+  std::int64_t gap_restarts() const noexcept { return filter_.gap_restarts; }  //!< restarts after a gap
   //! restarts after the state or covariance went non-finite or left kStateEnvelope
-  std::int64_t divergence_restarts() const noexcept { return divergence_restarts_; }
-  std::int64_t rejected() const noexcept { return rejected_; }  //!< fixes not used, for any reason
+  std::int64_t divergence_restarts() const noexcept { return filter_.divergence_restarts; }
+  //! fixes not used, for any reason (as the in-order filter's, after a replay)
+  std::int64_t rejected() const noexcept { return refused_ + filter_.gated; }
+  std::int64_t reordered() const noexcept { return reordered_; }  //!< fixes fused out of order (a replay each)
 
  private:
+  // Everything a fix changes: what a replay restores.
+  struct Filter {
+    StateVector x = StateVector::Zero();
+    Covariance p = Covariance::Identity();
+    bool initialized = false;
+    double t_s = 0.0;
+    double last_measurement_s = 0.0;
+    double last_relative_s = 0.0;
+    bool gated_run = false;      // the fixes since gated_since_s were all gated
+    double gated_since_s = 0.0;  // when the current run of gated fixes began (taken time), s
+    std::int64_t gated = 0;
+    std::int64_t resets = 0;
+    std::int64_t gap_restarts = 0;
+    std::int64_t divergence_restarts = 0;
+    std::int64_t relative_used = 0;
+  };
+  // A fix the filter took (used or gated), when it was taken, and the filter before it.
+  struct Kept {
+    TargetFix fix;
+    double taken_s = 0.0;
+    Filter before;
+  };
+
+  FixVerdict fuse(const TargetFix& fix, double taken_s) noexcept;  // the filter's step; keeps the fix
+  FixVerdict apply(const TargetFix& fix, double taken_s) noexcept;  // the filter's step alone
+  FixVerdict replay(const TargetFix& fix, double taken_s) noexcept;  // an out-of-order fix put in its place
   void start(const TargetFix& fix, double taken_s, bool keep_bias) noexcept;
   void predict(double dt_s, StateVector& x, Covariance& p) const noexcept;
   double pos_sigma(const TargetFix& fix) const noexcept;  // the fix's position 1-sigma, floored
@@ -192,20 +229,13 @@ class TargetEstimator {
   TargetEstimatorConfig config_;
   ConfigCheck check_;
   double sigma_[3] = {0.1, 0.1, 0.02};  // pos, vel, heading 1-sigma, floored
-  StateVector x_ = StateVector::Zero();
-  Covariance p_ = Covariance::Identity();
-  bool initialized_ = false;
-  double t_s_;
-  double last_measurement_s_;
-  double last_relative_s_;
-  bool gated_run_ = false;      // the fixes since gated_since_s_ were all gated
-  double gated_since_s_ = 0.0;  // when the current run of gated fixes began (taken time), s
-  std::int64_t gated_ = 0;
-  std::int64_t resets_ = 0;
-  std::int64_t gap_restarts_ = 0;
-  std::int64_t divergence_restarts_ = 0;
-  std::int64_t rejected_ = 0;
-  std::int64_t relative_used_ = 0;
+  Filter filter_;
+  Kept kept_[kReplayFixes];  // a ring, in the order taken: the oldest at kept_first_
+  int kept_first_ = 0;
+  int kept_count_ = 0;
+  double dropped_taken_s_ = 0.0;  // when the newest fix dropped from the ring was taken (-inf: none)
+  std::int64_t refused_ = 0;      // fixes refused before the filter (NonFinite, the ranges, OutOfOrder, the config)
+  std::int64_t reordered_ = 0;
 };
 
 }  // namespace landguide

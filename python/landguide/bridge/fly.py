@@ -15,8 +15,6 @@ vehicle's fixes and the UAV's telemetry and sends what it returns. The bridge is
 
 from __future__ import annotations
 
-import heapq
-import itertools
 import math
 import signal
 import threading
@@ -38,7 +36,6 @@ from landguide.bridge.targets import TargetFix, TargetSource
 ECHO_HZ = 13
 # With relative sources a fix waits for the older ones still on their way: their latency, and this for the link's
 # jitter and the bridge's wait for its next drain (a 60 Hz cycle)
-REORDER_MARGIN_S = 0.05
 ENGAGE_WATCH_S = 1.0  # a vehicle the bridge did not take off: its GUIDED target watched this long before engaging
 STREAMS_HZ = ((ML.MAVLINK_MSG_ID_LOCAL_POSITION_NED, 50), (ML.MAVLINK_MSG_ID_GLOBAL_POSITION_INT, 10),
               (ML.MAVLINK_MSG_ID_POSITION_TARGET_LOCAL_NED, ECHO_HZ))
@@ -143,10 +140,6 @@ class Bridge:
         self.record.attach(self.link.connection)
         self.restore_params: dict[str, float] = {}  # set for the flight only (Bridge.restore)
         self.foreign_reported = 0  # foreign senders on the target's feed, noted so far
-        # with relative sources, the fixes in the order they were taken (feed_target): waiting, by taken time
-        self.waiting: list[tuple[float, int, TargetFix]] = []
-        self.fix_order = itertools.count()
-        self.reorder_s = max((source.latency_s for source in self.relative), default=0.0) + REORDER_MARGIN_S
         self.resets_reported = 0  # target estimator restarts, noted so far
 
     def add_fix(self, fix: TargetFix) -> None:
@@ -186,21 +179,14 @@ class Bridge:
         now = self.link.now()
         estimator = self.controller.estimator
         fixes = self.target.poll(now, self.link.frame)
-        if not self.relative:
-            for fix in fixes:
-                self.add_fix(fix)
-        else:
-            # The estimator takes fixes in the order they were taken and refuses an older one (OutOfOrder): a
-            # camera's 75 ms late frames and the deck's reports interleave, so every fix waits until none taken
-            # before it can still come (the sources' longest latency and a margin), then goes in by its time.
-            for source in self.relative:
-                fixes += source.poll(now, self.link.frame)
-            latency = self.controller.config.estimator.latency_s
-            for fix in fixes:
-                taken = fix.time_s - (fix.age_s if fix.age_s is not None else latency)
-                heapq.heappush(self.waiting, (taken, next(self.fix_order), fix))
-            while self.waiting and self.waiting[0][0] <= now - self.reorder_s:
-                self.add_fix(heapq.heappop(self.waiting)[2])
+        for source in self.relative:
+            fixes += source.poll(now, self.link.frame)
+        # A camera's 75 ms late frames and the deck's later reports interleave: the estimator puts a fix taken within
+        # its reorder_window_s of the newest in its place (a replay); those of one drain go in by their time.
+        latency = self.controller.config.estimator.latency_s
+        fixes.sort(key=lambda fix: fix.time_s - (fix.age_s if fix.age_s is not None else latency))
+        for fix in fixes:
+            self.add_fix(fix)
         if estimator.resets > self.resets_reported:  # the fixes stayed gated: the estimate starts again
             self.note(f"target estimator restarted: its fixes failed the innovation gate for "
                       f"{estimator.reset_after_s:.1f} s (the vehicle, or its feed, moved)")
