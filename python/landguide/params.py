@@ -320,19 +320,21 @@ def option(default: Any, unit: str = "", doc: str = "", low: float | None = None
     return dataclasses.field(default=default, metadata={"option": meta})
 
 
-def core_option(core: Any, name: str) -> Any:
-    """An option that is a core table's parameter of the same name (the bridge's autopilot_reach is
-    LandingSimConfig's): its default, unit, range and doc are the table's, written nowhere else."""
+def core_option(core: Any, name: str, doc: str | None = None) -> Any:
+    """An option that is a core table's parameter `name` (the bridge's autopilot_reach is LandingSimConfig's, its
+    landing_target_latency_s CameraConfig's latency_s): its default, unit and range are the table's, written
+    nowhere else; its doc the table's, unless `doc` says what the option does with it."""
     p = next((q for q in core.table().params if q.name == name), None)
     if p is None:
         raise KeyError(f"{core.__name__} has no parameter {name!r}")
+    text = p.doc if doc is None else f"{doc} (default: {core.__name__}.{name})"
     if p.type == lg.ParamType.Boolean:
-        return option(bool(p.default), p.unit, p.doc)
+        return option(bool(p.default), p.unit, text)
     r = p.range
     low = None if math.isinf(r.min) else r.min
     high = None if math.isinf(r.max) else r.max
     default = int(p.default) if p.type == lg.ParamType.Integer else p.default
-    return option(default, p.unit, p.doc, low, high, r.min_open, r.max_open)
+    return option(default, p.unit, text, low, high, r.min_open, r.max_open)
 
 
 def options_of(cls: Any) -> list[tuple[str, Option, Any]]:

@@ -52,22 +52,23 @@ class FlyOptions:
     landing_target_compid: int = option(0, doc="LANDING_TARGET only from this component (0: any but the "
                                                "autopilot's, whose own is its estimate, not a measurement)",
                                         low=0, high=255)
-    landing_target_sigma_m: float = option(0.01, "m", "LANDING_TARGET's 1-sigma position error at zero range",
-                                           low=0.0, high=100.0, low_open=True)
-    landing_target_sigma_per_m: float = option(0.005, "m/m", "... and its growth with the target's distance",
-                                               low=0.0, high=1.0)
-    landing_target_latency_s: float = option(0.075, "s", "the camera's latency, frame to message (ArduPilot's "
-                                                         "PLND_LAG): a LANDING_TARGET is that much older than sent",
-                                             low=0.0, high=2.0)
+    # a camera's noise and latency: the simulated camera's (lg.CameraConfig) unless told
+    landing_target_sigma_m: float = core_option(lg.CameraConfig, "noise_sigma_m",
+                                                "LANDING_TARGET's 1-sigma position error at zero range")
+    landing_target_sigma_per_m: float = core_option(lg.CameraConfig, "noise_per_m",
+                                                    "... and its growth with the target's distance")
+    landing_target_latency_s: float = core_option(lg.CameraConfig, "latency_s",
+                                                  "the camera's latency, frame to message (ArduPilot's PLND_LAG): a "
+                                                  "LANDING_TARGET is that much older than sent")
     rtk: str = option("", doc="GPS_RTK / GPS2_RTK moving baseline (NED) of an RTK receiver pair, deck and UAV, a "
                               "relative fix: link (on the autopilot's link) or a pymavlink URL of its own")
     rtk_sysid: int = option(0, doc="GPS_RTK only from this system (0: any)", low=0, high=255)
     rtk_base: str = option("deck", doc="where the moving base antenna is (the baseline runs from it to the rover's)",
                            choices=("deck", "uav"))
-    rtk_sigma_m: float = option(0.02, "m", "the baseline's 1-sigma when GPS_RTK's accuracy is 0", low=0.0,
-                                high=1.0, low_open=True)
-    rtk_latency_s: float = option(0.1, "s", "the RTK pair's latency, epoch to message: a GPS_RTK is that much "
-                                            "older than sent", low=0.0, high=2.0)
+    rtk_sigma_m: float = core_option(lg.RtkBaselineConfig, "sigma_m", "the baseline's 1-sigma when GPS_RTK's "
+                                                                      "accuracy is 0")
+    rtk_latency_s: float = core_option(lg.RtkBaselineConfig, "latency_s", "the RTK pair's latency, epoch to message: a "
+                                                                          "GPS_RTK is that much older than sent")
     rtk_fixed_only: bool = option(True, doc="refuse a baseline with more than one integer ambiguity hypothesis "
                                             "(a float solution)")
     relative_max_range_m: float = option(100.0, "m", "a relative fix farther than this is refused", low=0.0,
