@@ -471,7 +471,7 @@ void LandingSim::deliver_fixes(double t) noexcept {
     }
   }
   // the relative ones not due stay, in order (a later-taken one may be due before an earlier one of the other
-  // source: it waits for it, as a receiver's queue would not, but the estimator takes fixes in the order taken)
+  // source: it waits for it; the absolute fixes go in as they are due, an earlier-taken one replayed by the estimator)
   if (rel_used > 0) {
     for (int i = rel_used; i < rel_count_; ++i) rel_[i - rel_used] = rel_[i];
     rel_count_ -= rel_used;
