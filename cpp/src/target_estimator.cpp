@@ -67,19 +67,27 @@ State propagate(State x, double dt, const TargetEstimatorConfig& c) noexcept {
   return x;
 }
 
-// d(model_rate)/dx.
-Cov model_jacobian(const State& x) noexcept {
-  const double v = x(2), alpha = x(3);
-  Cov j = Cov::Zero();
-  j(0, 2) = std::cos(alpha);
-  j(0, 3) = -v * std::sin(alpha);
-  j(1, 2) = std::sin(alpha);
-  j(1, 3) = v * std::cos(alpha);
-  j(2, 5) = 1.0;
-  j(3, 4) = 1.0;
-  j(4, 6) = 1.0;
-  j(6, 7) = 1.0;
-  return j;
+// F = I + A with A sparse (the motion's Jacobian times the step and beta's and u's transition): p <- F p F^T by rows
+// and columns, in O(nnz n) rather than two dense 12x12 products.
+struct SparseStep {
+  static constexpr int kMax = 16;
+  int row[kMax] = {};
+  int col[kMax] = {};
+  double a[kMax] = {};
+  int count = 0;
+  void add(int r, int c, double v) noexcept {
+    row[count] = r;
+    col[count] = c;
+    a[count] = v;
+    ++count;
+  }
+};
+
+void transition(const SparseStep& f, Cov& p) noexcept {
+  Cov m = p;  // F p
+  for (int k = 0; k < f.count; ++k) m.row(f.row[k]) += f.a[k] * p.row(f.col[k]);
+  p = m;  // (F p) F^T
+  for (int k = 0; k < f.count; ++k) p.col(f.row[k]) += f.a[k] * m.col(f.col[k]);
 }
 
 // A fix's measurement rows against a state: position (2; an absolute fix's is n + beta_n, e + beta_e), then velocity
@@ -213,26 +221,42 @@ void TargetEstimator::reset() noexcept {
 
 void TargetEstimator::predict(double dt, State& x, Cov& p) const noexcept {
   if (!(dt > 0.0)) return;
-  Cov f = Cov::Identity() + model_jacobian(x) * dt;  // the motion's first order, at the state before the step
-  const Linear l = linear(dt, config_);                // beta's and u's exact
-  for (int i = 0; i < 2; ++i) {
-    f(i, kDrift + i) = l.pos_from_drift;
-    f(kBias + i, kBias + i) = l.bias_decay;
-    f(kBias + i, kDrift + i) = l.bias_from_drift;
-    f(kDrift + i, kDrift + i) = l.drift_decay;
-  }
-  p = f * p * f.transpose();
-  // White noise on a' and omega_ddot': the integrated (discrete) noise of random walks on a and omega_ddot.
-  p(5, 5) += config_.accel_noise * config_.accel_noise * dt;
-  p(7, 7) += config_.turn_snap_noise * config_.turn_snap_noise * dt;
-  // beta's and u's: what keeps their steady variances at bias_sigma_m^2 and drift_sigma_mps^2.
+  // In the state's own RK4 steps: one first-order transition across a 0.2 s fix interval mis-states the turn-jerk
+  // chain's cross terms, and the filter diverged on a straight 10 m/s run with 1 cm fixes (bench_prediction.py).
+  const int steps = std::max(1, static_cast<int>(std::ceil(dt / kMaxRk4Step_s)));
+  const double h = dt / steps;
+  const Linear l = linear(h, config_);  // beta's and u's, exact
+  // beta's and u's noise: what keeps their steady variances at bias_sigma_m^2 and drift_sigma_mps^2.
   const double bias_q = config_.bias_sigma_m * config_.bias_sigma_m * (1.0 - l.bias_decay * l.bias_decay);
   const double drift_q = config_.drift_sigma_mps * config_.drift_sigma_mps * (1.0 - l.drift_decay * l.drift_decay);
-  for (int i = 0; i < 2; ++i) {
-    p(kBias + i, kBias + i) += bias_q;
-    p(kDrift + i, kDrift + i) += drift_q;
+  for (int step = 0; step < steps; ++step) {
+    // the motion's first order (d model_rate / dx, at the state before the step), and beta's and u's exact
+    const double v = x(2), ca = std::cos(x(3)), sa = std::sin(x(3));
+    SparseStep f;
+    f.add(0, 2, ca * h);
+    f.add(0, 3, -v * sa * h);
+    f.add(1, 2, sa * h);
+    f.add(1, 3, v * ca * h);
+    f.add(2, 5, h);
+    f.add(3, 4, h);
+    f.add(4, 6, h);
+    f.add(6, 7, h);
+    for (int i = 0; i < 2; ++i) {
+      f.add(i, kDrift + i, l.pos_from_drift);
+      f.add(kBias + i, kBias + i, l.bias_decay - 1.0);
+      f.add(kBias + i, kDrift + i, l.bias_from_drift);
+      f.add(kDrift + i, kDrift + i, l.drift_decay - 1.0);
+    }
+    transition(f, p);
+    // White noise on a' and omega_ddot': the integrated (discrete) noise of random walks on a and omega_ddot.
+    p(5, 5) += config_.accel_noise * config_.accel_noise * h;
+    p(7, 7) += config_.turn_snap_noise * config_.turn_snap_noise * h;
+    for (int i = 0; i < 2; ++i) {
+      p(kBias + i, kBias + i) += bias_q;
+      p(kDrift + i, kDrift + i) += drift_q;
+    }
+    x = propagate(x, h, config_);
   }
-  x = propagate(x, dt, config_);
 }
 
 double TargetEstimator::pos_sigma(const TargetFix& fix) const noexcept {

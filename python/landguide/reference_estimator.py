@@ -56,6 +56,7 @@ MAX_FIX_SPEED_MPS = 1e3
 MAX_FIX_HEADING_RAD = 1e6
 MAX_FIX_SIGMA_M = 1e6  # a fix's own pos_sigma_m
 STATE_ENVELOPE = 1e9  # a state component past this is a diverged filter: it restarts
+MAX_RK4_STEP_S = 0.05  # the prediction's step (the core's kMaxRk4Step_s)
 REPLAY_FIXES = 16  # the fixes kept for a replay, each with the filter before it (the core's kReplayFixes)
 # What a fix changes, and a replay restores.
 _FILTER = ("x", "p", "t_s", "last_measurement_s", "last_relative_s", "gated_since_s", "gated", "resets",
@@ -101,7 +102,7 @@ def _propagate(x: np.ndarray, dt: float, bias_tau_s: float = 60.0, drift_tau_s: 
     """RK4 of the motion over dt (split so that no step exceeds 0.05 s); then beta and u, exactly (_linear)."""
     bias_decay, drift_decay, bias_from_drift, pos_from_drift = _linear(dt, bias_tau_s, drift_tau_s)
     drift = x[DRIFT:].copy()
-    steps = max(1, int(math.ceil(abs(dt) / 0.05)))
+    steps = max(1, int(math.ceil(abs(dt) / MAX_RK4_STEP_S)))
     h = dt / steps
     for _ in range(steps):
         k1 = _f(x)
@@ -219,27 +220,37 @@ class ReferenceTargetEstimator:
         return self._refused + self.gated
 
     def _predicted(self, dt: float) -> tuple[np.ndarray, np.ndarray]:
-        """The state and its covariance predicted dt ahead (nothing is changed)."""
+        """The state and its covariance predicted dt ahead (nothing is changed), in the state's own RK4 steps (one
+        first-order transition across a 0.2 s fix interval mis-states the turn-jerk chain's cross terms: the filter
+        diverged on a straight 10 m/s run with 1 cm fixes, benchmarks/bench_prediction.py)."""
         assert self.x is not None
         if dt <= 0:
             return self.x, self.p
-        f = np.eye(N_STATE) + _jacobian(self.x) * dt  # the motion's first order
-        bias_decay, drift_decay, bias_from_drift, pos_from_drift = _linear(dt, self.bias_tau_s, self.drift_tau_s)
-        for i in range(2):  # beta's and u's, exact
-            f[i, DRIFT + i] = pos_from_drift
-            f[BIAS + i, BIAS + i] = bias_decay
-            f[BIAS + i, DRIFT + i] = bias_from_drift
-            f[DRIFT + i, DRIFT + i] = drift_decay
-        with np.errstate(all="ignore"):  # an overflow is judged by the caller (_sane)
-            p = f @ self.p @ f.T
-        # White noise on a' and omega_ddot': the integrated (discrete) noise of random walks on a and omega_ddot.
-        for index, density in ((5, self.q[0]), (7, self.q[1])):
-            p[index, index] += density * dt
-        # beta's and u's: what keeps their steady variances at bias_sigma_m^2 and drift_sigma_mps^2.
-        for i in range(2):
-            p[BIAS + i, BIAS + i] += self.bias_sigma_m ** 2 * (1.0 - bias_decay * bias_decay)
-            p[DRIFT + i, DRIFT + i] += self.drift_sigma_mps ** 2 * (1.0 - drift_decay * drift_decay)
-        return _propagate(self.x, dt, self.bias_tau_s, self.drift_tau_s), p
+        steps = max(1, math.ceil(dt / MAX_RK4_STEP_S))
+        h = dt / steps
+        bias_decay, drift_decay, bias_from_drift, pos_from_drift = _linear(h, self.bias_tau_s, self.drift_tau_s)
+        # beta's and u's noise: what keeps their steady variances at bias_sigma_m^2 and drift_sigma_mps^2.
+        bias_q = self.bias_sigma_m ** 2 * (1.0 - bias_decay * bias_decay)
+        drift_q = self.drift_sigma_mps ** 2 * (1.0 - drift_decay * drift_decay)
+        x, p = self.x, self.p
+        for _ in range(steps):
+            f = np.eye(N_STATE) + _jacobian(x) * h  # the motion's first order, at the state before the step
+            for i in range(2):  # beta's and u's, exact
+                f[i, DRIFT + i] = pos_from_drift
+                f[BIAS + i, BIAS + i] = bias_decay
+                f[BIAS + i, DRIFT + i] = bias_from_drift
+                f[DRIFT + i, DRIFT + i] = drift_decay
+            with np.errstate(all="ignore"):  # an overflow is judged by the caller (_sane)
+                p = f @ p @ f.T
+            # White noise on a' and omega_ddot': the integrated (discrete) noise of random walks on a and omega_ddot.
+            for index, density in ((5, self.q[0]), (7, self.q[1])):
+                p[index, index] += density * h
+            for i in range(2):
+                p[BIAS + i, BIAS + i] += bias_q
+                p[DRIFT + i, DRIFT + i] += drift_q
+            with np.errstate(all="ignore"):
+                x = _propagate(x, h, self.bias_tau_s, self.drift_tau_s)
+        return x, p
 
     def _pos_sigma(self, relative: bool, pos_sigma_m: float | None) -> float:
         """A fix's position 1-sigma: its own, else the config's for its kind; floored."""
