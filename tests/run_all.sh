@@ -87,6 +87,7 @@ build/test/benchmarks/bench_step --smoke --check build/test/bench_check.json >/d
 python benchmarks/check_bench.py build/test/bench_check.json
 python benchmarks/bench_python.py --smoke --cpp-bench build/test/benchmarks/bench_step --cpp-args=--smoke >/dev/null
 python benchmarks/bench_sim.py --smoke >/dev/null
+python benchmarks/bench_prediction.py --seeds 1 >/dev/null
 python benchmarks/bench_bridge_loop.py --minutes 0.1 >/dev/null
 if python -c "import sys; sys.path.insert(0, 'tests/sitl'); import sitl_process; sys.exit(bool(sitl_process.missing('arducopter')))"; then
   python benchmarks/sitl_landings.py --case stationary-zeta-pi/2 --out build/test/sitl_landings.json >/dev/null

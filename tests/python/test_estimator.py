@@ -604,3 +604,23 @@ def test_fixes_out_of_order_end_where_the_in_order_filter_does(make) -> None:
     np.testing.assert_array_equal(np.array(as_received.state if hasattr(as_received, "state") else as_received.x),
                                   before)
     assert lg.TargetEstimator.REPLAY_FIXES == ref.REPLAY_FIXES == 16
+
+
+@TWINS
+def test_a_fast_straight_deck_with_centimetre_fixes_stays_converged(make) -> None:
+    """A truck at 10 m/s on a straight road, its fixes at 5 Hz with 1 cm and 1 cm/s of noise, at the core's default
+    tuning: the covariance carried across each 0.2 s in one first-order step (I + J dt) swung the turn rate to
+    -1.1 rad/s, gated the fixes for 2 s and restarted every 7 s (benchmarks/bench_prediction.py, BENCHMARKS.md). In
+    the state's RK4 steps: never gated, and 0.5 s ahead within 0.3 m at worst (0.19 m)."""
+    rng = np.random.default_rng(3)
+    est = make(pos_sigma_m=0.01, vel_sigma_mps=0.01)
+    worst = 0.0
+    for k in range(300):  # 60 s
+        t = 0.2 * k
+        n = rng.normal(0.0, 0.01, 4)
+        assert used(est.update(t + 0.1, 10.0 * t + n[0], n[1], (10.0 + n[2], n[3]), rng.normal(0.0, 0.02), 0.1)), k
+        if t > 10.0:
+            ahead = est.at(t + 0.6)
+            worst = max(worst, math.hypot(ahead.north_m - 10.0 * (t + 0.6), ahead.east_m))
+    assert est.gated == 0 and est.resets == 0
+    assert worst < 0.3, worst
