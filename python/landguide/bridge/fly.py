@@ -5,7 +5,7 @@ The landing itself is the core's LandingController (approach, final approach, fi
 transition with its reason; its parameters are FlyOptions.landing, the core's LandingConfig): the bridge feeds it the
 vehicle's fixes and the UAV's telemetry and sends what it returns. The bridge is in layers, each its own module:
 - link.py: the MAVLink link and its typed calls (arm, take-off, modes, parameters, setpoints), the autopilot's
-  dialect (ArduCopter's mode numbers and parameter names) in one place;
+  dialect (ArduCopter's or PX4's mode numbers, parameter names and ways) in one place;
 - supervisor.py: the failsafes in one ordered list, each returning a Verdict; the one hand-back and the one end;
 - loop.py: the deadline loop, one controller step a cycle, what its output asks of the autopilot, and the record;
 - this module: the wiring, the start (the autopilot's parameters, the take-off or the engagement), the stop signals
@@ -23,8 +23,10 @@ import threading
 from types import FrameType
 from typing import Any, Callable
 
+import numpy as np
+
 import landguide as lg
-from landguide.bridge.link import ML, BridgeError, Clock, Link
+from landguide.bridge.link import ML, BridgeError, Clock, Link, dialect_for
 from landguide.bridge.loop import GuidanceLoop, StatusLine, enter_realtime, event_kind, leave_realtime
 from landguide.bridge.options import FlyOptions
 from landguide.bridge.record import FlightRecord
@@ -39,6 +41,8 @@ ECHO_HZ = 13
 # With relative sources a fix waits for the older ones still on their way: their latency, and this for the link's
 # jitter and the bridge's wait for its next drain (a 60 Hz cycle)
 REORDER_MARGIN_S = 0.05
+STREAM_FIRST_S = 1.0  # PX4: setpoints streamed this long before OFFBOARD is asked for (it refuses it without them)
+CLIMB_MPS = 2.0  # PX4: the bridge's own climb (OFFBOARD setpoints), its rate
 ENGAGE_WATCH_S = 1.0  # a vehicle the bridge did not take off: its GUIDED target watched this long before engaging
 STREAMS_HZ = ((ML.MAVLINK_MSG_ID_LOCAL_POSITION_NED, 50), (ML.MAVLINK_MSG_ID_GLOBAL_POSITION_INT, 10),
               (ML.MAVLINK_MSG_ID_POSITION_TARGET_LOCAL_NED, ECHO_HZ))
@@ -219,7 +223,12 @@ class Bridge:
             self.record.event(0.0, "warning", f"autopilot sysid {other} answers on {self.o.connect} too: ignored "
                                               f"(flying sysid {self.o.autopilot_sysid})")
             self.status.note(f"autopilot sysid {other} answers too: ignored")
+        link.dialect = dialect_for(self.o.autopilot, link.autopilot_type)
+        self.record.event(0.0, "param", f"autopilot dialect: {link.dialect.name} (--autopilot {self.o.autopilot}, "
+                                        f"HEARTBEAT autopilot {link.autopilot_type})")
         streams: tuple[tuple[int, int], ...] = STREAMS_HZ
+        if not link.dialect.setpoint_echo:  # nothing to judge in it (echo.py)
+            streams = tuple(s for s in streams if s[0] != ML.MAVLINK_MSG_ID_POSITION_TARGET_LOCAL_NED)
         if any(source.needs_attitude for source in self.relative):  # a body frame's vector is rotated by it
             streams += ((ML.MAVLINK_MSG_ID_ATTITUDE, 50),)
         if self.relative and not self.o.landing.estimator.bias_sigma_m > 0:
@@ -239,7 +248,7 @@ class Bridge:
         d = link.dialect
         if link.params.get(d.guid_timeout) is not None:
             link.echo.set_guid_timeout(link.params[d.guid_timeout])
-        link.watch_params((d.guid_timeout, d.guid_options))
+        link.watch_params(tuple(name for name in (d.guid_timeout, d.guid_options) if name is not None))
         self.read_reach()
 
     def check_guid_timeout(self) -> None:
@@ -263,6 +272,9 @@ class Bridge:
         position loop stacked on the law's and the final approach's); set for the flight only with the user's consent
         (set_guid_no_pos_xy)."""
         link, d = self.link, self.link.dialect
+        if d.guid_options is None:
+            self.record.event(0.0, "param", f"{d.name} adds no position loop of its own to velocity setpoints")
+            return
         value = link.get_param(d.guid_options)
         if value is None:
             if self.o.set_guid_no_pos_xy:
@@ -321,14 +333,19 @@ class Bridge:
     def take_off(self, alt_m: float) -> None:
         """GUIDED, arm, NAV_TAKEOFF, climb to alt_m, as ArduCopter needs it: GUIDED re-sent until the HEARTBEAT shows
         it, arming retried (with the autopilot's reason shown) while the EKF has no position yet, and the mode checked
-        again before NAV_TAKEOFF. A refusal disarms a vehicle on the ground; a failure in the air hands it back."""
+        again before NAV_TAKEOFF. A refusal disarms a vehicle on the ground; a failure in the air hands it back.
+        PX4 (its dialect's stream_first): a hold setpoint streamed from before OFFBOARD is asked for until the guidance
+        takes over, and the climb is the bridge's own in OFFBOARD (take_off_climb)."""
         o, link, guided = self.o, self.link, self.link.dialect.guided
         deadline = link.now() + o.arm_timeout_s
         attempt, reason = 0, ""
+        if link.dialect.stream_first:
+            self.stream_hold()
+            link.wait_until(lambda: False, STREAM_FIRST_S)
         while True:
             n = len(link.texts)
             if not link.ensure_mode(guided):
-                reason = f"the vehicle stays in {link.mode_name}, not GUIDED"
+                reason = f"the vehicle stays in {link.mode_name}, not {guided}"
             else:
                 attempt += 1
                 result = link.arm()
@@ -343,6 +360,9 @@ class Bridge:
             link.wait_until(lambda: False, 1.0)
         self.supervisor.took_vehicle = True  # armed by us: from here on a failure must not leave it armed on the ground
         self.record.event(0.0, "armed", f"armed after {attempt} attempt(s)")
+        if not link.dialect.takeoff_command:
+            self.take_off_climb(alt_m)
+            return
         # Copter disarms an armed vehicle left on the ground (DISARM_DELAY): the take-off goes now or not at all.
         for attempt in range(3):
             n = len(link.texts)
@@ -366,6 +386,48 @@ class Bridge:
                               "take-off: control released")
         if not climbing:
             self.abort_take_off(f"did not reach {alt_m:g} m within 90 s")
+
+    def stream_hold(self) -> None:
+        """From now until the guidance engages, a setpoint to hold where the UAV is (as first seen) while the bridge
+        waits (PX4 leaves OFFBOARD COM_OF_LOSS_T after the stream stops)."""
+        link = self.link
+        link.wait_until(lambda: link.uav.pos is not None, 10.0)
+        if link.uav.pos is None:
+            raise BridgeError("no LOCAL_POSITION_NED to hold before OFFBOARD")
+        here = link.uav.pos.copy()
+        self.record.event(0.0, "takeoff", f"holding at {here[0]:.2f}, {here[1]:.2f}, {here[2]:.2f} m (NED) before "
+                                          f"{link.dialect.guided}")
+        link.keepalive = lambda: link.hold(here)
+
+    def take_off_climb(self, alt_m: float) -> None:
+        """PX4: the climb to alt_m as OFFBOARD setpoints, a position rising at CLIMB_MPS with its velocity (PX4's
+        own take-off handling spools the motors up and ramps the thrust); then a hold there until the guidance. Why not
+        AUTO.TAKEOFF: OFFBOARD would have to be entered again in the air (a second switch, another stream to start),
+        and NAV_TAKEOFF's altitude is above mean sea level on PX4 (above home on ArduPilot)."""
+        link, clock = self.link, self.link.clock
+        assert link.uav.pos is not None
+        start = link.uav.pos.copy()
+        top = np.array([start[0], start[1], -alt_m])
+        t0 = clock.now()
+
+        def climb() -> None:
+            z = max(top[2], start[2] - CLIMB_MPS * (clock.now() - t0))
+            vz = -CLIMB_MPS if z > top[2] else 0.0
+            link.send_position(np.array([start[0], start[1], z]), np.array([0.0, 0.0, vz]), np.zeros(3))
+
+        link.keepalive = climb
+        self.record.event(0.0, "takeoff", f"climbing to {alt_m:g} m in {link.dialect.guided} at {CLIMB_MPS:g} m/s")
+        climbing = link.wait_until(lambda: link.uav.pos is not None and -link.uav.pos[2] > alt_m - 0.3
+                                   and abs(link.uav.vel[2]) < 0.3 or not link.guided or not link.armed,
+                                   alt_m / CLIMB_MPS + 60)
+        link.keepalive = lambda: link.hold(top)
+        if not link.guided or not link.armed:
+            link.keepalive = None
+            self.supervisor.took_vehicle = False
+            raise BridgeError(f"mode changed to {link.mode_name}{'' if link.armed else ' (disarmed)'} during the "
+                              "take-off: control released")
+        if not climbing:
+            self.abort_take_off(f"did not reach {alt_m:g} m within {alt_m / CLIMB_MPS + 60:g} s")
 
     def refuse_a_flying_vehicle(self, airborne_m: float = 1.0) -> None:
         """--takeoff finds the vehicle armed and flying (a bridge restarted mid-flight by its service manager, or a

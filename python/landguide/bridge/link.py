@@ -4,7 +4,9 @@ target it flies into the SetpointEcho, PARAM_VALUE, STATUSTEXT, COMMAND_ACK), an
 arm(), disarm(), take_off(), set_mode(), ensure_mode(), get_param(), set_param(), set_message_interval(), and the
 setpoints send_velocity(), send_position(), hold(). No command goes out as a raw tuple past this module.
 
-The autopilot's own names (its mode numbers, its parameters) are one Dialect: ArduCopter's today (ARDUCOPTER).
+The autopilot's own names and ways (its mode numbers, its parameters, how it enters the mode it is commanded in,
+how it takes off, whether it echoes the setpoints) are one Dialect: ArduCopter's (ARDUCOPTER) or PX4's (PX4),
+chosen from the HEARTBEAT's autopilot field or --autopilot (dialect_for).
 
 Times are the bridge's Clock: simulated seconds when the autopilot runs faster than real time.
 """
@@ -37,26 +39,35 @@ VEL_ACCEL_MASK = 0b110000000111
 
 @dataclass(frozen=True)
 class Dialect:
-    """An autopilot's own names: its flight modes' numbers and the parameters the bridge reads or sets."""
+    """An autopilot's own names: its flight modes' numbers and the parameters the bridge reads or sets, and the few
+    ways it differs (how its commanded mode is entered, its take-off, its setpoint echo, its refusals' texts)."""
 
     name: str
     modes: Mapping[str, int]
-    guided: str
+    guided: str  # the mode the bridge commands setpoints in
     land: str
-    guid_timeout: str  # how long the last setpoint is kept when the stream stops (s)
-    guid_options: str  # GUIDED's option bits
+    guid_timeout: str  # how long the setpoint stream may pause before the autopilot acts on it (s)
+    guid_options: str | None  # GUIDED's option bits (None: the autopilot has none)
     guid_no_pos_xy: int  # its bit: the autopilot adds no position loop of its own to velocity setpoints
     # each limit of the reach, its parameter names in the order tried (newest first) with the scale to m/s^2 or deg
     wp_accel: tuple[tuple[str, float], ...]
     wp_accel_z: tuple[tuple[str, float], ...]
     angle_max_deg: tuple[tuple[str, float], ...]
     force_disarm: float  # MAV_CMD_COMPONENT_ARM_DISARM param2: disarm even in flight
+    hand_back: Mapping[str, str]  # --hand-back's choices (HAND_BACK_MODES) as this autopilot's modes
+    refusals: tuple[str, ...] = ("Arm", "PreArm")  # how its STATUSTEXTs refusing to arm begin
+    setpoint_echo: bool = True  # POSITION_TARGET_LOCAL_NED shows the setpoint in force (echo.py), not a trajectory
+    stream_first: bool = False  # the guided mode is entered only with setpoints streaming, and left when they stop
+    takeoff_command: bool = True  # MAV_CMD_NAV_TAKEOFF in the guided mode; False: the bridge climbs on setpoints
 
     def mode_number(self, name: str) -> int:
         return self.modes[name]
 
     def mode_name(self, number: int) -> str:
         return next((name for name, n in self.modes.items() if n == number), str(number))
+
+    def hand_back_mode(self, choice: str) -> str:
+        return self.hand_back[choice]
 
 
 ARDUCOPTER = Dialect(
@@ -67,9 +78,50 @@ ARDUCOPTER = Dialect(
     wp_accel=(("WP_ACC", 1.0), ("WPNAV_ACCEL", 0.01)),  # 4.8's name, then the older one (cm/s^2)
     wp_accel_z=(("WP_ACC_Z", 1.0), ("WPNAV_ACCEL_Z", 0.01)),
     angle_max_deg=(("ATC_ANGLE_MAX", 1.0), ("ANGLE_MAX", 0.01)),  # deg, then centidegrees
-    force_disarm=21196.0)
+    force_disarm=21196.0,
+    hand_back={"LOITER": "LOITER", "BRAKE": "BRAKE", "RTL": "RTL", "LAND": "LAND"})
 
 
+def px4_mode(main: int, sub: int = 0) -> int:
+    """PX4's HEARTBEAT custom_mode: main_mode in bits 16-23, sub_mode in 24-31 (commander/px4_custom_mode.h)."""
+    return main << 16 | sub << 24
+
+
+# PX4 main modes 1 MANUAL, 2 ALTCTL, 3 POSCTL, 4 AUTO, 6 OFFBOARD, 7 STABILIZED; AUTO's sub-modes 1 READY, 2 TAKEOFF,
+# 3 LOITER, 4 MISSION, 5 RTL, 6 LAND, 9 PRECLAND (px4_custom_mode.h)
+PX4 = Dialect(
+    name="PX4",
+    modes={"MANUAL": px4_mode(1), "ALTCTL": px4_mode(2), "POSCTL": px4_mode(3), "OFFBOARD": px4_mode(6),
+           "STABILIZED": px4_mode(7), "AUTO.READY": px4_mode(4, 1), "AUTO.TAKEOFF": px4_mode(4, 2),
+           "AUTO.LOITER": px4_mode(4, 3), "AUTO.MISSION": px4_mode(4, 4), "AUTO.RTL": px4_mode(4, 5),
+           "AUTO.LAND": px4_mode(4, 6), "AUTO.PRECLAND": px4_mode(4, 9)},
+    guided="OFFBOARD", land="AUTO.LAND",
+    # OFFBOARD is left COM_OF_LOSS_T after the last setpoint, for COM_OBL_RC_ACT's mode (commander/failsafe)
+    guid_timeout="COM_OF_LOSS_T", guid_options=None,
+    guid_no_pos_xy=0,  # a NaN position adds no position loop (mc_pos_control PositionControl::_positionControl)
+    # OFFBOARD's setpoints go to PositionControl unshaped (no MPC_ACC_* limit): only the tilt limit bounds them
+    wp_accel=(), wp_accel_z=(),
+    angle_max_deg=(("MPC_TILTMAX_AIR", 1.0),),
+    force_disarm=21196.0,  # Commander::handle_command: param2 21196 forces the disarm
+    # AUTO.LOITER (Hold) brakes and holds where it is; POSCTL without RC would fail over at once
+    hand_back={"LOITER": "AUTO.LOITER", "BRAKE": "AUTO.LOITER", "RTL": "AUTO.RTL", "LAND": "AUTO.LAND"},
+    refusals=("Arming denied", "Preflight Fail", "Disarming denied"),
+    setpoint_echo=False,  # its POSITION_TARGET_LOCAL_NED is the position controller's input, not the setpoint sent
+    stream_first=True,  # OffboardChecks: offboard_control_mode within COM_OF_LOSS_T, or no OFFBOARD
+    takeoff_command=False)
+
+DIALECTS = {"ardupilot": ARDUCOPTER, "px4": PX4}
+
+
+def dialect_for(choice: str, autopilot: int) -> Dialect:
+    """--autopilot's dialect: 'ardupilot' or 'px4', or 'auto': PX4's for a HEARTBEAT saying MAV_AUTOPILOT_PX4,
+    ArduCopter's otherwise (as before there was a choice)."""
+    if choice == "auto":
+        return PX4 if autopilot == ML.MAV_AUTOPILOT_PX4 else ARDUCOPTER
+    return DIALECTS[choice]
+
+
+KEEPALIVE_S = 0.05  # the keep-alive stream's period: 20 Hz, well above PX4's 2 Hz minimum for OFFBOARD
 # After the first autopilot HEARTBEAT, how long connect() listens for another (simulated s: autopilots send one a second)
 ANSWER_WINDOW_S = 1.5
 
@@ -160,6 +212,10 @@ class Link:
         self.next_heartbeat_s = -math.inf
         self.last_boot_ms = -math.inf  # the autopilot's newest time_boot_ms
         self.restarts = 0  # times its clock went back (a reboot)
+        self.autopilot_type = ML.MAV_AUTOPILOT_INVALID  # the chosen autopilot's HEARTBEAT autopilot field
+        # While the bridge waits (wait_until) before the guidance, a setpoint stream some autopilots need (PX4's
+        # OFFBOARD): called every KEEPALIVE_S; None when none runs
+        self.keepalive: Callable[[], None] | None = None
 
     def close(self) -> None:
         self.connection.close()
@@ -236,7 +292,7 @@ class Link:
                 self.history.add_attitude(self.uav_clock.stamp(msg.time_boot_ms, now), roll, pitch, yaw)
         elif kind == "SIM_STATE":
             self.sim_state = (msg, now)
-        elif kind == "POSITION_TARGET_LOCAL_NED":
+        elif kind == "POSITION_TARGET_LOCAL_NED" and self.dialect.setpoint_echo:
             self.echo.offer(now, self.uav_clock.stamp(msg.time_boot_ms, now), msg)
         elif kind == "COMMAND_ACK":
             self.acks[int(msg.command)] = int(msg.result)
@@ -250,9 +306,10 @@ class Link:
         elif kind == "STATUSTEXT":
             self.texts.append(msg.text)
 
-    def texts_since(self, n: int, prefixes: tuple[str, ...] = ("Arm", "PreArm")) -> str:
-        """The autopilot's newest text among those received after the n-th starting with one of prefixes (e.g.
-        'Arm: Need Position Estimate'), '' when it gave none."""
+    def texts_since(self, n: int, prefixes: tuple[str, ...] | None = None) -> str:
+        """The autopilot's newest text among those received after the n-th starting with one of prefixes (by default
+        its refusals to arm: 'Arm: Need Position Estimate', 'Arming denied: ...'), '' when it gave none."""
+        prefixes = self.dialect.refusals if prefixes is None else prefixes
         reasons = [t for t in self.texts[n:] if t.startswith(prefixes)]
         return reasons[-1] if reasons else ""
 
@@ -281,12 +338,15 @@ class Link:
     def wait_until(self, condition: Callable[[], bool], timeout_s: float) -> bool:
         """Drains and heartbeats until condition() or timeout_s of the clock."""
         deadline = self.now() + timeout_s
-        next_hb = -math.inf
+        next_hb = next_keepalive = -math.inf
         while self.now() < deadline:
             self.drain()
             if self.now() >= next_hb:
                 self.heartbeat()
                 next_hb = self.now() + 1.0
+            if self.keepalive is not None and self.now() >= next_keepalive:
+                self.keepalive()
+                next_keepalive = self.now() + KEEPALIVE_S
             if condition():
                 return True
             time.sleep(0.005)
@@ -298,6 +358,7 @@ class Link:
         followed by listen_s more of listening, and two autopilots are refused by name, since the one pymavlink
         heard first may not be the one meant). Returns the other autopilots heard (ignored from here on)."""
         heard: set[int] = set()  # autopilot sysids
+        types: dict[int, int] = {}  # their HEARTBEATs' autopilot field
         deadline, first_s = self.now() + timeout_s, math.inf
         next_hb = -math.inf
         while self.now() < min(deadline, first_s + listen_s) and not (sysid and sysid in heard):
@@ -308,6 +369,7 @@ class Link:
             if msg is None or not _is_autopilot(msg) or (not sysid and msg.get_srcSystem() == self.truth.deck_sysid):
                 continue
             heard.add(msg.get_srcSystem())
+            types[msg.get_srcSystem()] = int(msg.autopilot)
             first_s = min(first_s, self.now())
         chosen = sysid if sysid else (min(heard) if len(heard) == 1 else 0)
         if not heard or (sysid and sysid not in heard):
@@ -321,6 +383,7 @@ class Link:
         if not chosen:
             raise BridgeError(f"autopilots sysid {', '.join(map(str, sorted(heard)))} answer on {self.connect_text}: "
                               "say which to fly with --autopilot-sysid")
+        self.autopilot_type = types[chosen]
         self.connection.target_system = chosen  # pymavlink locked onto the first HEARTBEAT it saw, maybe another's
         self.heartbeat_time = self.now()
         self.heartbeat()  # ArduPilot routes other systems' messages only to links that have sent something
@@ -409,4 +472,4 @@ class Link:
         self._target(POS_VEL_ACCEL_MASK, pos, np.zeros(3), np.zeros(3))
 
 
-__all__ = ["ARDUCOPTER", "BridgeError", "Clock", "Dialect", "Link", "Telemetry"]
+__all__ = ["ARDUCOPTER", "DIALECTS", "PX4", "BridgeError", "Clock", "Dialect", "Link", "Telemetry", "dialect_for", "px4_mode"]

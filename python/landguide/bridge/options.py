@@ -14,7 +14,7 @@ from typing import Any, TextIO
 import landguide as lg
 from landguide.params import ParamError, check_option, core_option, option, options_of
 
-# The modes the vehicle may be handed back in (ArduCopter's names; the link layer knows their numbers).
+# The modes the vehicle may be handed back in (ArduCopter's names; each dialect maps them to its own modes).
 HAND_BACK_MODES = ("LOITER", "BRAKE", "RTL", "LAND")
 
 
@@ -25,6 +25,9 @@ class FlyOptions:
     # the link
     connect: str = option("tcp:127.0.0.1:5760", doc="the autopilot's link: a pymavlink connection string "
                                                     "(tcp:HOST:PORT, udpin:0.0.0.0:14550, /dev/ttyACM0,921600)")
+    autopilot: str = option("auto", doc="the autopilot's dialect: auto (PX4 when its HEARTBEAT says "
+                                        "MAV_AUTOPILOT_PX4, else ArduPilot), ardupilot, px4",
+                            choices=("auto", "ardupilot", "px4"))
     autopilot_sysid: int = option(0, doc="the autopilot to fly, by MAVLink system id (0: the one that answers; two "
                                          "that answer are refused by name)", low=0, high=255)
     source_system: int = option(1, doc="the bridge's MAVLink system id", low=1, high=255)
@@ -82,10 +85,12 @@ class FlyOptions:
     engage: bool = option(False, doc="engage a vehicle already flying in GUIDED, where it is")
     finish_mode: str = option("disarm", doc="disarm: match the deck and disarm on contact; land: switch to LAND at "
                                             "the box", choices=("disarm", "land"))
-    hand_back: str = option("LOITER", doc="the mode control is handed back in", choices=HAND_BACK_MODES)
+    hand_back: str = option("LOITER", doc="the mode control is handed back in (PX4: LOITER and BRAKE are "
+                                          "AUTO.LOITER, RTL AUTO.RTL, LAND AUTO.LAND)", choices=HAND_BACK_MODES)
     autopilot_reach: bool = core_option(lg.LandingSimConfig, "autopilot_reach")
-    set_guid_timeout: float | None = option(None, "s", "consent to set GUID_TIMEOUT to this for the flight "
-                                                       "(checked and reported otherwise)", low=0.1, high=5.0)
+    set_guid_timeout: float | None = option(None, "s", "consent to set GUID_TIMEOUT (PX4: COM_OF_LOSS_T) to this for "
+                                                       "the flight (checked and reported otherwise)", low=0.1,
+                                            high=5.0)
     set_guid_no_pos_xy: bool = option(False, doc="consent to set GUID_OPTIONS bit 4 (Do not stabilize PositionXY) for "
                                                  "the flight, restored after")
     arm_timeout_s: float = option(120.0, "s", "--takeoff: keep trying to arm this long", low=0.0, low_open=True)

@@ -116,6 +116,7 @@ class Supervisor:
         """The guidance holds the vehicle from here (only what happens under it counts)."""
         self.fence_centre = pos_ned[:2].copy()
         self.in_control, self.took_vehicle = True, False
+        self.link.keepalive = None  # the take-off's stream: the guidance's setpoints from here
         self.restarts_at_engage = self.link.restarts
         self.lost_since = self.land_since_s = None
         self.land_shown = self.echo_missing_noted = False
@@ -188,7 +189,9 @@ class Supervisor:
             self.record.event(elapsed, "foreign_commander", foreign)
             return hand_back(f"{foreign} while the bridge flew (another commander?)" if link.foreign_param else foreign)
         if not link.echo.reports and elapsed > 3.0 and not self.echo_missing_noted:
-            self.note("no POSITION_TARGET_LOCAL_NED from the autopilot: another component's setpoints cannot be seen")
+            self.note("no POSITION_TARGET_LOCAL_NED from the autopilot: another component's setpoints cannot be seen"
+                      if link.dialect.setpoint_echo else f"{link.dialect.name} reports its position controller's "
+                      "input, not the setpoint in force: another component's setpoints cannot be seen")
             self.echo_missing_noted = True
         return CONTINUE
 
@@ -285,11 +288,12 @@ class Supervisor:
         has the vehicle (its take-off or the guidance): SET_MODE, sent again each second until the HEARTBEAT shows it
         or HAND_BACK_CONFIRM_S pass. Returns the flight's reason: the verdict's and what the hand-back did, in words
         that tell the truth (confirmed or not)."""
+        self.link.keepalive = None  # a take-off's stream ends with it
         braked = ""
         if verdict.brake and self.link.uav.pos is not None:
             self.hold(self.link.uav.pos)
             braked = "braked and "
-        mode = self.o.hand_back
+        mode = self.hand_back_mode
         if not (self.in_control or self.took_vehicle):
             confirmed = True
         else:
@@ -320,10 +324,15 @@ class Supervisor:
                 return True
         return False
 
+    @property
+    def hand_back_mode(self) -> str:
+        """--hand-back as the autopilot's mode."""
+        return self.link.dialect.hand_back_mode(self.o.hand_back)
+
     def handed_back(self, confirmed: bool) -> str:
         if confirmed:
-            return f"handed back in {self.o.hand_back}"
-        return (f"hand-back to {self.o.hand_back} NOT confirmed (the vehicle reports "
+            return f"handed back in {self.hand_back_mode}"
+        return (f"hand-back to {self.hand_back_mode} NOT confirmed (the vehicle reports "
                 f"{self.link.mode_name}{'' if self.link.armed else ', disarmed'})")
 
     def conclude(self, verdict: Verdict) -> FlightResult:
@@ -331,6 +340,7 @@ class Supervisor:
         if verdict.action is Action.HAND_BACK:
             return self._result(False, self.give_back(verdict), {})
         self.in_control = False
+        self.link.keepalive = None
         return self._result(verdict.landed, verdict.reason, self.summary if verdict.summary else {})
 
     def relative_summary(self) -> dict[str, Any]:

@@ -1,0 +1,149 @@
+"""`landguide fly --takeoff 20` on PX4 SITL (SIH physics, ../shared/px4/sitl/ or $LANDGUIDE_PX4_DIR; skipped where it
+is absent): the real Bridge over MAVLink, its dialect chosen from PX4's HEARTBEAT (--autopilot auto), OFFBOARD entered
+after a setpoint stream, the bridge's own climb to 20 m, then the landing on a scenario vehicle simulated by the
+bridge's target source (bridge/targets.py ScenarioTarget: stationary, 20 m north of the local origin, on the ground).
+
+Judged as the ArduPilot ship landings are (test_ship_landing.py): landed, no go-around, relative speed < 0.3 m/s and
+both approach angles within 5 deg at the box on the bridge's figures; on the truth too, from the SIH display link's
+HIL_STATE_QUATERNION (the simulated vehicle's own state, not the EKF's), with the same Truth.touchdown.
+
+PX4 runs in real time only (SIH in lockstep at 1x): one flight takes about a minute and a half.
+"""
+
+from __future__ import annotations
+
+import math
+import os
+import pathlib
+import sys
+import threading
+import time
+from typing import Any
+
+import numpy as np
+import pytest
+
+os.environ.setdefault("MAVLINK20", "1")
+from pymavlink import mavutil  # noqa: E402
+
+sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
+import px4_process  # noqa: E402
+
+import landguide as lg  # noqa: E402
+from landguide.bridge.fly import Bridge  # noqa: E402
+from landguide.bridge.link import ARDUCOPTER, PX4, dialect_for, px4_mode  # noqa: E402
+from landguide.bridge.options import FlyOptions  # noqa: E402
+from landguide.bridge.truth import Truth  # noqa: E402
+
+ML = mavutil.mavlink
+MAX_SPEED_MPS = 0.3
+MAX_ANGLE_RAD = math.radians(5.0)
+MAX_TRUE_ANGLE_RAD = math.radians(20.0)  # the ship tests' bound at the box (an EKF error of cm is degrees there)
+MAX_TRUE_BOX_M = 0.5
+
+
+def test_px4_dialect_names_its_modes_as_px4_sends_them() -> None:
+    """The dialect's numbers against px4_custom_mode.h's layout (main mode bits 16-23, sub mode 24-31), and the choice
+    of dialect; 50593792 is what PX4 SIH's HEARTBEAT said on the ground (AUTO.LOITER)."""
+    assert PX4.mode_name(50593792) == "AUTO.LOITER"
+    assert px4_mode(6) == 0x00060000 == PX4.mode_number("OFFBOARD")
+    assert PX4.mode_number("AUTO.LAND") == 0x06040000
+    assert dialect_for("auto", ML.MAV_AUTOPILOT_PX4) is PX4
+    assert dialect_for("auto", ML.MAV_AUTOPILOT_ARDUPILOTMEGA) is ARDUCOPTER
+    assert dialect_for("auto", ML.MAV_AUTOPILOT_GENERIC) is ARDUCOPTER  # as before there was a choice
+    assert dialect_for("px4", ML.MAV_AUTOPILOT_ARDUPILOTMEGA) is PX4
+    for choice in ("LOITER", "BRAKE", "RTL", "LAND"):
+        assert PX4.hand_back_mode(choice) in PX4.modes and ARDUCOPTER.hand_back_mode(choice) == choice
+    with pytest.raises(ValueError, match="autopilot"):
+        FlyOptions(autopilot="inav").check()
+
+
+class DisplayTruth(threading.Thread):
+    """HIL_STATE_QUATERNION from PX4's SIH display link, each with its time.monotonic() of arrival."""
+
+    def __init__(self, url: str) -> None:
+        super().__init__(daemon=True)
+        self.url = url
+        self.samples: list[tuple[float, Any]] = []
+        self.stop_event = threading.Event()
+
+    def run(self) -> None:
+        m = mavutil.mavlink_connection(self.url)
+        try:
+            while not self.stop_event.is_set():
+                msg = m.recv_match(type="HIL_STATE_QUATERNION", blocking=True, timeout=0.2)
+                if msg is not None:
+                    self.samples.append((time.monotonic(), msg))
+        finally:
+            m.close()
+
+    def truth(self, bridge: Bridge, deck_ned: np.ndarray, heading_rad: float) -> Truth | None:
+        """The samples in the bridge's local frame and clock, with the stationary deck, as a Truth to judge by."""
+        link = bridge.link
+        truth = Truth(link.truth.deck_sysid)
+        if link.frame is None or link.truth.alt0_m is None or not self.samples:
+            return None
+        for wall, msg in self.samples:
+            t = (wall - bridge.clock.t0) * bridge.clock.speedup
+            n, e = link.frame.to_local(msg.lat / 1e7, msg.lon / 1e7)
+            truth.uav.append((t, n, e, link.truth.alt0_m - msg.alt / 1000.0, msg.vx / 100.0, msg.vy / 100.0,
+                              msg.vz / 100.0))
+        t0, t1 = truth.uav[0][0], truth.uav[-1][0]
+        for t in (t0, t1):
+            truth.deck.append((t, *deck_ned, 0.0, 0.0, math.cos(heading_rad), math.sin(heading_rad)))
+        return truth
+
+
+@pytest.fixture
+def px4() -> Any:
+    why = px4_process.missing()
+    if why:
+        pytest.skip(f"PX4 SITL (SIH) not available: {why}")
+    sim = px4_process.Px4Sih()
+    try:
+        yield sim
+    finally:
+        sim.stop()
+
+
+def test_takeoff_and_land_on_a_stationary_scenario_vehicle(px4: Any, tmp_path: pathlib.Path) -> None:
+    zeta_des, theta_des = math.pi / 2, math.pi / 4
+    display = DisplayTruth(px4.truth_url)
+    display.start()
+    config = lg.GuidanceConfig(zeta_des=zeta_des, theta_des=theta_des)
+    o = FlyOptions(connect=px4.url, takeoff=20.0, target="scenario:landing-stationary",
+                   landing=lg.LandingConfig(guidance=config, send_position=True), record=str(tmp_path / "record"), figures=False,
+                   hand_back="BRAKE")
+    bridge = Bridge(o)
+    try:
+        result = bridge.fly()
+        deck = bridge.target.state  # the scenario vehicle's own state: the deck's truth
+        deck_ned = np.array([deck.north_m, deck.east_m, 0.0])
+        truth = display.truth(bridge, deck_ned, deck.heading_rad)
+        if truth is not None:  # beside the record, to study a flight
+            np.savetxt(tmp_path / "record" / "truth_uav.csv", np.asarray(truth.uav), delimiter=",",
+                       header="t_s,north_m,east_m,down_m,vn_mps,ve_mps,vd_mps", comments="")
+    finally:
+        display.stop_event.set()
+        display.join(timeout=5)
+        bridge.close()
+    s = result.summary
+    events = [f"{e['t_s']:.2f} {e['kind']}: {e['text']}" for e in bridge.record.events]
+    assert bridge.link.dialect is PX4, events
+    assert result.landed, (result.reason, events[-15:], s.get("autopilot_texts"), px4.output()[-1500:])
+    assert s["go_arounds"] == 0, s
+    print({k: s[k] for k in ("time_s", "relative_speed_mps", "relative_vertical_speed_mps", "zeta_error_rad",
+                             "theta_rad") if k in s})
+    assert s["relative_speed_mps"] < MAX_SPEED_MPS and s["relative_vertical_speed_mps"] < MAX_SPEED_MPS, s
+    assert abs(s["zeta_error_rad"]) < MAX_ANGLE_RAD, math.degrees(s["zeta_error_rad"])
+    assert abs(s["theta_rad"] - theta_des) < MAX_ANGLE_RAD, math.degrees(s["theta_rad"])
+    # on the truth (SIH's own state)
+    assert truth is not None, "no HIL_STATE_QUATERNION from the SIH display link"
+    box = bridge.controller.summary
+    true = truth.touchdown(box.box_t_s, zeta_des, box.box_uav_pos_ned, None, box.box_deck_pos_ned)
+    assert true is not None, "the truth does not cover the box's time"
+    print("true", true)
+    assert true["relative_speed_mps"] < MAX_SPEED_MPS and true["relative_vertical_speed_mps"] < MAX_SPEED_MPS, true
+    assert true["r_xy_m"] < MAX_TRUE_BOX_M and abs(true["r_z_m"]) < MAX_TRUE_BOX_M, true
+    assert abs(true["zeta_error_rad"]) < MAX_TRUE_ANGLE_RAD, true
+    assert abs(true["theta_rad"] - theta_des) < MAX_TRUE_ANGLE_RAD, true
