@@ -18,6 +18,7 @@ import pathlib
 import sys
 import threading
 import time
+from dataclasses import dataclass
 from typing import Any
 
 import numpy as np
@@ -40,6 +41,7 @@ MAX_SPEED_MPS = 0.3
 MAX_ANGLE_RAD = math.radians(5.0)
 MAX_TRUE_ANGLE_RAD = math.radians(20.0)  # the ship tests' bound at the box (an EKF error of cm is degrees there)
 MAX_TRUE_BOX_M = 0.5
+ZETA_DES, THETA_DES = math.pi / 2, math.pi / 4
 
 
 def test_px4_dialect_names_its_modes_as_px4_sends_them() -> None:
@@ -94,56 +96,86 @@ class DisplayTruth(threading.Thread):
         return truth
 
 
-@pytest.fixture
-def px4() -> Any:
+@dataclass
+class Px4Flight:
+    result: Any
+    events: list[str]
+    dialect: Any
+    truth: Truth | None
+    box: Any  # the controller's TouchdownSummary
+    deck_down_m: float  # the deck's true height: the ground where the UAV stood (the truth's frame)
+    px4_output: str
+
+
+@pytest.fixture(scope="module")
+def flight(tmp_path_factory: pytest.TempPathFactory) -> Px4Flight:
+    """One PX4 SIH, one `landguide fly --takeoff 20` onto the stationary scenario vehicle (Table 3's start: 20 m north
+    of the copter, from the side: zeta_des pi/2, theta_des pi/4), judged by the tests below."""
     why = px4_process.missing()
     if why:
         pytest.skip(f"PX4 SITL (SIH) not available: {why}")
+    record = tmp_path_factory.mktemp("px4") / "record"
     sim = px4_process.Px4Sih()
-    try:
-        yield sim
-    finally:
-        sim.stop()
-
-
-def test_takeoff_and_land_on_a_stationary_scenario_vehicle(px4: Any, tmp_path: pathlib.Path) -> None:
-    zeta_des, theta_des = math.pi / 2, math.pi / 4
-    display = DisplayTruth(px4.truth_url)
+    display = DisplayTruth(sim.truth_url)
     display.start()
-    config = lg.GuidanceConfig(zeta_des=zeta_des, theta_des=theta_des)
-    o = FlyOptions(connect=px4.url, takeoff=20.0, target="scenario:landing-stationary",
-                   landing=lg.LandingConfig(guidance=config, send_position=True), record=str(tmp_path / "record"), figures=False,
-                   hand_back="BRAKE")
-    bridge = Bridge(o)
     try:
-        result = bridge.fly()
-        deck = bridge.target.state  # the scenario vehicle's own state: the deck's truth
-        deck_ned = np.array([deck.north_m, deck.east_m, 0.0])
-        truth = display.truth(bridge, deck_ned, deck.heading_rad)
-        if truth is not None:  # beside the record, to study a flight
-            np.savetxt(tmp_path / "record" / "truth_uav.csv", np.asarray(truth.uav), delimiter=",",
-                       header="t_s,north_m,east_m,down_m,vn_mps,ve_mps,vd_mps", comments="")
+        config = lg.GuidanceConfig(zeta_des=ZETA_DES, theta_des=THETA_DES)
+        o = FlyOptions(connect=sim.url, takeoff=20.0, target="scenario:landing-stationary",
+                       landing=lg.LandingConfig(guidance=config), record=str(record), figures=False,
+                       hand_back="BRAKE")
+        bridge = Bridge(o)
+        try:
+            result = bridge.fly()
+            deck = bridge.target.state  # the scenario vehicle's own state: the deck's truth
+            truth = display.truth(bridge, np.array([deck.north_m, deck.east_m, 0.0]), deck.heading_rad)
+            deck_down = math.nan
+            if truth is not None:
+                # the deck's plane is the ground the UAV stood on before its take-off (the bridge's datum)
+                deck_down = float(np.median([row[3] for row in truth.uav[:25]]))
+                truth.deck = [(t, n, e, deck_down, *rest) for t, n, e, _d, *rest in truth.deck]
+                np.savetxt(record / "truth_uav.csv", np.asarray(truth.uav), delimiter=",",
+                           header="t_s,north_m,east_m,down_m,vn_mps,ve_mps,vd_mps", comments="")
+            events = [f"{e['t_s']:.2f} {e['kind']}: {e['text']}" for e in bridge.record.events]
+            return Px4Flight(result, events, bridge.link.dialect, truth, bridge.controller.summary, deck_down,
+                             sim.output())
+        finally:
+            bridge.close()
     finally:
         display.stop_event.set()
         display.join(timeout=5)
-        bridge.close()
-    s = result.summary
-    events = [f"{e['t_s']:.2f} {e['kind']}: {e['text']}" for e in bridge.record.events]
-    assert bridge.link.dialect is PX4, events
-    assert result.landed, (result.reason, events[-15:], s.get("autopilot_texts"), px4.output()[-1500:])
-    assert s["go_arounds"] == 0, s
+        sim.stop()
+
+
+def test_px4_takes_off_in_offboard_and_flies_the_approach(flight: Px4Flight) -> None:
+    """The autopilot layer on PX4: its dialect from the HEARTBEAT, armed in OFFBOARD after the hold stream, the climb
+    to 20 m, the guidance engaged and on to the final approach with OFFBOARD held (no release, no link loss); the end
+    is a landing or a hand-back PX4 confirmed."""
+    events, reason = flight.events, flight.result.reason
+    assert flight.dialect is PX4, events
+    assert any("armed after" in e for e in events), events
+    assert any("engage: guidance engaged" in e for e in events), events
+    assert any("FinalApproach" in e or "final_approach:" in e for e in events), events
+    assert not any(word in reason for word in ("released", "link lost", "refused", "internal")), (reason, events)
+    assert flight.result.landed or "handed back in AUTO.LOITER" in reason, (reason, events)
+
+
+def test_px4_lands_on_the_stationary_vehicle(flight: Px4Flight) -> None:
+    """Judged as the ArduPilot ship landings are: landed, no go-around, relative speed < 0.3 m/s, both approach angles
+    within 5 deg at the box; on SIH's truth the speed too, the box's range and the angles within 20 deg."""
+    s = flight.result.summary
     print({k: s[k] for k in ("time_s", "relative_speed_mps", "relative_vertical_speed_mps", "zeta_error_rad",
-                             "theta_rad") if k in s})
+                             "theta_rad", "go_arounds") if k in s})
+    assert flight.result.landed, (flight.result.reason, flight.events[-12:], s.get("autopilot_texts"))
+    assert s["go_arounds"] == 0, flight.events
     assert s["relative_speed_mps"] < MAX_SPEED_MPS and s["relative_vertical_speed_mps"] < MAX_SPEED_MPS, s
     assert abs(s["zeta_error_rad"]) < MAX_ANGLE_RAD, math.degrees(s["zeta_error_rad"])
-    assert abs(s["theta_rad"] - theta_des) < MAX_ANGLE_RAD, math.degrees(s["theta_rad"])
-    # on the truth (SIH's own state)
-    assert truth is not None, "no HIL_STATE_QUATERNION from the SIH display link"
-    box = bridge.controller.summary
-    true = truth.touchdown(box.box_t_s, zeta_des, box.box_uav_pos_ned, None, box.box_deck_pos_ned)
+    assert abs(s["theta_rad"] - THETA_DES) < MAX_ANGLE_RAD, math.degrees(s["theta_rad"])
+    assert flight.truth is not None, "no HIL_STATE_QUATERNION from the SIH display link"
+    box = flight.box
+    true = flight.truth.touchdown(box.box_t_s, ZETA_DES, box.box_uav_pos_ned)
     assert true is not None, "the truth does not cover the box's time"
     print("true", true)
     assert true["relative_speed_mps"] < MAX_SPEED_MPS and true["relative_vertical_speed_mps"] < MAX_SPEED_MPS, true
     assert true["r_xy_m"] < MAX_TRUE_BOX_M and abs(true["r_z_m"]) < MAX_TRUE_BOX_M, true
     assert abs(true["zeta_error_rad"]) < MAX_TRUE_ANGLE_RAD, true
-    assert abs(true["theta_rad"] - theta_des) < MAX_TRUE_ANGLE_RAD, true
+    assert abs(true["theta_rad"] - THETA_DES) < MAX_TRUE_ANGLE_RAD, true

@@ -339,6 +339,8 @@ class Bridge:
         o, link, guided = self.o, self.link, self.link.dialect.guided
         deadline = link.now() + o.arm_timeout_s
         attempt, reason = 0, ""
+        if link.dialect.ground_datum:
+            self.set_ground_datum()
         if link.dialect.stream_first:
             self.stream_hold()
             link.wait_until(lambda: False, STREAM_FIRST_S)
@@ -386,6 +388,29 @@ class Bridge:
                               "take-off: control released")
         if not climbing:
             self.abort_take_off(f"did not reach {alt_m:g} m within 90 s")
+
+    def set_ground_datum(self, settle_s: float = 1.0) -> None:
+        """Heights from the ground the UAV stands on (Dialect.ground_datum): its mean LOCAL_POSITION_NED down over
+        settle_s before the take-off becomes the bridge's down 0 (a scenario vehicle's deck is there)."""
+        link = self.link
+        downs: list[float] = []
+        last = [-math.inf]
+
+        def sample() -> bool:
+            if link.uav.pos is not None and link.uav.time_s > last[0]:
+                downs.append(float(link.uav.pos[2]))
+                last[0] = link.uav.time_s
+            return False
+
+        link.wait_until(sample, settle_s)
+        if not downs or link.armed:
+            self.record.event(0.0, "warning", "the ground's height not taken (no LOCAL_POSITION_NED, or armed): "
+                                              "heights from the autopilot's local origin")
+            return
+        link.datum_down_m += sum(downs) / len(downs)
+        self.record.event(0.0, "param", f"heights from the ground under the take-off: {link.dialect.name}'s local "
+                                        f"down {link.datum_down_m:+.2f} m there")
+        link.wait_until(lambda: link.uav.time_s > last[0], 1.0)  # a report in the new datum
 
     def stream_hold(self) -> None:
         """From now until the guidance engages, a setpoint to hold where the UAV is (as first seen) while the bridge

@@ -59,6 +59,9 @@ class Dialect:
     setpoint_echo: bool = True  # POSITION_TARGET_LOCAL_NED shows the setpoint in force (echo.py), not a trajectory
     stream_first: bool = False  # the guided mode is entered only with setpoints streaming, and left when they stop
     takeoff_command: bool = True  # MAV_CMD_NAV_TAKEOFF in the guided mode; False: the bridge climbs on setpoints
+    # its local origin is not the ground the UAV stands on (PX4 SIH rested 0.3-0.55 m off it): the bridge's heights
+    # (and the deck's plane, down 0) are taken from where the UAV rests before its take-off (Link.datum_down_m)
+    ground_datum: bool = False
 
     def mode_number(self, name: str) -> int:
         return self.modes[name]
@@ -108,7 +111,7 @@ PX4 = Dialect(
     refusals=("Arming denied", "Preflight Fail", "Disarming denied"),
     setpoint_echo=False,  # its POSITION_TARGET_LOCAL_NED is the position controller's input, not the setpoint sent
     stream_first=True,  # OffboardChecks: offboard_control_mode within COM_OF_LOSS_T, or no OFFBOARD
-    takeoff_command=False)
+    takeoff_command=False, ground_datum=True)
 
 DIALECTS = {"ardupilot": ARDUCOPTER, "px4": PX4}
 
@@ -216,6 +219,9 @@ class Link:
         # While the bridge waits (wait_until) before the guidance, a setpoint stream some autopilots need (PX4's
         # OFFBOARD): called every KEEPALIVE_S; None when none runs
         self.keepalive: Callable[[], None] | None = None
+        # The autopilot's local down of the bridge's height 0 (Dialect.ground_datum): subtracted from what it reports,
+        # added to what is sent; 0 unless set
+        self.datum_down_m = 0.0
 
     def close(self) -> None:
         self.connection.close()
@@ -274,7 +280,7 @@ class Link:
             self.armed = bool(msg.base_mode & ML.MAV_MODE_FLAG_SAFETY_ARMED)
             self.heartbeat_time = now
         elif kind == "LOCAL_POSITION_NED":
-            values = (msg.x, msg.y, msg.z, msg.vx, msg.vy, msg.vz)
+            values = (msg.x, msg.y, msg.z - self.datum_down_m, msg.vx, msg.vy, msg.vz)
             if all(math.isfinite(v) for v in values):
                 when = self.uav_clock.local(msg.time_boot_ms, now)
                 pos, vel = np.array(values[:3]), np.array(values[3:])
@@ -457,8 +463,9 @@ class Link:
     def _target(self, mask: int, pos: np.ndarray, vel: np.ndarray, acc: np.ndarray) -> None:
         now = self.now()
         c = self.connection
+        sent = (pos[0], pos[1], pos[2] + self.datum_down_m)
         c.mav.set_position_target_local_ned_send(int(now * 1000) & 0xFFFFFFFF, c.target_system, c.target_component,
-                                                 ML.MAV_FRAME_LOCAL_NED, mask, *pos, *vel, *acc, 0, 0)
+                                                 ML.MAV_FRAME_LOCAL_NED, mask, *sent, *vel, *acc, 0, 0)
         self.echo.sent(now, mask, pos, vel, acc)
 
     def send_velocity(self, vel: np.ndarray, acc: np.ndarray) -> None:
