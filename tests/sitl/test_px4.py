@@ -167,8 +167,8 @@ def test_px4_takes_off_in_offboard_and_flies_the_approach(flight: Px4Flight) -> 
 # (PX4's position loop on the reference, as ArduCopter stacks its own): 0.31 m/s, -2.5 deg, 44.0 deg, then 0.36 m/s,
 # 67 deg, 82 deg (the UAV sinks below the line in its last metre). The autopilot model is ArduCopter's, not yet
 # fitted to PX4's position control (issue 26, "Agreement measured").
-@pytest.mark.xfail(reason="PX4 SIH: landed, but the box's approach angles off by 20-84 deg in 4 of 4 measured "
-                          "flights with the ground datum (see above)", strict=False)
+@pytest.mark.xfail(reason="PX4 SIH: lands, but missed the box's figures in 4 of 4 measured flights with the ground "
+                          "datum (angles off by 20-84 deg in 3, 0.31 m/s in the 4th; see above)", strict=False)
 def test_px4_lands_on_the_stationary_vehicle(flight: Px4Flight) -> None:
     """Judged as the ArduPilot ship landings are: landed, no go-around, relative speed < 0.3 m/s, both approach angles
     within 5 deg at the box; on SIH's truth the speed too, the box's range and the angles within 20 deg."""
