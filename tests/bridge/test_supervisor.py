@@ -10,7 +10,7 @@ from typing import Any
 import numpy as np
 
 import landguide as lg
-from landguide.bridge.link import Telemetry
+from landguide.bridge.link import ARDUCOPTER, PX4, Telemetry
 from landguide.bridge.options import FlyOptions
 from landguide.bridge.supervisor import CONTINUE, WAIT, Action, Supervisor
 
@@ -28,6 +28,8 @@ class FakeLink:
         self.texts: list[str] = []
         self.t = 100.0
         self.restarts = 0
+        self.dialect = ARDUCOPTER
+        self.keepalive: Any = None  # a take-off's stream (PX4's OFFBOARD), ended by the engagement and the hand-back
 
     def now(self) -> float:
         return self.t
@@ -84,6 +86,16 @@ def test_a_hand_back_brakes_when_asked_and_says_what_it_did() -> None:
     assert link.modes_set == ["LOITER"]  # the brake was refused outside the fence; the hand-back went out
     assert sup.not_sent == 1 and sup.last_refusal == "position outside the geofence"
     assert [e["kind"] for e in events] == ["hand_back"] and not sup.in_control
+
+
+def test_a_hand_back_on_px4_is_in_its_own_mode() -> None:
+    sup, link, events = supervisor()
+    link.dialect = PX4
+    link.keepalive = lambda: None
+    sup.o.hand_back = "BRAKE"
+    result = sup.conclude(sup.check(141.0))  # the time limit
+    assert result.reason == "time limit 50 s: handed back in AUTO.LOITER", result.reason
+    assert link.modes_set == ["AUTO.LOITER"] and link.keepalive is None
 
 
 def test_telemetry_back_in_time_resumes() -> None:
