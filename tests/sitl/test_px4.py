@@ -130,8 +130,11 @@ def flight(tmp_path_factory: pytest.TempPathFactory) -> Px4Flight:
             truth = display.truth(bridge, np.array([deck.north_m, deck.east_m, 0.0]), deck.heading_rad)
             deck_down = math.nan
             if truth is not None:
-                # the deck's plane is the ground the UAV stood on before its take-off (the bridge's datum)
-                deck_down = float(np.median([row[3] for row in truth.uav[:25]]))
+                # The deck's plane is the ground: where the UAV came to rest after the disarm (as truth.py takes a
+                # deck's height), else where it stood before the take-off (SIH's first states sit 0.16 m higher
+                # than its rest after a landing: its ground contact settles)
+                rest = truth.uav[-5:] if result.landed else truth.uav[:25]
+                deck_down = float(np.median([row[3] for row in rest]))
                 truth.deck = [(t, n, e, deck_down, *rest) for t, n, e, _d, *rest in truth.deck]
                 np.savetxt(record / "truth_uav.csv", np.asarray(truth.uav), delimiter=",",
                            header="t_s,north_m,east_m,down_m,vn_mps,ve_mps,vd_mps", comments="")
@@ -159,16 +162,18 @@ def test_px4_takes_off_in_offboard_and_flies_the_approach(flight: Px4Flight) -> 
     assert flight.result.landed or "handed back in AUTO.LOITER" in reason, (reason, events)
 
 
-# Measured 2026-12-24 on this machine (PX4 SIH, stock parameters), 5 flights: every one landed or touched down, none
-# met the box's angles. Heights from PX4's local origin (before the ground datum): the deck's plane lay 0.24-0.55 m
+# Measured 2026-12-24 on this machine (PX4 SIH, stock parameters), 8 flights: none met the box's figures. Heights from PX4's local origin (before the ground datum): the deck's plane lay 0.24-0.55 m
 # under the ground, the UAV sat on the ground 0.5-1.7 m from the deck until PX4 disarmed it ("Disarmed by landing")
-# or went around twice. With the datum, the defaults: landed at 0.30 and 0.38 m/s, zeta error -84 and -26 deg, theta
-# 72 and 65 deg (7 re-seeds each: PX4's velocity loop lags the law's reference by > 2 m, README's 4.48 of 5 m/s); with --landing.send_position true
+# or went around twice. With the datum, the defaults: landed at 0.30, 0.38 and 0.28 m/s, zeta error -84, -26 and -69
+# deg, theta 72, 65 and 72 deg (7-8 re-seeds each: PX4's velocity loop lags the law's reference by > 2 m, README's
+# 4.48 of 5 m/s; in the last metre the UAV is 0.2 m off the line vertically and enters the box nearly above the deck,
+# r_xy 0.10 m at r_z 0.30 m, where the angles are ill-conditioned); a fourth went around twice (0.60 m/s at the deck,
+# then low and wide) and was handed back in AUTO.LOITER; with --landing.send_position true
 # (PX4's position loop on the reference, as ArduCopter stacks its own): 0.31 m/s, -2.5 deg, 44.0 deg, then 0.36 m/s,
 # 67 deg, 82 deg (the UAV sinks below the line in its last metre). The autopilot model is ArduCopter's, not yet
 # fitted to PX4's position control (issue 26, "Agreement measured").
-@pytest.mark.xfail(reason="PX4 SIH: lands, but missed the box's figures in 4 of 4 measured flights with the ground "
-                          "datum (angles off by 20-84 deg in 3, 0.31 m/s in the 4th; see above)", strict=False)
+@pytest.mark.xfail(reason="PX4 SIH: missed the box's figures in 6 of 6 measured flights with the ground datum "
+                          "(angles off by 20-84 deg in 4, 0.31 m/s in one, two go-arounds in one; see above)", strict=False)
 def test_px4_lands_on_the_stationary_vehicle(flight: Px4Flight) -> None:
     """Judged as the ArduPilot ship landings are: landed, no go-around, relative speed < 0.3 m/s, both approach angles
     within 5 deg at the box; on SIH's truth the speed too, the box's range and the angles within 20 deg."""
