@@ -34,6 +34,7 @@ import landguide as lg  # noqa: E402
 from landguide.bridge.fly import Bridge  # noqa: E402
 from landguide.bridge.link import ARDUCOPTER, PX4, dialect_for, px4_mode  # noqa: E402
 from landguide.bridge.options import FlyOptions  # noqa: E402
+from landguide.bridge.targets import ScenarioTarget  # noqa: E402
 from landguide.bridge.truth import Truth  # noqa: E402
 
 ML = mavutil.mavlink
@@ -126,6 +127,7 @@ def flight(tmp_path_factory: pytest.TempPathFactory) -> Px4Flight:
         bridge = Bridge(o)
         try:
             result = bridge.fly()
+            assert isinstance(bridge.target, ScenarioTarget)
             deck = bridge.target.state  # the scenario vehicle's own state: the deck's truth
             truth = display.truth(bridge, np.array([deck.north_m, deck.east_m, 0.0]), deck.heading_rad)
             deck_down = math.nan
@@ -162,18 +164,18 @@ def test_px4_takes_off_in_offboard_and_flies_the_approach(flight: Px4Flight) -> 
     assert flight.result.landed or "handed back in AUTO.LOITER" in reason, (reason, events)
 
 
-# Measured 2026-12-24 on this machine (PX4 SIH, stock parameters), 8 flights: none met the box's figures. Heights from PX4's local origin (before the ground datum): the deck's plane lay 0.24-0.55 m
-# under the ground, the UAV sat on the ground 0.5-1.7 m from the deck until PX4 disarmed it ("Disarmed by landing")
-# or went around twice. With the datum, the defaults: landed at 0.30, 0.38 and 0.28 m/s, zeta error -84, -26 and -69
-# deg, theta 72, 65 and 72 deg (7-8 re-seeds each: PX4's velocity loop lags the law's reference by > 2 m, README's
-# 4.48 of 5 m/s; in the last metre the UAV is 0.2 m off the line vertically and enters the box nearly above the deck,
-# r_xy 0.10 m at r_z 0.30 m, where the angles are ill-conditioned); a fourth went around twice (0.60 m/s at the deck,
-# then low and wide) and was handed back in AUTO.LOITER; with --landing.send_position true
-# (PX4's position loop on the reference, as ArduCopter stacks its own): 0.31 m/s, -2.5 deg, 44.0 deg, then 0.36 m/s,
-# 67 deg, 82 deg (the UAV sinks below the line in its last metre). The autopilot model is ArduCopter's, not yet
-# fitted to PX4's position control (issue 26, "Agreement measured").
+# Measured 2026-12-24 on this machine (PX4 SIH, stock parameters), 9 flights, none within the box's figures.
+# Before the ground datum (3): the deck's plane lay 0.24-0.55 m under the ground; the UAV sat on the ground 0.5-1.7 m
+# from the deck until PX4 disarmed it ("Disarmed by landing"), or went around twice. With it, the defaults (4): landed
+# at 0.30, 0.38 and 0.28 m/s, zeta error -84, -26 and -69 deg, theta 72, 65 and 72 deg, 7-8 re-seeds each (PX4's
+# velocity loop lags the law's reference by > 2 m; the README's 4.48 of 5 m/s); in the last metre the UAV is 0.2 m
+# off the line vertically and enters the box nearly over the deck (r_xy 0.10 m at r_z 0.30 m); the fourth went around
+# twice (0.60 m/s at the deck, then low and wide) and was handed back in AUTO.LOITER. With --landing.send_position
+# true (PX4's position loop on the reference, as ArduCopter stacks its own) (2): 0.31 m/s, -2.5 deg, 44.0 deg, then
+# 0.36 m/s, 67 deg, 82 deg. The simulator's autopilot model is ArduCopter's, not yet fitted to PX4's (issue 26).
 @pytest.mark.xfail(reason="PX4 SIH: missed the box's figures in 6 of 6 measured flights with the ground datum "
-                          "(angles off by 20-84 deg in 4, 0.31 m/s in one, two go-arounds in one; see above)", strict=False)
+                          "(angles off by 20-84 deg in 4, 0.31 m/s in one, two go-arounds in one; see above)",
+                   strict=False)
 def test_px4_lands_on_the_stationary_vehicle(flight: Px4Flight) -> None:
     """Judged as the ArduPilot ship landings are: landed, no go-around, relative speed < 0.3 m/s, both approach angles
     within 5 deg at the box; on SIH's truth the speed too, the box's range and the angles within 20 deg."""

@@ -479,4 +479,5 @@ class Link:
         self._target(POS_VEL_ACCEL_MASK, pos, np.zeros(3), np.zeros(3))
 
 
-__all__ = ["ARDUCOPTER", "DIALECTS", "PX4", "BridgeError", "Clock", "Dialect", "Link", "Telemetry", "dialect_for", "px4_mode"]
+__all__ = ["ARDUCOPTER", "DIALECTS", "PX4", "BridgeError", "Clock", "Dialect", "Link", "Telemetry", "dialect_for",
+           "px4_mode"]
