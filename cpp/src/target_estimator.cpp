@@ -388,11 +388,7 @@ FixVerdict TargetEstimator::replay(const TargetFix& fix, double taken_s) noexcep
 }
 
 FixVerdict TargetEstimator::apply(const TargetFix& fix, double taken) noexcept {
-  Filter& f = filter_;
-  if (taken < f.t_s) {  // reorder_window_s 0: nothing kept to replay
-    ++refused_;
-    return FixVerdict::OutOfOrder;
-  }
+  Filter& f = filter_;  // taken >= f.t_s: update() sends an older fix to replay()
   FixVerdict verdict = FixVerdict::Used;
   bool keep_bias = false;  // a restart for a gap or the gate keeps beta: the receivers did not change
   if (f.initialized && taken - f.t_s > config_.max_prediction_s) {

@@ -340,10 +340,7 @@ class ReferenceTargetEstimator:
         return verdict
 
     def _apply(self, taken: float, fix: tuple) -> str:
-        """The filter's step alone."""
-        if taken < self.t_s:  # reorder_window_s 0: nothing kept to replay
-            self._refused += 1
-            return "OutOfOrder"
+        """The filter's step alone (taken >= t_s: update sends an older fix to _replay)."""
         relative = fix[4]
         verdict, restart, keep_bias = "Used", self.x is None, False
         if not restart and taken - self.t_s > self.max_prediction_s:
